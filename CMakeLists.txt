@@ -1,0 +1,63 @@
+cmake_minimum_required(VERSION 3.25)
+project(graspack VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Offline benchmark for vision-based grasp and delivery planning")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(GRASPACK_WERROR "Treat compiler warnings as errors" OFF)
+option(GRASPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(GRASPACK_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(GRASPACK_BUILD_BENCH "Build the Google Benchmark targets" ON)
+
+# Warnings apply to graspack's own targets only (not to the dependencies' headers).
+add_library(graspack_warnings INTERFACE)
+target_compile_options(graspack_warnings INTERFACE -Wall -Wextra -Wshadow -Wpedantic
+                       $<$<BOOL:${GRASPACK_WERROR}>:-Werror>)
+if(GRASPACK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# Every dependency comes from Debian's packages; the README says what each is for.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL 5.5 REQUIRED)
+find_package(Ceres 2.1 REQUIRED)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(CLI11 2.1 REQUIRED)
+find_package(fmt 9 REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(tomlplusplus 3.3 REQUIRED)
+
+# Where the project's shared data (published instances, paper) lives: beside the checkout.
+set(GRASPACK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holding the shared data")
+
+find_package(Git QUIET)
+set(GRASPACK_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE _commit
+                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
+  if(_rc EQUAL 0)
+    set(GRASPACK_GIT_COMMIT "${_commit}")
+  endif()
+endif()
+
+add_subdirectory(src)
+
+if(GRASPACK_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  find_package(rapidcheck REQUIRED)
+  add_subdirectory(tests)
+endif()
+if(GRASPACK_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

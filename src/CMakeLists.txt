@@ -1,0 +1,19 @@
+# One folder per module, each a library target with a small public header set
+# under include/graspack/<module>/.
+function(graspack_module name)
+  cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(graspack_${name} ${M_SOURCES})
+  add_library(graspack::${name} ALIAS graspack_${name})
+  target_include_directories(graspack_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
+  target_link_libraries(graspack_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} graspack_warnings)
+endfunction()
+
+graspack_module(io
+  SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp
+  DEPS fmt::fmt)
+graspack_module(instances
+  SOURCES instances/src/problem.cpp instances/src/br_generator.cpp instances/src/thpack.cpp
+          instances/src/stream.cpp
+  DEPS graspack::io)
+
+add_subdirectory(app)

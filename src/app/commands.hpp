@@ -1,0 +1,15 @@
+#pragma once
+// Each subcommand registers its flags on the CLI11 app and returns the
+// function that runs it (exit code).
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace graspack::app {
+
+using Runner = std::function<int()>;
+
+Runner add_generate(CLI::App& app);
+Runner add_paper(CLI::App& app);
+
+}  // namespace graspack::app

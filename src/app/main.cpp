@@ -1,0 +1,59 @@
+// graspack: one command, one subcommand per job. Errors in the input are
+// reported as one line on stderr ("graspack: error: FILE:LINE: ...") with
+// exit code 2; a failed internal check exits 1.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+
+#include "buildinfo.hpp"
+#include "commands.hpp"
+#include "graspack/io/error.hpp"
+
+int main(int argc, char** argv) {
+  using namespace graspack;
+  CLI::App app{
+      "graspack: offline reproduction of Baumgartl & Henrich, \"Fast Vision-based Grasp and Delivery\n"
+      "Planning for unknown Objects\": Bischoff-Ratcliff instances, online delivery planning,\n"
+      "exact validation. Lengths are millimetres, angles radians unless a flag says otherwise.",
+      "graspack"};
+  app.require_subcommand(0, 1);
+  app.set_version_flag("--version", app::version_text());
+  std::map<CLI::App*, app::Runner> runners;
+  auto reg = [&](const char* name, const char* help, app::Runner (*add)(CLI::App&)) {
+    CLI::App* sub = app.add_subcommand(name, help);
+    runners[sub] = add(*sub);
+  };
+  reg("generate", "Generate Bischoff-Ratcliff instances or item streams, or convert a thpack file", app::add_generate);
+  reg("paper", "Run the paper's experiments with embedded defaults and print the summary", app::add_paper);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "graspack: error: " << e.what() << " (see --help)\n";
+    return 2;
+  }
+  if (app.get_subcommands().empty()) {
+    std::cout << app.help();
+    return 0;
+  }
+  try {
+    return runners.at(app.get_subcommands().front())();
+  } catch (const io::InputError& e) {
+    std::cerr << "graspack: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "graspack: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "graspack: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

@@ -1,0 +1,86 @@
+#pragma once
+// Tidy CSV: one header line, one observation per row, no quoting (graspack's
+// fields never hold commas; labels are checked by the writer). Numbers are
+// written with fmt's shortest round-trip form, so the same values give the
+// same bytes on every platform.
+#include <fmt/format.h>
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <vector>
+
+#include "graspack/io/text.hpp"
+
+namespace graspack::io {
+
+class CsvWriter {
+ public:
+  CsvWriter(std::ostream& out, std::vector<std::string> header);
+
+  /// Writes one row; the number of values must match the header.
+  template <typename... Ts>
+  void row(const Ts&... values) {
+    static_assert(sizeof...(Ts) > 0);
+    if (sizeof...(Ts) != columns_) throw_arity(sizeof...(Ts));
+    line_.clear();
+    bool first = true;
+    ((append(values, first)), ...);
+    line_ += '\n';
+    out_ << line_;
+  }
+
+  [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
+
+ private:
+  template <typename T>
+  void append(const T& v, bool& first) {
+    if (!first) line_ += ',';
+    first = false;
+    if constexpr (std::is_convertible_v<T, std::string_view>) {
+      check_field(std::string_view(v));
+      line_ += std::string_view(v);
+    } else if constexpr (std::is_same_v<T, bool>) {
+      line_ += v ? "1" : "0";
+    } else {
+      fmt::format_to(std::back_inserter(line_), "{}", v);
+    }
+  }
+  static void check_field(std::string_view s);
+  [[noreturn]] void throw_arity(std::size_t got) const;
+
+  std::ostream& out_;
+  std::size_t columns_;
+  std::string line_;
+};
+
+/// A CSV file read whole: the header names the columns, rows keep line numbers.
+class CsvTable {
+ public:
+  /// Throws InputError when the file is unreadable, empty, lacks one of
+  /// `required` columns, or has a row with the wrong number of fields.
+  static CsvTable read(const std::string& path, const std::vector<std::string>& required);
+  static CsvTable parse(TextFile file, const std::vector<std::string>& required);
+
+  [[nodiscard]] std::size_t size() const noexcept { return rows_.size(); }
+  [[nodiscard]] const std::string& file() const noexcept { return file_; }
+  [[nodiscard]] long line_of(std::size_t row) const { return rows_[row].number; }
+  [[nodiscard]] bool has(std::string_view column) const;
+
+  [[nodiscard]] std::string_view text(std::size_t row, std::string_view column) const;
+  [[nodiscard]] std::int64_t integer(std::size_t row, std::string_view column, std::int64_t lo,
+                                     std::int64_t hi) const;
+  [[nodiscard]] double number(std::size_t row, std::string_view column, double lo, double hi) const;
+
+ private:
+  std::size_t index(std::string_view column) const;
+  explicit CsvTable(TextFile file) : source_(std::move(file)), file_(source_.name()) {}
+  TextFile source_;  // owns the bytes the rows point into
+  std::string file_;
+  std::unordered_map<std::string, std::size_t> columns_;
+  std::vector<Line> rows_;
+};
+
+}  // namespace graspack::io
