@@ -1,1 +1,27 @@
+include(GoogleTest)
 
+function(graspack_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main graspack_warnings)
+  target_compile_definitions(${name} PRIVATE GRASPACK_SHARED_DIR="${GRASPACK_SHARED_DIR}"
+                             GRASPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+graspack_test(io_test SOURCES io_test.cpp DEPS graspack::io)
+graspack_test(instances_test SOURCES instances_test.cpp DEPS graspack::instances)
+
+# The command line as a user meets it: exit codes and one-line errors.
+set(GP $<TARGET_FILE:graspack>)
+add_test(NAME cli.help COMMAND ${GP} --help)
+add_test(NAME cli.generate_help COMMAND ${GP} generate --help)
+set_tests_properties(cli.generate_help PROPERTIES PASS_REGULAR_EXPRESSION "--stream-seed")
+add_test(NAME cli.generate_matches_published
+         COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSHARED=${GRASPACK_SHARED_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_generate.cmake)
+add_test(NAME cli.bad_class COMMAND ${GP} generate --class BR99)
+set_tests_properties(cli.bad_class PROPERTIES WILL_FAIL TRUE)
+add_test(NAME cli.stored_streams_are_current
+         COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_streams.cmake)

@@ -77,7 +77,7 @@ TextFile::TextFile(std::string name, std::string text)
   lines_ = split_lines(*text_, false);
   end_line_ = 1;
   for (char c : *text_) end_line_ += (c == '\n');
-  if (!text_->empty() && text_->back() == '\n') --end_line_;
+  if (!text_->empty() && text_->back() != '\n') ++end_line_;  // a last line without newline
 }
 
 TextFile TextFile::read(const std::string& path, std::size_t max_bytes) {

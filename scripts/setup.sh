@@ -1,0 +1,38 @@
+# Sourced by scripts/graspack and scripts/test: installs graspack's Debian
+# packages when they are missing (idempotent), then configures and builds one
+# CMake preset. Progress goes to stderr so the commands' own output stays clean.
+set -euo pipefail
+
+GRASPACK_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+# One line per dependency; the README says what each one is for.
+GRASPACK_PACKAGES=(
+  cmake ninja-build g++ git pkg-config
+  libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev libopencv-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev
+  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  python3 python3-matplotlib
+)
+
+graspack_install_packages() {
+  local missing=() p
+  for p in "${GRASPACK_PACKAGES[@]}"; do
+    dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+  done
+  [ ${#missing[@]} -eq 0 ] && return 0
+  echo "graspack setup: installing ${missing[*]}" >&2
+  local sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq >&2
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}" >&2
+}
+
+graspack_build() {
+  local preset="$1"
+  graspack_install_packages
+  cd "$GRASPACK_ROOT"
+  if [ ! -f "build/$preset/build.ninja" ]; then
+    cmake --preset "$preset" >&2
+  fi
+  cmake --build --preset "$preset" >&2
+}

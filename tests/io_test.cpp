@@ -1,0 +1,104 @@
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
+
+using namespace graspack::io;
+
+TEST(TextFile, SplitsOnTabsSpacesAndCrlfAndKeepsLineNumbers) {
+  const TextFile f = TextFile::from_string("t.txt", " 1\t 2\r\n\r\n  3   4 5\r\n6");
+  ASSERT_EQ(f.lines().size(), 3u);
+  EXPECT_EQ(f.lines()[0].number, 1);
+  EXPECT_EQ(f.lines()[0].fields, (std::vector<std::string_view>{"1", "2"}));
+  EXPECT_EQ(f.lines()[1].number, 3);
+  EXPECT_EQ(f.lines()[1].fields.size(), 3u);
+  EXPECT_EQ(f.lines()[2].fields, (std::vector<std::string_view>{"6"}));
+  EXPECT_EQ(f.end_line(), 5);  // the line after "6", which has no newline
+}
+
+TEST(TextFile, ViewsSurviveMovesOfShortFiles) {
+  std::vector<TextFile> files;
+  for (int i = 0; i < 20; ++i) files.push_back(TextFile::from_string("s", "ab cd"));  // SSO-sized text
+  for (const auto& f : files) EXPECT_EQ(f.lines()[0].fields[1], "cd");
+}
+
+TEST(ParseInt, RejectsGarbageAndRangeWithFileAndLine) {
+  EXPECT_EQ(parse_int("42", 0, 100, "f", 3, "count"), 42);
+  try {
+    parse_int("4x2", 0, 100, "f.txt", 3, "count");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "f.txt:3: count: expected an integer, got '4x2'");
+  }
+  EXPECT_THROW(parse_int("101", 0, 100, "f", 1, "n"), InputError);
+  EXPECT_THROW(parse_int("99999999999999999999", 0, 100, "f", 1, "n"), InputError);
+  EXPECT_THROW(parse_int("", 0, 100, "f", 1, "n"), InputError);
+}
+
+TEST(ParseDouble, RejectsNanAndInfinity) {
+  EXPECT_DOUBLE_EQ(parse_double("2.5", 0, 10, "f", 1, "x"), 2.5);
+  EXPECT_THROW(parse_double("nan", -1e9, 1e9, "f", 1, "x"), InputError);
+  EXPECT_THROW(parse_double("inf", -1e9, 1e9, "f", 1, "x"), InputError);
+  EXPECT_THROW(parse_double("1e400", -1e9, 1e9, "f", 1, "x"), InputError);
+}
+
+TEST(Csv, WriterAndTableRoundTrip) {
+  std::ostringstream out;
+  CsvWriter w(out, {"name", "n", "x"});
+  w.row("a", 1, 0.25);
+  w.row(std::string("b"), -2, 1e-7);
+  EXPECT_EQ(out.str(), "name,n,x\na,1,0.25\nb,-2,1e-07\n");
+  const CsvTable t = CsvTable::parse(TextFile::from_string("t.csv", out.str()), {"name", "x"});
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.text(1, "name"), "b");
+  EXPECT_EQ(t.integer(1, "n", -5, 5), -2);
+  EXPECT_DOUBLE_EQ(t.number(0, "x", 0, 1), 0.25);
+  EXPECT_EQ(t.line_of(1), 3);
+}
+
+TEST(Csv, WriterRefusesCommasInFields) {
+  std::ostringstream out;
+  CsvWriter w(out, {"a"});
+  EXPECT_THROW(w.row("x,y"), std::invalid_argument);
+}
+
+TEST(Csv, TableNamesMissingColumnAndRaggedRow) {
+  try {
+    CsvTable::parse(TextFile::from_string("t.csv", "a,b\n1,2\n"), {"c"});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.csv:1: missing column 'c' in the header");
+  }
+  try {
+    CsvTable::parse(TextFile::from_string("t.csv", "a,b\n1,2\n3\n"), {});
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_STREQ(e.what(), "t.csv:3: expected 2 comma-separated fields as in the header, got 1");
+  }
+}
+
+TEST(AtomicFile, NothingAppearsUntilCommitAndAbandonedWritesVanish) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "graspack_atomic_test";
+  fs::remove_all(dir);
+  const std::string path = (dir / "sub" / "out.csv").string();
+  {
+    AtomicFile f(path);
+    f.stream() << "partial";
+    EXPECT_FALSE(fs::exists(path));
+  }  // destroyed without commit, as when an exception unwinds
+  EXPECT_FALSE(fs::exists(path));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "sub"), fs::directory_iterator{}), 0);
+  write_file_atomically(path, "whole\n");
+  std::ifstream in(path);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "whole");
+  fs::remove_all(dir);
+}
