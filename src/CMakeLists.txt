@@ -15,5 +15,9 @@ graspack_module(instances
   SOURCES instances/src/problem.cpp instances/src/br_generator.cpp instances/src/thpack.cpp
           instances/src/stream.cpp
   DEPS graspack::io)
+graspack_module(packing
+  SOURCES packing/src/free_region_packer.cpp packing/src/maxrects.cpp packing/src/skyline.cpp
+          packing/src/guillotine.cpp packing/src/online_packer.cpp packing/src/layout_io.cpp
+  DEPS graspack::io)
 
 add_subdirectory(app)

@@ -25,3 +25,4 @@ set_tests_properties(cli.bad_class PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.stored_streams_are_current
          COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_streams.cmake)
+graspack_test(packing_test SOURCES packing_test.cpp DEPS graspack::packing graspack::instances)

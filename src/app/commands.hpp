@@ -11,5 +11,6 @@ using Runner = std::function<int()>;
 
 Runner add_generate(CLI::App& app);
 Runner add_paper(CLI::App& app);
+Runner add_pack(CLI::App& app);
 
 }  // namespace graspack::app

@@ -40,3 +40,124 @@ std::vector<int> parse_ranges(const std::string& text, int lo, int hi) {
 }
 
 }  // namespace graspack::app
+
+#include <cmath>
+
+#include "graspack/instances/br_generator.hpp"
+
+namespace graspack::app {
+namespace {
+std::vector<std::string> split_list(const std::string& text, char sep = ',') {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : text) {
+    if (c == sep) {
+      out.push_back(cur);
+      cur.clear();
+    } else if (c != ' ') {
+      cur += c;
+    }
+  }
+  out.push_back(cur);
+  return out;
+}
+}  // namespace
+
+std::vector<int> parse_classes(const std::string& text) {
+  std::vector<int> out;
+  for (const std::string& part : split_list(text)) {
+    const auto dash = part.find('-');
+    const int a = instances::BrClass::parse(part.substr(0, dash));
+    const int b = dash == std::string::npos ? a : instances::BrClass::parse(part.substr(dash + 1));
+    if (a > b) throw std::invalid_argument(fmt::format("class range '{}' runs backwards", part));
+    for (int c = a; c <= b; ++c)
+      if (std::find(out.begin(), out.end(), c) == out.end()) out.push_back(c);
+  }
+  return out;
+}
+
+std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, const std::vector<int>& problems,
+                                              instances::StreamOrder order, std::uint64_t seed) {
+  std::vector<instances::ItemStream> out;
+  for (int c : classes)
+    for (int p : problems)
+      out.push_back(instances::make_stream(instances::generate_br_problem(c, p), instances::BrClass::name(c), order, seed));
+  return out;
+}
+
+std::pair<int, int> parse_tray(const std::string& text) {
+  const auto x = text.find_first_of("xX");
+  if (x == std::string::npos) throw std::invalid_argument(fmt::format("--tray '{}': expected LxW in mm, e.g. 587x233", text));
+  const auto l = parse_ranges(text.substr(0, x), 1, 1'000'000);
+  const auto w = parse_ranges(text.substr(x + 1), 1, 1'000'000);
+  if (l.size() != 1 || w.size() != 1 || text.find('-') != std::string::npos || text.find(',') != std::string::npos)
+    throw std::invalid_argument(fmt::format("--tray '{}': expected LxW in mm, e.g. 587x233", text));
+  return {l[0], w[0]};
+}
+
+std::vector<packing::Algorithm> parse_algorithms(const std::string& text) {
+  std::vector<packing::Algorithm> out;
+  auto add = [&](packing::Algorithm a) {
+    if (std::find(out.begin(), out.end(), a) == out.end()) out.push_back(a);
+  };
+  for (const std::string& name : split_list(text)) {
+    if (name == "all" || name == "paper" || name == "baselines") {
+      for (auto a : packing::all_algorithms())
+        if (name == "all" || (name == "paper") == packing::is_paper_objective(a)) add(a);
+    } else if (auto a = packing::parse_algorithm(name)) {
+      add(*a);
+    } else {
+      throw std::invalid_argument(fmt::format("unknown algorithm '{}' (see --help)", name));
+    }
+  }
+  return out;
+}
+
+std::vector<packing::SplitRule> parse_splits(const std::string& text) {
+  std::vector<packing::SplitRule> out;
+  for (const std::string& name : split_list(text)) {
+    const auto s = packing::parse_split(name);
+    if (!s) throw std::invalid_argument(fmt::format("unknown split rule '{}': expected maximal or guillotine", name));
+    if (std::find(out.begin(), out.end(), *s) == out.end()) out.push_back(*s);
+  }
+  return out;
+}
+
+packing::Margins parse_margin_values(double jaw, double clearance, double safety) {
+  for (double v : {jaw, clearance, safety})
+    if (!std::isfinite(v) || v < 0 || v > 1000)
+      throw std::invalid_argument(fmt::format("margin {} mm is not a number in 0..1000", v));
+  return {jaw, clearance, safety};
+}
+
+std::vector<packing::Margins> parse_margins(const std::string& text) {
+  std::vector<packing::Margins> out;
+  for (const std::string& item : split_list(text)) {
+    packing::Margins m;
+    if (item == "none") {
+      m = packing::Margins::none();
+    } else if (item == "gripper") {
+      m = packing::Margins::of(packing::Gripper{});
+    } else {
+      const auto parts = split_list(item, '/');
+      if (parts.size() != 3)
+        throw std::invalid_argument(fmt::format("margin setting '{}': expected none, gripper or JAW/CLEARANCE/SAFETY", item));
+      double v[3];
+      for (int i = 0; i < 3; ++i) {
+        std::size_t used = 0;
+        try {
+          v[i] = std::stod(parts[static_cast<std::size_t>(i)], &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != parts[static_cast<std::size_t>(i)].size())
+          throw std::invalid_argument(fmt::format("margin setting '{}': '{}' is not a number", item, parts[static_cast<std::size_t>(i)]));
+      }
+      m = parse_margin_values(v[0], v[1], v[2]);
+    }
+    if (std::find(out.begin(), out.end(), m) == out.end()) out.push_back(m);
+  }
+  return out;
+}
+
+}  // namespace graspack::app

@@ -10,3 +10,27 @@ namespace graspack::app {
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi);
 
 }  // namespace graspack::app
+
+#include <cstdint>
+#include <utility>
+
+#include "graspack/instances/stream.hpp"
+#include "graspack/packing/online_packer.hpp"
+
+namespace graspack::app {
+
+/// "BR1-BR7", "BR3", "BR1,BR5" -> class numbers.
+std::vector<int> parse_classes(const std::string& text);
+/// Streams of the given classes and problems.
+std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, const std::vector<int>& problems,
+                                              instances::StreamOrder order, std::uint64_t seed);
+/// "587x233" -> {587, 233} (integer millimetres).
+std::pair<int, int> parse_tray(const std::string& text);
+/// Comma list of names, or all / paper / baselines.
+std::vector<packing::Algorithm> parse_algorithms(const std::string& text);
+std::vector<packing::SplitRule> parse_splits(const std::string& text);
+/// Comma list of none / gripper / J/C/S.
+std::vector<packing::Margins> parse_margins(const std::string& text);
+packing::Margins parse_margin_values(double jaw, double clearance, double safety);
+
+}  // namespace graspack::app

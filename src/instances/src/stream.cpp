@@ -40,7 +40,7 @@ ItemStream make_stream(const Problem& p, const std::string& label, StreamOrder o
   s.items.reserve(static_cast<std::size_t>(p.box_count()));
   for (const BoxType& t : p.types()) {
     const auto fp = resting_footprint(t);
-    for (int c = 0; c < t.count; ++c) s.items.push_back(StreamItem{0, t.id, fp[0], fp[1], fp[2]});
+    for (int c = 0; c < t.count; ++c) s.items.push_back(StreamItem{0, t.id, fp[0], fp[1], fp[2], 0});
   }
   if (order == StreamOrder::shuffled) {
     SplitMix64 rng(mix_seed(mix_seed(fnv1a64(label), static_cast<std::uint64_t>(p.number())), stream_seed));
@@ -88,6 +88,7 @@ std::vector<ItemStream> read_stream_csv(io::TextFile file, int tray_length_mm, i
       s.stream_seed = static_cast<std::uint64_t>(t.integer(r, "stream_seed", 0, INT64_MAX));
       s.tray_length_mm = tray_length_mm;
       s.tray_width_mm = tray_width_mm;
+      s.source = t.file();
       it = index.emplace(key, streams.size()).first;
       streams.push_back(std::move(s));
     } else if (it->second + 1 != streams.size()) {
@@ -98,6 +99,7 @@ std::vector<ItemStream> read_stream_csv(io::TextFile file, int tray_length_mm, i
     if (s.items.size() >= static_cast<std::size_t>(Limits::kMaxItems))
       throw io::InputError(t.file(), line, fmt::format("stream has more than {} items", Limits::kMaxItems));
     StreamItem item;
+    item.line = line;
     item.seq = static_cast<int>(t.integer(r, "seq", 0, Limits::kMaxItems));
     if (item.seq != static_cast<int>(s.items.size()))
       throw io::InputError(t.file(), line, fmt::format("column 'seq': expected {}, got {}", s.items.size(), item.seq));

@@ -24,6 +24,7 @@ struct StreamItem {
   int length_mm = 0;  ///< longer footprint side
   int width_mm = 0;   ///< shorter footprint side
   int height_mm = 0;  ///< vertical side when resting
+  long line = 0;      ///< line in the file it was read from (0 when generated)
 };
 
 enum class StreamOrder { shuffled, file };
@@ -35,6 +36,7 @@ struct ItemStream {
   int tray_length_mm = 0;  ///< container length
   int tray_width_mm = 0;   ///< container width
   std::vector<StreamItem> items;
+  std::string source;  ///< file it was read from (empty when generated)
 };
 
 inline constexpr std::uint64_t kDefaultStreamSeed = 1;

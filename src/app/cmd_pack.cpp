@@ -1,0 +1,163 @@
+// graspack pack: the online delivery planner over Bischoff-Ratcliff streams
+// or stream files, one CSV row per (instance, algorithm, margin setting).
+#include <fmt/format.h>
+
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "graspack/instances/br_generator.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/packing/layout_io.hpp"
+#include "options.hpp"
+#include "pack_sweep.hpp"
+
+namespace graspack::app {
+namespace {
+
+using namespace instances;
+
+struct PackOptions {
+  std::string classes;
+  std::string stream_file;
+  std::string problems;
+  std::uint64_t stream_seed = kDefaultStreamSeed;
+  std::string order = "shuffled";
+  std::string tray = "587x233";
+  std::string algorithms = "bestfitDist";
+  std::string splits = "maximal";
+  double jaw_mm = 0, clearance_mm = 0, safety_mm = 0;
+  std::string margins;
+  bool reference = false;
+  bool stop_at_first_reject = false;
+  bool no_timing = false;
+  int jobs = 0;
+  std::string out = "-";
+  std::string trace, regions, svg;
+};
+
+int run_pack(const PackOptions& o) {
+  PackSweep sweep;
+  if (!o.stream_file.empty()) {
+    const auto [tl, tw] = parse_tray(o.tray);
+    auto all = read_stream_csv_file(o.stream_file, tl, tw);
+    if (!o.problems.empty()) {
+      const std::vector<int> wanted = parse_ranges(o.problems, 1, Limits::kMaxProblems);
+      for (auto& s : all)
+        if (std::binary_search(wanted.begin(), wanted.end(), s.problem)) sweep.streams.push_back(std::move(s));
+      if (sweep.streams.empty()) throw std::invalid_argument("--problems selects no stream of " + o.stream_file);
+    } else {
+      sweep.streams = std::move(all);
+    }
+  } else {
+    sweep.streams = br_streams(parse_classes(o.classes), parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, 100),
+                               o.order == "file" ? StreamOrder::file : StreamOrder::shuffled, o.stream_seed);
+  }
+  sweep.algorithms = parse_algorithms(o.algorithms);
+  sweep.splits = parse_splits(o.splits);
+  sweep.margins = o.margins.empty() ? std::vector{parse_margin_values(o.jaw_mm, o.clearance_mm, o.safety_mm)}
+                                    : parse_margins(o.margins);
+  sweep.reference = o.reference;
+  sweep.stop_at_first_reject = o.stop_at_first_reject;
+  sweep.timing = !o.no_timing;
+  sweep.keep_layouts = !o.trace.empty() || !o.regions.empty() || !o.svg.empty();
+  sweep.jobs = o.jobs;
+
+  const std::vector<PackRow> rows = run_pack_sweep(sweep);
+
+  // Every output is complete in memory before any file is replaced.
+  io::AtomicFile out(o.out);
+  write_pack_csv(out.stream(), sweep, rows);
+  std::string trace = packing::trace_header(), regions = packing::regions_header();
+  const PackRow* first_layout = nullptr;
+  for (const PackRow& r : rows) {
+    if (!r.layout) continue;
+    if (!first_layout) first_layout = &r;
+    const auto& s = sweep.streams[r.stream];
+    const packing::LayoutKey key{s.label, s.problem, s.stream_seed, r.algorithm, r.split};
+    if (!o.trace.empty()) packing::append_trace(trace, key, *r.layout);
+    if (!o.regions.empty() && r.layout->has_free_regions) packing::append_regions(regions, key, *r.layout);
+  }
+  std::unique_ptr<io::AtomicFile> trace_file, regions_file, svg_file;
+  if (!o.trace.empty()) {
+    trace_file = std::make_unique<io::AtomicFile>(o.trace);
+    trace_file->stream() << trace;
+  }
+  if (!o.regions.empty()) {
+    regions_file = std::make_unique<io::AtomicFile>(o.regions);
+    regions_file->stream() << regions;
+  }
+  if (!o.svg.empty() && first_layout) {
+    const auto& s = sweep.streams[first_layout->stream];
+    svg_file = std::make_unique<io::AtomicFile>(o.svg);
+    svg_file->stream() << packing::layout_svg(
+        *first_layout->layout, fmt::format("{} problem {} · {} ({}) · density {:.1f}%", s.label, s.problem,
+                                           first_layout->algorithm, first_layout->split, 100 * first_layout->density));
+  }
+  out.commit();
+  for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
+    if (f) f->commit();
+  if (o.out != "-") std::cout << density_table(sweep, rows);
+  return 0;
+}
+
+}  // namespace
+
+Runner add_pack(CLI::App& app) {
+  auto o = std::make_shared<PackOptions>();
+  app.description(
+      "Pack item streams online into the tray with the paper's delivery planner (firstfit, bestfitVol,\n"
+      "bestfitDist) or a classic baseline, with regrasp margins. One CSV row per (instance, algorithm,\n"
+      "split, margin setting); lengths in millimetres, planning times in microseconds.\n"
+      "Examples:\n"
+      "  graspack pack --class BR1-BR7 --algorithm all --margins none,gripper --out results/pack.csv\n"
+      "  graspack pack --class BR3 --problems 1 --algorithm bestfitDist --trace t.csv --svg layout.svg\n"
+      "  graspack pack --stream instances/streams/BR1.csv --jaw-mm 8 --clearance-mm 2");
+  auto* cls = app.add_option("--class", o->classes, "Bischoff-Ratcliff classes to generate streams for: BR1-BR7, BR3 or BR1,BR5");
+  auto* stream = app.add_option("--stream", o->stream_file, "Stream CSV to pack instead (graspack generate --stream)")
+                     ->check(CLI::ExistingFile);
+  cls->excludes(stream);
+  stream->excludes(cls);
+  app.add_option("--problems", o->problems, "Problems to pack, as a range list like 1-100 or 1-5,7 (default: all)");
+  app.add_option("--stream-seed", o->stream_seed, "Arrival-order seed for --class streams")->capture_default_str();
+  app.add_option("--order", o->order, "Arrival order for --class streams: shuffled or file")
+      ->check(CLI::IsMember({"shuffled", "file"}))
+      ->capture_default_str();
+  app.add_option("--tray", o->tray, "Tray size LxW in mm for --stream files (--class uses the container floor)")
+      ->capture_default_str();
+  app.add_option("--algorithm", o->algorithms,
+                 "Comma list of algorithms, or all, paper (the three objectives), baselines. Names: "
+                 "firstfit, bestfitVol, bestfitDist, maxrects_bssf, maxrects_blsf, maxrects_baf, maxrects_bl, "
+                 "maxrects_cp, skyline_bl, guillotine_baf")
+      ->capture_default_str();
+  app.add_option("--split", o->splits,
+                 "Free-region split rule(s) for the paper's objectives: maximal (split every overlapped region "
+                 "into maximal rectangles) and/or guillotine (disjoint regions)")
+      ->capture_default_str();
+  app.add_option("--jaw-mm", o->jaw_mm, "Jaw thickness added on each jaw side (mm)")->capture_default_str();
+  app.add_option("--clearance-mm", o->clearance_mm, "Clearance added on each jaw side (mm)")->capture_default_str();
+  app.add_option("--safety-mm", o->safety_mm, "Uniform safety margin on all four sides (mm)")->capture_default_str();
+  app.add_option("--margins", o->margins,
+                 "Comma list of margin settings, overriding the three flags above: none, gripper (the default "
+                 "gripper: jaw 8 mm + clearance 2 mm), or JAW/CLEARANCE/SAFETY in mm, e.g. 8/2/1");
+  app.add_flag("--reference", o->reference,
+               "Add the offline reference rows: offline_maxrects (stream sorted by decreasing area, best MaxRects "
+               "rule) and area_bound (min(1, item area / tray area))");
+  app.add_flag("--stop-at-first-reject", o->stop_at_first_reject,
+               "End each stream at the first item that fits nowhere (default: reject it and go on)");
+  app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");
+  app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  app.add_option("--out", o->out, "CSV output file; - is standard output")->capture_default_str();
+  app.add_option("--trace", o->trace, "Write one row per placement of every layout to this CSV");
+  app.add_option("--regions", o->regions, "Write the final free regions of every layout to this CSV");
+  app.add_option("--svg", o->svg, "Draw the first layout (free regions numbered in list order) as SVG");
+  app.callback([cls, stream] {
+    if (cls->count() == 0 && stream->count() == 0) throw CLI::RequiredError("--class or --stream");
+  });
+  return [o] { return run_pack(*o); };
+}
+
+}  // namespace graspack::app

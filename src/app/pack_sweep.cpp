@@ -1,0 +1,219 @@
+#include "pack_sweep.hpp"
+
+#include <fmt/format.h>
+#include <tbb/global_control.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <algorithm>
+#include <map>
+#include <numeric>
+
+#include "graspack/io/csv.hpp"
+#include "graspack/io/error.hpp"
+
+namespace graspack::app {
+
+using packing::Algorithm;
+using packing::from_mm;
+using packing::Length;
+
+std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s) {
+  std::vector<packing::ItemBox> boxes;
+  boxes.reserve(s.items.size());
+  for (const auto& it : s.items) boxes.push_back({from_mm(it.length_mm), from_mm(it.width_mm)});
+  return boxes;
+}
+
+void check_items_fit_tray(const std::vector<instances::ItemStream>& streams) {
+  for (const auto& s : streams) {
+    const int big = std::max(s.tray_length_mm, s.tray_width_mm), small = std::min(s.tray_length_mm, s.tray_width_mm);
+    for (const auto& it : s.items)
+      if (it.length_mm > big || it.width_mm > small)
+        throw io::InputError(s.source, it.line,
+                             fmt::format("stream {} problem {} item {}: {} x {} mm does not fit the {} x {} mm tray "
+                                         "in either orientation",
+                                         s.label, s.problem, it.seq, it.length_mm, it.width_mm, s.tray_length_mm,
+                                         s.tray_width_mm));
+  }
+}
+
+namespace {
+
+struct Cell {
+  std::size_t stream;
+  packing::Margins margins;
+  enum Kind { online, offline, bound } kind;
+  Algorithm algorithm;
+  packing::SplitRule split;
+};
+
+PackRow from_layout(const Cell& c, std::string algorithm, std::string split, packing::Layout&& l, bool keep) {
+  PackRow r;
+  r.stream = c.stream;
+  r.algorithm = std::move(algorithm);
+  r.split = std::move(split);
+  r.margins = c.margins;
+  r.items = l.offered;
+  r.placed = l.placed();
+  r.rejected = l.offered - *r.placed;
+  r.free_regions_max = l.free_regions_max;
+  r.density = l.density();
+  r.enlarged_density = l.enlarged_density();
+  if (!l.plan_us.empty()) {
+    r.plan_us_mean = std::accumulate(l.plan_us.begin(), l.plan_us.end(), 0.0) / static_cast<double>(l.plan_us.size());
+    r.plan_us_max = *std::max_element(l.plan_us.begin(), l.plan_us.end());
+  }
+  if (keep) r.layout = std::move(l);
+  return r;
+}
+
+PackRow run_cell(const PackSweep& sweep, const Cell& c) {
+  const auto& s = sweep.streams[c.stream];
+  const Length tw = from_mm(s.tray_length_mm), th = from_mm(s.tray_width_mm);
+  const std::vector<packing::ItemBox> boxes = item_boxes(s);
+  switch (c.kind) {
+    case Cell::online: {
+      packing::PackParameters p;
+      p.algorithm = c.algorithm;
+      p.split = c.split;
+      p.margins = c.margins;
+      p.stop_at_first_reject = sweep.stop_at_first_reject;
+      return from_layout(c, std::string(packing::name(c.algorithm)), std::string(packing::split_label(c.algorithm, c.split)),
+                         packing::pack_stream(tw, th, boxes, p, sweep.timing), sweep.keep_layouts);
+    }
+    case Cell::offline:
+      return from_layout(c, "offline_maxrects", "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
+                         sweep.keep_layouts);
+    case Cell::bound: {
+      PackRow r;
+      r.stream = c.stream;
+      r.algorithm = "area_bound";
+      r.split = "none";
+      r.margins = c.margins;
+      r.items = boxes.size();
+      double area = 0;
+      for (const auto& b : boxes) area += static_cast<double>(b.length) * static_cast<double>(b.width);
+      r.density = std::min(1.0, area / (static_cast<double>(tw) * static_cast<double>(th)));
+      return r;
+    }
+  }
+  throw std::logic_error("unknown cell kind");
+}
+
+}  // namespace
+
+std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
+  check_items_fit_tray(sweep.streams);
+  std::vector<Cell> cells;
+  for (std::size_t s = 0; s < sweep.streams.size(); ++s)
+    for (const auto& m : sweep.margins) {
+      for (Algorithm a : sweep.algorithms) {
+        if (packing::is_paper_objective(a)) {
+          for (auto split : sweep.splits) cells.push_back({s, m, Cell::online, a, split});
+        } else {
+          cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal});
+        }
+      }
+      if (sweep.reference) {
+        cells.push_back({s, m, Cell::offline, Algorithm::maxrects_bssf, packing::SplitRule::maximal});
+        cells.push_back({s, m, Cell::bound, Algorithm::maxrects_bssf, packing::SplitRule::maximal});
+      }
+    }
+  std::vector<PackRow> rows(cells.size());
+  const int jobs = sweep.jobs > 0 ? sweep.jobs : tbb::this_task_arena::max_concurrency();
+  tbb::task_arena arena(jobs);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, cells.size(), [&](std::size_t i) { rows[i] = run_cell(sweep, cells[i]); });
+  });
+  return rows;
+}
+
+namespace {
+template <typename T>
+std::string opt(const std::optional<T>& v) {
+  return v ? fmt::format("{}", *v) : std::string();
+}
+}  // namespace
+
+void write_pack_csv(std::ostream& out, const PackSweep& sweep, const std::vector<PackRow>& rows,
+                    const std::string& experiment) {
+  std::vector<std::string> header = {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm",
+                                     "clearance_mm", "safety_mm", "items", "placed", "rejected", "density",
+                                     "enlarged_density", "free_regions_max", "plan_us_mean", "plan_us_max"};
+  if (!experiment.empty()) header.insert(header.begin(), "experiment");
+  io::CsvWriter w(out, header);
+  for (const PackRow& r : rows) {
+    const auto& s = sweep.streams[r.stream];
+    const auto cols = std::make_tuple(s.label, s.problem, s.stream_seed, r.algorithm, r.split, r.margins.jaw_mm,
+                                      r.margins.clearance_mm, r.margins.safety_mm, r.items, opt(r.placed),
+                                      opt(r.rejected), r.density, opt(r.enlarged_density), opt(r.free_regions_max),
+                                      opt(r.plan_us_mean), opt(r.plan_us_max));
+    if (experiment.empty())
+      std::apply([&](const auto&... v) { w.row(v...); }, cols);
+    else
+      std::apply([&](const auto&... v) { w.row(experiment, v...); }, cols);
+  }
+}
+
+std::string density_table(const PackSweep& sweep, const std::vector<PackRow>& rows) {
+  // (margins, class, algorithm) -> sum, count; keep first-seen orders.
+  std::vector<std::string> classes, algorithms;
+  std::vector<packing::Margins> margins;
+  std::map<std::tuple<std::size_t, std::string, std::string>, std::pair<double, int>> acc;
+  std::map<std::pair<std::size_t, std::string>, double> best;
+  auto index_of = [](auto& v, const auto& x) {
+    auto it = std::find(v.begin(), v.end(), x);
+    if (it == v.end()) {
+      v.push_back(x);
+      return v.size() - 1;
+    }
+    return static_cast<std::size_t>(it - v.begin());
+  };
+  for (const PackRow& r : rows) {
+    const std::string& cls = sweep.streams[r.stream].label;
+    index_of(classes, cls);
+    const std::string alg = r.algorithm + (packing::parse_algorithm(r.algorithm) &&
+                                                   packing::is_paper_objective(*packing::parse_algorithm(r.algorithm)) &&
+                                                   sweep.splits.size() > 1
+                                               ? "/" + r.split
+                                               : "");
+    index_of(algorithms, alg);
+    const std::size_t m = index_of(margins, r.margins);
+    auto& a = acc[{m, cls, alg}];
+    a.first += r.density;
+    a.second += 1;
+    auto& b = best[{m, alg}];
+    b = std::max(b, r.density);
+  }
+  std::string out;
+  for (std::size_t m = 0; m < margins.size(); ++m) {
+    out += fmt::format("Mean density (%) — margins: jaw {} mm, clearance {} mm, safety {} mm\n", margins[m].jaw_mm,
+                       margins[m].clearance_mm, margins[m].safety_mm);
+    std::size_t width = 6;
+    for (const auto& a : algorithms) width = std::max(width, a.size());
+    out += fmt::format("{:<{}}", "algorithm", width + 1);
+    for (const auto& c : classes) out += fmt::format("{:>7}", c);
+    out += fmt::format("{:>7}{:>7}\n", "all", "best");
+    for (const auto& a : algorithms) {
+      out += fmt::format("{:<{}}", a, width + 1);
+      double sum = 0;
+      int n = 0;
+      for (const auto& c : classes) {
+        const auto it = acc.find({m, c, a});
+        if (it == acc.end()) {
+          out += fmt::format("{:>7}", "-");
+          continue;
+        }
+        out += fmt::format("{:>7.1f}", 100.0 * it->second.first / it->second.second);
+        sum += it->second.first;
+        n += it->second.second;
+      }
+      out += fmt::format("{:>7.1f}{:>7.1f}\n", n ? 100.0 * sum / n : 0.0, 100.0 * best[{m, a}]);
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,53 @@
+#pragma once
+// A pack sweep: streams x margin settings x algorithms x split rules, each
+// cell packed independently (in parallel with oneTBB) and reported in a
+// fixed order, so the CSV does not depend on the thread count.
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "graspack/instances/stream.hpp"
+#include "graspack/packing/online_packer.hpp"
+
+namespace graspack::app {
+
+struct PackSweep {
+  std::vector<instances::ItemStream> streams;
+  std::vector<packing::Algorithm> algorithms;
+  std::vector<packing::SplitRule> splits = {packing::SplitRule::maximal};
+  std::vector<packing::Margins> margins = {packing::Margins::none()};
+  bool reference = false;  ///< add offline_maxrects and area_bound rows
+  bool stop_at_first_reject = false;
+  bool timing = true;
+  bool keep_layouts = false;  ///< for --trace, --regions, --svg
+  int jobs = 0;               ///< 0: all cores
+};
+
+struct PackRow {
+  std::size_t stream = 0;  ///< index into PackSweep::streams
+  std::string algorithm, split;
+  packing::Margins margins;
+  std::size_t items = 0;
+  std::optional<std::size_t> placed, rejected, free_regions_max;
+  double density = 0;
+  std::optional<double> enlarged_density, plan_us_mean, plan_us_max;
+  std::optional<packing::Layout> layout;
+};
+
+/// Checks that every item fits the empty tray bare; throws io::InputError
+/// naming the stream, item and file line otherwise.
+void check_items_fit_tray(const std::vector<instances::ItemStream>& streams);
+
+std::vector<PackRow> run_pack_sweep(const PackSweep& sweep);
+
+/// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
+void write_pack_csv(std::ostream& out, const PackSweep& sweep, const std::vector<PackRow>& rows,
+                    const std::string& experiment = {});
+
+/// Mean density (%) per class and algorithm, one table per margin setting.
+std::string density_table(const PackSweep& sweep, const std::vector<PackRow>& rows);
+
+std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s);
+
+}  // namespace graspack::app

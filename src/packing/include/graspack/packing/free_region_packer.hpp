@@ -1,0 +1,78 @@
+#pragma once
+// The paper's online free-region delivery planner.
+//
+// Baumgartl & Henrich, section 3 "Delivery Planning" and Figure 3. Free
+// regions are axis-aligned rectangles, initially the whole tray, kept in a
+// list sorted by the minimum distance between any region corner and any tray
+// corner (ties: order of formation). A box goes to the corner of the chosen
+// region that is closest to a tray corner. Objectives: firstfit, bestfitVol,
+// bestfitDist (candidates visited in list order, 0 degrees before 90).
+//
+// Where graspack departs from the paper, and why:
+//  - SplitRule::maximal (default): the paper splits only the chosen region
+//    into the box and two maximal rectangles. With maximal rectangles the
+//    regions overlap, so every region the box overlaps is split (into up to
+//    four maximal rectangles) and regions contained in others are dropped;
+//    otherwise later boxes would overlap earlier ones.
+//  - SplitRule::guillotine: the other reading, regions stay disjoint; the
+//    chosen region becomes the box plus two rectangles, cut so that the larger
+//    of the two is as large as possible.
+//  - bestfitVol compares areas (the paper says "volume" of a 2D region).
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include "graspack/packing/geometry.hpp"
+
+namespace graspack::packing {
+
+enum class Objective { firstfit, bestfitVol, bestfitDist };
+enum class SplitRule { maximal, guillotine };
+
+/// Corner of a rectangle, in the order ties are broken.
+enum class Corner : std::uint8_t { bottom_left, bottom_right, top_left, top_right };
+
+struct FreeRegion {
+  Rect rect;
+  std::uint64_t id = 0;      ///< order of formation (0 = the initial tray)
+  Area corner_dist2 = 0;     ///< squared distance of its nearest corner to a tray corner
+  Corner corner = Corner::bottom_left;  ///< that corner: where a box is put
+};
+
+/// Where a box went: its rectangle, whether it was turned by 90 degrees, and
+/// the list position of the region it was put into.
+struct Fit {
+  Rect box;
+  bool rotated = false;
+  int region_index = 0;
+};
+
+class FreeRegionPacker {
+ public:
+  FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split = SplitRule::maximal);
+
+  /// Places a w x h box (0 degrees) or h x w (90 degrees); nullopt when it fits nowhere.
+  std::optional<Fit> insert(Length w, Length h);
+  /// The free regions in list order.
+  [[nodiscard]] const std::vector<FreeRegion>& regions() const noexcept { return regions_; }
+  [[nodiscard]] Length tray_w() const noexcept { return tray_w_; }
+  [[nodiscard]] Length tray_h() const noexcept { return tray_h_; }
+
+ private:
+  FreeRegion make_region(const Rect& r);
+  void add_sorted(FreeRegion r);
+  void split_maximal(const Rect& box);
+  void split_guillotine(int index, const Rect& box);
+
+  Length tray_w_, tray_h_;
+  Objective objective_;
+  SplitRule split_;
+  std::uint64_t next_id_ = 0;
+  std::vector<FreeRegion> regions_;
+  std::vector<Rect> pieces_;  // scratch, kept to avoid allocation per insert
+};
+
+/// The rectangle of a w x h box put into `region` at `corner`.
+Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h);
+
+}  // namespace graspack::packing

@@ -1,0 +1,39 @@
+#pragma once
+// MaxRects online packing (Jylänki, "A Thousand Ways to Pack the Bin", 2010),
+// graspack's own implementation, as a baseline for the paper's objectives.
+// Free space is the set of maximal free rectangles; a box goes to the
+// bottom-left corner of the free rectangle the heuristic scores best.
+#include <optional>
+#include <vector>
+
+#include "graspack/packing/free_region_packer.hpp"  // Fit
+#include "graspack/packing/geometry.hpp"
+
+namespace graspack::packing {
+
+enum class MaxRectsHeuristic {
+  BSSF,  ///< best short side fit: minimise the smaller leftover side
+  BLSF,  ///< best long side fit: minimise the larger leftover side
+  BAF,   ///< best area fit: minimise leftover area, then the short side
+  BL,    ///< bottom-left (Tetris): minimise the box's top, then its x
+  CP,    ///< contact point: maximise the box perimeter touching walls and boxes
+};
+
+class MaxRectsPacker {
+ public:
+  MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic);
+  std::optional<Fit> insert(Length w, Length h);
+  [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return free_; }
+
+ private:
+  [[nodiscard]] Length contact_score(const Rect& r) const;
+  void place(const Rect& box);
+
+  Length tray_w_, tray_h_;
+  MaxRectsHeuristic heuristic_;
+  std::vector<Rect> free_;
+  std::vector<Rect> used_;  // for the contact-point score
+  std::vector<Rect> pieces_;
+};
+
+}  // namespace graspack::packing

@@ -1,0 +1,133 @@
+#pragma once
+// The delivery planner as the rest of graspack sees it: an item's footprint in,
+// a placement in the tray out, with the regrasp margins applied and any of the
+// paper's objectives or the classic baselines behind it.
+//
+// Regrasp margins (Baumgartl & Henrich, section 3: "we enlarge these boxes so
+// that there is enough space between the already placed objects"): the box is
+// enlarged by jaw thickness + clearance on the two sides the jaws close on
+// (across the item's shorter side unless told otherwise), and by a uniform
+// safety margin on all four. Enlarged boxes never overlap and stay inside the
+// tray, so each jaw also finds room between the item and the tray wall.
+// Density counts the real footprints only.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "graspack/packing/free_region_packer.hpp"
+#include "graspack/packing/guillotine.hpp"
+#include "graspack/packing/maxrects.hpp"
+#include "graspack/packing/skyline.hpp"
+
+namespace graspack::packing {
+
+enum class Algorithm {
+  firstfit, bestfitVol, bestfitDist,  // the paper's objectives (free-region planner)
+  maxrects_bssf, maxrects_blsf, maxrects_baf, maxrects_bl, maxrects_cp,
+  skyline_bl,
+  guillotine_baf,  // best area fit, shorter-axis split
+};
+
+/// Every algorithm, paper's first; names as in CSV and on the command line.
+const std::vector<Algorithm>& all_algorithms();
+std::string_view name(Algorithm a);
+std::optional<Algorithm> parse_algorithm(std::string_view s);
+[[nodiscard]] bool is_paper_objective(Algorithm a);
+std::string_view name(SplitRule s);
+std::optional<SplitRule> parse_split(std::string_view s);
+/// The split rule an algorithm actually uses ("skyline" for Skyline).
+std::string_view split_label(Algorithm a, SplitRule s);
+
+/// A parallel-jaw gripper, shared by the delivery planner's margins and the
+/// grasp planner. Defaults are a small industrial gripper (like the paper's
+/// Schunk): all in millimetres.
+struct Gripper {
+  double jaw_thickness_mm = 8.0;   ///< depth of each jaw, across the closing direction
+  double jaw_clearance_mm = 2.0;   ///< room left beside each jaw for positioning error
+  double jaw_length_mm = 20.0;     ///< extent of a jaw along the object's edge
+  double max_opening_mm = 110.0;   ///< largest distance between the open jaws
+  double friction = 0.4;           ///< jaw-object Coulomb friction coefficient
+};
+
+/// Margins added to an item's box, millimetres (rounded to micrometres).
+struct Margins {
+  double jaw_mm = 0.0;        ///< jaw thickness, on each of the two jaw sides
+  double clearance_mm = 0.0;  ///< clearance, on each of the two jaw sides
+  double safety_mm = 0.0;     ///< uniform, on all four sides
+  static Margins none() { return {}; }
+  static Margins of(const Gripper& g) { return {g.jaw_thickness_mm, g.jaw_clearance_mm, 0.0}; }
+  friend bool operator==(const Margins&, const Margins&) = default;
+};
+
+struct PackParameters {
+  Algorithm algorithm = Algorithm::bestfitDist;
+  SplitRule split = SplitRule::maximal;  ///< free-region planner only
+  Margins margins;
+  bool stop_at_first_reject = false;     ///< end the stream at the first item that fits nowhere
+};
+
+/// Which side of the item the jaws close across.
+enum class JawsAcross { width, length };
+/// The tray axis along which the jaws close once placed.
+enum class Axis { x, y };
+
+struct Placement {
+  Rect item;              ///< the real footprint in the tray
+  Rect enlarged;          ///< footprint plus margins: what the packer reserved
+  bool rotated = false;   ///< item length along the tray's y axis
+  Axis jaw_axis = Axis::y;
+  int region_index = 0;   ///< list position of the chosen free region
+  int free_regions = 0;   ///< free regions after the placement
+};
+
+/// One online delivery planner: feed it items in arrival order.
+class OnlinePacker {
+ public:
+  OnlinePacker(Length tray_w, Length tray_h, const PackParameters& params);
+  /// Places an item of footprint length x width; the jaws close across
+  /// `jaws`, by default the shorter side. nullopt when it fits nowhere.
+  std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws = std::nullopt);
+  /// The free rectangles in list order; empty for Skyline, which keeps none.
+  [[nodiscard]] std::vector<Rect> free_regions() const;
+  [[nodiscard]] bool has_free_regions() const noexcept;
+  [[nodiscard]] std::size_t free_region_count() const noexcept;
+  [[nodiscard]] const PackParameters& params() const noexcept { return params_; }
+
+ private:
+  using Engine = std::variant<FreeRegionPacker, MaxRectsPacker, SkylinePacker, GuillotinePacker>;
+  static Engine make_engine(Length w, Length h, const PackParameters& p);
+  Length tray_w_, tray_h_;
+  PackParameters params_;
+  Length side_, jaw_, safety_;  // margins in micrometres
+  Engine engine_;
+};
+
+/// One item of a stream, as the planner sees it.
+struct ItemBox {
+  Length length = 0, width = 0;
+};
+
+/// The outcome of packing one stream.
+struct Layout {
+  Length tray_w = 0, tray_h = 0;
+  PackParameters params;
+  std::vector<std::optional<Placement>> placements;  ///< one per item offered, in order
+  std::vector<double> plan_us;                       ///< planning time per item offered (empty without timing)
+  std::vector<Rect> free_regions;                    ///< final free regions, list order
+  bool has_free_regions = false;
+  std::size_t free_regions_max = 0;
+  std::size_t offered = 0;  ///< items offered (less than the stream with stop_at_first_reject)
+  [[nodiscard]] std::size_t placed() const;
+  [[nodiscard]] double density() const;           ///< real footprint area / tray area
+  [[nodiscard]] double enlarged_density() const;  ///< enlarged area / tray area
+};
+
+Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
+                   bool measure_time);
+
+/// Sorts by decreasing area (stable) and packs with every MaxRects rule; returns the densest layout.
+Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
+
+}  // namespace graspack::packing

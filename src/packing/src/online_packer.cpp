@@ -1,0 +1,197 @@
+#include "graspack/packing/online_packer.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <numeric>
+#include <stdexcept>
+
+namespace graspack::packing {
+namespace {
+struct AlgorithmName {
+  Algorithm a;
+  std::string_view name;
+};
+constexpr AlgorithmName kNames[] = {
+    {Algorithm::firstfit, "firstfit"},          {Algorithm::bestfitVol, "bestfitVol"},
+    {Algorithm::bestfitDist, "bestfitDist"},    {Algorithm::maxrects_bssf, "maxrects_bssf"},
+    {Algorithm::maxrects_blsf, "maxrects_blsf"}, {Algorithm::maxrects_baf, "maxrects_baf"},
+    {Algorithm::maxrects_bl, "maxrects_bl"},    {Algorithm::maxrects_cp, "maxrects_cp"},
+    {Algorithm::skyline_bl, "skyline_bl"},      {Algorithm::guillotine_baf, "guillotine_baf"},
+};
+}  // namespace
+
+const std::vector<Algorithm>& all_algorithms() {
+  static const std::vector<Algorithm> all = [] {
+    std::vector<Algorithm> v;
+    for (const auto& n : kNames) v.push_back(n.a);
+    return v;
+  }();
+  return all;
+}
+
+std::string_view name(Algorithm a) {
+  for (const auto& n : kNames)
+    if (n.a == a) return n.name;
+  return "?";
+}
+
+std::optional<Algorithm> parse_algorithm(std::string_view s) {
+  for (const auto& n : kNames)
+    if (n.name == s) return n.a;
+  return std::nullopt;
+}
+
+bool is_paper_objective(Algorithm a) {
+  return a == Algorithm::firstfit || a == Algorithm::bestfitVol || a == Algorithm::bestfitDist;
+}
+
+std::string_view name(SplitRule s) { return s == SplitRule::maximal ? "maximal" : "guillotine"; }
+
+std::optional<SplitRule> parse_split(std::string_view s) {
+  if (s == "maximal") return SplitRule::maximal;
+  if (s == "guillotine") return SplitRule::guillotine;
+  return std::nullopt;
+}
+
+std::string_view split_label(Algorithm a, SplitRule s) {
+  if (is_paper_objective(a)) return name(s);
+  if (a == Algorithm::skyline_bl) return "skyline";
+  if (a == Algorithm::guillotine_baf) return "guillotine_sas";
+  return "maximal";
+}
+
+OnlinePacker::Engine OnlinePacker::make_engine(Length w, Length h, const PackParameters& p) {
+  switch (p.algorithm) {
+    case Algorithm::firstfit: return FreeRegionPacker(w, h, Objective::firstfit, p.split);
+    case Algorithm::bestfitVol: return FreeRegionPacker(w, h, Objective::bestfitVol, p.split);
+    case Algorithm::bestfitDist: return FreeRegionPacker(w, h, Objective::bestfitDist, p.split);
+    case Algorithm::maxrects_bssf: return MaxRectsPacker(w, h, MaxRectsHeuristic::BSSF);
+    case Algorithm::maxrects_blsf: return MaxRectsPacker(w, h, MaxRectsHeuristic::BLSF);
+    case Algorithm::maxrects_baf: return MaxRectsPacker(w, h, MaxRectsHeuristic::BAF);
+    case Algorithm::maxrects_bl: return MaxRectsPacker(w, h, MaxRectsHeuristic::BL);
+    case Algorithm::maxrects_cp: return MaxRectsPacker(w, h, MaxRectsHeuristic::CP);
+    case Algorithm::skyline_bl: return SkylinePacker(w, h);
+    case Algorithm::guillotine_baf: return GuillotinePacker(w, h);
+  }
+  throw std::invalid_argument("unknown algorithm");
+}
+
+OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& params)
+    : tray_w_(tray_w),
+      tray_h_(tray_h),
+      params_(params),
+      side_(from_mm(params.margins.jaw_mm) + from_mm(params.margins.clearance_mm)),
+      jaw_(from_mm(params.margins.jaw_mm)),
+      safety_(from_mm(params.margins.safety_mm)),
+      engine_(make_engine(tray_w, tray_h, params)) {
+  if (jaw_ < 0 || side_ - jaw_ < 0 || safety_ < 0) throw std::invalid_argument("margins must not be negative");
+}
+
+std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
+  if (length <= 0 || width <= 0) throw std::invalid_argument("item sides must be positive");
+  // Unrotated: the item's length runs along x. The jaws close across the
+  // chosen side, so that side (x for length, y for width) gets the jaw margins.
+  const JawsAcross jaws = jaws_across.value_or(width <= length ? JawsAcross::width : JawsAcross::length);
+  const bool jaws_close_along_y = jaws == JawsAcross::width;  // width runs along y when unrotated
+  const Length ew = length + 2 * safety_ + (jaws_close_along_y ? 0 : 2 * side_);
+  const Length eh = width + 2 * safety_ + (jaws_close_along_y ? 2 * side_ : 0);
+  const std::optional<Fit> fit = std::visit([&](auto& e) { return e.insert(ew, eh); }, engine_);
+  if (!fit) return std::nullopt;
+  Placement p;
+  p.enlarged = fit->box;
+  p.rotated = fit->rotated;
+  p.region_index = fit->region_index;
+  p.free_regions = static_cast<int>(free_region_count());
+  // Rotation turns the jaw axis with the item.
+  p.jaw_axis = (jaws_close_along_y != p.rotated) ? Axis::y : Axis::x;
+  const Length iw = p.rotated ? width : length, ih = p.rotated ? length : width;
+  p.item = Rect{p.enlarged.x + safety_ + (p.jaw_axis == Axis::x ? side_ : 0),
+                p.enlarged.y + safety_ + (p.jaw_axis == Axis::y ? side_ : 0), iw, ih};
+  return p;
+}
+
+bool OnlinePacker::has_free_regions() const noexcept { return !std::holds_alternative<SkylinePacker>(engine_); }
+
+std::size_t OnlinePacker::free_region_count() const noexcept {
+  if (const auto* f = std::get_if<FreeRegionPacker>(&engine_)) return f->regions().size();
+  if (const auto* m = std::get_if<MaxRectsPacker>(&engine_)) return m->free_rects().size();
+  if (const auto* g = std::get_if<GuillotinePacker>(&engine_)) return g->free_rects().size();
+  return std::get<SkylinePacker>(engine_).skyline().size();
+}
+
+std::vector<Rect> OnlinePacker::free_regions() const {
+  std::vector<Rect> out;
+  if (const auto* f = std::get_if<FreeRegionPacker>(&engine_)) {
+    for (const auto& r : f->regions()) out.push_back(r.rect);
+  } else if (const auto* m = std::get_if<MaxRectsPacker>(&engine_)) {
+    out = m->free_rects();
+  } else if (const auto* g = std::get_if<GuillotinePacker>(&engine_)) {
+    out = g->free_rects();
+  }
+  return out;
+}
+
+std::size_t Layout::placed() const {
+  return static_cast<std::size_t>(std::count_if(placements.begin(), placements.end(), [](const auto& p) { return p.has_value(); }));
+}
+
+double Layout::density() const {
+  Area a = 0;
+  for (const auto& p : placements)
+    if (p) a += p->item.area();
+  return static_cast<double>(a) / (static_cast<double>(tray_w) * static_cast<double>(tray_h));
+}
+
+double Layout::enlarged_density() const {
+  Area a = 0;
+  for (const auto& p : placements)
+    if (p) a += p->enlarged.area();
+  return static_cast<double>(a) / (static_cast<double>(tray_w) * static_cast<double>(tray_h));
+}
+
+Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
+                   bool measure_time) {
+  Layout out;
+  out.tray_w = tray_w;
+  out.tray_h = tray_h;
+  out.params = params;
+  OnlinePacker packer(tray_w, tray_h, params);
+  out.placements.reserve(items.size());
+  if (measure_time) out.plan_us.reserve(items.size());
+  out.free_regions_max = packer.free_region_count();
+  using Clock = std::chrono::steady_clock;
+  for (const ItemBox& it : items) {
+    const auto t0 = measure_time ? Clock::now() : Clock::time_point{};
+    std::optional<Placement> p = packer.place(it.length, it.width);
+    if (measure_time)
+      out.plan_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - t0).count());
+    out.free_regions_max = std::max(out.free_regions_max, packer.free_region_count());
+    const bool rejected = !p.has_value();
+    out.placements.push_back(std::move(p));
+    ++out.offered;
+    if (rejected && params.stop_at_first_reject) break;
+  }
+  out.has_free_regions = packer.has_free_regions();
+  out.free_regions = packer.free_regions();
+  return out;
+}
+
+Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
+  std::vector<ItemBox> sorted = items;
+  std::stable_sort(sorted.begin(), sorted.end(),
+                   [](const ItemBox& a, const ItemBox& b) { return a.length * a.width > b.length * b.width; });
+  Layout best;
+  bool first = true;
+  for (Algorithm a : {Algorithm::maxrects_bssf, Algorithm::maxrects_blsf, Algorithm::maxrects_baf,
+                      Algorithm::maxrects_bl, Algorithm::maxrects_cp}) {
+    PackParameters p;
+    p.algorithm = a;
+    p.margins = m;
+    Layout l = pack_stream(tray_w, tray_h, sorted, p, false);
+    if (first || l.density() > best.density()) best = std::move(l);
+    first = false;
+  }
+  return best;
+}
+
+}  // namespace graspack::packing

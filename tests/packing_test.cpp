@@ -1,0 +1,231 @@
+#include <gtest/gtest.h>
+
+#include <vector>
+
+#include "graspack/instances/prng.hpp"
+#include "graspack/packing/free_region_packer.hpp"
+#include "graspack/packing/layout_io.hpp"
+#include "graspack/packing/online_packer.hpp"
+
+using namespace graspack::packing;
+
+namespace {
+std::vector<Rect> rects(const FreeRegionPacker& p) {
+  std::vector<Rect> out;
+  for (const auto& r : p.regions()) out.push_back(r.rect);
+  return out;
+}
+}  // namespace
+
+// The paper's Figure 3 situation, worked by hand on a 10 x 6 tray:
+//
+//   6 +------------------+        box A (4x3) goes to the bottom-left corner;
+//     |       r2         |        box B (3x2) into the right region r1 at its
+//   3 +-------+--+-------+        bottom-right corner (nearest tray corner).
+//     |   A   |r3|  r4   |        Left: r2 = top strip (id 2), r4 = right of
+//   2 |       |  +---+---+        B's column above B (id 4), r3 = the column
+//     |       |  | B     |        between A and B (id 3).
+//   0 +-------+--+-------+        List order: r2, r4 (both touch a tray
+//     0       4  7      10        corner), then r3 (9 away from (7,0)... ).
+TEST(FreeRegionPacker, PaperFigure3TwoBoxesThreeRegions) {
+  FreeRegionPacker p(10, 6, Objective::firstfit);
+  const auto a = p.insert(4, 3);
+  ASSERT_TRUE(a);
+  EXPECT_EQ(a->box, (Rect{0, 0, 4, 3}));
+  EXPECT_EQ(rects(p), (std::vector<Rect>{{4, 0, 6, 6}, {0, 3, 10, 3}}));
+  EXPECT_EQ(p.regions()[0].corner, Corner::bottom_right);
+  EXPECT_EQ(p.regions()[1].corner, Corner::top_left);
+  const auto b = p.insert(3, 2);
+  ASSERT_TRUE(b);
+  EXPECT_EQ(b->box, (Rect{7, 0, 3, 2}));
+  EXPECT_EQ(b->region_index, 0);
+  EXPECT_EQ(rects(p), (std::vector<Rect>{{0, 3, 10, 3}, {4, 2, 6, 4}, {4, 0, 3, 6}}));
+  EXPECT_EQ(p.regions()[0].id, 2u);
+  EXPECT_EQ(p.regions()[1].id, 4u);
+  EXPECT_EQ(p.regions()[2].id, 3u);
+  EXPECT_EQ(p.regions()[2].corner_dist2, 9);
+  EXPECT_EQ(p.regions()[2].corner, Corner::bottom_right);
+}
+
+// A 4x4 square first (no orientation to choose) leaves r1 = {4,0,6,6} (area
+// 36) then r2 = {0,4,10,2} (area 20). A 6x1 box: firstfit takes r1 at 0
+// degrees; bestfitVol prefers r2 (leftover 14 < 30); bestfitDist prefers r1:
+// leftovers (0,5) < (1,4). (Note bestfitDist would turn a 4x3 first box:
+// leftovers (2,7) beat (3,6).)
+TEST(FreeRegionPacker, ObjectivesChooseDifferentRegions) {
+  auto second = [](Objective o) {
+    FreeRegionPacker p(10, 6, o);
+    p.insert(4, 4);
+    return *p.insert(6, 1);
+  };
+  const Fit ff = second(Objective::firstfit), vol = second(Objective::bestfitVol), dist = second(Objective::bestfitDist);
+  EXPECT_EQ(ff.box, (Rect{4, 0, 6, 1}));  // bottom-right corner of r1
+  EXPECT_EQ(ff.region_index, 0);
+  EXPECT_FALSE(ff.rotated);
+  EXPECT_EQ(vol.box, (Rect{0, 5, 6, 1}));  // top-left corner of r2
+  EXPECT_EQ(vol.region_index, 1);
+  EXPECT_EQ(dist.box, (Rect{4, 0, 6, 1}));
+  EXPECT_EQ(dist.region_index, 0);
+  FreeRegionPacker turned(10, 6, Objective::bestfitDist);
+  EXPECT_TRUE(turned.insert(4, 3)->rotated);
+}
+
+TEST(FreeRegionPacker, RotatesOnlyWhenNeededAndPrefersZeroDegreesOnTies) {
+  FreeRegionPacker p(10, 4, Objective::firstfit);
+  const auto tall = p.insert(2, 8);  // only fits turned
+  ASSERT_TRUE(tall);
+  EXPECT_TRUE(tall->rotated);
+  EXPECT_EQ(tall->box, (Rect{0, 0, 8, 2}));
+  FreeRegionPacker q(10, 10, Objective::bestfitDist);
+  const auto sq = q.insert(3, 3);
+  EXPECT_FALSE(sq->rotated);
+  EXPECT_FALSE(q.insert(11, 1));
+  EXPECT_FALSE(q.insert(8, 8));
+}
+
+TEST(FreeRegionPacker, GuillotineKeepsRegionsDisjointAndLargestPieceMaximal) {
+  FreeRegionPacker p(10, 6, Objective::firstfit, SplitRule::guillotine);
+  p.insert(4, 3);
+  // Cut A leaves {4,0,6,6} (36) and {0,3,4,3}; cut B would leave {0,3,10,3} (30) and {4,0,6,3}.
+  EXPECT_EQ(rects(p), (std::vector<Rect>{{4, 0, 6, 6}, {0, 3, 4, 3}}));
+}
+
+TEST(FreeRegionPacker, PrunesRegionsContainedInOthers) {
+  // A full-width box leaves one region; a later box in a corner must not leave
+  // a piece contained in another.
+  FreeRegionPacker p(10, 10, Objective::firstfit);
+  p.insert(10, 4);
+  EXPECT_EQ(rects(p), (std::vector<Rect>{{0, 4, 10, 6}}));
+  p.insert(2, 2);  // at the top-left corner (nearest tray corner)
+  for (const Rect& a : rects(p))
+    for (const Rect& b : rects(p))
+      if (!(a == b)) {
+        EXPECT_FALSE(b.contains(a));
+      }
+  EXPECT_EQ(rects(p).size(), 2u);
+}
+
+TEST(OnlinePacker, MarginsGoOnTheJawSidesAndTheItemSitsInside) {
+  PackParameters prm;
+  prm.algorithm = Algorithm::bestfitDist;
+  prm.margins = {8.0, 2.0, 1.0};
+  OnlinePacker p(from_mm(100), from_mm(100), prm);
+  const auto pl = p.place(from_mm(50), from_mm(30));
+  ASSERT_TRUE(pl);
+  EXPECT_EQ(pl->jaw_axis, Axis::y);  // across the 30 mm side
+  EXPECT_EQ(pl->enlarged, (Rect{0, 0, from_mm(52), from_mm(52)}));
+  EXPECT_EQ(pl->item, (Rect{from_mm(1), from_mm(11), from_mm(50), from_mm(30)}));
+  // Jaws across the length instead: the margins go on the x sides.
+  const auto pl2 = p.place(from_mm(40), from_mm(30), JawsAcross::length);
+  ASSERT_TRUE(pl2);
+  EXPECT_EQ(pl2->enlarged.w * pl2->enlarged.h, from_mm(62) * from_mm(32));
+}
+
+TEST(OnlinePacker, DensityCountsRealFootprintsNotMargins) {
+  PackParameters prm;
+  prm.margins = {5.0, 0.0, 0.0};
+  const Layout l = pack_stream(from_mm(100), from_mm(100), {{from_mm(50), from_mm(40)}}, prm, false);
+  EXPECT_DOUBLE_EQ(l.density(), 0.2);
+  EXPECT_DOUBLE_EQ(l.enlarged_density(), 0.25);
+}
+
+TEST(OnlinePacker, StopAtFirstRejectEndsTheStream) {
+  PackParameters prm;
+  prm.algorithm = Algorithm::firstfit;
+  const std::vector<ItemBox> items = {{6, 6}, {6, 6}, {2, 2}};
+  EXPECT_EQ(pack_stream(10, 10, items, prm, false).placed(), 2u);
+  prm.stop_at_first_reject = true;
+  const Layout l = pack_stream(10, 10, items, prm, false);
+  EXPECT_EQ(l.offered, 2u);
+  EXPECT_EQ(l.placed(), 1u);
+}
+
+namespace {
+// Checks a layout with plain integer geometry on a unit grid (small trays only).
+void check_layout(const Layout& l, const std::string& what) {
+  const Length W = l.tray_w, H = l.tray_h;
+  std::vector<int> occ(static_cast<std::size_t>(W * H), 0);
+  std::vector<Rect> boxes;
+  for (const auto& p : l.placements) {
+    if (!p) continue;
+    ASSERT_TRUE(p->enlarged.contains(p->item)) << what;
+    ASSERT_TRUE((Rect{0, 0, W, H}).contains(p->enlarged)) << what << " box outside the tray";
+    for (const Rect& b : boxes) ASSERT_FALSE(b.overlaps(p->enlarged)) << what << " overlapping boxes";
+    boxes.push_back(p->enlarged);
+    for (Length y = p->enlarged.y; y < p->enlarged.y1(); ++y)
+      for (Length x = p->enlarged.x; x < p->enlarged.x1(); ++x) occ[static_cast<std::size_t>(y * W + x)] = 1;
+  }
+  if (!l.has_free_regions) return;
+  std::vector<int> cover(occ.size(), 0);
+  const auto is_free = [&](Length x0, Length y0, Length x1, Length y1) {
+    if (x0 < 0 || y0 < 0 || x1 > W || y1 > H) return false;
+    for (Length y = y0; y < y1; ++y)
+      for (Length x = x0; x < x1; ++x)
+        if (occ[static_cast<std::size_t>(y * W + x)]) return false;
+    return true;
+  };
+  const bool maximal = l.params.algorithm != Algorithm::guillotine_baf &&
+                       !(is_paper_objective(l.params.algorithm) && l.params.split == SplitRule::guillotine);
+  for (const Rect& f : l.free_regions) {
+    ASSERT_FALSE(f.empty()) << what;
+    ASSERT_TRUE(is_free(f.x, f.y, f.x1(), f.y1())) << what << " free region overlaps a box or leaves the tray";
+    for (const Rect& b : boxes) ASSERT_FALSE(f.overlaps(b)) << what;
+    for (Length y = f.y; y < f.y1(); ++y)
+      for (Length x = f.x; x < f.x1(); ++x) cover[static_cast<std::size_t>(y * W + x)] += 1;
+    if (maximal) {
+      ASSERT_FALSE(is_free(f.x - 1, f.y, f.x1(), f.y1())) << what << " region not maximal to the left";
+      ASSERT_FALSE(is_free(f.x, f.y, f.x1() + 1, f.y1())) << what << " region not maximal to the right";
+      ASSERT_FALSE(is_free(f.x, f.y - 1, f.x1(), f.y1())) << what << " region not maximal below";
+      ASSERT_FALSE(is_free(f.x, f.y, f.x1(), f.y1() + 1)) << what << " region not maximal above";
+    }
+  }
+  // Free space is neither lost nor invented (guillotine rules: exactly once).
+  for (std::size_t i = 0; i < occ.size(); ++i) {
+    if (occ[i]) continue;
+    if (maximal)
+      ASSERT_GE(cover[i], 1) << what << " free cell " << i << " in no free region";
+    else
+      ASSERT_EQ(cover[i], 1) << what << " free cell " << i;
+  }
+}
+}  // namespace
+
+TEST(OnlinePacker, RandomStreamsNeverOverlapAndFreeRegionsStayMaximal) {
+  graspack::instances::SplitMix64 rng(20261213);
+  int layouts = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const Length W = 8 + static_cast<Length>(rng.below(25)), H = 8 + static_cast<Length>(rng.below(25));
+    std::vector<ItemBox> items(5 + rng.below(40));
+    for (auto& it : items) {
+      it.length = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
+      it.width = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
+    }
+    for (Algorithm a : all_algorithms()) {
+      for (SplitRule s : {SplitRule::maximal, SplitRule::guillotine}) {
+        if (s == SplitRule::guillotine && !is_paper_objective(a)) continue;
+        for (const Margins& m : {Margins{}, Margins{0.001, 0.0, 0.0}, Margins{0.001, 0.001, 0.001}}) {
+          PackParameters prm;
+          prm.algorithm = a;
+          prm.split = s;
+          prm.margins = m;
+          const Layout l = pack_stream(W, H, items, prm, false);
+          check_layout(l, std::string(name(a)) + "/" + std::string(name(s)) + " trial " + std::to_string(trial));
+          if (HasFatalFailure()) return;
+          ++layouts;
+        }
+      }
+    }
+  }
+  EXPECT_EQ(layouts, 1500 * 13 * 3);
+}
+
+TEST(LayoutIo, MillimetresRoundTripExactly) {
+  for (Length v : {Length{0}, Length{1}, Length{12345}, Length{-2500}, Length{587000}, Length{999}})
+    EXPECT_EQ(parse_mm_exact(format_mm(v)), v);
+  EXPECT_EQ(format_mm(12500), "12.5");
+  EXPECT_EQ(format_mm(3000), "3");
+  EXPECT_THROW(parse_mm_exact("1.2345"), std::invalid_argument);
+  EXPECT_THROW(parse_mm_exact("nan"), std::invalid_argument);
+  EXPECT_THROW(parse_mm_exact("1e3"), std::invalid_argument);
+  EXPECT_THROW(parse_mm_exact("1."), std::invalid_argument);
+}
