@@ -39,15 +39,6 @@ find_package(tomlplusplus 3.3 REQUIRED)
 set(GRASPACK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holding the shared data")
 
 find_package(Git QUIET)
-set(GRASPACK_GIT_COMMIT "unknown")
-if(GIT_FOUND)
-  execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
-                  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE _commit
-                  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE _rc)
-  if(_rc EQUAL 0)
-    set(GRASPACK_GIT_COMMIT "${_commit}")
-  endif()
-endif()
 
 add_subdirectory(src)
 

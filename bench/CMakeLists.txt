@@ -1,1 +1,3 @@
-
+# Google Benchmark targets: performance targets are measured here, never in unit tests.
+add_executable(packing_bench packing_bench.cpp)
+target_link_libraries(packing_bench PRIVATE graspack::packing graspack::instances benchmark::benchmark graspack_warnings)

@@ -12,5 +12,6 @@ using Runner = std::function<int()>;
 Runner add_generate(CLI::App& app);
 Runner add_paper(CLI::App& app);
 Runner add_pack(CLI::App& app);
+Runner add_run(CLI::App& app);
 
 }  // namespace graspack::app

@@ -28,18 +28,19 @@ inline void prune_pieces(std::vector<Rect>& pieces, const Others& others, GetRec
       if (rect_of(o).contains(p)) return true;
     return false;
   };
-  // Checked against the original list (marks first, compaction after), so a
-  // piece is dropped only for a real container.
-  std::vector<bool> dropped(pieces.size(), false);
+  // A dropped piece is zeroed in place (no allocation on the hot path); it
+  // can no longer contain anything, which is fine: whatever it contained is
+  // also inside its own container (containment is transitive).
   for (std::size_t i = 0; i < pieces.size(); ++i) {
-    const Rect& p = pieces[i];
-    for (std::size_t j = 0; j < pieces.size() && !dropped[i]; ++j)
-      if (j != i && pieces[j].contains(p) && (pieces[j] != p || j < i)) dropped[i] = true;
-    if (!dropped[i] && inside_other(p)) dropped[i] = true;
+    const Rect p = pieces[i];
+    bool dropped = false;
+    for (std::size_t j = 0; j < pieces.size() && !dropped; ++j)
+      dropped = j != i && !pieces[j].empty() && pieces[j].contains(p) && (pieces[j] != p || j < i);
+    if (dropped || inside_other(p)) pieces[i].w = 0;
   }
   std::size_t kept = 0;
   for (std::size_t i = 0; i < pieces.size(); ++i)
-    if (!dropped[i]) pieces[kept++] = pieces[i];
+    if (!pieces[i].empty()) pieces[kept++] = pieces[i];
   pieces.resize(kept);
 }
 

@@ -1,0 +1,132 @@
+// Delivery planner speed (issue: paper reports <= 1.3 ms per object).
+//
+//   build/release/bench/packing_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//
+// BM_PackBR7: whole BR7 streams (100 problems, default seed, no margins);
+//   us_per_item is the mean planning time per offered item.
+// BM_ItemLatency: every single placement of the 100 BR7 streams timed on its
+//   own, 5 times; per placement the fastest run counts (noise floor removed);
+//   reports median, p99 and maximum over all placements, and the raw maximum.
+// BM_Scaling: 2,000 items of 8-32 mm into a 1024 x 1024 mm tray, the classic
+//   MaxRects stress case; the cost per item grows with the free-region count.
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+#include <vector>
+
+#include "graspack/instances/br_generator.hpp"
+#include "graspack/instances/prng.hpp"
+#include "graspack/instances/stream.hpp"
+#include "graspack/packing/online_packer.hpp"
+
+namespace {
+using namespace graspack;
+using packing::Algorithm;
+
+const std::vector<std::vector<packing::ItemBox>>& br7_streams() {
+  static const auto streams = [] {
+    std::vector<std::vector<packing::ItemBox>> out;
+    for (int p = 1; p <= 100; ++p) {
+      const auto s = instances::make_stream(instances::generate_br_problem(7, p), "BR7", instances::StreamOrder::shuffled);
+      std::vector<packing::ItemBox> boxes;
+      for (const auto& it : s.items) boxes.push_back({packing::from_mm(it.length_mm), packing::from_mm(it.width_mm)});
+      out.push_back(std::move(boxes));
+    }
+    return out;
+  }();
+  return streams;
+}
+
+const packing::Length kTrayW = packing::from_mm(587), kTrayH = packing::from_mm(233);
+
+void BM_PackBR7(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  const auto& streams = br7_streams();
+  std::size_t k = 0, items = 0;
+  for (auto _ : state) {
+    const auto& s = streams[k++ % streams.size()];
+    packing::OnlinePacker p(kTrayW, kTrayH, prm);
+    for (const auto& it : s) benchmark::DoNotOptimize(p.place(it.length, it.width));
+    items += s.size();
+  }
+  state.SetLabel(std::string(packing::name(prm.algorithm)));
+  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(items) * 1e-6,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_ItemLatency(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  const auto& streams = br7_streams();
+  // Per placement, the fastest of the iterations: on a shared 2-core VM a
+  // single sample can catch an interrupt (~20 us even for Skyline), which says
+  // nothing about the planner. The raw maximum is reported beside it.
+  std::vector<double> best, raw_max_of;
+  double raw_max = 0;
+  bool first = true;
+  for (auto _ : state) {
+    std::size_t k = 0;
+    for (const auto& s : streams) {
+      packing::OnlinePacker p(kTrayW, kTrayH, prm);
+      for (const auto& it : s) {
+        const auto t0 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(p.place(it.length, it.width));
+        const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+        if (first) best.push_back(us);
+        best[k] = std::min(best[k], us);
+        raw_max = std::max(raw_max, us);
+        ++k;
+      }
+    }
+    first = false;
+  }
+  std::sort(best.begin(), best.end());
+  state.SetLabel(std::string(packing::name(prm.algorithm)));
+  state.counters["item_us_median"] = best[best.size() / 2];
+  state.counters["item_us_p99"] = best[best.size() * 99 / 100];
+  state.counters["item_us_max"] = best.back();
+  state.counters["item_us_max_raw"] = raw_max;
+  state.counters["placements"] = static_cast<double>(best.size());
+}
+
+void BM_Scaling(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  const auto n = static_cast<std::size_t>(state.range(1));
+  instances::SplitMix64 rng(42);
+  std::vector<packing::ItemBox> items(n);
+  for (auto& it : items)
+    it = {packing::from_mm(8 + static_cast<double>(rng.below(25))), packing::from_mm(8 + static_cast<double>(rng.below(25)))};
+  std::size_t regions = 0, placed = 0;
+  for (auto _ : state) {
+    packing::OnlinePacker p(packing::from_mm(1024), packing::from_mm(1024), prm);
+    placed = 0;
+    for (const auto& it : items) {
+      placed += p.place(it.length, it.width).has_value();
+      regions = std::max(regions, p.free_region_count());
+    }
+  }
+  state.SetLabel(std::string(packing::name(prm.algorithm)));
+  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(n) * 1e-6,
+                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["free_regions_max"] = static_cast<double>(regions);
+  state.counters["placed"] = static_cast<double>(placed);
+}
+
+void all_algorithms(benchmark::internal::Benchmark* b) {
+  for (Algorithm a : packing::all_algorithms()) b->Arg(static_cast<int>(a));
+}
+void scaling_args(benchmark::internal::Benchmark* b) {
+  for (Algorithm a : {Algorithm::firstfit, Algorithm::bestfitVol, Algorithm::bestfitDist, Algorithm::maxrects_bssf,
+                      Algorithm::skyline_bl, Algorithm::guillotine_baf})
+    for (int n : {500, 2000}) b->Args({static_cast<int>(a), n});
+}
+
+}  // namespace
+
+BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
+BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

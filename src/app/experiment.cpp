@@ -1,0 +1,185 @@
+#include "experiment.hpp"
+
+#include <fmt/format.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <toml++/toml.h>
+
+#include "buildinfo.hpp"
+#include "graspack/instances/br_generator.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
+#include "options.hpp"
+
+namespace graspack::app {
+namespace {
+
+class TomlReader {
+ public:
+  TomlReader(std::string file, const toml::table& t) : file_(std::move(file)), t_(t) {}
+
+  [[noreturn]] void fail(const toml::node* n, const std::string& msg) const {
+    throw io::InputError(file_, n ? static_cast<long>(n->source().begin.line) : 0, msg);
+  }
+  void only(const toml::table& t, const std::set<std::string>& allowed, const std::string& where) const {
+    for (const auto& [k, v] : t)
+      if (!allowed.count(std::string(k.str())))
+        fail(&v, fmt::format("unknown key '{}' in {}", k.str(), where));
+  }
+  const toml::table& table(const toml::table& t, const char* key) const {
+    const toml::node* n = t.get(key);
+    if (!n || !n->is_table()) fail(n ? n : &t, fmt::format("expected a table [{}]", key));
+    return *n->as_table();
+  }
+  std::string str(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (fallback) return *fallback;
+      fail(&t, fmt::format("missing key '{}'", key));
+    }
+    if (!n->is_string()) fail(n, fmt::format("'{}' must be a string", key));
+    return std::string(n->as_string()->get());
+  }
+  bool boolean(const toml::table& t, const char* key, bool fallback) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    if (!n->is_boolean()) fail(n, fmt::format("'{}' must be true or false", key));
+    return n->as_boolean()->get();
+  }
+  /// A string, or an array of strings joined by commas.
+  std::string list(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
+    const toml::node* n = t.get(key);
+    if (!n) {
+      if (fallback) return *fallback;
+      fail(&t, fmt::format("missing key '{}'", key));
+    }
+    if (n->is_string()) return std::string(n->as_string()->get());
+    if (!n->is_array()) fail(n, fmt::format("'{}' must be a string or an array of strings", key));
+    std::string out;
+    for (const auto& e : *n->as_array()) {
+      if (!e.is_string()) fail(&e, fmt::format("'{}' must hold strings only", key));
+      if (!out.empty()) out += ',';
+      out += std::string(e.as_string()->get());
+    }
+    if (out.empty()) fail(n, fmt::format("'{}' is empty", key));
+    return out;
+  }
+  std::vector<std::uint64_t> seeds(const toml::table& t, const char* key) const {
+    const toml::node* n = t.get(key);
+    if (!n) return {instances::kDefaultStreamSeed};
+    if (!n->is_array() || n->as_array()->empty()) fail(n, fmt::format("'{}' must be a non-empty array of integers", key));
+    std::vector<std::uint64_t> out;
+    for (const auto& e : *n->as_array()) {
+      if (!e.is_integer() || e.as_integer()->get() < 0) fail(&e, fmt::format("'{}' must hold non-negative integers", key));
+      out.push_back(static_cast<std::uint64_t>(e.as_integer()->get()));
+    }
+    return out;
+  }
+  /// Runs `f` and turns its std::invalid_argument into an error at `key`.
+  template <typename F>
+  auto at(const toml::table& t, const char* key, F f) const {
+    try {
+      return f();
+    } catch (const std::invalid_argument& e) {
+      const toml::node* n = t.get(key);
+      fail(n ? n : &t, fmt::format("'{}': {}", key, e.what()));
+    }
+  }
+
+ private:
+  std::string file_;
+  const toml::table& t_;
+};
+
+}  // namespace
+
+Experiment read_experiment(const std::string& path) {
+  const io::TextFile text = io::TextFile::read(path, std::size_t{1} << 20);
+  toml::table root;
+  try {
+    root = toml::parse(text.text(), path);
+  } catch (const toml::parse_error& e) {
+    throw io::InputError(path, static_cast<long>(e.source().begin.line), std::string(e.description()));
+  }
+  const TomlReader r(path, root);
+  Experiment x;
+  x.file = path;
+  r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack"}, "the experiment");
+  x.name = r.str(root, "name");
+  if (!instances::is_valid_label(x.name)) r.fail(root.get("name"), "'name' may hold only letters, digits, '_', '-', '.'");
+  x.description = r.str(root, "description", "");
+  x.kind = r.str(root, "kind");
+  x.output = r.str(root, "output");
+  if (x.kind != "pack") r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack", x.kind));
+
+  const toml::table& inst = r.table(root, "instances");
+  r.only(inst, {"classes", "problems", "stream_seeds", "order"}, "[instances]");
+  const auto classes = r.at(inst, "classes", [&] { return parse_classes(r.list(inst, "classes")); });
+  const auto problems = r.at(inst, "problems", [&] { return parse_ranges(r.str(inst, "problems", "1-100"), 1, 100); });
+  const std::string order = r.str(inst, "order", "shuffled");
+  if (order != "shuffled" && order != "file") r.fail(inst.get("order"), "'order' must be shuffled or file");
+  for (std::uint64_t seed : r.seeds(inst, "stream_seeds")) {
+    auto s = br_streams(classes, problems, order == "file" ? instances::StreamOrder::file : instances::StreamOrder::shuffled, seed);
+    x.pack.streams.insert(x.pack.streams.end(), s.begin(), s.end());
+  }
+  for (int c : classes) x.classes.push_back(instances::BrClass::name(c));
+
+  const toml::table& pk = r.table(root, "pack");
+  r.only(pk, {"algorithms", "splits", "margins", "reference", "stop_at_first_reject", "timing", "validate"}, "[pack]");
+  x.pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
+  x.pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
+  x.pack.margins = r.at(pk, "margins", [&] { return parse_margins(r.list(pk, "margins", "none")); });
+  x.pack.reference = r.boolean(pk, "reference", false);
+  x.pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
+  x.pack.timing = r.boolean(pk, "timing", false);
+  return x;
+}
+
+std::string metadata_path(const std::string& csv_path) {
+  const auto dot = csv_path.rfind(".csv");
+  return (dot != std::string::npos && dot + 4 == csv_path.size() ? csv_path.substr(0, dot) : csv_path) + ".meta.json";
+}
+
+namespace {
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+}  // namespace
+
+std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
+                          double wall_seconds) {
+  const BuildInfo b = build_info();
+  nlohmann::ordered_json j;
+  j["experiment"] = experiment;
+  j["config"] = config_file;
+  j["graspack_version"] = b.version;
+  j["git_commit"] = b.git_commit;
+  j["build_type"] = b.build_type;
+  j["compiler"] = b.compiler;
+  nlohmann::ordered_json libs;
+  for (const auto& [n, v] : b.libraries) libs[n] = v;
+  j["libraries"] = libs;
+  j["host_cpu"] = cpu_model();
+  j["hardware_threads"] = tbb::this_task_arena::max_concurrency();
+  j["threads"] = threads;
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  j["date_utc"] = date;
+  j["wall_seconds"] = wall_seconds;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,30 @@
+#pragma once
+// Experiments as data: a TOML file names what a run sweeps and where its CSV
+// goes; `graspack run FILE` executes it. A new experiment is a new file.
+#include <string>
+#include <vector>
+
+#include "pack_sweep.hpp"
+
+namespace graspack::app {
+
+struct Experiment {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::string kind;    ///< "pack"
+  std::string output;  ///< CSV path, relative to the working folder
+  PackSweep pack;
+  std::vector<std::string> classes;  ///< labels, for the summary
+};
+
+/// Reads and checks an experiment file; throws io::InputError naming file,
+/// line and key on malformed input or unknown keys.
+Experiment read_experiment(const std::string& path);
+
+/// The metadata sidecar written beside every result CSV (NAME.meta.json).
+std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
+                          double wall_seconds);
+std::string metadata_path(const std::string& csv_path);
+
+}  // namespace graspack::app
