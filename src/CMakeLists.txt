@@ -19,5 +19,11 @@ graspack_module(packing
   SOURCES packing/src/free_region_packer.cpp packing/src/maxrects.cpp packing/src/skyline.cpp
           packing/src/guillotine.cpp packing/src/online_packer.cpp packing/src/layout_io.cpp
   DEPS graspack::io)
+# CGAL stays behind validation/src/validator.cpp (its headers cost ~30 s and
+# 1.2 GB per translation unit); everything else sees a plain header.
+graspack_module(validation
+  SOURCES validation/src/validator.cpp validation/src/packing_adapter.cpp
+  DEPS graspack::packing
+  PRIVATE_DEPS CGAL::CGAL)
 
 add_subdirectory(app)

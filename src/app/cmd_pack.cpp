@@ -32,6 +32,7 @@ struct PackOptions {
   bool reference = false;
   bool stop_at_first_reject = false;
   bool no_timing = false;
+  bool validate = false;
   int jobs = 0;
   std::string out = "-";
   std::string trace, regions, svg;
@@ -63,6 +64,7 @@ int run_pack(const PackOptions& o) {
   sweep.timing = !o.no_timing;
   sweep.keep_layouts = !o.trace.empty() || !o.regions.empty() || !o.svg.empty();
   sweep.jobs = o.jobs;
+  sweep.validate = o.validate;
 
   const std::vector<PackRow> rows = run_pack_sweep(sweep);
 
@@ -75,7 +77,7 @@ int run_pack(const PackOptions& o) {
     if (!r.layout) continue;
     if (!first_layout) first_layout = &r;
     const auto& s = sweep.streams[r.stream];
-    const packing::LayoutKey key{s.label, s.problem, s.stream_seed, r.algorithm, r.split};
+    const packing::LayoutKey key{s.label, s.problem, s.stream_seed, r.algorithm, r.split, r.margins};
     if (!o.trace.empty()) packing::append_trace(trace, key, *r.layout);
     if (!o.regions.empty() && r.layout->has_free_regions) packing::append_regions(regions, key, *r.layout);
   }
@@ -99,6 +101,7 @@ int run_pack(const PackOptions& o) {
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
   if (o.out != "-") std::cout << density_table(sweep, rows);
+  if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
   return 0;
 }
 
@@ -147,6 +150,9 @@ Runner add_pack(CLI::App& app) {
   app.add_flag("--stop-at-first-reject", o->stop_at_first_reject,
                "End each stream at the first item that fits nowhere (default: reject it and go on)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");
+  app.add_flag("--validate", o->validate,
+               "Check every layout exactly with CGAL (inside tray, no overlaps, jaw zones free, free regions "
+               "exact) and add the columns valid, exact_density (p/q), violations; exit 1 if any fails");
   app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it")
       ->check(CLI::Range(0, 1024))
       ->capture_default_str();

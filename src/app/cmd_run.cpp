@@ -34,6 +34,10 @@ int run_run(const RunOptions& o) {
   csv.commit();
   meta.commit();
   fmt::print("{}: {} rows in {:.1f} s -> {}\n\n{}", x.name, rows.size(), secs, out, density_table(x.pack, rows));
+  if (x.pack.validate) {
+    std::fflush(stdout);
+    return report_validation(rows, std::cout) ? 0 : 1;
+  }
   return 0;
 }
 

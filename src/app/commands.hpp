@@ -13,5 +13,6 @@ Runner add_generate(CLI::App& app);
 Runner add_paper(CLI::App& app);
 Runner add_pack(CLI::App& app);
 Runner add_run(CLI::App& app);
+Runner add_validate(CLI::App& app);
 
 }  // namespace graspack::app

@@ -137,6 +137,7 @@ Experiment read_experiment(const std::string& path) {
   x.pack.reference = r.boolean(pk, "reference", false);
   x.pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
   x.pack.timing = r.boolean(pk, "timing", false);
+  x.pack.validate = r.boolean(pk, "validate", false);
   return x;
 }
 

@@ -11,6 +11,7 @@
 
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/validation/packing_adapter.hpp"
 
 namespace graspack::app {
 
@@ -48,8 +49,16 @@ struct Cell {
   packing::SplitRule split;
 };
 
-PackRow from_layout(const Cell& c, std::string algorithm, std::string split, packing::Layout&& l, bool keep) {
+PackRow from_layout(const Cell& c, std::string algorithm, std::string split, packing::Layout&& l, bool keep,
+                    bool validate) {
   PackRow r;
+  if (validate) {
+    const validation::Report rep = validation::validate(validation::from_layout(l));
+    r.valid = rep.valid();
+    r.exact_density = rep.density_exact;
+    r.violations = rep.violations.size();
+    if (!rep.valid()) r.first_violation = rep.violations.front().message;
+  }
   r.stream = c.stream;
   r.algorithm = std::move(algorithm);
   r.split = std::move(split);
@@ -80,11 +89,11 @@ PackRow run_cell(const PackSweep& sweep, const Cell& c) {
       p.margins = c.margins;
       p.stop_at_first_reject = sweep.stop_at_first_reject;
       return from_layout(c, std::string(packing::name(c.algorithm)), std::string(packing::split_label(c.algorithm, c.split)),
-                         packing::pack_stream(tw, th, boxes, p, sweep.timing), sweep.keep_layouts);
+                         packing::pack_stream(tw, th, boxes, p, sweep.timing), sweep.keep_layouts, sweep.validate);
     }
     case Cell::offline:
       return from_layout(c, "offline_maxrects", "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
-                         sweep.keep_layouts);
+                         sweep.keep_layouts, sweep.validate);
     case Cell::bound: {
       PackRow r;
       r.stream = c.stream;
@@ -129,6 +138,27 @@ std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
   return rows;
 }
 
+ValidationCount count_validation(const std::vector<PackRow>& rows) {
+  ValidationCount c;
+  for (const PackRow& r : rows) {
+    if (!r.valid) continue;
+    ++c.checked;
+    c.failed += !*r.valid;
+    c.placements += r.placed.value_or(0);
+  }
+  return c;
+}
+
+bool report_validation(const std::vector<PackRow>& rows, std::ostream& out) {
+  const ValidationCount c = count_validation(rows);
+  out << fmt::format("validated {} layouts ({} placements) exactly: {} failed\n", c.checked, c.placements, c.failed);
+  int shown = 0;
+  for (const PackRow& r : rows)
+    if (r.valid && !*r.valid && shown++ < 5)
+      out << fmt::format("  {} {} ({} violations): {}\n", r.algorithm, r.split, r.violations, r.first_violation);
+  return c.failed == 0;
+}
+
 namespace {
 template <typename T>
 std::string opt(const std::optional<T>& v) {
@@ -141,18 +171,25 @@ void write_pack_csv(std::ostream& out, const PackSweep& sweep, const std::vector
   std::vector<std::string> header = {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm",
                                      "clearance_mm", "safety_mm", "items", "placed", "rejected", "density",
                                      "enlarged_density", "free_regions_max", "plan_us_mean", "plan_us_max"};
+  if (sweep.validate) header.insert(header.end(), {"valid", "exact_density", "violations"});
   if (!experiment.empty()) header.insert(header.begin(), "experiment");
   io::CsvWriter w(out, header);
+  using C = io::CsvWriter;
   for (const PackRow& r : rows) {
     const auto& s = sweep.streams[r.stream];
-    const auto cols = std::make_tuple(s.label, s.problem, s.stream_seed, r.algorithm, r.split, r.margins.jaw_mm,
-                                      r.margins.clearance_mm, r.margins.safety_mm, r.items, opt(r.placed),
-                                      opt(r.rejected), r.density, opt(r.enlarged_density), opt(r.free_regions_max),
-                                      opt(r.plan_us_mean), opt(r.plan_us_max));
-    if (experiment.empty())
-      std::apply([&](const auto&... v) { w.row(v...); }, cols);
-    else
-      std::apply([&](const auto&... v) { w.row(experiment, v...); }, cols);
+    std::vector<std::string> cells;
+    if (!experiment.empty()) cells.push_back(experiment);
+    for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), r.algorithm, r.split,
+                          C::cell(r.margins.jaw_mm), C::cell(r.margins.clearance_mm), C::cell(r.margins.safety_mm),
+                          C::cell(r.items), opt(r.placed), opt(r.rejected), C::cell(r.density), opt(r.enlarged_density),
+                          opt(r.free_regions_max), opt(r.plan_us_mean), opt(r.plan_us_max)})
+      cells.push_back(std::move(v));
+    if (sweep.validate) {
+      cells.push_back(r.valid ? C::cell(*r.valid) : std::string());
+      cells.push_back(r.exact_density);
+      cells.push_back(r.valid ? C::cell(r.violations) : std::string());
+    }
+    w.row_cells(cells);
   }
 }
 

@@ -21,6 +21,7 @@ struct PackSweep {
   bool stop_at_first_reject = false;
   bool timing = true;
   bool keep_layouts = false;  ///< for --trace, --regions, --svg
+  bool validate = false;      ///< check every layout exactly (CGAL) and report it
   int jobs = 0;               ///< 0: all cores
 };
 
@@ -33,7 +34,19 @@ struct PackRow {
   double density = 0;
   std::optional<double> enlarged_density, plan_us_mean, plan_us_max;
   std::optional<packing::Layout> layout;
+  // With PackSweep::validate (reference bound rows have no layout to check):
+  std::optional<bool> valid;
+  std::string exact_density;
+  std::size_t violations = 0;
+  std::string first_violation;
 };
+
+struct ValidationCount {
+  std::size_t checked = 0, failed = 0, placements = 0;
+};
+ValidationCount count_validation(const std::vector<PackRow>& rows);
+/// Prints "validated N layouts (P placements): F failed" and the first failures; true when none failed.
+bool report_validation(const std::vector<PackRow>& rows, std::ostream& out);
 
 /// Checks that every item fits the empty tray bare; throws io::InputError
 /// naming the stream, item and file line otherwise.

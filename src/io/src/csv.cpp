@@ -14,6 +14,18 @@ CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> header) : out_(
   out_ << line << '\n';
 }
 
+void CsvWriter::row_cells(const std::vector<std::string>& cells) {
+  if (cells.size() != columns_) throw_arity(cells.size());
+  line_.clear();
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    check_field(cells[i]);
+    if (i) line_ += ',';
+    line_ += cells[i];
+  }
+  line_ += '\n';
+  out_ << line_;
+}
+
 void CsvWriter::check_field(std::string_view s) {
   for (char c : s)
     if (c == ',' || c == '"' || c == '\n' || c == '\r')

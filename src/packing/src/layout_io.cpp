@@ -57,20 +57,24 @@ std::string trace_header() {
          "x_mm,y_mm,w_mm,h_mm,rotated,jaw_axis,region_index,free_regions\n";
 }
 
-std::string regions_header() { return "class,problem,stream_seed,algorithm,split,order,x_mm,y_mm,w_mm,h_mm\n"; }
+std::string regions_header() {
+  return "class,problem,stream_seed,algorithm,split,jaw_mm,clearance_mm,safety_mm,order,x_mm,y_mm,w_mm,h_mm\n";
+}
 
 namespace {
 std::string key_prefix(const LayoutKey& k) {
   return fmt::format("{},{},{},{},{}", k.label, k.problem, k.stream_seed, k.algorithm, k.split);
 }
+std::string margin_cells(const Margins& m) {
+  return fmt::format("{},{},{}", format_mm(from_mm(m.jaw_mm)), format_mm(from_mm(m.clearance_mm)),
+                     format_mm(from_mm(m.safety_mm)));
+}
 }  // namespace
 
 void append_trace(std::string& out, const LayoutKey& key, const Layout& layout) {
   const std::string prefix = key_prefix(key);
-  const Margins& m = layout.params.margins;
-  const std::string common =
-      fmt::format("{},{},{},{},{},{}", prefix, format_mm(layout.tray_w), format_mm(layout.tray_h),
-                  format_mm(from_mm(m.jaw_mm)), format_mm(from_mm(m.clearance_mm)), format_mm(from_mm(m.safety_mm)));
+  const std::string common = fmt::format("{},{},{},{}", prefix, format_mm(layout.tray_w), format_mm(layout.tray_h),
+                                         margin_cells(layout.params.margins));
   int seq = 0;
   for (std::size_t i = 0; i < layout.placements.size(); ++i) {
     const auto& p = layout.placements[i];
@@ -82,7 +86,7 @@ void append_trace(std::string& out, const LayoutKey& key, const Layout& layout) 
 }
 
 void append_regions(std::string& out, const LayoutKey& key, const Layout& layout) {
-  const std::string prefix = key_prefix(key);
+  const std::string prefix = key_prefix(key) + "," + margin_cells(layout.params.margins);
   for (std::size_t i = 0; i < layout.free_regions.size(); ++i) {
     const Rect& r = layout.free_regions[i];
     fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{}\n", prefix, i, format_mm(r.x), format_mm(r.y),
@@ -100,7 +104,11 @@ LayoutKey read_key(const io::CsvTable& t, std::size_t r) {
   k.split = std::string(t.text(r, "split"));
   return k;
 }
-Length mm(const io::CsvTable& t, std::size_t r, std::string_view col, bool allow_negative = false) {
+Length mm(const io::CsvTable& t, std::size_t r, std::string_view col, bool allow_negative = false);
+Margins read_margins(const io::CsvTable& t, std::size_t r) {
+  return {to_mm(mm(t, r, "jaw_mm")), to_mm(mm(t, r, "clearance_mm")), to_mm(mm(t, r, "safety_mm"))};
+}
+Length mm(const io::CsvTable& t, std::size_t r, std::string_view col, bool allow_negative) {
   try {
     const Length v = parse_mm_exact(t.text(r, col));
     if (v < 0 && !allow_negative) throw std::invalid_argument(fmt::format("{} mm is negative", t.text(r, col)));
@@ -118,10 +126,11 @@ std::vector<StoredLayout> read_layouts(const std::string& trace_path, const std:
                    "jaw_axis", "region_index", "free_regions"});
   std::vector<StoredLayout> out;
   for (std::size_t r = 0; r < t.size(); ++r) {
-    const LayoutKey key = read_key(t, r);
+    LayoutKey key = read_key(t, r);
     const long line = t.line_of(r);
     const Length tw = mm(t, r, "tray_w_mm"), th = mm(t, r, "tray_h_mm");
-    const Margins m{to_mm(mm(t, r, "jaw_mm")), to_mm(mm(t, r, "clearance_mm")), to_mm(mm(t, r, "safety_mm"))};
+    const Margins m = read_margins(t, r);
+    key.margins = m;
     if (out.empty() || !(out.back().key == key)) {
       for (const auto& l : out)
         if (l.key == key) throw io::InputError(t.file(), line, "rows of this layout are not contiguous");
@@ -135,8 +144,8 @@ std::vector<StoredLayout> read_layouts(const std::string& trace_path, const std:
       out.push_back(std::move(l));
     }
     StoredLayout& l = out.back();
-    if (tw != l.tray_w || th != l.tray_h || !(m == l.margins))
-      throw io::InputError(t.file(), line, "tray or margins differ from the layout's first row");
+    if (tw != l.tray_w || th != l.tray_h)
+      throw io::InputError(t.file(), line, "tray differs from the layout's first row");
     TraceRow row;
     row.seq = static_cast<int>(t.integer(r, "seq", 0, 100'000'000));
     if (row.seq != static_cast<int>(l.rows.size()))
@@ -160,10 +169,13 @@ std::vector<StoredLayout> read_layouts(const std::string& trace_path, const std:
   }
   if (!regions_path.empty()) {
     const io::CsvTable g = io::CsvTable::read(
-        regions_path, {"class", "problem", "stream_seed", "algorithm", "split", "order", "x_mm", "y_mm", "w_mm", "h_mm"});
-    for (auto& l : out) l.has_regions = true;
+        regions_path, {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm", "clearance_mm", "safety_mm",
+                       "order", "x_mm", "y_mm", "w_mm", "h_mm"});
+    // Skyline keeps no free regions, so its layouts have none to check.
+    for (auto& l : out) l.has_regions = l.key.algorithm != name(Algorithm::skyline_bl);
     for (std::size_t r = 0; r < g.size(); ++r) {
-      const LayoutKey key = read_key(g, r);
+      LayoutKey key = read_key(g, r);
+      key.margins = read_margins(g, r);
       const auto it = std::find_if(out.begin(), out.end(), [&](const StoredLayout& l) { return l.key == key; });
       if (it == out.end())
         throw io::InputError(g.file(), g.line_of(r), "free region of a layout that the trace does not hold");

@@ -32,6 +32,17 @@ class CsvWriter {
     out_ << line_;
   }
 
+  /// Writes one row of already formatted cells.
+  void row_cells(const std::vector<std::string>& cells);
+
+  /// Formats a value as row() would (bool as 0/1, numbers shortest round-trip).
+  template <typename T>
+  static std::string cell(const T& v) {
+    if constexpr (std::is_convertible_v<T, std::string_view>) return std::string(std::string_view(v));
+    else if constexpr (std::is_same_v<T, bool>) return v ? "1" : "0";
+    else return fmt::format("{}", v);
+  }
+
   [[nodiscard]] std::size_t columns() const noexcept { return columns_; }
 
  private:

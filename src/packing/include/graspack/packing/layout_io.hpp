@@ -8,7 +8,8 @@
 //   region_index,free_regions
 // (x, y, w, h: the real footprint; the enlarged box follows from the margins
 // and jaw_axis, the axis along which the jaws close). Regions CSV, one row per
-// final free region: class,problem,stream_seed,algorithm,split,order,x_mm,y_mm,w_mm,h_mm.
+// final free region:
+//   class,problem,stream_seed,algorithm,split,jaw_mm,clearance_mm,safety_mm,order,x_mm,y_mm,w_mm,h_mm.
 // Millimetres are written with at most three decimals and read back exactly.
 #include <cstdint>
 #include <ostream>
@@ -26,6 +27,7 @@ struct LayoutKey {
   std::uint64_t stream_seed = 0;
   std::string algorithm;
   std::string split;
+  Margins margins;
   friend bool operator==(const LayoutKey&, const LayoutKey&) = default;
 };
 

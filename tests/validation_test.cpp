@@ -1,0 +1,173 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "graspack/instances/prng.hpp"
+#include "graspack/packing/online_packer.hpp"
+#include "graspack/validation/packing_adapter.hpp"
+#include "graspack/validation/validator.hpp"
+
+using namespace graspack::validation;
+using graspack::packing::Axis;
+using graspack::packing::Rect;
+
+namespace {
+ItemInput item(double x0, double y0, double x1, double y1, std::string name) {
+  return {rectangle(x0, y0, x1, y1), std::nullopt, {}, std::move(name)};
+}
+// Two 4 x 2 boxes side by side in a 10 x 4 tray, touching along x = 4, with
+// the free region to their right: valid.
+LayoutInput touching() {
+  LayoutInput in;
+  in.tray_w = 10;
+  in.tray_h = 4;
+  in.items = {item(0, 0, 4, 2, "A"), item(4, 0, 8, 2, "B"), item(0, 2, 8, 4, "C")};
+  in.check_free_regions = true;
+  in.free_regions = {rectangle(8, 0, 10, 4)};
+  return in;
+}
+std::vector<std::string> messages(const Report& r) {
+  std::vector<std::string> m;
+  for (const auto& v : r.violations) m.push_back(v.message);
+  return m;
+}
+}  // namespace
+
+TEST(Validator, TouchingLayoutIsValidAndDensityIsExact) {
+  const Report r = validate(touching());
+  EXPECT_TRUE(r.valid()) << ::testing::PrintToString(messages(r));
+  EXPECT_EQ(r.density_exact, "4/5");
+  EXPECT_DOUBLE_EQ(r.density, 0.8);
+}
+
+TEST(Validator, OverlapByOneUnitIsCaught) {
+  LayoutInput in = touching();
+  in.items[1] = item(3, 0, 7, 2, "B");
+  in.free_regions = {rectangle(8, 0, 10, 4), rectangle(7, 0, 10, 2)};
+  const Report r = validate(in);
+  ASSERT_FALSE(r.valid());
+  EXPECT_EQ(r.violations[0].check, Check::items_overlap);
+  EXPECT_EQ(r.violations[0].message, "items_overlap: A and B overlap by 2 mm²");
+  EXPECT_DOUBLE_EQ(r.violations[0].area_mm2, 2.0);
+  // The union, not the sum: (8 + 8 + 16 - 2) / 40.
+  EXPECT_EQ(r.density_exact, "3/4");
+}
+
+TEST(Validator, ItemPokingOutOfTheTrayIsCaught) {
+  LayoutInput in = touching();
+  in.check_free_regions = false;
+  in.items.push_back(item(9, 3, 11, 5, "D"));
+  const Report r = validate(in);
+  ASSERT_EQ(r.violations.size(), 1u);
+  EXPECT_EQ(r.violations[0].message, "item_outside_tray: D lies 3 mm² outside the tray");
+}
+
+TEST(Validator, BlockedJawZoneIsCaught) {
+  LayoutInput in;
+  in.tray_w = 20;
+  in.tray_h = 10;
+  // A's jaws close along y: zones of depth 2 below and above it. B sits in the upper one.
+  ItemInput a = item(2, 2, 8, 5, "A");
+  a.jaw_zones = jaw_zones(Rect{2, 2, 6, 3}, Axis::y, 2);
+  in.items = {a, item(6, 6, 10, 9, "B")};
+  const Report r = validate(in);
+  ASSERT_EQ(r.violations.size(), 1u);
+  EXPECT_EQ(r.violations[0].check, Check::jaw_zone_blocked);
+  EXPECT_EQ(r.violations[0].message, "jaw_zone_blocked: jaw zone 2 of A is blocked by B (2 mm²)");
+  // A jaw zone against the wall counts too.
+  in.items = {a};
+  in.items[0].jaw_zones = jaw_zones(Rect{2, 1, 6, 3}, Axis::y, 2);
+  in.items[0].footprint = rectangle(2, 1, 8, 4);
+  const Report w = validate(in);
+  ASSERT_EQ(w.violations.size(), 1u);
+  EXPECT_EQ(w.violations[0].message, "jaw_zone_outside_tray: jaw zone 1 of A reaches 6 mm² beyond the tray wall");
+}
+
+TEST(Validator, FreeRegionCoveringAnItemIsCaught) {
+  LayoutInput in = touching();
+  in.free_regions = {rectangle(7, 0, 10, 4)};
+  const Report r = validate(in);
+  const auto m = messages(r);
+  ASSERT_EQ(m.size(), 3u) << ::testing::PrintToString(m);
+  EXPECT_EQ(m[0], "free_region_covers_item: free region 0 covers 2 mm² of B (with its margins)");
+  EXPECT_EQ(m[1], "free_region_covers_item: free region 0 covers 2 mm² of C (with its margins)");
+  EXPECT_EQ(m[2], "free_space_invented: free regions cover 4 mm² that is not free, e.g. [7, 8] x [0, 2] mm");
+}
+
+TEST(Validator, MissingFreeRegionIsCaught) {
+  LayoutInput in = touching();
+  in.free_regions = {rectangle(8, 0, 10, 3)};
+  const Report r = validate(in);
+  ASSERT_EQ(r.violations.size(), 1u);
+  EXPECT_EQ(r.violations[0].message,
+            "free_space_lost: 2 mm² of free space lies in no free region, e.g. [8, 10] x [3, 4] mm");
+}
+
+TEST(Validator, BadPolygonsAreViolationsNotCrashes) {
+  LayoutInput in = touching();
+  in.items.push_back({{{0, 0}, {2, 2}, {2, 0}, {0, 2}}, std::nullopt, {}, "bowtie"});
+  in.items.push_back({{{0, 0}, {NAN, 1}, {1, 1}}, std::nullopt, {}, "nan"});
+  const auto m = messages(validate(in));
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0], "bad_polygon: bowtie is not a simple polygon (edges cross or vertices repeat)");
+  EXPECT_EQ(m[1], "bad_polygon: nan has a coordinate that is not a finite number");
+}
+
+// Square B of side 10 rotated by theta about its corner (10, 0), next to the
+// axis-aligned square A = [0,10]^2. Turned towards A by 1e-9 rad (or 1e-15) it
+// cuts a sliver of area 5e-8 (5e-14) out of A: too thin for any epsilon test,
+// not for exact arithmetic. Turned away, they touch in one point: valid.
+TEST(Validator, RotatedSliversAreJudgedExactly) {
+  for (double theta : {1e-9, 1e-15}) {
+    for (int sign : {+1, -1}) {
+      const double t = sign * theta, c = std::cos(t), s = std::sin(t);
+      const Polygon b = {{10, 0}, {10 + 10 * c, 10 * s}, {10 + 10 * c - 10 * s, 10 * s + 10 * c}, {10 - 10 * s, 10 * c}};
+      LayoutInput in;
+      in.tray_w = 30;
+      in.tray_h = 30;
+      in.items = {item(0, 0, 10, 10, "A"), {b, std::nullopt, {}, "B"}};
+      const Report r = validate(in);
+      if (sign > 0) {
+        ASSERT_EQ(r.violations.size(), 1u) << theta;
+        EXPECT_EQ(r.violations[0].check, Check::items_overlap);
+        EXPECT_GT(r.violations[0].area_mm2, 0.0);
+        EXPECT_LT(r.violations[0].area_mm2, 1e-7);
+      } else {
+        // Turned away, B dips below y = 0 by 10 sin(theta): it leaves the tray, but never overlaps A.
+        for (const auto& v : r.violations) EXPECT_NE(v.check, Check::items_overlap) << v.message;
+      }
+    }
+  }
+}
+
+TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
+  using namespace graspack::packing;
+  graspack::instances::SplitMix64 rng(4);
+  int layouts = 0, placements = 0;
+  for (int trial = 0; trial < 10000; ++trial) {
+    const Length W = 10 + static_cast<Length>(rng.below(40)), H = 10 + static_cast<Length>(rng.below(40));
+    std::vector<ItemBox> items(3 + rng.below(30));
+    for (auto& it : items) {
+      it.length = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
+      it.width = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
+    }
+    const Margins m = trial % 2 ? Margins{0.001, 0.001, 0.0} : Margins{0.0, 0.0, trial % 4 == 2 ? 0.001 : 0.0};
+    for (Algorithm a : all_algorithms()) {
+      for (SplitRule s : {SplitRule::maximal, SplitRule::guillotine}) {
+        if (s == SplitRule::guillotine && !is_paper_objective(a)) continue;
+        PackParameters prm;
+        prm.algorithm = a;
+        prm.split = s;
+        prm.margins = m;
+        const Layout l = pack_stream(W, H, items, prm, false);
+        const Report r = validate(from_layout(l));
+        ASSERT_TRUE(r.valid()) << name(a) << "/" << name(s) << " trial " << trial << ": " << r.violations[0].message;
+        ASSERT_NEAR(r.density, l.density(), 1e-12);
+        ++layouts;
+        placements += static_cast<int>(l.placed());
+      }
+    }
+  }
+  EXPECT_EQ(layouts, 10000 * 13);
+  EXPECT_GT(placements, 500000);
+}
