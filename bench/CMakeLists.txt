@@ -1,3 +1,5 @@
 # Google Benchmark targets: performance targets are measured here, never in unit tests.
 add_executable(packing_bench packing_bench.cpp)
 target_link_libraries(packing_bench PRIVATE graspack::packing graspack::instances benchmark::benchmark graspack_warnings)
+add_executable(vision_bench vision_bench.cpp)
+target_link_libraries(vision_bench PRIVATE graspack::vision benchmark::benchmark graspack_warnings)

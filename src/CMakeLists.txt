@@ -25,5 +25,9 @@ graspack_module(validation
   SOURCES validation/src/validator.cpp validation/src/packing_adapter.cpp
   DEPS graspack::packing
   PRIVATE_DEPS CGAL::CGAL)
+graspack_module(vision
+  SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::io graspack::instances
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 
 add_subdirectory(app)

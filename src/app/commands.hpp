@@ -14,5 +14,7 @@ Runner add_paper(CLI::App& app);
 Runner add_pack(CLI::App& app);
 Runner add_run(CLI::App& app);
 Runner add_validate(CLI::App& app);
+Runner add_render(CLI::App& app);
+Runner add_model(CLI::App& app);
 
 }  // namespace graspack::app

@@ -28,6 +28,8 @@ int main(int argc, char** argv) {
   reg("generate", "Generate Bischoff-Ratcliff instances or item streams, or convert a thpack file", app::add_generate);
   reg("pack", "Pack item streams online into the tray (paper's objectives and baselines)", app::add_pack);
   reg("validate", "Check saved layouts exactly (CGAL): containment, overlaps, jaw zones, free regions", app::add_validate);
+  reg("render", "Render a synthetic camera scene and write its ground truth", app::add_render);
+  reg("model", "Measure the object modeller's accuracy on rendered scenes", app::add_model);
   reg("run", "Run one experiment defined in a TOML file under experiments/", app::add_run);
   reg("paper", "Run the paper's experiments with embedded defaults and print the summary", app::add_paper);
 

@@ -1,0 +1,71 @@
+// Object modeller speed: one 640 x 480 image, one object, one thread.
+//   build/release/bench/vision_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+#include <benchmark/benchmark.h>
+
+#include <opencv2/core/utility.hpp>
+
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace {
+using namespace graspack::vision;
+
+Scene one_object(const std::string& shape, bool shadow) {
+  Scene s;
+  s.seed = 7;
+  s.render.shadow = shadow;
+  SceneObject o;
+  o.spec.name = shape;
+  o.x_mm = 20;
+  o.y_mm = -10;
+  o.theta = 0.5;
+  s.objects = {o};
+  return s;
+}
+
+void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool shadow) {
+  cv::setNumThreads(1);
+  const Scene s = one_object(shape, shadow);
+  const cv::Mat img = render(s);
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const auto models = model_objects(img, s.camera);
+    found = models.size();
+    benchmark::DoNotOptimize(models.data());
+  }
+  state.counters["objects"] = static_cast<double>(found);
+}
+
+void BM_ModelSixObjects(benchmark::State& state) {
+  cv::setNumThreads(1);
+  Scene s;
+  s.seed = 9;
+  const char* names[] = {"remote_control", "rattle", "salt_shaker", "pepper_shaker", "music_player", "box"};
+  const double xs[] = {-120, 90, -150, -60, 150, 20}, ys[] = {80, -60, -110, -110, 100, 0};
+  for (int i = 0; i < 6; ++i) {
+    SceneObject o;
+    o.spec.name = names[i];
+    o.x_mm = xs[i];
+    o.y_mm = ys[i];
+    o.theta = 0.3 * i;
+    s.objects.push_back(o);
+  }
+  const cv::Mat img = render(s);
+  for (auto _ : state) benchmark::DoNotOptimize(model_objects(img, s.camera).size());
+}
+
+void BM_Render(benchmark::State& state) {
+  cv::setNumThreads(1);
+  const Scene s = one_object("remote_control", true);
+  for (auto _ : state) benchmark::DoNotOptimize(render(s).data);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control, std::string("remote_control"), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelOneObject, box, std::string("box"), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModelSixObjects)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
+BENCHMARK_MAIN();

@@ -1,0 +1,80 @@
+// graspack render: a synthetic camera image and its ground truth.
+#include <fmt/format.h>
+
+#include <filesystem>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "commands.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::app {
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string out = "scene.png";
+  std::string truth;
+  std::uint64_t seed = 1;
+  bool model = false;
+};
+
+void write_png(const std::string& path, const cv::Mat& img) {
+  std::vector<std::uint8_t> buf;
+  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("PNG encoding failed");
+  io::AtomicFile f(path);
+  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+  f.commit();
+}
+
+int run_render(const RenderOptions& o) {
+  const vision::Scene scene = vision::parse_scene(o.scene, o.seed);
+  vision::check_scene_in_view(scene, o.scene);
+  cv::Mat img = vision::render(scene);
+  const std::string truth = o.truth.empty() ? std::filesystem::path(o.out).replace_extension(".json").string() : o.truth;
+  if (o.model) {
+    // Draw the object model like the paper's Figure 2: contour pixels and
+    // the minimum bounding box (light blue).
+    for (const auto& m : vision::model_objects(img, scene.camera)) {
+      for (const cv::Point& p : m.contour) img.at<cv::Vec3b>(p) = cv::Vec3b(0, 0, 255);
+      const cv::RotatedRect r(cv::Point2f(static_cast<float>(m.box_px.cx), static_cast<float>(m.box_px.cy)),
+                              cv::Size2f(static_cast<float>(m.box_px.w), static_cast<float>(m.box_px.h)),
+                              static_cast<float>(m.box_px.angle * 180 / CV_PI));
+      cv::Point2f v[4];
+      r.points(v);
+      for (int i = 0; i < 4; ++i) cv::line(img, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
+    }
+  }
+  write_png(o.out, img);
+  io::write_file_atomically(truth, vision::scene_truth_json(scene));
+  fmt::print("{} ({}x{}) and {}\n", o.out, img.cols, img.rows, truth);
+  return 0;
+}
+
+}  // namespace
+
+Runner add_render(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  app.description(
+      "Render a synthetic wrist-camera image of objects on the table, with its exact ground truth (JSON:\n"
+      "objects, poses, footprint polygons in mm, minimum boxes, camera).\n"
+      "SPEC is a shape name (one object under the camera), inline JSON or a JSON file:\n"
+      "  {\"seed\": 3, \"render\": {\"noise\": 2, \"shadow\": true},\n"
+      "   \"objects\": [{\"shape\": \"remote_control\", \"x_mm\": 10, \"y_mm\": -5, \"theta\": 0.4}]}\n"
+      "Shapes: rattle, salt_shaker, pepper_shaker, remote_control, music_player, box, rectangle,\n"
+      "rounded_rectangle, ellipse, l_shape, convex_polygon, nonconvex_polygon (sizes width_mm, height_mm,\n"
+      "radius_mm; 0 = default). Render keys: noise (grey levels), blur (px), illumination (0..0.6),\n"
+      "table_texture, object_texture, shadow, shadow_strength, shadow_offset_mm, table_colour [b,g,r].\n"
+      "Camera keys: height_mm (500), x_mm, y_mm, yaw, width, height, fx, fy, cx, cy, k1, k2.");
+  app.add_option("--scene", o->scene, "Scene spec: shape name, inline JSON or JSON file")->required();
+  app.add_option("--out", o->out, "PNG image to write")->capture_default_str();
+  app.add_option("--truth", o->truth, "Ground-truth JSON to write (default: the image path with .json)");
+  app.add_option("--seed", o->seed, "Seed when the spec has none")->capture_default_str();
+  app.add_flag("--model", o->model, "Draw the object modeller's contours (red) and minimum boxes (light blue) on the image");
+  return [o] { return run_render(*o); };
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,76 @@
+#pragma once
+// The single-image object modeller (Baumgartl & Henrich, section 3: "The
+// model of a object consists of its contour pixels (Figure 2a) and its
+// minimum bounding box (Figure 2b)").
+//
+// Segmentation (graspack's own; the paper does not say how it segments):
+// the table's colour is modelled as a smooth field, fitted robustly to the
+// image border (a quadratic per channel, so uneven illumination and
+// vignetting are absorbed). Each pixel's relative difference from the field,
+// d = I / F - 1 per channel, splits into a brightness part m = mean(d) and a
+// chromatic part e = d - m. A shadow only darkens (e ~ 0, m > -0.45), so a
+// pixel belongs to an object when |e|, -m or m is larger than the table's own
+// variation allows. Detection runs on a 4x-reduced image; each object is then
+// cut out at full resolution in its region of interest with the threshold at
+// half the object's contrast, so the outline sits at 50 % coverage.
+//
+// Overlapping objects of different colours form one blob. It is split by
+// the colour d (2-means, recursively, up to four parts); the part with the larger solidity (area over
+// convex hull area) is taken as the top object, the other is marked
+// `occluded` and keeps only its visible outline (paper, Figure 5c).
+#include <opencv2/core/mat.hpp>
+#include <vector>
+
+#include "graspack/vision/camera.hpp"
+
+namespace graspack::vision {
+
+/// A rotated rectangle: centre, sides (w >= h) and the angle of the w side (rad, [0, pi)).
+struct Box {
+  double cx = 0, cy = 0, w = 0, h = 0, angle = 0;
+};
+
+struct ObjectModel {
+  std::vector<cv::Point> contour;  ///< outline pixels, full resolution, OpenCV order
+  Box box_px;                      ///< minimum-area box in pixels
+  Box box_mm;                      ///< minimum-area box on the table, millimetres
+  double area_px = 0;
+  bool occluded = false;           ///< partly under another object: outline is the visible part only
+  bool touches_border = false;     ///< cut by the image border: box is not the whole object
+};
+
+struct ModellerParams {
+  int coarse_factor = 8;          ///< detection runs on every this-many-th pixel in each direction
+  double min_area_px = 120;       ///< smaller blobs are noise
+  double chroma_threshold = 0.08; ///< minimum chromatic difference |e| (raised to 6 sigma of the table's)
+  double dark_threshold = 0.45;   ///< darker than -this is an object, not a shadow
+  double bright_threshold = 0.25; ///< brighter than +this is an object (raised to 6 sigma)
+  bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
+};
+
+/// All objects in the image: unoccluded ones first, larger first.
+std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& camera, const ModellerParams& params = {});
+
+/// The minimum-area box of points (w >= h, angle in [0, pi)).
+Box min_area_box(const std::vector<cv::Point2f>& points);
+
+}  // namespace graspack::vision
+
+namespace graspack::vision {
+
+struct TruthObject;
+
+/// How far a modelled box is from the ground truth's minimum box.
+struct BoxError {
+  double centre_mm = 0;
+  double angle_deg = 0;    ///< of the long side, folded to [0, 90]; NaN when the truth has no box angle
+  double width_mm = 0;     ///< modelled minus true, long side
+  double height_mm = 0;    ///< modelled minus true, short side
+};
+
+/// The truth's box angle is meaningless for curved shapes and ambiguous for
+/// squares (sides within 2 mm): angle_deg is NaN for the first and folded to
+/// [0, 45] for the second.
+BoxError compare_box(const Box& model_mm, const TruthObject& truth);
+
+}  // namespace graspack::vision

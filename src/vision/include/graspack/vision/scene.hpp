@@ -1,0 +1,68 @@
+#pragma once
+// Synthetic camera scenes with exact ground truth. Objects are footprints on
+// the table with a pose; later objects lie on top of earlier ones (they may
+// touch or overlap, as in the paper's Figure 5c). Every scene renders
+// identically from its seed.
+#include <array>
+#include <cstdint>
+#include <opencv2/core/mat.hpp>
+#include <string>
+#include <vector>
+
+#include "graspack/vision/camera.hpp"
+#include "graspack/vision/shapes.hpp"
+
+namespace graspack::vision {
+
+struct RenderParams {
+  double noise = 2.0;           ///< sensor noise, standard deviation in grey levels (0..255)
+  double blur = 0.7;            ///< Gaussian blur sigma, pixels (optics); 0 = none
+  double illumination = 0.25;   ///< strength of the uneven lighting: gain varies by about +-this over the image
+  double table_texture = 6.0;   ///< amplitude of the table's texture, grey levels
+  double object_texture = 8.0;  ///< amplitude of the objects' stripes and speckle, grey levels
+  bool shadow = false;          ///< soft shadows cast on the table
+  double shadow_strength = 0.3; ///< darkening at the shadow's core (0..0.5)
+  double shadow_offset_mm = 4;  ///< shift of the shadow from the object
+  std::array<int, 3> table_colour = {105, 125, 110};  ///< BGR, a muted green-grey desk
+};
+
+struct SceneObject {
+  ShapeSpec spec;
+  double x_mm = 0, y_mm = 0, theta = 0;  ///< pose on the table (rad)
+  std::array<int, 3> colour{};           ///< BGR; all zero = the shape's default
+  bool has_colour = false;
+};
+
+struct Scene {
+  std::uint64_t seed = 1;
+  Camera camera = Camera::looking_down();
+  RenderParams render;
+  std::vector<SceneObject> objects;
+};
+
+/// Ground truth of one object: its footprint parts in table millimetres and
+/// the minimum-area box around them.
+struct TruthObject {
+  std::string name;
+  double x_mm = 0, y_mm = 0, theta = 0;
+  std::vector<Polygon2> parts;
+  bool straight_sides = true;
+  double box_cx = 0, box_cy = 0, box_w = 0, box_h = 0, box_angle = 0;  ///< w >= h, angle of the w side (rad)
+};
+
+std::vector<TruthObject> ground_truth(const Scene& scene);
+
+/// Renders the scene (8-bit BGR, the camera's size). Deterministic for a seed.
+cv::Mat render(const Scene& scene);
+
+/// Parses a scene spec: a JSON object (inline, starting with '{'), a path to
+/// a JSON file, or a library shape name (one object under the camera).
+/// `what` names the source in errors. Throws io::InputError.
+Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing = 1);
+/// Checks every object lies wholly inside the image; throws io::InputError naming it.
+void check_scene_in_view(const Scene& scene, const std::string& source);
+
+/// The scene and its ground truth as JSON (objects, poses, footprints in mm, camera).
+std::string scene_truth_json(const Scene& scene);
+
+}  // namespace graspack::vision

@@ -1,0 +1,42 @@
+#pragma once
+// Object footprints on the table, modelled after the paper's test objects
+// (Figure 4: baby's rattle, salt and pepper shakers, remote control, music
+// player, a box) plus generic shapes. A footprint is a union of simple
+// polygons in the object's own frame (mm, counter-clockwise); curved
+// boundaries are sampled finely (every 1.5 degrees or better).
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace graspack::vision {
+
+using Polygon2 = std::vector<Eigen::Vector2d>;
+
+struct ShapeSpec {
+  std::string name;           ///< a library name, see shape_names()
+  double width_mm = 0;        ///< 0: the library default
+  double height_mm = 0;       ///< 0: the library default
+  double radius_mm = 0;       ///< corner or disc radius, 0: default
+  std::uint64_t seed = 0;     ///< random polygons only
+};
+
+struct Shape {
+  std::string name;
+  std::vector<Polygon2> parts;  ///< union of these, object frame, mm
+  bool straight_sides = true;   ///< false for discs, ellipses and the rattle (no box angle to speak of)
+  std::array<int, 3> colour{};  ///< default BGR colour
+};
+
+/// Names the library knows, paper's objects first.
+const std::vector<std::string>& shape_names();
+/// The paper's Figure 4 objects.
+const std::vector<std::string>& paper_objects();
+/// Builds a shape; throws std::invalid_argument on an unknown name or a bad size.
+Shape make_shape(const ShapeSpec& spec);
+
+/// Transforms object-frame points by the pose (x, y, theta).
+Polygon2 place(const Polygon2& p, double x, double y, double theta);
+
+}  // namespace graspack::vision

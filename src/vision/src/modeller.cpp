@@ -1,0 +1,383 @@
+#include "graspack/vision/modeller.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <opencv2/imgproc.hpp>
+
+namespace graspack::vision {
+namespace {
+
+/// The table's colour as a field: per channel a quadratic in the normalised
+/// image coordinates, evaluated once per coarse cell as 1 / F (the field is
+/// smooth: within a cell it changes by well under 1 %).
+struct TableModel {
+  static constexpr int kStep = 4;  ///< coarse cells per field cell
+  cv::Mat inv;                     ///< CV_32FC3: 1 / F per channel, one value per kStep x kStep coarse cells
+  double sigma_e_coarse = 0, sigma_m_coarse = 0;
+  /// 1 / F at coarse cell (x, y).
+  [[nodiscard]] const float* at(int x, int y) const {
+    return inv.ptr<float>(std::min(y / kStep, inv.rows - 1)) + 3 * std::min(x / kStep, inv.cols - 1);
+  }
+};
+
+Eigen::Matrix<double, 6, 1> basis(double u, double v) {
+  Eigen::Matrix<double, 6, 1> b;
+  b << 1, u, v, u * u, u * v, v * v;
+  return b;
+}
+
+TableModel fit_table(const cv::Mat& coarse, int factor, int W, int H) {
+  struct Sample {
+    Eigen::Matrix<double, 6, 1> b;
+    Eigen::Vector3d c;
+    bool inlier = true;
+  };
+  std::vector<Sample> samples;
+  const int cw = coarse.cols, ch = coarse.rows, ring = 2;
+  auto coord = [&](int x, int y) {
+    const double xf = x * factor + factor / 2, yf = y * factor + factor / 2;
+    return basis((xf - W / 2.0) / W, (yf - H / 2.0) / W);
+  };
+  // The border ring, every second cell: about 550 samples.
+  for (int y = 0; y < ch; ++y) {
+    const bool full_row = y < ring || y >= ch - ring;
+    for (int x = 0; x < cw; ++x) {
+      if (!full_row && x == ring) x = cw - ring;  // skip the interior
+      if ((x + y) & 1) continue;
+      const cv::Vec3b p = coarse.at<cv::Vec3b>(y, x);
+      samples.push_back({coord(x, y), Eigen::Vector3d(p[0], p[1], p[2]), true});
+    }
+  }
+  Eigen::Matrix<double, 6, 3> beta = Eigen::Matrix<double, 6, 3>::Zero();
+  std::vector<double> rel(samples.size());
+  for (int pass = 0; pass < 2; ++pass) {
+    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
+    Eigen::Matrix<double, 6, 3> B = Eigen::Matrix<double, 6, 3>::Zero();
+    for (const Sample& s : samples)
+      if (s.inlier) {
+        A += s.b * s.b.transpose();
+        B += s.b * s.c.transpose();
+      }
+    beta = A.ldlt().solve(B);
+    // Objects touching the border are outliers: drop samples far from the fit.
+    for (std::size_t i = 0; i < samples.size(); ++i) {
+      const Eigen::Vector3d f = (samples[i].b.transpose() * beta).transpose();
+      rel[i] = ((samples[i].c - f).array() / f.array().max(1.0)).abs().maxCoeff();
+    }
+    std::vector<double> sorted = rel;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    const double cut = std::max(0.04, 4 * sorted[sorted.size() / 2]);
+    for (std::size_t i = 0; i < samples.size(); ++i) samples[i].inlier = rel[i] <= cut;
+  }
+  TableModel t;
+  const int step = TableModel::kStep;
+  t.inv.create((ch + step - 1) / step, (cw + step - 1) / step, CV_32FC3);
+  for (int gy = 0; gy < t.inv.rows; ++gy)
+    for (int gx = 0; gx < t.inv.cols; ++gx) {
+      // The field at the middle of the coarse cells it stands for.
+      const double xf = (gx * step + (step - 1) / 2.0) * factor + factor / 2, yf = (gy * step + (step - 1) / 2.0) * factor + factor / 2;
+      const Eigen::Vector3d fv = (basis((xf - W / 2.0) / W, (yf - H / 2.0) / W).transpose() * beta).transpose();
+      for (int c = 0; c < 3; ++c) t.inv.ptr<float>(gy)[3 * gx + c] = static_cast<float>(1.0 / std::max(fv[c], 1.0));
+    }
+  double se = 0, sm = 0;
+  int n = 0;
+  for (const Sample& s : samples) {
+    if (!s.inlier) continue;
+    const Eigen::Vector3d f = (s.b.transpose() * beta).transpose();
+    const Eigen::Vector3d d = s.c.array() / f.array().max(1.0) - 1.0;
+    const double m = d.mean();
+    se += (d.array() - m).square().sum();
+    sm += m * m;
+    ++n;
+  }
+  t.sigma_e_coarse = std::sqrt(se / std::max(n, 1));
+  t.sigma_m_coarse = std::sqrt(sm / std::max(n, 1));
+  return t;
+}
+
+struct Thresholds {
+  float inv_e2, inv_dark2, inv_bright2;  // 1 / threshold^2
+};
+
+/// Squared object score: >= 1 means "not table". Linear in coverage before squaring.
+inline float score2(const std::uint8_t* px, const float* inv, const Thresholds& t, float* dir = nullptr) {
+  const float d0 = px[0] * inv[0] - 1.f, d1 = px[1] * inv[1] - 1.f, d2 = px[2] * inv[2] - 1.f;
+  const float m = (d0 + d1 + d2) * (1.f / 3.f);
+  const float e0 = d0 - m, e1 = d1 - m, e2 = d2 - m;
+  const float se = (e0 * e0 + e1 * e1 + e2 * e2) * t.inv_e2;
+  const float sm = m * m * (m < 0 ? t.inv_dark2 : t.inv_bright2);
+  if (dir) {
+    dir[0] = d0;
+    dir[1] = d1;
+    dir[2] = d2;
+  }
+  return std::max(se, sm);
+}
+
+Box to_box(const cv::RotatedRect& r, double grow) {
+  Box b;
+  b.cx = r.center.x;
+  b.cy = r.center.y;
+  double w = r.size.width, h = r.size.height, a = r.angle * CV_PI / 180.0;
+  if (h > w) {
+    std::swap(w, h);
+    a += CV_PI / 2;
+  }
+  a = std::fmod(a, CV_PI);
+  if (a < 0) a += CV_PI;
+  b.w = w + grow;
+  b.h = h + grow;
+  b.angle = a;
+  return b;
+}
+
+ObjectModel make_model(std::vector<cv::Point> contour, const Camera& cam, int W, int H) {
+  ObjectModel m;
+  m.area_px = cv::contourArea(contour);
+  // Outline pixels are the outermost pixels at >= 50 % coverage. For an edge
+  // along a pixel row the true edge lies on average half a pixel beyond their
+  // centres, for a slanted one the extreme pixels reach it: measured over
+  // random poses the box is unbiased without correction (results/modeller.csv).
+  m.box_px = to_box(cv::minAreaRect(contour), 0.0);
+  std::vector<cv::Point2f> mm;
+  mm.reserve(contour.size());
+  for (const cv::Point& p : contour) {
+    const Eigen::Vector2d t = cam.pixel_to_table({p.x, p.y});
+    mm.emplace_back(static_cast<float>(t.x()), static_cast<float>(t.y()));
+    m.touches_border = m.touches_border || p.x <= 0 || p.y <= 0 || p.x >= W - 1 || p.y >= H - 1;
+  }
+  m.box_mm = to_box(cv::minAreaRect(mm), 0.0);
+  m.contour = std::move(contour);
+  return m;
+}
+
+std::vector<cv::Point> largest_contour(const cv::Mat& mask, cv::Point offset) {
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, offset);
+  std::size_t best = 0;
+  double best_area = -1;
+  for (std::size_t i = 0; i < contours.size(); ++i) {
+    const double a = static_cast<double>(contours[i].size()) + cv::contourArea(contours[i]);
+    if (a > best_area) {
+      best_area = a;
+      best = i;
+    }
+  }
+  return contours.empty() ? std::vector<cv::Point>{} : std::move(contours[best]);
+}
+
+double solidity(const std::vector<cv::Point>& c) {
+  if (c.size() < 3) return 0;
+  std::vector<cv::Point> hull;
+  cv::convexHull(c, hull);
+  const double h = cv::contourArea(hull);
+  return h > 0 ? cv::contourArea(c) / h : 0;
+}
+
+/// Splits a blob by the colour of its pixels (d, relative to the table),
+/// recursively (up to four objects), appending each part's outline.
+void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
+                     const cv::Mat& mask, int depth, std::vector<std::vector<cv::Point>>& out) {
+  auto dir_at = [&](int x, int y) {
+    float d[3];
+    score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
+    return Eigen::Vector3f(d[0], d[1], d[2]);
+  };
+  auto keep_whole = [&] {
+    auto c = largest_contour(mask, roi.tl());
+    if (c.size() >= 8) out.push_back(std::move(c));
+  };
+  if (depth >= 2) return keep_whole();
+  // Colours d of every third pixel in each direction.
+  std::vector<Eigen::Vector3f> D;
+  for (int y = 1; y < mask.rows; y += 3)
+    for (int x = 1; x < mask.cols; x += 3) {
+      if (!mask.at<std::uint8_t>(y, x)) continue;
+      D.push_back(dir_at(x, y));
+    }
+  if (D.size() < 40) return keep_whole();
+  Eigen::Vector3f c1 = Eigen::Vector3f::Zero();
+  for (const auto& v : D) c1 += v;
+  c1 /= static_cast<float>(D.size());
+  Eigen::Vector3f c2 = c1;
+  float far = -1;
+  for (const auto& v : D)
+    if (const float dd = (v - c1).squaredNorm(); dd > far) {
+      far = dd;
+      c2 = v;
+    }
+  std::size_t n1 = 0;
+  for (int it = 0; it < 10; ++it) {
+    Eigen::Vector3f s1 = Eigen::Vector3f::Zero(), s2 = Eigen::Vector3f::Zero();
+    n1 = 0;
+    for (const auto& v : D) {
+      if ((v - c1).squaredNorm() <= (v - c2).squaredNorm()) {
+        s1 += v;
+        ++n1;
+      } else {
+        s2 += v;
+      }
+    }
+    if (n1 == 0 || n1 == D.size()) break;
+    c1 = s1 / static_cast<float>(n1);
+    c2 = s2 / static_cast<float>(D.size() - n1);
+  }
+  const double frac = static_cast<double>(n1) / static_cast<double>(D.size());
+  if (!((c1 - c2).norm() > 0.35f && frac > 0.08 && frac < 0.92)) return keep_whole();
+  cv::Mat m1 = cv::Mat::zeros(mask.size(), CV_8U), m2 = m1.clone();
+  for (int y = 0; y < mask.rows; ++y)
+    for (int x = 0; x < mask.cols; ++x) {
+      if (!mask.at<std::uint8_t>(y, x)) continue;
+      const Eigen::Vector3f v = dir_at(x, y);
+      ((v - c1).squaredNorm() <= (v - c2).squaredNorm() ? m1 : m2).at<std::uint8_t>(y, x) = 255;
+    }
+  // Pixels on the seam between two objects mix both colours: open them away,
+  // then treat every sizeable component of each side on its own (one colour
+  // may be two objects that the other one separates).
+  const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
+  std::vector<cv::Mat> pieces;
+  for (cv::Mat* m : {&m1, &m2}) {
+    cv::morphologyEx(*m, *m, cv::MORPH_OPEN, k3);
+    cv::Mat lab, st, cen;
+    const int k = cv::connectedComponentsWithStats(*m, lab, st, cen, 8, CV_32S);
+    for (int i = 1; i < k; ++i)
+      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
+  }
+  if (pieces.size() < 2) return keep_whole();
+  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, out);
+}
+
+}  // namespace
+
+Box min_area_box(const std::vector<cv::Point2f>& points) { return to_box(cv::minAreaRect(points), 0); }
+
+std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, const ModellerParams& p) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  const int W = bgr.cols, H = bgr.rows, f = std::max(1, p.coarse_factor);
+  // Detection on every f-th pixel (no averaging: the noise stays that of the
+  // full image, so one set of thresholds serves both stages).
+  cv::Mat coarse(H / f, W / f, CV_8UC3);
+  for (int y = 0; y < coarse.rows; ++y) {
+    const auto* src = bgr.ptr<std::uint8_t>(y * f + f / 2);
+    auto* dst = coarse.ptr<std::uint8_t>(y);
+    for (int x = 0; x < coarse.cols; ++x)
+      for (int c = 0; c < 3; ++c) dst[3 * x + c] = src[3 * (x * f + f / 2) + c];
+  }
+  const TableModel table = fit_table(coarse, f, W, H);
+
+  const auto thr = [&](double se, double sm) {
+    const double te = std::max(p.chroma_threshold, 6 * se), tb = std::max(p.bright_threshold, 6 * sm);
+    return Thresholds{static_cast<float>(1 / (te * te)), static_cast<float>(1 / (p.dark_threshold * p.dark_threshold)),
+                      static_cast<float>(1 / (tb * tb))};
+  };
+  const Thresholds tc = thr(table.sigma_e_coarse, table.sigma_m_coarse);
+  const Thresholds& tf = tc;
+
+  cv::Mat cmask(coarse.rows, coarse.cols, CV_8U), cscore(coarse.rows, coarse.cols, CV_32F);
+  for (int y = 0; y < coarse.rows; ++y) {
+    const auto* px = coarse.ptr<std::uint8_t>(y);
+    auto* out = cmask.ptr<std::uint8_t>(y);
+    auto* sc = cscore.ptr<float>(y);
+    for (int x = 0; x < coarse.cols; ++x) {
+      sc[x] = score2(px + 3 * x, table.at(x, y), tc);
+      out[x] = sc[x] >= 1.f ? 255 : 0;
+    }
+  }
+  cv::Mat labels, stats, centroids;
+  const int n = cv::connectedComponentsWithStats(cmask, labels, stats, centroids, 8, CV_32S);
+
+  std::vector<ObjectModel> models;
+  std::vector<float> scores;
+  for (int c = 1; c < n; ++c) {
+    if (stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
+    const int left = stats.at<int>(c, cv::CC_STAT_LEFT), top = stats.at<int>(c, cv::CC_STAT_TOP);
+    const int cx0 = std::max(0, left - 1), cy0 = std::max(0, top - 1);
+    const int cx1 = std::min(coarse.cols - 1, left + stats.at<int>(c, cv::CC_STAT_WIDTH));
+    const int cy1 = std::min(coarse.rows - 1, top + stats.at<int>(c, cv::CC_STAT_HEIGHT));
+    const auto own = [&](int x, int y) {
+      return x >= 0 && y >= 0 && x < coarse.cols && y < coarse.rows && labels.at<int>(y, x) == c;
+    };
+    // The object's contrast from its coarse samples; the outline is cut at
+    // half of it (scores are squared: a quarter).
+    scores.clear();
+    for (int y = cy0; y <= cy1; ++y)
+      for (int x = cx0; x <= cx1; ++x)
+        if (own(x, y)) scores.push_back(cscore.at<float>(y, x));
+    const auto mid = scores.begin() + static_cast<std::ptrdiff_t>(scores.size() * 3 / 5);
+    std::nth_element(scores.begin(), mid, scores.end());
+    const float cut = std::max(1.f, *mid * 0.25f);
+    // Full resolution only where it matters: cells on the blob's boundary are
+    // scored pixel by pixel, cells wholly inside or outside are filled.
+    const cv::Rect roi = cv::Rect(cx0 * f, cy0 * f, (cx1 - cx0 + 1) * f, (cy1 - cy0 + 1) * f) & cv::Rect(0, 0, W, H);
+    cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U);
+    for (int y = cy0; y <= cy1; ++y)
+      for (int x = cx0; x <= cx1; ++x) {
+        const bool o = own(x, y);
+        bool boundary = false;
+        for (int dy = -1; dy <= 1 && !boundary; ++dy)
+          for (int dx = -1; dx <= 1 && !boundary; ++dx) boundary = own(x + dx, y + dy) != o;
+        const cv::Rect block = cv::Rect(x * f - roi.x, y * f - roi.y, f, f) & cv::Rect(0, 0, roi.width, roi.height);
+        if (!boundary) {
+          if (o)
+            for (int yy = block.y; yy < block.y + block.height; ++yy)
+              std::memset(mask.ptr<std::uint8_t>(yy) + block.x, 255, static_cast<std::size_t>(block.width));
+          continue;
+        }
+        const float* inv = table.at(x, y);
+        for (int yy = block.y; yy < block.y + block.height; ++yy) {
+          const auto* px = bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * roi.x;
+          auto* out = mask.ptr<std::uint8_t>(yy);
+          for (int xx = block.x; xx < block.x + block.width; ++xx)
+            out[xx] = score2(px + 3 * xx, inv, tf) >= cut ? 255 : 0;
+        }
+      }
+
+    std::vector<std::vector<cv::Point>> parts;
+    if (p.split_overlaps) {
+      split_by_colour(bgr, table, f, tf, roi, mask, 0, parts);
+    } else {
+      auto contour = largest_contour(mask, roi.tl());
+      if (contour.size() >= 8) parts.push_back(std::move(contour));
+    }
+    // Of several objects in one blob, the most solid outline is the one on top.
+    std::size_t uppermost = 0;
+    for (std::size_t i = 1; i < parts.size(); ++i)
+      if (solidity(parts[i]) > solidity(parts[uppermost])) uppermost = i;
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      models.push_back(make_model(std::move(parts[i]), cam, W, H));
+      models.back().occluded = i != uppermost;
+    }
+  }
+  std::stable_sort(models.begin(), models.end(), [](const ObjectModel& a, const ObjectModel& b) {
+    if (a.occluded != b.occluded) return !a.occluded;
+    return a.area_px > b.area_px;
+  });
+  return models;
+}
+
+}  // namespace graspack::vision
+
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::vision {
+
+BoxError compare_box(const Box& m, const TruthObject& t) {
+  BoxError e;
+  e.centre_mm = std::hypot(m.cx - t.box_cx, m.cy - t.box_cy);
+  e.width_mm = m.w - t.box_w;
+  e.height_mm = m.h - t.box_h;
+  if (!t.straight_sides) {
+    e.angle_deg = std::nan("");
+    return e;
+  }
+  const bool square = t.box_w - t.box_h < 2.0;
+  const double period = square ? CV_PI / 2 : CV_PI;
+  double d = std::fmod(std::fabs(m.angle - t.box_angle), period);
+  d = std::min(d, period - d);
+  e.angle_deg = d * 180 / CV_PI;
+  return e;
+}
+
+}  // namespace graspack::vision

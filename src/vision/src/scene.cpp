@@ -1,0 +1,392 @@
+#include "graspack/vision/scene.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "graspack/instances/prng.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
+
+namespace graspack::vision {
+namespace {
+
+using instances::SplitMix64;
+
+/// Minimum-area box of points in mm (w >= h, angle of the w side in [0, pi)).
+void min_box(const std::vector<Polygon2>& parts, TruthObject& t) {
+  std::vector<cv::Point2f> pts;
+  for (const auto& p : parts)
+    for (const auto& v : p) pts.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+  const cv::RotatedRect r = cv::minAreaRect(pts);
+  t.box_cx = r.center.x;
+  t.box_cy = r.center.y;
+  double w = r.size.width, h = r.size.height, a = r.angle * CV_PI / 180.0;
+  if (h > w) {
+    std::swap(w, h);
+    a += CV_PI / 2;
+  }
+  a = std::fmod(a, CV_PI);
+  if (a < 0) a += CV_PI;
+  t.box_w = w;
+  t.box_h = h;
+  t.box_angle = a;
+}
+
+/// Smooth random field in [-1, 1]: bilinear upsampling of a coarse grid of
+/// SplitMix64 values (portable, unlike cv::RNG-based noise across versions).
+cv::Mat smooth_noise(int w, int h, int cell, SplitMix64& rng) {
+  const int gw = w / cell + 2, gh = h / cell + 2;
+  cv::Mat g(gh, gw, CV_32F);
+  for (int y = 0; y < gh; ++y)
+    for (int x = 0; x < gw; ++x) g.at<float>(y, x) = static_cast<float>(2 * rng.uniform() - 1);
+  cv::Mat up;
+  cv::resize(g, up, cv::Size(gw * cell, gh * cell), 0, 0, cv::INTER_LINEAR);
+  return up(cv::Rect(0, 0, w, h)).clone();
+}
+
+double gauss(SplitMix64& rng) {
+  // Box-Muller on graspack's own generator.
+  const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
+  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * CV_PI * u2);
+}
+
+/// Exact area coverage (to 1/256 of a pixel) of a union of polygons:
+/// filled without anti-aliasing at 16x resolution in the region of interest,
+/// then averaged down. Pixel (x, y) covers [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5].
+/// (OpenCV's LINE_AA fill grows shapes by about half a pixel, which would
+/// bias every measurement against the ground truth.)
+cv::Mat coverage(const Camera& cam, const std::vector<Polygon2>& parts, cv::Rect& roi) {
+  constexpr int kS = 16;
+  std::vector<std::vector<Eigen::Vector2d>> px;
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  for (const auto& p : parts) {
+    std::vector<Eigen::Vector2d> q;
+    for (const auto& v : p) {
+      q.push_back(cam.table_to_pixel(v));
+      x0 = std::min(x0, q.back().x());
+      y0 = std::min(y0, q.back().y());
+      x1 = std::max(x1, q.back().x());
+      y1 = std::max(y1, q.back().y());
+    }
+    px.push_back(std::move(q));
+  }
+  const Intrinsics& k = cam.intrinsics();
+  roi = cv::Rect(cv::Point(static_cast<int>(std::floor(x0)) - 1, static_cast<int>(std::floor(y0)) - 1),
+                 cv::Point(static_cast<int>(std::ceil(x1)) + 2, static_cast<int>(std::ceil(y1)) + 2)) &
+        cv::Rect(0, 0, k.width, k.height);
+  if (roi.empty()) return {};
+  // High-resolution pixel X has its centre at (X + 0.5) / kS - 0.5 + roi.x; fillPoly
+  // with 4 fractional bits fills the pixels whose centres lie inside.
+  constexpr int kShift = 4;
+  std::vector<std::vector<cv::Point>> hi;
+  for (const auto& q : px) {
+    std::vector<cv::Point> h;
+    for (const auto& v : q) {
+      const double X = (v.x() - roi.x + 0.5) * kS - 0.5, Y = (v.y() - roi.y + 0.5) * kS - 0.5;
+      h.emplace_back(static_cast<int>(std::lround(X * (1 << kShift))), static_cast<int>(std::lround(Y * (1 << kShift))));
+    }
+    hi.push_back(std::move(h));
+  }
+  cv::Mat big = cv::Mat::zeros(roi.height * kS, roi.width * kS, CV_8U);
+  // One polygon at a time: fillPoly's even-odd rule would cut the overlap of
+  // two parts out of their union.
+  for (const auto& h : hi) cv::fillPoly(big, std::vector<std::vector<cv::Point>>{h}, cv::Scalar(255), cv::LINE_8, kShift);
+  cv::Mat small;
+  cv::resize(big, small, roi.size(), 0, 0, cv::INTER_AREA);
+  small.convertTo(small, CV_32F, 1.0 / 255);
+  return small;
+}
+
+}  // namespace
+
+std::vector<TruthObject> ground_truth(const Scene& scene) {
+  std::vector<TruthObject> out;
+  for (const SceneObject& o : scene.objects) {
+    const Shape s = make_shape(o.spec);
+    TruthObject t;
+    t.name = s.name;
+    t.x_mm = o.x_mm;
+    t.y_mm = o.y_mm;
+    t.theta = o.theta;
+    t.straight_sides = s.straight_sides;
+    for (const auto& p : s.parts) t.parts.push_back(place(p, o.x_mm, o.y_mm, o.theta));
+    min_box(t.parts, t);
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+cv::Mat render(const Scene& scene) {
+  const RenderParams& rp = scene.render;
+  const Intrinsics& k = scene.camera.intrinsics();
+  const int W = k.width, H = k.height;
+  SplitMix64 rng(instances::mix_seed(scene.seed, 0x5ce7e));
+  // Table: base colour with a low-frequency and a fine texture.
+  cv::Mat img(H, W, CV_32FC3);
+  const cv::Mat coarse = smooth_noise(W, H, 24, rng), fine = smooth_noise(W, H, 3, rng);
+  for (int y = 0; y < H; ++y) {
+    auto* row = img.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < W; ++x) {
+      const float t = static_cast<float>(rp.table_texture) * (0.7f * coarse.at<float>(y, x) + 0.3f * fine.at<float>(y, x));
+      for (int c = 0; c < 3; ++c) row[x][c] = static_cast<float>(rp.table_colour[static_cast<std::size_t>(c)]) + t;
+    }
+  }
+  const std::vector<TruthObject> truth = ground_truth(scene);
+  if (rp.shadow) {
+    cv::Mat soft = cv::Mat::zeros(H, W, CV_32F);
+    for (const TruthObject& t : truth) {
+      std::vector<Polygon2> shifted;
+      for (const auto& p : t.parts) shifted.push_back(place(p, rp.shadow_offset_mm, -rp.shadow_offset_mm, 0));
+      cv::Rect roi;
+      const cv::Mat c = coverage(scene.camera, shifted, roi);
+      if (!c.empty()) {
+        cv::Mat dst = soft(roi);
+        cv::max(dst, c, dst);
+      }
+    }
+    cv::GaussianBlur(soft, soft, cv::Size(0, 0), 3.0);
+    for (int y = 0; y < H; ++y)
+      for (int x = 0; x < W; ++x) img.at<cv::Vec3f>(y, x) *= 1.0f - static_cast<float>(rp.shadow_strength) * soft.at<float>(y, x);
+  }
+  // Objects in order: anti-aliased coverage, own colour, stripes and speckle.
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    const SceneObject& o = scene.objects[i];
+    const Shape s = make_shape(o.spec);
+    const std::array<int, 3> col = o.has_colour ? o.colour : s.colour;
+    cv::Rect roi;
+    const cv::Mat cover = coverage(scene.camera, truth[i].parts, roi);
+    const double period = 6 + 6 * rng.uniform(), phase = 2 * CV_PI * rng.uniform();
+    const double dir = o.theta + CV_PI * rng.uniform();
+    const double cd = std::cos(dir), sd = std::sin(dir);
+    if (cover.empty()) continue;
+    for (int y = roi.y; y < roi.y + roi.height; ++y) {
+      const float* cov = cover.ptr<float>(y - roi.y);
+      auto* row = img.ptr<cv::Vec3f>(y);
+      for (int x = roi.x; x < roi.x + roi.width; ++x) {
+        const float a = cov[x - roi.x];
+        if (a <= 0) continue;
+        const float tex = static_cast<float>(rp.object_texture * (0.6 * std::sin(2 * CV_PI * (cd * x + sd * y) / period + phase)));
+        for (int c = 0; c < 3; ++c)
+          row[x][c] = (1 - a) * row[x][c] + a * (static_cast<float>(col[static_cast<std::size_t>(c)]) + tex);
+      }
+    }
+  }
+  // Uneven lighting: a linear gradient in a random direction and vignetting.
+  const double gdir = 2 * CV_PI * rng.uniform();
+  const double gx = std::cos(gdir), gy = std::sin(gdir);
+  for (int y = 0; y < H; ++y) {
+    auto* row = img.ptr<cv::Vec3f>(y);
+    for (int x = 0; x < W; ++x) {
+      const double u = (x - W / 2.0) / (W / 2.0), v = (y - H / 2.0) / (W / 2.0);
+      const double gain = 1 + rp.illumination * (0.7 * (gx * u + gy * v) - 0.5 * (u * u + v * v) + 0.25);
+      row[x] *= static_cast<float>(gain);
+    }
+  }
+  if (rp.blur > 0) cv::GaussianBlur(img, img, cv::Size(0, 0), rp.blur);
+  if (rp.noise > 0)
+    for (int y = 0; y < H; ++y) {
+      auto* row = img.ptr<cv::Vec3f>(y);
+      for (int x = 0; x < W; ++x)
+        for (int c = 0; c < 3; ++c) row[x][c] += static_cast<float>(rp.noise * gauss(rng));
+    }
+  cv::Mat out;
+  img.convertTo(out, CV_8UC3);
+  return out;
+}
+
+namespace {
+
+using nlohmann::json;
+
+[[noreturn]] void bad(const std::string& src, const std::string& msg) { throw io::InputError(src, 0, msg); }
+
+double number(const json& j, const char* key, double fallback, double lo, double hi, const std::string& src,
+              const std::string& path) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j.at(key);
+  if (!v.is_number()) bad(src, fmt::format("{}.{}: expected a number", path, key));
+  const double d = v.get<double>();
+  if (!std::isfinite(d) || d < lo || d > hi) bad(src, fmt::format("{}.{}: {} is outside {}..{}", path, key, d, lo, hi));
+  return d;
+}
+
+void only(const json& j, std::initializer_list<const char*> keys, const std::string& src, const std::string& path) {
+  for (auto it = j.begin(); it != j.end(); ++it) {
+    bool ok = false;
+    for (const char* k : keys) ok = ok || it.key() == k;
+    if (!ok) bad(src, fmt::format("{}: unknown key '{}'", path, it.key()));
+  }
+}
+
+std::array<int, 3> colour(const json& j, const std::string& src, const std::string& path) {
+  if (!j.is_array() || j.size() != 3) bad(src, fmt::format("{}: expected [b, g, r] with values 0..255", path));
+  std::array<int, 3> c{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!j[i].is_number_integer() || j[i].get<int>() < 0 || j[i].get<int>() > 255)
+      bad(src, fmt::format("{}: expected [b, g, r] with values 0..255", path));
+    c[i] = j[i].get<int>();
+  }
+  return c;
+}
+
+}  // namespace
+
+Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing) {
+  std::string text, src;
+  const bool inline_json = !spec.empty() && spec.front() == '{';
+  bool is_name = false;
+  for (const auto& n : shape_names()) is_name = is_name || n == spec;
+  Scene scene;
+  scene.seed = seed_if_missing;
+  if (is_name) {
+    SceneObject o;
+    o.spec.name = spec;
+    scene.objects.push_back(o);
+    return scene;
+  }
+  if (inline_json) {
+    text = spec;
+    src = "--scene";
+  } else {
+    text = io::TextFile::read(spec, std::size_t{1} << 20).text();
+    src = spec;
+  }
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::parse_error& e) {
+    long line = 1;
+    for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()); ++i) line += text[i] == '\n';
+    throw io::InputError(src, line, fmt::format("malformed JSON: {}", e.what()));
+  }
+  if (!j.is_object()) bad(src, "a scene must be a JSON object");
+  only(j, {"seed", "camera", "render", "objects"}, src, "scene");
+  if (j.contains("seed")) {
+    if (!j["seed"].is_number_unsigned()) bad(src, "scene.seed: expected a non-negative integer");
+    scene.seed = j["seed"].get<std::uint64_t>();
+  }
+  if (j.contains("camera")) {
+    const json& c = j["camera"];
+    if (!c.is_object()) bad(src, "scene.camera: expected an object");
+    only(c, {"height_mm", "x_mm", "y_mm", "yaw", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, "scene.camera");
+    Intrinsics k;
+    k.width = static_cast<int>(number(c, "width", 640, 16, 4096, src, "scene.camera"));
+    k.height = static_cast<int>(number(c, "height", 480, 16, 4096, src, "scene.camera"));
+    k.fx = number(c, "fx", 600, 1, 1e5, src, "scene.camera");
+    k.fy = number(c, "fy", k.fx, 1, 1e5, src, "scene.camera");
+    k.cx = number(c, "cx", (k.width - 1) / 2.0, -1e4, 1e4, src, "scene.camera");
+    k.cy = number(c, "cy", (k.height - 1) / 2.0, -1e4, 1e4, src, "scene.camera");
+    k.k1 = number(c, "k1", 0, -1, 1, src, "scene.camera");
+    k.k2 = number(c, "k2", 0, -1, 1, src, "scene.camera");
+    scene.camera = Camera::looking_down(number(c, "height_mm", 500, 50, 5000, src, "scene.camera"),
+                                        number(c, "x_mm", 0, -1e4, 1e4, src, "scene.camera"),
+                                        number(c, "y_mm", 0, -1e4, 1e4, src, "scene.camera"),
+                                        number(c, "yaw", 0, -10, 10, src, "scene.camera"), k);
+  }
+  if (j.contains("render")) {
+    const json& r = j["render"];
+    if (!r.is_object()) bad(src, "scene.render: expected an object");
+    only(r, {"noise", "blur", "illumination", "table_texture", "object_texture", "shadow", "shadow_strength",
+             "shadow_offset_mm", "table_colour"}, src, "scene.render");
+    RenderParams& p = scene.render;
+    p.noise = number(r, "noise", p.noise, 0, 50, src, "scene.render");
+    p.blur = number(r, "blur", p.blur, 0, 10, src, "scene.render");
+    p.illumination = number(r, "illumination", p.illumination, 0, 0.6, src, "scene.render");
+    p.table_texture = number(r, "table_texture", p.table_texture, 0, 40, src, "scene.render");
+    p.object_texture = number(r, "object_texture", p.object_texture, 0, 40, src, "scene.render");
+    p.shadow_strength = number(r, "shadow_strength", p.shadow_strength, 0, 0.5, src, "scene.render");
+    p.shadow_offset_mm = number(r, "shadow_offset_mm", p.shadow_offset_mm, 0, 50, src, "scene.render");
+    if (r.contains("shadow")) {
+      if (!r["shadow"].is_boolean()) bad(src, "scene.render.shadow: expected true or false");
+      p.shadow = r["shadow"].get<bool>();
+    }
+    if (r.contains("table_colour")) p.table_colour = colour(r["table_colour"], src, "scene.render.table_colour");
+  }
+  if (!j.contains("objects") || !j["objects"].is_array() || j["objects"].empty())
+    bad(src, "scene.objects: expected a non-empty array of objects");
+  if (j["objects"].size() > 200) bad(src, "scene.objects: more than 200 objects");
+  for (std::size_t i = 0; i < j["objects"].size(); ++i) {
+    const json& o = j["objects"][i];
+    const std::string path = fmt::format("scene.objects[{}]", i);
+    if (!o.is_object()) bad(src, path + ": expected an object");
+    only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour"}, src, path);
+    if (!o.contains("shape") || !o["shape"].is_string()) bad(src, path + ".shape: expected a shape name");
+    SceneObject so;
+    so.spec.name = o["shape"].get<std::string>();
+    so.x_mm = number(o, "x_mm", 0, -1e4, 1e4, src, path);
+    so.y_mm = number(o, "y_mm", 0, -1e4, 1e4, src, path);
+    so.theta = number(o, "theta", 0, -100, 100, src, path);
+    so.spec.width_mm = number(o, "width_mm", 0, 0, 1000, src, path);
+    so.spec.height_mm = number(o, "height_mm", 0, 0, 1000, src, path);
+    so.spec.radius_mm = number(o, "radius_mm", 0, 0, 1000, src, path);
+    if (o.contains("width_mm") && so.spec.width_mm <= 0) bad(src, path + ".width_mm: must be positive");
+    if (o.contains("height_mm") && so.spec.height_mm <= 0) bad(src, path + ".height_mm: must be positive");
+    so.spec.seed = static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
+    if (o.contains("colour")) {
+      so.colour = colour(o["colour"], src, path + ".colour");
+      so.has_colour = true;
+    }
+    try {
+      make_shape(so.spec);
+    } catch (const std::invalid_argument& e) {
+      bad(src, path + ": " + e.what());
+    }
+    scene.objects.push_back(so);
+  }
+  check_scene_in_view(scene, src);
+  return scene;
+}
+
+void check_scene_in_view(const Scene& scene, const std::string& source) {
+  const auto truth = ground_truth(scene);
+  const Intrinsics& k = scene.camera.intrinsics();
+  for (std::size_t i = 0; i < truth.size(); ++i)
+    for (const auto& p : truth[i].parts)
+      for (const auto& v : p) {
+        const Eigen::Vector2d px = scene.camera.table_to_pixel(v);
+        if (!(px.x() >= 1 && px.y() >= 1 && px.x() <= k.width - 2 && px.y() <= k.height - 2))
+          throw io::InputError(source, 0,
+                               fmt::format("scene.objects[{}] ({} at x={} mm, y={} mm) is off the table: part of it "
+                                           "lies outside the camera image",
+                                           i, truth[i].name, truth[i].x_mm, truth[i].y_mm));
+      }
+}
+
+std::string scene_truth_json(const Scene& scene) {
+  nlohmann::ordered_json j;
+  j["seed"] = scene.seed;
+  const Intrinsics& k = scene.camera.intrinsics();
+  j["camera"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
+                 {"k1", k.k1}, {"k2", k.k2},
+                 {"centre_mm", {scene.camera.centre().x(), scene.camera.centre().y(), scene.camera.centre().z()}},
+                 {"mm_per_pixel", scene.camera.mm_per_pixel()}};
+  const RenderParams& r = scene.render;
+  j["render"] = {{"noise", r.noise}, {"blur", r.blur}, {"illumination", r.illumination},
+                 {"table_texture", r.table_texture}, {"object_texture", r.object_texture}, {"shadow", r.shadow},
+                 {"shadow_strength", r.shadow_strength}, {"shadow_offset_mm", r.shadow_offset_mm},
+                 {"table_colour", r.table_colour}};
+  nlohmann::ordered_json objs = nlohmann::ordered_json::array();
+  for (const TruthObject& t : ground_truth(scene)) {
+    nlohmann::ordered_json o;
+    o["shape"] = t.name;
+    o["pose"] = {{"x_mm", t.x_mm}, {"y_mm", t.y_mm}, {"theta", t.theta}};
+    o["straight_sides"] = t.straight_sides;
+    o["min_box"] = {{"cx_mm", t.box_cx}, {"cy_mm", t.box_cy}, {"w_mm", t.box_w}, {"h_mm", t.box_h}, {"angle", t.box_angle}};
+    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
+    for (const auto& p : t.parts) {
+      nlohmann::ordered_json poly = nlohmann::ordered_json::array();
+      for (const auto& v : p) poly.push_back({v.x(), v.y()});
+      parts.push_back(poly);
+    }
+    o["footprint_mm"] = parts;
+    objs.push_back(o);
+  }
+  j["objects"] = objs;
+  j["top_object"] = scene.objects.empty() ? -1 : static_cast<int>(scene.objects.size()) - 1;
+  return j.dump(1) + "\n";
+}
+
+}  // namespace graspack::vision
