@@ -29,3 +29,4 @@ graspack_test(packing_test SOURCES packing_test.cpp DEPS graspack::packing grasp
 add_test(NAME cli.pack COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_pack.cmake)
 graspack_test(validation_test SOURCES validation_test.cpp DEPS graspack::validation graspack::instances)
 add_test(NAME cli.validate COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
+graspack_test(vision_test SOURCES vision_test.cpp DEPS graspack::vision)

@@ -178,8 +178,13 @@ double solidity(const std::vector<cv::Point>& c) {
 
 /// Splits a blob by the colour of its pixels (d, relative to the table),
 /// recursively (up to four objects), appending each part's outline.
+struct Part {
+  std::vector<cv::Point> contour;
+  bool fragmented = false;  ///< its colour shows in several pieces: something lies across it
+};
+
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, int depth, std::vector<std::vector<cv::Point>>& out) {
+                     const cv::Mat& mask, int depth, bool fragmented, std::vector<Part>& out) {
   auto dir_at = [&](int x, int y) {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
@@ -187,7 +192,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   };
   auto keep_whole = [&] {
     auto c = largest_contour(mask, roi.tl());
-    if (c.size() >= 8) out.push_back(std::move(c));
+    if (c.size() >= 8) out.push_back({std::move(c), fragmented});
   };
   if (depth >= 2) return keep_whole();
   // Colours d of every third pixel in each direction.
@@ -237,16 +242,19 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   // then treat every sizeable component of each side on its own (one colour
   // may be two objects that the other one separates).
   const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  std::vector<cv::Mat> pieces;
+  std::vector<std::pair<cv::Mat, bool>> pieces;
   for (cv::Mat* m : {&m1, &m2}) {
     cv::morphologyEx(*m, *m, cv::MORPH_OPEN, k3);
     cv::Mat lab, st, cen;
     const int k = cv::connectedComponentsWithStats(*m, lab, st, cen, 8, CV_32S);
+    std::size_t first = pieces.size();
     for (int i = 1; i < k; ++i)
-      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
+      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back({lab == i, false});
+    if (pieces.size() - first >= 2)
+      for (std::size_t i = first; i < pieces.size(); ++i) pieces[i].second = true;
   }
   if (pieces.size() < 2) return keep_whole();
-  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, out);
+  for (const auto& [piece, frag] : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, frag, out);
 }
 
 }  // namespace
@@ -334,19 +342,21 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
         }
       }
 
-    std::vector<std::vector<cv::Point>> parts;
+    std::vector<Part> parts;
     if (p.split_overlaps) {
-      split_by_colour(bgr, table, f, tf, roi, mask, 0, parts);
+      split_by_colour(bgr, table, f, tf, roi, mask, 0, false, parts);
     } else {
       auto contour = largest_contour(mask, roi.tl());
-      if (contour.size() >= 8) parts.push_back(std::move(contour));
+      if (contour.size() >= 8) parts.push_back({std::move(contour), false});
     }
-    // Of several objects in one blob, the most solid outline is the one on top.
+    // Of several objects in one blob, the one on top is whole: not cut into
+    // pieces by another, and of those the most solid outline.
     std::size_t uppermost = 0;
+    const auto rank = [&](const Part& q) { return (q.fragmented ? 0.0 : 2.0) + solidity(q.contour); };
     for (std::size_t i = 1; i < parts.size(); ++i)
-      if (solidity(parts[i]) > solidity(parts[uppermost])) uppermost = i;
+      if (rank(parts[i]) > rank(parts[uppermost])) uppermost = i;
     for (std::size_t i = 0; i < parts.size(); ++i) {
-      models.push_back(make_model(std::move(parts[i]), cam, W, H));
+      models.push_back(make_model(std::move(parts[i].contour), cam, W, H));
       models.back().occluded = i != uppermost;
     }
   }

@@ -15,8 +15,9 @@
 // half the object's contrast, so the outline sits at 50 % coverage.
 //
 // Overlapping objects of different colours form one blob. It is split by
-// the colour d (2-means, recursively, up to four parts); the part with the larger solidity (area over
-// convex hull area) is taken as the top object, the other is marked
+// the colour d (2-means, recursively, up to four parts); the top object is
+// the part whose colour is not cut into pieces by another, and of those the
+// one with the larger solidity (area over convex hull area); the others are marked
 // `occluded` and keeps only its visible outline (paper, Figure 5c).
 #include <opencv2/core/mat.hpp>
 #include <vector>

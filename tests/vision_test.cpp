@@ -1,0 +1,132 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/core.hpp>
+
+#include "graspack/io/error.hpp"
+#include "graspack/vision/camera.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+using namespace graspack::vision;
+
+TEST(Camera, PixelTableRoundTripsWithAndWithoutDistortion) {
+  for (double k1 : {0.0, -0.15}) {
+    Intrinsics k;
+    k.k1 = k1;
+    k.k2 = k1 == 0 ? 0 : 0.02;
+    const Camera cam = Camera::looking_down(500, 12, -7, 0.3, k);
+    for (double u : {0.0, 100.5, 319.5, 639.0})
+      for (double v : {0.0, 239.5, 479.0}) {
+        const Eigen::Vector2d mm = cam.pixel_to_table({u, v});
+        const Eigen::Vector2d back = cam.table_to_pixel(mm);
+        EXPECT_NEAR(back.x(), u, 1e-9) << k1;
+        EXPECT_NEAR(back.y(), v, 1e-9) << k1;
+      }
+  }
+}
+
+TEST(Camera, LooksStraightDownFromHalfAMetre) {
+  const Camera cam = Camera::looking_down();
+  const Eigen::Vector2d centre = cam.pixel_to_table({319.5, 239.5});
+  EXPECT_NEAR(centre.x(), 0, 1e-12);
+  EXPECT_NEAR(centre.y(), 0, 1e-12);
+  EXPECT_NEAR(cam.mm_per_pixel(), 500.0 / 600.0, 1e-9);
+  // Table x runs along image columns, table y against image rows.
+  const Eigen::Vector2d px = cam.table_to_pixel({10, 10});
+  EXPECT_GT(px.x(), 319.5);
+  EXPECT_LT(px.y(), 239.5);
+}
+
+TEST(Render, SameSeedSameBytesOtherSeedOtherBytes) {
+  Scene s = parse_scene(R"({"seed": 5, "render": {"shadow": true},
+      "objects": [{"shape": "remote_control", "theta": 0.3}, {"shape": "salt_shaker", "x_mm": 120}]})");
+  const cv::Mat a = render(s), b = render(s);
+  ASSERT_EQ(a.size(), cv::Size(640, 480));
+  EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
+  s.seed = 6;
+  EXPECT_GT(cv::norm(a, render(s), cv::NORM_L1), 0.0);
+}
+
+namespace {
+ObjectModel model_one(const std::string& spec) {
+  const Scene s = parse_scene(spec);
+  const auto models = model_objects(render(s), s.camera);
+  EXPECT_FALSE(models.empty()) << spec;
+  return models.empty() ? ObjectModel{} : models.front();
+}
+}  // namespace
+
+TEST(Modeller, BoxOfARotatedRectangleIsWithinTolerance) {
+  const std::string spec =
+      R"({"seed": 11, "objects": [{"shape": "box", "x_mm": 30, "y_mm": -20, "theta": 0.6}]})";
+  const ObjectModel m = model_one(spec);
+  const auto truth = ground_truth(parse_scene(spec));
+  const BoxError e = compare_box(m.box_mm, truth.front());
+  EXPECT_LT(e.centre_mm, 0.5);
+  EXPECT_LT(e.angle_deg, 0.5);
+  EXPECT_LT(std::fabs(e.width_mm), 0.8);
+  EXPECT_LT(std::fabs(e.height_mm), 0.8);
+  EXPECT_NEAR(truth.front().box_w, 90, 1e-3);
+  EXPECT_FALSE(m.occluded);
+  EXPECT_GT(m.contour.size(), 200u);
+}
+
+TEST(Modeller, SurvivesNoiseUnevenLightAndShadow) {
+  const std::string spec = R"({"seed": 4, "render": {"noise": 5, "illumination": 0.5, "shadow": true},
+      "objects": [{"shape": "remote_control", "x_mm": -40, "y_mm": 30, "theta": 2.2}]})";
+  const BoxError e = compare_box(model_one(spec).box_mm, ground_truth(parse_scene(spec)).front());
+  EXPECT_LT(e.centre_mm, 1.0);
+  EXPECT_LT(e.angle_deg, 1.0);
+  EXPECT_LT(std::fabs(e.width_mm), 1.5);
+}
+
+TEST(Modeller, FindsEveryObjectOfAClutteredTable) {
+  const Scene s = parse_scene(R"({"seed": 2, "objects": [
+      {"shape": "remote_control", "x_mm": -90, "y_mm": 110, "theta": 0.1},
+      {"shape": "salt_shaker", "x_mm": -170, "y_mm": -100},
+      {"shape": "pepper_shaker", "x_mm": -90, "y_mm": -100, "theta": 0.4},
+      {"shape": "music_player", "x_mm": 140, "y_mm": 100, "theta": -0.3},
+      {"shape": "rattle", "x_mm": 40, "y_mm": -60, "theta": 1.0}]})");
+  const auto models = model_objects(render(s), s.camera);
+  EXPECT_EQ(models.size(), 5u);
+  for (const auto& m : models) EXPECT_FALSE(m.occluded);
+}
+
+TEST(Modeller, OverlappingObjectsYieldTheTopObjectWhole) {
+  // The box lies across the remote control (later objects are on top), so
+  // the remote's visible part falls into two pieces on either side.
+  const std::string spec = R"({"seed": 8, "objects": [
+      {"shape": "remote_control", "x_mm": 0, "y_mm": 0, "theta": 0.0},
+      {"shape": "box", "x_mm": 40, "y_mm": 20, "theta": 0.5}]})";
+  const Scene s = parse_scene(spec);
+  const auto models = model_objects(render(s), s.camera);
+  ASSERT_EQ(models.size(), 3u);
+  EXPECT_FALSE(models[0].occluded);
+  EXPECT_TRUE(models[1].occluded);
+  EXPECT_TRUE(models[2].occluded);
+  const BoxError e = compare_box(models[0].box_mm, ground_truth(s)[1]);
+  EXPECT_LT(e.centre_mm, 1.5);
+  EXPECT_LT(e.angle_deg, 1.5);
+}
+
+TEST(SceneSpec, BadSpecsAreRejectedWithAClearError) {
+  auto err = [](const std::string& spec) {
+    try {
+      parse_scene(spec);
+    } catch (const graspack::io::InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(err(R"({"objects": [{"shape": "teapot"}]})").rfind("--scene: scene.objects[0]: unknown shape 'teapot'", 0), 0u);
+  EXPECT_EQ(err(R"({"objects": [{"shape": "box", "width_mm": -5}]})"),
+            "--scene: scene.objects[0].width_mm: -5 is outside 0..1000");
+  EXPECT_EQ(err(R"({"objects": [{"shape": "box", "x_mm": 900}]})"),
+            "--scene: scene.objects[0] (box at x=900 mm, y=0 mm) is off the table: part of it lies outside the camera image");
+  EXPECT_EQ(err("{\"objects\": [\n{\"shape\": \"box\",}]}").rfind("--scene:2: malformed JSON", 0), 0u);
+  EXPECT_EQ(err(R"({"objects": []})"), "--scene: scene.objects: expected a non-empty array of objects");
+  EXPECT_EQ(err(R"({"objects": [{"shape": "box"}], "lighting": 1})"), "--scene: scene: unknown key 'lighting'");
+  EXPECT_EQ(err(R"({"render": {"noise": "loud"}, "objects": [{"shape": "box"}]})"),
+            "--scene: scene.render.noise: expected a number");
+}
