@@ -1,13 +1,7 @@
 # graspack pack: the same command gives the same bytes whatever the thread
 # count; bad input stops with exit code 2 and one line naming file and line,
 # and leaves no output file behind.
-function(run expect_rc)
-  execute_process(COMMAND ${GP} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL expect_rc)
-    message(FATAL_ERROR "graspack ${ARGN}: expected exit ${expect_rc}, got ${rc}: ${err}")
-  endif()
-  set(last_err "${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
 set(common pack --class BR1,BR7 --problems 1-20 --algorithm all --margins none,gripper --reference --no-timing)
 run(0 ${common} --jobs 1 --out ${OUT}/pack1.csv --trace ${OUT}/trace1.csv)

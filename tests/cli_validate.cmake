@@ -1,13 +1,6 @@
 # graspack validate: exit 0 on the packer's layouts, 1 with a report on a
 # corrupted layout, 2 on a malformed file.
-function(run expect_rc)
-  execute_process(COMMAND ${GP} ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL expect_rc)
-    message(FATAL_ERROR "graspack ${ARGN}: expected exit ${expect_rc}, got ${rc}: ${out} ${err}")
-  endif()
-  set(last_out "${out}" PARENT_SCOPE)
-  set(last_err "${err}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
 run(0 pack --class BR2 --problems 1-5 --algorithm all --margins none,gripper --validate --no-timing
     --out ${OUT}/v.csv --trace ${OUT}/v_trace.csv --regions ${OUT}/v_regions.csv)

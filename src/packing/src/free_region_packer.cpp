@@ -20,8 +20,7 @@ Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h) {
 
 FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split)
     : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split) {
-  if (tray_w <= 0 || tray_h <= 0 || tray_w > kMaxLength || tray_h > kMaxLength)
-    throw std::invalid_argument("tray sides must be positive and at most 1 km");
+  check_tray(tray_w, tray_h);
   regions_.reserve(64);
   pieces_.reserve(64);
   regions_.push_back(make_region(Rect{0, 0, tray_w, tray_h}));

@@ -6,8 +6,7 @@
 namespace graspack::packing {
 
 GuillotinePacker::GuillotinePacker(Length tray_w, Length tray_h) {
-  if (tray_w <= 0 || tray_h <= 0 || tray_w > kMaxLength || tray_h > kMaxLength)
-    throw std::invalid_argument("tray sides must be positive and at most 1 km");
+  check_tray(tray_w, tray_h);
   free_.push_back(Rect{0, 0, tray_w, tray_h});
 }
 

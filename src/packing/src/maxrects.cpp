@@ -10,8 +10,7 @@ namespace graspack::packing {
 
 MaxRectsPacker::MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic)
     : tray_w_(tray_w), tray_h_(tray_h), heuristic_(heuristic) {
-  if (tray_w <= 0 || tray_h <= 0 || tray_w > kMaxLength || tray_h > kMaxLength)
-    throw std::invalid_argument("tray sides must be positive and at most 1 km");
+  check_tray(tray_w, tray_h);
   free_.reserve(64);
   pieces_.reserve(64);
   free_.push_back(Rect{0, 0, tray_w, tray_h});

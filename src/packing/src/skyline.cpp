@@ -6,8 +6,7 @@
 namespace graspack::packing {
 
 SkylinePacker::SkylinePacker(Length tray_w, Length tray_h) : tray_w_(tray_w), tray_h_(tray_h) {
-  if (tray_w <= 0 || tray_h <= 0 || tray_w > kMaxLength || tray_h > kMaxLength)
-    throw std::invalid_argument("tray sides must be positive and at most 1 km");
+  check_tray(tray_w, tray_h);
   sky_.push_back(Segment{0, 0, tray_w});
 }
 

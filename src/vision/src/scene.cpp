@@ -9,30 +9,24 @@
 #include "graspack/instances/prng.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
+#include "graspack/vision/modeller.hpp"
 
 namespace graspack::vision {
 namespace {
 
 using instances::SplitMix64;
 
-/// Minimum-area box of points in mm (w >= h, angle of the w side in [0, pi)).
+/// The truth's minimum-area box, normalised as the modeller's (w >= h, angle in [0, pi)).
 void min_box(const std::vector<Polygon2>& parts, TruthObject& t) {
   std::vector<cv::Point2f> pts;
   for (const auto& p : parts)
     for (const auto& v : p) pts.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
-  const cv::RotatedRect r = cv::minAreaRect(pts);
-  t.box_cx = r.center.x;
-  t.box_cy = r.center.y;
-  double w = r.size.width, h = r.size.height, a = r.angle * CV_PI / 180.0;
-  if (h > w) {
-    std::swap(w, h);
-    a += CV_PI / 2;
-  }
-  a = std::fmod(a, CV_PI);
-  if (a < 0) a += CV_PI;
-  t.box_w = w;
-  t.box_h = h;
-  t.box_angle = a;
+  const Box b = min_area_box(pts);
+  t.box_cx = b.cx;
+  t.box_cy = b.cy;
+  t.box_w = b.w;
+  t.box_h = b.h;
+  t.box_angle = b.angle;
 }
 
 /// Smooth random field in [-1, 1]: bilinear upsampling of a coarse grid of

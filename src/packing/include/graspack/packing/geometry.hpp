@@ -26,6 +26,12 @@ inline Length from_mm(double mm) {
 }
 inline constexpr double to_mm(Length l) { return static_cast<double>(l) / kPerMm; }
 
+/// Throws std::invalid_argument unless both tray sides lie in (0, kMaxLength].
+inline void check_tray(Length w, Length h) {
+  if (w <= 0 || h <= 0 || w > kMaxLength || h > kMaxLength)
+    throw std::invalid_argument("tray sides must be positive and at most 1 km");
+}
+
 /// Axis-aligned rectangle [x, x + w] x [y, y + h], w, h >= 0.
 struct Rect {
   Length x = 0, y = 0, w = 0, h = 0;
