@@ -29,5 +29,9 @@ graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::io graspack::instances
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+graspack_module(grasp
+  SOURCES grasp/src/planner.cpp grasp/src/evaluate.cpp
+  DEPS graspack::vision graspack::packing
+  PRIVATE_DEPS Ceres::ceres)
 
 add_subdirectory(app)

@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "grasp_sweep.hpp"
 #include "graspack/instances/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
@@ -39,28 +40,6 @@ struct Trial {
   vision::BoxError err;
   double model_ms = 0;
 };
-
-std::vector<double> parse_numbers(const std::string& s, double lo, double hi, const char* flag) {
-  std::vector<double> out;
-  std::size_t pos = 0;
-  while (pos <= s.size()) {
-    const std::size_t comma = s.find(',', pos);
-    const std::string part = s.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos);
-    std::size_t used = 0;
-    double v = 0;
-    try {
-      v = std::stod(part, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used == 0 || used != part.size() || !std::isfinite(v) || v < lo || v > hi)
-      throw std::invalid_argument(fmt::format("{}: '{}' is not a number in {}..{}", flag, part, lo, hi));
-    out.push_back(v);
-    if (comma == std::string::npos) break;
-    pos = comma + 1;
-  }
-  return out;
-}
 
 Trial run_trial(const ModelOptions& o, const std::vector<std::string>& names, const std::vector<double>& noises, int t) {
   Trial r;
@@ -108,7 +87,7 @@ int run_model(const ModelOptions& o) {
                                          : o.objects == "paper" ? vision::paper_objects()
                                                                 : std::vector<std::string>{o.objects};
   for (const auto& n : names) vision::make_shape(vision::ShapeSpec{n});
-  const std::vector<double> noises = parse_numbers(o.noise, 0, 50, "--noise");
+  const std::vector<double> noises = parse_number_list(o.noise, 0, 50, "--noise");
   std::vector<Trial> trials(static_cast<std::size_t>(o.trials));
   tbb::task_arena arena(o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency());
   arena.execute([&] {

@@ -16,5 +16,6 @@ Runner add_run(CLI::App& app);
 Runner add_validate(CLI::App& app);
 Runner add_render(CLI::App& app);
 Runner add_model(CLI::App& app);
+Runner add_grasp(CLI::App& app);
 
 }  // namespace graspack::app

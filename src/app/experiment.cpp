@@ -109,13 +109,49 @@ Experiment read_experiment(const std::string& path) {
   const TomlReader r(path, root);
   Experiment x;
   x.file = path;
-  r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack"}, "the experiment");
+  r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack", "grasp"}, "the experiment");
   x.name = r.str(root, "name");
   if (!instances::is_valid_label(x.name)) r.fail(root.get("name"), "'name' may hold only letters, digits, '_', '-', '.'");
   x.description = r.str(root, "description", "");
   x.kind = r.str(root, "kind");
   x.output = r.str(root, "output");
-  if (x.kind != "pack") r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack", x.kind));
+  if (x.kind != "pack" && x.kind != "grasp")
+    r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack or grasp", x.kind));
+  if (x.kind == "grasp") {
+    const toml::table& g = r.table(root, "grasp");
+    r.only(g, {"objects", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs"}, "[grasp]");
+    x.grasp.objects = r.str(g, "objects", "paper");
+    const auto integer = [&](const char* key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
+      const toml::node* n = g.get(key);
+      if (!n) return fallback;
+      if (!n->is_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
+        r.fail(n, fmt::format("'{}' must be an integer in {}..{}", key, lo, hi));
+      return n->as_integer()->get();
+    };
+    x.grasp.trials = static_cast<int>(integer("trials", 100, 1, 1'000'000));
+    x.grasp.seed = static_cast<std::uint64_t>(integer("seed", 1, 0, INT64_MAX));
+    x.grasp.jobs = static_cast<int>(integer("jobs", 0, 0, 1024));
+    x.grasp.noises.clear();
+    if (const toml::node* n = g.get("noise")) {
+      if (!n->is_array() || n->as_array()->empty()) r.fail(n, "'noise' must be a non-empty array of numbers");
+      for (const auto& e : *n->as_array()) {
+        const auto v = e.value<double>();
+        if (!v || !(*v >= 0 && *v <= 50)) r.fail(&e, "'noise' values must be numbers in 0..50");
+        x.grasp.noises.push_back(*v);
+      }
+    } else {
+      x.grasp.noises = {2.0};
+    }
+    if (const toml::node* n = g.get("illumination")) {
+      const auto v = n->value<double>();
+      if (!v || !(*v >= 0 && *v <= 0.6)) r.fail(n, "'illumination' must be a number in 0..0.6");
+      x.grasp.illumination = *v;
+    }
+    x.grasp.shadow = r.boolean(g, "shadow", true);
+    x.grasp.timing = r.boolean(g, "timing", true);
+    x.grasp.out = x.output;
+    return x;
+  }
 
   const toml::table& inst = r.table(root, "instances");
   r.only(inst, {"classes", "problems", "stream_seeds", "order"}, "[instances]");

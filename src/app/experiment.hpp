@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "grasp_sweep.hpp"
 #include "pack_sweep.hpp"
 
 namespace graspack::app {
@@ -12,9 +13,10 @@ struct Experiment {
   std::string file;
   std::string name;
   std::string description;
-  std::string kind;    ///< "pack"
+  std::string kind;    ///< "pack" or "grasp"
   std::string output;  ///< CSV path, relative to the working folder
   PackSweep pack;
+  GraspOptions grasp;
   std::vector<std::string> classes;  ///< labels, for the summary
 };
 

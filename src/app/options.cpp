@@ -161,3 +161,26 @@ std::vector<packing::Margins> parse_margins(const std::string& text) {
 }
 
 }  // namespace graspack::app
+
+#include "grasp_sweep.hpp"
+
+namespace graspack::app {
+
+std::vector<double> parse_number_list(const std::string& s, double lo, double hi, const char* flag) {
+  std::vector<double> out;
+  for (const std::string& part : split_list(s)) {
+    std::size_t used = 0;
+    double v = 0;
+    try {
+      v = std::stod(part, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != part.size() || !std::isfinite(v) || v < lo || v > hi)
+      throw std::invalid_argument(fmt::format("{}: '{}' is not a number in {}..{}", flag, part, lo, hi));
+    out.push_back(v);
+  }
+  return out;
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,291 @@
+// graspack grasp: plan grasps on rendered scenes and check them against the
+// exact footprints (the paper's Figure 4 success experiment, and timing).
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "commands.hpp"
+#include "grasp_sweep.hpp"
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/planner.hpp"
+#include "graspack/instances/prng.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::app {
+namespace {
+
+
+/// The objects of a trial: one library shape, or "overlapping": a box lying
+/// across a remote control (the paper's Figure 5c). Returns the target index.
+int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& scene) {
+  instances::SplitMix64 rng(seed);
+  scene.objects.clear();
+  const double x = -120 + 240 * rng.uniform(), y = -80 + 160 * rng.uniform(), th = 2 * CV_PI * rng.uniform();
+  if (object == "overlapping") {
+    vision::SceneObject below, above;
+    below.spec.name = "remote_control";
+    below.x_mm = x * 0.5;
+    below.y_mm = y * 0.5;
+    below.theta = th;
+    above.spec.name = "box";
+    above.x_mm = below.x_mm + 30 * std::cos(th) + 10 * rng.uniform();
+    above.y_mm = below.y_mm + 30 * std::sin(th) + 10 * rng.uniform();
+    above.theta = th + 0.3 + 0.9 * rng.uniform();
+    scene.objects = {below, above};
+    return 1;
+  }
+  vision::SceneObject o;
+  o.spec.name = object;
+  o.spec.seed = seed;
+  o.x_mm = x;
+  o.y_mm = y;
+  o.theta = th;
+  scene.objects = {o};
+  try {
+    vision::check_scene_in_view(scene, "");
+  } catch (const std::exception&) {
+    scene.objects[0].x_mm = scene.objects[0].y_mm = 0;
+  }
+  return 0;
+}
+
+struct Row {
+  std::string object;
+  double noise = 0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  grasp::PlanStatus status = grasp::PlanStatus::no_contour;
+  bool planned = false;
+  grasp::Outcome outcome = grasp::Outcome::no_contact;
+  grasp::Grasp g;
+  double yaw_err = NAN, width_err = NAN, centre_err = NAN, yaw_err_raw = NAN, width_err_raw = NAN;
+  bool cornell = false;
+  double plan_ms = 0, model_ms = 0;
+  grasp::PlanTimings timings;
+  cv::Mat image;
+  std::vector<vision::ObjectModel> models;  // kept for drawing only
+};
+
+Row run_trial(const GraspOptions& o, const std::string& object, double noise, int trial, bool keep_image) {
+  Row r;
+  r.object = object;
+  r.trial = trial;
+  r.noise = noise;
+  r.seed = instances::mix_seed(instances::mix_seed(o.seed, instances::fnv1a64(object)), static_cast<std::uint64_t>(trial));
+  vision::Scene scene;
+  scene.seed = r.seed;
+  scene.render.noise = noise;
+  scene.render.illumination = o.illumination;
+  scene.render.shadow = o.shadow;
+  const int target = make_scene(object, r.seed, scene);
+  const cv::Mat img = vision::render(scene);
+  const auto truth = vision::ground_truth(scene);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto models = vision::model_objects(img, scene.camera);
+  const auto t1 = Clock::now();
+  r.model_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  if (keep_image) {
+    r.image = img.clone();
+    r.models = models;
+  }
+  if (models.empty()) return r;
+  // The top object: the first unoccluded model. Other unoccluded objects are
+  // obstacles for the open jaws; occluded ones lie under it, below the jaws.
+  std::vector<std::vector<cv::Point>> obstacles;
+  for (std::size_t i = 1; i < models.size(); ++i)
+    if (!models[i].occluded) obstacles.push_back(models[i].contour);
+  const auto t2 = Clock::now();
+  const grasp::PlanResult plan = grasp::plan_grasps(models.front(), scene.camera, {}, {}, obstacles);
+  r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t2).count() + r.model_ms;
+  r.timings = plan.timings;
+  r.status = plan.status;
+  if (plan.status != grasp::PlanStatus::ok) return r;
+  r.planned = true;
+  r.g = plan.grasps.front();
+  const grasp::Evaluation ev = grasp::evaluate_grasp(r.g, truth, target);
+  r.outcome = ev.outcome;
+  r.centre_err = ev.centre_offset_mm;
+  if (ev.final_width_mm > 0) r.width_err = r.g.width_mm - ev.final_width_mm;
+  const grasp::CornellResult cr = grasp::cornell(r.g, truth[static_cast<std::size_t>(target)]);
+  r.cornell = cr.match;
+  if (truth[static_cast<std::size_t>(target)].straight_sides) r.yaw_err = cr.yaw_err_deg;
+  // The same pair without the Ceres refinement, for its effect.
+  grasp::PlannerParams raw;
+  raw.refine = false;
+  const grasp::PlanResult plan_raw = grasp::plan_grasps(models.front(), scene.camera, {}, raw, obstacles);
+  if (plan_raw.status == grasp::PlanStatus::ok) {
+    const grasp::Grasp& g0 = plan_raw.grasps.front();
+    const grasp::Evaluation ev0 = grasp::evaluate_grasp(g0, truth, target);
+    if (ev0.final_width_mm > 0) r.width_err_raw = g0.width_mm - ev0.final_width_mm;
+    if (truth[static_cast<std::size_t>(target)].straight_sides)
+      r.yaw_err_raw = grasp::cornell(g0, truth[static_cast<std::size_t>(target)]).yaw_err_deg;
+  }
+  return r;
+}
+
+void draw(const Row& r, const std::string& path) {
+  cv::Mat img = r.image.clone();
+  for (const auto& m : r.models) {  // minimum bounding boxes (light blue)
+    const cv::RotatedRect rr(cv::Point2f(static_cast<float>(m.box_px.cx), static_cast<float>(m.box_px.cy)),
+                             cv::Size2f(static_cast<float>(m.box_px.w), static_cast<float>(m.box_px.h)),
+                             static_cast<float>(m.box_px.angle * 180 / CV_PI));
+    cv::Point2f v[4];
+    rr.points(v);
+    for (int i = 0; i < 4; ++i) cv::line(img, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
+  }
+  if (r.planned) {
+    const auto& a = r.g.regions_px[0];
+    const auto& b = r.g.regions_px[1];
+    const cv::Point2d ca((a.x0 + a.x1) / 2, (a.y0 + a.y1) / 2), cb((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2);
+    cv::line(img, ca, cb, cv::Scalar(0, 200, 0), 2, cv::LINE_AA);  // supporting line (green)
+    cv::line(img, cv::Point2d(a.x0, a.y0), cv::Point2d(a.x1, a.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);  // grasp regions (red)
+    cv::line(img, cv::Point2d(b.x0, b.y0), cv::Point2d(b.x1, b.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
+  }
+  std::vector<std::uint8_t> buf;
+  cv::imencode(".png", img, buf);
+  io::AtomicFile f(path);
+  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+  f.commit();
+}
+
+std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }
+
+}  // namespace
+
+int run_grasp_experiment(const GraspOptions& o, const std::string& experiment) {
+  std::vector<std::string> objects;
+  if (o.objects == "paper") {
+    objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
+  } else if (o.objects == "all") {
+    objects = vision::shape_names();
+    objects.push_back("overlapping");
+  } else {
+    objects = {o.objects};
+  }
+  for (const auto& n : objects)
+    if (n != "overlapping") vision::make_shape(vision::ShapeSpec{n});
+  // Rows in a fixed order (noise, object, trial) whatever the thread count.
+  const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
+  std::vector<Row> rows(o.noises.size() * per_noise);
+  tbb::task_arena arena(o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t i) {
+      const std::size_t k = i % per_noise;
+      rows[i] = run_trial(o, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
+                          static_cast<int>(k % static_cast<std::size_t>(o.trials)), !o.draw.empty() && i == 0);
+    });
+  });
+  io::AtomicFile out(o.out);
+  std::vector<std::string> header = {"object", "trial", "seed", "noise", "status", "outcome", "yaw_err_deg", "width_err_mm",
+                                     "center_err_mm", "yaw_err_raw_deg", "width_err_raw_mm", "cornell", "score", "opening_mm",
+                                     "plan_ms", "model_ms", "hough_us", "pairing_us", "refine_us"};
+  if (!experiment.empty()) header.insert(header.begin(), "experiment");
+  io::CsvWriter w(out.stream(), header);
+  for (const Row& r : rows) {
+    std::vector<std::string> cells = {r.object, io::CsvWriter::cell(r.trial), io::CsvWriter::cell(r.seed),
+                                      io::CsvWriter::cell(r.noise), std::string(grasp::name(r.status)),
+                                      r.planned ? std::string(grasp::name(r.outcome)) : "", num(r.yaw_err), num(r.width_err),
+                                      num(r.centre_err), num(r.yaw_err_raw), num(r.width_err_raw),
+                                      r.planned ? (r.cornell ? "1" : "0") : "", r.planned ? num(r.g.score) : "",
+                                      r.planned ? num(r.g.opening_mm) : "", o.timing ? num(r.plan_ms) : "",
+                                      o.timing ? num(r.model_ms) : "", o.timing ? num(r.timings.hough_us, 1) : "",
+                                      o.timing ? num(r.timings.pairing_us, 1) : "", o.timing ? num(r.timings.refine_us, 1) : ""};
+    if (!experiment.empty()) cells.insert(cells.begin(), experiment);
+    w.row_cells(cells);
+  }
+  out.commit();
+  if (!o.draw.empty()) draw(rows.front(), o.draw);
+
+  // Summary like the paper's Figure 4: success per object with failure causes.
+  fmt::print("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
+  for (double nz : o.noises)
+  for (const auto& name : objects) {
+    int n = 0, ok = 0;
+    std::map<std::string, int> why;
+    for (const Row& r : rows) {
+      if (r.object != name || r.noise != nz) continue;
+      ++n;
+      const std::string cause = r.planned ? std::string(grasp::name(r.outcome)) : "plan:" + std::string(grasp::name(r.status));
+      if (cause == "success") ++ok; else ++why[cause];
+    }
+    std::string causes;
+    for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
+    fmt::print("{:<18}{:>6}{:>8}{:>8.1f}%  {}\n", name, nz, n, 100.0 * ok / std::max(n, 1), causes.empty() ? "-" : causes);
+  }
+  std::vector<double> plan_ms;
+  double we = 0, wr = 0, ye = 0, yr = 0;
+  int nw = 0, ny = 0;
+  for (const Row& r : rows) {
+    plan_ms.push_back(r.plan_ms);
+    if (!std::isnan(r.width_err) && !std::isnan(r.width_err_raw)) {
+      we += std::fabs(r.width_err);
+      wr += std::fabs(r.width_err_raw);
+      ++nw;
+    }
+    if (!std::isnan(r.yaw_err) && !std::isnan(r.yaw_err_raw)) {
+      ye += r.yaw_err;
+      yr += r.yaw_err_raw;
+      ++ny;
+    }
+  }
+  std::sort(plan_ms.begin(), plan_ms.end());
+  double mean = 0;
+  for (double v : plan_ms) mean += v;
+  mean /= std::max<std::size_t>(plan_ms.size(), 1);
+  fmt::print("model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
+             "(paper: 26.51 ms mean, 34.45 ms max)\n",
+             plan_ms.size(), mean, plan_ms[plan_ms.size() / 2], plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
+  if (nw && ny)
+    fmt::print("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n",
+               wr / nw, we / nw, yr / ny, ye / ny);
+  fmt::print("-> {}\n", o.out);
+  return 0;
+}
+
+Runner add_grasp(CLI::App& app) {
+  auto o = std::make_shared<GraspOptions>();
+  app.description(
+      "Plan parallel-jaw grasps from rendered camera images and check each one against the exact footprints:\n"
+      "each trial renders a fresh scene (new seed, pose, noise), models the top object, plans, evaluates.\n"
+      "Outcomes: success, collision_on_descent, no_contact, too_wide, not_antipodal, contact_too_short.\n"
+      "Examples:\n"
+      "  graspack grasp --object paper --trials 100 --out results/grasp.csv\n"
+      "  graspack grasp --object rattle --trials 1 --draw rattle.png");
+  app.add_option("--object", o->objects,
+                 "paper (the paper's Figure 4 objects and overlapping objects), all, a shape name, or overlapping")
+      ->capture_default_str();
+  app.add_option("--trials", o->trials, "Trials per object")->check(CLI::Range(1, 1000000))->capture_default_str();
+  app.add_option("--noise", o->noise_list, "Sensor noise levels, comma list (grey levels, standard deviation)")
+      ->capture_default_str();
+  app.add_option("--illumination", o->illumination, "Uneven lighting strength (0..0.6)")
+      ->check(CLI::Range(0.0, 0.6))
+      ->capture_default_str();
+  app.add_option("--shadow", o->shadow, "Soft shadows on (1) or off (0)")->capture_default_str();
+  app.add_option("--seed", o->seed, "Base seed")->capture_default_str();
+  app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it, timings do")
+      ->check(CLI::Range(0, 1024));
+  app.add_option("--out", o->out, "CSV output, one row per trial")->capture_default_str();
+  app.add_option("--draw", o->draw,
+                 "Draw the first trial like the paper's Figure 5: grasp regions (red), supporting line (green), "
+      "bounding boxes (light blue)");
+  app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");
+  return [o] {
+    o->noises = parse_number_list(o->noise_list, 0, 50, "--noise");
+    o->timing = !o->no_timing;
+    return run_grasp_experiment(*o, "");
+  };
+}
+
+}  // namespace graspack::app

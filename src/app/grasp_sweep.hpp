@@ -1,0 +1,32 @@
+#pragma once
+// The grasp success and timing experiment, shared by `graspack grasp` and
+// `graspack run` (kind = "grasp").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace graspack::app {
+
+struct GraspOptions {
+  std::string objects = "paper";  ///< paper, all, a shape name, or overlapping
+  int trials = 100;               ///< per object and noise level
+  std::string noise_list = "2";
+  std::vector<double> noises = {2.0};
+  double illumination = 0.25;
+  bool shadow = true;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  bool timing = true;
+  bool no_timing = false;
+  std::string out = "results/grasp.csv";
+  std::string draw;
+};
+
+/// Runs the trials, writes the CSV (with a leading experiment column when
+/// `experiment` is not empty), prints the Figure-4 style summary.
+int run_grasp_experiment(const GraspOptions& o, const std::string& experiment);
+
+/// "1,2,4" -> numbers in [lo, hi]; throws std::invalid_argument naming `flag`.
+std::vector<double> parse_number_list(const std::string& s, double lo, double hi, const char* flag);
+
+}  // namespace graspack::app

@@ -1,0 +1,86 @@
+#pragma once
+// The Hough-transform grasp planner for a parallel-jaw gripper.
+//
+// Baumgartl & Henrich, section 3 "Grasp Planning": straight edges of the
+// object's contour are found with a Hough transform; parallel edges on
+// opposite sides form candidate pairs of grasp regions; pairs are rated by
+// jaw length (longer common edge is better) and by how well the object fits
+// between the open jaws (more clearance is better); the best pair is projected
+// onto the table to give gripper position, yaw and opening.
+//
+// graspack's own choices, where the paper is silent or where it departs:
+//  - The accumulator is graspack's own, over the object's contour pixels only,
+//    in (outward normal angle theta in [0, 2 pi), signed distance rho from the
+//    object's centroid). Using the outward normal separates the two sides of
+//    an object: a parallel pair is a peak at theta and one at theta + pi.
+//    Each pixel votes only within +-kVoteSpread of its local contour normal
+//    (the "one angle range"), which keeps peaks sharp and the cost low.
+//    Resolution: 1 degree and 1 pixel. At 1 degree the ends of a 120 px edge
+//    drift 1 px from the bin's line, the same as the pixel quantisation.
+//  - Supporting pixels of a peak lie within `line_tolerance_px` of its line;
+//    gaps longer than `gap_px` split them into segments. The tolerance also
+//    lets nearly straight runs of curved contours (the rattle) count as edges.
+//  - A third metric (paper's "supporting line", Figure 5): the line joining
+//    the two grasp regions should pass near the centroid (small torque).
+//  - The chosen pair is refined with Ceres: two parallel lines sharing one
+//    direction fitted to the supporting pixels with a Huber loss.
+#include <array>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "graspack/packing/online_packer.hpp"  // Gripper
+#include "graspack/vision/camera.hpp"
+#include "graspack/vision/modeller.hpp"
+
+namespace graspack::grasp {
+
+using packing::Gripper;
+
+struct PlannerParams {
+  double line_tolerance_px = 2.0;  ///< supporting pixels lie this close to the line
+  double gap_px = 4.0;             ///< larger gaps along a line split it into segments
+  double min_contact_mm = 6.0;     ///< shortest common edge the jaws may hold
+  double parallel_tolerance_deg = 3.0;
+  double centroid_sigma_mm = 10.0; ///< torque metric: exp(-(offset / sigma)^2)
+  double weight_length = 0.4, weight_clearance = 0.3, weight_centroid = 0.3;
+  bool refine = true;              ///< Ceres refinement of the chosen pair
+  int max_grasps = 8;              ///< how many ranked grasps to return
+};
+
+struct Segment2 {
+  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+};
+
+struct Grasp {
+  double x_mm = 0, y_mm = 0;  ///< gripper centre on the table
+  double yaw = 0;             ///< direction in which the jaws close (rad, table frame)
+  double width_mm = 0;        ///< object width between the two grasp regions
+  double opening_mm = 0;      ///< width + 2 clearance: how far the jaws open before closing
+  double contact_mm = 0;      ///< common length of the two grasp regions
+  std::array<Segment2, 2> regions_px{}, regions_mm{};  ///< the two grasp regions
+  double score_length = 0, score_clearance = 0, score_centroid = 0, score = 0;
+  bool refined = false;
+};
+
+enum class PlanStatus { ok, no_contour, no_parallel_pair, edges_too_short, too_wide, collision };
+std::string_view name(PlanStatus s);
+
+struct PlanTimings {
+  double hough_us = 0, pairing_us = 0, refine_us = 0;
+};
+
+struct PlanResult {
+  PlanStatus status = PlanStatus::no_contour;
+  std::vector<Grasp> grasps;  ///< best first
+  PlanTimings timings;
+  int peaks = 0, candidates = 0;
+};
+
+/// Plans grasps for one object model. `obstacles` are the outlines (pixels)
+/// of other objects the open jaws must not touch.
+PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& camera, const Gripper& gripper = {},
+                       const PlannerParams& params = {},
+                       const std::vector<std::vector<cv::Point>>& obstacles = {});
+
+}  // namespace graspack::grasp

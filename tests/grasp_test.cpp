@@ -1,0 +1,148 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/planner.hpp"
+#include "graspack/vision/scene.hpp"
+
+using namespace graspack;
+using grasp::Outcome;
+
+namespace {
+const vision::Camera kCam = vision::Camera::looking_down();
+
+// The outline pixels of a polygon given in table millimetres, as the
+// modeller would return them (50 % coverage at 16x supersampling).
+vision::ObjectModel model_of(const vision::Polygon2& mm) {
+  std::vector<cv::Point> px;
+  for (const auto& v : mm) {
+    const Eigen::Vector2d p = kCam.table_to_pixel(v);
+    px.emplace_back(static_cast<int>(std::lround(p.x() * 16)), static_cast<int>(std::lround(p.y() * 16)));
+  }
+  cv::Mat big = cv::Mat::zeros(480 * 4, 640 * 4, CV_8U);  // 4x: enough for a clean outline
+  std::vector<cv::Point> q;
+  for (const auto& p : px) q.emplace_back(p.x / 4, p.y / 4);
+  cv::fillPoly(big, std::vector<std::vector<cv::Point>>{q}, cv::Scalar(255), cv::LINE_8);
+  cv::Mat small;
+  cv::resize(big, small, cv::Size(640, 480), 0, 0, cv::INTER_AREA);
+  cv::Mat mask = small >= 128;
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  vision::ObjectModel m;
+  m.contour = contours.front();
+  return m;
+}
+
+vision::Polygon2 rect(double w, double h, double theta = 0, double x = 0, double y = 0) {
+  return vision::place({{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, h / 2}, {-w / 2, h / 2}}, x, y, theta);
+}
+
+double yaw_diff_deg(double a, double b) { return std::fabs(std::remainder(a - b, CV_PI)) * 180 / CV_PI; }
+
+vision::TruthObject truth_of(const vision::Polygon2& p) {
+  vision::TruthObject t;
+  t.parts = {p};
+  return t;
+}
+}  // namespace
+
+TEST(Planner, RectangleIsGraspedAcrossItsShortSide) {
+  const auto plan = grasp::plan_grasps(model_of(rect(80, 40, 0.3)), kCam);
+  ASSERT_EQ(plan.status, grasp::PlanStatus::ok);
+  const grasp::Grasp& g = plan.grasps.front();
+  EXPECT_NEAR(g.width_mm, 40, 1.0);
+  EXPECT_LT(yaw_diff_deg(g.yaw, 0.3 + CV_PI / 2), 1.0);  // closing across the 40 mm side
+  EXPECT_NEAR(std::hypot(g.x_mm, g.y_mm), 0, 1.0);
+  EXPECT_NEAR(g.opening_mm, g.width_mm + 4, 1e-9);
+  EXPECT_TRUE(g.refined);
+}
+
+TEST(Planner, LongSideWhenTheShortSideIsBlocked) {
+  // Obstacles right beside both long edges leave only the 100 mm direction.
+  const vision::ObjectModel m = model_of(rect(100, 40));
+  std::vector<std::vector<cv::Point>> obstacles = {model_of(rect(30, 10, 0, 0, 27)).contour,
+                                                   model_of(rect(30, 10, 0, 0, -27)).contour};
+  const auto plan = grasp::plan_grasps(m, kCam, {}, {}, obstacles);
+  ASSERT_EQ(plan.status, grasp::PlanStatus::ok);
+  EXPECT_NEAR(plan.grasps.front().width_mm, 100, 1.5);
+  EXPECT_LT(yaw_diff_deg(plan.grasps.front().yaw, 0), 1.0);
+}
+
+TEST(Planner, NoGraspWhenBothSidesAreTooWide) {
+  const auto plan = grasp::plan_grasps(model_of(rect(140, 120, 0.2)), kCam);
+  EXPECT_EQ(plan.status, grasp::PlanStatus::too_wide);
+  EXPECT_TRUE(plan.grasps.empty());
+}
+
+TEST(Planner, TheRattleIsGraspedAndTheGraspHolds) {
+  const vision::Scene s = vision::parse_scene(R"({"seed": 21, "objects": [{"shape": "rattle", "theta": 0.8}]})");
+  const auto models = vision::model_objects(vision::render(s), s.camera);
+  ASSERT_FALSE(models.empty());
+  const auto plan = grasp::plan_grasps(models.front(), s.camera);
+  ASSERT_EQ(plan.status, grasp::PlanStatus::ok);
+  EXPECT_EQ(grasp::evaluate_grasp(plan.grasps.front(), vision::ground_truth(s), 0).outcome, Outcome::success);
+}
+
+TEST(Planner, SameInputSameGrasps) {
+  const vision::ObjectModel m = model_of(rect(70, 45, 1.1, 20, 10));
+  const auto a = grasp::plan_grasps(m, kCam), b = grasp::plan_grasps(m, kCam);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (std::size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].x_mm, b.grasps[i].x_mm);
+    EXPECT_EQ(a.grasps[i].yaw, b.grasps[i].yaw);
+    EXPECT_EQ(a.grasps[i].width_mm, b.grasps[i].width_mm);
+  }
+}
+
+// Constructed grasps on a 60 x 40 box at the origin; jaws close along yaw.
+namespace {
+grasp::Grasp at(double x, double y, double yaw, double opening) {
+  grasp::Grasp g;
+  g.x_mm = x;
+  g.y_mm = y;
+  g.yaw = yaw;
+  g.opening_mm = opening;
+  return g;
+}
+Outcome outcome(const grasp::Grasp& g, const vision::Polygon2& p) {
+  return grasp::evaluate_grasp(g, {truth_of(p)}, 0).outcome;
+}
+}  // namespace
+
+TEST(Evaluator, Success) {
+  const auto ev = grasp::evaluate_grasp(at(0, 0, CV_PI / 2, 44), {truth_of(rect(60, 40))}, 0);
+  EXPECT_EQ(ev.outcome, Outcome::success);
+  EXPECT_NEAR(ev.final_width_mm, 40, 1e-9);
+  EXPECT_NEAR(ev.contact_mm[0], 20, 1e-9);  // the whole 20 mm jaw
+}
+TEST(Evaluator, CollisionOnDescent) {
+  EXPECT_EQ(outcome(at(0, 0, CV_PI / 2, 38), rect(60, 40)), Outcome::collision_on_descent);
+  // Another object where a jaw comes down.
+  const auto ev = grasp::evaluate_grasp(at(0, 0, CV_PI / 2, 44), {truth_of(rect(60, 40)), truth_of(rect(10, 5, 0, 0, 25))}, 0);
+  EXPECT_EQ(ev.outcome, Outcome::collision_on_descent);
+  EXPECT_EQ(ev.collided_with, 1);
+}
+TEST(Evaluator, NoContact) { EXPECT_EQ(outcome(at(100, 0, CV_PI / 2, 44), rect(60, 40)), Outcome::no_contact); }
+TEST(Evaluator, TooWide) { EXPECT_EQ(outcome(at(0, 0, 0, 135), rect(130, 40)), Outcome::too_wide); }
+TEST(Evaluator, NotAntipodal) {
+  // A parallelogram: in the jaw strip the two contacts are 18 mm apart along
+  // the jaws, more than friction 0.4 x width 40 mm allows.
+  EXPECT_EQ(outcome(at(30, 20, CV_PI / 2, 50), {{0, 0}, {20, 0}, {60, 40}, {40, 40}}), Outcome::not_antipodal);
+}
+TEST(Evaluator, ContactTooShort) {
+  // A diamond grasped across two vertices: 1 mm of pad compliance touches 3 mm.
+  EXPECT_EQ(outcome(at(0, 0, CV_PI / 2, 44), {{-30, 0}, {0, -20}, {30, 0}, {0, 20}}), Outcome::contact_too_short);
+}
+
+TEST(Cornell, MatchesTheShortSideGraspAndRejectsATurnedOne) {
+  vision::TruthObject t = truth_of(rect(60, 40));
+  t.box_cx = 0;
+  t.box_cy = 0;
+  t.box_w = 60;
+  t.box_h = 40;
+  t.box_angle = 0;
+  EXPECT_TRUE(grasp::cornell(at(1, 1, CV_PI / 2 + 0.1, 44), t).match);
+  EXPECT_FALSE(grasp::cornell(at(0, 0, CV_PI / 4, 44), t).match);  // 45 degrees off both
+}
