@@ -54,6 +54,28 @@ void BM_ModelSixObjects(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(model_objects(img, s.camera).size());
 }
 
+void BM_ModelOverlapping(benchmark::State& state) {
+  cv::setNumThreads(1);
+  Scene s;
+  s.seed = 5;
+  SceneObject below, above;
+  below.spec.name = "remote_control";
+  below.theta = 0.6;
+  above.spec.name = "box";
+  above.x_mm = 25;
+  above.y_mm = 18;
+  above.theta = 1.3;
+  s.objects = {below, above};
+  const cv::Mat img = render(s);
+  std::size_t found = 0;
+  for (auto _ : state) {
+    const auto models = model_objects(img, s.camera);
+    found = models.size();
+    benchmark::DoNotOptimize(models.data());
+  }
+  state.counters["objects"] = static_cast<double>(found);
+}
+
 void BM_Render(benchmark::State& state) {
   cv::setNumThreads(1);
   const Scene s = one_object("remote_control", true);
@@ -67,5 +89,6 @@ BENCHMARK_CAPTURE(BM_ModelOneObject, box, std::string("box"), false)->Unit(bench
 BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelSixObjects)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModelOverlapping)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

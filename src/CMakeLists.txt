@@ -33,5 +33,8 @@ graspack_module(grasp
   SOURCES grasp/src/planner.cpp grasp/src/evaluate.cpp
   DEPS graspack::vision graspack::packing
   PRIVATE_DEPS Ceres::ceres)
+graspack_module(executor
+  SOURCES executor/src/tidy.cpp
+  DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
 
 add_subdirectory(app)

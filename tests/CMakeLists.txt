@@ -31,3 +31,5 @@ graspack_test(validation_test SOURCES validation_test.cpp DEPS graspack::validat
 add_test(NAME cli.validate COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
 graspack_test(vision_test SOURCES vision_test.cpp DEPS graspack::vision)
 graspack_test(grasp_test SOURCES grasp_test.cpp DEPS graspack::grasp)
+graspack_test(executor_test SOURCES executor_test.cpp DEPS graspack::executor)
+add_test(NAME cli.tidy_deterministic COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_tidy.cmake)

@@ -22,6 +22,16 @@ struct RunOptions {
 int run_run(const RunOptions& o) {
   Experiment x = read_experiment(o.file);
   const std::string out = o.out.empty() ? x.output : o.out;
+  if (x.kind == "tidy") {
+    x.tidy.out = out;
+    if (o.jobs > 0) x.tidy.jobs = o.jobs;
+    const auto t0 = std::chrono::steady_clock::now();
+    const int rc = run_tidy_experiment(x.tidy, x.name);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    io::write_file_atomically(metadata_path(out), metadata_json(x.name, o.file,
+                                                                x.tidy.jobs > 0 ? x.tidy.jobs : tbb::this_task_arena::max_concurrency(), secs));
+    return rc;
+  }
   if (x.kind == "grasp") {
     x.grasp.out = out;
     if (o.jobs > 0) x.grasp.jobs = o.jobs;

@@ -17,5 +17,6 @@ Runner add_validate(CLI::App& app);
 Runner add_render(CLI::App& app);
 Runner add_model(CLI::App& app);
 Runner add_grasp(CLI::App& app);
+Runner add_tidy(CLI::App& app);
 
 }  // namespace graspack::app

@@ -109,14 +109,47 @@ Experiment read_experiment(const std::string& path) {
   const TomlReader r(path, root);
   Experiment x;
   x.file = path;
-  r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack", "grasp"}, "the experiment");
+  r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack", "grasp", "tidy"}, "the experiment");
   x.name = r.str(root, "name");
   if (!instances::is_valid_label(x.name)) r.fail(root.get("name"), "'name' may hold only letters, digits, '_', '-', '.'");
   x.description = r.str(root, "description", "");
   x.kind = r.str(root, "kind");
   x.output = r.str(root, "output");
-  if (x.kind != "pack" && x.kind != "grasp")
-    r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack or grasp", x.kind));
+  if (x.kind != "pack" && x.kind != "grasp" && x.kind != "tidy")
+    r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack, grasp or tidy", x.kind));
+  if (x.kind == "tidy") {
+    const toml::table& t = r.table(root, "tidy");
+    r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs"}, "[tidy]");
+    x.tidy.objects = r.str(t, "objects", "10");
+    r.at(t, "objects", [&] { return parse_ranges(x.tidy.objects, 1, 60); });
+    const auto integer = [&](const char* key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
+      const toml::node* n = t.get(key);
+      if (!n) return fallback;
+      if (!n->is_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
+        r.fail(n, fmt::format("'{}' must be an integer in {}..{}", key, lo, hi));
+      return n->as_integer()->get();
+    };
+    x.tidy.scenes = static_cast<int>(integer("scenes", 1, 1, 100000));
+    x.tidy.seed = static_cast<std::uint64_t>(integer("seed", 1, 0, INT64_MAX));
+    x.tidy.jobs = static_cast<int>(integer("jobs", 0, 0, 1024));
+    x.tidy.errors.clear();
+    const std::string levels = r.list(t, "errors", "none");
+    std::string cur;
+    for (char ch : levels + ",") {
+      if (ch == ',') {
+        if (!cur.empty()) x.tidy.errors.push_back(cur);
+        cur.clear();
+      } else {
+        cur += ch;
+      }
+    }
+    x.tidy.tray = r.str(t, "tray", "380x280");
+    r.at(t, "tray", [&] { return parse_tray(x.tidy.tray); });
+    x.tidy.regrasp = r.boolean(t, "regrasp", true);
+    x.tidy.timing = r.boolean(t, "timing", true);
+    x.tidy.out = x.output;
+    return x;
+  }
   if (x.kind == "grasp") {
     const toml::table& g = r.table(root, "grasp");
     r.only(g, {"objects", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs"}, "[grasp]");

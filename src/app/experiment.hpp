@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "grasp_sweep.hpp"
+#include "tidy_sweep.hpp"
 #include "pack_sweep.hpp"
 
 namespace graspack::app {
@@ -13,10 +14,11 @@ struct Experiment {
   std::string file;
   std::string name;
   std::string description;
-  std::string kind;    ///< "pack" or "grasp"
+  std::string kind;    ///< "pack", "grasp" or "tidy"
   std::string output;  ///< CSV path, relative to the working folder
   PackSweep pack;
   GraspOptions grasp;
+  TidyOptions tidy;
   std::vector<std::string> classes;  ///< labels, for the summary
 };
 

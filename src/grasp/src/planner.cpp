@@ -282,12 +282,17 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
     Candidate& best = cands.front();
     double ph = best.theta, ra = best.rho_a, rb = best.rho_b;
     ceres::Problem problem;
+    // At most 64 evenly spaced pixels per edge: more add time, not accuracy.
+    constexpr std::size_t kMaxSupport = 64;
     for (int side = 0; side < 2; ++side) {
       const Edge& e = side ? *best.b : *best.a;
-      for (const cv::Point2d& q : e.support)
+      const std::size_t step = (e.support.size() + kMaxSupport - 1) / kMaxSupport;
+      for (std::size_t i = 0; i < e.support.size(); i += std::max<std::size_t>(step, 1)) {
+        const cv::Point2d& q = e.support[i];
         problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ParallelLinesCost, 1, 1, 1, 1>(
                                      new ParallelLinesCost(q.x, q.y, side == 1)),
                                  new ceres::HuberLoss(1.0), &ph, &ra, &rb);
+      }
     }
     ceres::Solver::Options opt;
     opt.linear_solver_type = ceres::DENSE_QR;

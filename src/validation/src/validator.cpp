@@ -136,6 +136,10 @@ struct Checker {
   }
   static std::string area_text(double mm2) { return fmt::format("{:.6g} mm²", mm2); }
 
+  bool same_group(std::size_t i, std::size_t j) const {
+    return in.items[i].group >= 0 && in.items[i].group == in.items[j].group;
+  }
+
   bool inside_tray(const Shape& s) const {
     return std::all_of(s.pts.begin(), s.pts.end(),
                        [&](const Point& p) { return p.x >= 0 && p.y >= 0 && p.x <= in.tray_w && p.y <= in.tray_h; });
@@ -185,6 +189,10 @@ struct Checker {
       }
       for (std::size_t j = i + 1; j < n; ++j) {
         if (!usable[j]) continue;
+        if (same_group(i, j)) {
+          overlapping = true;  // the density then needs the union
+          continue;
+        }
         const FT a = overlap(items[i], items[j]);
         if (a > 0) {
           overlapping = true;
@@ -200,7 +208,7 @@ struct Checker {
               fmt::format("jaw zone {} of {} reaches {} beyond the tray wall", z + 1, ni, area_text(mm2(a))));
         }
         for (std::size_t j = 0; j < n; ++j) {
-          if (j == i || !usable[j]) continue;
+          if (j == i || !usable[j] || same_group(i, j)) continue;
           const FT a = overlap(zone, items[j]);
           if (a > 0)
             add(Check::jaw_zone_blocked, int(i), int(j), a,

@@ -153,19 +153,12 @@ ObjectModel make_model(std::vector<cv::Point> contour, const Camera& cam, int W,
   return m;
 }
 
-std::vector<cv::Point> largest_contour(const cv::Mat& mask, cv::Point offset) {
-  std::vector<std::vector<cv::Point>> contours;
+std::vector<std::vector<cv::Point>> sizeable_contours(const cv::Mat& mask, cv::Point offset, double min_area) {
+  std::vector<std::vector<cv::Point>> contours, out;
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, offset);
-  std::size_t best = 0;
-  double best_area = -1;
-  for (std::size_t i = 0; i < contours.size(); ++i) {
-    const double a = static_cast<double>(contours[i].size()) + cv::contourArea(contours[i]);
-    if (a > best_area) {
-      best_area = a;
-      best = i;
-    }
-  }
-  return contours.empty() ? std::vector<cv::Point>{} : std::move(contours[best]);
+  for (auto& c : contours)
+    if (c.size() >= 8 && cv::contourArea(c) >= min_area) out.push_back(std::move(c));
+  return out;
 }
 
 double solidity(const std::vector<cv::Point>& c) {
@@ -184,15 +177,17 @@ struct Part {
 };
 
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, int depth, bool fragmented, std::vector<Part>& out) {
+                     const cv::Mat& mask, int depth, bool fragmented, double min_area, std::vector<Part>& out) {
   auto dir_at = [&](int x, int y) {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
     return Eigen::Vector3f(d[0], d[1], d[2]);
   };
   auto keep_whole = [&] {
-    auto c = largest_contour(mask, roi.tl());
-    if (c.size() >= 8) out.push_back({std::move(c), fragmented});
+    // Blobs merged at the coarse level may still be apart at full resolution:
+    // every sizeable outline is an object of its own.
+    for (auto& c : sizeable_contours(mask, roi.tl(), min_area))
+      out.push_back({std::move(c), fragmented});
   };
   if (depth >= 2) return keep_whole();
   // Colours d of every third pixel in each direction.
@@ -254,7 +249,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
       for (std::size_t i = first; i < pieces.size(); ++i) pieces[i].second = true;
   }
   if (pieces.size() < 2) return keep_whole();
-  for (const auto& [piece, frag] : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, frag, out);
+  for (const auto& [piece, frag] : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, frag, min_area, out);
 }
 
 }  // namespace
@@ -327,13 +322,28 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
         for (int dy = -1; dy <= 1 && !boundary; ++dy)
           for (int dx = -1; dx <= 1 && !boundary; ++dx) boundary = own(x + dx, y + dy) != o;
         const cv::Rect block = cv::Rect(x * f - roi.x, y * f - roi.y, f, f) & cv::Rect(0, 0, roi.width, roi.height);
+        const float* inv = table.at(x, y);
+        if (!boundary && o) {
+          // A gap narrower than a cell (two objects side by side) can hide
+          // between the coarse samples: probe the cell's rim before filling it.
+          // With the cell's centre (the coarse sample) the corners catch any
+          // gap wider than half a cell.
+          const int e = f - 1;
+          const int probe[4][2] = {{0, 0}, {e, 0}, {0, e}, {e, e}};
+          for (const auto& q : probe) {
+            const int xx = block.x + std::min(q[0], block.width - 1), yy = block.y + std::min(q[1], block.height - 1);
+            if (score2(bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * (roi.x + xx), inv, tf) < cut) {
+              boundary = true;
+              break;
+            }
+          }
+        }
         if (!boundary) {
           if (o)
             for (int yy = block.y; yy < block.y + block.height; ++yy)
               std::memset(mask.ptr<std::uint8_t>(yy) + block.x, 255, static_cast<std::size_t>(block.width));
           continue;
         }
-        const float* inv = table.at(x, y);
         for (int yy = block.y; yy < block.y + block.height; ++yy) {
           const auto* px = bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * roi.x;
           auto* out = mask.ptr<std::uint8_t>(yy);
@@ -344,10 +354,9 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
 
     std::vector<Part> parts;
     if (p.split_overlaps) {
-      split_by_colour(bgr, table, f, tf, roi, mask, 0, false, parts);
+      split_by_colour(bgr, table, f, tf, roi, mask, 0, false, p.min_area_px, parts);
     } else {
-      auto contour = largest_contour(mask, roi.tl());
-      if (contour.size() >= 8) parts.push_back({std::move(contour), false});
+      for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), false});
     }
     // Of several objects in one blob, the one on top is whole: not cut into
     // pieces by another, and of those the most solid outline.

@@ -30,6 +30,7 @@ struct ItemInput {
   std::optional<Polygon> enlarged;  ///< what the planner reserved (for the free-region checks)
   std::vector<Polygon> jaw_zones;   ///< strips the jaws need beside it (empty: no margins)
   std::string name;                 ///< how reports name it, e.g. "item 3 (stream item 17)"
+  int group = -1;                   ///< parts of one object share a group (>= 0): they may overlap each other
 };
 
 struct LayoutInput {

@@ -1,0 +1,198 @@
+// graspack tidy: the mock executor, end to end.
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "commands.hpp"
+#include "graspack/executor/tidy.hpp"
+#include "graspack/instances/prng.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
+#include "grasp_sweep.hpp"
+#include "options.hpp"
+#include "tidy_sweep.hpp"
+
+namespace graspack::app {
+namespace {
+
+struct Job {
+  int scene = 0;
+  std::uint64_t seed = 0;
+  std::string errors;
+  int objects = 0;
+  executor::TidyResult result;
+};
+
+std::string no_commas(std::string s) {
+  for (char& c : s)
+    if (c == ',' || c == '"' || c == '\n') c = ';';
+  return s;
+}
+
+void write_png(const std::string& path, const cv::Mat& img) {
+  std::vector<std::uint8_t> buf;
+  cv::imencode(".png", img, buf);
+  io::AtomicFile f(path);
+  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
+  f.commit();
+}
+
+}  // namespace
+
+int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
+  const auto [tw, th] = parse_tray(o.tray);
+  int lo = 0, hi = 0;
+  {
+    const auto r = parse_ranges(o.objects, 1, 60);
+    lo = r.front();
+    hi = r.back();
+  }
+  std::vector<Job> jobs;
+  for (const std::string& level : o.errors) {
+    executor::ExecutionErrors::level(level);  // validates the name
+    for (int k = 0; k < o.scenes; ++k) {
+      Job j;
+      j.scene = static_cast<int>(jobs.size());
+      j.seed = o.seed + static_cast<std::uint64_t>(k);
+      j.errors = level;
+      instances::SplitMix64 rng(instances::mix_seed(j.seed, 0x0b1ec7));
+      j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
+      jobs.push_back(j);
+    }
+  }
+  const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
+  tbb::task_arena arena(o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency());
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
+      Job& j = jobs[i];
+      executor::TidyParams p;
+      p.tray_w_mm = tw;
+      p.tray_h_mm = th;
+      p.errors = executor::ExecutionErrors::level(j.errors);
+      p.regrasp_check = o.regrasp;
+      vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
+      if (!o.scene.empty()) j.objects = static_cast<int>(table.objects.size());
+      j.result = executor::tidy(table, p, j.seed, !o.draw.empty() && i == 0);
+    });
+  });
+  // Steps: one row each; summaries in their own file (one row per table).
+  const std::string summary = o.summary.empty()
+                                  ? (o.out.size() > 4 && o.out.substr(o.out.size() - 4) == ".csv" ? o.out.substr(0, o.out.size() - 4) : o.out) +
+                                        "_summary.csv"
+                                  : o.summary;
+  io::AtomicFile out(o.out), sum(summary);
+  std::vector<std::string> h1 = {"scene", "seed", "errors", "step", "object", "name", "grasp_outcome", "placed", "x_mm",
+                                 "y_mm", "yaw_deg", "pos_err_mm", "collision", "regraspable", "stored", "plan_ms"};
+  std::vector<std::string> h2 = {"scene", "seed", "errors", "objects", "moved", "left_behind", "density", "collisions",
+                                 "regraspable", "regraspable_fraction", "tray_valid", "steps", "first_violation"};
+  if (!experiment.empty()) {
+    h1.insert(h1.begin(), "experiment");
+    h2.insert(h2.begin(), "experiment");
+  }
+  io::CsvWriter w1(out.stream(), h1), w2(sum.stream(), h2);
+  using C = io::CsvWriter;
+  for (const Job& j : jobs) {
+    for (const auto& s : j.result.steps) {
+      std::vector<std::string> c = {C::cell(j.scene), C::cell(j.seed), j.errors, C::cell(s.step), C::cell(s.object),
+                                    s.name, s.grasp_outcome, C::cell(s.placed),
+                                    s.placed ? fmt::format("{:.3f}", s.x_mm) : "", s.placed ? fmt::format("{:.3f}", s.y_mm) : "",
+                                    s.placed ? fmt::format("{:.3f}", s.yaw_deg) : "",
+                                    s.placed ? fmt::format("{:.3f}", s.pos_err_mm) : "", C::cell(s.collision),
+                                    C::cell(s.regraspable), C::cell(s.stored), o.timing ? fmt::format("{:.3f}", s.plan_ms) : ""};
+      if (!experiment.empty()) c.insert(c.begin(), experiment);
+      w1.row_cells(c);
+    }
+    const auto& m = j.result.summary;
+    std::vector<std::string> c = {C::cell(j.scene), C::cell(j.seed), j.errors, C::cell(m.objects), C::cell(m.moved),
+                                  C::cell(m.left_behind), fmt::format("{:.6f}", m.density), C::cell(m.collisions),
+                                  C::cell(m.regraspable),
+                                  fmt::format("{:.4f}", m.moved ? static_cast<double>(m.regraspable) / m.moved : 0.0),
+                                  C::cell(m.tray_valid), C::cell(m.steps), no_commas(m.first_violation)};
+    if (!experiment.empty()) c.insert(c.begin(), experiment);
+    w2.row_cells(c);
+  }
+  out.commit();
+  sum.commit();
+  if (!o.draw.empty() && !jobs.empty()) {
+    const auto& r = jobs.front().result;
+    for (std::size_t i = 0; i < r.step_images.size(); ++i)
+      write_png((std::filesystem::path(o.draw) / fmt::format("step_{:02}.png", i)).string(), r.step_images[i]);
+    vision::Scene tray = r.tray_scene;
+    if (!tray.objects.empty()) write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(tray));
+  }
+  // Summary per error level.
+  fmt::print("{:<8}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors", "tables", "objects", "moved", "density",
+             "collisions", "regrasp", "valid");
+  for (const std::string& level : o.errors) {
+    int t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
+    double dens = 0;
+    for (const Job& j : jobs) {
+      if (j.errors != level) continue;
+      const auto& m = j.result.summary;
+      ++t;
+      objs += m.objects;
+      moved += m.moved;
+      coll += m.collisions;
+      regr += m.regraspable;
+      valid += m.tray_valid;
+      dens += m.density;
+    }
+    fmt::print("{:<8}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level, t, objs,
+               100.0 * moved / std::max(objs, 1), 100.0 * dens / std::max(t, 1), coll, 100.0 * regr / std::max(moved, 1),
+               valid, t);
+  }
+  fmt::print("-> {} and {}\n", o.out, summary);
+  return 0;
+}
+
+Runner add_tidy(CLI::App& app) {
+  auto o = std::make_shared<TidyOptions>();
+  app.description(
+      "Tidy a table into a tray with the mock executor: per step a fresh image, the object model of the topmost\n"
+      "object, delivery planning on its box, grasp planning, execution with seeded robot errors, the exact tray\n"
+      "check and the regrasp check of every stored object. One CSV row per step, one summary row per table.\n"
+      "Examples:\n"
+      "  graspack tidy --objects 12 --seed 4 --errors low --out results/tidy.csv --draw tidy_pictures\n"
+      "  graspack tidy --objects 5-25 --scenes 50 --errors none,low,medium,high --out results/tidy.csv");
+  app.add_option("--scene", o->scene, "A scene spec (shape name, JSON or file) instead of random tables");
+  app.add_option("--objects", o->objects, "Objects per random table: N or a range like 5-25")->capture_default_str();
+  app.add_option("--scenes", o->scenes, "Random tables per error level (seeds --seed, --seed+1, ...)")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  app.add_option("--seed", o->seed, "First table's seed")->capture_default_str();
+  app.add_option("--errors", o->errors_list,
+                 "Comma list of error levels: none, low (0.5 mm, 0.5 deg, 0.3 mm opening, 0.5 mm slip), medium (1, 1, "
+                 "0.5, 1), high (3, 3, 1.5, 3); standard deviations")
+      ->capture_default_str();
+  app.add_option("--tray", o->tray, "Tray size LxW in mm")->capture_default_str();
+  app.add_option("--regrasp", o->regrasp, "Check every stored object for regrasping after each placement (1/0)")
+      ->capture_default_str();
+  app.add_flag("--no-timing", o->no_timing, "Leave plan_ms empty (byte-identical CSV across runs)");
+  app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it")->check(CLI::Range(0, 1024));
+  app.add_option("--out", o->out, "Step CSV")->capture_default_str();
+  app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
+  app.add_option("--draw", o->draw, "Folder for the first table's step images and its final tray (like Figure 5d)");
+  return [o] {
+    o->errors.clear();
+    std::string cur;
+    for (char ch : o->errors_list + ",") {
+      if (ch == ',') {
+        if (!cur.empty()) o->errors.push_back(cur);
+        cur.clear();
+      } else if (ch != ' ') {
+        cur += ch;
+      }
+    }
+    if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");
+    o->timing = !o->no_timing;
+    return run_tidy_experiment(*o, "");
+  };
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,29 @@
+#pragma once
+// The tidy-up experiment, shared by `graspack tidy` and `graspack run`
+// (kind = "tidy").
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace graspack::app {
+
+struct TidyOptions {
+  std::string scene;                 ///< a scene spec, or empty for random tables
+  std::string objects = "10";        ///< objects per random table: N or a range like 5-25
+  int scenes = 1;                    ///< tables per error level (seeds seed, seed+1, ...)
+  std::uint64_t seed = 1;
+  std::vector<std::string> errors = {"none"};  ///< error levels: none, low, medium, high
+  std::string errors_list = "none";
+  std::string tray = "380x280";
+  bool regrasp = true;
+  bool timing = true;
+  bool no_timing = false;
+  int jobs = 0;
+  std::string out = "results/tidy.csv";
+  std::string summary;               ///< default: OUT with _summary.csv
+  std::string draw;                  ///< folder for step images and the final tray (first table only)
+};
+
+int run_tidy_experiment(const TidyOptions& o, const std::string& experiment);
+
+}  // namespace graspack::app

@@ -1,0 +1,88 @@
+#pragma once
+// The mock executor: tidy a table into a tray, one camera image per object.
+//
+// Baumgartl & Henrich, section 3 (the planning order) and section 4 (the
+// tidy-up, Figure 5d): each step takes a fresh image of the table, models the
+// objects, picks the topmost one (the first unoccluded model, largest first),
+// plans its delivery on its bounding box, and only if a place was found plans
+// the grasp. Execution adds seeded errors (ExecutionErrors); the grasp holds
+// or fails by the exact ground-truth check of the grasp module; the object's
+// real footprint lands in the tray where the errors put it. After every
+// placement the tray is validated exactly (CGAL) and every stored object is
+// checked for regrasping from a rendered image of the tray.
+//
+// graspack's own model of the physical steps:
+//  - closing jaws centre the object between them (it slides across by the
+//    grasp's centre offset), then it slips along the jaws and turns slightly;
+//  - the robot then moves the gripper so the modelled box would land on the
+//    planned box; positioning errors apply again at the place;
+//  - a failed grasp leaves the object where it was; it is retried with a
+//    fresh image up to `max_attempts` times, then left on the table, as is an
+//    object with no place in the tray.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/packing/online_packer.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::executor {
+
+/// Standard deviations of the robot's errors (Gaussian, seeded).
+struct ExecutionErrors {
+  double position_mm = 0;  ///< gripper position, each axis, at pick and at place
+  double yaw_deg = 0;      ///< gripper yaw, at pick and at place
+  double opening_mm = 0;   ///< gripper opening
+  double slip_mm = 0;      ///< object sliding along the jaws once grasped
+  double slip_deg = 0;     ///< object turning in the grip
+  static ExecutionErrors level(const std::string& name);  ///< none, low, medium, high
+};
+
+struct TidyParams {
+  double tray_w_mm = 380, tray_h_mm = 280;  ///< the tray beside the table
+  /// bestfitDist with the gripper's jaw margins and a 2 mm safety margin: the
+  /// modelled box is a little off the real one, and walls do not give.
+  packing::PackParameters packing{packing::Algorithm::bestfitDist, packing::SplitRule::maximal,
+                                  packing::Margins{packing::Gripper{}.jaw_thickness_mm, packing::Gripper{}.jaw_clearance_mm, 2.0},
+                                  false};
+  packing::Gripper gripper;
+  ExecutionErrors errors;
+  int max_attempts = 3;   ///< grasp attempts per object
+  bool regrasp_check = true;
+};
+
+struct Step {
+  int step = 0;
+  int object = -1;               ///< index in the table scene
+  std::string name;
+  std::string grasp_outcome;     ///< success, a grasp::Outcome, plan:<status>, or no_place
+  bool placed = false;
+  double x_mm = 0, y_mm = 0, yaw_deg = 0;  ///< real pose of the object's box in the tray
+  double pos_err_mm = 0;         ///< real box centre minus planned box centre
+  bool collision = false;        ///< the real footprint overlaps another or leaves the tray
+  int regraspable = 0;           ///< stored objects that can be regrasped after this step
+  int stored = 0;                ///< objects in the tray after this step
+  double plan_ms = 0;            ///< model + delivery + grasp planning
+};
+
+struct TidySummary {
+  int objects = 0, moved = 0, left_behind = 0, collisions = 0, regraspable = 0, steps = 0;
+  double density = 0;            ///< real footprint area in the tray / tray area (exact, rounded)
+  bool tray_valid = true;        ///< the final tray passes the exact validator
+  std::string first_violation;
+};
+
+struct TidyResult {
+  std::vector<Step> steps;
+  TidySummary summary;
+  vision::Scene tray_scene;      ///< the final tray, for drawing (Figure 5d)
+  std::vector<cv::Mat> step_images;  ///< camera image of each step (when asked for)
+};
+
+/// A table of `n` objects from the library at seeded poses (some touching or overlapping).
+vision::Scene random_table(int n, std::uint64_t seed);
+
+TidyResult tidy(const vision::Scene& table, const TidyParams& params, std::uint64_t seed, bool keep_images = false);
+
+}  // namespace graspack::executor

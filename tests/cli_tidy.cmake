@@ -1,0 +1,12 @@
+# graspack tidy: the same seed gives the same CSV, whatever the thread count.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
+run(0 tidy --objects 6 --scenes 2 --errors none,high --regrasp 0 --no-timing --jobs 1 --out ${OUT}/tidy1.csv)
+run(0 tidy --objects 6 --scenes 2 --errors none,high --regrasp 0 --no-timing --jobs 2 --out ${OUT}/tidy2.csv)
+file(SHA256 ${OUT}/tidy1.csv a)
+file(SHA256 ${OUT}/tidy2.csv b)
+file(SHA256 ${OUT}/tidy1_summary.csv c)
+file(SHA256 ${OUT}/tidy2_summary.csv d)
+if(NOT a STREQUAL b OR NOT c STREQUAL d)
+  message(FATAL_ERROR "tidy CSV differs between --jobs 1 and --jobs 2")
+endif()
+run(2 tidy --errors extreme --out ${OUT}/never.csv)
