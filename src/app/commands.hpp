@@ -18,5 +18,6 @@ Runner add_render(CLI::App& app);
 Runner add_model(CLI::App& app);
 Runner add_grasp(CLI::App& app);
 Runner add_tidy(CLI::App& app);
+Runner add_regress(CLI::App& app);
 
 }  // namespace graspack::app

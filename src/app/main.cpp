@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   reg("model", "Measure the object modeller's accuracy on rendered scenes", app::add_model);
   reg("grasp", "Plan grasps on rendered scenes and check them against ground truth", app::add_grasp);
   reg("tidy", "Tidy a table into a tray end to end with the mock executor", app::add_tidy);
+  reg("regress", "Compare the stored regression instances with their expected results", app::add_regress);
   reg("run", "Run one experiment defined in a TOML file under experiments/", app::add_run);
   reg("paper", "Run the paper's experiments with embedded defaults and print the summary", app::add_paper);
 

@@ -179,14 +179,17 @@ TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t s
     const auto models = vision::model_objects(img, now.camera);
     // The topmost object still to be moved.
     int pick = -1, target = -1;
+    // Only whole outlines: an occluded model's box is its visible part only,
+    // and delivering on it would collide in the tray.
     for (std::size_t m = 0; m < models.size() && pick < 0; ++m) {
+      if (models[m].occluded || models[m].touches_border) continue;
       const int k = match(models[m], truth, now.camera);
       if (k >= 0 && !given_up[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])]) {
         pick = static_cast<int>(m);
         target = k;
       }
     }
-    if (pick < 0) {  // nothing left that the camera can make out
+    if (pick < 0) {  // nothing left that the camera can make out whole
       for (int i : index) given_up[static_cast<std::size_t>(i)] = true;
       break;
     }
@@ -211,7 +214,25 @@ TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t s
       if (static_cast<int>(m) != pick && !models[m].occluded) obstacles.push_back(models[m].contour);
     const grasp::PlanResult plan = grasp::plan_grasps(model, now.camera, p.gripper, {}, obstacles);
     st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (keep_images) res.step_images.push_back(img);
+    if (keep_images) {
+      // The step's camera image with its grasp: regions red, supporting line green, box light blue.
+      cv::Mat shown = img.clone();
+      const cv::RotatedRect rr(cv::Point2f(static_cast<float>(model.box_px.cx), static_cast<float>(model.box_px.cy)),
+                               cv::Size2f(static_cast<float>(model.box_px.w), static_cast<float>(model.box_px.h)),
+                               static_cast<float>(model.box_px.angle * 180 / CV_PI));
+      cv::Point2f v[4];
+      rr.points(v);
+      for (int i = 0; i < 4; ++i) cv::line(shown, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
+      if (plan.status == grasp::PlanStatus::ok) {
+        const auto& a = plan.grasps.front().regions_px[0];
+        const auto& b = plan.grasps.front().regions_px[1];
+        cv::line(shown, cv::Point2d((a.x0 + a.x1) / 2, (a.y0 + a.y1) / 2), cv::Point2d((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2),
+                 cv::Scalar(0, 200, 0), 2, cv::LINE_AA);
+        cv::line(shown, cv::Point2d(a.x0, a.y0), cv::Point2d(a.x1, a.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
+        cv::line(shown, cv::Point2d(b.x0, b.y0), cv::Point2d(b.x1, b.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
+      }
+      res.step_images.push_back(shown);
+    }
     const auto failed = [&](std::string why) {
       st.grasp_outcome = std::move(why);
       if (++attempts[static_cast<std::size_t>(obj)] >= p.max_attempts) given_up[static_cast<std::size_t>(obj)] = true;
