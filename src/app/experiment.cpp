@@ -99,10 +99,13 @@ class TomlReader {
 }  // namespace
 
 Experiment read_experiment(const std::string& path) {
-  const io::TextFile text = io::TextFile::read(path, std::size_t{1} << 20);
+  return parse_experiment(io::TextFile::read(path, std::size_t{1} << 20).text(), path);
+}
+
+Experiment parse_experiment(const std::string& text, const std::string& path) {
   toml::table root;
   try {
-    root = toml::parse(text.text(), path);
+    root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw io::InputError(path, static_cast<long>(e.source().begin.line), std::string(e.description()));
   }
