@@ -25,6 +25,9 @@ graspack_module(validation
   SOURCES validation/src/validator.cpp validation/src/packing_adapter.cpp
   DEPS graspack::packing
   PRIVATE_DEPS CGAL::CGAL)
+# GCC 12 with the sanitizers reports a false maybe-uninitialized inside CGAL's
+# filtered predicates (std::pair<Line_2, bool>); it must not fail -Werror builds.
+set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::io graspack::instances

@@ -13,6 +13,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
+#include "png.hpp"
 #include "grasp_sweep.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/planner.hpp"
@@ -153,11 +154,7 @@ void draw(const Row& r, const std::string& path) {
     cv::line(img, cv::Point2d(a.x0, a.y0), cv::Point2d(a.x1, a.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);  // grasp regions (red)
     cv::line(img, cv::Point2d(b.x0, b.y0), cv::Point2d(b.x1, b.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
   }
-  std::vector<std::uint8_t> buf;
-  cv::imencode(".png", img, buf);
-  io::AtomicFile f(path);
-  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-  f.commit();
+  write_png(path, img);
 }
 
 std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }

@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
+#include "png.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
@@ -21,14 +22,6 @@ struct RenderOptions {
   std::uint64_t seed = 1;
   bool model = false;
 };
-
-void write_png(const std::string& path, const cv::Mat& img) {
-  std::vector<std::uint8_t> buf;
-  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("PNG encoding failed");
-  io::AtomicFile f(path);
-  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-  f.commit();
-}
 
 int run_render(const RenderOptions& o) {
   const vision::Scene scene = vision::parse_scene(o.scene, o.seed);

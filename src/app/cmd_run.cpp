@@ -22,26 +22,19 @@ struct RunOptions {
 int run_run(const RunOptions& o) {
   Experiment x = read_experiment(o.file);
   const std::string out = o.out.empty() ? x.output : o.out;
-  if (x.kind == "tidy") {
-    x.tidy.out = out;
-    if (o.jobs > 0) x.tidy.jobs = o.jobs;
+  // Grasp and tidy experiments write their own CSVs; the sidecar is common.
+  const auto timed = [&](auto& opts, auto run) {
+    opts.out = out;
+    if (o.jobs > 0) opts.jobs = o.jobs;
     const auto t0 = std::chrono::steady_clock::now();
-    const int rc = run_tidy_experiment(x.tidy, x.name);
+    const int rc = run(opts, x.name);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    io::write_file_atomically(metadata_path(out), metadata_json(x.name, o.file,
-                                                                x.tidy.jobs > 0 ? x.tidy.jobs : tbb::this_task_arena::max_concurrency(), secs));
+    io::write_file_atomically(metadata_path(out),
+                              metadata_json(x.name, o.file, opts.jobs > 0 ? opts.jobs : tbb::this_task_arena::max_concurrency(), secs));
     return rc;
-  }
-  if (x.kind == "grasp") {
-    x.grasp.out = out;
-    if (o.jobs > 0) x.grasp.jobs = o.jobs;
-    const auto t0 = std::chrono::steady_clock::now();
-    const int rc = run_grasp_experiment(x.grasp, x.name);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    io::write_file_atomically(metadata_path(out), metadata_json(x.name, o.file,
-                                                                x.grasp.jobs > 0 ? x.grasp.jobs : tbb::this_task_arena::max_concurrency(), secs));
-    return rc;
-  }
+  };
+  if (x.kind == "tidy") return timed(x.tidy, run_tidy_experiment);
+  if (x.kind == "grasp") return timed(x.grasp, run_grasp_experiment);
   x.pack.jobs = o.jobs;
   const int threads = o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency();
   const auto t0 = std::chrono::steady_clock::now();

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
+#include "png.hpp"
 #include "graspack/executor/tidy.hpp"
 #include "graspack/instances/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
@@ -33,14 +34,6 @@ std::string no_commas(std::string s) {
   for (char& c : s)
     if (c == ',' || c == '"' || c == '\n') c = ';';
   return s;
-}
-
-void write_png(const std::string& path, const cv::Mat& img) {
-  std::vector<std::uint8_t> buf;
-  cv::imencode(".png", img, buf);
-  io::AtomicFile f(path);
-  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-  f.commit();
 }
 
 }  // namespace

@@ -1,0 +1,11 @@
+#pragma once
+// PNG output for the pictures the commands draw, written atomically.
+#include <opencv2/core/mat.hpp>
+#include <string>
+
+namespace graspack::app {
+
+/// Encodes `img` (8-bit BGR or grey) as PNG and writes it atomically; throws on failure.
+void write_png(const std::string& path, const cv::Mat& img);
+
+}  // namespace graspack::app
