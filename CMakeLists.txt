@@ -20,8 +20,12 @@ add_library(graspack_warnings INTERFACE)
 target_compile_options(graspack_warnings INTERFACE -Wall -Wextra -Wshadow -Wpedantic
                        $<$<BOOL:${GRASPACK_WERROR}>:-Werror>)
 if(GRASPACK_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # vptr is off: CGAL's arrangement iterators downcast face handles between
+  # their base and derived face types (Arrangement_2_iterators.h), which the
+  # vptr check reports although the objects are used correctly.
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
 endif()
 
 # Every dependency comes from Debian's packages; the README says what each is for.
