@@ -23,9 +23,9 @@ Scene one_object(const std::string& shape, bool shadow) {
   return s;
 }
 
-void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool shadow) {
+/// Models the rendered scene once per iteration, one thread.
+void measure(benchmark::State& state, const Scene& s) {
   cv::setNumThreads(1);
-  const Scene s = one_object(shape, shadow);
   const cv::Mat img = render(s);
   std::size_t found = 0;
   for (auto _ : state) {
@@ -36,8 +36,11 @@ void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool s
   state.counters["objects"] = static_cast<double>(found);
 }
 
+void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool shadow) {
+  measure(state, one_object(shape, shadow));
+}
+
 void BM_ModelSixObjects(benchmark::State& state) {
-  cv::setNumThreads(1);
   Scene s;
   s.seed = 9;
   const char* names[] = {"remote_control", "rattle", "salt_shaker", "pepper_shaker", "music_player", "box"};
@@ -50,12 +53,10 @@ void BM_ModelSixObjects(benchmark::State& state) {
     o.theta = 0.3 * i;
     s.objects.push_back(o);
   }
-  const cv::Mat img = render(s);
-  for (auto _ : state) benchmark::DoNotOptimize(model_objects(img, s.camera).size());
+  measure(state, s);
 }
 
 void BM_ModelOverlapping(benchmark::State& state) {
-  cv::setNumThreads(1);
   Scene s;
   s.seed = 5;
   SceneObject below, above;
@@ -66,14 +67,7 @@ void BM_ModelOverlapping(benchmark::State& state) {
   above.y_mm = 18;
   above.theta = 1.3;
   s.objects = {below, above};
-  const cv::Mat img = render(s);
-  std::size_t found = 0;
-  for (auto _ : state) {
-    const auto models = model_objects(img, s.camera);
-    found = models.size();
-    benchmark::DoNotOptimize(models.data());
-  }
-  state.counters["objects"] = static_cast<double>(found);
+  measure(state, s);
 }
 
 void BM_Render(benchmark::State& state) {

@@ -172,16 +172,7 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images and its final tray (like Figure 5d)");
   return [o] {
-    o->errors.clear();
-    std::string cur;
-    for (char ch : o->errors_list + ",") {
-      if (ch == ',') {
-        if (!cur.empty()) o->errors.push_back(cur);
-        cur.clear();
-      } else if (ch != ' ') {
-        cur += ch;
-      }
-    }
+    o->errors = parse_name_list(o->errors_list);
     if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");
     o->timing = !o->no_timing;
     return run_tidy_experiment(*o, "");

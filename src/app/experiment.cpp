@@ -135,17 +135,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
     x.tidy.scenes = static_cast<int>(integer("scenes", 1, 1, 100000));
     x.tidy.seed = static_cast<std::uint64_t>(integer("seed", 1, 0, INT64_MAX));
     x.tidy.jobs = static_cast<int>(integer("jobs", 0, 0, 1024));
-    x.tidy.errors.clear();
-    const std::string levels = r.list(t, "errors", "none");
-    std::string cur;
-    for (char ch : levels + ",") {
-      if (ch == ',') {
-        if (!cur.empty()) x.tidy.errors.push_back(cur);
-        cur.clear();
-      } else {
-        cur += ch;
-      }
-    }
+    x.tidy.errors = parse_name_list(r.list(t, "errors", "none"));
     x.tidy.tray = r.str(t, "tray", "380x280");
     r.at(t, "tray", [&] { return parse_tray(x.tidy.tray); });
     x.tidy.regrasp = r.boolean(t, "regrasp", true);

@@ -63,6 +63,13 @@ std::vector<std::string> split_list(const std::string& text, char sep = ',') {
 }
 }  // namespace
 
+std::vector<std::string> parse_name_list(const std::string& text) {
+  std::vector<std::string> out;
+  for (std::string& name : split_list(text))
+    if (!name.empty()) out.push_back(std::move(name));
+  return out;
+}
+
 std::vector<int> parse_classes(const std::string& text) {
   std::vector<int> out;
   for (const std::string& part : split_list(text)) {

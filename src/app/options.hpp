@@ -19,6 +19,9 @@ std::vector<int> parse_ranges(const std::string& text, int lo, int hi);
 
 namespace graspack::app {
 
+/// "a, b,,c" -> {"a", "b", "c"}: comma list, spaces and empty entries dropped.
+std::vector<std::string> parse_name_list(const std::string& text);
+
 /// "BR1-BR7", "BR3", "BR1,BR5" -> class numbers.
 std::vector<int> parse_classes(const std::string& text);
 /// Streams of the given classes and problems.
