@@ -9,7 +9,7 @@ function(graspack_module name)
 endfunction()
 
 graspack_module(io
-  SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp
+  SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp
   DEPS fmt::fmt)
 graspack_module(instances
   SOURCES instances/src/problem.cpp instances/src/br_generator.cpp instances/src/thpack.cpp

@@ -35,3 +35,6 @@ graspack_test(executor_test SOURCES executor_test.cpp DEPS graspack::executor)
 add_test(NAME cli.tidy_deterministic COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_tidy.cmake)
 # The regression on stored instances: a change that alters a layout or a grasp fails here.
 add_test(NAME cli.regress COMMAND ${GP} regress WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# Scale-out and crash safety: shards merge into the unsharded CSV; a SIGKILLed run resumes to the same bytes.
+add_test(NAME cli.shard_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_shard.sh ${GP})
+add_test(NAME cli.resume_after_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh ${GP})

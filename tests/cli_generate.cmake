@@ -1,5 +1,9 @@
 # graspack generate writes the published thpack files byte for byte, and a
 # malformed file is rejected with exit code 2 and a one-line error.
+# A fresh folder per run: graspack refuses to overwrite results without --force.
+set(OUT ${OUT}/cli_generate)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
 foreach(c 1 2 3 4 5 6 7)
   execute_process(COMMAND ${GP} generate --class BR${c} --out ${OUT}/thpack${c}.txt RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)

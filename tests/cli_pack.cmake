@@ -1,6 +1,10 @@
 # graspack pack: the same command gives the same bytes whatever the thread
 # count; bad input stops with exit code 2 and one line naming file and line,
 # and leaves no output file behind.
+# A fresh folder per run: graspack refuses to overwrite results without --force.
+set(OUT ${OUT}/cli_pack)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
 set(common pack --class BR1,BR7 --problems 1-20 --algorithm all --margins none,gripper --reference --no-timing)

@@ -1,5 +1,9 @@
 # The streams stored under instances/ are exactly what graspack writes with the
 # default seed (instances/README.md says how they were made).
+# A fresh folder per run: graspack refuses to overwrite results without --force.
+set(OUT ${OUT}/cli_streams)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
 foreach(c 1 2 3 4 5 6 7)
   execute_process(COMMAND ${GP} generate --class BR${c} --stream --out ${OUT}/BR${c}.csv RESULT_VARIABLE rc)
   if(NOT rc EQUAL 0)

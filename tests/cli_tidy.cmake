@@ -1,4 +1,8 @@
 # graspack tidy: the same seed gives the same CSV, whatever the thread count.
+# A fresh folder per run: graspack refuses to overwrite results without --force.
+set(OUT ${OUT}/cli_tidy)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 run(0 tidy --objects 6 --scenes 2 --errors none,high --regrasp 0 --no-timing --jobs 1 --out ${OUT}/tidy1.csv)
 run(0 tidy --objects 6 --scenes 2 --errors none,high --regrasp 0 --no-timing --jobs 2 --out ${OUT}/tidy2.csv)

@@ -1,5 +1,9 @@
 # graspack validate: exit 0 on the packer's layouts, 1 with a report on a
 # corrupted layout, 2 on a malformed file.
+# A fresh folder per run: graspack refuses to overwrite results without --force.
+set(OUT ${OUT}/cli_validate)
+file(REMOVE_RECURSE ${OUT})
+file(MAKE_DIRECTORY ${OUT})
 include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 
 run(0 pack --class BR2 --problems 1-5 --algorithm all --margins none,gripper --validate --no-timing

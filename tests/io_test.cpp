@@ -7,6 +7,7 @@
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/io/journal.hpp"
 #include "graspack/io/text.hpp"
 
 using namespace graspack::io;
@@ -101,4 +102,73 @@ TEST(AtomicFile, NothingAppearsUntilCommitAndAbandonedWritesVanish) {
   std::getline(in, s);
   EXPECT_EQ(s, "whole");
   fs::remove_all(dir);
+}
+
+TEST(AtomicFile, ExistingOutputsAreKeptUnlessOverwriteIsAllowed) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "graspack_overwrite_test";
+  fs::remove_all(dir);
+  const std::string path = (dir / "out.csv").string();
+  allow_overwrite(false);
+  write_file_atomically(path, "good\n");
+  EXPECT_THROW(write_file_atomically(path, "other\n"), InputError);
+  EXPECT_THROW(check_writable(path), InputError);
+  std::ifstream in(path);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "good");
+  allow_overwrite(true);
+  EXPECT_NO_THROW(write_file_atomically(path, "new\n"));
+  allow_overwrite(false);
+  fs::remove_all(dir);
+}
+
+namespace {
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+void spit(const std::string& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
+}  // namespace
+
+TEST(Journal, KeepsWholeRecordsDropsATornTailAndResumesAfterIt) {
+  namespace fs = std::filesystem;
+  const std::string path = (fs::temp_directory_path() / "graspack_journal_test.journal").string();
+  {
+    JournalWriter w = JournalWriter::create(path, "exp:1 shard 1/1");
+    w.write(3, {{"a,1", "a,2"}, {"s,1"}});
+    w.write(0, {{"b,1"}, {}});
+  }
+  const std::string whole = slurp(path);
+  spit(path, whole + "R 7 2\n0 c,1\n");  // killed inside a record
+  JournalContents j = read_journal(path, 2);
+  EXPECT_EQ(j.identity, "exp:1 shard 1/1");
+  ASSERT_EQ(j.cells.size(), 2u);
+  EXPECT_EQ(j.cells[3][0], (std::vector<std::string>{"a,1", "a,2"}));
+  EXPECT_EQ(j.cells[3][1], (std::vector<std::string>{"s,1"}));
+  EXPECT_TRUE(j.cells[0][1].empty());
+  EXPECT_TRUE(j.torn_tail);
+  EXPECT_EQ(j.valid_bytes, whole.size());
+  {
+    JournalWriter w = JournalWriter::resume(path, j.valid_bytes);
+    w.write(7, {{"c,1"}, {"s,7"}});
+  }
+  j = read_journal(path, 2);
+  EXPECT_FALSE(j.torn_tail);
+  EXPECT_EQ(j.cells.size(), 3u);
+  EXPECT_EQ(j.cells[7][1], (std::vector<std::string>{"s,7"}));
+  // A kill tears only the end; damage inside is reported with its line.
+  std::string bad = slurp(path);
+  bad.replace(bad.find("E 3"), 3, "E 9");
+  spit(path, bad);
+  try {
+    (void)read_journal(path, 2);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(std::string(e.what()).find("corrupt journal"), std::string::npos);
+  }
+  spit(path, "something else\n");
+  EXPECT_THROW((void)read_journal(path, 2), InputError);
+  fs::remove(path);
 }

@@ -12,6 +12,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cell_run.hpp"
 #include "commands.hpp"
 #include "png.hpp"
 #include "grasp_sweep.hpp"
@@ -20,6 +21,7 @@
 #include "graspack/instances/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
+#include "graspack/io/text.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 
@@ -161,7 +163,8 @@ std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string()
 
 }  // namespace
 
-int run_grasp_experiment(const GraspOptions& o, const std::string& experiment) {
+int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
+                         const std::string& identity) {
   std::vector<std::string> objects;
   if (o.objects == "paper") {
     objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
@@ -173,24 +176,25 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment) {
   }
   for (const auto& n : objects)
     if (n != "overlapping") vision::make_shape(vision::ShapeSpec{n});
-  // Rows in a fixed order (noise, object, trial) whatever the thread count.
+  // One cell per trial, in a fixed order (noise, object, trial).
   const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
-  std::vector<Row> rows(o.noises.size() * per_noise);
-  tbb::task_arena arena(o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency());
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, rows.size(), [&](std::size_t i) {
-      const std::size_t k = i % per_noise;
-      rows[i] = run_trial(o, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
-                          static_cast<int>(k % static_cast<std::size_t>(o.trials)), !o.draw.empty() && i == 0);
-    });
-  });
-  io::AtomicFile out(o.out);
   std::vector<std::string> header = {"object", "trial", "seed", "noise", "status", "outcome", "yaw_err_deg", "width_err_mm",
                                      "center_err_mm", "yaw_err_raw_deg", "width_err_raw_mm", "cornell", "score", "opening_mm",
                                      "plan_ms", "model_ms", "hough_us", "pairing_us", "refine_us"};
   if (!experiment.empty()) header.insert(header.begin(), "experiment");
-  io::CsvWriter w(out.stream(), header);
-  for (const Row& r : rows) {
+  CellPlan plan;
+  plan.experiment = experiment.empty() ? "grasp" : experiment;
+  plan.identity = !identity.empty() ? identity
+                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}", o.objects, o.trials, o.noise_list,
+                                                  o.illumination, o.shadow, o.seed, o.timing);
+  plan.outputs = {{"rows", o.out, io::csv_line(header)}};
+  plan.cells = o.noises.size() * per_noise;
+  plan.run = [&](std::size_t i) {
+    const std::size_t k = i % per_noise;
+    const bool drawn = !o.draw.empty() && i == 0;
+    const Row r = run_trial(o, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
+                            static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
+    if (drawn) draw(r, o.draw);
     std::vector<std::string> cells = {r.object, io::CsvWriter::cell(r.trial), io::CsvWriter::cell(r.seed),
                                       io::CsvWriter::cell(r.noise), std::string(grasp::name(r.status)),
                                       r.planned ? std::string(grasp::name(r.outcome)) : "", num(r.yaw_err), num(r.width_err),
@@ -200,21 +204,28 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment) {
                                       o.timing ? num(r.model_ms) : "", o.timing ? num(r.timings.hough_us, 1) : "",
                                       o.timing ? num(r.timings.pairing_us, 1) : "", o.timing ? num(r.timings.refine_us, 1) : ""};
     if (!experiment.empty()) cells.insert(cells.begin(), experiment);
-    w.row_cells(cells);
-  }
-  out.commit();
-  if (!o.draw.empty()) draw(rows.front(), o.draw);
+    return io::CellLines{{io::csv_line(cells)}};
+  };
+  RunControl ctl = control;
+  if (ctl.jobs == 0) ctl.jobs = o.jobs;
+  const CellRun run = run_cells(plan, ctl);
+  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(o.out, run.csv.front()), {});
 
   // Summary like the paper's Figure 4: success per object with failure causes.
   fmt::print("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
-  for (double nz : o.noises)
-  for (const auto& name : objects) {
+  std::vector<std::pair<std::string, std::string>> groups;  // (noise, object), first-seen order
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    const std::pair<std::string, std::string> g{std::string(csv.text(r, "noise")), std::string(csv.text(r, "object"))};
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  }
+  for (const auto& [nz, name] : groups) {
     int n = 0, ok = 0;
     std::map<std::string, int> why;
-    for (const Row& r : rows) {
-      if (r.object != name || r.noise != nz) continue;
+    for (std::size_t r = 0; r < csv.size(); ++r) {
+      if (csv.text(r, "object") != name || csv.text(r, "noise") != nz) continue;
       ++n;
-      const std::string cause = r.planned ? std::string(grasp::name(r.outcome)) : "plan:" + std::string(grasp::name(r.status));
+      const std::string outcome(csv.text(r, "outcome"));
+      const std::string cause = !outcome.empty() ? outcome : "plan:" + std::string(csv.text(r, "status"));
       if (cause == "success") ++ok; else ++why[cause];
     }
     std::string causes;
@@ -224,30 +235,33 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment) {
   std::vector<double> plan_ms;
   double we = 0, wr = 0, ye = 0, yr = 0;
   int nw = 0, ny = 0;
-  for (const Row& r : rows) {
-    plan_ms.push_back(r.plan_ms);
-    if (!std::isnan(r.width_err) && !std::isnan(r.width_err_raw)) {
-      we += std::fabs(r.width_err);
-      wr += std::fabs(r.width_err_raw);
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (!csv.text(r, "plan_ms").empty()) plan_ms.push_back(csv.number(r, "plan_ms", 0, 1e12));
+    if (!csv.text(r, "width_err_mm").empty() && !csv.text(r, "width_err_raw_mm").empty()) {
+      we += std::fabs(csv.number(r, "width_err_mm", -1e9, 1e9));
+      wr += std::fabs(csv.number(r, "width_err_raw_mm", -1e9, 1e9));
       ++nw;
     }
-    if (!std::isnan(r.yaw_err) && !std::isnan(r.yaw_err_raw)) {
-      ye += r.yaw_err;
-      yr += r.yaw_err_raw;
+    if (!csv.text(r, "yaw_err_deg").empty() && !csv.text(r, "yaw_err_raw_deg").empty()) {
+      ye += csv.number(r, "yaw_err_deg", -1e9, 1e9);
+      yr += csv.number(r, "yaw_err_raw_deg", -1e9, 1e9);
       ++ny;
     }
   }
-  std::sort(plan_ms.begin(), plan_ms.end());
-  double mean = 0;
-  for (double v : plan_ms) mean += v;
-  mean /= std::max<std::size_t>(plan_ms.size(), 1);
-  fmt::print("model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
-             "(paper: 26.51 ms mean, 34.45 ms max)\n",
-             plan_ms.size(), mean, plan_ms[plan_ms.size() / 2], plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
+  if (!plan_ms.empty()) {
+    std::sort(plan_ms.begin(), plan_ms.end());
+    double mean = 0;
+    for (double v : plan_ms) mean += v;
+    mean /= static_cast<double>(plan_ms.size());
+    fmt::print("model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
+               "(paper: 26.51 ms mean, 34.45 ms max)\n",
+               plan_ms.size(), mean, plan_ms[plan_ms.size() / 2], plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
+  }
   if (nw && ny)
     fmt::print("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n",
                wr / nw, we / nw, yr / ny, ye / ny);
-  fmt::print("-> {}\n", o.out);
+  fmt::print("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed, run.seconds,
+             o.out);
   return 0;
 }
 
@@ -271,17 +285,17 @@ Runner add_grasp(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--shadow", o->shadow, "Soft shadows on (1) or off (0)")->capture_default_str();
   app.add_option("--seed", o->seed, "Base seed")->capture_default_str();
-  app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it, timings do")
-      ->check(CLI::Range(0, 1024));
+  auto control = std::make_shared<RunControl>();
+  add_run_control(app, *control);
   app.add_option("--out", o->out, "CSV output, one row per trial")->capture_default_str();
   app.add_option("--draw", o->draw,
                  "Draw the first trial like the paper's Figure 5: grasp regions (red), supporting line (green), "
       "bounding boxes (light blue)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");
-  return [o] {
+  return [o, control] {
     o->noises = parse_number_list(o->noise_list, 0, 50, "--noise");
     o->timing = !o->no_timing;
-    return run_grasp_experiment(*o, "");
+    return run_grasp_experiment(*o, "", *control);
   };
 }
 

@@ -9,6 +9,7 @@
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "options.hpp"
 #include "pack_sweep.hpp"
@@ -66,11 +67,14 @@ int run_pack(const PackOptions& o) {
   sweep.jobs = o.jobs;
   sweep.validate = o.validate;
 
+  for (const std::string& f : {o.out, o.trace, o.regions, o.svg})
+    if (!f.empty()) io::check_writable(f);
   const std::vector<PackRow> rows = run_pack_sweep(sweep);
 
   // Every output is complete in memory before any file is replaced.
+  const std::string csv = pack_csv(sweep, rows);
   io::AtomicFile out(o.out);
-  write_pack_csv(out.stream(), sweep, rows);
+  out.stream() << csv;
   std::string trace = packing::trace_header(), regions = packing::regions_header();
   const PackRow* first_layout = nullptr;
   for (const PackRow& r : rows) {
@@ -100,8 +104,9 @@ int run_pack(const PackOptions& o) {
   out.commit();
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
-  if (o.out != "-") std::cout << density_table(sweep, rows);
-  if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
+  const io::CsvTable table = io::CsvTable::parse(io::TextFile::from_string(o.out, csv), {});
+  if (o.out != "-") std::cout << density_table(table);
+  if (o.validate) return report_validation(table, std::cerr) ? 0 : 1;
   return 0;
 }
 

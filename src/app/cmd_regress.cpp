@@ -119,6 +119,7 @@ int run_regress(const RegressOptions& o) {
     if (!now.count(k)) diffs.push_back(fmt::format("missing  {} (expected {})", name(k), v));
   for (const auto& d : diffs) fmt::print("{}\n", d);
   if (o.update) {
+    io::allow_overwrite(true);  // --update is the explicit request to replace the expectation
     io::AtomicFile f(o.expected);
     io::CsvWriter w(f.stream(), {"kind", "case", "variant", "quantity", "value"});
     for (const auto& [k, v] : now) w.row(std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), v);

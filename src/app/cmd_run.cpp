@@ -1,14 +1,16 @@
-// graspack run FILE: one experiment from its TOML definition.
+// graspack run FILE: one experiment from its TOML definition, whole or as
+// one shard, resumable after a kill.
 #include <fmt/format.h>
-#include <tbb/task_arena.h>
 
-#include <chrono>
 #include <iostream>
 #include <memory>
 
+#include "cell_run.hpp"
 #include "commands.hpp"
 #include "experiment.hpp"
-#include "graspack/io/atomic_file.hpp"
+#include "graspack/instances/prng.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/text.hpp"
 
 namespace graspack::app {
 namespace {
@@ -16,58 +18,66 @@ namespace {
 struct RunOptions {
   std::string file;
   std::string out;
-  int jobs = 0;
+  std::string shard = "1/1";
+  RunControl control;
 };
 
-int run_run(const RunOptions& o) {
-  Experiment x = read_experiment(o.file);
-  const std::string out = o.out.empty() ? x.output : o.out;
-  // Grasp and tidy experiments write their own CSVs; the sidecar is common.
-  const auto timed = [&](auto& opts, auto run) {
-    opts.out = out;
-    if (o.jobs > 0) opts.jobs = o.jobs;
-    const auto t0 = std::chrono::steady_clock::now();
-    const int rc = run(opts, x.name);
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    io::write_file_atomically(metadata_path(out),
-                              metadata_json(x.name, o.file, opts.jobs > 0 ? opts.jobs : tbb::this_task_arena::max_concurrency(), secs));
-    return rc;
-  };
-  if (x.kind == "tidy") return timed(x.tidy, run_tidy_experiment);
-  if (x.kind == "grasp") return timed(x.grasp, run_grasp_experiment);
-  x.pack.jobs = o.jobs;
-  const int threads = o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency();
-  const auto t0 = std::chrono::steady_clock::now();
-  const std::vector<PackRow> rows = run_pack_sweep(x.pack);
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  io::AtomicFile csv(out);
-  write_pack_csv(csv.stream(), x.pack, rows, x.name);
-  io::AtomicFile meta(metadata_path(out));
-  meta.stream() << metadata_json(x.name, o.file, threads, secs);
-  csv.commit();
-  meta.commit();
-  fmt::print("{}: {} rows in {:.1f} s -> {}\n\n{}", x.name, rows.size(), secs, out, density_table(x.pack, rows));
+int run_run(RunOptions& o) {
+  const std::string text = io::TextFile::read(o.file, std::size_t{1} << 20).text();
+  Experiment x = parse_experiment(text, o.file);
+  o.control.shard = parse_shard(o.shard);
+  o.control.config = o.file;
+  // What is computed is the definition itself; --out, --jobs and the shard do not change a row.
+  const std::string identity = fmt::format("{}:{:016x}", x.name, instances::fnv1a64(text));
+  const std::string out = shard_path(o.out.empty() ? x.output : o.out, o.control.shard);
+  if (x.kind == "tidy") {
+    x.tidy.out = out;
+    return run_tidy_experiment(x.tidy, x.name, o.control, identity);
+  }
+  if (x.kind == "grasp") {
+    x.grasp.out = out;
+    return run_grasp_experiment(x.grasp, x.name, o.control, identity);
+  }
+  const CellRun run = run_cells(pack_plan(x.pack, x.name, out, identity), o.control);
+  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(out, run.csv.front()), {});
+  fmt::print("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", x.name, run.first, run.end,
+             run.total, run.resumed, run.seconds, run.threads, out, density_table(csv));
   if (x.pack.validate) {
     std::fflush(stdout);
-    return report_validation(rows, std::cout) ? 0 : 1;
+    return report_validation(csv, std::cout) ? 0 : 1;
   }
   return 0;
 }
 
 }  // namespace
 
+void add_run_control(CLI::App& app, RunControl& c) {
+  app.add_option("--jobs", c.jobs, "Threads (0: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  app.add_flag("--resume", c.resume,
+               "Continue an interrupted run from its journal (OUT.journal): finished cells are not redone and "
+               "the final CSV equals an uninterrupted run's");
+}
+
 Runner add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   app.description(
       "Run one experiment defined in a TOML file (see experiments/*.toml and the README): write its CSV,\n"
-      "a metadata sidecar NAME.meta.json beside it, and print its summary.\n"
-      "Example:\n"
-      "  graspack run experiments/density.toml");
+      "a metadata sidecar NAME.meta.json beside it, and print its summary. Every finished cell is journalled\n"
+      "(OUT.journal) so a killed run continues with --resume. --shard K/N runs the K-th of N slices, for\n"
+      "cluster job arrays; `graspack merge` joins the shards into the CSV of an unsharded run.\n"
+      "Examples:\n"
+      "  graspack run experiments/density.toml\n"
+      "  graspack run experiments/density.toml --shard 3/8        # writes results/density.part-3-of-8.csv\n"
+      "  graspack run experiments/density.toml --resume           # after a kill");
   app.add_option("file", o->file, "Experiment definition (TOML)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o->out, "Write the CSV here instead of the file's 'output'");
-  app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it")
-      ->check(CLI::Range(0, 1024))
+  app.add_option("--shard", o->shard,
+                 "Run only the K-th of N contiguous slices of the cells (1 <= K <= N); the output gets "
+                 ".part-K-of-N before .csv")
       ->capture_default_str();
+  add_run_control(app, o->control);
   return [o] { return run_run(*o); };
 }
 

@@ -9,12 +9,14 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "cell_run.hpp"
 #include "commands.hpp"
 #include "png.hpp"
 #include "graspack/executor/tidy.hpp"
 #include "graspack/instances/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
+#include "graspack/io/text.hpp"
 #include "grasp_sweep.hpp"
 #include "options.hpp"
 #include "tidy_sweep.hpp"
@@ -38,7 +40,8 @@ std::string no_commas(std::string s) {
 
 }  // namespace
 
-int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
+int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
+                        const std::string& identity) {
   const auto [tw, th] = parse_tray(o.tray);
   int lo = 0, hi = 0;
   {
@@ -46,6 +49,7 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
     lo = r.front();
     hi = r.back();
   }
+  // One cell per table: error levels in the given order, seeds seed, seed+1, ...
   std::vector<Job> jobs;
   for (const std::string& level : o.errors) {
     executor::ExecutionErrors::level(level);  // validates the name
@@ -60,26 +64,8 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
     }
   }
   const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
-  tbb::task_arena arena(o.jobs > 0 ? o.jobs : tbb::this_task_arena::max_concurrency());
-  arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t i) {
-      Job& j = jobs[i];
-      executor::TidyParams p;
-      p.tray_w_mm = tw;
-      p.tray_h_mm = th;
-      p.errors = executor::ExecutionErrors::level(j.errors);
-      p.regrasp_check = o.regrasp;
-      vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
-      if (!o.scene.empty()) j.objects = static_cast<int>(table.objects.size());
-      j.result = executor::tidy(table, p, j.seed, !o.draw.empty() && i == 0);
-    });
-  });
   // Steps: one row each; summaries in their own file (one row per table).
-  const std::string summary = o.summary.empty()
-                                  ? (o.out.size() > 4 && o.out.substr(o.out.size() - 4) == ".csv" ? o.out.substr(0, o.out.size() - 4) : o.out) +
-                                        "_summary.csv"
-                                  : o.summary;
-  io::AtomicFile out(o.out), sum(summary);
+  const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
   std::vector<std::string> h1 = {"scene", "seed", "errors", "step", "object", "name", "grasp_outcome", "placed", "x_mm",
                                  "y_mm", "yaw_deg", "pos_err_mm", "collision", "regraspable", "stored", "plan_ms"};
   std::vector<std::string> h2 = {"scene", "seed", "errors", "objects", "moved", "left_behind", "density", "collisions",
@@ -88,9 +74,33 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
     h1.insert(h1.begin(), "experiment");
     h2.insert(h2.begin(), "experiment");
   }
-  io::CsvWriter w1(out.stream(), h1), w2(sum.stream(), h2);
-  using C = io::CsvWriter;
-  for (const Job& j : jobs) {
+  CellPlan plan;
+  plan.experiment = experiment.empty() ? "tidy" : experiment;
+  plan.identity = !identity.empty() ? identity
+                                    : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
+                                                  o.errors_list, o.tray, o.regrasp, o.timing);
+  plan.outputs = {{"rows", o.out, io::csv_line(h1)}, {"summary", summary, io::csv_line(h2)}};
+  plan.cells = jobs.size();
+  plan.run = [&](std::size_t i) {
+    Job j = jobs[i];
+    executor::TidyParams p;
+    p.tray_w_mm = tw;
+    p.tray_h_mm = th;
+    p.errors = executor::ExecutionErrors::level(j.errors);
+    p.regrasp_check = o.regrasp;
+    const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
+    if (!o.scene.empty()) j.objects = static_cast<int>(table.objects.size());
+    const bool drawn = !o.draw.empty() && i == 0;
+    j.result = executor::tidy(table, p, j.seed, drawn);
+    if (drawn) {
+      const auto& r = j.result;
+      for (std::size_t k = 0; k < r.step_images.size(); ++k)
+        write_png((std::filesystem::path(o.draw) / fmt::format("step_{:02}.png", k)).string(), r.step_images[k]);
+      if (!r.tray_scene.objects.empty())
+        write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(r.tray_scene));
+    }
+    using C = io::CsvWriter;
+    io::CellLines lines(2);
     for (const auto& s : j.result.steps) {
       std::vector<std::string> c = {C::cell(j.scene), C::cell(j.seed), j.errors, C::cell(s.step), C::cell(s.object),
                                     s.name, s.grasp_outcome, C::cell(s.placed),
@@ -99,7 +109,7 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
                                     s.placed ? fmt::format("{:.3f}", s.pos_err_mm) : "", C::cell(s.collision),
                                     C::cell(s.regraspable), C::cell(s.stored), o.timing ? fmt::format("{:.3f}", s.plan_ms) : ""};
       if (!experiment.empty()) c.insert(c.begin(), experiment);
-      w1.row_cells(c);
+      lines[0].push_back(io::csv_line(c));
     }
     const auto& m = j.result.summary;
     std::vector<std::string> c = {C::cell(j.scene), C::cell(j.seed), j.errors, C::cell(m.objects), C::cell(m.moved),
@@ -108,39 +118,36 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment) {
                                   fmt::format("{:.4f}", m.moved ? static_cast<double>(m.regraspable) / m.moved : 0.0),
                                   C::cell(m.tray_valid), C::cell(m.steps), no_commas(m.first_violation)};
     if (!experiment.empty()) c.insert(c.begin(), experiment);
-    w2.row_cells(c);
-  }
-  out.commit();
-  sum.commit();
-  if (!o.draw.empty() && !jobs.empty()) {
-    const auto& r = jobs.front().result;
-    for (std::size_t i = 0; i < r.step_images.size(); ++i)
-      write_png((std::filesystem::path(o.draw) / fmt::format("step_{:02}.png", i)).string(), r.step_images[i]);
-    vision::Scene tray = r.tray_scene;
-    if (!tray.objects.empty()) write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(tray));
-  }
-  // Summary per error level.
+    lines[1].push_back(io::csv_line(c));
+    return lines;
+  };
+  RunControl ctl = control;
+  if (ctl.jobs == 0) ctl.jobs = o.jobs;
+  const CellRun run = run_cells(plan, ctl);
+
+  // Summary per error level, from the summary CSV (resumed tables included).
+  const io::CsvTable sum = io::CsvTable::parse(io::TextFile::from_string(summary, run.csv[1]), {});
   fmt::print("{:<8}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors", "tables", "objects", "moved", "density",
              "collisions", "regrasp", "valid");
   for (const std::string& level : o.errors) {
-    int t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
+    long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
     double dens = 0;
-    for (const Job& j : jobs) {
-      if (j.errors != level) continue;
-      const auto& m = j.result.summary;
+    for (std::size_t r = 0; r < sum.size(); ++r) {
+      if (sum.text(r, "errors") != level) continue;
       ++t;
-      objs += m.objects;
-      moved += m.moved;
-      coll += m.collisions;
-      regr += m.regraspable;
-      valid += m.tray_valid;
-      dens += m.density;
+      objs += sum.integer(r, "objects", 0, 1000000);
+      moved += sum.integer(r, "moved", 0, 1000000);
+      coll += sum.integer(r, "collisions", 0, 1000000);
+      regr += sum.integer(r, "regraspable", 0, 1000000);
+      valid += sum.integer(r, "tray_valid", 0, 1);
+      dens += sum.number(r, "density", 0, 1);
     }
     fmt::print("{:<8}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level, t, objs,
-               100.0 * moved / std::max(objs, 1), 100.0 * dens / std::max(t, 1), coll, 100.0 * regr / std::max(moved, 1),
+               100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L),
                valid, t);
   }
-  fmt::print("-> {} and {}\n", o.out, summary);
+  fmt::print("tables {}-{} of {} ({} resumed) in {:.1f} s -> {} and {}\n", run.first, run.end, run.total, run.resumed,
+             run.seconds, o.out, summary);
   return 0;
 }
 
@@ -167,15 +174,16 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--regrasp", o->regrasp, "Check every stored object for regrasping after each placement (1/0)")
       ->capture_default_str();
   app.add_flag("--no-timing", o->no_timing, "Leave plan_ms empty (byte-identical CSV across runs)");
-  app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it")->check(CLI::Range(0, 1024));
+  auto control = std::make_shared<RunControl>();
+  add_run_control(app, *control);
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images and its final tray (like Figure 5d)");
-  return [o] {
+  return [o, control] {
     o->errors = parse_name_list(o->errors_list);
     if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");
     o->timing = !o->no_timing;
-    return run_tidy_experiment(*o, "");
+    return run_tidy_experiment(*o, "", *control);
   };
 }
 

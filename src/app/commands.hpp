@@ -19,5 +19,10 @@ Runner add_model(CLI::App& app);
 Runner add_grasp(CLI::App& app);
 Runner add_tidy(CLI::App& app);
 Runner add_regress(CLI::App& app);
+Runner add_merge(CLI::App& app);
+
+struct RunControl;
+/// --jobs and --resume, shared by the commands that run experiments.
+void add_run_control(CLI::App& app, RunControl& control);
 
 }  // namespace graspack::app

@@ -7,6 +7,8 @@
 
 namespace graspack::app {
 
+struct RunControl;
+
 struct GraspOptions {
   std::string objects = "paper";  ///< paper, all, a shape name, or overlapping
   int trials = 100;               ///< per object and noise level
@@ -15,7 +17,7 @@ struct GraspOptions {
   double illumination = 0.25;
   bool shadow = true;
   std::uint64_t seed = 1;
-  int jobs = 0;
+  int jobs = 0;                   ///< the definition's thread count (timing runs use 1); --jobs overrides
   bool timing = true;
   bool no_timing = false;
   std::string out = "results/grasp.csv";
@@ -24,7 +26,9 @@ struct GraspOptions {
 
 /// Runs the trials, writes the CSV (with a leading experiment column when
 /// `experiment` is not empty), prints the Figure-4 style summary.
-int run_grasp_experiment(const GraspOptions& o, const std::string& experiment);
+/// One cell per trial; `identity` (default: from the options) guards resume and merge.
+int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
+                         const std::string& identity = {});
 
 /// "1,2,4" -> numbers in [lo, hi]; throws std::invalid_argument naming `flag`.
 std::vector<double> parse_number_list(const std::string& s, double lo, double hi, const char* flag);

@@ -9,6 +9,7 @@
 
 #include "buildinfo.hpp"
 #include "commands.hpp"
+#include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 
 int main(int argc, char** argv) {
@@ -34,8 +35,13 @@ int main(int argc, char** argv) {
   reg("tidy", "Tidy a table into a tray end to end with the mock executor", app::add_tidy);
   reg("regress", "Compare the stored regression instances with their expected results", app::add_regress);
   reg("run", "Run one experiment defined in a TOML file under experiments/", app::add_run);
+  reg("merge", "Join the shard CSVs of one experiment into the CSV of an unsharded run", app::add_merge);
   reg("paper", "Run the paper's experiments with embedded defaults and print the summary", app::add_paper);
 
+  // Outputs are never replaced unless asked: every command takes --force.
+  bool force = false;
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
+    sub->add_flag("--force", force, "Overwrite existing output files (default: refuse and leave them intact)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -52,6 +58,7 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
+  io::allow_overwrite(force);
   try {
     return runners.at(app.get_subcommands().front())();
   } catch (const io::InputError& e) {

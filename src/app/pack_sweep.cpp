@@ -10,6 +10,7 @@
 #include <numeric>
 
 #include "graspack/io/csv.hpp"
+#include "graspack/io/text.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 
@@ -112,8 +113,8 @@ PackRow run_cell(const PackSweep& sweep, const Cell& c) {
 
 }  // namespace
 
-std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
-  check_items_fit_tray(sweep.streams);
+namespace {
+std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
   std::vector<Cell> cells;
   for (std::size_t s = 0; s < sweep.streams.size(); ++s)
     for (const auto& m : sweep.margins) {
@@ -129,6 +130,13 @@ std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
         cells.push_back({s, m, Cell::bound, Algorithm::maxrects_bssf, packing::SplitRule::maximal});
       }
     }
+  return cells;
+}
+}  // namespace
+
+std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
+  check_items_fit_tray(sweep.streams);
+  const std::vector<Cell> cells = enumerate_cells(sweep);
   std::vector<PackRow> rows(cells.size());
   const int jobs = sweep.jobs > 0 ? sweep.jobs : tbb::this_task_arena::max_concurrency();
   tbb::task_arena arena(jobs);
@@ -138,24 +146,42 @@ std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
   return rows;
 }
 
-ValidationCount count_validation(const std::vector<PackRow>& rows) {
+CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
+                   const std::string& identity) {
+  check_items_fit_tray(sweep.streams);
+  auto cells = std::make_shared<const std::vector<Cell>>(enumerate_cells(sweep));
+  CellPlan plan;
+  plan.experiment = experiment;
+  plan.identity = identity;
+  plan.outputs = {{"rows", out, pack_csv_header(sweep, experiment)}};
+  plan.cells = cells->size();
+  plan.run = [&sweep, cells, experiment](std::size_t i) {
+    return io::CellLines{{pack_csv_row(sweep, run_cell(sweep, (*cells)[i]), experiment)}};
+  };
+  return plan;
+}
+
+ValidationCount count_validation(const io::CsvTable& csv) {
   ValidationCount c;
-  for (const PackRow& r : rows) {
-    if (!r.valid) continue;
+  if (!csv.has("valid")) return c;
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (csv.text(r, "valid").empty()) continue;
     ++c.checked;
-    c.failed += !*r.valid;
-    c.placements += r.placed.value_or(0);
+    c.failed += csv.text(r, "valid") == "0";
+    if (!csv.text(r, "placed").empty()) c.placements += static_cast<std::size_t>(csv.integer(r, "placed", 0, INT64_MAX));
   }
   return c;
 }
 
-bool report_validation(const std::vector<PackRow>& rows, std::ostream& out) {
-  const ValidationCount c = count_validation(rows);
+bool report_validation(const io::CsvTable& csv, std::ostream& out) {
+  const ValidationCount c = count_validation(csv);
   out << fmt::format("validated {} layouts ({} placements) exactly: {} failed\n", c.checked, c.placements, c.failed);
   int shown = 0;
-  for (const PackRow& r : rows)
-    if (r.valid && !*r.valid && shown++ < 5)
-      out << fmt::format("  {} {} ({} violations): {}\n", r.algorithm, r.split, r.violations, r.first_violation);
+  for (std::size_t r = 0; r < csv.size() && c.failed; ++r)
+    if (csv.text(r, "valid") == "0" && shown++ < 5)
+      out << fmt::format("  {} problem {} {} {} ({} violations; `graspack pack --trace` and `graspack validate` name them)\n",
+                         csv.text(r, "class"), csv.text(r, "problem"), csv.text(r, "algorithm"), csv.text(r, "split"),
+                         csv.text(r, "violations"));
   return c.failed == 0;
 }
 
@@ -166,34 +192,40 @@ std::string opt(const std::optional<T>& v) {
 }
 }  // namespace
 
-void write_pack_csv(std::ostream& out, const PackSweep& sweep, const std::vector<PackRow>& rows,
-                    const std::string& experiment) {
+std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment) {
   std::vector<std::string> header = {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm",
                                      "clearance_mm", "safety_mm", "items", "placed", "rejected", "density",
                                      "enlarged_density", "free_regions_max", "plan_us_mean", "plan_us_max"};
   if (sweep.validate) header.insert(header.end(), {"valid", "exact_density", "violations"});
   if (!experiment.empty()) header.insert(header.begin(), "experiment");
-  io::CsvWriter w(out, header);
-  using C = io::CsvWriter;
-  for (const PackRow& r : rows) {
-    const auto& s = sweep.streams[r.stream];
-    std::vector<std::string> cells;
-    if (!experiment.empty()) cells.push_back(experiment);
-    for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), r.algorithm, r.split,
-                          C::cell(r.margins.jaw_mm), C::cell(r.margins.clearance_mm), C::cell(r.margins.safety_mm),
-                          C::cell(r.items), opt(r.placed), opt(r.rejected), C::cell(r.density), opt(r.enlarged_density),
-                          opt(r.free_regions_max), opt(r.plan_us_mean), opt(r.plan_us_max)})
-      cells.push_back(std::move(v));
-    if (sweep.validate) {
-      cells.push_back(r.valid ? C::cell(*r.valid) : std::string());
-      cells.push_back(r.exact_density);
-      cells.push_back(r.valid ? C::cell(r.violations) : std::string());
-    }
-    w.row_cells(cells);
-  }
+  return io::csv_line(header);
 }
 
-std::string density_table(const PackSweep& sweep, const std::vector<PackRow>& rows) {
+std::string pack_csv_row(const PackSweep& sweep, const PackRow& r, const std::string& experiment) {
+  using C = io::CsvWriter;
+  const auto& s = sweep.streams[r.stream];
+  std::vector<std::string> cells;
+  if (!experiment.empty()) cells.push_back(experiment);
+  for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), r.algorithm, r.split,
+                        C::cell(r.margins.jaw_mm), C::cell(r.margins.clearance_mm), C::cell(r.margins.safety_mm),
+                        C::cell(r.items), opt(r.placed), opt(r.rejected), C::cell(r.density), opt(r.enlarged_density),
+                        opt(r.free_regions_max), opt(r.plan_us_mean), opt(r.plan_us_max)})
+    cells.push_back(std::move(v));
+  if (sweep.validate) {
+    cells.push_back(r.valid ? C::cell(*r.valid) : std::string());
+    cells.push_back(r.exact_density);
+    cells.push_back(r.valid ? C::cell(r.violations) : std::string());
+  }
+  return io::csv_line(cells);
+}
+
+std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment) {
+  std::string out = pack_csv_header(sweep, experiment) + "\n";
+  for (const PackRow& r : rows) (out += pack_csv_row(sweep, r, experiment)) += '\n';
+  return out;
+}
+
+std::string density_table(const io::CsvTable& csv) {
   // (margins, class, algorithm) -> sum, count; keep first-seen orders.
   std::vector<std::string> classes, algorithms;
   std::vector<packing::Margins> margins;
@@ -207,21 +239,29 @@ std::string density_table(const PackSweep& sweep, const std::vector<PackRow>& ro
     }
     return static_cast<std::size_t>(it - v.begin());
   };
-  for (const PackRow& r : rows) {
-    const std::string& cls = sweep.streams[r.stream].label;
+  const auto paper_objective = [](std::string_view a) {
+    const auto alg = packing::parse_algorithm(std::string(a));
+    return alg && packing::is_paper_objective(*alg);
+  };
+  std::vector<std::string_view> splits;
+  for (std::size_t r = 0; r < csv.size(); ++r)
+    if (paper_objective(csv.text(r, "algorithm"))) index_of(splits, csv.text(r, "split"));
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    const std::string cls(csv.text(r, "class")), a(csv.text(r, "algorithm"));
     index_of(classes, cls);
-    const std::string alg = r.algorithm + (packing::parse_algorithm(r.algorithm) &&
-                                                   packing::is_paper_objective(*packing::parse_algorithm(r.algorithm)) &&
-                                                   sweep.splits.size() > 1
-                                               ? "/" + r.split
-                                               : "");
+    const std::string alg = a + (paper_objective(a) && splits.size() > 1 ? "/" + std::string(csv.text(r, "split")) : "");
     index_of(algorithms, alg);
-    const std::size_t m = index_of(margins, r.margins);
-    auto& a = acc[{m, cls, alg}];
-    a.first += r.density;
-    a.second += 1;
+    packing::Margins mg;
+    mg.jaw_mm = csv.number(r, "jaw_mm", 0, 1e6);
+    mg.clearance_mm = csv.number(r, "clearance_mm", 0, 1e6);
+    mg.safety_mm = csv.number(r, "safety_mm", 0, 1e6);
+    const std::size_t m = index_of(margins, mg);
+    const double density = csv.number(r, "density", 0, 1);
+    auto& acc_cell = acc[{m, cls, alg}];
+    acc_cell.first += density;
+    acc_cell.second += 1;
     auto& b = best[{m, alg}];
-    b = std::max(b, r.density);
+    b = std::max(b, density);
   }
   std::string out;
   for (std::size_t m = 0; m < margins.size(); ++m) {

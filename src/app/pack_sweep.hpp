@@ -7,7 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "cell_run.hpp"
 #include "graspack/instances/stream.hpp"
+#include "graspack/io/csv.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::app {
@@ -44,9 +46,10 @@ struct PackRow {
 struct ValidationCount {
   std::size_t checked = 0, failed = 0, placements = 0;
 };
-ValidationCount count_validation(const std::vector<PackRow>& rows);
+/// Counts the validated rows of a pack CSV (its valid and placed columns).
+ValidationCount count_validation(const io::CsvTable& csv);
 /// Prints "validated N layouts (P placements): F failed" and the first failures; true when none failed.
-bool report_validation(const std::vector<PackRow>& rows, std::ostream& out);
+bool report_validation(const io::CsvTable& csv, std::ostream& out);
 
 /// Checks that every item fits the empty tray bare; throws io::InputError
 /// naming the stream, item and file line otherwise.
@@ -54,12 +57,18 @@ void check_items_fit_tray(const std::vector<instances::ItemStream>& streams);
 
 std::vector<PackRow> run_pack_sweep(const PackSweep& sweep);
 
-/// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
-void write_pack_csv(std::ostream& out, const PackSweep& sweep, const std::vector<PackRow>& rows,
-                    const std::string& experiment = {});
+/// The sweep as cells for run_cells (one CSV row each, in the order of
+/// run_pack_sweep). `sweep` must outlive the plan.
+CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
+                   const std::string& identity);
 
-/// Mean density (%) per class and algorithm, one table per margin setting.
-std::string density_table(const PackSweep& sweep, const std::vector<PackRow>& rows);
+/// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
+std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment = {});
+std::string pack_csv_row(const PackSweep& sweep, const PackRow& row, const std::string& experiment = {});
+std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment = {});
+
+/// Mean density (%) per class and algorithm from a pack CSV, one table per margin setting.
+std::string density_table(const io::CsvTable& csv);
 
 std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s);
 

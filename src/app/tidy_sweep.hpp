@@ -7,6 +7,8 @@
 
 namespace graspack::app {
 
+struct RunControl;
+
 struct TidyOptions {
   std::string scene;                 ///< a scene spec, or empty for random tables
   std::string objects = "10";        ///< objects per random table: N or a range like 5-25
@@ -18,12 +20,14 @@ struct TidyOptions {
   bool regrasp = true;
   bool timing = true;
   bool no_timing = false;
-  int jobs = 0;
+  int jobs = 0;                      ///< the definition's thread count; --jobs overrides
   std::string out = "results/tidy.csv";
   std::string summary;               ///< default: OUT with _summary.csv
   std::string draw;                  ///< folder for step images and the final tray (first table only)
 };
 
-int run_tidy_experiment(const TidyOptions& o, const std::string& experiment);
+/// One cell per table; `identity` (default: from the options) guards resume and merge.
+int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
+                        const std::string& identity = {});
 
 }  // namespace graspack::app

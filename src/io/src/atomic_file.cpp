@@ -1,5 +1,6 @@
 #include "graspack/io/atomic_file.hpp"
 
+#include <fcntl.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -12,11 +13,34 @@
 namespace graspack::io {
 namespace fs = std::filesystem;
 
+namespace {
+std::atomic<bool> g_overwrite{false};
+
+// The data must be on disk before the rename makes it visible, or a power
+// loss could leave an empty file under the good name.
+void sync_file(const std::string& path) {
+  const int fd = ::open(path.c_str(), O_RDONLY);
+  if (fd < 0) return;
+  (void)::fsync(fd);
+  ::close(fd);
+}
+}  // namespace
+
+void allow_overwrite(bool allow) noexcept { g_overwrite = allow; }
+bool overwrite_allowed() noexcept { return g_overwrite; }
+
+void check_writable(const std::string& path) {
+  if (path == "-" || g_overwrite) return;
+  std::error_code ec;
+  if (fs::exists(path, ec)) throw InputError(path, 0, "exists; pass --force to overwrite it");
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_ == "-") {
     out_ = &std::cout;
     return;
   }
+  check_writable(path_);
   const fs::path target(path_);
   std::error_code ec;
   if (target.has_parent_path()) fs::create_directories(target.parent_path(), ec);
@@ -47,6 +71,7 @@ void AtomicFile::commit() {
   const bool ok = static_cast<bool>(*file_);
   file_->close();
   if (!ok || file_->fail()) throw InputError(path_, 0, "write failed (disk full?)");
+  sync_file(tmp_path_);
   std::error_code ec;
   fs::rename(tmp_path_, path_, ec);
   if (ec) throw InputError(path_, 0, "cannot move the finished file into place: " + ec.message());

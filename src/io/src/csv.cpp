@@ -4,26 +4,23 @@
 
 namespace graspack::io {
 
-CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> header) : out_(out), columns_(header.size()) {
+std::string csv_line(const std::vector<std::string>& cells) {
   std::string line;
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    check_field(header[i]);
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    CsvWriter::check_field(cells[i]);
     if (i) line += ',';
-    line += header[i];
+    line += cells[i];
   }
-  out_ << line << '\n';
+  return line;
+}
+
+CsvWriter::CsvWriter(std::ostream& out, std::vector<std::string> header) : out_(out), columns_(header.size()) {
+  out_ << csv_line(header) << '\n';
 }
 
 void CsvWriter::row_cells(const std::vector<std::string>& cells) {
   if (cells.size() != columns_) throw_arity(cells.size());
-  line_.clear();
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    check_field(cells[i]);
-    if (i) line_ += ',';
-    line_ += cells[i];
-  }
-  line_ += '\n';
-  out_ << line_;
+  out_ << csv_line(cells) << '\n';
 }
 
 void CsvWriter::check_field(std::string_view s) {

@@ -1,7 +1,9 @@
 #pragma once
 // Output files appear whole or not at all: everything is written to a
-// temporary file beside the target and renamed over it on commit(), so a
-// crash, an exception or Ctrl-C never leaves a half-written result.
+// temporary file beside the target, synced, and renamed over it on commit(),
+// so a crash, an exception, SIGKILL or Ctrl-C never leaves a half-written
+// result. An existing file is only replaced when overwriting is allowed
+// (the CLI's --force), so a good result is never lost to a mistyped path.
 #include <fstream>
 #include <memory>
 #include <ostream>
@@ -12,7 +14,8 @@ namespace graspack::io {
 class AtomicFile {
  public:
   /// `path` "-" writes to standard output (not atomic, flushed on commit).
-  /// Missing parent folders are created.
+  /// Missing parent folders are created. Throws InputError when `path`
+  /// exists and overwriting is not allowed.
   explicit AtomicFile(std::string path);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -31,6 +34,14 @@ class AtomicFile {
   std::ostream* out_ = nullptr;
   bool committed_ = false;
 };
+
+/// Process-wide: may outputs replace existing files? Default: no.
+void allow_overwrite(bool allow) noexcept;
+[[nodiscard]] bool overwrite_allowed() noexcept;
+/// Throws InputError("PATH: exists; pass --force to overwrite it") when `path`
+/// exists and overwriting is not allowed. Commands call it for every output
+/// before they start working, so a long run is not refused at its end.
+void check_writable(const std::string& path);
 
 /// Writes `content` to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& content);

@@ -16,6 +16,10 @@
 
 namespace graspack::io {
 
+/// One CSV line (no newline) of already formatted cells; throws
+/// std::invalid_argument if a cell holds a comma, quote or line break.
+std::string csv_line(const std::vector<std::string>& cells);
+
 class CsvWriter {
  public:
   CsvWriter(std::ostream& out, std::vector<std::string> header);
@@ -59,6 +63,7 @@ class CsvWriter {
       fmt::format_to(std::back_inserter(line_), "{}", v);
     }
   }
+  friend std::string csv_line(const std::vector<std::string>& cells);
   static void check_field(std::string_view s);
   [[noreturn]] void throw_arity(std::size_t got) const;
 

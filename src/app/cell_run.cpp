@@ -1,0 +1,264 @@
+#include "cell_run.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <charconv>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+
+#include "experiment.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
+
+namespace graspack::app {
+namespace fs = std::filesystem;
+
+Shard parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  Shard s;
+  const auto num = [&](std::string_view v, int& out) {
+    const auto r = std::from_chars(v.data(), v.data() + v.size(), out);
+    return r.ec == std::errc() && r.ptr == v.data() + v.size() && !v.empty();
+  };
+  if (slash == std::string::npos || !num(std::string_view(text).substr(0, slash), s.k) ||
+      !num(std::string_view(text).substr(slash + 1), s.n))
+    throw std::invalid_argument(fmt::format("--shard '{}': expected K/N, e.g. 3/8", text));
+  if (s.n < 1 || s.n > 100000) throw std::invalid_argument(fmt::format("--shard '{}': N must be in 1..100000", text));
+  if (s.k < 1 || s.k > s.n)
+    throw std::invalid_argument(fmt::format("--shard '{}': K counts from 1 to N (SLURM: #SBATCH --array=1-N)", text));
+  return s;
+}
+
+std::pair<std::size_t, std::size_t> shard_range(std::size_t total, Shard s) {
+  const auto at = [&](int k) { return total * static_cast<std::size_t>(k) / static_cast<std::size_t>(s.n); };
+  return {at(s.k - 1), at(s.k)};
+}
+
+namespace {
+std::string stem_of(const std::string& path) {
+  return path.size() > 4 && path.compare(path.size() - 4, 4, ".csv") == 0 ? path.substr(0, path.size() - 4) : path;
+}
+}  // namespace
+
+std::string shard_path(const std::string& path, Shard s) {
+  if (s.whole()) return path;
+  return fmt::format("{}.part-{}-of-{}.csv", stem_of(path), s.k, s.n);
+}
+
+std::string role_path(const std::string& path, const std::string& role) { return stem_of(path) + "_" + role + ".csv"; }
+
+std::string journal_path(const std::string& first_output) { return first_output + ".journal"; }
+
+namespace {
+
+// Paths in a sidecar are kept relative to it when beside it, so shards copied
+// off cluster nodes into one folder still merge.
+std::string sidecar_ref(const std::string& sidecar, const std::string& path) {
+  const fs::path a = fs::path(sidecar).parent_path(), b = fs::path(path);
+  if (b.parent_path() == a) return b.filename().string();
+  return fs::absolute(b).string();
+}
+std::string resolve_ref(const std::string& sidecar, const std::string& ref) {
+  const fs::path r(ref);
+  return r.is_absolute() ? ref : (fs::path(sidecar).parent_path() / r).string();
+}
+
+}  // namespace
+
+CellRun run_cells(const CellPlan& plan, const RunControl& control) {
+  if (plan.outputs.empty()) throw std::logic_error("run_cells: no outputs");
+  const std::string meta = metadata_path(plan.outputs.front().path);
+  for (const auto& o : plan.outputs) io::check_writable(o.path);
+  io::check_writable(meta);
+  const std::string jpath = journal_path(plan.outputs.front().path);
+  const std::string identity = fmt::format("{} shard {}/{} cells {}", plan.identity, control.shard.k, control.shard.n, plan.cells);
+
+  CellRun result;
+  result.total = plan.cells;
+  std::tie(result.first, result.end) = shard_range(plan.cells, control.shard);
+  std::vector<std::optional<io::CellLines>> done(result.end - result.first);
+  std::optional<io::JournalWriter> journal;
+  std::error_code ec;
+  if (control.resume && fs::exists(jpath, ec)) {
+    io::JournalContents j = io::read_journal(jpath, plan.outputs.size());
+    if (j.identity != identity)
+      throw io::InputError(jpath, 1,
+                           "the journal belongs to another run (" + j.identity + ", this is " + identity +
+                               "); delete it or pass --force without --resume");
+    for (auto& [cell, lines] : j.cells) {
+      if (cell < result.first || cell >= result.end) throw io::InputError(jpath, 0, "journal holds a cell outside the shard");
+      done[cell - result.first] = std::move(lines);
+      ++result.resumed;
+    }
+    journal.emplace(io::JournalWriter::resume(jpath, j.valid_bytes));
+    std::cerr << fmt::format("{}: resuming from {}: {} of {} cells already done{}\n", plan.experiment, jpath,
+                             result.resumed, done.size(), j.torn_tail ? " (dropped a torn record)" : "");
+  } else {
+    if (!control.resume && fs::exists(jpath, ec) && !io::overwrite_allowed())
+      throw io::InputError(jpath, 0,
+                           "an interrupted run left this journal: pass --resume to continue it or --force to start over");
+    journal.emplace(io::JournalWriter::create(jpath, identity));
+  }
+
+  result.threads = control.jobs > 0 ? control.jobs : tbb::this_task_arena::max_concurrency();
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<std::size_t> todo;
+  for (std::size_t i = 0; i < done.size(); ++i)
+    if (!done[i]) todo.push_back(result.first + i);
+  tbb::task_arena arena(result.threads);
+  arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t t) {
+      const std::size_t cell = todo[t];
+      io::CellLines lines = plan.run(cell);
+      if (lines.size() != plan.outputs.size()) throw std::logic_error("cell produced the wrong number of outputs");
+      journal->write(cell, lines);
+      done[cell - result.first] = std::move(lines);
+    });
+  });
+  result.ran = todo.size();
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+
+  // Outputs in cell order; all complete in memory before any is renamed into place.
+  result.csv.assign(plan.outputs.size(), {});
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    std::string& text = result.csv[o];
+    text = plan.outputs[o].header + "\n";
+    for (const auto& cell : done)
+      for (const std::string& line : (*cell)[o]) (text += line) += '\n';
+  }
+  nlohmann::ordered_json m = nlohmann::ordered_json::parse(
+      metadata_json(plan.experiment, control.config.empty() ? "command line" : control.config, result.threads,
+                    result.seconds));
+  nlohmann::ordered_json outs = nlohmann::ordered_json::array();
+  for (const auto& o : plan.outputs) outs.push_back({{"role", o.role}, {"path", sidecar_ref(meta, o.path)}});
+  m["shard"] = {{"k", control.shard.k},          {"n", control.shard.n},   {"cells_total", plan.cells},
+                {"first_cell", result.first},    {"end_cell", result.end}, {"identity", plan.identity},
+                {"resumed_cells", result.resumed}, {"outputs", outs}};
+  std::vector<std::unique_ptr<io::AtomicFile>> files;
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    files.push_back(std::make_unique<io::AtomicFile>(plan.outputs[o].path));
+    files.back()->stream() << result.csv[o];
+  }
+  files.push_back(std::make_unique<io::AtomicFile>(meta));
+  files.back()->stream() << m.dump(2) << "\n";
+  for (auto& f : files) f->commit();
+  journal->finish();
+  return result;
+}
+
+void merge_shards(const std::vector<std::string>& files, const std::string& out) {
+  if (files.empty()) throw std::invalid_argument("merge: give the shard CSVs");
+  struct Part {
+    std::string file, meta;
+    int k = 0;
+    std::size_t first = 0, end = 0;
+    std::vector<std::string> paths;  // per output role
+    nlohmann::ordered_json json;
+  };
+  std::vector<Part> parts;
+  std::vector<std::string> roles;
+  std::string identity;
+  int n = 0;
+  std::size_t total = 0;
+  for (const std::string& f : files) {
+    Part p;
+    p.file = f;
+    p.meta = metadata_path(f);
+    const std::string text = io::TextFile::read(p.meta, std::size_t{1} << 20).text();
+    try {
+      p.json = nlohmann::ordered_json::parse(text);
+      const auto& s = p.json.at("shard");
+      p.k = s.at("k").get<int>();
+      const int pn = s.at("n").get<int>();
+      p.first = s.at("first_cell").get<std::size_t>();
+      p.end = s.at("end_cell").get<std::size_t>();
+      const auto pt = s.at("cells_total").get<std::size_t>();
+      const auto id = s.at("identity").get<std::string>();
+      std::vector<std::string> r;
+      for (const auto& o : s.at("outputs")) {
+        r.push_back(o.at("role").get<std::string>());
+        p.paths.push_back(resolve_ref(p.meta, o.at("path").get<std::string>()));
+      }
+      if (parts.empty()) {
+        n = pn, total = pt, identity = id, roles = r;
+      } else if (pn != n || pt != total || id != identity || r != roles) {
+        throw io::InputError(p.meta, 0,
+                             fmt::format("shard of another run (experiment {}, {} shards) than {} ({} shards)", id, pn,
+                                         parts.front().meta, n));
+      }
+    } catch (const nlohmann::json::exception& e) {
+      throw io::InputError(p.meta, 0, std::string("not a shard's metadata sidecar: ") + e.what());
+    }
+    if (fs::path(p.paths.front()).lexically_normal() != fs::path(f).lexically_normal() &&
+        fs::path(p.paths.front()).filename() != fs::path(f).filename())
+      throw io::InputError(p.meta, 0, "describes " + p.paths.front() + ", not " + f);
+    p.paths.front() = f;
+    parts.push_back(std::move(p));
+  }
+  std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.k < b.k; });
+  for (std::size_t i = 0; i < parts.size(); ++i) {
+    if (i > 0 && parts[i].k == parts[i - 1].k)
+      throw io::InputError(parts[i].file, 0, fmt::format("shard {}/{} given twice (also {})", parts[i].k, n, parts[i - 1].file));
+  }
+  if (static_cast<int>(parts.size()) != n) {
+    std::vector<int> missing;
+    std::size_t j = 0;
+    for (int k = 1; k <= n; ++k) {
+      if (j < parts.size() && parts[j].k == k) ++j;
+      else missing.push_back(k);
+    }
+    throw io::InputError(parts.front().file, 0, fmt::format("shards {} of {} are missing", fmt::join(missing, ","), n));
+  }
+  for (std::size_t i = 0; i < parts.size(); ++i)
+    if (parts[i].first != (i ? parts[i - 1].end : 0) || (i + 1 == parts.size() && parts[i].end != total))
+      throw io::InputError(parts[i].meta, 0, "shard cell ranges do not tile the experiment");
+
+  std::vector<std::string> targets = {out};
+  for (std::size_t r = 1; r < roles.size(); ++r) targets.push_back(role_path(out, roles[r]));
+  for (const auto& t : targets) io::check_writable(t);
+  io::check_writable(metadata_path(out));
+  std::vector<std::unique_ptr<io::AtomicFile>> outs;
+  double wall = 0;
+  for (std::size_t r = 0; r < roles.size(); ++r) {
+    std::string merged, header;
+    for (const Part& p : parts) {
+      const std::string& path = p.paths[r];
+      const io::TextFile t = io::TextFile::read(path);
+      const std::string& text = t.text();
+      const auto nl = text.find('\n');
+      if (nl == std::string::npos) throw io::InputError(path, 1, "no CSV header line");
+      const std::string h = text.substr(0, nl);
+      if (header.empty()) {
+        header = h;
+        merged = h + "\n";
+      } else if (h != header) {
+        throw io::InputError(path, 1, "header differs from " + parts.front().paths[r]);
+      }
+      merged.append(text, nl + 1, std::string::npos);
+      if (!merged.empty() && merged.back() != '\n') merged += '\n';
+    }
+    outs.push_back(std::make_unique<io::AtomicFile>(targets[r]));
+    outs.back()->stream() << merged;
+  }
+  nlohmann::ordered_json m = parts.front().json;
+  m.erase("shard");
+  nlohmann::ordered_json from = nlohmann::ordered_json::array();
+  for (const Part& p : parts) {
+    wall += p.json.value("wall_seconds", 0.0);
+    from.push_back(p.file);
+  }
+  m["wall_seconds"] = wall;
+  m["merged_from"] = from;
+  outs.push_back(std::make_unique<io::AtomicFile>(metadata_path(out)));
+  outs.back()->stream() << m.dump(2) << "\n";
+  for (auto& f : outs) f->commit();
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,78 @@
+#pragma once
+// Experiments as independent cells: every experiment (a pack sweep, grasp
+// trials, tidy tables) is a numbered list of cells, each producing CSV lines.
+// run_cells executes one shard of that list in parallel (oneTBB), journals
+// every finished cell so that a killed run resumes where it stopped, and
+// writes the outputs in cell order, so the bytes do not depend on the thread
+// count, the shard split or interruptions.
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "graspack/io/journal.hpp"
+
+namespace graspack::app {
+
+/// The K-th (1-based) of N contiguous slices of an experiment's cells.
+struct Shard {
+  int k = 1, n = 1;
+  [[nodiscard]] bool whole() const noexcept { return n == 1; }
+};
+/// "K/N" with 1 <= K <= N <= 100000; throws std::invalid_argument otherwise.
+Shard parse_shard(const std::string& text);
+/// Cells [first, end) of shard `s` out of `total`: sizes differ by at most one.
+std::pair<std::size_t, std::size_t> shard_range(std::size_t total, Shard s);
+/// "results/x.csv" -> "results/x.part-3-of-8.csv": the default output of a shard.
+std::string shard_path(const std::string& path, Shard s);
+
+/// How a run is executed (none of it changes the results).
+struct RunControl {
+  int jobs = 0;          ///< threads; 0: all cores
+  Shard shard;           ///< which slice of the cells to run
+  bool resume = false;   ///< continue from the journal of an interrupted run
+  std::string config;    ///< the definition file, for the metadata sidecar
+};
+
+struct CellOutput {
+  std::string role;    ///< "rows", "summary": how `graspack merge` names the merged file
+  std::string path;
+  std::string header;  ///< CSV header line, without newline
+};
+
+struct CellPlan {
+  std::string experiment;  ///< name, for the sidecar
+  std::string identity;    ///< what is computed (a hash of the definition); guards resume and merge
+  std::vector<CellOutput> outputs;
+  std::size_t cells = 0;
+  /// Computes one cell: its lines per output, in output order. Called from
+  /// several threads at once, each cell exactly once per run.
+  std::function<io::CellLines(std::size_t cell)> run;
+};
+
+struct CellRun {
+  std::vector<std::string> csv;  ///< the text written to each output
+  std::size_t total = 0, first = 0, end = 0, resumed = 0, ran = 0;
+  double seconds = 0;
+  int threads = 1;
+};
+
+/// Runs the shard's cells (skipping those a resumed journal holds), writes
+/// every output atomically plus OUT.meta.json with the shard's place, and
+/// removes the journal. Refuses to replace existing outputs unless
+/// io::overwrite_allowed(), and to ignore a journal unless resuming or forced.
+CellRun run_cells(const CellPlan& plan, const RunControl& control);
+
+/// The journal beside an experiment's first output.
+std::string journal_path(const std::string& first_output);
+
+/// An output's name with a role suffix: ("r/x.csv", "summary") -> "r/x_summary.csv".
+std::string role_path(const std::string& path, const std::string& role);
+
+/// Joins shard CSVs (found through their sidecars) into what an unsharded run
+/// writes: `out` for the first role, role_path(out, role) for the others.
+/// Throws io::InputError naming the file when shards are missing, repeated,
+/// of different experiments, or have different headers.
+void merge_shards(const std::vector<std::string>& files, const std::string& out);
+
+}  // namespace graspack::app
