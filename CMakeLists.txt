@@ -14,6 +14,7 @@ option(GRASPACK_WERROR "Treat compiler warnings as errors" OFF)
 option(GRASPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(GRASPACK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPACK_BUILD_BENCH "Build the Google Benchmark targets" ON)
+option(GRASPACK_FUZZ "Build only the libFuzzer targets of the input readers (clang)" OFF)
 
 # Warnings apply to graspack's own targets only (not to the dependencies' headers).
 add_library(graspack_warnings INTERFACE)
@@ -26,6 +27,19 @@ if(GRASPACK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-omit-frame-pointer
                       -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+
+if(GRASPACK_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "GRASPACK_FUZZ needs clang (libFuzzer): use the fuzz preset")
+  endif()
+  # Every library the readers live in gets coverage feedback and the sanitizers;
+  # the fuzz targets link libFuzzer's main.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  set(GRASPACK_BUILD_TESTS OFF)
+  set(GRASPACK_BUILD_BENCH OFF)
 endif()
 
 # Every dependency comes from Debian's packages; the README says what each is for.
@@ -45,6 +59,9 @@ set(GRASPACK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holdi
 find_package(Git QUIET)
 
 add_subdirectory(src)
+if(GRASPACK_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(GRASPACK_BUILD_TESTS)
   enable_testing()

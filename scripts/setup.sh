@@ -12,6 +12,7 @@ GRASPACK_PACKAGES=(
   libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   python3 python3-matplotlib
+  clang libclang-rt-14-dev
 )
 
 graspack_install_packages() {

@@ -19,6 +19,16 @@ graspack_module(packing
   SOURCES packing/src/free_region_packer.cpp packing/src/maxrects.cpp packing/src/skyline.cpp
           packing/src/guillotine.cpp packing/src/online_packer.cpp packing/src/layout_io.cpp
   DEPS graspack::io)
+graspack_module(vision
+  SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::io graspack::instances
+  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+if(GRASPACK_FUZZ)
+  # The readers live in io, instances, packing, vision and the experiment
+  # library; nothing else is built for fuzzing.
+  add_subdirectory(app)
+  return()
+endif()
 # CGAL stays behind validation/src/validator.cpp (its headers cost ~30 s and
 # 1.2 GB per translation unit); everything else sees a plain header.
 graspack_module(validation
@@ -28,10 +38,6 @@ graspack_module(validation
 # GCC 12 with the sanitizers reports a false maybe-uninitialized inside CGAL's
 # filtered predicates (std::pair<Line_2, bool>); it must not fail -Werror builds.
 set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-graspack_module(vision
-  SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
-  DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::io graspack::instances
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp
   SOURCES grasp/src/planner.cpp grasp/src/evaluate.cpp
   DEPS graspack::vision graspack::packing

@@ -1,16 +1,10 @@
 #include "experiment.hpp"
 
 #include <fmt/format.h>
-#include <tbb/task_arena.h>
 
-#include <chrono>
-#include <ctime>
-#include <fstream>
-#include <nlohmann/json.hpp>
 #include <set>
 #include <toml++/toml.h>
 
-#include "buildinfo.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
@@ -19,9 +13,11 @@
 namespace graspack::app {
 namespace {
 
+constexpr std::size_t kMaxStreamSeeds = 1000;
+
 class TomlReader {
  public:
-  TomlReader(std::string file, const toml::table& t) : file_(std::move(file)), t_(t) {}
+  explicit TomlReader(std::string file) : file_(std::move(file)) {}
 
   [[noreturn]] void fail(const toml::node* n, const std::string& msg) const {
     throw io::InputError(file_, n ? static_cast<long>(n->source().begin.line) : 0, msg);
@@ -73,6 +69,9 @@ class TomlReader {
     const toml::node* n = t.get(key);
     if (!n) return {instances::kDefaultStreamSeed};
     if (!n->is_array() || n->as_array()->empty()) fail(n, fmt::format("'{}' must be a non-empty array of integers", key));
+    if (n->as_array()->size() > kMaxStreamSeeds)
+      fail(n, fmt::format("'{}' holds {} seeds; at most {} (each multiplies the streams)", key, n->as_array()->size(),
+                          kMaxStreamSeeds));
     std::vector<std::uint64_t> out;
     for (const auto& e : *n->as_array()) {
       if (!e.is_integer() || e.as_integer()->get() < 0) fail(&e, fmt::format("'{}' must hold non-negative integers", key));
@@ -93,7 +92,6 @@ class TomlReader {
 
  private:
   std::string file_;
-  const toml::table& t_;
 };
 
 }  // namespace
@@ -102,14 +100,14 @@ Experiment read_experiment(const std::string& path) {
   return parse_experiment(io::TextFile::read(path, std::size_t{1} << 20).text(), path);
 }
 
-Experiment parse_experiment(const std::string& text, const std::string& path) {
+Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams) {
   toml::table root;
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw io::InputError(path, static_cast<long>(e.source().begin.line), std::string(e.description()));
   }
-  const TomlReader r(path, root);
+  const TomlReader r(path);
   Experiment x;
   x.file = path;
   r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack", "grasp", "tidy"}, "the experiment");
@@ -186,6 +184,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
   const std::string order = r.str(inst, "order", "shuffled");
   if (order != "shuffled" && order != "file") r.fail(inst.get("order"), "'order' must be shuffled or file");
   for (std::uint64_t seed : r.seeds(inst, "stream_seeds")) {
+    if (!make_streams) continue;
     auto s = br_streams(classes, problems, order == "file" ? instances::StreamOrder::file : instances::StreamOrder::shuffled, seed);
     x.pack.streams.insert(x.pack.streams.end(), s.begin(), s.end());
   }
@@ -201,48 +200,6 @@ Experiment parse_experiment(const std::string& text, const std::string& path) {
   x.pack.timing = r.boolean(pk, "timing", false);
   x.pack.validate = r.boolean(pk, "validate", false);
   return x;
-}
-
-std::string metadata_path(const std::string& csv_path) {
-  const auto dot = csv_path.rfind(".csv");
-  return (dot != std::string::npos && dot + 4 == csv_path.size() ? csv_path.substr(0, dot) : csv_path) + ".meta.json";
-}
-
-namespace {
-std::string cpu_model() {
-  std::ifstream in("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(in, line))
-    if (line.rfind("model name", 0) == 0) {
-      const auto colon = line.find(':');
-      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
-    }
-  return "unknown";
-}
-}  // namespace
-
-std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
-                          double wall_seconds) {
-  const BuildInfo b = build_info();
-  nlohmann::ordered_json j;
-  j["experiment"] = experiment;
-  j["config"] = config_file;
-  j["graspack_version"] = b.version;
-  j["git_commit"] = b.git_commit;
-  j["build_type"] = b.build_type;
-  j["compiler"] = b.compiler;
-  nlohmann::ordered_json libs;
-  for (const auto& [n, v] : b.libraries) libs[n] = v;
-  j["libraries"] = libs;
-  j["host_cpu"] = cpu_model();
-  j["hardware_threads"] = tbb::this_task_arena::max_concurrency();
-  j["threads"] = threads;
-  const std::time_t now = std::time(nullptr);
-  char date[32];
-  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
-  j["date_utc"] = date;
-  j["wall_seconds"] = wall_seconds;
-  return j.dump(2) + "\n";
 }
 
 }  // namespace graspack::app

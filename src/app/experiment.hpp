@@ -25,8 +25,9 @@ struct Experiment {
 /// Reads and checks an experiment file; throws io::InputError naming file,
 /// line and key on malformed input or unknown keys.
 Experiment read_experiment(const std::string& path);
-/// The same from text in memory; `path` names it in errors.
-Experiment parse_experiment(const std::string& text, const std::string& path);
+/// The same from text in memory; `path` names it in errors. Without
+/// `make_streams` the item streams are checked but not generated (fuzzing).
+Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams = true);
 
 /// The metadata sidecar written beside every result CSV (NAME.meta.json).
 std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,

@@ -120,8 +120,14 @@ Length mm(const io::CsvTable& t, std::size_t r, std::string_view col, bool allow
 }  // namespace
 
 std::vector<StoredLayout> read_layouts(const std::string& trace_path, const std::string& regions_path) {
-  const io::CsvTable t = io::CsvTable::read(
-      trace_path, {"class", "problem", "stream_seed", "algorithm", "split", "tray_w_mm", "tray_h_mm", "jaw_mm",
+  std::optional<io::TextFile> regions;
+  if (!regions_path.empty()) regions = io::TextFile::read(regions_path);
+  return read_layouts(io::TextFile::read(trace_path), std::move(regions));
+}
+
+std::vector<StoredLayout> read_layouts(io::TextFile trace, std::optional<io::TextFile> regions) {
+  const io::CsvTable t = io::CsvTable::parse(
+      std::move(trace), {"class", "problem", "stream_seed", "algorithm", "split", "tray_w_mm", "tray_h_mm", "jaw_mm",
                    "clearance_mm", "safety_mm", "seq", "item", "x_mm", "y_mm", "w_mm", "h_mm", "rotated",
                    "jaw_axis", "region_index", "free_regions"});
   std::vector<StoredLayout> out;
@@ -167,9 +173,9 @@ std::vector<StoredLayout> read_layouts(const std::string& trace_path, const std:
                       p.item.h + 2 * s + (p.jaw_axis == Axis::y ? 2 * side : 0)};
     l.rows.push_back(row);
   }
-  if (!regions_path.empty()) {
-    const io::CsvTable g = io::CsvTable::read(
-        regions_path, {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm", "clearance_mm", "safety_mm",
+  if (regions) {
+    const io::CsvTable g = io::CsvTable::parse(
+        std::move(*regions), {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm", "clearance_mm", "safety_mm",
                        "order", "x_mm", "y_mm", "w_mm", "h_mm"});
     // Skyline keeps no free regions, so its layouts have none to check.
     for (auto& l : out) l.has_regions = l.key.algorithm != name(Algorithm::skyline_bl);

@@ -229,7 +229,6 @@ std::array<int, 3> colour(const json& j, const std::string& src, const std::stri
 }  // namespace
 
 Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing) {
-  std::string text, src;
   const bool inline_json = !spec.empty() && spec.front() == '{';
   bool is_name = false;
   for (const auto& n : shape_names()) is_name = is_name || n == spec;
@@ -241,13 +240,13 @@ Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing) {
     scene.objects.push_back(o);
     return scene;
   }
-  if (inline_json) {
-    text = spec;
-    src = "--scene";
-  } else {
-    text = io::TextFile::read(spec, std::size_t{1} << 20).text();
-    src = spec;
-  }
+  if (inline_json) return parse_scene_json(spec, "--scene", seed_if_missing);
+  return parse_scene_json(io::TextFile::read(spec, std::size_t{1} << 20).text(), spec, seed_if_missing);
+}
+
+Scene parse_scene_json(const std::string& text, const std::string& src, std::uint64_t seed_if_missing) {
+  Scene scene;
+  scene.seed = seed_if_missing;
   json j;
   try {
     j = json::parse(text);
@@ -255,6 +254,8 @@ Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing) {
     long line = 1;
     for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()); ++i) line += text[i] == '\n';
     throw io::InputError(src, line, fmt::format("malformed JSON: {}", e.what()));
+  } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzz_scene)
+    throw io::InputError(src, 0, fmt::format("malformed JSON: {}", e.what()));
   }
   if (!j.is_object()) bad(src, "a scene must be a JSON object");
   only(j, {"seed", "camera", "render", "objects"}, src, "scene");

@@ -13,9 +13,11 @@
 // Millimetres are written with at most three decimals and read back exactly.
 #include <cstdint>
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "graspack/io/text.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::packing {
@@ -57,6 +59,8 @@ void append_regions(std::string& out, const LayoutKey& key, const Layout& layout
 /// Reads a trace file and, when `regions_path` is not empty, the matching
 /// free regions. Throws io::InputError naming file and line.
 std::vector<StoredLayout> read_layouts(const std::string& trace_path, const std::string& regions_path);
+/// The same from files already in memory (no regions: std::nullopt).
+std::vector<StoredLayout> read_layouts(io::TextFile trace, std::optional<io::TextFile> regions);
 
 /// Parses a decimal number of millimetres with at most three decimals into
 /// micrometres, exactly; throws std::invalid_argument otherwise.

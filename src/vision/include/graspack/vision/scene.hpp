@@ -59,6 +59,8 @@ cv::Mat render(const Scene& scene);
 /// a JSON file, or a library shape name (one object under the camera).
 /// `what` names the source in errors. Throws io::InputError.
 Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing = 1);
+/// A scene from JSON text; `source` names it in errors.
+Scene parse_scene_json(const std::string& text, const std::string& source, std::uint64_t seed_if_missing = 1);
 /// Checks every object lies wholly inside the image; throws io::InputError naming it.
 void check_scene_in_view(const Scene& scene, const std::string& source);
 

@@ -1,0 +1,55 @@
+// The metadata sidecar written beside every result CSV.
+#include <tbb/task_arena.h>
+
+#include <ctime>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "buildinfo.hpp"
+#include "experiment.hpp"
+
+namespace graspack::app {
+
+std::string metadata_path(const std::string& csv_path) {
+  const auto dot = csv_path.rfind(".csv");
+  return (dot != std::string::npos && dot + 4 == csv_path.size() ? csv_path.substr(0, dot) : csv_path) + ".meta.json";
+}
+
+namespace {
+std::string cpu_model() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("model name", 0) == 0) {
+      const auto colon = line.find(':');
+      if (colon != std::string::npos) return line.substr(line.find_first_not_of(' ', colon + 1));
+    }
+  return "unknown";
+}
+}  // namespace
+
+std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
+                          double wall_seconds) {
+  const BuildInfo b = build_info();
+  nlohmann::ordered_json j;
+  j["experiment"] = experiment;
+  j["config"] = config_file;
+  j["graspack_version"] = b.version;
+  j["git_commit"] = b.git_commit;
+  j["build_type"] = b.build_type;
+  j["compiler"] = b.compiler;
+  nlohmann::ordered_json libs;
+  for (const auto& [n, v] : b.libraries) libs[n] = v;
+  j["libraries"] = libs;
+  j["host_cpu"] = cpu_model();
+  j["hardware_threads"] = tbb::this_task_arena::max_concurrency();
+  j["threads"] = threads;
+  const std::time_t now = std::time(nullptr);
+  char date[32];
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
+  j["date_utc"] = date;
+  j["wall_seconds"] = wall_seconds;
+  return j.dump(2) + "\n";
+}
+
+}  // namespace graspack::app
