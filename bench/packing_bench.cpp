@@ -9,7 +9,12 @@
 //   reports median, p99 and maximum over all placements, and the raw maximum.
 // BM_Scaling: 2,000 items of 8-32 mm into a 1024 x 1024 mm tray, the classic
 //   MaxRects stress case; the cost per item grows with the free-region count.
+// BM_StreamLength: streams of 10 to 10,000 items of 8-32 mm into a square tray
+//   whose area equals the items' (so every length fills it alike); the cost
+//   per placement as streams grow.
 #include <benchmark/benchmark.h>
+
+#include <cmath>
 
 #include <algorithm>
 #include <chrono>
@@ -115,6 +120,38 @@ void BM_Scaling(benchmark::State& state) {
   state.counters["placed"] = static_cast<double>(placed);
 }
 
+void BM_StreamLength(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  const auto n = static_cast<std::size_t>(state.range(1));
+  instances::SplitMix64 rng(7);
+  std::vector<packing::ItemBox> items(n);
+  double area_mm2 = 0;
+  for (auto& it : items) {
+    const double l = 8 + static_cast<double>(rng.below(25)), w = 8 + static_cast<double>(rng.below(25));
+    area_mm2 += l * w;
+    it = {packing::from_mm(l), packing::from_mm(w)};
+  }
+  const packing::Length side = packing::from_mm(std::max(40.0, std::ceil(std::sqrt(area_mm2))));
+  std::size_t regions = 0, placed = 0;
+  for (auto _ : state) {
+    packing::OnlinePacker p(side, side, prm);
+    placed = 0;
+    for (const auto& it : items) {
+      placed += p.place(it.length, it.width).has_value();
+      regions = std::max(regions, p.free_region_count());
+    }
+  }
+  state.SetLabel(std::string(packing::name(prm.algorithm)));
+  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(n) * 1e-6,
+                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["us_per_placement"] = benchmark::Counter(
+      static_cast<double>(std::max<std::size_t>(placed, 1)) * 1e-6,
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["free_regions_max"] = static_cast<double>(regions);
+  state.counters["placed"] = static_cast<double>(placed);
+}
+
 void all_algorithms(benchmark::internal::Benchmark* b) {
   for (Algorithm a : packing::all_algorithms()) b->Arg(static_cast<int>(a));
 }
@@ -129,4 +166,9 @@ void scaling_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
 BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {
+  for (Algorithm a : {Algorithm::firstfit, Algorithm::bestfitVol, Algorithm::bestfitDist, Algorithm::maxrects_bssf,
+                      Algorithm::skyline_bl})
+    for (int n : {10, 100, 1000, 10000}) b->Args({static_cast<int>(a), n});
+})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

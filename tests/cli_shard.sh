@@ -61,6 +61,13 @@ expect_error "exists; pass --force" "$GP" merge pack.part-*-of-3.csv --out merge
 expect_error "K counts from 1" "$GP" run pack.toml --shard 0/3
 expect_error "K counts from 1" "$GP" run pack.toml --shard 4/3
 expect_error "expected K/N" "$GP" run pack.toml --shard 2of3
+# Limits: no definition may ask for unbounded work or memory.
+seeds=$(seq -s, 0 100)
+sed "s/^problems = \"1-7\"/problems = \"1-7\"\nstream_seeds = [$seeds]/" pack.toml > seeds.toml
+expect_error "seeds.toml:.*at most 100" "$GP" run seeds.toml
+sed 's/trials = 2/trials = 1000000/' grasp.toml > huge.toml
+expect_error "huge.toml: experiment shard_grasp has 6000000 cells" "$GP" run huge.toml
+expect_error "trials" "$GP" grasp --trials 2000000
 rm pack.part-2-of-3.meta.json
 expect_error "pack.part-2-of-3.meta.json" "$GP" merge pack.part-*-of-3.csv --out y.csv
 [ -e x.csv ] || [ -e y.csv ] && fail "a refused merge wrote output"

@@ -150,7 +150,12 @@ TEST(Thpack, MalformedInputNamesFileLineAndWhatWasExpected) {
   EXPECT_EQ(thpack_error(kHead + " 1 108 2 76 0 30 1 40\n" + kBox2),
             "bad.txt:5: vertical-orientation flag after the length must be 0 or 1, got '2'");
   // Count 0.
-  EXPECT_EQ(thpack_error(kHead + kBox1 + " 2 110 0 43 1 25 1 0\n"), "bad.txt:6: box count: 0 is out of range [1, 1000000]");
+  EXPECT_EQ(thpack_error(kHead + kBox1 + " 2 110 0 43 1 25 1 0\n"), "bad.txt:6: box count: 0 is out of range [1, 100000]");
+  // Limits: no file may ask for more items than one run can pack.
+  EXPECT_EQ(thpack_error(kHead + kBox1 + " 2 110 0 43 1 25 1 100001\n"),
+            "bad.txt:6: box count: 100001 is out of range [1, 100000]");
+  EXPECT_EQ(thpack_error(kHead + " 1 108 0 76 0 30 1 60000\n 2 110 0 43 1 25 1 60000\n"),
+            "bad.txt:6: problem 1 has more than 100000 boxes in all");
   // n mismatch: n = 3 declared, two box lines, then the next problem's header.
   EXPECT_EQ(thpack_error(" 2\n 1 2502505\n 587 233 220\n 3\n" + kBox1 + kBox2 + " 2 2502605\n 587 233 220\n 1\n" + kBox1),
             "bad.txt:7: expected box type 3 of 3 (problem 1 declares n = 3) as 8 fields 'i len f wid f hgt f count', "

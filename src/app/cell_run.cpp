@@ -74,6 +74,11 @@ std::string resolve_ref(const std::string& sidecar, const std::string& ref) {
 
 CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   if (plan.outputs.empty()) throw std::logic_error("run_cells: no outputs");
+  if (plan.cells > kMaxCells)
+    throw io::InputError(control.config, 0,
+                         fmt::format("experiment {} has {} cells, more than the {} one run may hold; split it into "
+                                     "several experiments",
+                                     plan.experiment, plan.cells, kMaxCells));
   const std::string meta = metadata_path(plan.outputs.front().path);
   for (const auto& o : plan.outputs) io::check_writable(o.path);
   io::check_writable(meta);

@@ -50,6 +50,9 @@ struct CellPlan {
   std::function<io::CellLines(std::size_t cell)> run;
 };
 
+/// Cells per experiment: all results are held in memory until written.
+inline constexpr std::size_t kMaxCells = 5'000'000;
+
 struct CellRun {
   std::vector<std::string> csv;  ///< the text written to each output
   std::size_t total = 0, first = 0, end = 0, resumed = 0, ran = 0;
@@ -59,7 +62,7 @@ struct CellRun {
 
 /// Runs the shard's cells (skipping those a resumed journal holds), writes
 /// every output atomically plus OUT.meta.json with the shard's place, and
-/// removes the journal. Refuses to replace existing outputs unless
+/// removes the journal. Throws io::InputError for more than kMaxCells. Refuses to replace existing outputs unless
 /// io::overwrite_allowed(), and to ignore a journal unless resuming or forced.
 CellRun run_cells(const CellPlan& plan, const RunControl& control);
 

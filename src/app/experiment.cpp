@@ -13,7 +13,8 @@
 namespace graspack::app {
 namespace {
 
-constexpr std::size_t kMaxStreamSeeds = 1000;
+// 100 seeds x 700 BR streams is 70,000 streams, some 7 million items in memory.
+constexpr std::size_t kMaxStreamSeeds = 100;
 
 class TomlReader {
  public:

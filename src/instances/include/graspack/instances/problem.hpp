@@ -15,7 +15,9 @@ namespace graspack::instances {
 struct Limits {
   static constexpr int kMaxDimension = 1'000'000;          ///< any box or container side
   static constexpr int kMaxBoxTypes = 100'000;             ///< types per problem
-  static constexpr std::int64_t kMaxItems = 1'000'000;     ///< boxes per problem (= items per stream)
+  /// Boxes per problem (= items per stream): 500x the largest published
+  /// instance; packing one stream this long online takes minutes, not days.
+  static constexpr std::int64_t kMaxItems = 100'000;
   static constexpr int kMaxProblems = 100'000;             ///< problems per file
 };
 
