@@ -106,6 +106,7 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
     std::cerr << fmt::format("{}: resuming from {}: {} of {} cells already done{}\n", plan.experiment, jpath,
                              result.resumed, done.size(), j.torn_tail ? " (dropped a torn record)" : "");
   } else {
+    if (control.resume) std::cerr << fmt::format("{}: no journal {}: nothing to resume, running all cells\n", plan.experiment, jpath);
     if (!control.resume && fs::exists(jpath, ec) && !io::overwrite_allowed())
       throw io::InputError(jpath, 0,
                            "an interrupted run left this journal: pass --resume to continue it or --force to start over");
