@@ -6,6 +6,9 @@
 
 #include <iostream>
 #include <map>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "buildinfo.hpp"
 #include "commands.hpp"
@@ -14,6 +17,13 @@
 
 int main(int argc, char** argv) {
   using namespace graspack;
+#if defined(__GLIBC__)
+  // Every trial renders and models multi-megabyte images. glibc would map
+  // and unmap each such buffer (and trim the main heap) per trial, and the
+  // page faults cost a sixth of a one-thread grasp run; keep them instead.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+#endif
   CLI::App app{
       "graspack: offline reproduction of Baumgartl & Henrich, \"Fast Vision-based Grasp and Delivery\n"
       "Planning for unknown Objects\": Bischoff-Ratcliff instances, online delivery planning,\n"
