@@ -29,7 +29,7 @@ graspack_test(packing_test SOURCES packing_test.cpp DEPS graspack::packing grasp
 add_test(NAME cli.pack COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_pack.cmake)
 graspack_test(validation_test SOURCES validation_test.cpp DEPS graspack::validation graspack::instances)
 add_test(NAME cli.validate COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
-graspack_test(vision_test SOURCES vision_test.cpp DEPS graspack::vision)
+graspack_test(vision_test SOURCES vision_test.cpp DEPS graspack::vision graspack::instances)
 graspack_test(grasp_test SOURCES grasp_test.cpp DEPS graspack::grasp)
 graspack_test(executor_test SOURCES executor_test.cpp DEPS graspack::executor)
 add_test(NAME cli.tidy_deterministic COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_tidy.cmake)

@@ -1,8 +1,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
+#include "graspack/instances/prng.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/vision/camera.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -129,4 +132,60 @@ TEST(SceneSpec, BadSpecsAreRejectedWithAClearError) {
   EXPECT_EQ(err(R"({"objects": [{"shape": "box"}], "lighting": 1})"), "--scene: scene: unknown key 'lighting'");
   EXPECT_EQ(err(R"({"render": {"noise": "loud"}, "objects": [{"shape": "box"}]})"),
             "--scene: scene.render.noise: expected a number");
+}
+
+namespace {
+// Fraction of random two-object overlaps (later object on top) where the one
+// model the modeller leaves unoccluded is the top object.
+double top_object_accuracy(bool seam_rule, int trials, int* judged) {
+  const std::vector<std::string> names = {"remote_control", "music_player", "box", "pepper_shaker", "salt_shaker",
+                                          "rattle", "rounded_rectangle", "ellipse", "l_shape"};
+  graspack::instances::SplitMix64 rng(2024);
+  ModellerParams mp;
+  mp.seam_rule = seam_rule;
+  int right = 0;
+  *judged = 0;
+  for (int t = 0; t < trials; ++t) {
+    Scene s;
+    s.seed = rng.next();
+    SceneObject a, b;
+    a.spec.name = names[rng.below(names.size())];
+    do b.spec.name = names[rng.below(names.size())];
+    while (b.spec.name == a.spec.name);
+    a.x_mm = -60 + 120 * rng.uniform();
+    a.y_mm = -40 + 80 * rng.uniform();
+    a.theta = 2 * M_PI * rng.uniform();
+    const double dir = 2 * M_PI * rng.uniform(), dist = 15 + 25 * rng.uniform();
+    b.x_mm = a.x_mm + dist * std::cos(dir);
+    b.y_mm = a.y_mm + dist * std::sin(dir);
+    b.theta = 2 * M_PI * rng.uniform();
+    s.objects = {a, b};
+    const auto truth = ground_truth(s);
+    const auto models = model_objects(render(s), s.camera, mp);
+    // Judge only scenes seen as one blob split in two or more parts.
+    if (models.size() < 2 || models[0].occluded || (models.size() > 1 && !models[1].occluded)) continue;
+    ++*judged;
+    cv::Moments mo = cv::moments(models[0].contour);
+    const Eigen::Vector2d c = s.camera.pixel_to_table({mo.m10 / mo.m00, mo.m01 / mo.m00});
+    bool in_top = false;
+    for (const auto& part : truth[1].parts) {
+      std::vector<cv::Point2f> poly;
+      for (const auto& v : part) poly.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+      in_top = in_top || cv::pointPolygonTest(poly, cv::Point2f(static_cast<float>(c.x()), static_cast<float>(c.y())), false) > 0;
+    }
+    right += in_top;
+  }
+  return *judged ? static_cast<double>(right) / *judged : 0;
+}
+}  // namespace
+
+TEST(Modeller, SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlone) {
+  int judged_seam = 0, judged_solid = 0;
+  const double seam = top_object_accuracy(true, 150, &judged_seam);
+  const double solid = top_object_accuracy(false, 150, &judged_solid);
+  std::printf("top object right: seam rule %.1f %% of %d, solidity only %.1f %% of %d\n", 100 * seam, judged_seam,
+              100 * solid, judged_solid);
+  EXPECT_GT(judged_seam, 75);
+  EXPECT_GE(seam, solid);
+  EXPECT_GT(seam, 0.85);
 }

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <climits>
 #include <cmath>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
@@ -167,6 +168,44 @@ double solidity(const std::vector<cv::Point>& c) {
   cv::convexHull(c, hull);
   const double h = cv::contourArea(hull);
   return h > 0 ? cv::contourArea(c) / h : 0;
+}
+
+/// Where parts a and b of one blob meet, the seam is the outline of the one on
+/// top, and most objects are convex there: the seam bulges into the part
+/// below. Returns by how much (px, mean sagitta of chords across a's longest
+/// run of outline pixels next to b): positive when a's outline is convex along
+/// the seam (a on top), about 0 for a straight seam, 0 without a seam.
+double seam_bulge(const std::vector<cv::Point>& a, const cv::Mat& b_near, cv::Point origin) {
+  const std::size_t n = a.size();
+  if (n < 16) return 0;
+  std::vector<bool> near(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point q = a[i] - origin;
+    near[i] = q.x >= 0 && q.y >= 0 && q.x < b_near.cols && q.y < b_near.rows && b_near.at<std::uint8_t>(q) != 0;
+  }
+  // Longest cyclic run of outline pixels next to b.
+  std::size_t best_len = 0, best_start = 0;
+  const std::size_t first_far = static_cast<std::size_t>(std::find(near.begin(), near.end(), false) - near.begin());
+  if (first_far == n) return 0;  // a lies wholly along b: no seam to judge
+  for (std::size_t k = 0, len = 0; k < n; ++k) {
+    const std::size_t i = (first_far + 1 + k) % n;
+    len = near[i] ? len + 1 : 0;
+    if (len > best_len) {
+      best_len = len;
+      best_start = (i + n + 1 - len) % n;
+    }
+  }
+  if (best_len < 16) return 0;
+  double sum = 0;
+  int count = 0;
+  for (double u : {0.05, 0.15, 0.25, 0.35}) {
+    const auto at = [&](double f) { return a[(best_start + static_cast<std::size_t>(f * static_cast<double>(best_len - 1))) % n]; };
+    const cv::Point p0 = at(u), p1 = at(1 - u);
+    const cv::Point2f mid((p0.x + p1.x) / 2.0f, (p0.y + p1.y) / 2.0f);
+    sum += cv::pointPolygonTest(a, mid, true);  // > 0 inside a
+    ++count;
+  }
+  return sum / count;
 }
 
 /// Splits a blob by the colour of its pixels (d, relative to the table),
@@ -359,11 +398,33 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
       for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), false});
     }
     // Of several objects in one blob, the one on top is whole: not cut into
-    // pieces by another, and of those the most solid outline.
+    // pieces by another; of those, the one whose outline bulges into its
+    // neighbours along their seams (by more than a pixel), then the most solid.
+    std::vector<double> bulge(parts.size(), 0.0);
+    if (parts.size() > 1 && p.seam_rule) {
+      std::vector<cv::Mat> near(parts.size());
+      const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+      for (std::size_t i = 0; i < parts.size(); ++i) {
+        near[i] = cv::Mat::zeros(roi.size(), CV_8U);
+        cv::drawContours(near[i], std::vector<std::vector<cv::Point>>{parts[i].contour}, 0, cv::Scalar(255), cv::FILLED,
+                         cv::LINE_8, cv::noArray(), INT_MAX, -roi.tl());
+        cv::dilate(near[i], near[i], disc);
+      }
+      for (std::size_t i = 0; i < parts.size(); ++i)
+        for (std::size_t j = 0; j < parts.size(); ++j)
+          if (i != j) {
+            const double v = 0.5 * (seam_bulge(parts[i].contour, near[j], roi.tl()) -
+                                    seam_bulge(parts[j].contour, near[i], roi.tl()));
+            bulge[i] += std::clamp(v, -5.0, 5.0);
+          }
+    }
     std::size_t uppermost = 0;
-    const auto rank = [&](const Part& q) { return (q.fragmented ? 0.0 : 2.0) + solidity(q.contour); };
+    const auto rank = [&](std::size_t i) {
+      const double b = std::fabs(bulge[i]) >= 1.0 ? bulge[i] : 0.0;
+      return (parts[i].fragmented ? 0.0 : 100.0) + b + solidity(parts[i].contour);
+    };
     for (std::size_t i = 1; i < parts.size(); ++i)
-      if (rank(parts[i]) > rank(parts[uppermost])) uppermost = i;
+      if (rank(i) > rank(uppermost)) uppermost = i;
     for (std::size_t i = 0; i < parts.size(); ++i) {
       models.push_back(make_model(std::move(parts[i].contour), cam, W, H));
       models.back().occluded = i != uppermost;

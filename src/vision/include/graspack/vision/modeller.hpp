@@ -16,9 +16,12 @@
 //
 // Overlapping objects of different colours form one blob. It is split by
 // the colour d (2-means, recursively, up to four parts); the top object is
-// the part whose colour is not cut into pieces by another, and of those the
-// one with the larger solidity (area over convex hull area); the others are marked
-// `occluded` and keeps only its visible outline (paper, Figure 5c).
+// the part whose colour is not cut into pieces by another; of those, the one
+// whose outline bulges into its neighbours along their common seams (the
+// seam is the top object's own edge, and objects are mostly convex there),
+// then the one with the larger solidity (area over convex hull area). The
+// others are marked `occluded` and keep only their visible outline (paper,
+// Figure 5c).
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -47,6 +50,7 @@ struct ModellerParams {
   double dark_threshold = 0.45;   ///< darker than -this is an object, not a shadow
   double bright_threshold = 0.25; ///< brighter than +this is an object (raised to 6 sigma)
   bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
+  bool seam_rule = true;          ///< judge the top part by the bulge of the seams (else solidity only)
 };
 
 /// All objects in the image: unoccluded ones first, larger first.
