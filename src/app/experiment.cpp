@@ -111,7 +111,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   const TomlReader r(path);
   Experiment x;
   x.file = path;
-  r.only(root, {"name", "description", "kind", "output", "plots", "instances", "pack", "grasp", "tidy"}, "the experiment");
+  r.only(root, {"name", "description", "kind", "output", "instances", "pack", "grasp", "tidy"}, "the experiment");
   x.name = r.str(root, "name");
   if (!instances::is_valid_label(x.name)) r.fail(root.get("name"), "'name' may hold only letters, digits, '_', '-', '.'");
   x.description = r.str(root, "description", "");
