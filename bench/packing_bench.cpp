@@ -96,60 +96,58 @@ void BM_ItemLatency(benchmark::State& state) {
   state.counters["placements"] = static_cast<double>(best.size());
 }
 
-void BM_Scaling(benchmark::State& state) {
-  packing::PackParameters prm;
-  prm.algorithm = static_cast<Algorithm>(state.range(0));
-  const auto n = static_cast<std::size_t>(state.range(1));
-  instances::SplitMix64 rng(42);
-  std::vector<packing::ItemBox> items(n);
-  for (auto& it : items)
-    it = {packing::from_mm(8 + static_cast<double>(rng.below(25))), packing::from_mm(8 + static_cast<double>(rng.below(25)))};
+/// Packs `items` online into a w x h tray per iteration and reports time per
+/// offered item and per placement, the largest free-region count and placements.
+void pack_items(benchmark::State& state, const packing::PackParameters& prm, const std::vector<packing::ItemBox>& items,
+                packing::Length w, packing::Length h) {
   std::size_t regions = 0, placed = 0;
   for (auto _ : state) {
-    packing::OnlinePacker p(packing::from_mm(1024), packing::from_mm(1024), prm);
+    packing::OnlinePacker p(w, h, prm);
     placed = 0;
     for (const auto& it : items) {
       placed += p.place(it.length, it.width).has_value();
       regions = std::max(regions, p.free_region_count());
     }
   }
+  const auto per = [](std::size_t n) {
+    return benchmark::Counter(static_cast<double>(std::max<std::size_t>(n, 1)) * 1e-6,
+                              benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  };
   state.SetLabel(std::string(packing::name(prm.algorithm)));
-  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(n) * 1e-6,
-                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["us_per_item"] = per(items.size());
+  state.counters["us_per_placement"] = per(placed);
   state.counters["free_regions_max"] = static_cast<double>(regions);
   state.counters["placed"] = static_cast<double>(placed);
 }
 
-void BM_StreamLength(benchmark::State& state) {
-  packing::PackParameters prm;
-  prm.algorithm = static_cast<Algorithm>(state.range(0));
-  const auto n = static_cast<std::size_t>(state.range(1));
-  instances::SplitMix64 rng(7);
+/// Items of 8-32 mm per side; `area_mm2` gets their total footprint.
+std::vector<packing::ItemBox> small_items(std::size_t n, std::uint64_t seed, double& area_mm2) {
+  instances::SplitMix64 rng(seed);
   std::vector<packing::ItemBox> items(n);
-  double area_mm2 = 0;
+  area_mm2 = 0;
   for (auto& it : items) {
     const double l = 8 + static_cast<double>(rng.below(25)), w = 8 + static_cast<double>(rng.below(25));
     area_mm2 += l * w;
     it = {packing::from_mm(l), packing::from_mm(w)};
   }
+  return items;
+}
+
+void BM_Scaling(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  double area_mm2 = 0;
+  const auto items = small_items(static_cast<std::size_t>(state.range(1)), 42, area_mm2);
+  pack_items(state, prm, items, packing::from_mm(1024), packing::from_mm(1024));
+}
+
+void BM_StreamLength(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  double area_mm2 = 0;
+  const auto items = small_items(static_cast<std::size_t>(state.range(1)), 7, area_mm2);
   const packing::Length side = packing::from_mm(std::max(40.0, std::ceil(std::sqrt(area_mm2))));
-  std::size_t regions = 0, placed = 0;
-  for (auto _ : state) {
-    packing::OnlinePacker p(side, side, prm);
-    placed = 0;
-    for (const auto& it : items) {
-      placed += p.place(it.length, it.width).has_value();
-      regions = std::max(regions, p.free_region_count());
-    }
-  }
-  state.SetLabel(std::string(packing::name(prm.algorithm)));
-  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(n) * 1e-6,
-                                                     benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["us_per_placement"] = benchmark::Counter(
-      static_cast<double>(std::max<std::size_t>(placed, 1)) * 1e-6,
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["free_regions_max"] = static_cast<double>(regions);
-  state.counters["placed"] = static_cast<double>(placed);
+  pack_items(state, prm, items, side, side);
 }
 
 void all_algorithms(benchmark::internal::Benchmark* b) {

@@ -103,9 +103,8 @@ int run_paper(const PaperOptions& o) {
   Experiment d = parse_experiment(kDensity, "embedded:paper_density");
   d.pack.jobs = 0;
   const auto rows = run_pack_sweep(d.pack);
-  {
-    io::write_file_atomically((dir / "density.csv").string(), pack_csv(d.pack, rows, d.name));
-  }
+  const std::string density_csv = pack_csv(d.pack, rows, d.name);
+  io::write_file_atomically((dir / "density.csv").string(), density_csv);
   std::map<std::pair<std::string, bool>, std::vector<double>> dens;
   double best_dist = 0, plan_us_max = 0, delivery_us_sum = 0;
   std::size_t delivery_runs = 0;
@@ -116,8 +115,7 @@ int run_paper(const PaperOptions& o) {
     if (r.algorithm == "bestfitDist" && !margins) best_dist = std::max(best_dist, r.density);
     placements += r.placed.value_or(0);
   }
-  const ValidationCount vc =
-      count_validation(io::CsvTable::parse(io::TextFile::from_string("density", pack_csv(d.pack, rows)), {}));
+  const ValidationCount vc = count_validation(io::CsvTable::parse(io::TextFile::from_string("density.csv", density_csv), {}));
   // Delivery timing like the paper's (over some 6,000 runs): one thread, the
   // three objectives with the gripper's margins, BR1-BR7 problems 1-7. (The
   // density sweep above runs on every core; its timing columns are noisier.)

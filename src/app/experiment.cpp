@@ -48,6 +48,15 @@ class TomlReader {
     if (!n->is_boolean()) fail(n, fmt::format("'{}' must be true or false", key));
     return n->as_boolean()->get();
   }
+  /// An integer in [lo, hi], or `fallback` when the key is absent.
+  std::int64_t integer(const toml::table& t, const char* key, std::int64_t fallback, std::int64_t lo,
+                       std::int64_t hi) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    if (!n->is_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
+      fail(n, fmt::format("'{}' must be an integer in {}..{}", key, lo, hi));
+    return n->as_integer()->get();
+  }
   /// A string, or an array of strings joined by commas.
   std::string list(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
     const toml::node* n = t.get(key);
@@ -124,16 +133,9 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs"}, "[tidy]");
     x.tidy.objects = r.str(t, "objects", "10");
     r.at(t, "objects", [&] { return parse_ranges(x.tidy.objects, 1, 60); });
-    const auto integer = [&](const char* key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
-      const toml::node* n = t.get(key);
-      if (!n) return fallback;
-      if (!n->is_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
-        r.fail(n, fmt::format("'{}' must be an integer in {}..{}", key, lo, hi));
-      return n->as_integer()->get();
-    };
-    x.tidy.scenes = static_cast<int>(integer("scenes", 1, 1, 100000));
-    x.tidy.seed = static_cast<std::uint64_t>(integer("seed", 1, 0, INT64_MAX));
-    x.tidy.jobs = static_cast<int>(integer("jobs", 0, 0, 1024));
+    x.tidy.scenes = static_cast<int>(r.integer(t, "scenes", 1, 1, 100000));
+    x.tidy.seed = static_cast<std::uint64_t>(r.integer(t, "seed", 1, 0, INT64_MAX));
+    x.tidy.jobs = static_cast<int>(r.integer(t, "jobs", 0, 0, 1024));
     x.tidy.errors = parse_name_list(r.list(t, "errors", "none"));
     x.tidy.tray = r.str(t, "tray", "380x280");
     r.at(t, "tray", [&] { return parse_tray(x.tidy.tray); });
@@ -146,16 +148,9 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     const toml::table& g = r.table(root, "grasp");
     r.only(g, {"objects", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs"}, "[grasp]");
     x.grasp.objects = r.str(g, "objects", "paper");
-    const auto integer = [&](const char* key, std::int64_t fallback, std::int64_t lo, std::int64_t hi) {
-      const toml::node* n = g.get(key);
-      if (!n) return fallback;
-      if (!n->is_integer() || n->as_integer()->get() < lo || n->as_integer()->get() > hi)
-        r.fail(n, fmt::format("'{}' must be an integer in {}..{}", key, lo, hi));
-      return n->as_integer()->get();
-    };
-    x.grasp.trials = static_cast<int>(integer("trials", 100, 1, 1'000'000));
-    x.grasp.seed = static_cast<std::uint64_t>(integer("seed", 1, 0, INT64_MAX));
-    x.grasp.jobs = static_cast<int>(integer("jobs", 0, 0, 1024));
+    x.grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
+    x.grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
+    x.grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));
     x.grasp.noises.clear();
     if (const toml::node* n = g.get("noise")) {
       if (!n->is_array() || n->as_array()->empty()) r.fail(n, "'noise' must be a non-empty array of numbers");
