@@ -52,9 +52,8 @@ find_package(fmt 9 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(tomlplusplus 3.3 REQUIRED)
-
-# Where the project's shared data (published instances, paper) lives: beside the checkout.
-set(GRASPACK_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "Folder holding the shared data")
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+find_package(CSV REQUIRED)
 
 find_package(Git QUIET)
 

@@ -35,7 +35,7 @@ const std::vector<std::vector<packing::ItemBox>>& br7_streams() {
     for (int p = 1; p <= 100; ++p) {
       const auto s = instances::make_stream(instances::generate_br_problem(7, p), "BR7", instances::StreamOrder::shuffled);
       std::vector<packing::ItemBox> boxes;
-      for (const auto& it : s.items) boxes.push_back({packing::from_mm(it.length_mm), packing::from_mm(it.width_mm)});
+      for (const auto& it : s.items) boxes.push_back({it.length_um, it.width_um});
       out.push_back(std::move(boxes));
     }
     return out;

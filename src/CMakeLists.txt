@@ -9,8 +9,9 @@ function(graspack_module name)
 endfunction()
 
 graspack_module(io
-  SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp
-  DEPS fmt::fmt)
+  SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp io/src/units.cpp
+  DEPS fmt::fmt
+  PRIVATE_DEPS CSV::csv)
 graspack_module(instances
   SOURCES instances/src/problem.cpp instances/src/br_generator.cpp instances/src/thpack.cpp
           instances/src/stream.cpp

@@ -4,8 +4,7 @@ function(graspack_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main graspack_warnings)
-  target_compile_definitions(${name} PRIVATE GRASPACK_SHARED_DIR="${GRASPACK_SHARED_DIR}"
-                             GRASPACK_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  target_compile_definitions(${name} PRIVATE GRASPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -18,12 +17,12 @@ add_test(NAME cli.help COMMAND ${GP} --help)
 add_test(NAME cli.generate_help COMMAND ${GP} generate --help)
 set_tests_properties(cli.generate_help PROPERTIES PASS_REGULAR_EXPRESSION "--stream-seed")
 add_test(NAME cli.generate_matches_published
-         COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSHARED=${GRASPACK_SHARED_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+         COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_generate.cmake)
 add_test(NAME cli.bad_class COMMAND ${GP} generate --class BR99)
 set_tests_properties(cli.bad_class PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.stored_streams_are_current
-         COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+         COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_streams.cmake)
 graspack_test(packing_test SOURCES packing_test.cpp DEPS graspack::packing graspack::instances)
 add_test(NAME cli.pack COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_pack.cmake)
@@ -34,7 +33,7 @@ graspack_test(grasp_test SOURCES grasp_test.cpp DEPS graspack::grasp)
 graspack_test(executor_test SOURCES executor_test.cpp DEPS graspack::executor)
 add_test(NAME cli.tidy_deterministic COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_tidy.cmake)
 # The regression on stored instances: a change that alters a layout or a grasp fails here.
-add_test(NAME cli.regress COMMAND ${GP} regress WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+add_test(NAME cli.regress COMMAND ${GP} regress WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 # Scale-out and crash safety: shards merge into the unsharded CSV; a SIGKILLed run resumes to the same bytes.
 add_test(NAME cli.shard_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_shard.sh ${GP})
 add_test(NAME cli.resume_after_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh ${GP})

@@ -17,7 +17,7 @@ using graspack::io::TextFile;
 
 namespace {
 std::string published(int c) {
-  return std::string(GRASPACK_SHARED_DIR) + "/data/bischoff-ratcliff-1995/thpack" + std::to_string(c) + ".txt";
+  return std::string(GRASPACK_SOURCE_DIR) + "/instances/published/thpack" + std::to_string(c) + ".txt";
 }
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
@@ -196,7 +196,7 @@ TEST(Stream, SameSeedSameBytesOtherSeedOtherOrderSameMultiset) {
   auto multiset = [&](std::uint64_t seed) {
     std::map<std::array<int, 4>, int> m;
     for (const auto& it : make_stream(p, "BR3", StreamOrder::shuffled, seed).items)
-      ++m[{it.type, it.length_mm, it.width_mm, it.height_mm}];
+      ++m[{it.type, static_cast<int>(it.length_um / 1000), static_cast<int>(it.width_um / 1000), static_cast<int>(it.height_um / 1000)}];
     return m;
   };
   EXPECT_EQ(multiset(1), multiset(2));
@@ -224,23 +224,77 @@ TEST(Stream, CsvRoundTripAndErrors) {
   std::ostringstream out;
   write_stream_csv_header(out);
   write_stream_csv_rows(out, s);
-  const auto back = read_stream_csv(TextFile::from_string("s.csv", out.str()), 587, 233);
+  const auto back = read_stream_csv(TextFile::from_string("s.csv", out.str()), 587'000, 233'000);
   ASSERT_EQ(back.size(), 1u);
   EXPECT_EQ(back[0].items.size(), s.items.size());
   EXPECT_EQ(back[0].stream_seed, 9u);
-  EXPECT_EQ(back[0].items.back().length_mm, s.items.back().length_mm);
+  EXPECT_EQ(back[0].items.back().length_um, s.items.back().length_um);
   const std::string head = "class,problem,stream_seed,seq,type,length_mm,width_mm,height_mm\n";
   auto err = [&](const std::string& body) {
     try {
-      read_stream_csv(TextFile::from_string("s.csv", head + body), 587, 233);
+      read_stream_csv(TextFile::from_string("s.csv", head + body), 587'000, 233'000);
     } catch (const InputError& e) {
       return std::string(e.what());
     }
     return std::string();
   };
-  EXPECT_EQ(err("BR1,1,1,0,1,50,60,20\n"),
-            "s.csv:2: width_mm 60 exceeds length_mm 50: a footprint lists its longer side first");
-  EXPECT_EQ(err("BR1,1,1,1,1,60,50,20\n"), "s.csv:2: column 'seq': expected 0, got 1");
-  EXPECT_EQ(err("BR1,1,1,0,1,nan,50,20\n"), "s.csv:2: column 'length_mm': expected an integer, got 'nan'");
+  EXPECT_EQ(err("BR1,1,1,0,1,nan,50,20\n"), "s.csv:2: column 'length_mm': 'nan' is not a finite number");
+  EXPECT_EQ(err("BR1,1,1,0,1,0,50,20\n"), "s.csv:2: column 'length_mm': 0 mm is outside 0.001..1000000 mm");
+  EXPECT_EQ(err("BR1,1,1,0,1,60,50,20\nBR1,1,1,0,1,60,50,20\n"),
+            "s.csv:3: column 'seq': 0 appears twice in stream BR1 problem 1 (also line 2)");
+  EXPECT_EQ(err("BR1,1,1,0,1,\"60,50,20\n"), "s.csv:2: malformed CSV: a quoted field is never closed");
+  EXPECT_EQ(err("BR1,1,1,0,1,6\"0,50,20\n").substr(0, 24), "s.csv:2: malformed CSV: ");
   EXPECT_EQ(err(""), "s.csv:2: stream file has a header but no items");
+}
+
+// A user's own item list as a spreadsheet or pandas writes it: only the two
+// footprint columns, decimals, quotes, a byte-order mark, CRLF, either side first.
+TEST(Stream, ReadsAMinimalHandWrittenFile) {
+  const std::string text =
+      "\xEF\xBB\xBFlength_mm,width_mm\r\n"
+      "120.0,80\r\n"
+      "\"50.25\",\"70.5\"\r\n"
+      "\r\n"
+      "  33.3335 , 10\r\n";
+  const auto s = read_stream_csv(TextFile::from_string("my items.csv", text), 300'000, 200'000);
+  ASSERT_EQ(s.size(), 1u);
+  EXPECT_EQ(s[0].label, "my_items");
+  EXPECT_EQ(s[0].problem, 1);
+  EXPECT_EQ(s[0].tray_length_um, 300'000);
+  ASSERT_EQ(s[0].items.size(), 3u);
+  EXPECT_EQ(s[0].items[0].length_um, 120'000);
+  EXPECT_EQ(s[0].items[0].width_um, 80'000);
+  EXPECT_EQ(s[0].items[1].length_um, 70'500);  // swapped: the longer side is the length
+  EXPECT_EQ(s[0].items[1].width_um, 50'250);
+  EXPECT_EQ(s[0].items[2].length_um, 33'334);  // rounded to the micrometre
+  EXPECT_EQ(s[0].items[2].line, 5);
+  EXPECT_EQ(s[0].items[2].seq, 2);
+}
+
+TEST(Stream, OptionalColumnsGroupAndOrderItems) {
+  const std::string text =
+      "problem,seq,id,length_mm,width_mm\n"
+      "2,10,7,40,30\n"
+      "2,5,8,50,30\n"
+      "3,1,9,60,30\n";
+  const auto s = read_stream_csv(TextFile::from_string("x.csv", text), 300'000, 200'000);
+  ASSERT_EQ(s.size(), 2u);
+  EXPECT_EQ(s[0].problem, 2);
+  ASSERT_EQ(s[0].items.size(), 2u);
+  EXPECT_EQ(s[0].items[0].length_um, 50'000);  // seq 5 arrives before seq 10
+  EXPECT_EQ(s[0].items[0].type, 8);
+  EXPECT_EQ(s[0].items[0].seq, 0);
+  EXPECT_EQ(s[1].items[0].type, 9);
+  try {
+    read_stream_csv(TextFile::from_string("x.csv", "type,id,length_mm,width_mm\n1,1,2,2\n"), 300'000, 200'000);
+    ADD_FAILURE() << "type and id together were accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.csv:1: columns 'type' and 'id' name the same thing: give one of them");
+  }
+  try {
+    read_stream_csv(TextFile::from_string("x.csv", "length_mm\n1\n"), 300'000, 200'000);
+    ADD_FAILURE() << "a file without width_mm was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(std::string(e.what()), "x.csv:1: missing column 'width_mm' in the header");
+  }
 }

@@ -1,9 +1,9 @@
 set(_bi ${CMAKE_CURRENT_BINARY_DIR}/generated/graspack_buildinfo.hpp)
 add_custom_target(graspack_buildinfo
-  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${_bi} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_bi} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
           -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
-          -P ${CMAKE_SOURCE_DIR}/cmake/write_buildinfo.cmake
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_buildinfo.cmake
   BYPRODUCTS ${_bi} COMMENT "" VERBATIM)
 # Experiment files and option parsing: a library of their own, so the fuzz
 # targets can reach the reader without the whole application.
@@ -18,6 +18,6 @@ endif()
 add_executable(graspack main.cpp metadata.cpp buildinfo.cpp cmd_generate.cpp cmd_paper.cpp cmd_pack.cpp pack_sweep.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp cmd_model.cpp cmd_grasp.cpp cmd_tidy.cpp cmd_regress.cpp cmd_merge.cpp cell_run.cpp png.cpp)
 target_include_directories(graspack PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graspack PRIVATE graspack_experiment graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor opencv_imgcodecs graspack::io CLI11::CLI11 TBB::tbb tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt
-                      Eigen3::Eigen Ceres::ceres CGAL::CGAL opencv_core graspack_warnings)
+                      Eigen3::Eigen opencv_core graspack_warnings)
 add_dependencies(graspack graspack_buildinfo)
-set_target_properties(graspack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+set_target_properties(graspack PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,12 +1,12 @@
 #include "buildinfo.hpp"
 
-#include <CGAL/version.h>
-#include <ceres/version.h>
 #include <fmt/format.h>
 
 #include <Eigen/Core>
 #include <opencv2/core/utility.hpp>
 
+#include "graspack/grasp/planner.hpp"
+#include "graspack/validation/validator.hpp"
 #include "graspack_buildinfo.hpp"
 
 namespace graspack::app {
@@ -15,8 +15,8 @@ BuildInfo build_info() {
   BuildInfo b{GRASPACK_VERSION, GRASPACK_GIT_COMMIT, GRASPACK_BUILD_TYPE, GRASPACK_COMPILER, {}};
   b.libraries = {
       {"Eigen", fmt::format("{}.{}.{}", EIGEN_WORLD_VERSION, EIGEN_MAJOR_VERSION, EIGEN_MINOR_VERSION)},
-      {"CGAL", CGAL_VERSION_STR},
-      {"Ceres", CERES_VERSION_STRING},
+      {"CGAL", std::string(validation::cgal_version())},
+      {"Ceres", std::string(grasp::ceres_version())},
       {"OpenCV", cv::getVersionString()},
       {"fmt", fmt::format("{}.{}.{}", FMT_VERSION / 10000, FMT_VERSION / 100 % 100, FMT_VERSION % 100)},
   };

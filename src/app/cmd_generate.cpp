@@ -45,7 +45,7 @@ int run_generate(const GenerateOptions& o) {
     std::vector<Problem> all = read_thpack_file(o.from);
     label = o.label.empty() ? std::filesystem::path(o.from).stem().string() : o.label;
     if (!o.problems.empty()) {
-      const std::vector<int> wanted = parse_ranges(o.problems, 1, Limits::kMaxProblems);
+      const std::vector<int> wanted = parse_ranges(o.problems, 1, Limits::kMaxProblems, "--problems");
       for (int k : wanted) {
         const auto it = std::find_if(all.begin(), all.end(), [k](const Problem& p) { return p.number() == k; });
         if (it == all.end()) throw std::invalid_argument(fmt::format("--problems: {} has no problem {}", o.from, k));
@@ -57,7 +57,7 @@ int run_generate(const GenerateOptions& o) {
   } else {
     const int c = BrClass::parse(o.br_class);
     label = o.label.empty() ? BrClass::name(c) : o.label;
-    for (int k : parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, BrClass::kProblems))
+    for (int k : parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, BrClass::kProblems, "--problems"))
       problems.push_back(generate_br_problem(c, k));
   }
   if (!is_valid_label(label))

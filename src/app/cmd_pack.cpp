@@ -45,7 +45,7 @@ int run_pack(const PackOptions& o) {
     const auto [tl, tw] = parse_tray(o.tray);
     auto all = read_stream_csv_file(o.stream_file, tl, tw);
     if (!o.problems.empty()) {
-      const std::vector<int> wanted = parse_ranges(o.problems, 1, Limits::kMaxProblems);
+      const std::vector<int> wanted = parse_ranges(o.problems, 1, Limits::kMaxProblems, "--problems");
       for (auto& s : all)
         if (std::binary_search(wanted.begin(), wanted.end(), s.problem)) sweep.streams.push_back(std::move(s));
       if (sweep.streams.empty()) throw std::invalid_argument("--problems selects no stream of " + o.stream_file);
@@ -53,7 +53,7 @@ int run_pack(const PackOptions& o) {
       sweep.streams = std::move(all);
     }
   } else {
-    sweep.streams = br_streams(parse_classes(o.classes), parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, 100),
+    sweep.streams = br_streams(parse_classes(o.classes), parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, 100, "--problems"),
                                o.order == "file" ? StreamOrder::file : StreamOrder::shuffled, o.stream_seed);
   }
   sweep.algorithms = parse_algorithms(o.algorithms);
@@ -128,12 +128,17 @@ Runner add_pack(CLI::App& app) {
   cls->excludes(stream);
   stream->excludes(cls);
   app.add_option("--problems", o->problems, "Problems to pack, as a range list like 1-100 or 1-5,7 (default: all)");
-  app.add_option("--stream-seed", o->stream_seed, "Arrival-order seed for --class streams")->capture_default_str();
-  app.add_option("--order", o->order, "Arrival order for --class streams: shuffled or file")
-      ->check(CLI::IsMember({"shuffled", "file"}))
-      ->capture_default_str();
-  app.add_option("--tray", o->tray, "Tray size LxW in mm for --stream files (--class uses the container floor)")
-      ->capture_default_str();
+  auto* seed = app.add_option("--stream-seed", o->stream_seed, "Arrival-order seed for --class streams")->capture_default_str();
+  auto* order = app.add_option("--order", o->order, "Arrival order for --class streams: shuffled or file")
+                    ->check(CLI::IsMember({"shuffled", "file"}))
+                    ->capture_default_str();
+  auto* tray = app.add_option("--tray", o->tray,
+                              "Tray size LxW in mm (decimals allowed) for --stream files; --class streams use their "
+                              "container floor, so the two are refused together")
+                   ->capture_default_str();
+  tray->excludes(cls);
+  seed->excludes(stream);
+  order->excludes(stream);
   app.add_option("--algorithm", o->algorithms,
                  "Comma list of algorithms, or all, paper (the three objectives), baselines. Names: "
                  "firstfit, bestfitVol, bestfitDist, maxrects_bssf, maxrects_blsf, maxrects_baf, maxrects_bl, "
@@ -143,12 +148,14 @@ Runner add_pack(CLI::App& app) {
                  "Free-region split rule(s) for the paper's objectives: maximal (split every overlapped region "
                  "into maximal rectangles) and/or guillotine (disjoint regions)")
       ->capture_default_str();
-  app.add_option("--jaw-mm", o->jaw_mm, "Jaw thickness added on each jaw side (mm)")->capture_default_str();
-  app.add_option("--clearance-mm", o->clearance_mm, "Clearance added on each jaw side (mm)")->capture_default_str();
-  app.add_option("--safety-mm", o->safety_mm, "Uniform safety margin on all four sides (mm)")->capture_default_str();
-  app.add_option("--margins", o->margins,
-                 "Comma list of margin settings, overriding the three flags above: none, gripper (the default "
-                 "gripper: jaw 8 mm + clearance 2 mm), or JAW/CLEARANCE/SAFETY in mm, e.g. 8/2/1");
+  auto* jaw = app.add_option("--jaw-mm", o->jaw_mm, "Jaw thickness added on each jaw side (mm)")->capture_default_str();
+  auto* clear = app.add_option("--clearance-mm", o->clearance_mm, "Clearance added on each jaw side (mm)")->capture_default_str();
+  auto* safety = app.add_option("--safety-mm", o->safety_mm, "Uniform safety margin on all four sides (mm)")->capture_default_str();
+  auto* margins = app.add_option("--margins", o->margins,
+                                 "Comma list of margin settings instead of the three flags above (refused together "
+                                 "with them): none, gripper (the default gripper: jaw 8 mm + clearance 2 mm), or "
+                                 "JAW/CLEARANCE/SAFETY in mm, e.g. 8/2/1");
+  for (auto* f : {jaw, clear, safety}) margins->excludes(f);
   app.add_flag("--reference", o->reference,
                "Add the offline reference rows: offline_maxrects (stream sorted by decreasing area, best MaxRects "
                "rule) and area_bound (min(1, item area / tray area))");

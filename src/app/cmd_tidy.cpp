@@ -45,7 +45,7 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
   const auto [tw, th] = parse_tray(o.tray);
   int lo = 0, hi = 0;
   {
-    const auto r = parse_ranges(o.objects, 1, 60);
+    const auto r = parse_ranges(o.objects, 1, 60, "--objects");
     lo = r.front();
     hi = r.back();
   }
@@ -84,8 +84,8 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
   plan.run = [&](std::size_t i) {
     Job j = jobs[i];
     executor::TidyParams p;
-    p.tray_w_mm = tw;
-    p.tray_h_mm = th;
+    p.tray_w_mm = static_cast<double>(tw) / 1000;
+    p.tray_h_mm = static_cast<double>(th) / 1000;
     p.errors = executor::ExecutionErrors::level(j.errors);
     p.regrasp_check = o.regrasp;
     const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;

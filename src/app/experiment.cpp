@@ -138,7 +138,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     x.tidy.jobs = static_cast<int>(r.integer(t, "jobs", 0, 0, 1024));
     x.tidy.errors = parse_name_list(r.list(t, "errors", "none"));
     x.tidy.tray = r.str(t, "tray", "380x280");
-    r.at(t, "tray", [&] { return parse_tray(x.tidy.tray); });
+    r.at(t, "tray", [&] { return parse_tray(x.tidy.tray, "tray"); });
     x.tidy.regrasp = r.boolean(t, "regrasp", true);
     x.tidy.timing = r.boolean(t, "timing", true);
     x.tidy.out = x.output;

@@ -8,6 +8,9 @@
 #include <stdexcept>
 #include <string_view>
 
+#include "graspack/io/error.hpp"
+#include "graspack/io/units.hpp"
+
 namespace graspack::app {
 namespace {
 int to_int(std::string_view s, const std::string& whole) {
@@ -18,6 +21,14 @@ int to_int(std::string_view s, const std::string& whole) {
   return v;
 }
 }  // namespace
+
+std::vector<int> parse_ranges(const std::string& text, int lo, int hi, const std::string& what) {
+  try {
+    return parse_ranges(text, lo, hi);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(what + ": " + e.what());
+  }
+}
 
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi) {
   std::set<int> out;
@@ -92,14 +103,19 @@ std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, c
   return out;
 }
 
-std::pair<int, int> parse_tray(const std::string& text) {
+std::pair<std::int64_t, std::int64_t> parse_tray(const std::string& text, const std::string& what) {
   const auto x = text.find_first_of("xX");
-  if (x == std::string::npos) throw std::invalid_argument(fmt::format("--tray '{}': expected LxW in mm, e.g. 587x233", text));
-  const auto l = parse_ranges(text.substr(0, x), 1, 1'000'000);
-  const auto w = parse_ranges(text.substr(x + 1), 1, 1'000'000);
-  if (l.size() != 1 || w.size() != 1 || text.find('-') != std::string::npos || text.find(',') != std::string::npos)
-    throw std::invalid_argument(fmt::format("--tray '{}': expected LxW in mm, e.g. 587x233", text));
-  return {l[0], w[0]};
+  if (x == std::string::npos || x == 0 || x + 1 == text.size())
+    throw std::invalid_argument(fmt::format("{} '{}': expected LxW in mm, e.g. 587x233", what, text));
+  constexpr std::int64_t kMaxUm = std::int64_t{1'000'000} * 1000;
+  const auto side = [&](std::string_view part, const char* name) {
+    try {
+      return io::parse_mm_to_um(part, 1, kMaxUm, "", 0, name);
+    } catch (const io::InputError& e) {
+      throw std::invalid_argument(fmt::format("{} '{}': {}", what, text, e.message()));
+    }
+  };
+  return {side(std::string_view(text).substr(0, x), "length"), side(std::string_view(text).substr(x + 1), "width")};
 }
 
 std::vector<packing::Algorithm> parse_algorithms(const std::string& text) {

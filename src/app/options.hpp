@@ -8,6 +8,8 @@ namespace graspack::app {
 /// Parses "1-100", "3", "1-5,7,9-10" into a sorted list without duplicates,
 /// each within [lo, hi]. Throws std::invalid_argument naming the bad part.
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi);
+/// The same, with errors prefixed by the flag or key they came from.
+std::vector<int> parse_ranges(const std::string& text, int lo, int hi, const std::string& what);
 
 }  // namespace graspack::app
 
@@ -28,7 +30,8 @@ std::vector<int> parse_classes(const std::string& text);
 std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, const std::vector<int>& problems,
                                               instances::StreamOrder order, std::uint64_t seed);
 /// "587x233" -> {587, 233} (integer millimetres).
-std::pair<int, int> parse_tray(const std::string& text);
+/// "LxW" in millimetres (decimals allowed) as micrometres; errors name `what`.
+std::pair<std::int64_t, std::int64_t> parse_tray(const std::string& text, const std::string& what = "--tray");
 /// Comma list of names, or all / paper / baselines.
 std::vector<packing::Algorithm> parse_algorithms(const std::string& text);
 std::vector<packing::SplitRule> parse_splits(const std::string& text);

@@ -12,6 +12,7 @@
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/io/units.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 
 namespace graspack::app {
@@ -23,20 +24,21 @@ using packing::Length;
 std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s) {
   std::vector<packing::ItemBox> boxes;
   boxes.reserve(s.items.size());
-  for (const auto& it : s.items) boxes.push_back({from_mm(it.length_mm), from_mm(it.width_mm)});
+  for (const auto& it : s.items) boxes.push_back({it.length_um, it.width_um});
   return boxes;
 }
 
 void check_items_fit_tray(const std::vector<instances::ItemStream>& streams) {
   for (const auto& s : streams) {
-    const int big = std::max(s.tray_length_mm, s.tray_width_mm), small = std::min(s.tray_length_mm, s.tray_width_mm);
+    const auto big = std::max(s.tray_length_um, s.tray_width_um), small = std::min(s.tray_length_um, s.tray_width_um);
     for (const auto& it : s.items)
-      if (it.length_mm > big || it.width_mm > small)
+      if (it.length_um > big || it.width_um > small)
         throw io::InputError(s.source, it.line,
                              fmt::format("stream {} problem {} item {}: {} x {} mm does not fit the {} x {} mm tray "
                                          "in either orientation",
-                                         s.label, s.problem, it.seq, it.length_mm, it.width_mm, s.tray_length_mm,
-                                         s.tray_width_mm));
+                                         s.label, s.problem, it.seq, io::format_um_as_mm(it.length_um),
+                                         io::format_um_as_mm(it.width_um), io::format_um_as_mm(s.tray_length_um),
+                                         io::format_um_as_mm(s.tray_width_um)));
   }
 }
 
@@ -80,7 +82,7 @@ PackRow from_layout(const Cell& c, std::string algorithm, std::string split, pac
 
 PackRow run_cell(const PackSweep& sweep, const Cell& c) {
   const auto& s = sweep.streams[c.stream];
-  const Length tw = from_mm(s.tray_length_mm), th = from_mm(s.tray_width_mm);
+  const Length tw = s.tray_length_um, th = s.tray_width_um;
   const std::vector<packing::ItemBox> boxes = item_boxes(s);
   switch (c.kind) {
     case Cell::online: {

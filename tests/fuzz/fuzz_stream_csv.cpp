@@ -9,6 +9,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         instances::read_stream_csv(io::TextFile::from_string("fuzz.csv", fuzz::text_of(data, size)), 587, 233);
     for (const auto& s : streams)
       for (const auto& it : s.items)
-        if (!(it.length_mm > 0 && it.width_mm > 0)) throw std::logic_error("an item without area was accepted");
+        if (!(it.length_um > 0 && it.width_um > 0)) throw std::logic_error("an item without area was accepted");
   });
 }

@@ -1,6 +1,7 @@
 #include "graspack/grasp/planner.hpp"
 
 #include <ceres/ceres.h>
+#include <ceres/version.h>
 
 #include <algorithm>
 #include <chrono>
@@ -69,6 +70,8 @@ struct ParallelLinesCost {
 };
 
 }  // namespace
+
+std::string_view ceres_version() noexcept { return CERES_VERSION_STRING; }
 
 std::string_view name(PlanStatus s) {
   switch (s) {

@@ -7,20 +7,11 @@
 
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/io/units.hpp"
 
 namespace graspack::packing {
 
-std::string format_mm(Length um) {
-  const bool neg = um < 0;
-  const Length a = neg ? -um : um;
-  std::string s = fmt::format("{}{}", neg ? "-" : "", a / kPerMm);
-  if (const Length frac = a % kPerMm; frac != 0) {
-    std::string f = fmt::format("{:03}", frac);
-    while (!f.empty() && f.back() == '0') f.pop_back();
-    s += "." + f;
-  }
-  return s;
-}
+std::string format_mm(Length um) { return io::format_um_as_mm(um); }
 
 Length parse_mm_exact(std::string_view text) {
   std::string_view t = text;

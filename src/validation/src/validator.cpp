@@ -6,6 +6,7 @@
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/version.h>
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -374,6 +375,8 @@ std::string_view name(Check c) {
   }
   return "?";
 }
+
+std::string_view cgal_version() noexcept { return CGAL_VERSION_STR; }
 
 Report validate(const LayoutInput& layout) {
   Checker c{layout, {}, {}};

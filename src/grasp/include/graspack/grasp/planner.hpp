@@ -65,6 +65,9 @@ struct Grasp {
 
 enum class PlanStatus { ok, no_contour, no_parallel_pair, edges_too_short, too_wide, collision };
 std::string_view name(PlanStatus s);
+/// The Ceres version the refinement was built with (for run metadata; Ceres
+/// itself stays private to this module).
+std::string_view ceres_version() noexcept;
 
 struct PlanTimings {
   double hough_us = 0, pairing_us = 0, refine_us = 0;

@@ -18,13 +18,15 @@
 
 namespace graspack::instances {
 
+/// Lengths are integer micrometres (1 mm = 1000), as inside the packer, so
+/// a stream file's decimals survive exactly.
 struct StreamItem {
-  int seq = 0;        ///< 0-based arrival position
-  int type = 0;       ///< box type id in the problem
-  int length_mm = 0;  ///< longer footprint side
-  int width_mm = 0;   ///< shorter footprint side
-  int height_mm = 0;  ///< vertical side when resting
-  long line = 0;      ///< line in the file it was read from (0 when generated)
+  int seq = 0;                ///< 0-based arrival position
+  int type = 0;               ///< box type id in the problem (0: not given)
+  std::int64_t length_um = 0; ///< longer footprint side
+  std::int64_t width_um = 0;  ///< shorter footprint side
+  std::int64_t height_um = 0; ///< vertical side when resting (0: not given)
+  long line = 0;              ///< line in the file it was read from (0 when generated)
 };
 
 enum class StreamOrder { shuffled, file };
@@ -33,8 +35,8 @@ struct ItemStream {
   std::string label;  ///< instance class, e.g. "BR3", or the name of a read file
   int problem = 0;
   std::uint64_t stream_seed = 0;
-  int tray_length_mm = 0;  ///< container length
-  int tray_width_mm = 0;   ///< container width
+  std::int64_t tray_length_um = 0;  ///< container length, micrometres
+  std::int64_t tray_width_um = 0;   ///< container width, micrometres
   std::vector<StreamItem> items;
   std::string source;  ///< file it was read from (empty when generated)
 };
@@ -54,10 +56,17 @@ ItemStream make_stream(const Problem& p, const std::string& label, StreamOrder o
 /// (the Bischoff-Ratcliff floor unless told otherwise).
 void write_stream_csv_header(std::ostream& out);
 void write_stream_csv_rows(std::ostream& out, const ItemStream& s);
-/// Reads a stream CSV (one or many streams, grouped by class and problem in
-/// file order). Throws io::InputError naming file and line.
-std::vector<ItemStream> read_stream_csv(io::TextFile file, int tray_length_mm, int tray_width_mm);
-std::vector<ItemStream> read_stream_csv_file(const std::string& path, int tray_length_mm, int tray_width_mm);
+/// Reads a stream CSV: one or many streams, grouped by class and problem in
+/// file order. Only `length_mm` and `width_mm` are required; `class`
+/// (default: the file's name), `problem` (1), `stream_seed` (0), `seq` (file
+/// order; given, items arrive sorted by it), `type` or `id` (0) and
+/// `height_mm` (0) are optional. Lengths are decimal millimetres rounded to
+/// the micrometre; a row whose length is below its width is swapped. Quoted
+/// fields, CRLF and a UTF-8 byte-order mark are read as spreadsheets and
+/// pandas write them. Throws io::InputError naming file and line.
+std::vector<ItemStream> read_stream_csv(io::TextFile file, std::int64_t tray_length_um, std::int64_t tray_width_um);
+std::vector<ItemStream> read_stream_csv_file(const std::string& path, std::int64_t tray_length_um,
+                                             std::int64_t tray_width_um);
 
 /// Labels go into CSV cells and file names: letters, digits, '_', '-', '.'.
 bool is_valid_label(const std::string& label);

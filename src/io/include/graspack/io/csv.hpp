@@ -73,6 +73,10 @@ class CsvWriter {
 };
 
 /// A CSV file read whole: the header names the columns, rows keep line numbers.
+/// Parsed by libcsv (RFC 4180: quoted fields with commas, doubled quotes and
+/// line breaks), with a leading UTF-8 byte-order mark dropped, CRLF line ends,
+/// blank lines skipped and spaces around unquoted fields trimmed, so files
+/// written by spreadsheets and pandas read as they are.
 class CsvTable {
  public:
   /// Throws InputError when the file is unreadable, empty, lacks one of
@@ -92,11 +96,14 @@ class CsvTable {
 
  private:
   std::size_t index(std::string_view column) const;
-  explicit CsvTable(TextFile file) : source_(std::move(file)), file_(source_.name()) {}
-  TextFile source_;  // owns the bytes the rows point into
+  explicit CsvTable(std::string file) : file_(std::move(file)) {}
+  struct Row {
+    long number = 0;  ///< line the record starts on
+    std::vector<std::string> fields;
+  };
   std::string file_;
   std::unordered_map<std::string, std::size_t> columns_;
-  std::vector<Line> rows_;
+  std::vector<Row> rows_;
 };
 
 }  // namespace graspack::io

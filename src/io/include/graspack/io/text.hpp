@@ -20,9 +20,12 @@ struct Line {
 /// A whole file held in memory with its non-blank lines split into fields.
 class TextFile {
  public:
-  /// Reads `path` ("-" is standard input). Throws InputError when unreadable
-  /// or larger than `max_bytes`.
-  static TextFile read(const std::string& path, std::size_t max_bytes = std::size_t{1} << 30);
+  /// Reads `path` ("-" is standard input). Throws InputError when unreadable,
+  /// a folder, binary (NUL bytes) or larger than `max_bytes`; the limit is
+  /// checked while reading, so endless devices and pipes are refused too.
+  static TextFile read(const std::string& path, std::size_t max_bytes = kDefaultMaxBytes);
+  /// 256 MiB: fifty times the largest file graspack writes for the paper.
+  static constexpr std::size_t kDefaultMaxBytes = std::size_t{256} << 20;
   /// Wraps text already in memory; `name` is used in error messages.
   static TextFile from_string(std::string name, std::string text);
 

@@ -73,4 +73,8 @@ struct Report {
 /// geometry: a polygon that is not simple is a `bad_polygon` violation.
 Report validate(const LayoutInput& layout);
 
+/// The CGAL version the validator was built with (for run metadata; CGAL
+/// itself stays private to this module).
+std::string_view cgal_version() noexcept;
+
 }  // namespace graspack::validation
