@@ -66,9 +66,15 @@ seeds=$(seq -s, 0 100)
 sed "s/^problems = \"1-7\"/problems = \"1-7\"\nstream_seeds = [$seeds]/" pack.toml > seeds.toml
 expect_error "seeds.toml:.*at most 100" "$GP" run seeds.toml
 sed 's/trials = 2/trials = 1000000/' grasp.toml > huge.toml
-expect_error "huge.toml: experiment shard_grasp has 6000000 cells" "$GP" run huge.toml
+expect_error "huge.toml:4: experiment shard_grasp has 6000000 cells" "$GP" run huge.toml
 expect_error "trials" "$GP" grasp --trials 2000000
+# A shard with a row deleted is refused: its sidecar records how many rows it wrote.
+cp pack.part-2-of-3.csv keep.csv
+sed -i '3d' pack.part-2-of-3.csv
+expect_error "pack.part-2-of-3.csv: has .* rows but its sidecar pack.part-2-of-3.meta.json records" "$GP" merge pack.part-*-of-3.csv --out z.csv
+mv keep.csv pack.part-2-of-3.csv
+expect_error "--out is the shard 1/3 being merged" "$GP" merge pack.part-*-of-3.csv --out pack.part-1-of-3.csv --force
 rm pack.part-2-of-3.meta.json
 expect_error "pack.part-2-of-3.meta.json" "$GP" merge pack.part-*-of-3.csv --out y.csv
-[ -e x.csv ] || [ -e y.csv ] && fail "a refused merge wrote output"
+[ -e x.csv ] || [ -e y.csv ] || [ -e z.csv ] && fail "a refused merge wrote output"
 echo "shard test passed"

@@ -79,10 +79,21 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
                          fmt::format("experiment {} has {} cells, more than the {} one run may hold; split it into "
                                      "several experiments",
                                      plan.experiment, plan.cells, kMaxCells));
-  const std::string meta = metadata_path(plan.outputs.front().path);
-  for (const auto& o : plan.outputs) io::check_writable(o.path);
-  io::check_writable(meta);
+  const std::string meta = sidecar_for(plan.outputs.front().path);
+  if (meta.empty())
+    throw io::InputError(plan.outputs.front().path, 0,
+                         "an experiment writes files (its journal and sidecar sit beside them): give a file path");
   const std::string jpath = journal_path(plan.outputs.front().path);
+  {
+    std::vector<io::OutputSpec> specs;
+    for (const auto& o : plan.outputs) specs.push_back({"output '" + o.role + "'", o.path});
+    specs.push_back({"the sidecar", meta});
+    specs.push_back({"the journal", jpath});
+    // The journal may exist (resume); it only must not be one of the outputs.
+    const bool journal_exists = fs::exists(jpath);
+    if (journal_exists) specs.pop_back();
+    io::check_outputs(specs);
+  }
   const std::string identity = fmt::format("{} shard {}/{} cells {}", plan.identity, control.shard.k, control.shard.n, plan.cells);
 
   CellRun result;
@@ -143,7 +154,12 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
       metadata_json(plan.experiment, control.config.empty() ? "command line" : control.config, result.threads,
                     result.seconds));
   nlohmann::ordered_json outs = nlohmann::ordered_json::array();
-  for (const auto& o : plan.outputs) outs.push_back({{"role", o.role}, {"path", sidecar_ref(meta, o.path)}});
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    std::size_t rows = 0;
+    for (const auto& cell : done) rows += (*cell)[o].size();
+    // merge checks each shard's row count against this, so a damaged part is refused
+    outs.push_back({{"role", plan.outputs[o].role}, {"path", sidecar_ref(meta, plan.outputs[o].path)}, {"rows", rows}});
+  }
   m["shard"] = {{"k", control.shard.k},          {"n", control.shard.n},   {"cells_total", plan.cells},
                 {"first_cell", result.first},    {"end_cell", result.end}, {"identity", plan.identity},
                 {"resumed_cells", result.resumed}, {"outputs", outs}};
@@ -166,6 +182,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
     int k = 0;
     std::size_t first = 0, end = 0;
     std::vector<std::string> paths;  // per output role
+    std::vector<std::size_t> rows;   // per output role, as the shard wrote them
     nlohmann::ordered_json json;
   };
   std::vector<Part> parts;
@@ -191,6 +208,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
       for (const auto& o : s.at("outputs")) {
         r.push_back(o.at("role").get<std::string>());
         p.paths.push_back(resolve_ref(p.meta, o.at("path").get<std::string>()));
+        p.rows.push_back(o.at("rows").get<std::size_t>());
       }
       if (parts.empty()) {
         n = pn, total = pt, identity = id, roles = r;
@@ -228,8 +246,18 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
 
   std::vector<std::string> targets = {out};
   for (std::size_t r = 1; r < roles.size(); ++r) targets.push_back(role_path(out, roles[r]));
-  for (const auto& t : targets) io::check_writable(t);
-  io::check_writable(metadata_path(out));
+  {
+    std::vector<io::OutputSpec> specs = {{"--out", out}};
+    for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"merged " + roles[r], targets[r]});
+    specs.push_back({"the merged sidecar", metadata_path(out)});
+    io::check_outputs(specs);
+    for (const auto& s : specs)
+      for (const Part& p : parts) {
+        std::error_code ec;
+        if (fs::equivalent(s.path, p.file, ec))
+          throw io::InputError(s.path, 0, fmt::format("{} is the shard {}/{} being merged", s.flag, p.k, n));
+      }
+  }
   std::vector<std::unique_ptr<io::AtomicFile>> outs;
   double wall = 0;
   for (std::size_t r = 0; r < roles.size(); ++r) {
@@ -247,6 +275,14 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
       } else if (h != header) {
         throw io::InputError(path, 1, "header differs from " + parts.front().paths[r]);
       }
+      std::size_t lines = 0;
+      for (std::size_t i = nl + 1; i < text.size(); ++i) lines += text[i] == '\n';
+      if (!text.empty() && text.back() != '\n') ++lines;
+      if (lines != p.rows[r])
+        throw io::InputError(path, 0,
+                             fmt::format("has {} rows but its sidecar {} records {}: the shard is damaged or was "
+                                         "edited; run it again",
+                                         lines, p.meta, p.rows[r]));
       merged.append(text, nl + 1, std::string::npos);
       if (!merged.empty() && merged.back() != '\n') merged += '\n';
     }

@@ -4,7 +4,10 @@
 #include <filesystem>
 #include <memory>
 
+#include <chrono>
+
 #include "commands.hpp"
+#include "experiment.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/instances/thpack.hpp"
@@ -39,6 +42,8 @@ void write_instance_csv(std::ostream& out, const std::string& label, const std::
 }
 
 int run_generate(const GenerateOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}});
   std::vector<Problem> problems;
   std::string label;
   if (!o.from.empty()) {
@@ -78,6 +83,7 @@ int run_generate(const GenerateOptions& o) {
     write_instance_csv(out.stream(), label, problems);
   }
   out.commit();
+  write_sidecar(o.out, "generate", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   return 0;
 }
 

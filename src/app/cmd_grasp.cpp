@@ -14,6 +14,8 @@
 
 #include "cell_run.hpp"
 #include "commands.hpp"
+#include "experiment.hpp"
+#include "graspack/io/error.hpp"
 #include "png.hpp"
 #include "grasp_sweep.hpp"
 #include "graspack/grasp/evaluate.hpp"
@@ -165,6 +167,7 @@ std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string()
 
 int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
                          const std::string& identity) {
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}});
   std::vector<std::string> objects;
   if (o.objects == "paper") {
     objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};

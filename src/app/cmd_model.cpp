@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "experiment.hpp"
 #include "grasp_sweep.hpp"
 #include "graspack/instances/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
@@ -83,6 +84,8 @@ Trial run_trial(const ModelOptions& o, const std::vector<std::string>& names, co
 }
 
 int run_model(const ModelOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}});
   const std::vector<std::string> names = o.objects == "all" ? vision::shape_names()
                                          : o.objects == "paper" ? vision::paper_objects()
                                                                 : std::vector<std::string>{o.objects};
@@ -103,6 +106,7 @@ int run_model(const ModelOptions& o) {
           t.detected ? fmt::format("{:.4f}", t.err.width_mm) : "", t.detected ? fmt::format("{:.4f}", t.err.height_mm) : "",
           fmt::format("{:.4f}", t.model_ms));
   out.commit();
+  write_sidecar(o.out, "model", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   // Summary: per object and noise, mean and worst errors.
   std::map<std::pair<std::string, double>, std::vector<const Trial*>> groups;
   for (const Trial& t : trials) groups[{t.object, t.noise}].push_back(&t);

@@ -2,10 +2,12 @@
 // or stream files, one CSV row per (instance, algorithm, margin setting).
 #include <fmt/format.h>
 
+#include <chrono>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "experiment.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
@@ -40,6 +42,12 @@ struct PackOptions {
 };
 
 int run_pack(const PackOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  io::check_outputs({{"--out", o.out},
+                     {"--out's sidecar", sidecar_for(o.out)},
+                     {"--trace", o.trace},
+                     {"--regions", o.regions},
+                     {"--svg", o.svg}});
   PackSweep sweep;
   if (!o.stream_file.empty()) {
     const auto [tl, tw] = parse_tray(o.tray);
@@ -67,8 +75,6 @@ int run_pack(const PackOptions& o) {
   sweep.jobs = o.jobs;
   sweep.validate = o.validate;
 
-  for (const std::string& f : {o.out, o.trace, o.regions, o.svg})
-    if (!f.empty()) io::check_writable(f);
   const std::vector<PackRow> rows = run_pack_sweep(sweep);
 
   // Every output is complete in memory before any file is replaced.
@@ -104,6 +110,7 @@ int run_pack(const PackOptions& o) {
   out.commit();
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
+  write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   const io::CsvTable table = io::CsvTable::parse(io::TextFile::from_string(o.out, csv), {});
   if (o.out != "-") std::cout << density_table(table);
   if (o.validate) return report_validation(table, std::cerr) ? 0 : 1;

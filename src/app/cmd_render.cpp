@@ -24,10 +24,11 @@ struct RenderOptions {
 };
 
 int run_render(const RenderOptions& o) {
+  const std::string truth = o.truth.empty() ? std::filesystem::path(o.out).replace_extension(".json").string() : o.truth;
+  io::check_outputs({{"--out", o.out}, {"--truth", truth}});
   const vision::Scene scene = vision::parse_scene(o.scene, o.seed);
   vision::check_scene_in_view(scene, o.scene);
   cv::Mat img = vision::render(scene);
-  const std::string truth = o.truth.empty() ? std::filesystem::path(o.out).replace_extension(".json").string() : o.truth;
   if (o.model) {
     // Draw the object model like the paper's Figure 2: contour pixels and
     // the minimum bounding box (light blue).
@@ -41,8 +42,12 @@ int run_render(const RenderOptions& o) {
       for (int i = 0; i < 4; ++i) cv::line(img, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
     }
   }
-  write_png(o.out, img);
-  io::write_file_atomically(truth, vision::scene_truth_json(scene));
+  // Both files or neither: each is complete in its temporary file before either is renamed.
+  io::AtomicFile png(o.out), json(truth);
+  png.stream() << encode_png(img);
+  json.stream() << vision::scene_truth_json(scene);
+  png.commit();
+  json.commit();
   fmt::print("{} ({}x{}) and {}\n", o.out, img.cols, img.rows, truth);
   return 0;
 }

@@ -11,6 +11,8 @@
 
 #include "cell_run.hpp"
 #include "commands.hpp"
+#include "experiment.hpp"
+#include "graspack/io/error.hpp"
 #include "png.hpp"
 #include "graspack/executor/tidy.hpp"
 #include "graspack/instances/prng.hpp"
@@ -22,6 +24,7 @@
 #include "tidy_sweep.hpp"
 
 namespace graspack::app {
+namespace fs = std::filesystem;
 namespace {
 
 struct Job {
@@ -38,10 +41,29 @@ std::string no_commas(std::string s) {
   return s;
 }
 
+// The pictures go into a folder: refuse, before any work, a file in its
+// place or pictures of an earlier run that --force does not allow replacing.
+void check_draw_folder(const std::string& dir) {
+  if (dir.empty()) return;
+  std::error_code ec;
+  const fs::path d(dir);
+  if (fs::exists(d, ec) && !fs::is_directory(d, ec))
+    throw io::InputError(dir, 0, "--draw names a file; it takes a folder for the step pictures");
+  if (!fs::is_directory(d, ec) || io::overwrite_allowed()) return;
+  for (const auto& e : fs::directory_iterator(d, ec)) {
+    const std::string n = e.path().filename().string();
+    if (n == "tray.png" || (n.rfind("step_", 0) == 0 && e.path().extension() == ".png"))
+      throw io::InputError(e.path().string(), 0, "--draw: pictures of an earlier run are here; pass --force to replace them");
+  }
+}
+
 }  // namespace
 
 int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
                         const std::string& identity) {
+  const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--summary", summary}});
+  check_draw_folder(o.draw);
   const auto [tw, th] = parse_tray(o.tray);
   int lo = 0, hi = 0;
   {
@@ -65,7 +87,6 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
   }
   const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
   // Steps: one row each; summaries in their own file (one row per table).
-  const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
   std::vector<std::string> h1 = {"scene", "seed", "errors", "step", "object", "name", "grasp_outcome", "placed", "x_mm",
                                  "y_mm", "yaw_deg", "pos_err_mm", "collision", "regraspable", "stored", "plan_ms"};
   std::vector<std::string> h2 = {"scene", "seed", "errors", "objects", "moved", "left_behind", "density", "collisions",

@@ -2,12 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <set>
 #include <toml++/toml.h>
 
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
+#include "cell_run.hpp"
 #include "options.hpp"
 
 namespace graspack::app {
@@ -126,6 +129,17 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   x.description = r.str(root, "description", "");
   x.kind = r.str(root, "kind");
   x.output = r.str(root, "output");
+  // Refused when the file is read, not after the run: the output is a file path.
+  if (x.output.empty() || x.output.back() == '/' || std::filesystem::path(x.output).filename() == "." ||
+      std::filesystem::path(x.output).filename() == "..")
+    r.fail(root.get("output"), fmt::format("'output' must name a CSV file, got '{}'", x.output));
+  // The cell limit is checked from the definition, before any stream is generated.
+  const auto check_cells = [&](const toml::node* where, std::size_t cells) {
+    if (cells > kMaxCells)
+      r.fail(where, fmt::format("experiment {} has {} cells, more than the {} one run may hold; split it into several "
+                                "experiments",
+                                x.name, cells, kMaxCells));
+  };
   if (x.kind != "pack" && x.kind != "grasp" && x.kind != "tidy")
     r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack, grasp or tidy", x.kind));
   if (x.kind == "tidy") {
@@ -142,6 +156,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     x.tidy.regrasp = r.boolean(t, "regrasp", true);
     x.tidy.timing = r.boolean(t, "timing", true);
     x.tidy.out = x.output;
+    check_cells(&t, static_cast<std::size_t>(x.tidy.scenes) * x.tidy.errors.size());
     return x;
   }
   if (x.kind == "grasp") {
@@ -170,20 +185,29 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     x.grasp.shadow = r.boolean(g, "shadow", true);
     x.grasp.timing = r.boolean(g, "timing", true);
     x.grasp.out = x.output;
+    const std::size_t objects = x.grasp.objects == "paper" ? 6 : x.grasp.objects == "all" ? 32 : 1;  // upper bound
+    check_cells(&g, objects * static_cast<std::size_t>(x.grasp.trials) * x.grasp.noises.size());
     return x;
   }
 
   const toml::table& inst = r.table(root, "instances");
-  r.only(inst, {"classes", "problems", "stream_seeds", "order"}, "[instances]");
-  const auto classes = r.at(inst, "classes", [&] { return parse_classes(r.list(inst, "classes")); });
-  const auto problems = r.at(inst, "problems", [&] { return parse_ranges(r.str(inst, "problems", "1-100"), 1, 100); });
+  r.only(inst, {"classes", "problems", "stream_seeds", "order", "stream", "tray"}, "[instances]");
+  // Either generated Bischoff-Ratcliff streams or the user's own stream file
+  // (a path relative to the experiment file's folder, or absolute).
+  const bool from_file = inst.get("stream") != nullptr;
+  if (from_file) {
+    for (const char* k : {"classes", "stream_seeds", "order"})
+      if (inst.get(k)) r.fail(inst.get(k), fmt::format("'{}' applies to generated classes, not to a 'stream' file", k));
+  } else if (inst.get("tray")) {
+    r.fail(inst.get("tray"), "'tray' applies to a 'stream' file; generated classes use their container floor");
+  }
+  const auto classes = from_file ? std::vector<int>{} : r.at(inst, "classes", [&] { return parse_classes(r.list(inst, "classes")); });
+  const std::string problem_list = r.str(inst, "problems", from_file ? "" : "1-100");
+  const auto problems = problem_list.empty() ? std::vector<int>{}
+                                             : r.at(inst, "problems", [&] { return parse_ranges(problem_list, 1, from_file ? 100000 : 100); });
   const std::string order = r.str(inst, "order", "shuffled");
   if (order != "shuffled" && order != "file") r.fail(inst.get("order"), "'order' must be shuffled or file");
-  for (std::uint64_t seed : r.seeds(inst, "stream_seeds")) {
-    if (!make_streams) continue;
-    auto s = br_streams(classes, problems, order == "file" ? instances::StreamOrder::file : instances::StreamOrder::shuffled, seed);
-    x.pack.streams.insert(x.pack.streams.end(), s.begin(), s.end());
-  }
+  const std::vector<std::uint64_t> seeds = r.seeds(inst, "stream_seeds");
   for (int c : classes) x.classes.push_back(instances::BrClass::name(c));
 
   const toml::table& pk = r.table(root, "pack");
@@ -195,6 +219,27 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   x.pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
   x.pack.timing = r.boolean(pk, "timing", false);
   x.pack.validate = r.boolean(pk, "validate", false);
+  const std::size_t variants = x.pack.margins.size() * (x.pack.algorithms.size() * x.pack.splits.size() + (x.pack.reference ? 2 : 0));
+  if (!from_file) check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
+  if (!make_streams) return x;
+  if (from_file) {
+    const std::string file = r.str(inst, "stream");
+    const std::filesystem::path p(file);
+    const std::string resolved = p.is_absolute() ? file : (std::filesystem::path(path).parent_path() / p).string();
+    const auto [tl, tw] = r.at(inst, "tray", [&] { return parse_tray(r.str(inst, "tray", "587x233"), "tray"); });
+    auto all = instances::read_stream_csv_file(resolved, tl, tw);
+    for (auto& s : all)
+      if (problems.empty() || std::binary_search(problems.begin(), problems.end(), s.problem)) x.pack.streams.push_back(std::move(s));
+    if (x.pack.streams.empty()) r.fail(inst.get("problems"), "'problems' selects no stream of " + resolved);
+    check_cells(&pk, x.pack.streams.size() * variants);
+    for (const auto& s : x.pack.streams)
+      if (std::find(x.classes.begin(), x.classes.end(), s.label) == x.classes.end()) x.classes.push_back(s.label);
+    return x;
+  }
+  for (std::uint64_t seed : seeds) {
+    auto s = br_streams(classes, problems, order == "file" ? instances::StreamOrder::file : instances::StreamOrder::shuffled, seed);
+    x.pack.streams.insert(x.pack.streams.end(), s.begin(), s.end());
+  }
   return x;
 }
 

@@ -12,6 +12,7 @@
 
 #include "buildinfo.hpp"
 #include "commands.hpp"
+#include "experiment.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 
@@ -69,8 +70,15 @@ int main(int argc, char** argv) {
     return 0;
   }
   io::allow_overwrite(force);
+  app::set_command_line(std::vector<std::string>(argv, argv + argc));
   try {
-    return runners.at(app.get_subcommands().front())();
+    const int rc = runners.at(app.get_subcommands().front())();
+    // What a command printed must have arrived: `graspack pack > /dev/full` fails.
+    if (!io::flush_stdout()) {
+      std::cerr << "graspack: error: standard output: write failed (disk full or closed pipe?)\n";
+      return 2;
+    }
+    return rc;
   } catch (const io::InputError& e) {
     std::cerr << "graspack: error: " << e.what() << "\n";
     return 2;

@@ -5,7 +5,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include <sys/stat.h>
+
 #include "buildinfo.hpp"
+#include "graspack/io/atomic_file.hpp"
 #include "experiment.hpp"
 
 namespace graspack::app {
@@ -16,6 +19,11 @@ std::string metadata_path(const std::string& csv_path) {
 }
 
 namespace {
+std::vector<std::string>& command_line_store() {
+  static std::vector<std::string> argv;
+  return argv;
+}
+
 std::string cpu_model() {
   std::ifstream in("/proc/cpuinfo");
   std::string line;
@@ -28,12 +36,28 @@ std::string cpu_model() {
 }
 }  // namespace
 
+std::string sidecar_for(const std::string& csv_path) {
+  if (csv_path.empty() || csv_path == "-") return "";
+  struct stat st {};
+  if (::stat(csv_path.c_str(), &st) == 0 && !S_ISREG(st.st_mode)) return "";
+  return metadata_path(csv_path);
+}
+
+void write_sidecar(const std::string& csv_path, const std::string& what, double wall_seconds) {
+  const std::string meta = sidecar_for(csv_path);
+  if (!meta.empty()) io::write_file_atomically(meta, metadata_json(what, "command line", 1, wall_seconds));
+}
+
+void set_command_line(std::vector<std::string> argv) { command_line_store() = std::move(argv); }
+const std::vector<std::string>& command_line() { return command_line_store(); }
+
 std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
                           double wall_seconds) {
   const BuildInfo b = build_info();
   nlohmann::ordered_json j;
   j["experiment"] = experiment;
   j["config"] = config_file;
+  j["command_line"] = command_line();
   j["graspack_version"] = b.version;
   j["git_commit"] = b.git_commit;
   j["build_type"] = b.build_type;

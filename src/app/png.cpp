@@ -8,12 +8,12 @@
 
 namespace graspack::app {
 
-void write_png(const std::string& path, const cv::Mat& img) {
+std::string encode_png(const cv::Mat& img) {
   std::vector<std::uint8_t> buf;
-  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("PNG encoding failed for " + path);
-  io::AtomicFile f(path);
-  f.stream().write(reinterpret_cast<const char*>(buf.data()), static_cast<std::streamsize>(buf.size()));
-  f.commit();
+  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("PNG encoding failed");
+  return {buf.begin(), buf.end()};
 }
+
+void write_png(const std::string& path, const cv::Mat& img) { io::write_file_atomically(path, encode_png(img)); }
 
 }  // namespace graspack::app

@@ -7,5 +7,7 @@ namespace graspack::app {
 
 /// Encodes `img` (8-bit BGR or grey) as PNG and writes it atomically; throws on failure.
 void write_png(const std::string& path, const cv::Mat& img);
+/// The PNG bytes of `img`, for outputs that are committed together with others.
+std::string encode_png(const cv::Mat& img);
 
 }  // namespace graspack::app

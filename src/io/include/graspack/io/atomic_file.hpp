@@ -4,10 +4,15 @@
 // so a crash, an exception, SIGKILL or Ctrl-C never leaves a half-written
 // result. An existing file is only replaced when overwriting is allowed
 // (the CLI's --force), so a good result is never lost to a mistyped path.
+// Only regular files are ever replaced: a character device or a pipe
+// (/dev/null, /dev/stdout, a FIFO) is written in place, a folder or block
+// device is refused, and a symbolic link is followed (its target is replaced,
+// the link stays).
 #include <fstream>
 #include <memory>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace graspack::io {
 
@@ -29,6 +34,7 @@ class AtomicFile {
 
  private:
   std::string path_;
+  std::string target_;  // where the rename lands: path_ with symbolic links resolved
   std::string tmp_path_;
   std::unique_ptr<std::ofstream> file_;
   std::ostream* out_ = nullptr;
@@ -42,6 +48,21 @@ void allow_overwrite(bool allow) noexcept;
 /// exists and overwriting is not allowed. Commands call it for every output
 /// before they start working, so a long run is not refused at its end.
 void check_writable(const std::string& path);
+
+/// One output of a command: the flag (or key) that named it and its path.
+struct OutputSpec {
+  std::string flag;
+  std::string path;  ///< empty: not requested
+};
+/// check_writable() for every requested output, and refuses two outputs that
+/// name the same file (the same path, a link to it, or standard output twice)
+/// with "FLAG1 and FLAG2 both name 'PATH'". Character devices such as
+/// /dev/null may be shared: they are sinks. Call before any work.
+void check_outputs(const std::vector<OutputSpec>& outputs);
+
+/// Flushes standard output and reports whether everything written to it
+/// arrived (false on a full disk, a closed pipe, /dev/full).
+[[nodiscard]] bool flush_stdout() noexcept;
 
 /// Writes `content` to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& content);
