@@ -15,7 +15,7 @@ if(GRASPACK_FUZZ)
   return()
 endif()
 
-add_executable(graspack main.cpp metadata.cpp buildinfo.cpp cmd_generate.cpp cmd_paper.cpp cmd_pack.cpp pack_sweep.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp cmd_model.cpp cmd_grasp.cpp cmd_tidy.cpp cmd_regress.cpp cmd_merge.cpp cell_run.cpp png.cpp)
+add_executable(graspack main.cpp metadata.cpp buildinfo.cpp cmd_generate.cpp cmd_paper.cpp cmd_pack.cpp pack_sweep.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp cmd_model.cpp cmd_grasp.cpp cmd_tidy.cpp cmd_regress.cpp cmd_merge.cpp cell_run.cpp png.cpp process.cpp)
 target_include_directories(graspack PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(graspack PRIVATE graspack_experiment graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor opencv_imgcodecs graspack::io CLI11::CLI11 TBB::tbb tomlplusplus::tomlplusplus nlohmann_json::nlohmann_json fmt::fmt
                       Eigen3::Eigen opencv_core graspack_warnings)

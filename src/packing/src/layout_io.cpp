@@ -183,6 +183,7 @@ std::vector<StoredLayout> read_layouts(io::TextFile trace, std::optional<io::Tex
       it->free_regions.push_back(Rect{mm(g, r, "x_mm", true), mm(g, r, "y_mm", true), mm(g, r, "w_mm"), mm(g, r, "h_mm")});
     }
   }
+  if (out.empty()) throw io::InputError(t.file(), 2, "the trace has a header but no placements: nothing to check");
   return out;
 }
 

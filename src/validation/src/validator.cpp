@@ -23,6 +23,18 @@ using Poly = CGAL::Polygon_2<K>;
 using PolyH = CGAL::Polygon_with_holes_2<K>;
 using PSet = CGAL::Polygon_set_2<K>;
 
+// Sums of many lazily exact numbers are kept as exact rationals: a lazy sum
+// of n terms is an expression DAG of depth n whose evaluation recurses once
+// per term, which overflowed the stack at about 50,000 placements.
+class ExactSum {
+ public:
+  void add(const FT& x) { sum_ += CGAL::exact(x); }
+  [[nodiscard]] FT value() const { return FT(sum_); }
+
+ private:
+  K::Exact_kernel::FT sum_ = 0;
+};
+
 /// A polygon prepared for the checks: its doubles, their bounding box (exact:
 /// comparing input doubles involves no rounding) and, unless it is an
 /// axis-aligned rectangle, its CGAL polygon (counter-clockwise).
@@ -105,9 +117,9 @@ FT area_of(const PolyH& h) {
 FT area_of(const PSet& s) {
   std::vector<PolyH> parts;
   s.polygons_with_holes(std::back_inserter(parts));
-  FT a = 0;
-  for (const auto& h : parts) a += area_of(h);
-  return a;
+  ExactSum a;
+  for (const auto& h : parts) a.add(area_of(h));
+  return a.value();
 }
 
 /// Area of the intersection of the interiors (0 when they only touch).
@@ -120,9 +132,9 @@ FT overlap(const Shape& a, const Shape& b) {
   }
   std::vector<PolyH> parts;
   CGAL::intersection(as_poly(a), as_poly(b), std::back_inserter(parts));
-  FT sum = 0;
-  for (const auto& h : parts) sum += area_of(h);
-  return sum;
+  ExactSum sum;
+  for (const auto& h : parts) sum.add(area_of(h));
+  return sum.value();
 }
 
 struct Checker {
@@ -294,7 +306,7 @@ struct Checker {
     };
     const std::vector<int> free = coverage(regions), occupied = coverage(boxes);
     const std::size_t tx0 = ix(0), tx1 = ix(in.tray_w), ty0 = iy(0), ty1 = iy(in.tray_h);
-    FT lost = 0, invented = 0;
+    ExactSum lost, invented;
     std::string lost_at, invented_at;
     for (std::size_t y = 0; y < ny; ++y)
       for (std::size_t x = 0; x < nx; ++x) {
@@ -307,9 +319,9 @@ struct Checker {
         if (at.empty())
           at = fmt::format("[{}, {}] x [{}, {}] mm", xs[x] / in.units_per_mm, xs[x + 1] / in.units_per_mm,
                            ys[y] / in.units_per_mm, ys[y + 1] / in.units_per_mm);
-        (should_be_free ? lost : invented) += a;
+        (should_be_free ? lost : invented).add(a);
       }
-    report_free_space(lost, lost_at, invented, invented_at);
+    report_free_space(lost.value(), lost_at, invented.value(), invented_at);
   }
 
   void free_space_general(const std::vector<Shape>& regions, const std::vector<Shape>& boxes) {
@@ -336,8 +348,10 @@ struct Checker {
   void density(const std::vector<Shape>& items, const std::vector<bool>& usable, bool overlapping) {
     FT covered = 0;
     if (!overlapping) {
+      ExactSum sum;
       for (std::size_t i = 0; i < items.size(); ++i)
-        if (usable[i]) covered += items[i].area;
+        if (usable[i]) sum.add(items[i].area);
+      covered = sum.value();
     } else {
       PSet u;
       for (std::size_t i = 0; i < items.size(); ++i)

@@ -1,0 +1,14 @@
+#pragma once
+// Child processes without a shell: the arguments go to the program as they
+// are, so no user string (a --results path, say) is ever parsed by /bin/sh.
+#include <string>
+#include <vector>
+
+namespace graspack::app {
+
+/// Runs argv[0] (looked up on PATH) with the arguments, waits, and returns
+/// its exit code (128 + signal when killed, 127 when it cannot be started).
+/// `quiet` sends its standard output and error to /dev/null.
+int run_program(const std::vector<std::string>& argv, bool quiet = false);
+
+}  // namespace graspack::app
