@@ -1,12 +1,20 @@
 # One folder per module, each a library target with a small public header set
 # under include/graspack/<module>/.
+# Each module is installed with its headers and exported as graspack::<module>
+# (graspackConfig.cmake, see the end of this file).
 function(graspack_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(graspack_${name} ${M_SOURCES})
   add_library(graspack::${name} ALIAS graspack_${name})
-  target_include_directories(graspack_${name} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include)
-  target_link_libraries(graspack_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} graspack_warnings)
+  set_target_properties(graspack_${name} PROPERTIES EXPORT_NAME ${name} POSITION_INDEPENDENT_CODE ON)
+  target_include_directories(graspack_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>
+                             $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+  target_link_libraries(graspack_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} $<BUILD_INTERFACE:graspack_warnings>)
+  install(TARGETS graspack_${name} EXPORT graspackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
+include(GNUInstallDirs)
 
 graspack_module(io
   SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp io/src/units.cpp
@@ -47,4 +55,17 @@ graspack_module(executor
   SOURCES executor/src/tidy.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
 
+# find_package(graspack): the exported modules and the dependencies they carry.
+include(CMakePackageConfigHelpers)
+set(_cfg ${CMAKE_INSTALL_LIBDIR}/cmake/graspack)
+install(EXPORT graspackTargets NAMESPACE graspack:: DESTINATION ${_cfg})
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/graspackConfig.cmake.in
+                              ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake INSTALL_DESTINATION ${_cfg})
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake
+              ${PROJECT_SOURCE_DIR}/cmake/FindCSV.cmake DESTINATION ${_cfg})
+
+if(NOT GRASPACK_BUILD_CLI)
+  return()
+endif()
 add_subdirectory(app)

@@ -37,3 +37,6 @@ add_test(NAME cli.regress COMMAND ${GP} regress WORKING_DIRECTORY ${PROJECT_SOUR
 # Scale-out and crash safety: shards merge into the unsharded CSV; a SIGKILLed run resumes to the same bytes.
 add_test(NAME cli.shard_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_shard.sh ${GP})
 add_test(NAME cli.resume_after_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh ${GP})
+# The library as others use it: cmake --install + find_package(graspack) in an outside project.
+add_test(NAME cli.install_and_consume
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${GRASPACK_SANITIZE})

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# cmake --install gives a tree that find_package(graspack) finds: a small
+# outside project builds against it and runs.
+#   tests/cli_install.sh BUILD_DIR SOURCE_DIR SANITIZE(ON|OFF)
+set -euo pipefail
+build=$1 src=$2 sanitize=${3:-OFF}
+D=$(mktemp -d)
+trap 'rm -rf "$D"' EXIT
+cmake --install "$build" --prefix "$D/prefix" > "$D/install.log"
+for m in io instances packing validation vision grasp executor; do
+  [ -f "$D/prefix/lib/libgraspack_$m.a" ] || { echo "FAIL: libgraspack_$m.a not installed"; exit 1; }
+done
+[ -f "$D/prefix/include/graspack/packing/online_packer.hpp" ] || { echo "FAIL: headers not installed"; exit 1; }
+flags=()
+if [ "$sanitize" = ON ]; then
+  flags=(-DCMAKE_CXX_FLAGS="-fsanitize=address,undefined -fno-sanitize=vptr" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined")
+fi
+cmake -S "$src/tests/consumer" -B "$D/consumer" -G Ninja -DCMAKE_PREFIX_PATH="$D/prefix" "${flags[@]}" > "$D/configure.log" ||
+  { cat "$D/configure.log"; exit 1; }
+cmake --build "$D/consumer" > "$D/build.log" || { cat "$D/build.log"; exit 1; }
+out=$("$D/consumer/pack_and_check")
+echo "$out"
+[[ "$out" == *", valid" ]] || { echo "FAIL: consumer output: $out"; exit 1; }
+# The consumer's code sees no CGAL flags: -frounding-math stays inside graspack::validation.
+grep -q -- "-frounding-math" "$D/consumer/build.ninja" && { echo "FAIL: CGAL's flags leak to consumers"; exit 1; }
+echo "install test passed"
