@@ -14,6 +14,7 @@
 
 #include "cell_run.hpp"
 #include "commands.hpp"
+#include "options.hpp"
 #include "experiment.hpp"
 #include "graspack/io/error.hpp"
 #include "png.hpp"
@@ -112,14 +113,14 @@ Row run_trial(const GraspOptions& o, const std::string& object, double noise, in
   for (std::size_t i = 1; i < models.size(); ++i)
     if (!models[i].occluded) obstacles.push_back(models[i].contour);
   const auto t2 = Clock::now();
-  const grasp::PlanResult plan = grasp::plan_grasps(models.front(), scene.camera, {}, {}, obstacles);
+  const grasp::PlanResult plan = grasp::plan_grasps(models.front(), scene.camera, o.gripper, {}, obstacles);
   r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t2).count() + r.model_ms;
   r.timings = plan.timings;
   r.status = plan.status;
   if (plan.status != grasp::PlanStatus::ok) return r;
   r.planned = true;
   r.g = plan.grasps.front();
-  const grasp::Evaluation ev = grasp::evaluate_grasp(r.g, truth, target);
+  const grasp::Evaluation ev = grasp::evaluate_grasp(r.g, truth, target, o.gripper);
   r.outcome = ev.outcome;
   r.centre_err = ev.centre_offset_mm;
   if (ev.final_width_mm > 0) r.width_err = r.g.width_mm - ev.final_width_mm;
@@ -129,10 +130,10 @@ Row run_trial(const GraspOptions& o, const std::string& object, double noise, in
   // The same pair without the Ceres refinement, for its effect.
   grasp::PlannerParams raw;
   raw.refine = false;
-  const grasp::PlanResult plan_raw = grasp::plan_grasps(models.front(), scene.camera, {}, raw, obstacles);
+  const grasp::PlanResult plan_raw = grasp::plan_grasps(models.front(), scene.camera, o.gripper, raw, obstacles);
   if (plan_raw.status == grasp::PlanStatus::ok) {
     const grasp::Grasp& g0 = plan_raw.grasps.front();
-    const grasp::Evaluation ev0 = grasp::evaluate_grasp(g0, truth, target);
+    const grasp::Evaluation ev0 = grasp::evaluate_grasp(g0, truth, target, o.gripper);
     if (ev0.final_width_mm > 0) r.width_err_raw = g0.width_mm - ev0.final_width_mm;
     if (truth[static_cast<std::size_t>(target)].straight_sides)
       r.yaw_err_raw = grasp::cornell(g0, truth[static_cast<std::size_t>(target)]).yaw_err_deg;
@@ -168,6 +169,7 @@ std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string()
 int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
                          const std::string& identity) {
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}});
+  check_gripper(o.gripper, "--");
   std::vector<std::string> objects;
   if (o.objects == "paper") {
     objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
@@ -188,8 +190,8 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, c
   CellPlan plan;
   plan.experiment = experiment.empty() ? "grasp" : experiment;
   plan.identity = !identity.empty() ? identity
-                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}", o.objects, o.trials, o.noise_list,
-                                                  o.illumination, o.shadow, o.seed, o.timing);
+                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.trials, o.noise_list,
+                                                  o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper));
   plan.outputs = {{"rows", o.out, io::csv_line(header)}};
   plan.cells = o.noises.size() * per_noise;
   plan.run = [&](std::size_t i) {
@@ -268,6 +270,15 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, c
   return 0;
 }
 
+void add_gripper_options(CLI::App& app, packing::Gripper& g) {
+  app.add_option("--jaw-length-mm", g.jaw_length_mm, "Jaw length along the object's edge (mm)")->capture_default_str();
+  app.add_option("--jaw-mm", g.jaw_thickness_mm, "Jaw thickness, across the closing direction (mm)")->capture_default_str();
+  app.add_option("--clearance-mm", g.jaw_clearance_mm, "Room left beside each jaw for positioning error (mm)")
+      ->capture_default_str();
+  app.add_option("--max-opening-mm", g.max_opening_mm, "Largest distance between the open jaws (mm)")->capture_default_str();
+  app.add_option("--friction", g.friction, "Jaw-object Coulomb friction coefficient (0..2)")->capture_default_str();
+}
+
 Runner add_grasp(CLI::App& app) {
   auto o = std::make_shared<GraspOptions>();
   app.description(
@@ -290,6 +301,7 @@ Runner add_grasp(CLI::App& app) {
   app.add_option("--seed", o->seed, "Base seed")->capture_default_str();
   auto control = std::make_shared<RunControl>();
   add_run_control(app, *control);
+  add_gripper_options(app, o->gripper);
   app.add_option("--out", o->out, "CSV output, one row per trial")->capture_default_str();
   app.add_option("--draw", o->draw,
                  "Draw the first trial like the paper's Figure 5: grasp regions (red), supporting line (green), "

@@ -64,6 +64,7 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
   const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--summary", summary}});
   check_draw_folder(o.draw);
+  check_gripper(o.gripper, "--");
   const auto [tw, th] = parse_tray(o.tray);
   int lo = 0, hi = 0;
   {
@@ -98,8 +99,8 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
   CellPlan plan;
   plan.experiment = experiment.empty() ? "tidy" : experiment;
   plan.identity = !identity.empty() ? identity
-                                    : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
-                                                  o.errors_list, o.tray, o.regrasp, o.timing);
+                                    : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
+                                                  o.errors_list, o.tray, o.regrasp, o.timing, gripper_key(o.gripper));
   plan.outputs = {{"rows", o.out, io::csv_line(h1)}, {"summary", summary, io::csv_line(h2)}};
   plan.cells = jobs.size();
   plan.run = [&](std::size_t i) {
@@ -108,6 +109,9 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
     p.tray_w_mm = static_cast<double>(tw) / 1000;
     p.tray_h_mm = static_cast<double>(th) / 1000;
     p.errors = executor::ExecutionErrors::level(j.errors);
+    p.gripper = o.gripper;
+    p.packing.margins.jaw_mm = o.gripper.jaw_thickness_mm;
+    p.packing.margins.clearance_mm = o.gripper.jaw_clearance_mm;
     p.regrasp_check = o.regrasp;
     const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
     if (!o.scene.empty()) j.objects = static_cast<int>(table.objects.size());
@@ -197,6 +201,7 @@ Runner add_tidy(CLI::App& app) {
   app.add_flag("--no-timing", o->no_timing, "Leave plan_ms empty (byte-identical CSV across runs)");
   auto control = std::make_shared<RunControl>();
   add_run_control(app, *control);
+  add_gripper_options(app, o->gripper);
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images and its final tray (like Figure 5d)");

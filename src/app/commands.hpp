@@ -5,6 +5,8 @@
 
 #include <functional>
 
+#include "graspack/packing/online_packer.hpp"
+
 namespace graspack::app {
 
 using Runner = std::function<int()>;
@@ -20,6 +22,9 @@ Runner add_grasp(CLI::App& app);
 Runner add_tidy(CLI::App& app);
 Runner add_regress(CLI::App& app);
 Runner add_merge(CLI::App& app);
+
+/// --jaw-length-mm, --jaw-mm, --clearance-mm, --max-opening-mm, --friction (grasp and tidy).
+void add_gripper_options(CLI::App& app, packing::Gripper& g);
 
 struct RunControl;
 /// --jobs and --resume, shared by the commands that run experiments.

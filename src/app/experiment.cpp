@@ -60,6 +60,24 @@ class TomlReader {
       fail(n, fmt::format("'{}' must be an integer in {}..{}", key, lo, hi));
     return n->as_integer()->get();
   }
+  /// A number in [lo, hi], or `fallback` when the key is absent.
+  double number(const toml::table& t, const char* key, double fallback, double lo, double hi) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    const auto v = n->value<double>();
+    if (!v || !(*v >= lo && *v <= hi)) fail(n, fmt::format("'{}' must be a number in {}..{}", key, lo, hi));
+    return *v;
+  }
+  /// The gripper keys of [grasp] and [tidy], the paper's gripper where absent.
+  packing::Gripper gripper(const toml::table& t) const {
+    packing::Gripper g;
+    g.jaw_length_mm = number(t, "jaw_length_mm", g.jaw_length_mm, 0.001, 1000);
+    g.jaw_thickness_mm = number(t, "jaw_mm", g.jaw_thickness_mm, 0.001, 1000);
+    g.jaw_clearance_mm = number(t, "clearance_mm", g.jaw_clearance_mm, 0, 1000);
+    g.max_opening_mm = number(t, "max_opening_mm", g.max_opening_mm, 0.001, 10000);
+    g.friction = number(t, "friction", g.friction, 0, 2);
+    return g;
+  }
   /// A string, or an array of strings joined by commas.
   std::string list(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
     const toml::node* n = t.get(key);
@@ -144,7 +162,17 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack, grasp or tidy", x.kind));
   if (x.kind == "tidy") {
     const toml::table& t = r.table(root, "tidy");
-    r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs"}, "[tidy]");
+    r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "jaw_length_mm", "jaw_mm",
+               "clearance_mm", "max_opening_mm", "friction"},
+           "[tidy]");
+    x.tidy.gripper = r.gripper(t);
+    if (t.get("scene")) {
+      // A table of the user's: a scene file beside the experiment (or absolute), or inline JSON.
+      const std::string scene = r.str(t, "scene");
+      const std::filesystem::path sp(scene);
+      x.tidy.scene = scene.empty() || scene.front() == '{' || sp.is_absolute() ? scene
+                                                                              : (std::filesystem::path(path).parent_path() / sp).string();
+    }
     x.tidy.objects = r.str(t, "objects", "10");
     r.at(t, "objects", [&] { return parse_ranges(x.tidy.objects, 1, 60); });
     x.tidy.scenes = static_cast<int>(r.integer(t, "scenes", 1, 1, 100000));
@@ -161,7 +189,10 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   }
   if (x.kind == "grasp") {
     const toml::table& g = r.table(root, "grasp");
-    r.only(g, {"objects", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs"}, "[grasp]");
+    r.only(g, {"objects", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "jaw_length_mm", "jaw_mm",
+               "clearance_mm", "max_opening_mm", "friction"},
+           "[grasp]");
+    x.grasp.gripper = r.gripper(g);
     x.grasp.objects = r.str(g, "objects", "paper");
     x.grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
     x.grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "graspack/packing/online_packer.hpp"
+
 namespace graspack::app {
 
 struct RunControl;
@@ -20,6 +22,7 @@ struct GraspOptions {
   int jobs = 0;                   ///< the definition's thread count (timing runs use 1); --jobs overrides
   bool timing = true;
   bool no_timing = false;
+  packing::Gripper gripper;       ///< the paper's defaults unless set
   std::string out = "results/grasp.csv";
   std::string draw;
 };

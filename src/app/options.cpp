@@ -103,6 +103,21 @@ std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, c
   return out;
 }
 
+void check_gripper(const packing::Gripper& g, const std::string& prefix) {
+  const auto need = [&](bool ok, const char* field, double v, const char* range) {
+    if (!ok) throw std::invalid_argument(fmt::format("{}{}: {} is outside {}", prefix, field, v, range));
+  };
+  need(std::isfinite(g.jaw_length_mm) && g.jaw_length_mm > 0 && g.jaw_length_mm <= 1000, "jaw-length-mm", g.jaw_length_mm, "(0, 1000]");
+  need(std::isfinite(g.jaw_thickness_mm) && g.jaw_thickness_mm > 0 && g.jaw_thickness_mm <= 1000, "jaw-mm", g.jaw_thickness_mm, "(0, 1000]");
+  need(std::isfinite(g.jaw_clearance_mm) && g.jaw_clearance_mm >= 0 && g.jaw_clearance_mm <= 1000, "clearance-mm", g.jaw_clearance_mm, "[0, 1000]");
+  need(std::isfinite(g.max_opening_mm) && g.max_opening_mm > 0 && g.max_opening_mm <= 10000, "max-opening-mm", g.max_opening_mm, "(0, 10000]");
+  need(std::isfinite(g.friction) && g.friction >= 0 && g.friction <= 2, "friction", g.friction, "[0, 2]");
+}
+
+std::string gripper_key(const packing::Gripper& g) {
+  return fmt::format("{}/{}/{}/{}/{}", g.jaw_length_mm, g.jaw_thickness_mm, g.jaw_clearance_mm, g.max_opening_mm, g.friction);
+}
+
 std::pair<std::int64_t, std::int64_t> parse_tray(const std::string& text, const std::string& what) {
   const auto x = text.find_first_of("xX");
   if (x == std::string::npos || x == 0 || x + 1 == text.size())

@@ -30,6 +30,11 @@ std::vector<int> parse_classes(const std::string& text);
 std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, const std::vector<int>& problems,
                                               instances::StreamOrder order, std::uint64_t seed);
 /// "587x233" -> {587, 233} (integer millimetres).
+/// Throws std::invalid_argument (naming `prefix` + the field) unless the
+/// gripper is physical: jaws and opening positive, clearance >= 0, friction in 0..2.
+void check_gripper(const packing::Gripper& g, const std::string& prefix);
+/// The gripper's fields in one token, for run identities.
+std::string gripper_key(const packing::Gripper& g);
 /// "LxW" in millimetres (decimals allowed) as micrometres; errors name `what`.
 std::pair<std::int64_t, std::int64_t> parse_tray(const std::string& text, const std::string& what = "--tray");
 /// Comma list of names, or all / paper / baselines.

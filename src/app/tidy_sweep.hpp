@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "graspack/packing/online_packer.hpp"
+
 namespace graspack::app {
 
 struct RunControl;
@@ -21,6 +23,7 @@ struct TidyOptions {
   bool timing = true;
   bool no_timing = false;
   int jobs = 0;                      ///< the definition's thread count; --jobs overrides
+  packing::Gripper gripper;          ///< grasping and the tray's jaw margins
   std::string out = "results/tidy.csv";
   std::string summary;               ///< default: OUT with _summary.csv
   std::string draw;                  ///< folder for step images and the final tray (first table only)
