@@ -40,3 +40,5 @@ add_test(NAME cli.resume_after_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 # The library as others use it: cmake --install + find_package(graspack) in an outside project.
 add_test(NAME cli.install_and_consume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${GRASPACK_SANITIZE})
+# Bad input and misuse: exit 2, one line naming flag or file, nothing written.
+add_test(NAME cli.misuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_misuse.sh ${GP})

@@ -1,0 +1,118 @@
+#!/usr/bin/env bash
+# Bad input and misuse, as a new user makes them: each refused case exits 2
+# with one line naming the flag or file and the problem, and creates or
+# changes no file. Prints the number of cases checked.
+set -euo pipefail
+GP=$1
+D=$(mktemp -d) L=$(mktemp -d)
+trap 'rm -rf "$D" "$L"' EXIT
+cd "$D"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+cases=0
+snapshot() { find . -mindepth 1 \( -type d -printf '%p %y\n' \) -o -printf '%p %y %s %T@\n' | sort > "$L/snap.new"; }
+expect_error() {  # expect_error PATTERN CMD...: exit 2, one line matching PATTERN, no file created or changed
+  local pat=$1; shift
+  snapshot; mv "$L/snap.new" "$L/snap"
+  set +e; "$@" > "$L/out" 2> "$L/err"; local rc=$?; set -e
+  [ $rc -eq 2 ] || fail "exit $rc (want 2) from: $* : $(cat "$L/err")"
+  [ "$(wc -l < "$L/err")" -eq 1 ] || fail "want one error line from: $*: $(cat "$L/err")"
+  grep -q -- "$pat" "$L/err" || fail "error of '$*' lacks '$pat': $(cat "$L/err")"
+  snapshot
+  diff "$L/snap" "$L/snap.new" > /dev/null || fail "files changed by refused: $*: $(diff "$L/snap" "$L/snap.new")"
+  cases=$((cases + 1))
+}
+printf 'length_mm,width_mm\n120.5,80\n30,200\n' > s.csv
+mkdir adir
+
+# Conflicting and out-of-range flags name the flag.
+expect_error "--class excludes --tray" "$GP" pack --class BR3 --tray 300x200
+expect_error "--tray '300x': expected LxW" "$GP" pack --stream s.csv --tray 300x
+expect_error "--tray '0x0': length: 0 mm is outside" "$GP" pack --stream s.csv --tray 0x0
+expect_error "--jaw-mm excludes --margins" "$GP" pack --class BR1 --margins gripper --jaw-mm 3
+expect_error "--stream excludes --stream-seed" "$GP" pack --stream s.csv --stream-seed 3
+expect_error "--problems: range '0' in '0' is outside 1..100" "$GP" pack --class BR1 --problems 0
+expect_error "--objects: range '61'" "$GP" tidy --objects 61
+expect_error "--friction: -1 is outside" "$GP" grasp --friction -1 --trials 1
+expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
+expect_error "s.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" pack --stream s.csv --tray 100x50
+# Readers: folders, endless devices, empty inputs.
+expect_error "adir: is a folder, not a file" "$GP" render --scene adir --out r.png
+expect_error "/dev/zero: file contains NUL bytes" "$GP" generate --from /dev/zero
+head -1 s.csv > header_only.csv
+expect_error "header but no items" "$GP" pack --stream header_only.csv
+"$GP" pack --class BR1 --problems 1 --trace t.csv --out p.csv --no-timing > /dev/null
+head -1 t.csv > empty_trace.csv
+expect_error "empty_trace.csv:2: the trace has a header but no placements" "$GP" validate --trace empty_trace.csv
+# Two outputs of one command on one file, refused before any work.
+expect_error "--out and --trace both name 'o.csv'" "$GP" pack --class BR1 --out o.csv --trace o.csv
+expect_error "--trace and --regions both name 'r.csv'" "$GP" pack --class BR1 --trace r.csv --regions r.csv
+expect_error "--out and --svg both name './v.csv'" "$GP" pack --class BR1 --out v.csv --svg ./v.csv
+expect_error "--out and --summary both name 'u.csv'" "$GP" tidy --out u.csv --summary u.csv
+expect_error "--out and --draw both name 'g.csv'" "$GP" grasp --out g.csv --draw g.csv --trials 1
+expect_error "--out and --truth both name 'x.png'" "$GP" render --scene box --out x.png --truth x.png
+# Existing outputs: refused without --force, checked before anything is written.
+echo '{}' > y.json
+expect_error "y.json: exists; pass --force" "$GP" render --scene box --out y.png --truth y.json
+echo old > t.txt
+expect_error "--draw names a file" "$GP" tidy --objects 3 --draw t.txt --out td.csv
+mkdir pics && echo old > pics/step_00.png
+expect_error "pics/step_00.png: --draw: pictures of an earlier run" "$GP" tidy --objects 3 --draw pics --out td.csv
+expect_error "p.csv: exists; pass --force" "$GP" pack --class BR1 --problems 1 --out p.csv
+# Experiment files: bad outputs and too many cells refused when read.
+cat > e1.toml <<'TOML'
+name = "e1"
+kind = "pack"
+output = ""
+[instances]
+classes = "BR1"
+[pack]
+algorithms = "bestfitDist"
+TOML
+expect_error "e1.toml:3: 'output' must name a CSV file" "$GP" run e1.toml
+sed 's|^output = ""|output = "out/"|' e1.toml > e2.toml
+expect_error "e2.toml:3: 'output' must name a CSV file, got 'out/'" "$GP" run e2.toml
+seeds=$(seq -s, 1 100)
+sed "s|^output = \"\"|output = \"big.csv\"|; s|^classes = \"BR1\"|classes = \"BR1-BR7\"\nstream_seeds = [$seeds]|; s|^algorithms = \"bestfitDist\"|algorithms = \"all\"\nsplits = [\"maximal\", \"guillotine\"]\nmargins = [\"none\", \"gripper\", \"8/2/1\", \"1/1/1\"]\nreference = true|" e1.toml > big.toml
+t0=$(date +%s%N)
+expect_error "big.toml:.*cells, more than the 5000000" "$GP" run big.toml
+[ $(( ($(date +%s%N) - t0) / 1000000 )) -lt 3000 ] || fail "the cell limit took more than 3 s to check"
+# Standard output that cannot be written is an error, not exit 0 with the CSV lost.
+if [ -w /dev/full ]; then
+  set +e; "$GP" pack --class BR1 --problems 1 --no-timing --out - > /dev/full 2> "$L/err"; rc=$?; set -e
+  [ $rc -eq 2 ] || fail "pack > /dev/full gave exit $rc (want 2)"
+  grep -q "standard output: write failed" "$L/err" || fail "pack > /dev/full: $(cat "$L/err")"
+  cases=$((cases + 1))
+fi
+echo "refused: $cases cases"
+
+# Outputs that are not regular files are written in place, never replaced.
+"$GP" pack --class BR1 --problems 1 --out /dev/null --force > /dev/null
+[ -c /dev/null ] || fail "/dev/null is no longer a character device"
+mkfifo fifo
+cat fifo > from_fifo.csv &
+"$GP" pack --class BR1 --problems 1 --no-timing --out fifo > /dev/null
+wait
+[ -p fifo ] || fail "the FIFO was replaced"
+grep -q "^BR1,1," from_fifo.csv || fail "nothing arrived through the FIFO"
+echo old > target.csv
+ln -s target.csv link.csv
+"$GP" pack --class BR1 --problems 1 --no-timing --out link.csv --force > /dev/null
+[ -L link.csv ] || fail "the symbolic link was replaced by a file"
+grep -q "^BR1,1," target.csv || fail "the link's target was not written"
+ln -s nowhere.csv dangling.csv
+expect_error "dangling.csv: is a symbolic link to nothing" "$GP" pack --class BR1 --problems 1 --out dangling.csv --force
+# Every CSV has a sidecar with the full command line.
+grep -q '"command_line"' p.meta.json || fail "pack's sidecar lacks the command line"
+grep -q '"--trace"' p.meta.json || fail "pack's sidecar lacks the flags"
+# paper runs no shell: a path with shell syntax stays a path; a failing plot script is a failure.
+mkdir plots && printf 'import sys\nsys.exit(3)\n' > plots/plot_paper.py
+set +e
+"$GP" paper --results 'r;touch PWNED;' --instances inst --plots plots --timing-runs 1 --grasp-trials 1 --tidy-tables 1 > paper.out 2> paper.err
+rc=$?
+set -e
+[ ! -e PWNED ] || fail "a --results path was run by a shell"
+[ -f 'r;touch PWNED;/SUMMARY.md' ] || fail "paper did not write into the folder named by --results"
+[ $rc -eq 1 ] || fail "a failing plot script gave exit $rc (want 1)"
+grep -q "plot_paper.py failed (exit 3)" paper.err || fail "paper did not report the failing plot script: $(cat paper.err)"
+cases=$((cases + 7))
+echo "misuse test passed: $cases cases"
