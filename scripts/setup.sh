@@ -20,8 +20,11 @@ graspack_install_packages() {
   for p in "${GRASPACK_PACKAGES[@]}"; do
     dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
   done
-  [ ${#missing[@]} -eq 0 ] && return 0
-  echo "graspack setup: installing ${missing[*]}" >&2
+  if [ ${#missing[@]} -eq 0 ]; then
+    echo "graspack setup: [1/3] Debian packages: all present" >&2
+    return 0
+  fi
+  echo "graspack setup: [1/3] Debian packages: installing ${#missing[@]} (${missing[*]}); 2-3 minutes on a fresh machine" >&2
   local sudo=""
   [ "$(id -u)" -eq 0 ] || sudo="sudo"
   $sudo apt-get update -qq >&2
@@ -33,7 +36,13 @@ graspack_build() {
   graspack_install_packages
   cd "$GRASPACK_ROOT"
   if [ ! -f "build/$preset/build.ninja" ]; then
+    echo "graspack setup: [2/3] configuring the $preset build" >&2
     cmake --preset "$preset" >&2
+  else
+    echo "graspack setup: [2/3] $preset build already configured" >&2
   fi
+  echo "graspack setup: [3/3] building ($preset; about 3 minutes from scratch on 2 cores)" >&2
+  local t0=$SECONDS
   cmake --build --preset "$preset" >&2
+  echo "graspack setup: built in $(( SECONDS - t0 )) s" >&2
 }
