@@ -115,4 +115,8 @@ set -e
 [ $rc -eq 1 ] || fail "a failing plot script gave exit $rc (want 1)"
 grep -q "plot_paper.py failed (exit 3)" paper.err || fail "paper did not report the failing plot script: $(cat paper.err)"
 cases=$((cases + 7))
+# The ground truth render writes reads back as its scene: the same image, byte for byte.
+"$GP" render --scene '{"seed": 3, "objects": [{"shape": "box", "x_mm": 20, "theta": 0.4}, {"shape": "rattle", "x_mm": -80, "colour": [10, 200, 30]}]}' --out rt1.png > /dev/null
+"$GP" render --scene rt1.json --out rt2.png > /dev/null
+cmp -s rt1.png rt2.png || fail "a scene read back from its ground truth renders differently"
 echo "misuse test passed: $cases cases"

@@ -258,6 +258,14 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
     throw io::InputError(src, 0, fmt::format("malformed JSON: {}", e.what()));
   }
   if (!j.is_object()) bad(src, "a scene must be a JSON object");
+  // A ground-truth file that `graspack render` wrote reads back as the scene
+  // it describes: it carries that scene's spec under "scene".
+  if (j.contains("top_object")) {
+    only(j, {"seed", "camera", "render", "objects", "top_object", "scene"}, src, "ground truth");
+    if (!j.contains("scene") || !j["scene"].is_object())
+      bad(src, "ground truth without its 'scene' spec (written by an older graspack): render it again");
+    j = json(j["scene"]);
+  }
   only(j, {"seed", "camera", "render", "objects"}, src, "scene");
   if (j.contains("seed")) {
     if (!j["seed"].is_number_unsigned()) bad(src, "scene.seed: expected a non-negative integer");
@@ -381,6 +389,33 @@ std::string scene_truth_json(const Scene& scene) {
   }
   j["objects"] = objs;
   j["top_object"] = scene.objects.empty() ? -1 : static_cast<int>(scene.objects.size()) - 1;
+  // The spec the scene was made from, so the file reads back as a scene (--scene truth.json).
+  nlohmann::ordered_json spec;
+  spec["seed"] = scene.seed;
+  const Eigen::Matrix3d& R = scene.camera.rotation();
+  spec["camera"] = {{"height_mm", scene.camera.centre().z()}, {"x_mm", scene.camera.centre().x()},
+                    {"y_mm", scene.camera.centre().y()},     {"yaw", std::atan2(R(0, 1), R(0, 0))},
+                    {"width", k.width},                       {"height", k.height},
+                    {"fx", k.fx},                             {"fy", k.fy},
+                    {"cx", k.cx},                             {"cy", k.cy},
+                    {"k1", k.k1},                             {"k2", k.k2}};
+  spec["render"] = j["render"];
+  nlohmann::ordered_json sobjs = nlohmann::ordered_json::array();
+  for (const SceneObject& so : scene.objects) {
+    nlohmann::ordered_json o;
+    o["shape"] = so.spec.name;
+    o["x_mm"] = so.x_mm;
+    o["y_mm"] = so.y_mm;
+    o["theta"] = so.theta;
+    if (so.spec.width_mm > 0) o["width_mm"] = so.spec.width_mm;
+    if (so.spec.height_mm > 0) o["height_mm"] = so.spec.height_mm;
+    if (so.spec.radius_mm > 0) o["radius_mm"] = so.spec.radius_mm;
+    o["seed"] = so.spec.seed;
+    if (so.has_colour) o["colour"] = so.colour;
+    sobjs.push_back(o);
+  }
+  spec["objects"] = sobjs;
+  j["scene"] = spec;
   return j.dump(1) + "\n";
 }
 
