@@ -83,6 +83,10 @@ if [ -w /dev/full ]; then
   grep -q "standard output: write failed" "$L/err" || fail "pack > /dev/full: $(cat "$L/err")"
   cases=$((cases + 1))
 fi
+expect_error "--object 'nosuch': unknown shape" "$GP" grasp --object box,nosuch --trials 1 --out gx.csv
+expect_error "--object excludes --scene" "$GP" grasp --object box --scene s.json --trials 1 --out gx.csv
+printf 'name = "g"\nkind = "grasp"\noutput = "g.csv"\n[grasp]\nobjects = "box"\nscene = "s.json"\n' > g.toml
+expect_error "g.toml:6: give 'objects' or 'scene', not both" "$GP" run g.toml
 echo "refused: $cases cases"
 
 # Outputs that are not regular files are written in place, never replaced.
@@ -119,4 +123,10 @@ cases=$((cases + 7))
 "$GP" render --scene '{"seed": 3, "objects": [{"shape": "box", "x_mm": 20, "theta": 0.4}, {"shape": "rattle", "x_mm": -80, "colour": [10, 200, 30]}]}' --out rt1.png > /dev/null
 "$GP" render --scene rt1.json --out rt2.png > /dev/null
 cmp -s rt1.png rt2.png || fail "a scene read back from its ground truth renders differently"
+# A scene of one's own as a grasp experiment; an object set as a comma list.
+printf 'name = "own"\nkind = "grasp"\noutput = "own.csv"\n[grasp]\nscene = "rt1.json"\ntrials = 2\ntiming = false\njaw_length_mm = 15\n' > own.toml
+"$GP" run own.toml > /dev/null
+[ "$(cut -d, -f2 own.csv | sort | uniq -c | awk '$2=="rt1"{print $1}')" = 2 ] || fail "the scene experiment did not run 2 trials of rt1: $(cat own.csv)"
+"$GP" grasp --object box,rattle --trials 1 --no-timing --out set.csv > /dev/null
+[ "$(tail -n +2 set.csv | cut -d, -f1 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
 echo "misuse test passed: $cases cases"

@@ -5,6 +5,8 @@
 #include <tbb/task_arena.h>
 
 #include <chrono>
+#include <filesystem>
+#include <optional>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -22,6 +24,7 @@
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/planner.hpp"
 #include "graspack/instances/prng.hpp"
+#include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
@@ -83,18 +86,27 @@ struct Row {
   std::vector<vision::ObjectModel> models;  // kept for drawing only
 };
 
-Row run_trial(const GraspOptions& o, const std::string& object, double noise, int trial, bool keep_image) {
+Row run_trial(const GraspOptions& o, const vision::Scene* given, const std::string& object, double noise, int trial,
+              bool keep_image) {
   Row r;
   r.object = object;
   r.trial = trial;
   r.noise = noise;
   r.seed = instances::mix_seed(instances::mix_seed(o.seed, instances::fnv1a64(object)), static_cast<std::uint64_t>(trial));
   vision::Scene scene;
-  scene.seed = r.seed;
-  scene.render.noise = noise;
-  scene.render.illumination = o.illumination;
-  scene.render.shadow = o.shadow;
-  const int target = make_scene(object, r.seed, scene);
+  int target = 0;
+  if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
+    scene = *given;
+    scene.seed = r.seed;
+    scene.render.noise = noise;
+    target = static_cast<int>(scene.objects.size()) - 1;
+  } else {
+    scene.seed = r.seed;
+    scene.render.noise = noise;
+    scene.render.illumination = o.illumination;
+    scene.render.shadow = o.shadow;
+    target = make_scene(object, r.seed, scene);
+  }
   const cv::Mat img = vision::render(scene);
   const auto truth = vision::ground_truth(scene);
   using Clock = std::chrono::steady_clock;
@@ -171,16 +183,29 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, c
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}});
   check_gripper(o.gripper, "--");
   std::vector<std::string> objects;
-  if (o.objects == "paper") {
+  std::optional<vision::Scene> given;
+  if (!o.scene.empty()) {
+    given = vision::parse_scene(o.scene, o.seed);
+    const std::string stem = o.scene.front() == '{' ? "scene" : std::filesystem::path(o.scene).stem().string();
+    objects = {instances::is_valid_label(stem) ? stem : "scene"};
+  } else if (o.objects == "paper") {
     objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
   } else if (o.objects == "all") {
     objects = vision::shape_names();
     objects.push_back("overlapping");
   } else {
-    objects = {o.objects};
+    objects = parse_name_list(o.objects);
+    if (objects.empty()) throw std::invalid_argument("--object: no object named");
   }
-  for (const auto& n : objects)
-    if (n != "overlapping") vision::make_shape(vision::ShapeSpec{n});
+  if (!given)
+    for (const auto& n : objects)
+      if (n != "overlapping") {
+        try {
+          vision::make_shape(vision::ShapeSpec{n});
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
+        }
+      }
   // One cell per trial, in a fixed order (noise, object, trial).
   const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
   std::vector<std::string> header = {"object", "trial", "seed", "noise", "status", "outcome", "yaw_err_deg", "width_err_mm",
@@ -190,14 +215,14 @@ int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, c
   CellPlan plan;
   plan.experiment = experiment.empty() ? "grasp" : experiment;
   plan.identity = !identity.empty() ? identity
-                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.trials, o.noise_list,
+                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
                                                   o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper));
   plan.outputs = {{"rows", o.out, io::csv_line(header)}};
   plan.cells = o.noises.size() * per_noise;
   plan.run = [&](std::size_t i) {
     const std::size_t k = i % per_noise;
     const bool drawn = !o.draw.empty() && i == 0;
-    const Row r = run_trial(o, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
+    const Row r = run_trial(o, given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
                             static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
     if (drawn) draw(r, o.draw);
     std::vector<std::string> cells = {r.object, io::CsvWriter::cell(r.trial), io::CsvWriter::cell(r.seed),
@@ -288,9 +313,14 @@ Runner add_grasp(CLI::App& app) {
       "Examples:\n"
       "  graspack grasp --object paper --trials 100 --out results/grasp.csv\n"
       "  graspack grasp --object rattle --trials 1 --draw rattle.png");
-  app.add_option("--object", o->objects,
-                 "paper (the paper's Figure 4 objects and overlapping objects), all, a shape name, or overlapping")
-      ->capture_default_str();
+  auto* object = app.add_option("--object", o->objects,
+                                 "paper (the paper's Figure 4 objects and overlapping objects), all, or a comma list "
+                                 "of shape names and overlapping")
+                     ->capture_default_str();
+  app.add_option("--scene", o->scene,
+                 "A scene of your own instead of --object (JSON file, inline JSON, or a ground truth that "
+                 "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object")
+      ->excludes(object);
   app.add_option("--trials", o->trials, "Trials per object")->check(CLI::Range(1, 1000000))->capture_default_str();
   app.add_option("--noise", o->noise_list, "Sensor noise levels, comma list (grey levels, standard deviation)")
       ->capture_default_str();

@@ -189,11 +189,19 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   }
   if (x.kind == "grasp") {
     const toml::table& g = r.table(root, "grasp");
-    r.only(g, {"objects", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "jaw_length_mm", "jaw_mm",
+    r.only(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "jaw_length_mm", "jaw_mm",
                "clearance_mm", "max_opening_mm", "friction"},
            "[grasp]");
     x.grasp.gripper = r.gripper(g);
-    x.grasp.objects = r.str(g, "objects", "paper");
+    x.grasp.objects = r.list(g, "objects", "paper");
+    if (g.get("scene")) {
+      if (g.get("objects")) r.fail(g.get("scene"), "give 'objects' or 'scene', not both");
+      const std::string scene = r.str(g, "scene");
+      const std::filesystem::path sp(scene);
+      x.grasp.scene = scene.empty() || scene.front() == '{' || sp.is_absolute()
+                          ? scene
+                          : (std::filesystem::path(path).parent_path() / sp).string();
+    }
     x.grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
     x.grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
     x.grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));

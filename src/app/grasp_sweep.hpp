@@ -12,7 +12,11 @@ namespace graspack::app {
 struct RunControl;
 
 struct GraspOptions {
-  std::string objects = "paper";  ///< paper, all, a shape name, or overlapping
+  std::string objects = "paper";  ///< paper, all, or a comma list of shape names and overlapping
+  /// A scene of the user's (file or inline JSON) instead of `objects`: every
+  /// trial renders it with the trial's seed and noise and grasps its top
+  /// (last) object. The CSV's object column is the file's name.
+  std::string scene;
   int trials = 100;               ///< per object and noise level
   std::string noise_list = "2";
   std::vector<double> noises = {2.0};
