@@ -42,3 +42,10 @@ add_test(NAME cli.install_and_consume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${GRASPACK_SANITIZE})
 # Bad input and misuse: exit 2, one line naming flag or file, nothing written.
 add_test(NAME cli.misuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_misuse.sh ${GP})
+if(NOT GRASPACK_SANITIZE)
+  # Long: every README and --help example as written (minutes: it reproduces
+  # the paper once), and one exactly validated layout of 100,000 placements.
+  add_test(NAME cli.examples COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_examples.py ${GP} ${PROJECT_SOURCE_DIR})
+  add_test(NAME cli.validate_100k COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate_large.sh ${GP})
+  set_tests_properties(cli.examples cli.validate_100k PROPERTIES LABELS slow TIMEOUT 3000)
+endif()

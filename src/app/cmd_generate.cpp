@@ -97,7 +97,7 @@ Runner add_generate(CLI::App& app) {
       "Examples:\n"
       "  graspack generate --class BR3 --format thpack --out BR3.txt\n"
       "  graspack generate --class BR3 --stream --stream-seed 7 --out BR3.csv\n"
-      "  graspack generate --from thpack1.txt --stream --out BR1.csv");
+      "  graspack generate --from instances/published/thpack1.txt --stream --out BR1.csv");
   auto* cls = app.add_option("--class", o->br_class, "Instance class to generate: BR0..BR15 (or 0..15)");
   auto* from = app.add_option("--from", o->from, "Read problems from this thpack file instead of generating them")
                    ->check(CLI::ExistingFile);

@@ -312,7 +312,8 @@ Runner add_grasp(CLI::App& app) {
       "Outcomes: success, collision_on_descent, no_contact, too_wide, not_antipodal, contact_too_short.\n"
       "Examples:\n"
       "  graspack grasp --object paper --trials 100 --out results/grasp.csv\n"
-      "  graspack grasp --object rattle --trials 1 --draw rattle.png");
+      "  graspack grasp --object rattle --trials 1 --draw rattle.png --out rattle.csv\n"
+      "  graspack grasp --scene instances/regression/scenes/overlapping.json --trials 20 --jaw-length-mm 30 --out mine.csv");
   auto* object = app.add_option("--object", o->objects,
                                  "paper (the paper's Figure 4 objects and overlapping objects), all, or a comma list "
                                  "of shape names and overlapping")

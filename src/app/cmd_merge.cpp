@@ -20,7 +20,9 @@ Runner add_merge(CLI::App& app) {
       "it holds; all N shards must be given, once each, in any order. Experiments with a second output (tidy's\n"
       "summary) get it merged too, as OUT_summary.csv. A metadata sidecar for OUT is written beside it.\n"
       "Example:\n"
-      "  graspack merge results/density.part-*-of-8.csv --out results/density.csv");
+      "  graspack run experiments/density.toml --shard 1/2\n"
+      "  graspack run experiments/density.toml --shard 2/2\n"
+      "  graspack merge results/density.part-*-of-2.csv --out results/density.csv --force");
   app.add_option("files", o->files, "The shard CSVs")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o->out, "Merged CSV")->required();
   return [o] {

@@ -148,7 +148,7 @@ Runner add_model(CLI::App& app) {
       "Measure the object modeller against exact ground truth: each trial renders one object of the library\n"
       "at a random pose (seeded), models it from the image alone and compares the minimum box (mm, degrees).\n"
       "Example:\n"
-      "  graspack model --trials 1200 --noise 1,2,4 --out results/modeller.csv");
+      "  graspack model --trials 1200 --noise 1,2,4 --out results/modeller.csv --force");
   app.add_option("--trials", o->trials, "Number of scenes (objects and noise levels cycle)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();

@@ -68,9 +68,9 @@ Runner add_run(CLI::App& app) {
       "(OUT.journal) so a killed run continues with --resume. --shard K/N runs the K-th of N slices, for\n"
       "cluster job arrays; `graspack merge` joins the shards into the CSV of an unsharded run.\n"
       "Examples:\n"
-      "  graspack run experiments/density.toml\n"
-      "  graspack run experiments/density.toml --shard 3/8        # writes results/density.part-3-of-8.csv\n"
-      "  graspack run experiments/density.toml --resume           # after a kill");
+      "  graspack run experiments/density.toml --force              # the checkout ships results/density.csv\n"
+      "  graspack run experiments/density.toml --shard 3/8          # writes results/density.part-3-of-8.csv\n"
+      "  graspack run experiments/density.toml --out d.csv --resume # after a kill: goes on from d.csv.journal");
   app.add_option("file", o->file, "Experiment definition (TOML)")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o->out, "Write the CSV here instead of the file's 'output'");
   app.add_option("--shard", o->shard,

@@ -183,8 +183,8 @@ Runner add_tidy(CLI::App& app) {
       "object, delivery planning on its box, grasp planning, execution with seeded robot errors, the exact tray\n"
       "check and the regrasp check of every stored object. One CSV row per step, one summary row per table.\n"
       "Examples:\n"
-      "  graspack tidy --objects 12 --seed 4 --errors low --out results/tidy.csv --draw tidy_pictures\n"
-      "  graspack tidy --objects 5-25 --scenes 50 --errors none,low,medium,high --out results/tidy.csv");
+      "  graspack tidy --objects 12 --seed 4 --errors low --out my_tidy.csv --draw tidy_pictures\n"
+      "  graspack tidy --objects 5-25 --scenes 5 --errors none,low,medium,high --out my_tidies.csv");
   app.add_option("--scene", o->scene, "A scene spec (shape name, JSON or file) instead of random tables");
   app.add_option("--objects", o->objects, "Objects per random table: N or a range like 5-25")->capture_default_str();
   app.add_option("--scenes", o->scenes, "Random tables per error level (seeds --seed, --seed+1, ...)")

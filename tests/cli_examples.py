@@ -1,0 +1,117 @@
+#!/usr/bin/env python3
+"""Every example in the README and in `graspack SUB --help` runs as written.
+
+Each example (a README code block of commands, a row of the README's command
+table, the Examples of one --help) runs in its own scratch copy of the
+checkout's data folders, with `graspack` on PATH being the built binary, and
+must exit 0. `scripts/graspack X` is the same command as `graspack X` once
+built; `scripts/test` (this very suite) is left out. A SLURM array script runs
+once per array task with the variables SLURM sets.
+
+    cli_examples.py GRASPACK_BINARY SOURCE_DIR
+"""
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+
+DATA = ["experiments", "instances", "results", "plots"]
+COMMAND = re.compile(r"^(scripts/)?graspack |^parallel |^#!/bin/bash")
+
+
+def readme_examples(text):
+    """(name, script) for each command block and command-table row."""
+    out = []
+    lines = text.split("\n")
+    i = 0
+    while i < len(lines):
+        line = lines[i]
+        m = re.match(r"^( {4,})\S", line)
+        if m and (i == 0 or lines[i - 1].strip() == "" or lines[i - 1].rstrip().endswith(":")):
+            indent = len(m.group(1))
+            block = []
+            start = i
+            while i < len(lines) and (lines[i].strip() == "" or lines[i].startswith(" " * indent)):
+                block.append(lines[i][indent:])
+                i += 1
+            while block and block[-1].strip() == "":
+                block.pop()
+            first = next((b for b in block if b.strip()), "")
+            if COMMAND.match(first):
+                out.append((f"README.md:{start + 1}", "\n".join(block)))
+            continue
+        cells = re.match(r"^\| `graspack \w+` \| `(graspack [^`]*)`", line)
+        if cells:
+            out.append((f"README.md:{i + 1}", cells.group(1)))
+        i += 1
+    return out
+
+
+def help_examples(gp):
+    out = []
+    top = subprocess.run([gp, "--help"], capture_output=True, text=True, check=True).stdout
+    subs = re.findall(r"^\s{2}(\w+)\s", top.split("SUBCOMMANDS:")[-1], re.M)
+    for sub in subs:
+        text = subprocess.run([gp, sub, "--help"], capture_output=True, text=True, check=True).stdout
+        m = re.search(r"Examples?:\n((?:  graspack .*\n)+)", text)
+        if m:
+            out.append((f"graspack {sub} --help", "\n".join(l.strip() for l in m.group(1).splitlines())))
+    return out
+
+
+def run(name, script, gp, src, bindir):
+    script = "\n".join(l for l in script.split("\n") if not re.match(r"^\s*scripts/(test|fuzz)\b", l))
+    script = re.sub(r"(^|\s)scripts/graspack ", r"\1graspack ", script, flags=re.M)
+    work = tempfile.mkdtemp(prefix="example_")
+    try:
+        for d in DATA:
+            shutil.copytree(os.path.join(src, d), os.path.join(work, d), symlinks=True)
+        env = dict(os.environ, PATH=bindir + os.pathsep + os.environ["PATH"])
+        runs = [{}]
+        if script.startswith("#!/bin/bash"):
+            n = int(re.search(r"--array=1-(\d+)", script).group(1))
+            runs = [{"SLURM_ARRAY_TASK_ID": str(k), "SLURM_ARRAY_TASK_COUNT": str(n), "SLURM_CPUS_PER_TASK": "1"}
+                    for k in range(1, n + 1)]
+        t0 = time.time()
+        for extra in runs:
+            p = subprocess.run(["bash", "-e", "-c", script], cwd=work, env=dict(env, **extra), capture_output=True,
+                               text=True, timeout=1200)
+            if p.returncode != 0:
+                print(f"FAIL {name}: exit {p.returncode}\n--- script\n{script}\n--- stderr\n{p.stderr[-2000:]}", flush=True)
+                return False
+        print(f"ok   {name} ({time.time() - t0:.1f} s)", flush=True)
+        return True
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+
+
+def main():
+    gp, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
+    bindir = tempfile.mkdtemp(prefix="graspack_bin_")
+    os.symlink(gp, os.path.join(bindir, "graspack"))
+    with open(os.path.join(src, "README.md"), encoding="utf-8") as f:
+        examples = readme_examples(f.read()) + help_examples(gp)
+    if shutil.which("parallel") is None:
+        print("GNU parallel is not installed (apt-get install parallel)")
+        return 1
+    seen, failed = set(), 0
+    for name, script in examples:
+        # The same commands (comments and spacing aside) run once.
+        lines = [re.sub(r"\s+#.*$", "", l).strip() for l in script.split("\n")]
+        lines = [re.sub(r"^scripts/graspack ", "graspack ", re.sub(r"\s+", " ", l)) for l in lines
+                 if l and not l.startswith("scripts/test")]
+        key = "\n".join(lines)
+        if key in seen:
+            continue
+        seen.add(key)
+        failed += not run(name, script, gp, src, bindir)
+    shutil.rmtree(bindir)
+    print(f"{len(seen) - failed} passed, {failed} failed")
+    return 1 if failed else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
