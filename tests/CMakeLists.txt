@@ -1,15 +1,24 @@
 include(GoogleTest)
 
+# Labels: `ctest -L quick` (well under 30 s) for the edit-compile-test loop;
+# CI runs everything. The slow ones are property sweeps and end-to-end runs.
+set(GRASPACK_SLOW_GTESTS
+    "Validator.EveryPackerLayoutOnTenThousandRandomStreamsIsValid:Modeller.SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlone")
+set(GRASPACK_SLOW_CLI_TESTS cli.misuse cli.shard_merge cli.resume_after_kill cli.install_and_consume cli.examples
+    cli.validate_100k)
+
 function(graspack_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_DEPS} GTest::gtest GTest::gtest_main graspack_warnings)
   target_compile_definitions(${name} PRIVATE GRASPACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "-${GRASPACK_SLOW_GTESTS}" PROPERTIES LABELS quick DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_FILTER "${GRASPACK_SLOW_GTESTS}" PROPERTIES LABELS slow DISCOVERY_TIMEOUT 60)
 endfunction()
 
 graspack_test(io_test SOURCES io_test.cpp DEPS graspack::io)
 graspack_test(instances_test SOURCES instances_test.cpp DEPS graspack::instances)
+graspack_test(stream_property_test SOURCES stream_property_test.cpp DEPS graspack::instances rapidcheck rapidcheck_gtest)
 
 # The command line as a user meets it: exit codes and one-line errors.
 set(GP $<TARGET_FILE:graspack>)
@@ -19,8 +28,6 @@ set_tests_properties(cli.generate_help PROPERTIES PASS_REGULAR_EXPRESSION "--str
 add_test(NAME cli.generate_matches_published
          COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_generate.cmake)
-add_test(NAME cli.bad_class COMMAND ${GP} generate --class BR99)
-set_tests_properties(cli.bad_class PROPERTIES WILL_FAIL TRUE)
 add_test(NAME cli.stored_streams_are_current
          COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${CMAKE_CURRENT_BINARY_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_streams.cmake)
@@ -47,5 +54,14 @@ if(NOT GRASPACK_SANITIZE)
   # the paper once), and one exactly validated layout of 100,000 placements.
   add_test(NAME cli.examples COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_examples.py ${GP} ${PROJECT_SOURCE_DIR})
   add_test(NAME cli.validate_100k COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate_large.sh ${GP})
-  set_tests_properties(cli.examples cli.validate_100k PROPERTIES LABELS slow TIMEOUT 3000)
+  set_tests_properties(cli.examples cli.validate_100k PROPERTIES TIMEOUT 3000)
 endif()
+
+get_property(_cli_tests DIRECTORY PROPERTY TESTS)
+foreach(t IN LISTS _cli_tests)
+  if(t IN_LIST GRASPACK_SLOW_CLI_TESTS)
+    set_tests_properties(${t} PROPERTIES LABELS slow)
+  else()
+    set_tests_properties(${t} PROPERTIES LABELS quick)
+  endif()
+endforeach()

@@ -35,6 +35,8 @@ expect_error "--objects: range '61'" "$GP" tidy --objects 61
 expect_error "--friction: -1 is outside" "$GP" grasp --friction -1 --trials 1
 expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
 expect_error "s.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" pack --stream s.csv --tray 100x50
+expect_error "^graspack: error: --class: unknown instance class 'BR99': expected BR0..BR15$" "$GP" generate --class BR99
+expect_error "^graspack: error: --class: unknown instance class 'BR99'" "$GP" pack --class BR1,BR99
 # Readers: folders, endless devices, empty inputs.
 expect_error "adir: is a folder, not a file" "$GP" render --scene adir --out r.png
 expect_error "/dev/zero: file contains NUL bytes" "$GP" generate --from /dev/zero

@@ -15,7 +15,7 @@ classes = "BR1-BR7"
 problems = "1-100"
 [pack]
 algorithms = "paper"
-margins = ["none", "gripper"]
+margins = ["none", "gripper", "8/2/1", "1/1/1"]
 validate = true
 TOML
 fail() { echo "FAIL: $*" >&2; exit 1; }
@@ -24,10 +24,15 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$GP" run "$D/e.toml" --out "$D/r.csv" --jobs 2 > /dev/null 2>&1 &
 pid=$!
+# 8,400 cells: killed after 300 of them, the run is frozen (SIGSTOP) the
+# moment the journal shows them, so even a fast machine cannot finish first.
 for _ in $(seq 1 3000); do  # up to a minute (sanitizer builds are slow)
   n=$(grep -c '^E ' "$D/r.csv.journal" 2>/dev/null || true)
-  [ "${n:-0}" -ge 300 ] && break
-  sleep 0.02
+  if [ "${n:-0}" -ge 300 ]; then
+    kill -STOP "$pid" 2>/dev/null || true
+    break
+  fi
+  sleep 0.01
 done
 kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed; make the experiment bigger"
 wait "$pid" 2>/dev/null || true

@@ -61,7 +61,7 @@ int run_pack(const PackOptions& o) {
       sweep.streams = std::move(all);
     }
   } else {
-    sweep.streams = br_streams(parse_classes(o.classes), parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, 100, "--problems"),
+    sweep.streams = br_streams(parse_classes(o.classes, "--class"), parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, 100, "--problems"),
                                o.order == "file" ? StreamOrder::file : StreamOrder::shuffled, o.stream_seed);
   }
   sweep.algorithms = parse_algorithms(o.algorithms);

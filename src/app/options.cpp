@@ -81,6 +81,14 @@ std::vector<std::string> parse_name_list(const std::string& text) {
   return out;
 }
 
+std::vector<int> parse_classes(const std::string& text, const std::string& what) {
+  try {
+    return parse_classes(text);
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(what + ": " + e.what());
+  }
+}
+
 std::vector<int> parse_classes(const std::string& text) {
   std::vector<int> out;
   for (const std::string& part : split_list(text)) {

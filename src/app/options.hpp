@@ -26,6 +26,8 @@ std::vector<std::string> parse_name_list(const std::string& text);
 
 /// "BR1-BR7", "BR3", "BR1,BR5" -> class numbers.
 std::vector<int> parse_classes(const std::string& text);
+/// The same, with errors prefixed by the flag or key they came from.
+std::vector<int> parse_classes(const std::string& text, const std::string& what);
 /// Streams of the given classes and problems.
 std::vector<instances::ItemStream> br_streams(const std::vector<int>& classes, const std::vector<int>& problems,
                                               instances::StreamOrder order, std::uint64_t seed);

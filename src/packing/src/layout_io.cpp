@@ -158,10 +158,7 @@ std::vector<StoredLayout> read_layouts(io::TextFile trace, std::optional<io::Tex
     p.jaw_axis = axis == "x" ? Axis::x : Axis::y;
     p.region_index = static_cast<int>(t.integer(r, "region_index", 0, 100'000'000));
     p.free_regions = static_cast<int>(t.integer(r, "free_regions", 0, 100'000'000));
-    const Length side = from_mm(m.jaw_mm) + from_mm(m.clearance_mm), s = from_mm(m.safety_mm);
-    p.enlarged = Rect{p.item.x - s - (p.jaw_axis == Axis::x ? side : 0), p.item.y - s - (p.jaw_axis == Axis::y ? side : 0),
-                      p.item.w + 2 * s + (p.jaw_axis == Axis::x ? 2 * side : 0),
-                      p.item.h + 2 * s + (p.jaw_axis == Axis::y ? 2 * side : 0)};
+    p.enlarged = enlarge(p.item, p.jaw_axis, m);
     l.rows.push_back(row);
   }
   if (regions) {

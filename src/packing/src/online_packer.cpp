@@ -60,6 +60,15 @@ std::string_view split_label(Algorithm a, SplitRule s) {
   return "maximal";
 }
 
+Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
+  return from_mm(m.safety_mm) + (along == jaw_axis ? from_mm(m.jaw_mm) + from_mm(m.clearance_mm) : 0);
+}
+
+Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m) {
+  const Length mx = margin_along(Axis::x, jaw_axis, m), my = margin_along(Axis::y, jaw_axis, m);
+  return Rect{item.x - mx, item.y - my, item.w + 2 * mx, item.h + 2 * my};
+}
+
 OnlinePacker::Engine OnlinePacker::make_engine(Length w, Length h, const PackParameters& p) {
   switch (p.algorithm) {
     case Algorithm::firstfit: return FreeRegionPacker(w, h, Objective::firstfit, p.split);
@@ -80,11 +89,10 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
     : tray_w_(tray_w),
       tray_h_(tray_h),
       params_(params),
-      side_(from_mm(params.margins.jaw_mm) + from_mm(params.margins.clearance_mm)),
-      jaw_(from_mm(params.margins.jaw_mm)),
-      safety_(from_mm(params.margins.safety_mm)),
       engine_(make_engine(tray_w, tray_h, params)) {
-  if (jaw_ < 0 || side_ - jaw_ < 0 || safety_ < 0) throw std::invalid_argument("margins must not be negative");
+  const Margins& m = params.margins;
+  if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
+    throw std::invalid_argument("margins must not be negative");
 }
 
 std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
@@ -93,8 +101,8 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   // chosen side, so that side (x for length, y for width) gets the jaw margins.
   const JawsAcross jaws = jaws_across.value_or(width <= length ? JawsAcross::width : JawsAcross::length);
   const bool jaws_close_along_y = jaws == JawsAcross::width;  // width runs along y when unrotated
-  const Length ew = length + 2 * safety_ + (jaws_close_along_y ? 0 : 2 * side_);
-  const Length eh = width + 2 * safety_ + (jaws_close_along_y ? 2 * side_ : 0);
+  const Rect unrotated = enlarge(Rect{0, 0, length, width}, jaws_close_along_y ? Axis::y : Axis::x, params_.margins);
+  const Length ew = unrotated.w, eh = unrotated.h;
   const std::optional<Fit> fit = std::visit([&](auto& e) { return e.insert(ew, eh); }, engine_);
   if (!fit) return std::nullopt;
   Placement p;
@@ -105,8 +113,8 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   // Rotation turns the jaw axis with the item.
   p.jaw_axis = (jaws_close_along_y != p.rotated) ? Axis::y : Axis::x;
   const Length iw = p.rotated ? width : length, ih = p.rotated ? length : width;
-  p.item = Rect{p.enlarged.x + safety_ + (p.jaw_axis == Axis::x ? side_ : 0),
-                p.enlarged.y + safety_ + (p.jaw_axis == Axis::y ? side_ : 0), iw, ih};
+  p.item = Rect{p.enlarged.x + margin_along(Axis::x, p.jaw_axis, params_.margins),
+                p.enlarged.y + margin_along(Axis::y, p.jaw_axis, params_.margins), iw, ih};
   return p;
 }
 

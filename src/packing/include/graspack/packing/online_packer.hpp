@@ -73,6 +73,13 @@ enum class JawsAcross { width, length };
 /// The tray axis along which the jaws close once placed.
 enum class Axis { x, y };
 
+/// The paper's regrasp-margin rule, in one place: the margin on each of the
+/// two sides of an item along tray axis `along` is the safety margin, plus
+/// jaw + clearance when the jaws close along that axis.
+Length margin_along(Axis along, Axis jaw_axis, const Margins& m);
+/// The box an item reserves: its footprint grown by margin_along() on every side.
+Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m);
+
 struct Placement {
   Rect item;              ///< the real footprint in the tray
   Rect enlarged;          ///< footprint plus margins: what the packer reserved
@@ -100,7 +107,6 @@ class OnlinePacker {
   static Engine make_engine(Length w, Length h, const PackParameters& p);
   Length tray_w_, tray_h_;
   PackParameters params_;
-  Length side_, jaw_, safety_;  // margins in micrometres
   Engine engine_;
 };
 
