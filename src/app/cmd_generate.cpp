@@ -60,12 +60,7 @@ int run_generate(const GenerateOptions& o) {
       problems = std::move(all);
     }
   } else {
-    int c = 0;
-    try {
-      c = BrClass::parse(o.br_class);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(std::string("--class: ") + e.what());
-    }
+    const int c = naming("--class", [&] { return BrClass::parse(o.br_class); });
     label = o.label.empty() ? BrClass::name(c) : o.label;
     for (int k : parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, BrClass::kProblems, "--problems"))
       problems.push_back(generate_br_problem(c, k));

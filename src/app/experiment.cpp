@@ -125,6 +125,13 @@ class TomlReader {
   std::string file_;
 };
 
+// A file an experiment names lies beside the experiment file unless the
+// path is absolute; inline JSON ('{...}') and "" are kept as they are.
+std::string beside(const std::string& experiment_file, const std::string& ref) {
+  if (ref.empty() || ref.front() == '{' || std::filesystem::path(ref).is_absolute()) return ref;
+  return (std::filesystem::path(experiment_file).parent_path() / ref).string();
+}
+
 }  // namespace
 
 Experiment read_experiment(const std::string& path) {
@@ -167,11 +174,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
            "[tidy]");
     x.tidy.gripper = r.gripper(t);
     if (t.get("scene")) {
-      // A table of the user's: a scene file beside the experiment (or absolute), or inline JSON.
-      const std::string scene = r.str(t, "scene");
-      const std::filesystem::path sp(scene);
-      x.tidy.scene = scene.empty() || scene.front() == '{' || sp.is_absolute() ? scene
-                                                                              : (std::filesystem::path(path).parent_path() / sp).string();
+      x.tidy.scene = beside(path, r.str(t, "scene"));  // a table of the user's
     }
     x.tidy.objects = r.str(t, "objects", "10");
     r.at(t, "objects", [&] { return parse_ranges(x.tidy.objects, 1, 60); });
@@ -196,11 +199,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     x.grasp.objects = r.list(g, "objects", "paper");
     if (g.get("scene")) {
       if (g.get("objects")) r.fail(g.get("scene"), "give 'objects' or 'scene', not both");
-      const std::string scene = r.str(g, "scene");
-      const std::filesystem::path sp(scene);
-      x.grasp.scene = scene.empty() || scene.front() == '{' || sp.is_absolute()
-                          ? scene
-                          : (std::filesystem::path(path).parent_path() / sp).string();
+      x.grasp.scene = beside(path, r.str(g, "scene"));
     }
     x.grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
     x.grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
@@ -262,9 +261,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   if (!from_file) check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!make_streams) return x;
   if (from_file) {
-    const std::string file = r.str(inst, "stream");
-    const std::filesystem::path p(file);
-    const std::string resolved = p.is_absolute() ? file : (std::filesystem::path(path).parent_path() / p).string();
+    const std::string resolved = beside(path, r.str(inst, "stream"));
     const auto [tl, tw] = r.at(inst, "tray", [&] { return parse_tray(r.str(inst, "tray", "587x233"), "tray"); });
     auto all = instances::read_stream_csv_file(resolved, tl, tw);
     for (auto& s : all)

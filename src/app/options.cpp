@@ -23,11 +23,7 @@ int to_int(std::string_view s, const std::string& whole) {
 }  // namespace
 
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi, const std::string& what) {
-  try {
-    return parse_ranges(text, lo, hi);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(what + ": " + e.what());
-  }
+  return naming(what, [&] { return parse_ranges(text, lo, hi); });
 }
 
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi) {
@@ -82,11 +78,7 @@ std::vector<std::string> parse_name_list(const std::string& text) {
 }
 
 std::vector<int> parse_classes(const std::string& text, const std::string& what) {
-  try {
-    return parse_classes(text);
-  } catch (const std::invalid_argument& e) {
-    throw std::invalid_argument(what + ": " + e.what());
-  }
+  return naming(what, [&] { return parse_classes(text); });
 }
 
 std::vector<int> parse_classes(const std::string& text) {

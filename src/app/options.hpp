@@ -1,5 +1,6 @@
 #pragma once
 // Small parsers for command-line values that CLI11 does not know.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -7,6 +8,17 @@ namespace graspack::app {
 
 /// Parses "1-100", "3", "1-5,7,9-10" into a sorted list without duplicates,
 /// each within [lo, hi]. Throws std::invalid_argument naming the bad part.
+/// Runs `f`, prefixing the message of its std::invalid_argument with `what`
+/// (the flag or key the text came from): "--class: unknown instance class ...".
+template <typename F>
+auto naming(const std::string& what, F f) {
+  try {
+    return f();
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument(what + ": " + e.what());
+  }
+}
+
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi);
 /// The same, with errors prefixed by the flag or key they came from.
 std::vector<int> parse_ranges(const std::string& text, int lo, int hi, const std::string& what);
