@@ -89,6 +89,19 @@ expect_error "--object 'nosuch': unknown shape" "$GP" grasp --object box,nosuch 
 expect_error "--object excludes --scene" "$GP" grasp --object box --scene s.json --trials 1 --out gx.csv
 printf 'name = "g"\nkind = "grasp"\noutput = "g.csv"\n[grasp]\nobjects = "box"\nscene = "s.json"\n' > g.toml
 expect_error "g.toml:6: give 'objects' or 'scene', not both" "$GP" run g.toml
+# [instances] stream = a file of one's own (beside the experiment), with its tray.
+mkdir exp && printf 'length_mm,width_mm\n120.5,80\n30,200\n' > exp/items.csv
+printf 'name = "own_pack"\nkind = "pack"\noutput = "own_pack.csv"\n[instances]\nstream = "items.csv"\ntray = "300x250"\n[pack]\nalgorithms = "bestfitDist"\n' > exp/p.toml
+sed 's|^stream = "items.csv"|stream = "items.csv"\nclasses = "BR1"|' exp/p.toml > exp/p1.toml
+expect_error "p1.toml:6: 'classes' applies to generated classes, not to a 'stream' file" "$GP" run exp/p1.toml
+sed 's|^stream = "items.csv"|stream = "nothere.csv"|' exp/p.toml > exp/p2.toml
+expect_error "exp/nothere.csv: cannot open file for reading" "$GP" run exp/p2.toml
+sed 's|^tray = "300x250"|tray = "100x50"|' exp/p.toml > exp/p3.toml
+expect_error "exp/items.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" run exp/p3.toml
+sed 's|^tray = "300x250"|tray = "300x250"\nproblems = "2"|' exp/p.toml > exp/p4.toml
+expect_error "p4.toml:7: 'problems' selects no stream of exp/items.csv" "$GP" run exp/p4.toml
+printf 'name = "t"\nkind = "pack"\noutput = "t.csv"\n[instances]\nclasses = "BR1"\ntray = "300x250"\n[pack]\nalgorithms = "bestfitDist"\n' > exp/p5.toml
+expect_error "p5.toml:6: 'tray' applies to a 'stream' file" "$GP" run exp/p5.toml
 echo "refused: $cases cases"
 
 # Outputs that are not regular files are written in place, never replaced.
@@ -131,4 +144,6 @@ printf 'name = "own"\nkind = "grasp"\noutput = "own.csv"\n[grasp]\nscene = "rt1.
 [ "$(cut -d, -f2 own.csv | sort | uniq -c | awk '$2=="rt1"{print $1}')" = 2 ] || fail "the scene experiment did not run 2 trials of rt1: $(cat own.csv)"
 "$GP" grasp --object box,rattle --trials 1 --no-timing --out set.csv > /dev/null
 [ "$(tail -n +2 set.csv | cut -d, -f1 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
+(cd exp && "$GP" run p.toml > /dev/null)
+[ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,10,11)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
 echo "misuse test passed: $cases cases"
