@@ -21,7 +21,7 @@
 #include <vector>
 
 #include "graspack/instances/br_generator.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/packing/online_packer.hpp"
 
@@ -122,7 +122,7 @@ void pack_items(benchmark::State& state, const packing::PackParameters& prm, con
 
 /// Items of 8-32 mm per side; `area_mm2` gets their total footprint.
 std::vector<packing::ItemBox> small_items(std::size_t n, std::uint64_t seed, double& area_mm2) {
-  instances::SplitMix64 rng(seed);
+  core::SplitMix64 rng(seed);
   std::vector<packing::ItemBox> items(n);
   area_mm2 = 0;
   for (auto& it : items) {

@@ -16,6 +16,16 @@ function(graspack_module name)
 endfunction()
 include(GNUInstallDirs)
 
+# core: the value types and generators every module shares (the gripper, the
+# portable PRNGs); headers only, so it sits below everything.
+add_library(graspack_core INTERFACE)
+add_library(graspack::core ALIAS graspack_core)
+set_target_properties(graspack_core PROPERTIES EXPORT_NAME core)
+target_include_directories(graspack_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
+                           $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+install(TARGETS graspack_core EXPORT graspackTargets)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
 graspack_module(io
   SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp io/src/units.cpp
   DEPS fmt::fmt
@@ -23,14 +33,14 @@ graspack_module(io
 graspack_module(instances
   SOURCES instances/src/problem.cpp instances/src/br_generator.cpp instances/src/thpack.cpp
           instances/src/stream.cpp
-  DEPS graspack::io)
+  DEPS graspack::core graspack::io)
 graspack_module(packing
   SOURCES packing/src/free_region_packer.cpp packing/src/maxrects.cpp packing/src/skyline.cpp
           packing/src/guillotine.cpp packing/src/online_packer.cpp packing/src/layout_io.cpp
-  DEPS graspack::io)
+  DEPS graspack::core graspack::io)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
-  DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::io graspack::instances
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 if(GRASPACK_FUZZ)
   # The readers live in io, instances, packing, vision and the experiment
@@ -49,7 +59,7 @@ graspack_module(validation
 set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 graspack_module(grasp
   SOURCES grasp/src/planner.cpp grasp/src/evaluate.cpp
-  DEPS graspack::vision graspack::packing
+  DEPS graspack::core graspack::vision
   PRIVATE_DEPS Ceres::ceres)
 graspack_module(executor
   SOURCES executor/src/tidy.cpp

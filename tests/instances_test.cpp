@@ -6,12 +6,13 @@
 #include <sstream>
 
 #include "graspack/instances/br_generator.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/instances/thpack.hpp"
 #include "graspack/io/error.hpp"
 
 using namespace graspack::instances;
+using namespace graspack::core;
 using graspack::io::InputError;
 using graspack::io::TextFile;
 

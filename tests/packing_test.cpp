@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/packing/free_region_packer.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "graspack/packing/online_packer.hpp"
@@ -191,7 +191,7 @@ void check_layout(const Layout& l, const std::string& what) {
 }  // namespace
 
 TEST(OnlinePacker, RandomStreamsNeverOverlapAndFreeRegionsStayMaximal) {
-  graspack::instances::SplitMix64 rng(20261213);
+  graspack::core::SplitMix64 rng(20261213);
   int layouts = 0;
   for (int trial = 0; trial < 1500; ++trial) {
     const Length W = 8 + static_cast<Length>(rng.below(25)), H = 8 + static_cast<Length>(rng.below(25));

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/packing/online_packer.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/validation/validator.hpp"
@@ -142,7 +142,7 @@ TEST(Validator, RotatedSliversAreJudgedExactly) {
 
 TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
   using namespace graspack::packing;
-  graspack::instances::SplitMix64 rng(4);
+  graspack::core::SplitMix64 rng(4);
   int layouts = 0, placements = 0;
   for (int trial = 0; trial < 10000; ++trial) {
     const Length W = 10 + static_cast<Length>(rng.below(40)), H = 10 + static_cast<Length>(rng.below(40));

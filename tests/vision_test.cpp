@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/vision/camera.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -140,7 +140,7 @@ namespace {
 double top_object_accuracy(bool seam_rule, int trials, int* judged) {
   const std::vector<std::string> names = {"remote_control", "music_player", "box", "pepper_shaker", "salt_shaker",
                                           "rattle", "rounded_rectangle", "ellipse", "l_shape"};
-  graspack::instances::SplitMix64 rng(2024);
+  graspack::core::SplitMix64 rng(2024);
   ModellerParams mp;
   mp.seam_rule = seam_rule;
   int right = 0;

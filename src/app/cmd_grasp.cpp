@@ -23,7 +23,7 @@
 #include "grasp_sweep.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/planner.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
@@ -38,7 +38,7 @@ namespace {
 /// The objects of a trial: one library shape, or "overlapping": a box lying
 /// across a remote control (the paper's Figure 5c). Returns the target index.
 int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& scene) {
-  instances::SplitMix64 rng(seed);
+  core::SplitMix64 rng(seed);
   scene.objects.clear();
   const double x = -120 + 240 * rng.uniform(), y = -80 + 160 * rng.uniform(), th = 2 * CV_PI * rng.uniform();
   if (object == "overlapping") {
@@ -92,7 +92,7 @@ Row run_trial(const GraspOptions& o, const vision::Scene* given, const std::stri
   r.object = object;
   r.trial = trial;
   r.noise = noise;
-  r.seed = instances::mix_seed(instances::mix_seed(o.seed, instances::fnv1a64(object)), static_cast<std::uint64_t>(trial));
+  r.seed = core::mix_seed(core::mix_seed(o.seed, core::fnv1a64(object)), static_cast<std::uint64_t>(trial));
   vision::Scene scene;
   int target = 0;
   if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary

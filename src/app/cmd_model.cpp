@@ -12,7 +12,7 @@
 #include "commands.hpp"
 #include "experiment.hpp"
 #include "grasp_sweep.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -45,10 +45,10 @@ struct Trial {
 Trial run_trial(const ModelOptions& o, const std::vector<std::string>& names, const std::vector<double>& noises, int t) {
   Trial r;
   r.trial = t;
-  r.seed = instances::mix_seed(o.seed, static_cast<std::uint64_t>(t));
+  r.seed = core::mix_seed(o.seed, static_cast<std::uint64_t>(t));
   r.object = names[static_cast<std::size_t>(t) % names.size()];
   r.noise = noises[static_cast<std::size_t>(t / static_cast<int>(names.size())) % noises.size()];
-  instances::SplitMix64 rng(r.seed);
+  core::SplitMix64 rng(r.seed);
   vision::Scene scene;
   scene.seed = r.seed;
   scene.render.noise = r.noise;

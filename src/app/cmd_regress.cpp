@@ -12,7 +12,7 @@
 
 #include "commands.hpp"
 #include "graspack/grasp/evaluate.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
@@ -54,7 +54,7 @@ void packing_cases(const std::string& dir, std::map<Key, std::string>& out) {
         std::uint64_t h = 0xcbf29ce484222325ull;
         for (const auto& pl : l.placements) {
           const std::string cell = pl ? fmt::format("{},{},{},{},{};", pl->item.x, pl->item.y, pl->item.w, pl->item.h, pl->rotated) : "-;";
-          h = instances::mix_seed(h, instances::fnv1a64(cell));
+          h = core::mix_seed(h, core::fnv1a64(cell));
         }
         const std::string variant = fmt::format("{}/{}", packing::name(a), mname);
         out[key("pack", id, variant, "placed")] = fmt::format("{}", l.placed());

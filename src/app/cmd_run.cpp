@@ -8,7 +8,7 @@
 #include "cell_run.hpp"
 #include "commands.hpp"
 #include "experiment.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 
@@ -28,7 +28,7 @@ int run_run(RunOptions& o) {
   o.control.shard = parse_shard(o.shard);
   o.control.config = o.file;
   // What is computed is the definition itself; --out, --jobs and the shard do not change a row.
-  const std::string identity = fmt::format("{}:{:016x}", x.name, instances::fnv1a64(text));
+  const std::string identity = fmt::format("{}:{:016x}", x.name, core::fnv1a64(text));
   const std::string out = shard_path(o.out.empty() ? x.output : o.out, o.control.shard);
   if (x.kind == "tidy") {
     x.tidy.out = out;

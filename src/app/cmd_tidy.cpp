@@ -15,7 +15,7 @@
 #include "graspack/io/error.hpp"
 #include "png.hpp"
 #include "graspack/executor/tidy.hpp"
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
@@ -81,7 +81,7 @@ int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, con
       j.scene = static_cast<int>(jobs.size());
       j.seed = o.seed + static_cast<std::uint64_t>(k);
       j.errors = level;
-      instances::SplitMix64 rng(instances::mix_seed(j.seed, 0x0b1ec7));
+      core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
       j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
       jobs.push_back(j);
     }

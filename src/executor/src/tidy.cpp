@@ -7,14 +7,14 @@
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/validation/validator.hpp"
 #include "graspack/vision/modeller.hpp"
 
 namespace graspack::executor {
 namespace {
 
-using instances::SplitMix64;
+using core::SplitMix64;
 
 double gauss(SplitMix64& rng) {
   const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
@@ -116,7 +116,7 @@ ExecutionErrors ExecutionErrors::level(const std::string& name) {
 
 vision::Scene random_table(int n, std::uint64_t seed) {
   if (n < 1 || n > 60) throw std::invalid_argument("a table holds 1..60 objects");
-  SplitMix64 rng(instances::mix_seed(seed, 0x7ab1e));
+  SplitMix64 rng(core::mix_seed(seed, 0x7ab1e));
   vision::Scene scene;
   scene.seed = seed;
   for (int i = 0; i < n; ++i) {
@@ -144,7 +144,7 @@ vision::Scene random_table(int n, std::uint64_t seed) {
 TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t seed, bool keep_images) {
   using Clock = std::chrono::steady_clock;
   TidyResult res;
-  SplitMix64 rng(instances::mix_seed(seed, 0xe8ec));
+  SplitMix64 rng(core::mix_seed(seed, 0xe8ec));
   const std::size_t n = table.objects.size();
   std::vector<bool> on_table(n, true), given_up(n, false);
   std::vector<int> attempts(n, 0);
@@ -170,7 +170,7 @@ TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t s
     bool any = false;
     for (int i : index) any = any || !given_up[static_cast<std::size_t>(i)];
     if (!any) break;
-    now.seed = instances::mix_seed(seed, static_cast<std::uint64_t>(step));
+    now.seed = core::mix_seed(seed, static_cast<std::uint64_t>(step));
     const cv::Mat img = vision::render(now);
     const auto truth = vision::ground_truth(now);
     Step st;
@@ -317,7 +317,7 @@ TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t s
     // Regrasp: every stored object from an image of the tray.
     if (p.regrasp_check) {
       vision::Scene shot = tray;
-      shot.seed = instances::mix_seed(seed, 0x10000u + static_cast<std::uint64_t>(step));
+      shot.seed = core::mix_seed(seed, 0x10000u + static_cast<std::uint64_t>(step));
       const auto tray_models = vision::model_objects(vision::render(shot), tray.camera);
       int ok = 0;
       for (int j = 0; j <= me; ++j) {

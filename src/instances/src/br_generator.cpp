@@ -7,7 +7,7 @@
 #include <functional>
 #include <stdexcept>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 
 namespace graspack::instances {
 
@@ -33,7 +33,7 @@ Problem generate_br_problem(int br_class, int problem) {
     throw std::invalid_argument(fmt::format("problem {} does not exist: expected 1..{}", problem, BrClass::kProblems));
 
   const std::int64_t seed = BrClass::seed_of(problem);
-  ParkMiller rng(seed);
+  core::ParkMiller rng(seed);
   for (int i = 0; i < BrClass::kDiscardedDraws; ++i) rng.next();
 
   const int n = BrClass::kBoxTypes[static_cast<std::size_t>(br_class)];

@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <map>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/units.hpp"
@@ -47,7 +47,7 @@ ItemStream make_stream(const Problem& p, const std::string& label, StreamOrder o
                                    std::int64_t{fp[2]} * 1000, 0});
   }
   if (order == StreamOrder::shuffled) {
-    SplitMix64 rng(mix_seed(mix_seed(fnv1a64(label), static_cast<std::uint64_t>(p.number())), stream_seed));
+    core::SplitMix64 rng(core::mix_seed(core::mix_seed(core::fnv1a64(label), static_cast<std::uint64_t>(p.number())), stream_seed));
     for (std::size_t i = s.items.size(); i > 1; --i) std::swap(s.items[i - 1], s.items[rng.below(i)]);
   }
   for (std::size_t i = 0; i < s.items.size(); ++i) s.items[i].seq = static_cast<int>(i);

@@ -6,7 +6,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -14,7 +14,7 @@
 namespace graspack::vision {
 namespace {
 
-using instances::SplitMix64;
+using core::SplitMix64;
 
 /// The truth's minimum-area box, normalised as the modeller's (w >= h, angle in [0, pi)).
 void min_box(const std::vector<Polygon2>& parts, TruthObject& t) {
@@ -117,7 +117,7 @@ cv::Mat render(const Scene& scene) {
   const RenderParams& rp = scene.render;
   const Intrinsics& k = scene.camera.intrinsics();
   const int W = k.width, H = k.height;
-  SplitMix64 rng(instances::mix_seed(scene.seed, 0x5ce7e));
+  SplitMix64 rng(core::mix_seed(scene.seed, 0x5ce7e));
   // Table: base colour with a low-frequency and a fine texture.
   cv::Mat img(H, W, CV_32FC3);
   const cv::Mat coarse = smooth_noise(W, H, 24, rng), fine = smooth_noise(W, H, 3, rng);

@@ -7,7 +7,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "graspack/instances/prng.hpp"
+#include "graspack/core/prng.hpp"
 
 namespace graspack::vision {
 namespace {
@@ -107,7 +107,7 @@ Shape make_shape(const ShapeSpec& spec) {
     s.parts = {{{-w / 2, -h / 2}, {w / 2, -h / 2}, {w / 2, -h / 2 + t}, {-w / 2 + t, -h / 2 + t}, {-w / 2 + t, h / 2}, {-w / 2, h / 2}}};
     s.colour = {150, 60, 130};
   } else if (n == "convex_polygon" || n == "nonconvex_polygon") {
-    instances::SplitMix64 rng(instances::mix_seed(spec.seed, instances::fnv1a64(n)));
+    core::SplitMix64 rng(core::mix_seed(spec.seed, core::fnv1a64(n)));
     const bool convex = n == "convex_polygon";
     const int k = convex ? 5 + static_cast<int>(rng.below(5)) : 10 + 2 * static_cast<int>(rng.below(3));
     const double a = pick(spec.width_mm, 80) / 2, b = pick(spec.height_mm, 60) / 2;

@@ -29,13 +29,13 @@
 #include <string_view>
 #include <vector>
 
-#include "graspack/packing/online_packer.hpp"  // Gripper
+#include "graspack/core/gripper.hpp"
 #include "graspack/vision/camera.hpp"
 #include "graspack/vision/modeller.hpp"
 
 namespace graspack::grasp {
 
-using packing::Gripper;
+using core::Gripper;
 
 struct PlannerParams {
   double line_tolerance_px = 2.0;  ///< supporting pixels lie this close to the line

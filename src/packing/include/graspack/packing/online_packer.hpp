@@ -16,6 +16,7 @@
 #include <variant>
 #include <vector>
 
+#include "graspack/core/gripper.hpp"
 #include "graspack/packing/free_region_packer.hpp"
 #include "graspack/packing/guillotine.hpp"
 #include "graspack/packing/maxrects.hpp"
@@ -40,16 +41,9 @@ std::optional<SplitRule> parse_split(std::string_view s);
 /// The split rule an algorithm actually uses ("skyline" for Skyline).
 std::string_view split_label(Algorithm a, SplitRule s);
 
-/// A parallel-jaw gripper, shared by the delivery planner's margins and the
-/// grasp planner. Defaults are a small industrial gripper (like the paper's
-/// Schunk): all in millimetres.
-struct Gripper {
-  double jaw_thickness_mm = 8.0;   ///< depth of each jaw, across the closing direction
-  double jaw_clearance_mm = 2.0;   ///< room left beside each jaw for positioning error
-  double jaw_length_mm = 20.0;     ///< extent of a jaw along the object's edge
-  double max_opening_mm = 110.0;   ///< largest distance between the open jaws
-  double friction = 0.4;           ///< jaw-object Coulomb friction coefficient
-};
+/// The gripper whose jaws the margins make room for (graspack/core/gripper.hpp).
+using core::Gripper;
+
 
 /// Margins added to an item's box, millimetres (rounded to micrometres).
 struct Margins {

@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string_view>
 
-namespace graspack::instances {
+namespace graspack::core {
 
 /// Park & Miller's "minimal standard" generator, x <- 16807 x mod (2^31 - 1),
 /// as used by Bischoff & Ratcliff (1995) to generate their instances.
@@ -76,4 +76,4 @@ inline std::uint64_t mix_seed(std::uint64_t a, std::uint64_t b) noexcept {
   return g.next();
 }
 
-}  // namespace graspack::instances
+}  // namespace graspack::core
