@@ -47,7 +47,7 @@ const packing::Length kTrayW = packing::from_mm(587), kTrayH = packing::from_mm(
 
 void BM_PackBR7(benchmark::State& state) {
   packing::PackParameters prm;
-  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  prm.algorithm = Algorithm::at(static_cast<std::size_t>(state.range(0)));
   const auto& streams = br7_streams();
   std::size_t k = 0, items = 0;
   for (auto _ : state) {
@@ -63,7 +63,7 @@ void BM_PackBR7(benchmark::State& state) {
 
 void BM_ItemLatency(benchmark::State& state) {
   packing::PackParameters prm;
-  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  prm.algorithm = Algorithm::at(static_cast<std::size_t>(state.range(0)));
   const auto& streams = br7_streams();
   // Per placement, the fastest of the iterations: on a shared 2-core VM a
   // single sample can catch an interrupt (~20 us even for Skyline), which says
@@ -135,7 +135,7 @@ std::vector<packing::ItemBox> small_items(std::size_t n, std::uint64_t seed, dou
 
 void BM_Scaling(benchmark::State& state) {
   packing::PackParameters prm;
-  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  prm.algorithm = Algorithm::at(static_cast<std::size_t>(state.range(0)));
   double area_mm2 = 0;
   const auto items = small_items(static_cast<std::size_t>(state.range(1)), 42, area_mm2);
   pack_items(state, prm, items, packing::from_mm(1024), packing::from_mm(1024));
@@ -143,7 +143,7 @@ void BM_Scaling(benchmark::State& state) {
 
 void BM_StreamLength(benchmark::State& state) {
   packing::PackParameters prm;
-  prm.algorithm = static_cast<Algorithm>(state.range(0));
+  prm.algorithm = Algorithm::at(static_cast<std::size_t>(state.range(0)));
   double area_mm2 = 0;
   const auto items = small_items(static_cast<std::size_t>(state.range(1)), 7, area_mm2);
   const packing::Length side = packing::from_mm(std::max(40.0, std::ceil(std::sqrt(area_mm2))));
@@ -151,12 +151,11 @@ void BM_StreamLength(benchmark::State& state) {
 }
 
 void all_algorithms(benchmark::internal::Benchmark* b) {
-  for (Algorithm a : packing::all_algorithms()) b->Arg(static_cast<int>(a));
+  for (Algorithm a : packing::all_algorithms()) b->Arg(static_cast<int>(a.index()));
 }
 void scaling_args(benchmark::internal::Benchmark* b) {
-  for (Algorithm a : {Algorithm::firstfit, Algorithm::bestfitVol, Algorithm::bestfitDist, Algorithm::maxrects_bssf,
-                      Algorithm::skyline_bl, Algorithm::guillotine_baf})
-    for (int n : {500, 2000}) b->Args({static_cast<int>(a), n});
+  for (Algorithm a : packing::all_algorithms())
+    for (int n : {500, 2000}) b->Args({static_cast<int>(a.index()), n});
 }
 
 }  // namespace
@@ -165,8 +164,7 @@ BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
 BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {
-  for (Algorithm a : {Algorithm::firstfit, Algorithm::bestfitVol, Algorithm::bestfitDist, Algorithm::maxrects_bssf,
-                      Algorithm::skyline_bl})
-    for (int n : {10, 100, 1000, 10000}) b->Args({static_cast<int>(a), n});
+  for (Algorithm a : packing::all_algorithms())
+    for (int n : {10, 100, 1000, 10000}) b->Args({static_cast<int>(a.index()), n});
 })->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

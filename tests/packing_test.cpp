@@ -107,7 +107,7 @@ TEST(FreeRegionPacker, PrunesRegionsContainedInOthers) {
 
 TEST(OnlinePacker, MarginsGoOnTheJawSidesAndTheItemSitsInside) {
   PackParameters prm;
-  prm.algorithm = Algorithm::bestfitDist;
+  prm.algorithm = Algorithm::named("bestfitDist");
   prm.margins = {8.0, 2.0, 1.0};
   OnlinePacker p(from_mm(100), from_mm(100), prm);
   const auto pl = p.place(from_mm(50), from_mm(30));
@@ -131,7 +131,7 @@ TEST(OnlinePacker, DensityCountsRealFootprintsNotMargins) {
 
 TEST(OnlinePacker, StopAtFirstRejectEndsTheStream) {
   PackParameters prm;
-  prm.algorithm = Algorithm::firstfit;
+  prm.algorithm = Algorithm::named("firstfit");
   const std::vector<ItemBox> items = {{6, 6}, {6, 6}, {2, 2}};
   EXPECT_EQ(pack_stream(10, 10, items, prm, false).placed(), 2u);
   prm.stop_at_first_reject = true;
@@ -164,7 +164,7 @@ void check_layout(const Layout& l, const std::string& what) {
         if (occ[static_cast<std::size_t>(y * W + x)]) return false;
     return true;
   };
-  const bool maximal = l.params.algorithm != Algorithm::guillotine_baf &&
+  const bool maximal = l.params.algorithm != Algorithm::named("guillotine_baf") &&
                        !(is_paper_objective(l.params.algorithm) && l.params.split == SplitRule::guillotine);
   for (const Rect& f : l.free_regions) {
     ASSERT_FALSE(f.empty()) << what;
@@ -202,7 +202,7 @@ TEST(OnlinePacker, RandomStreamsNeverOverlapAndFreeRegionsStayMaximal) {
     }
     for (Algorithm a : all_algorithms()) {
       for (SplitRule s : {SplitRule::maximal, SplitRule::guillotine}) {
-        if (s == SplitRule::guillotine && !is_paper_objective(a)) continue;
+        if (s == SplitRule::guillotine && !a.info().takes_split_rule) continue;
         for (const Margins& m : {Margins{}, Margins{0.001, 0.0, 0.0}, Margins{0.001, 0.001, 0.001}}) {
           PackParameters prm;
           prm.algorithm = a;

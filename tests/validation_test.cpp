@@ -154,7 +154,7 @@ TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
     const Margins m = trial % 2 ? Margins{0.001, 0.001, 0.0} : Margins{0.0, 0.0, trial % 4 == 2 ? 0.001 : 0.0};
     for (Algorithm a : all_algorithms()) {
       for (SplitRule s : {SplitRule::maximal, SplitRule::guillotine}) {
-        if (s == SplitRule::guillotine && !is_paper_objective(a)) continue;
+        if (s == SplitRule::guillotine && !a.info().takes_split_rule) continue;
         PackParameters prm;
         prm.algorithm = a;
         prm.split = s;

@@ -147,9 +147,8 @@ Runner add_pack(CLI::App& app) {
   seed->excludes(stream);
   order->excludes(stream);
   app.add_option("--algorithm", o->algorithms,
-                 "Comma list of algorithms, or all, paper (the three objectives), baselines. Names: "
-                 "firstfit, bestfitVol, bestfitDist, maxrects_bssf, maxrects_blsf, maxrects_baf, maxrects_bl, "
-                 "maxrects_cp, skyline_bl, guillotine_baf")
+                 "Comma list of algorithms, or all, paper (the three objectives), baselines. Names: " +
+                     packing::algorithm_names())
       ->capture_default_str();
   app.add_option("--split", o->splits,
                  "Free-region split rule(s) for the paper's objectives: maximal (split every overlapped region "

@@ -128,7 +128,7 @@ int run_paper(const PaperOptions& o) {
     progress("delivery: timing on one thread ...");
     PackSweep ts;
     ts.streams = br_streams({1, 2, 3, 4, 5, 6, 7}, {1, 2, 3, 4, 5, 6, 7}, StreamOrder::shuffled, o.stream_seed);
-    ts.algorithms = {packing::Algorithm::firstfit, packing::Algorithm::bestfitVol, packing::Algorithm::bestfitDist};
+    ts.algorithms = {packing::Algorithm::named("firstfit"), packing::Algorithm::named("bestfitVol"), packing::Algorithm::named("bestfitDist")};
     ts.margins = {packing::Margins::of(packing::Gripper{})};
     ts.jobs = 1;
     const auto tr = run_pack_sweep(ts);
@@ -145,7 +145,7 @@ int run_paper(const PaperOptions& o) {
     // One layout for the Figure 3 style plot: BR3 problem 1, bestfitDist, gripper margins.
     PackSweep one;
     one.streams = {make_stream(generate_br_problem(3, 1), "BR3", StreamOrder::shuffled, o.stream_seed)};
-    one.algorithms = {packing::Algorithm::bestfitDist};
+    one.algorithms = {packing::Algorithm::named("bestfitDist")};
     one.margins = {packing::Margins::of(packing::Gripper{})};
     one.keep_layouts = true;
     one.timing = false;
@@ -160,11 +160,13 @@ int run_paper(const PaperOptions& o) {
   md += "## Delivery planning (Bischoff–Ratcliff BR1–BR7, 700 streams, tray 587 × 233 mm)\n\n";
   md += "| algorithm | mean density, no margins | mean density, gripper margins (8 + 2 mm) |\n|---|---|---|\n";
   std::vector<std::pair<double, std::string>> rank;
-  for (const char* a : {"firstfit", "bestfitVol", "bestfitDist", "maxrects_bssf", "maxrects_blsf", "maxrects_baf",
-                        "maxrects_bl", "maxrects_cp", "skyline_bl", "guillotine_baf", "offline_maxrects"}) {
+  std::vector<std::string> names;
+  for (packing::Algorithm a : packing::all_algorithms()) names.emplace_back(a.name());
+  names.emplace_back("offline_maxrects");
+  for (const std::string& a : names) {
     md += fmt::format("| {} | {:.1f} % | {:.1f} % |\n", a, 100 * mean(dens[{a, false}]), 100 * mean(dens[{a, true}]));
-    if (std::string(a) == "firstfit" || std::string(a) == "bestfitVol" || std::string(a) == "bestfitDist")
-      rank.emplace_back(mean(dens[{a, false}]), a);
+    const auto alg = packing::parse_algorithm(a);
+    if (alg && packing::is_paper_objective(*alg)) rank.emplace_back(mean(dens[{a, false}]), a);
   }
   std::sort(rank.rbegin(), rank.rend());
   // Per class, the paper's three objectives with and without margins.

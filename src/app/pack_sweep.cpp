@@ -121,15 +121,15 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
   for (std::size_t s = 0; s < sweep.streams.size(); ++s)
     for (const auto& m : sweep.margins) {
       for (Algorithm a : sweep.algorithms) {
-        if (packing::is_paper_objective(a)) {
+        if (a.info().takes_split_rule) {
           for (auto split : sweep.splits) cells.push_back({s, m, Cell::online, a, split});
         } else {
           cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal});
         }
       }
       if (sweep.reference) {
-        cells.push_back({s, m, Cell::offline, Algorithm::maxrects_bssf, packing::SplitRule::maximal});
-        cells.push_back({s, m, Cell::bound, Algorithm::maxrects_bssf, packing::SplitRule::maximal});
+        cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
+        cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
       }
     }
   return cells;
@@ -241,9 +241,9 @@ std::string density_table(const io::CsvTable& csv) {
     }
     return static_cast<std::size_t>(it - v.begin());
   };
-  const auto paper_objective = [](std::string_view a) {
-    const auto alg = packing::parse_algorithm(std::string(a));
-    return alg && packing::is_paper_objective(*alg);
+  const auto paper_objective = [](std::string_view a) {  // the algorithms a split rule applies to
+    const auto alg = packing::parse_algorithm(a);
+    return alg && alg->info().takes_split_rule;
   };
   std::vector<std::string_view> splits;
   for (std::size_t r = 0; r < csv.size(); ++r)

@@ -16,7 +16,7 @@ int main() {
   std::vector<packing::ItemBox> items;
   for (const auto& it : s.items) items.push_back({it.length_um, it.width_um});
   packing::PackParameters params;
-  params.algorithm = packing::Algorithm::bestfitDist;
+  params.algorithm = packing::Algorithm::named("bestfitDist");
   params.margins = packing::Margins{8, 2, 0};  // jaw 8 mm, clearance 2 mm, no safety margin
   const packing::Layout layout = packing::pack_stream(s.tray_length_um, s.tray_width_um, items, params, false);
   const validation::Report report = validation::validate(validation::from_layout(layout));

@@ -166,7 +166,10 @@ std::vector<StoredLayout> read_layouts(io::TextFile trace, std::optional<io::Tex
         std::move(*regions), {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm", "clearance_mm", "safety_mm",
                        "order", "x_mm", "y_mm", "w_mm", "h_mm"});
     // Skyline keeps no free regions, so its layouts have none to check.
-    for (auto& l : out) l.has_regions = l.key.algorithm != name(Algorithm::skyline_bl);
+    for (auto& l : out) {
+      const auto a = Algorithm::find(l.key.algorithm);  // offline_maxrects is not registered and keeps regions
+      l.has_regions = !a || a->info().keeps_free_regions;
+    }
     for (std::size_t r = 0; r < g.size(); ++r) {
       LayoutKey key = read_key(g, r);
       key.margins = read_margins(g, r);

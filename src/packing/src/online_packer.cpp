@@ -1,65 +1,13 @@
 #include "graspack/packing/online_packer.hpp"
 
+#include "engine.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <numeric>
 #include <stdexcept>
 
 namespace graspack::packing {
-namespace {
-struct AlgorithmName {
-  Algorithm a;
-  std::string_view name;
-};
-constexpr AlgorithmName kNames[] = {
-    {Algorithm::firstfit, "firstfit"},          {Algorithm::bestfitVol, "bestfitVol"},
-    {Algorithm::bestfitDist, "bestfitDist"},    {Algorithm::maxrects_bssf, "maxrects_bssf"},
-    {Algorithm::maxrects_blsf, "maxrects_blsf"}, {Algorithm::maxrects_baf, "maxrects_baf"},
-    {Algorithm::maxrects_bl, "maxrects_bl"},    {Algorithm::maxrects_cp, "maxrects_cp"},
-    {Algorithm::skyline_bl, "skyline_bl"},      {Algorithm::guillotine_baf, "guillotine_baf"},
-};
-}  // namespace
-
-const std::vector<Algorithm>& all_algorithms() {
-  static const std::vector<Algorithm> all = [] {
-    std::vector<Algorithm> v;
-    for (const auto& n : kNames) v.push_back(n.a);
-    return v;
-  }();
-  return all;
-}
-
-std::string_view name(Algorithm a) {
-  for (const auto& n : kNames)
-    if (n.a == a) return n.name;
-  return "?";
-}
-
-std::optional<Algorithm> parse_algorithm(std::string_view s) {
-  for (const auto& n : kNames)
-    if (n.name == s) return n.a;
-  return std::nullopt;
-}
-
-bool is_paper_objective(Algorithm a) {
-  return a == Algorithm::firstfit || a == Algorithm::bestfitVol || a == Algorithm::bestfitDist;
-}
-
-std::string_view name(SplitRule s) { return s == SplitRule::maximal ? "maximal" : "guillotine"; }
-
-std::optional<SplitRule> parse_split(std::string_view s) {
-  if (s == "maximal") return SplitRule::maximal;
-  if (s == "guillotine") return SplitRule::guillotine;
-  return std::nullopt;
-}
-
-std::string_view split_label(Algorithm a, SplitRule s) {
-  if (is_paper_objective(a)) return name(s);
-  if (a == Algorithm::skyline_bl) return "skyline";
-  if (a == Algorithm::guillotine_baf) return "guillotine_sas";
-  return "maximal";
-}
-
 Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
   return from_mm(m.safety_mm) + (along == jaw_axis ? from_mm(m.jaw_mm) + from_mm(m.clearance_mm) : 0);
 }
@@ -69,31 +17,25 @@ Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m) {
   return Rect{item.x - mx, item.y - my, item.w + 2 * mx, item.h + 2 * my};
 }
 
-OnlinePacker::Engine OnlinePacker::make_engine(Length w, Length h, const PackParameters& p) {
-  switch (p.algorithm) {
-    case Algorithm::firstfit: return FreeRegionPacker(w, h, Objective::firstfit, p.split);
-    case Algorithm::bestfitVol: return FreeRegionPacker(w, h, Objective::bestfitVol, p.split);
-    case Algorithm::bestfitDist: return FreeRegionPacker(w, h, Objective::bestfitDist, p.split);
-    case Algorithm::maxrects_bssf: return MaxRectsPacker(w, h, MaxRectsHeuristic::BSSF);
-    case Algorithm::maxrects_blsf: return MaxRectsPacker(w, h, MaxRectsHeuristic::BLSF);
-    case Algorithm::maxrects_baf: return MaxRectsPacker(w, h, MaxRectsHeuristic::BAF);
-    case Algorithm::maxrects_bl: return MaxRectsPacker(w, h, MaxRectsHeuristic::BL);
-    case Algorithm::maxrects_cp: return MaxRectsPacker(w, h, MaxRectsHeuristic::CP);
-    case Algorithm::skyline_bl: return SkylinePacker(w, h);
-    case Algorithm::guillotine_baf: return GuillotinePacker(w, h);
-  }
-  throw std::invalid_argument("unknown algorithm");
-}
-
 OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& params)
     : tray_w_(tray_w),
       tray_h_(tray_h),
       params_(params),
-      engine_(make_engine(tray_w, tray_h, params)) {
+      engine_(detail::make_engine(params.algorithm, tray_w, tray_h, params.split)) {
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
 }
+
+OnlinePacker::OnlinePacker(const OnlinePacker& o)
+    : tray_w_(o.tray_w_), tray_h_(o.tray_h_), params_(o.params_), engine_(o.engine_->clone()) {}
+OnlinePacker& OnlinePacker::operator=(const OnlinePacker& o) {
+  if (this != &o) *this = OnlinePacker(o);
+  return *this;
+}
+OnlinePacker::OnlinePacker(OnlinePacker&&) noexcept = default;
+OnlinePacker& OnlinePacker::operator=(OnlinePacker&&) noexcept = default;
+OnlinePacker::~OnlinePacker() = default;
 
 std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
   if (length <= 0 || width <= 0) throw std::invalid_argument("item sides must be positive");
@@ -103,7 +45,7 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   const bool jaws_close_along_y = jaws == JawsAcross::width;  // width runs along y when unrotated
   const Rect unrotated = enlarge(Rect{0, 0, length, width}, jaws_close_along_y ? Axis::y : Axis::x, params_.margins);
   const Length ew = unrotated.w, eh = unrotated.h;
-  const std::optional<Fit> fit = std::visit([&](auto& e) { return e.insert(ew, eh); }, engine_);
+  const std::optional<Fit> fit = engine_->insert(ew, eh);
   if (!fit) return std::nullopt;
   Placement p;
   p.enlarged = fit->box;
@@ -118,26 +60,11 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   return p;
 }
 
-bool OnlinePacker::has_free_regions() const noexcept { return !std::holds_alternative<SkylinePacker>(engine_); }
+bool OnlinePacker::has_free_regions() const noexcept { return params_.algorithm.info().keeps_free_regions; }
 
-std::size_t OnlinePacker::free_region_count() const noexcept {
-  if (const auto* f = std::get_if<FreeRegionPacker>(&engine_)) return f->regions().size();
-  if (const auto* m = std::get_if<MaxRectsPacker>(&engine_)) return m->free_rects().size();
-  if (const auto* g = std::get_if<GuillotinePacker>(&engine_)) return g->free_rects().size();
-  return std::get<SkylinePacker>(engine_).skyline().size();
-}
+std::size_t OnlinePacker::free_region_count() const noexcept { return engine_->free_region_count(); }
 
-std::vector<Rect> OnlinePacker::free_regions() const {
-  std::vector<Rect> out;
-  if (const auto* f = std::get_if<FreeRegionPacker>(&engine_)) {
-    for (const auto& r : f->regions()) out.push_back(r.rect);
-  } else if (const auto* m = std::get_if<MaxRectsPacker>(&engine_)) {
-    out = m->free_rects();
-  } else if (const auto* g = std::get_if<GuillotinePacker>(&engine_)) {
-    out = g->free_rects();
-  }
-  return out;
-}
+std::vector<Rect> OnlinePacker::free_regions() const { return engine_->free_regions(); }
 
 std::size_t Layout::placed() const {
   return static_cast<std::size_t>(std::count_if(placements.begin(), placements.end(), [](const auto& p) { return p.has_value(); }));
@@ -190,8 +117,8 @@ Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<It
                    [](const ItemBox& a, const ItemBox& b) { return a.length * a.width > b.length * b.width; });
   Layout best;
   bool first = true;
-  for (Algorithm a : {Algorithm::maxrects_bssf, Algorithm::maxrects_blsf, Algorithm::maxrects_baf,
-                      Algorithm::maxrects_bl, Algorithm::maxrects_cp}) {
+  for (Algorithm a : all_algorithms()) {
+    if (a.info().family != Family::maxrects) continue;
     PackParameters p;
     p.algorithm = a;
     p.margins = m;

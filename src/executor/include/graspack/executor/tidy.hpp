@@ -43,7 +43,7 @@ struct TidyParams {
   double tray_w_mm = 380, tray_h_mm = 280;  ///< the tray beside the table
   /// bestfitDist with the gripper's jaw margins and a 2 mm safety margin: the
   /// modelled box is a little off the real one, and walls do not give.
-  packing::PackParameters packing{packing::Algorithm::bestfitDist, packing::SplitRule::maximal,
+  packing::PackParameters packing{packing::Algorithm::named("bestfitDist"), packing::SplitRule::maximal,
                                   packing::Margins{packing::Gripper{}.jaw_thickness_mm, packing::Gripper{}.jaw_clearance_mm, 2.0},
                                   false};
   packing::Gripper gripper;

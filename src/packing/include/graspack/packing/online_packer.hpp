@@ -10,36 +10,17 @@
 // safety margin on all four. Enlarged boxes never overlap and stay inside the
 // tray, so each jaw also finds room between the item and the tray wall.
 // Density counts the real footprints only.
+#include <memory>
 #include <optional>
 #include <string>
 #include <string_view>
-#include <variant>
 #include <vector>
 
 #include "graspack/core/gripper.hpp"
+#include "graspack/packing/algorithm.hpp"
 #include "graspack/packing/free_region_packer.hpp"
-#include "graspack/packing/guillotine.hpp"
-#include "graspack/packing/maxrects.hpp"
-#include "graspack/packing/skyline.hpp"
 
 namespace graspack::packing {
-
-enum class Algorithm {
-  firstfit, bestfitVol, bestfitDist,  // the paper's objectives (free-region planner)
-  maxrects_bssf, maxrects_blsf, maxrects_baf, maxrects_bl, maxrects_cp,
-  skyline_bl,
-  guillotine_baf,  // best area fit, shorter-axis split
-};
-
-/// Every algorithm, paper's first; names as in CSV and on the command line.
-const std::vector<Algorithm>& all_algorithms();
-std::string_view name(Algorithm a);
-std::optional<Algorithm> parse_algorithm(std::string_view s);
-[[nodiscard]] bool is_paper_objective(Algorithm a);
-std::string_view name(SplitRule s);
-std::optional<SplitRule> parse_split(std::string_view s);
-/// The split rule an algorithm actually uses ("skyline" for Skyline).
-std::string_view split_label(Algorithm a, SplitRule s);
 
 /// The gripper whose jaws the margins make room for (graspack/core/gripper.hpp).
 using core::Gripper;
@@ -56,7 +37,7 @@ struct Margins {
 };
 
 struct PackParameters {
-  Algorithm algorithm = Algorithm::bestfitDist;
+  Algorithm algorithm;                   ///< default: bestfitDist
   SplitRule split = SplitRule::maximal;  ///< free-region planner only
   Margins margins;
   bool stop_at_first_reject = false;     ///< end the stream at the first item that fits nowhere
@@ -83,10 +64,19 @@ struct Placement {
   int free_regions = 0;   ///< free regions after the placement
 };
 
+namespace detail {
+class Engine;
+}
+
 /// One online delivery planner: feed it items in arrival order.
 class OnlinePacker {
  public:
   OnlinePacker(Length tray_w, Length tray_h, const PackParameters& params);
+  OnlinePacker(const OnlinePacker& other);
+  OnlinePacker& operator=(const OnlinePacker& other);
+  OnlinePacker(OnlinePacker&&) noexcept;
+  OnlinePacker& operator=(OnlinePacker&&) noexcept;
+  ~OnlinePacker();
   /// Places an item of footprint length x width; the jaws close across
   /// `jaws`, by default the shorter side. nullopt when it fits nowhere.
   std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws = std::nullopt);
@@ -97,11 +87,9 @@ class OnlinePacker {
   [[nodiscard]] const PackParameters& params() const noexcept { return params_; }
 
  private:
-  using Engine = std::variant<FreeRegionPacker, MaxRectsPacker, SkylinePacker, GuillotinePacker>;
-  static Engine make_engine(Length w, Length h, const PackParameters& p);
   Length tray_w_, tray_h_;
   PackParameters params_;
-  Engine engine_;
+  std::unique_ptr<detail::Engine> engine_;  // the registered algorithm (registry.cpp)
 };
 
 /// One item of a stream, as the planner sees it.
