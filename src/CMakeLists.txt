@@ -42,10 +42,22 @@ graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+graspack_module(grasp
+  SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp
+  DEPS graspack::core graspack::vision
+  PRIVATE_DEPS Ceres::ceres)
+
+# experiment: definitions (TOML), the cell planner, the journalled parallel
+# runner, metadata sidecars, and the pack, grasp and tidy sweeps. The reader
+# alone is what the fuzz targets need.
+set(_experiment_reader experiment/src/definition.cpp experiment/src/options.cpp)
 if(GRASPACK_FUZZ)
   # The readers live in io, instances, packing, vision and the experiment
-  # library; nothing else is built for fuzzing.
-  add_subdirectory(app)
+  # definition; nothing else is built for fuzzing.
+  add_library(graspack_experiment ${_experiment_reader})
+  target_include_directories(graspack_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiment/include)
+  target_link_libraries(graspack_experiment PUBLIC graspack::instances graspack::packing graspack::grasp graspack::io
+                        PRIVATE tomlplusplus::tomlplusplus fmt::fmt graspack_warnings)
   return()
 endif()
 # CGAL stays behind validation/src/validator.cpp (its headers cost ~30 s and
@@ -57,13 +69,26 @@ graspack_module(validation
 # GCC 12 with the sanitizers reports a false maybe-uninitialized inside CGAL's
 # filtered predicates (std::pair<Line_2, bool>); it must not fail -Werror builds.
 set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
-graspack_module(grasp
-  SOURCES grasp/src/planner.cpp grasp/src/evaluate.cpp
-  DEPS graspack::core graspack::vision
-  PRIVATE_DEPS Ceres::ceres)
 graspack_module(executor
   SOURCES executor/src/tidy.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
+
+set(_bi ${CMAKE_CURRENT_BINARY_DIR}/generated/graspack_buildinfo.hpp)
+add_custom_target(graspack_buildinfo
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_bi} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=${CMAKE_BUILD_TYPE}
+          "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
+          -P ${PROJECT_SOURCE_DIR}/cmake/write_buildinfo.cmake
+  BYPRODUCTS ${_bi} COMMENT "" VERBATIM)
+graspack_module(experiment
+  SOURCES ${_experiment_reader} experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
+          experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp
+          experiment/src/run.cpp experiment/src/paper.cpp experiment/src/png.cpp experiment/src/process.cpp
+  DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
+       graspack::io
+  PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen)
+target_include_directories(graspack_experiment PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(graspack_experiment graspack_buildinfo)
 
 # find_package(graspack): the exported modules and the dependencies they carry.
 include(CMakePackageConfigHelpers)

@@ -4,6 +4,7 @@
 # changes no file. Prints the number of cases checked.
 set -euo pipefail
 GP=$1
+SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 D=$(mktemp -d) L=$(mktemp -d)
 trap 'rm -rf "$D" "$L"' EXIT
 cd "$D"
@@ -126,7 +127,7 @@ grep -q '"--trace"' p.meta.json || fail "pack's sidecar lacks the flags"
 # paper runs no shell: a path with shell syntax stays a path; a failing plot script is a failure.
 mkdir plots && printf 'import sys\nsys.exit(3)\n' > plots/plot_paper.py
 set +e
-"$GP" paper --results 'r;touch PWNED;' --instances inst --plots plots --timing-runs 1 --grasp-trials 1 --tidy-tables 1 > paper.out 2> paper.err
+"$GP" paper --experiments "$SRC/experiments/paper" --results 'r;touch PWNED;' --instances inst --plots plots --trials 1 --tables 1 --problems 1 > paper.out 2> paper.err
 rc=$?
 set -e
 [ ! -e PWNED ] || fail "a --results path was run by a shell"

@@ -25,7 +25,7 @@ TEST(Tidy, WithoutErrorsEveryObjectMovesAndTheTrayIsValid) {
   EXPECT_EQ(r.summary.regraspable, 6);
   EXPECT_GT(r.summary.density, 0.2);
   for (const auto& s : r.steps) {
-    EXPECT_EQ(s.grasp_outcome, "success");
+    EXPECT_EQ(to_string(s.outcome), "success");
     EXPECT_LT(s.pos_err_mm, 1.0) << s.name;
   }
 }
@@ -35,7 +35,7 @@ TEST(Tidy, LargeErrorsShowAsOutcomesNotCrashes) {
   p.errors = {6.0, 6.0, 3.0, 5.0, 5.0};
   const executor::TidyResult r = executor::tidy(executor::random_table(12, 9), p, 9);
   int failures = 0;
-  for (const auto& s : r.steps) failures += s.grasp_outcome != "success" || s.collision;
+  for (const auto& s : r.steps) failures += s.outcome != executor::StepOutcome(grasp::Outcome::success) || s.collision;
   EXPECT_GT(failures, 0);
   EXPECT_EQ(r.summary.moved + r.summary.left_behind, r.summary.objects);
   EXPECT_EQ(static_cast<std::size_t>(r.summary.moved), r.tray_scene.objects.size());
@@ -49,7 +49,7 @@ TEST(Tidy, SameSeedSameSteps) {
   ASSERT_EQ(a.steps.size(), b.steps.size());
   for (std::size_t i = 0; i < a.steps.size(); ++i) {
     EXPECT_EQ(a.steps[i].object, b.steps[i].object);
-    EXPECT_EQ(a.steps[i].grasp_outcome, b.steps[i].grasp_outcome);
+    EXPECT_EQ(a.steps[i].outcome, b.steps[i].outcome);
     EXPECT_EQ(a.steps[i].x_mm, b.steps[i].x_mm);
     EXPECT_EQ(a.steps[i].yaw_deg, b.steps[i].yaw_deg);
   }

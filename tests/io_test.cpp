@@ -90,13 +90,13 @@ TEST(AtomicFile, NothingAppearsUntilCommitAndAbandonedWritesVanish) {
   fs::remove_all(dir);
   const std::string path = (dir / "sub" / "out.csv").string();
   {
-    AtomicFile f(path);
+    AtomicFile f(path, Overwrite::refuse);
     f.stream() << "partial";
     EXPECT_FALSE(fs::exists(path));
   }  // destroyed without commit, as when an exception unwinds
   EXPECT_FALSE(fs::exists(path));
   EXPECT_EQ(std::distance(fs::directory_iterator(dir / "sub"), fs::directory_iterator{}), 0);
-  write_file_atomically(path, "whole\n");
+  write_file_atomically(path, "whole\n", Overwrite::refuse);
   std::ifstream in(path);
   std::string s;
   std::getline(in, s);
@@ -104,22 +104,29 @@ TEST(AtomicFile, NothingAppearsUntilCommitAndAbandonedWritesVanish) {
   fs::remove_all(dir);
 }
 
+namespace {
+std::string slurp_first_line(const std::string& path) {
+  std::ifstream in(path);
+  std::string s;
+  std::getline(in, s);
+  return s;
+}
+}  // namespace
+
 TEST(AtomicFile, ExistingOutputsAreKeptUnlessOverwriteIsAllowed) {
   namespace fs = std::filesystem;
   const fs::path dir = fs::temp_directory_path() / "graspack_overwrite_test";
   fs::remove_all(dir);
   const std::string path = (dir / "out.csv").string();
-  allow_overwrite(false);
-  write_file_atomically(path, "good\n");
-  EXPECT_THROW(write_file_atomically(path, "other\n"), InputError);
-  EXPECT_THROW(check_writable(path), InputError);
+  write_file_atomically(path, "good\n", Overwrite::refuse);
+  EXPECT_THROW(write_file_atomically(path, "other\n", Overwrite::refuse), InputError);
+  EXPECT_THROW(check_writable(path, Overwrite::refuse), InputError);
   std::ifstream in(path);
   std::string s;
   std::getline(in, s);
   EXPECT_EQ(s, "good");
-  allow_overwrite(true);
-  EXPECT_NO_THROW(write_file_atomically(path, "new\n"));
-  allow_overwrite(false);
+  EXPECT_NO_THROW(write_file_atomically(path, "new\n", Overwrite::replace));
+  EXPECT_EQ(slurp_first_line(path), "new");
   fs::remove_all(dir);
 }
 

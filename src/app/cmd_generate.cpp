@@ -7,13 +7,14 @@
 #include <chrono>
 
 #include "commands.hpp"
-#include "experiment.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/definition.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/instances/thpack.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
-#include "options.hpp"
+#include "graspack/experiment/options.hpp"
 
 namespace graspack::app {
 namespace {
@@ -41,9 +42,9 @@ void write_instance_csv(std::ostream& out, const std::string& label, const std::
             t.dims[2], t.may_be_vertical[2], t.count);
 }
 
-int run_generate(const GenerateOptions& o) {
+int run_generate(const GenerateOptions& o, io::Overwrite overwrite) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}});
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}}, overwrite);
   std::vector<Problem> problems;
   std::string label;
   if (!o.from.empty()) {
@@ -72,7 +73,7 @@ int run_generate(const GenerateOptions& o) {
   if (o.stream && format != "csv")
     throw std::invalid_argument("--stream writes CSV only: use --format csv or leave --format out");
 
-  io::AtomicFile out(o.out);
+  io::AtomicFile out(o.out, overwrite);
   if (o.stream) {
     const StreamOrder order = o.order == "file" ? StreamOrder::file : StreamOrder::shuffled;
     write_stream_csv_header(out.stream());
@@ -83,7 +84,7 @@ int run_generate(const GenerateOptions& o) {
     write_instance_csv(out.stream(), label, problems);
   }
   out.commit();
-  write_sidecar(o.out, "generate", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  write_sidecar(o.out, "generate", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
   return 0;
 }
 
@@ -124,7 +125,7 @@ Runner add_generate(CLI::App& app) {
     if (cls->count() == 0 && from->count() == 0) throw CLI::RequiredError("--class or --from");
     (void)app;
   });
-  return [o] { return run_generate(*o); };
+  return [o](const Context& ctx) { return run_generate(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

@@ -1,298 +1,20 @@
-// graspack grasp: plan grasps on rendered scenes and check them against the
-// exact footprints (the paper's Figure 4 success experiment, and timing).
+// graspack grasp: the grasp experiment's flags (graspack/experiment/grasp_sweep.hpp runs it).
 #include <fmt/format.h>
-#include <tbb/parallel_for.h>
-#include <tbb/task_arena.h>
 
-#include <chrono>
-#include <filesystem>
-#include <optional>
-#include <cmath>
-#include <iostream>
-#include <map>
 #include <memory>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
-#include "cell_run.hpp"
 #include "commands.hpp"
-#include "options.hpp"
-#include "experiment.hpp"
-#include "graspack/io/error.hpp"
-#include "png.hpp"
-#include "grasp_sweep.hpp"
-#include "graspack/grasp/evaluate.hpp"
-#include "graspack/grasp/planner.hpp"
-#include "graspack/core/prng.hpp"
-#include "graspack/instances/stream.hpp"
-#include "graspack/io/atomic_file.hpp"
-#include "graspack/io/csv.hpp"
-#include "graspack/io/text.hpp"
-#include "graspack/vision/modeller.hpp"
-#include "graspack/vision/scene.hpp"
+#include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
 
 namespace graspack::app {
-namespace {
 
-
-/// The objects of a trial: one library shape, or "overlapping": a box lying
-/// across a remote control (the paper's Figure 5c). Returns the target index.
-int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& scene) {
-  core::SplitMix64 rng(seed);
-  scene.objects.clear();
-  const double x = -120 + 240 * rng.uniform(), y = -80 + 160 * rng.uniform(), th = 2 * CV_PI * rng.uniform();
-  if (object == "overlapping") {
-    vision::SceneObject below, above;
-    below.spec.name = "remote_control";
-    below.x_mm = x * 0.5;
-    below.y_mm = y * 0.5;
-    below.theta = th;
-    above.spec.name = "box";
-    above.x_mm = below.x_mm + 30 * std::cos(th) + 10 * rng.uniform();
-    above.y_mm = below.y_mm + 30 * std::sin(th) + 10 * rng.uniform();
-    above.theta = th + 0.3 + 0.9 * rng.uniform();
-    scene.objects = {below, above};
-    return 1;
-  }
-  vision::SceneObject o;
-  o.spec.name = object;
-  o.spec.seed = seed;
-  o.x_mm = x;
-  o.y_mm = y;
-  o.theta = th;
-  scene.objects = {o};
-  try {
-    vision::check_scene_in_view(scene, "");
-  } catch (const std::exception&) {
-    scene.objects[0].x_mm = scene.objects[0].y_mm = 0;
-  }
-  return 0;
-}
-
-struct Row {
-  std::string object;
-  double noise = 0;
-  int trial = 0;
-  std::uint64_t seed = 0;
-  grasp::PlanStatus status = grasp::PlanStatus::no_contour;
-  bool planned = false;
-  grasp::Outcome outcome = grasp::Outcome::no_contact;
-  grasp::Grasp g;
-  double yaw_err = NAN, width_err = NAN, centre_err = NAN, yaw_err_raw = NAN, width_err_raw = NAN;
-  bool cornell = false;
-  double plan_ms = 0, model_ms = 0;
-  grasp::PlanTimings timings;
-  cv::Mat image;
-  std::vector<vision::ObjectModel> models;  // kept for drawing only
-};
-
-Row run_trial(const GraspOptions& o, const vision::Scene* given, const std::string& object, double noise, int trial,
-              bool keep_image) {
-  Row r;
-  r.object = object;
-  r.trial = trial;
-  r.noise = noise;
-  r.seed = core::mix_seed(core::mix_seed(o.seed, core::fnv1a64(object)), static_cast<std::uint64_t>(trial));
-  vision::Scene scene;
-  int target = 0;
-  if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
-    scene = *given;
-    scene.seed = r.seed;
-    scene.render.noise = noise;
-    target = static_cast<int>(scene.objects.size()) - 1;
-  } else {
-    scene.seed = r.seed;
-    scene.render.noise = noise;
-    scene.render.illumination = o.illumination;
-    scene.render.shadow = o.shadow;
-    target = make_scene(object, r.seed, scene);
-  }
-  const cv::Mat img = vision::render(scene);
-  const auto truth = vision::ground_truth(scene);
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const auto models = vision::model_objects(img, scene.camera);
-  const auto t1 = Clock::now();
-  r.model_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
-  if (keep_image) {
-    r.image = img.clone();
-    r.models = models;
-  }
-  if (models.empty()) return r;
-  // The top object: the first unoccluded model. Other unoccluded objects are
-  // obstacles for the open jaws; occluded ones lie under it, below the jaws.
-  std::vector<std::vector<cv::Point>> obstacles;
-  for (std::size_t i = 1; i < models.size(); ++i)
-    if (!models[i].occluded) obstacles.push_back(models[i].contour);
-  const auto t2 = Clock::now();
-  const grasp::PlanResult plan = grasp::plan_grasps(models.front(), scene.camera, o.gripper, {}, obstacles);
-  r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t2).count() + r.model_ms;
-  r.timings = plan.timings;
-  r.status = plan.status;
-  if (plan.status != grasp::PlanStatus::ok) return r;
-  r.planned = true;
-  r.g = plan.grasps.front();
-  const grasp::Evaluation ev = grasp::evaluate_grasp(r.g, truth, target, o.gripper);
-  r.outcome = ev.outcome;
-  r.centre_err = ev.centre_offset_mm;
-  if (ev.final_width_mm > 0) r.width_err = r.g.width_mm - ev.final_width_mm;
-  const grasp::CornellResult cr = grasp::cornell(r.g, truth[static_cast<std::size_t>(target)]);
-  r.cornell = cr.match;
-  if (truth[static_cast<std::size_t>(target)].straight_sides) r.yaw_err = cr.yaw_err_deg;
-  // The same pair without the Ceres refinement, for its effect.
-  grasp::PlannerParams raw;
-  raw.refine = false;
-  const grasp::PlanResult plan_raw = grasp::plan_grasps(models.front(), scene.camera, o.gripper, raw, obstacles);
-  if (plan_raw.status == grasp::PlanStatus::ok) {
-    const grasp::Grasp& g0 = plan_raw.grasps.front();
-    const grasp::Evaluation ev0 = grasp::evaluate_grasp(g0, truth, target, o.gripper);
-    if (ev0.final_width_mm > 0) r.width_err_raw = g0.width_mm - ev0.final_width_mm;
-    if (truth[static_cast<std::size_t>(target)].straight_sides)
-      r.yaw_err_raw = grasp::cornell(g0, truth[static_cast<std::size_t>(target)]).yaw_err_deg;
-  }
-  return r;
-}
-
-void draw(const Row& r, const std::string& path) {
-  cv::Mat img = r.image.clone();
-  for (const auto& m : r.models) {  // minimum bounding boxes (light blue)
-    const cv::RotatedRect rr(cv::Point2f(static_cast<float>(m.box_px.cx), static_cast<float>(m.box_px.cy)),
-                             cv::Size2f(static_cast<float>(m.box_px.w), static_cast<float>(m.box_px.h)),
-                             static_cast<float>(m.box_px.angle * 180 / CV_PI));
-    cv::Point2f v[4];
-    rr.points(v);
-    for (int i = 0; i < 4; ++i) cv::line(img, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
-  }
-  if (r.planned) {
-    const auto& a = r.g.regions_px[0];
-    const auto& b = r.g.regions_px[1];
-    const cv::Point2d ca((a.x0 + a.x1) / 2, (a.y0 + a.y1) / 2), cb((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2);
-    cv::line(img, ca, cb, cv::Scalar(0, 200, 0), 2, cv::LINE_AA);  // supporting line (green)
-    cv::line(img, cv::Point2d(a.x0, a.y0), cv::Point2d(a.x1, a.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);  // grasp regions (red)
-    cv::line(img, cv::Point2d(b.x0, b.y0), cv::Point2d(b.x1, b.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
-  }
-  write_png(path, img);
-}
-
-std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }
-
-}  // namespace
-
-int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
-                         const std::string& identity) {
-  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}});
-  check_gripper(o.gripper, "--");
-  std::vector<std::string> objects;
-  std::optional<vision::Scene> given;
-  if (!o.scene.empty()) {
-    given = vision::parse_scene(o.scene, o.seed);
-    const std::string stem = o.scene.front() == '{' ? "scene" : std::filesystem::path(o.scene).stem().string();
-    objects = {instances::is_valid_label(stem) ? stem : "scene"};
-  } else if (o.objects == "paper") {
-    objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
-  } else if (o.objects == "all") {
-    objects = vision::shape_names();
-    objects.push_back("overlapping");
-  } else {
-    objects = parse_name_list(o.objects);
-    if (objects.empty()) throw std::invalid_argument("--object: no object named");
-  }
-  if (!given)
-    for (const auto& n : objects)
-      if (n != "overlapping") {
-        try {
-          vision::make_shape(vision::ShapeSpec{n});
-        } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
-        }
-      }
-  // One cell per trial, in a fixed order (noise, object, trial).
-  const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
-  std::vector<std::string> header = {"object", "trial", "seed", "noise", "status", "outcome", "yaw_err_deg", "width_err_mm",
-                                     "center_err_mm", "yaw_err_raw_deg", "width_err_raw_mm", "cornell", "score", "opening_mm",
-                                     "plan_ms", "model_ms", "hough_us", "pairing_us", "refine_us"};
-  if (!experiment.empty()) header.insert(header.begin(), "experiment");
-  CellPlan plan;
-  plan.experiment = experiment.empty() ? "grasp" : experiment;
-  plan.identity = !identity.empty() ? identity
-                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
-                                                  o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper));
-  plan.outputs = {{"rows", o.out, io::csv_line(header)}};
-  plan.cells = o.noises.size() * per_noise;
-  plan.run = [&](std::size_t i) {
-    const std::size_t k = i % per_noise;
-    const bool drawn = !o.draw.empty() && i == 0;
-    const Row r = run_trial(o, given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
-                            static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
-    if (drawn) draw(r, o.draw);
-    std::vector<std::string> cells = {r.object, io::CsvWriter::cell(r.trial), io::CsvWriter::cell(r.seed),
-                                      io::CsvWriter::cell(r.noise), std::string(grasp::name(r.status)),
-                                      r.planned ? std::string(grasp::name(r.outcome)) : "", num(r.yaw_err), num(r.width_err),
-                                      num(r.centre_err), num(r.yaw_err_raw), num(r.width_err_raw),
-                                      r.planned ? (r.cornell ? "1" : "0") : "", r.planned ? num(r.g.score) : "",
-                                      r.planned ? num(r.g.opening_mm) : "", o.timing ? num(r.plan_ms) : "",
-                                      o.timing ? num(r.model_ms) : "", o.timing ? num(r.timings.hough_us, 1) : "",
-                                      o.timing ? num(r.timings.pairing_us, 1) : "", o.timing ? num(r.timings.refine_us, 1) : ""};
-    if (!experiment.empty()) cells.insert(cells.begin(), experiment);
-    return io::CellLines{{io::csv_line(cells)}};
-  };
-  RunControl ctl = control;
-  if (ctl.jobs == 0) ctl.jobs = o.jobs;
-  const CellRun run = run_cells(plan, ctl);
-  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(o.out, run.csv.front()), {});
-
-  // Summary like the paper's Figure 4: success per object with failure causes.
-  fmt::print("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
-  std::vector<std::pair<std::string, std::string>> groups;  // (noise, object), first-seen order
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    const std::pair<std::string, std::string> g{std::string(csv.text(r, "noise")), std::string(csv.text(r, "object"))};
-    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
-  }
-  for (const auto& [nz, name] : groups) {
-    int n = 0, ok = 0;
-    std::map<std::string, int> why;
-    for (std::size_t r = 0; r < csv.size(); ++r) {
-      if (csv.text(r, "object") != name || csv.text(r, "noise") != nz) continue;
-      ++n;
-      const std::string outcome(csv.text(r, "outcome"));
-      const std::string cause = !outcome.empty() ? outcome : "plan:" + std::string(csv.text(r, "status"));
-      if (cause == "success") ++ok; else ++why[cause];
-    }
-    std::string causes;
-    for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
-    fmt::print("{:<18}{:>6}{:>8}{:>8.1f}%  {}\n", name, nz, n, 100.0 * ok / std::max(n, 1), causes.empty() ? "-" : causes);
-  }
-  std::vector<double> plan_ms;
-  double we = 0, wr = 0, ye = 0, yr = 0;
-  int nw = 0, ny = 0;
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    if (!csv.text(r, "plan_ms").empty()) plan_ms.push_back(csv.number(r, "plan_ms", 0, 1e12));
-    if (!csv.text(r, "width_err_mm").empty() && !csv.text(r, "width_err_raw_mm").empty()) {
-      we += std::fabs(csv.number(r, "width_err_mm", -1e9, 1e9));
-      wr += std::fabs(csv.number(r, "width_err_raw_mm", -1e9, 1e9));
-      ++nw;
-    }
-    if (!csv.text(r, "yaw_err_deg").empty() && !csv.text(r, "yaw_err_raw_deg").empty()) {
-      ye += csv.number(r, "yaw_err_deg", -1e9, 1e9);
-      yr += csv.number(r, "yaw_err_raw_deg", -1e9, 1e9);
-      ++ny;
-    }
-  }
-  if (!plan_ms.empty()) {
-    std::sort(plan_ms.begin(), plan_ms.end());
-    double mean = 0;
-    for (double v : plan_ms) mean += v;
-    mean /= static_cast<double>(plan_ms.size());
-    fmt::print("model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
-               "(paper: 26.51 ms mean, 34.45 ms max)\n",
-               plan_ms.size(), mean, plan_ms[plan_ms.size() / 2], plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
-  }
-  if (nw && ny)
-    fmt::print("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n",
-               wr / nw, we / nw, yr / ny, ye / ny);
-  fmt::print("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed, run.seconds,
-             o.out);
-  return 0;
+CLI::Validator grasp_planner_check() {
+  std::vector<std::string> names;
+  for (const auto& p : grasp::grasp_planners()) names.emplace_back(p.name);
+  return CLI::IsMember(names);
 }
 
 void add_gripper_options(CLI::App& app, packing::Gripper& g) {
@@ -322,6 +44,9 @@ Runner add_grasp(CLI::App& app) {
                  "A scene of your own instead of --object (JSON file, inline JSON, or a ground truth that "
                  "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object")
       ->excludes(object);
+  app.add_option("--planner", o->planner, "Grasp planner: " + grasp::grasp_planner_names())
+      ->check(grasp_planner_check())
+      ->capture_default_str();
   app.add_option("--trials", o->trials, "Trials per object")->check(CLI::Range(1, 1000000))->capture_default_str();
   app.add_option("--noise", o->noise_list, "Sensor noise levels, comma list (grey levels, standard deviation)")
       ->capture_default_str();
@@ -338,10 +63,13 @@ Runner add_grasp(CLI::App& app) {
                  "Draw the first trial like the paper's Figure 5: grasp regions (red), supporting line (green), "
       "bounding boxes (light blue)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");
-  return [o, control] {
+  return [o, control](const Context& ctx) {
+    control->overwrite = ctx.overwrite;
     o->noises = parse_number_list(o->noise_list, 0, 50, "--noise");
     o->timing = !o->no_timing;
-    return run_grasp_experiment(*o, "", *control);
+    const ExperimentRun run = run_grasp_experiment(*o, "", *control);
+    fmt::print("{}", run.summary);
+    return 0;
   };
 }
 

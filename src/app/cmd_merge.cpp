@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "cell_run.hpp"
+#include "graspack/experiment/cells.hpp"
 #include "commands.hpp"
 
 namespace graspack::app {
@@ -25,8 +25,8 @@ Runner add_merge(CLI::App& app) {
       "  graspack merge results/density.part-*-of-2.csv --out results/density.csv --force");
   app.add_option("files", o->files, "The shard CSVs")->required()->check(CLI::ExistingFile);
   app.add_option("--out", o->out, "Merged CSV")->required();
-  return [o] {
-    merge_shards(o->files, o->out);
+  return [o](const Context& ctx) {
+    merge_shards(o->files, o->out, ctx.overwrite);
     fmt::print("merged {} shards -> {}\n", o->files.size(), o->out);
     return 0;
   };

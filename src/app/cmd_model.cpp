@@ -10,8 +10,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "experiment.hpp"
-#include "grasp_sweep.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/definition.hpp"
+#include "graspack/experiment/grasp_sweep.hpp"
 #include "graspack/core/prng.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
@@ -83,9 +85,9 @@ Trial run_trial(const ModelOptions& o, const std::vector<std::string>& names, co
   return r;
 }
 
-int run_model(const ModelOptions& o) {
+int run_model(const ModelOptions& o, io::Overwrite overwrite) {
   const auto t0 = std::chrono::steady_clock::now();
-  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}});
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}}, overwrite);
   const std::vector<std::string> names = o.objects == "all" ? vision::shape_names()
                                          : o.objects == "paper" ? vision::paper_objects()
                                                                 : std::vector<std::string>{o.objects};
@@ -96,7 +98,7 @@ int run_model(const ModelOptions& o) {
   arena.execute([&] {
     tbb::parallel_for(0, o.trials, [&](int t) { trials[static_cast<std::size_t>(t)] = run_trial(o, names, noises, t); });
   });
-  io::AtomicFile out(o.out);
+  io::AtomicFile out(o.out, overwrite);
   io::CsvWriter w(out.stream(), {"trial", "seed", "object", "noise", "illumination", "shadow", "detected", "centre_err_mm",
                                  "angle_err_deg", "w_err_mm", "h_err_mm", "model_ms"});
   for (const Trial& t : trials)
@@ -106,7 +108,7 @@ int run_model(const ModelOptions& o) {
           t.detected ? fmt::format("{:.4f}", t.err.width_mm) : "", t.detected ? fmt::format("{:.4f}", t.err.height_mm) : "",
           fmt::format("{:.4f}", t.model_ms));
   out.commit();
-  write_sidecar(o.out, "model", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  write_sidecar(o.out, "model", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
   // Summary: per object and noise, mean and worst errors.
   std::map<std::pair<std::string, double>, std::vector<const Trial*>> groups;
   for (const Trial& t : trials) groups[{t.object, t.noise}].push_back(&t);
@@ -161,7 +163,7 @@ Runner add_model(CLI::App& app) {
   app.add_option("--seed", o->seed, "Base seed; trial t uses a seed mixed from it and t")->capture_default_str();
   app.add_option("--jobs", o->jobs, "Threads (0: all cores); results do not depend on it")->check(CLI::Range(0, 1024));
   app.add_option("--out", o->out, "CSV output")->capture_default_str();
-  return [o] { return run_model(*o); };
+  return [o](const Context& ctx) { return run_model(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

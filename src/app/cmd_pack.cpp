@@ -7,14 +7,15 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "experiment.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/definition.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/packing/layout_io.hpp"
-#include "options.hpp"
-#include "pack_sweep.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/experiment/pack_sweep.hpp"
 
 namespace graspack::app {
 namespace {
@@ -41,13 +42,13 @@ struct PackOptions {
   std::string trace, regions, svg;
 };
 
-int run_pack(const PackOptions& o) {
+int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   const auto t0 = std::chrono::steady_clock::now();
   io::check_outputs({{"--out", o.out},
                      {"--out's sidecar", sidecar_for(o.out)},
                      {"--trace", o.trace},
                      {"--regions", o.regions},
-                     {"--svg", o.svg}});
+                     {"--svg", o.svg}}, overwrite);
   PackSweep sweep;
   if (!o.stream_file.empty()) {
     const auto [tl, tw] = parse_tray(o.tray);
@@ -79,7 +80,7 @@ int run_pack(const PackOptions& o) {
 
   // Every output is complete in memory before any file is replaced.
   const std::string csv = pack_csv(sweep, rows);
-  io::AtomicFile out(o.out);
+  io::AtomicFile out(o.out, overwrite);
   out.stream() << csv;
   std::string trace = packing::trace_header(), regions = packing::regions_header();
   const PackRow* first_layout = nullptr;
@@ -93,16 +94,16 @@ int run_pack(const PackOptions& o) {
   }
   std::unique_ptr<io::AtomicFile> trace_file, regions_file, svg_file;
   if (!o.trace.empty()) {
-    trace_file = std::make_unique<io::AtomicFile>(o.trace);
+    trace_file = std::make_unique<io::AtomicFile>(o.trace, overwrite);
     trace_file->stream() << trace;
   }
   if (!o.regions.empty()) {
-    regions_file = std::make_unique<io::AtomicFile>(o.regions);
+    regions_file = std::make_unique<io::AtomicFile>(o.regions, overwrite);
     regions_file->stream() << regions;
   }
   if (!o.svg.empty() && first_layout) {
     const auto& s = sweep.streams[first_layout->stream];
-    svg_file = std::make_unique<io::AtomicFile>(o.svg);
+    svg_file = std::make_unique<io::AtomicFile>(o.svg, overwrite);
     svg_file->stream() << packing::layout_svg(
         *first_layout->layout, fmt::format("{} problem {} · {} ({}) · density {:.1f}%", s.label, s.problem,
                                            first_layout->algorithm, first_layout->split, 100 * first_layout->density));
@@ -110,7 +111,7 @@ int run_pack(const PackOptions& o) {
   out.commit();
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
-  write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
   const io::CsvTable table = io::CsvTable::parse(io::TextFile::from_string(o.out, csv), {});
   if (o.out != "-") std::cout << density_table(table);
   if (o.validate) return report_validation(table, std::cerr) ? 0 : 1;
@@ -181,7 +182,7 @@ Runner add_pack(CLI::App& app) {
   app.callback([cls, stream] {
     if (cls->count() == 0 && stream->count() == 0) throw CLI::RequiredError("--class or --stream");
   });
-  return [o] { return run_pack(*o); };
+  return [o](const Context& ctx) { return run_pack(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

@@ -1,266 +1,100 @@
-// graspack paper: the main job. Regenerates the instance streams, runs every
-// experiment behind the paper's results with embedded defaults, and writes
-// results/paper/*.csv, results/paper/SUMMARY.md and (with matplotlib) plots.
+// graspack paper: the main job. Regenerates the instance streams, runs the
+// paper's experiment files (graspack/experiment/paper.hpp), writes
+// SUMMARY.md beside their CSVs and, with matplotlib, the plots.
 #include <fmt/format.h>
 #include <tbb/task_arena.h>
-#include <unistd.h>
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
-#include <map>
 #include <memory>
-#include <numeric>
 
-#include "cell_run.hpp"
 #include "commands.hpp"
-#include "process.hpp"
-#include "experiment.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/experiment/paper.hpp"
+#include "graspack/experiment/process.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
-#include "graspack/io/csv.hpp"
-#include "graspack/io/text.hpp"
-#include "graspack/packing/layout_io.hpp"
-#include "options.hpp"
 
 namespace graspack::app {
 namespace {
+namespace fs = std::filesystem;
 
-using namespace instances;
-
-struct PaperOptions {
-  std::string instances_dir = "instances";
-  std::string results_dir = "results/paper";
-  std::string plots_dir = "plots";
-  std::uint64_t stream_seed = kDefaultStreamSeed;
-  int timing_runs = 1000;  ///< per object (6 objects: 6,000 runs as in the paper)
-  int grasp_trials = 100;
-  int tidy_tables = 20;
+struct PaperFlags {
+  PaperOptions o;
+  std::string only;
+  int trials = 0, tables = 0;
+  std::string problems;
 };
 
-// The experiments, embedded so that `graspack paper` needs no files.
-constexpr const char* kDensity = R"(
-name = "paper_density"
-kind = "pack"
-output = "density.csv"
-[instances]
-classes = "BR1-BR7"
-problems = "1-100"
-[pack]
-algorithms = "all"
-margins = ["none", "gripper"]
-reference = true
-validate = true
-timing = true
-)";
-
-void progress(const std::string& what) {
-  if (::isatty(STDERR_FILENO)) std::cerr << "\r\033[K" << what << std::flush;
-}
-void progress_done() {
-  if (::isatty(STDERR_FILENO)) std::cerr << "\r\033[K";
+fs::path stream_file(const PaperOptions& o, int c) {
+  return fs::path(o.instances_dir) / "streams" / (instances::BrClass::name(c) + ".csv");
 }
 
-void write_streams(const PaperOptions& o) {
+/// The instance streams; a resumed run keeps those an earlier start wrote
+/// (they depend on nothing but the generator).
+void write_streams(const PaperOptions& o, io::Overwrite overwrite) {
+  using namespace instances;
   for (int c = 1; c <= 7; ++c) {
     const std::string label = BrClass::name(c);
-    io::AtomicFile out((std::filesystem::path(o.instances_dir) / "streams" / (label + ".csv")).string());
+    std::error_code ec;
+    if (o.control.resume && fs::is_regular_file(stream_file(o, c), ec)) continue;
+    io::AtomicFile out(stream_file(o, c).string(), overwrite);
     write_stream_csv_header(out.stream());
     for (int p = 1; p <= BrClass::kProblems; ++p)
-      write_stream_csv_rows(out.stream(), make_stream(generate_br_problem(c, p), label, StreamOrder::shuffled, o.stream_seed));
+      write_stream_csv_rows(out.stream(), make_stream(generate_br_problem(c, p), label, StreamOrder::shuffled, kDefaultStreamSeed));
     out.commit();
   }
 }
 
-double mean(const std::vector<double>& v) { return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
-}
-
-int run_paper(const PaperOptions& o) {
-  namespace fs = std::filesystem;
+int run_paper(PaperFlags& f, io::Overwrite overwrite) {
+  PaperOptions& o = f.o;
+  o.control.overwrite = overwrite;
+  if (!f.only.empty()) o.only = parse_name_list(f.only);
+  if (f.trials) o.trials = f.trials;
+  if (f.tables) o.tables = f.tables;
+  if (!f.problems.empty()) o.problems = f.problems;
   const auto t_start = std::chrono::steady_clock::now();
+  const std::vector<PaperPart> parts = paper_parts(o);
+  // Everything this run writes is checked before any work (with --resume:
+  // what the finished parts and an earlier start wrote is kept, not rewritten).
+  std::vector<io::OutputSpec> outputs;
+  for (int c = 1; c <= 7; ++c) {
+    std::error_code ec;
+    if (!o.control.resume || !fs::is_regular_file(stream_file(o, c), ec)) outputs.push_back({"--instances", stream_file(o, c).string()});
+  }
+  for (const PaperPart& p : parts)
+    if (!o.control.resume || !part_done(p))
+      for (auto& spec : part_outputs(p)) outputs.push_back(std::move(spec));
+  io::check_outputs(outputs, overwrite);
+  // The report is derived from the results alone: a resumed run rewrites it.
+  const io::Overwrite report = o.control.resume ? io::Overwrite::replace : overwrite;
   const fs::path dir(o.results_dir);
-  // Refuse at once, not after minutes of work, when results would be replaced without --force.
-  for (int c = 1; c <= 7; ++c)
-    io::check_writable((fs::path(o.instances_dir) / "streams" / (BrClass::name(c) + ".csv")).string());
-  for (const char* f : {"density.csv", "delivery_timing.csv", "layout_trace.csv", "layout_regions.csv", "grasp_success.csv",
-                        "grasp_success.meta.json", "grasp_timing.csv", "grasp_timing.meta.json", "tidy.csv",
-                        "tidy_summary.csv", "tidy.meta.json", "SUMMARY.md", "paper.meta.json"})
-    io::check_writable((dir / f).string());
+  std::vector<io::OutputSpec> report_files = {{"--results", (dir / "SUMMARY.md").string()},
+                                              {"--results", (dir / "paper.meta.json").string()}};
   // The pictures plots/plot_paper.py draws (a test keeps this list and the script in step).
-  for (const char* f : {"density_per_class.png", "density_vs_margin.png", "grasp_success.png", "timing.png",
-                        "layout_figure3.png"})
-    io::check_writable((fs::path(o.plots_dir) / f).string());
-  std::string md = "# graspack vs. the paper\n\nGenerated by `graspack paper` (embedded defaults).\n\n";
+  for (const char* png : {"density_per_class.png", "density_vs_margin.png", "grasp_success.png", "timing.png",
+                          "layout_figure3.png"})
+    report_files.push_back({"--plots", (fs::path(o.plots_dir) / png).string()});
+  io::check_outputs(report_files, report);
 
-  progress("streams: BR1-BR7 ...");
-  write_streams(o);
-
-  // Delivery: density per class and algorithm, with and without margins.
-  progress("delivery: 700 streams x 12 algorithms x 2 margin settings, validated ...");
-  Experiment d = parse_experiment(kDensity, "embedded:paper_density");
-  d.pack.jobs = 0;
-  const auto rows = run_pack_sweep(d.pack);
-  const std::string density_csv = pack_csv(d.pack, rows, d.name);
-  io::write_file_atomically((dir / "density.csv").string(), density_csv);
-  std::map<std::pair<std::string, bool>, std::vector<double>> dens;
-  double best_dist = 0, plan_us_max = 0, delivery_us_sum = 0;
-  std::size_t delivery_runs = 0;
-  std::size_t placements = 0;
-  for (const PackRow& r : rows) {
-    const bool margins = r.margins.jaw_mm > 0;
-    dens[{r.algorithm, margins}].push_back(r.density);
-    if (r.algorithm == "bestfitDist" && !margins) best_dist = std::max(best_dist, r.density);
-    placements += r.placed.value_or(0);
-  }
-  const ValidationCount vc = count_validation(io::CsvTable::parse(io::TextFile::from_string("density.csv", density_csv), {}));
-  // Delivery timing like the paper's (over some 6,000 runs): one thread, the
-  // three objectives with the gripper's margins, BR1-BR7 problems 1-7. (The
-  // density sweep above runs on every core; its timing columns are noisier.)
-  {
-    progress("delivery: timing on one thread ...");
-    PackSweep ts;
-    ts.streams = br_streams({1, 2, 3, 4, 5, 6, 7}, {1, 2, 3, 4, 5, 6, 7}, StreamOrder::shuffled, o.stream_seed);
-    ts.algorithms = {packing::Algorithm::named("firstfit"), packing::Algorithm::named("bestfitVol"), packing::Algorithm::named("bestfitDist")};
-    ts.margins = {packing::Margins::of(packing::Gripper{})};
-    ts.jobs = 1;
-    const auto tr = run_pack_sweep(ts);
-    plan_us_max = 0;
-    delivery_runs = 0;
-    for (const PackRow& r : tr) {
-      plan_us_max = std::max(plan_us_max, r.plan_us_max.value_or(0));
-      delivery_us_sum += r.plan_us_mean.value_or(0) * static_cast<double>(r.items);
-      delivery_runs += r.items;
-    }
-    io::write_file_atomically((dir / "delivery_timing.csv").string(), pack_csv(ts, tr, "paper_delivery_timing"));
-  }
-  {
-    // One layout for the Figure 3 style plot: BR3 problem 1, bestfitDist, gripper margins.
-    PackSweep one;
-    one.streams = {make_stream(generate_br_problem(3, 1), "BR3", StreamOrder::shuffled, o.stream_seed)};
-    one.algorithms = {packing::Algorithm::named("bestfitDist")};
-    one.margins = {packing::Margins::of(packing::Gripper{})};
-    one.keep_layouts = true;
-    one.timing = false;
-    const auto lr = run_pack_sweep(one);
-    const packing::LayoutKey key{"BR3", 1, o.stream_seed, "bestfitDist", "maximal", one.margins.front()};
-    std::string trace = packing::trace_header(), regions = packing::regions_header();
-    packing::append_trace(trace, key, *lr.front().layout);
-    packing::append_regions(regions, key, *lr.front().layout);
-    io::write_file_atomically((dir / "layout_trace.csv").string(), trace);
-    io::write_file_atomically((dir / "layout_regions.csv").string(), regions);
-  }
-  md += "## Delivery planning (Bischoff–Ratcliff BR1–BR7, 700 streams, tray 587 × 233 mm)\n\n";
-  md += "| algorithm | mean density, no margins | mean density, gripper margins (8 + 2 mm) |\n|---|---|---|\n";
-  std::vector<std::pair<double, std::string>> rank;
-  std::vector<std::string> names;
-  for (packing::Algorithm a : packing::all_algorithms()) names.emplace_back(a.name());
-  names.emplace_back("offline_maxrects");
-  for (const std::string& a : names) {
-    md += fmt::format("| {} | {:.1f} % | {:.1f} % |\n", a, 100 * mean(dens[{a, false}]), 100 * mean(dens[{a, true}]));
-    const auto alg = packing::parse_algorithm(a);
-    if (alg && packing::is_paper_objective(*alg)) rank.emplace_back(mean(dens[{a, false}]), a);
-  }
-  std::sort(rank.rbegin(), rank.rend());
-  // Per class, the paper's three objectives with and without margins.
-  std::map<std::tuple<std::string, bool, std::string>, std::vector<double>> per_class;
-  for (const PackRow& r : rows) per_class[{r.algorithm, r.margins.jaw_mm > 0, d.pack.streams[r.stream].label}].push_back(r.density);
-  md += "\nMean density per class (%):\n\n| objective | margins | BR1 | BR2 | BR3 | BR4 | BR5 | BR6 | BR7 |\n|---|---|---|---|---|---|---|---|---|\n";
-  for (bool m : {false, true})
-    for (const char* a : {"firstfit", "bestfitVol", "bestfitDist"}) {
-      md += fmt::format("| {} | {} |", a, m ? "gripper" : "none");
-      for (int c = 1; c <= 7; ++c) md += fmt::format(" {:.1f} |", 100 * mean(per_class[{a, m, BrClass::name(c)}]));
-      md += "\n";
-    }
-  md += fmt::format("\nRanking of the paper's objectives: {} > {} > {} (paper: bestfitDist best). Best single tray with "
-                    "bestfitDist: {:.1f} % (paper: up to 90 %). Exact validation: {} layouts, {} placements, {} invalid.\n\n",
-                    rank[0].second, rank[1].second, rank[2].second, 100 * best_dist, vc.checked, vc.placements, vc.failed);
-
-  // Grasping: success per object (paper Figure 4) and computation time.
-  progress("grasping: success per object ...");
-  GraspOptions g;
-  g.objects = "paper";
-  g.trials = o.grasp_trials;
-  g.timing = false;
-  g.out = (dir / "grasp_success.csv").string();
-  run_grasp_experiment(g, "paper_grasp_success", RunControl{});
-  progress("grasping: 6,000 timed runs on one thread ...");
-  GraspOptions t = g;
-  t.trials = o.timing_runs;
-  t.timing = true;
-  t.jobs = 1;
-  t.out = (dir / "grasp_timing.csv").string();
-  run_grasp_experiment(t, "paper_grasp_timing", RunControl{});
-  const auto success = io::CsvTable::read(g.out, {"object", "outcome"});
-  std::map<std::string, std::pair<int, int>> per;
-  std::map<std::string, std::map<std::string, int>> causes;
-  for (std::size_t r = 0; r < success.size(); ++r) {
-    auto& c = per[std::string(success.text(r, "object"))];
-    ++c.second;
-    const std::string out(success.text(r, "outcome")), status(success.text(r, "status"));
-    if (out == "success") ++c.first;
-    else ++causes[std::string(success.text(r, "object"))][out.empty() ? "plan:" + status : out];
-  }
-  md += "## Grasp planning (paper Figure 4: 10 trials per object on the real robot)\n\n| object | trials | success | failure causes |\n|---|---|---|---|\n";
-  for (const auto& [obj, c] : per) {
-    std::string why;
-    for (const auto& [k, v] : causes[obj]) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", k, v);
-    md += fmt::format("| {} | {} | {:.0f} % | {} |\n", obj, c.second, 100.0 * c.first / std::max(c.second, 1), why.empty() ? "-" : why);
-  }
-  const auto timing = io::CsvTable::read(t.out, {"plan_ms"});
-  std::vector<double> ms;
-  for (std::size_t r = 0; r < timing.size(); ++r) ms.push_back(timing.number(r, "plan_ms", 0, 1e9));
-  const double total = mean(ms) + plan_us_max / 1000;
-  md += fmt::format("\n## Computation time (one thread, {} runs, object model included)\n\n"
-                    "| quantity | paper | graspack |\n|---|---|---|\n"
-                    "| grasp planner, mean | 26.51 ms | {:.2f} ms |\n| grasp planner, median | – | {:.2f} ms |\n"
-                    "| grasp planner, p99 | – | {:.2f} ms |\n| grasp planner, max | 34.45 ms | {:.2f} ms |\n"
-                    "| delivery planner, mean per object ({} runs) | – | {:.4f} ms |\n"
-                    "| delivery planner, max per object | 1.3 ms | {:.3f} ms |\n| total (mean grasp + max delivery) | < 36 ms | {:.2f} ms |\n\n",
-                    ms.size(), mean(ms), quantile(ms, 0.5), quantile(ms, 0.99), quantile(ms, 1.0), delivery_runs,
-                    delivery_us_sum / std::max<std::size_t>(delivery_runs, 1) / 1000, plan_us_max / 1000, total);
-
-  // Tidy-up.
-  progress("tidy-up: tables without and with robot errors ...");
-  TidyOptions y;
-  y.objects = "5-15";
-  y.scenes = o.tidy_tables;
-  y.errors = {"none", "low"};
-  y.timing = false;
-  y.out = (dir / "tidy.csv").string();
-  y.draw = (fs::path(o.plots_dir) / "tidy").string();
-  run_tidy_experiment(y, "paper_tidy", RunControl{});
-  const auto tidy = io::CsvTable::read((dir / "tidy_summary.csv").string(), {"errors", "objects", "moved", "regraspable"});
-  std::map<std::string, std::array<int, 3>> ts;
-  for (std::size_t r = 0; r < tidy.size(); ++r) {
-    auto& a = ts[std::string(tidy.text(r, "errors"))];
-    a[0] += static_cast<int>(tidy.integer(r, "objects", 0, 1000));
-    a[1] += static_cast<int>(tidy.integer(r, "moved", 0, 1000));
-    a[2] += static_cast<int>(tidy.integer(r, "regraspable", 0, 1000));
-  }
-  md += "## Tidy-up (paper: the system tidies a table and every stored object is regraspable)\n\n| robot errors | objects | delivered | regraspable of delivered |\n|---|---|---|---|\n";
-  for (const auto& [level, a] : ts)
-    md += fmt::format("| {} | {} | {} ({:.0f} %) | {} ({:.0f} %) |\n", level, a[0], a[1], 100.0 * a[1] / std::max(a[0], 1), a[2],
-                      100.0 * a[2] / std::max(a[1], 1));
-
+  write_streams(o, overwrite);
+  run_paper_parts(parts, o, std::cerr);
+  const std::string reference = (fs::path(o.experiments_dir) / "reference.csv").string();
+  std::string md = paper_summary(o.results_dir, reference);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   md += fmt::format("\nWall time of this run: {:.0f} s on {} hardware threads.\n", secs, tbb::this_task_arena::max_concurrency());
-  io::write_file_atomically((dir / "SUMMARY.md").string(), md);
+  io::write_file_atomically((dir / "SUMMARY.md").string(), md, report);
   io::write_file_atomically((dir / "paper.meta.json").string(),
-                            metadata_json("paper", "embedded", tbb::this_task_arena::max_concurrency(), secs));
-  progress_done();
-  // Plots, when matplotlib is there (Debian's python3-matplotlib).
-  // Debian's interpreter: python3-matplotlib is installed for it, not for a pyenv python3 first on PATH.
+                            metadata_json("paper", o.experiments_dir, tbb::this_task_arena::max_concurrency(), secs), report);
+  std::cout << md;
+  // Plots, when matplotlib is there: Debian's python3-matplotlib is installed
+  // for Debian's interpreter, not for a pyenv python3 first on PATH.
   const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string script = (fs::path(o.plots_dir) / "plot_paper.py").string();
-  std::cout << md;
+  if (!o.only.empty()) return 0;  // the plots need every part
   if (fs::exists(script) && run_program({py, "-c", "import matplotlib"}, true) == 0) {
     if (const int rc = run_program({py, script, o.results_dir, o.plots_dir}); rc != 0) {
       std::cerr << fmt::format("graspack: error: {} failed (exit {}); the results are written, the plots are not\n",
@@ -277,22 +111,28 @@ int run_paper(const PaperOptions& o) {
 }  // namespace
 
 Runner add_paper(CLI::App& app) {
-  auto o = std::make_shared<PaperOptions>();
+  auto f = std::make_shared<PaperFlags>();
   app.description(
-      "Run every experiment behind the paper's results with embedded defaults and print graspack's figures\n"
-      "beside the paper's: delivery density per class and objective (validated exactly), grasp success per\n"
-      "object, computation time over 6,000 runs, the tidy-up. Writes results/paper/*.csv, SUMMARY.md and plots.\n"
-      "Takes about six minutes on two cores.");
-  app.add_option("--instances", o->instances_dir, "Folder that receives streams/BR1..BR7.csv")->capture_default_str();
-  app.add_option("--results", o->results_dir, "Folder for the CSVs and SUMMARY.md")->capture_default_str();
-  app.add_option("--plots", o->plots_dir, "Folder with plot_paper.py, receives the PNGs")->capture_default_str();
-  app.add_option("--stream-seed", o->stream_seed, "Seed of the arrival-order shuffle")->capture_default_str();
-  app.add_option("--timing-runs", o->timing_runs, "Timed grasp runs per object (6 objects)")
-      ->check(CLI::Range(1, 100000))
-      ->capture_default_str();
-  app.add_option("--grasp-trials", o->grasp_trials, "Success trials per object")->check(CLI::Range(1, 100000))->capture_default_str();
-  app.add_option("--tidy-tables", o->tidy_tables, "Tables per error level")->check(CLI::Range(1, 10000))->capture_default_str();
-  return [o] { return run_paper(*o); };
+      "Run the paper's experiments (experiments/paper/*.toml, in name order) and print graspack's figures beside\n"
+      "the paper's (experiments/paper/reference.csv): delivery density per class and objective (validated\n"
+      "exactly), grasp success per object, computation time over 6,000 runs, the tidy-up. Writes\n"
+      "results/paper/*.csv, SUMMARY.md and plots. About six minutes on two cores. Every part is journalled:\n"
+      "after a kill, --resume skips the finished parts and continues the interrupted one.\n"
+      "Examples:\n"
+      "  graspack paper --force\n"
+      "  graspack paper --only paper_grasp_success --trials 5 --results my_paper --force");
+  PaperOptions& o = f->o;
+  app.add_option("--experiments", o.experiments_dir, "Folder with the parts (*.toml) and reference.csv")->capture_default_str();
+  app.add_option("--instances", o.instances_dir, "Folder that receives streams/BR1..BR7.csv")->capture_default_str();
+  app.add_option("--results", o.results_dir, "Folder for the CSVs and SUMMARY.md")->capture_default_str();
+  app.add_option("--plots", o.plots_dir, "Folder with plot_paper.py, receives the PNGs and drawings")->capture_default_str();
+  app.add_option("--only", f->only, "Run only these parts (comma list of experiment names or file stems); no plots");
+  app.add_option("--trials", f->trials, "Grasp trials per object in every grasp part (a quick look; default: the files')")
+      ->check(CLI::Range(1, 100000));
+  app.add_option("--tables", f->tables, "Tidy tables per error level (default: the files')")->check(CLI::Range(1, 10000));
+  app.add_option("--problems", f->problems, "Problems per class in every pack part, e.g. 1-10 (default: the files')");
+  add_run_control(app, o.control);
+  return [f](const Context& ctx) { return run_paper(*f, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

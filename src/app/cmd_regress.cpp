@@ -12,6 +12,8 @@
 
 #include "commands.hpp"
 #include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/target.hpp"
 #include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
@@ -20,7 +22,7 @@
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
-#include "pack_sweep.hpp"
+#include "graspack/experiment/pack_sweep.hpp"
 
 namespace graspack::app {
 namespace {
@@ -75,20 +77,22 @@ void grasp_cases(const std::string& dir, std::map<Key, std::string>& out) {
     const auto models = vision::model_objects(vision::render(s), s.camera);
     const std::string id = f.stem().string();
     out[key("grasp", id, std::string("-"), "models")] = fmt::format("{}", models.size());
-    if (models.empty()) continue;
-    std::vector<std::vector<cv::Point>> obstacles;
-    for (std::size_t i = 1; i < models.size(); ++i)
-      if (!models[i].occluded) obstacles.push_back(models[i].contour);
-    const auto plan = grasp::plan_grasps(models.front(), s.camera, {}, {}, obstacles);
-    out[key("grasp", id, std::string("-"), "status")] = std::string(grasp::name(plan.status));
-    if (plan.status != grasp::PlanStatus::ok) continue;
-    const grasp::Grasp& g = plan.grasps.front();
+    const auto target = grasp::choose_target(models);
+    if (!target) continue;
     const auto truth = vision::ground_truth(s);
-    out[key("grasp", id, std::string("-"), "outcome")] = std::string(grasp::name(grasp::evaluate_grasp(g, truth, static_cast<int>(truth.size()) - 1).outcome));
-    out[key("grasp", id, std::string("-"), "width_mm")] = fmt::format("{:.2f}", g.width_mm);
-    out[key("grasp", id, std::string("-"), "yaw_deg")] = fmt::format("{:.2f}", std::remainder(g.yaw, CV_PI) * 180 / CV_PI);
-    out[key("grasp", id, std::string("-"), "x_mm")] = fmt::format("{:.2f}", g.x_mm);
-    out[key("grasp", id, std::string("-"), "y_mm")] = fmt::format("{:.2f}", g.y_mm);
+    for (const grasp::PlannerInfo& info : grasp::grasp_planners()) {  // every registered planner
+      const std::string v(info.name);
+      const auto plan = grasp::make_grasp_planner(info.name)->plan(models[target->model], target->obstacles, s.camera, {});
+      out[key("grasp", id, v, "status")] = std::string(grasp::name(plan.status));
+      if (plan.status != grasp::PlanStatus::ok) continue;
+      const grasp::Grasp& g = plan.grasps.front();
+      out[key("grasp", id, v, "outcome")] =
+          std::string(grasp::name(grasp::evaluate_grasp(g, truth, static_cast<int>(truth.size()) - 1).outcome));
+      out[key("grasp", id, v, "width_mm")] = fmt::format("{:.2f}", g.width_mm);
+      out[key("grasp", id, v, "yaw_deg")] = fmt::format("{:.2f}", std::remainder(g.yaw, CV_PI) * 180 / CV_PI);
+      out[key("grasp", id, v, "x_mm")] = fmt::format("{:.2f}", g.x_mm);
+      out[key("grasp", id, v, "y_mm")] = fmt::format("{:.2f}", g.y_mm);
+    }
   }
 }
 
@@ -101,7 +105,7 @@ std::map<Key, std::string> read_expected(const std::string& path) {
   return m;
 }
 
-int run_regress(const RegressOptions& o) {
+int run_regress(const RegressOptions& o, io::Overwrite) {
   std::map<Key, std::string> now;
   packing_cases(o.dir, now);
   grasp_cases(o.dir, now);
@@ -119,8 +123,8 @@ int run_regress(const RegressOptions& o) {
     if (!now.count(k)) diffs.push_back(fmt::format("missing  {} (expected {})", name(k), v));
   for (const auto& d : diffs) fmt::print("{}\n", d);
   if (o.update) {
-    io::allow_overwrite(true);  // --update is the explicit request to replace the expectation
-    io::AtomicFile f(o.expected);
+    // --update is the explicit request to replace the expectation
+    io::AtomicFile f(o.expected, io::Overwrite::replace);
     io::CsvWriter w(f.stream(), {"kind", "case", "variant", "quantity", "value"});
     for (const auto& [k, v] : now) w.row(std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), v);
     f.commit();
@@ -144,7 +148,7 @@ Runner add_regress(CLI::App& app) {
   app.add_option("--dir", o->dir, "Folder with streams.csv and scenes/*.json")->capture_default_str();
   app.add_option("--expected", o->expected, "Expected results CSV (kind,case,variant,quantity,value)")->capture_default_str();
   app.add_flag("--update", o->update, "Write the current results as the new expectation");
-  return [o] { return run_regress(*o); };
+  return [o](const Context& ctx) { return run_regress(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

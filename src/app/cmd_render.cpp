@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
-#include "png.hpp"
+#include "graspack/experiment/png.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
@@ -23,9 +23,9 @@ struct RenderOptions {
   bool model = false;
 };
 
-int run_render(const RenderOptions& o) {
+int run_render(const RenderOptions& o, io::Overwrite overwrite) {
   const std::string truth = o.truth.empty() ? std::filesystem::path(o.out).replace_extension(".json").string() : o.truth;
-  io::check_outputs({{"--out", o.out}, {"--truth", truth}});
+  io::check_outputs({{"--out", o.out}, {"--truth", truth}}, overwrite);
   const vision::Scene scene = vision::parse_scene(o.scene, o.seed);
   vision::check_scene_in_view(scene, o.scene);
   cv::Mat img = vision::render(scene);
@@ -43,7 +43,7 @@ int run_render(const RenderOptions& o) {
     }
   }
   // Both files or neither: each is complete in its temporary file before either is renamed.
-  io::AtomicFile png(o.out), json(truth);
+  io::AtomicFile png(o.out, overwrite), json(truth, overwrite);
   png.stream() << encode_png(img);
   json.stream() << vision::scene_truth_json(scene);
   png.commit();
@@ -72,7 +72,7 @@ Runner add_render(CLI::App& app) {
   app.add_option("--truth", o->truth, "Ground-truth JSON to write (default: the image path with .json)");
   app.add_option("--seed", o->seed, "Seed when the spec has none")->capture_default_str();
   app.add_flag("--model", o->model, "Draw the object modeller's contours (red) and minimum boxes (light blue) on the image");
-  return [o] { return run_render(*o); };
+  return [o](const Context& ctx) { return run_render(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

@@ -5,9 +5,9 @@
 #include <iostream>
 #include <memory>
 
-#include "cell_run.hpp"
+#include "graspack/experiment/cells.hpp"
 #include "commands.hpp"
-#include "experiment.hpp"
+#include "graspack/experiment/definition.hpp"
 #include "graspack/core/prng.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
@@ -22,31 +22,18 @@ struct RunOptions {
   RunControl control;
 };
 
-int run_run(RunOptions& o) {
+int run_run(RunOptions& o, io::Overwrite overwrite) {
   const std::string text = io::TextFile::read(o.file, std::size_t{1} << 20).text();
   Experiment x = parse_experiment(text, o.file);
   o.control.shard = parse_shard(o.shard);
   o.control.config = o.file;
+  o.control.overwrite = overwrite;
   // What is computed is the definition itself; --out, --jobs and the shard do not change a row.
   const std::string identity = fmt::format("{}:{:016x}", x.name, core::fnv1a64(text));
   const std::string out = shard_path(o.out.empty() ? x.output : o.out, o.control.shard);
-  if (x.kind == "tidy") {
-    x.tidy.out = out;
-    return run_tidy_experiment(x.tidy, x.name, o.control, identity);
-  }
-  if (x.kind == "grasp") {
-    x.grasp.out = out;
-    return run_grasp_experiment(x.grasp, x.name, o.control, identity);
-  }
-  const CellRun run = run_cells(pack_plan(x.pack, x.name, out, identity), o.control);
-  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(out, run.csv.front()), {});
-  fmt::print("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", x.name, run.first, run.end,
-             run.total, run.resumed, run.seconds, run.threads, out, density_table(csv));
-  if (x.pack.validate) {
-    std::fflush(stdout);
-    return report_validation(csv, std::cout) ? 0 : 1;
-  }
-  return 0;
+  const ExperimentRun run = run_experiment(x, out, o.control, identity);
+  fmt::print("{}", run.summary);
+  return run.ok ? 0 : 1;
 }
 
 }  // namespace
@@ -78,7 +65,7 @@ Runner add_run(CLI::App& app) {
                  ".part-K-of-N before .csv")
       ->capture_default_str();
   add_run_control(app, o->control);
-  return [o] { return run_run(*o); };
+  return [o](const Context& ctx) { return run_run(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

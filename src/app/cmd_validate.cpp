@@ -16,7 +16,7 @@ struct ValidateOptions {
   bool quiet = false;
 };
 
-int run_validate(const ValidateOptions& o) {
+int run_validate(const ValidateOptions& o, io::Overwrite) {  // writes nothing
   const std::vector<packing::StoredLayout> layouts = packing::read_layouts(o.trace, o.regions);
   std::size_t failed = 0, placements = 0;
   for (const auto& l : layouts) {
@@ -53,7 +53,7 @@ Runner add_validate(CLI::App& app) {
   app.add_option("--trace", o->trace, "Trace CSV written by graspack pack --trace")->required()->check(CLI::ExistingFile);
   app.add_option("--regions", o->regions, "Free regions CSV written by graspack pack --regions")->check(CLI::ExistingFile);
   app.add_flag("--quiet", o->quiet, "Print only invalid layouts and the summary");
-  return [o] { return run_validate(*o); };
+  return [o](const Context& ctx) { return run_validate(*o, ctx.overwrite); };
 }
 
 }  // namespace graspack::app

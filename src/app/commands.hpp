@@ -5,11 +5,24 @@
 
 #include <functional>
 
+#include "graspack/io/atomic_file.hpp"
+
 #include "graspack/packing/online_packer.hpp"
+
+namespace graspack::experiment {
+struct RunControl;
+}
 
 namespace graspack::app {
 
-using Runner = std::function<int()>;
+// The commands are thin: flags, help and printing over the experiment library.
+using namespace graspack::experiment;
+
+/// What every command is told besides its own flags.
+struct Context {
+  io::Overwrite overwrite = io::Overwrite::refuse;  ///< --force: outputs may replace existing files
+};
+using Runner = std::function<int(const Context&)>;
 
 Runner add_generate(CLI::App& app);
 Runner add_paper(CLI::App& app);
@@ -26,7 +39,9 @@ Runner add_merge(CLI::App& app);
 /// --jaw-length-mm, --jaw-mm, --clearance-mm, --max-opening-mm, --friction (grasp and tidy).
 void add_gripper_options(CLI::App& app, packing::Gripper& g);
 
-struct RunControl;
+/// --planner's check: a registered grasp planner.
+CLI::Validator grasp_planner_check();
+
 /// --jobs and --resume, shared by the commands that run experiments.
 void add_run_control(CLI::App& app, RunControl& control);
 

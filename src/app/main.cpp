@@ -10,9 +10,10 @@
 #include <malloc.h>
 #endif
 
-#include "buildinfo.hpp"
+#include "graspack/experiment/buildinfo.hpp"
 #include "commands.hpp"
-#include "experiment.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/definition.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 
@@ -69,10 +70,9 @@ int main(int argc, char** argv) {
     std::cout << app.help();
     return 0;
   }
-  io::allow_overwrite(force);
   app::set_command_line(std::vector<std::string>(argv, argv + argc));
   try {
-    const int rc = runners.at(app.get_subcommands().front())();
+    const int rc = runners.at(app.get_subcommands().front())(app::Context{io::overwrite_if(force)});
     // What a command printed must have arrived: `graspack pack > /dev/full` fails.
     if (!io::flush_stdout()) {
       std::cerr << "graspack: error: standard output: write failed (disk full or closed pipe?)\n";

@@ -8,6 +8,8 @@
 #include <stdexcept>
 
 #include "graspack/core/prng.hpp"
+#include "graspack/grasp/draw.hpp"
+#include "graspack/grasp/target.hpp"
 #include "graspack/validation/validator.hpp"
 #include "graspack/vision/modeller.hpp"
 
@@ -141,219 +143,285 @@ vision::Scene random_table(int n, std::uint64_t seed) {
   return scene;
 }
 
-TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t seed, bool keep_images) {
-  using Clock = std::chrono::steady_clock;
-  TidyResult res;
-  SplitMix64 rng(core::mix_seed(seed, 0xe8ec));
-  const std::size_t n = table.objects.size();
-  std::vector<bool> on_table(n, true), given_up(n, false);
-  std::vector<int> attempts(n, 0);
-  // The tray's camera: straight above its centre, high enough to see it whole.
-  const double h = std::max((p.tray_w_mm + 60) * 600 / 640, (p.tray_h_mm + 60) * 600 / 480);
-  vision::Scene& tray = res.tray_scene;
-  tray.camera = vision::Camera::looking_down(h, p.tray_w_mm / 2, p.tray_h_mm / 2);
-  tray.render = table.render;
-  packing::OnlinePacker packer(packing::from_mm(p.tray_w_mm), packing::from_mm(p.tray_h_mm), p.packing);
-  std::vector<vision::Box> stored_boxes;  // the modelled boxes, moved as the objects really moved
-  const int max_steps = static_cast<int>(n) * (p.max_attempts + 1) + 1;
+namespace {
 
-  for (int step = 0; step < max_steps; ++step) {
-    // The table as it is now: a fresh image every step.
-    vision::Scene now = table;
-    now.objects.clear();
+/// One tidy-up in named stages: perceive the table, pick the top object,
+/// deliver (find its place), plan the grasp, execute pick and place with the
+/// robot's errors, check the tray exactly, check every stored object for
+/// regrasping. The random draws happen in a fixed order, so a seed gives the
+/// same tidy-up everywhere.
+class TidyRun {
+ public:
+  TidyRun(const vision::Scene& table, const TidyParams& p, std::uint64_t seed, bool keep_images)
+      : table_(table),
+        p_(p),
+        seed_(seed),
+        keep_images_(keep_images),
+        rng_(core::mix_seed(seed, 0xe8ec)),
+        n_(table.objects.size()),
+        on_table_(n_, true),
+        given_up_(n_, false),
+        attempts_(n_, 0),
+        packer_(packing::from_mm(p.tray_w_mm), packing::from_mm(p.tray_h_mm), p.packing),
+        planner_(grasp::make_grasp_planner(p.planner)) {
+    // The tray's camera: straight above its centre, high enough to see it whole.
+    const double h = std::max((p.tray_w_mm + 60) * 600 / 640, (p.tray_h_mm + 60) * 600 / 480);
+    res_.tray_scene.camera = vision::Camera::looking_down(h, p.tray_w_mm / 2, p.tray_h_mm / 2);
+    res_.tray_scene.render = table.render;
+  }
+
+  TidyResult run() {
+    const int max_steps = static_cast<int>(n_) * (p_.max_attempts + 1) + 1;
+    for (int step = 0; step < max_steps; ++step)
+      if (!take_step(step)) break;
+    summarise();
+    return std::move(res_);
+  }
+
+ private:
+  struct View {  // the table as the camera sees it at one step
+    vision::Scene scene;
     std::vector<int> index;  // scene position -> original object
-    for (std::size_t i = 0; i < n; ++i)
-      if (on_table[i]) {
-        now.objects.push_back(table.objects[i]);
-        index.push_back(static_cast<int>(i));
-      }
-    bool any = false;
-    for (int i : index) any = any || !given_up[static_cast<std::size_t>(i)];
-    if (!any) break;
-    now.seed = core::mix_seed(seed, static_cast<std::uint64_t>(step));
-    const cv::Mat img = vision::render(now);
-    const auto truth = vision::ground_truth(now);
+    cv::Mat image;
+    std::vector<vision::TruthObject> truth;
+    std::vector<vision::ObjectModel> models;
+  };
+
+  using Clock = std::chrono::steady_clock;
+
+  /// One step; false when nothing is left to try.
+  bool take_step(int step) {
+    std::optional<View> view = perceive(step);
+    if (!view) return false;
     Step st;
     st.step = step;
     const auto t0 = Clock::now();
-    const auto models = vision::model_objects(img, now.camera);
-    // The topmost object still to be moved.
-    int pick = -1, target = -1;
-    // Only whole outlines: an occluded model's box is its visible part only,
-    // and delivering on it would collide in the tray.
-    for (std::size_t m = 0; m < models.size() && pick < 0; ++m) {
-      if (models[m].occluded || models[m].touches_border) continue;
-      const int k = match(models[m], truth, now.camera);
-      if (k >= 0 && !given_up[static_cast<std::size_t>(index[static_cast<std::size_t>(k)])]) {
-        pick = static_cast<int>(m);
-        target = k;
-      }
+    view->models = vision::model_objects(view->image, view->scene.camera);
+    const auto target = pick(*view);
+    if (!target) {  // nothing left that the camera can make out whole
+      for (int i : view->index) given_up_[static_cast<std::size_t>(i)] = true;
+      return false;
     }
-    if (pick < 0) {  // nothing left that the camera can make out whole
-      for (int i : index) given_up[static_cast<std::size_t>(i)] = true;
-      break;
-    }
-    const vision::ObjectModel& model = models[static_cast<std::size_t>(pick)];
-    const int obj = index[static_cast<std::size_t>(target)];
+    const auto& [chosen, k] = *target;
+    const vision::ObjectModel& model = view->models[chosen.model];
+    const int obj = view->index[static_cast<std::size_t>(k)];
     st.object = obj;
-    st.name = truth[static_cast<std::size_t>(target)].name;
+    st.name = view->truth[static_cast<std::size_t>(k)].name;
     // Delivery first (the paper's order): a place for the modelled box.
-    packing::OnlinePacker trial = packer;
+    packing::OnlinePacker trial = packer_;
     const auto place = trial.place(packing::from_mm(model.box_mm.w), packing::from_mm(model.box_mm.h));
     if (!place) {
-      st.grasp_outcome = "no_place";
+      st.outcome = NoPlace{};
       st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      given_up[static_cast<std::size_t>(obj)] = true;
-      st.stored = static_cast<int>(tray.objects.size());
-      st.regraspable = res.steps.empty() ? 0 : res.steps.back().regraspable;
-      res.steps.push_back(st);
-      continue;
+      given_up_[static_cast<std::size_t>(obj)] = true;
+      record_unmoved(st);
+      return true;
     }
-    std::vector<std::vector<cv::Point>> obstacles;
-    for (std::size_t m = 0; m < models.size(); ++m)
-      if (static_cast<int>(m) != pick && !models[m].occluded) obstacles.push_back(models[m].contour);
-    const grasp::PlanResult plan = grasp::plan_grasps(model, now.camera, p.gripper, {}, obstacles);
+    const grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, view->scene.camera, p_.gripper);
     st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (keep_images) {
-      // The step's camera image with its grasp: regions red, supporting line green, box light blue.
-      cv::Mat shown = img.clone();
-      const cv::RotatedRect rr(cv::Point2f(static_cast<float>(model.box_px.cx), static_cast<float>(model.box_px.cy)),
-                               cv::Size2f(static_cast<float>(model.box_px.w), static_cast<float>(model.box_px.h)),
-                               static_cast<float>(model.box_px.angle * 180 / CV_PI));
-      cv::Point2f v[4];
-      rr.points(v);
-      for (int i = 0; i < 4; ++i) cv::line(shown, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
-      if (plan.status == grasp::PlanStatus::ok) {
-        const auto& a = plan.grasps.front().regions_px[0];
-        const auto& b = plan.grasps.front().regions_px[1];
-        cv::line(shown, cv::Point2d((a.x0 + a.x1) / 2, (a.y0 + a.y1) / 2), cv::Point2d((b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2),
-                 cv::Scalar(0, 200, 0), 2, cv::LINE_AA);
-        cv::line(shown, cv::Point2d(a.x0, a.y0), cv::Point2d(a.x1, a.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
-        cv::line(shown, cv::Point2d(b.x0, b.y0), cv::Point2d(b.x1, b.y1), cv::Scalar(0, 0, 255), 3, cv::LINE_AA);
-      }
-      res.step_images.push_back(shown);
+    if (keep_images_) {
+      cv::Mat shown = view->image.clone();
+      grasp::draw_box(shown, model.box_px);
+      if (plan.status == grasp::PlanStatus::ok) grasp::draw_grasp(shown, plan.grasps.front());
+      res_.step_images.push_back(shown);
     }
-    const auto failed = [&](std::string why) {
-      st.grasp_outcome = std::move(why);
-      if (++attempts[static_cast<std::size_t>(obj)] >= p.max_attempts) given_up[static_cast<std::size_t>(obj)] = true;
-      st.stored = static_cast<int>(tray.objects.size());
-      st.regraspable = res.steps.empty() ? 0 : res.steps.back().regraspable;
-      res.steps.push_back(st);
-    };
     if (plan.status != grasp::PlanStatus::ok) {
-      failed("plan:" + std::string(grasp::name(plan.status)));
-      continue;
+      failed(st, obj, plan.status);
+      return true;
     }
-    // Pick with the robot's errors; the exact check decides.
-    const grasp::Grasp& planned = plan.grasps.front();
+    if (!execute(st, *view, k, obj, model, plan.grasps.front(), *place)) return true;
+    packer_ = std::move(trial);
+    on_table_[static_cast<std::size_t>(obj)] = false;
+    check(st, step);
+    res_.steps.push_back(st);
+    return true;
+  }
+
+  /// A fresh image of what is still on the table; nullopt when every object
+  /// left has been given up.
+  std::optional<View> perceive(int step) {
+    View v;
+    v.scene = table_;
+    v.scene.objects.clear();
+    bool any = false;
+    for (std::size_t i = 0; i < n_; ++i)
+      if (on_table_[i]) {
+        v.scene.objects.push_back(table_.objects[i]);
+        v.index.push_back(static_cast<int>(i));
+        any = any || !given_up_[i];
+      }
+    if (!any) return std::nullopt;
+    v.scene.seed = core::mix_seed(seed_, static_cast<std::uint64_t>(step));
+    v.image = vision::render(v.scene);
+    v.truth = vision::ground_truth(v.scene);
+    return v;
+  }
+
+  /// The topmost whole object still to be moved, and which truth object it shows.
+  std::optional<std::pair<grasp::Target, int>> pick(const View& v) const {
+    int k = -1;
+    const auto target = grasp::choose_target(v.models, grasp::TargetRule{true}, [&](std::size_t m) {
+      k = match(v.models[m], v.truth, v.scene.camera);
+      return k >= 0 && !given_up_[static_cast<std::size_t>(v.index[static_cast<std::size_t>(k)])];
+    });
+    if (!target) return std::nullopt;
+    return std::pair{*target, k};
+  }
+
+  void record_unmoved(Step& st) {
+    st.stored = static_cast<int>(res_.tray_scene.objects.size());
+    st.regraspable = res_.steps.empty() ? 0 : res_.steps.back().regraspable;
+    res_.steps.push_back(st);
+  }
+
+  void failed(Step& st, int obj, StepOutcome why) {
+    st.outcome = why;
+    if (++attempts_[static_cast<std::size_t>(obj)] >= p_.max_attempts) given_up_[static_cast<std::size_t>(obj)] = true;
+    record_unmoved(st);
+  }
+
+  /// Pick with the robot's errors (the exact check decides whether the grasp
+  /// holds), then place so the modelled box would land on the planned box.
+  /// False when the grasp failed (the step is recorded).
+  bool execute(Step& st, const View& v, int k, int obj, const vision::ObjectModel& model, const grasp::Grasp& planned,
+               const packing::Placement& place) {
     grasp::Grasp actual = planned;
-    const ExecutionErrors& e = p.errors;
-    actual.x_mm += e.position_mm * gauss(rng);
-    actual.y_mm += e.position_mm * gauss(rng);
-    actual.yaw += e.yaw_deg * CV_PI / 180 * gauss(rng);
-    actual.opening_mm += e.opening_mm * gauss(rng);
-    const grasp::Evaluation ev = grasp::evaluate_grasp(actual, truth, target, p.gripper);
+    const ExecutionErrors& e = p_.errors;
+    actual.x_mm += e.position_mm * gauss(rng_);
+    actual.y_mm += e.position_mm * gauss(rng_);
+    actual.yaw += e.yaw_deg * CV_PI / 180 * gauss(rng_);
+    actual.opening_mm += e.opening_mm * gauss(rng_);
+    const grasp::Evaluation ev = grasp::evaluate_grasp(actual, v.truth, k, p_.gripper);
     if (ev.outcome != grasp::Outcome::success) {
-      failed(std::string(grasp::name(ev.outcome)));
-      continue;
+      failed(st, obj, ev.outcome);
+      return false;
     }
-    st.grasp_outcome = "success";
+    st.outcome = grasp::Outcome::success;
     // The object in the gripper: centred by the closing jaws, then slipping.
-    const vision::SceneObject& src = table.objects[static_cast<std::size_t>(obj)];
+    const vision::SceneObject& src = table_.objects[static_cast<std::size_t>(obj)];
     const Pose grip{actual.x_mm, actual.y_mm, actual.yaw};
     Pose object{src.x_mm, src.y_mm, src.theta};
     object.x += ev.centre_offset_mm * std::cos(actual.yaw);
     object.y += ev.centre_offset_mm * std::sin(actual.yaw);
-    const double slip = e.slip_mm * gauss(rng);
+    const double slip = e.slip_mm * gauss(rng_);
     object.x += -slip * std::sin(actual.yaw);
     object.y += slip * std::cos(actual.yaw);
-    object.a += e.slip_deg * CV_PI / 180 * gauss(rng);
+    object.a += e.slip_deg * CV_PI / 180 * gauss(rng_);
     const Pose in_grip = grip.inverse().compose(object);
-    // Place: move the gripper so the modelled box would land on the planned box.
-    const packing::Rect& r = place->item;
-    const double pcx = packing::to_mm(r.x + r.w / 2), pcy = packing::to_mm(r.y + r.h / 2);
-    const double target_angle = place->rotated ? CV_PI / 2 : 0;
+    const packing::Rect& r = place.item;
+    planned_cx_ = packing::to_mm(r.x + r.w / 2);
+    planned_cy_ = packing::to_mm(r.y + r.h / 2);
+    const double target_angle = place.rotated ? CV_PI / 2 : 0;
     const double turn = std::remainder(target_angle - model.box_mm.angle, CV_PI);
     const double ct = std::cos(turn), sn = std::sin(turn);
-    const Pose move{pcx - (ct * model.box_mm.cx - sn * model.box_mm.cy), pcy - (sn * model.box_mm.cx + ct * model.box_mm.cy), turn};
+    const Pose move{planned_cx_ - (ct * model.box_mm.cx - sn * model.box_mm.cy),
+                    planned_cy_ - (sn * model.box_mm.cx + ct * model.box_mm.cy), turn};
     Pose place_grip = move.compose(Pose{planned.x_mm, planned.y_mm, planned.yaw});
-    place_grip.x += e.position_mm * gauss(rng);
-    place_grip.y += e.position_mm * gauss(rng);
-    place_grip.a += e.yaw_deg * CV_PI / 180 * gauss(rng);
+    place_grip.x += e.position_mm * gauss(rng_);
+    place_grip.y += e.position_mm * gauss(rng_);
+    place_grip.a += e.yaw_deg * CV_PI / 180 * gauss(rng_);
     const Pose final_pose = place_grip.compose(in_grip);
     vision::SceneObject stored = src;
     stored.x_mm = final_pose.x;
     stored.y_mm = final_pose.y;
     stored.theta = final_pose.a;
-    tray.objects.push_back(stored);
-    {
-      const Pose motion = final_pose.compose(Pose{src.x_mm, src.y_mm, src.theta}.inverse());
-      const Pose box = motion.compose(Pose{model.box_mm.cx, model.box_mm.cy, model.box_mm.angle});
-      stored_boxes.push_back(vision::Box{box.x, box.y, model.box_mm.w, model.box_mm.h, box.a});
-    }
-    packer = std::move(trial);
-    on_table[static_cast<std::size_t>(obj)] = false;
+    res_.tray_scene.objects.push_back(stored);
+    const Pose motion = final_pose.compose(Pose{src.x_mm, src.y_mm, src.theta}.inverse());
+    const Pose box = motion.compose(Pose{model.box_mm.cx, model.box_mm.cy, model.box_mm.angle});
+    stored_boxes_.push_back(vision::Box{box.x, box.y, model.box_mm.w, model.box_mm.h, box.a});
     st.placed = true;
+    return true;
+  }
+
+  /// Where the object really landed, whether it landed on another or outside
+  /// (exact check of the tray), and how many stored objects stay regraspable.
+  void check(Step& st, int step) {
+    const vision::Scene& tray = res_.tray_scene;
     const auto tray_truth = vision::ground_truth(tray);
     const vision::TruthObject& real = tray_truth.back();
     st.x_mm = real.box_cx;
     st.y_mm = real.box_cy;
     st.yaw_deg = real.box_angle * 180 / CV_PI;
-    st.pos_err_mm = std::hypot(real.box_cx - pcx, real.box_cy - pcy);
-    // Exact checks of the tray: did this object land on another or outside?
-    const validation::Report rep = check_tray(tray_truth, stored_boxes, p);
+    st.pos_err_mm = std::hypot(real.box_cx - planned_cx_, real.box_cy - planned_cy_);
+    const validation::Report rep = check_tray(tray_truth, stored_boxes_, p_);
     const int me = static_cast<int>(tray_truth.size()) - 1;
     for (const auto& v : rep.violations) {
       if (v.check != validation::Check::items_overlap && v.check != validation::Check::item_outside_tray) continue;
       // Item indices are per part: map back to objects by counting parts.
       int part = 0, ga = -1, gb = -1;
       for (int o = 0; o <= me; ++o)
-        for (std::size_t k = 0; k < tray_truth[static_cast<std::size_t>(o)].parts.size(); ++k, ++part) {
+        for (std::size_t q = 0; q < tray_truth[static_cast<std::size_t>(o)].parts.size(); ++q, ++part) {
           if (part == v.a) ga = o;
           if (part == v.b) gb = o;
         }
       st.collision = st.collision || ga == me || gb == me;
     }
-    // Regrasp: every stored object from an image of the tray.
-    if (p.regrasp_check) {
-      vision::Scene shot = tray;
-      shot.seed = core::mix_seed(seed, 0x10000u + static_cast<std::uint64_t>(step));
-      const auto tray_models = vision::model_objects(vision::render(shot), tray.camera);
-      int ok = 0;
-      for (int j = 0; j <= me; ++j) {
-        const vision::ObjectModel* mj = nullptr;
-        for (const auto& m : tray_models)
-          if (match(m, tray_truth, tray.camera) == j) {
-            mj = &m;
-            break;
-          }
-        if (!mj) continue;
-        std::vector<std::vector<cv::Point>> others;
-        for (const auto& m : tray_models)
-          if (&m != mj) others.push_back(m.contour);
-        const auto rp = grasp::plan_grasps(*mj, tray.camera, p.gripper, {}, others);
-        if (rp.status == grasp::PlanStatus::ok &&
-            grasp::evaluate_grasp(rp.grasps.front(), tray_truth, j, p.gripper).outcome == grasp::Outcome::success)
-          ++ok;
-      }
-      st.regraspable = ok;
-    }
+    if (p_.regrasp_check) st.regraspable = regraspable(tray_truth, step);
     st.stored = static_cast<int>(tray.objects.size());
-    res.steps.push_back(st);
   }
 
-  TidySummary& s = res.summary;
-  s.objects = static_cast<int>(n);
-  s.moved = static_cast<int>(tray.objects.size());
-  s.left_behind = s.objects - s.moved;
-  s.steps = static_cast<int>(res.steps.size());
-  for (const Step& st : res.steps) s.collisions += st.collision;
-  s.regraspable = res.steps.empty() ? 0 : res.steps.back().regraspable;
-  const validation::Report final_rep = check_tray(vision::ground_truth(tray), stored_boxes, p);
-  s.density = final_rep.density;
-  s.tray_valid = final_rep.valid();
-  if (!final_rep.valid()) s.first_violation = final_rep.violations.front().message;
-  return res;
+  /// Every stored object, modelled from an image of the tray, grasped anew.
+  int regraspable(const std::vector<vision::TruthObject>& tray_truth, int step) const {
+    const vision::Scene& tray = res_.tray_scene;
+    vision::Scene shot = tray;
+    shot.seed = core::mix_seed(seed_, 0x10000u + static_cast<std::uint64_t>(step));
+    const auto tray_models = vision::model_objects(vision::render(shot), tray.camera);
+    int ok = 0;
+    for (int j = 0; j < static_cast<int>(tray_truth.size()); ++j) {
+      std::size_t mj = tray_models.size();
+      for (std::size_t m = 0; m < tray_models.size() && mj == tray_models.size(); ++m)
+        if (match(tray_models[m], tray_truth, tray.camera) == j) mj = m;
+      if (mj == tray_models.size()) continue;
+      const auto rp = planner_->plan(tray_models[mj], grasp::obstacles_for(tray_models, mj, true), tray.camera, p_.gripper);
+      if (rp.status == grasp::PlanStatus::ok &&
+          grasp::evaluate_grasp(rp.grasps.front(), tray_truth, j, p_.gripper).outcome == grasp::Outcome::success)
+        ++ok;
+    }
+    return ok;
+  }
+
+  void summarise() {
+    TidySummary& s = res_.summary;
+    s.objects = static_cast<int>(n_);
+    s.moved = static_cast<int>(res_.tray_scene.objects.size());
+    s.left_behind = s.objects - s.moved;
+    s.steps = static_cast<int>(res_.steps.size());
+    for (const Step& st : res_.steps) s.collisions += st.collision;
+    s.regraspable = res_.steps.empty() ? 0 : res_.steps.back().regraspable;
+    const validation::Report final_rep = check_tray(vision::ground_truth(res_.tray_scene), stored_boxes_, p_);
+    s.density = final_rep.density;
+    s.tray_valid = final_rep.valid();
+    if (!final_rep.valid()) s.first_violation = final_rep.violations.front().message;
+  }
+
+  const vision::Scene& table_;
+  const TidyParams& p_;
+  std::uint64_t seed_;
+  bool keep_images_;
+  SplitMix64 rng_;
+  std::size_t n_;
+  std::vector<bool> on_table_, given_up_;
+  std::vector<int> attempts_;
+  packing::OnlinePacker packer_;
+  std::vector<vision::Box> stored_boxes_;  // the modelled boxes, moved as the objects really moved
+  std::unique_ptr<grasp::GraspPlanner> planner_;
+  double planned_cx_ = 0, planned_cy_ = 0;  // the planned box centre of the current step
+  TidyResult res_;
+};
+
+}  // namespace
+
+std::string to_string(const StepOutcome& o) {
+  struct Name {
+    std::string operator()(NoPlace) const { return "no_place"; }
+    std::string operator()(grasp::PlanStatus s) const { return "plan:" + std::string(grasp::name(s)); }
+    std::string operator()(grasp::Outcome g) const { return std::string(grasp::name(g)); }
+  };
+  return std::visit(Name{}, o);
+}
+
+TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t seed, bool keep_images) {
+  return TidyRun(table, p, seed, keep_images).run();
 }
 
 }  // namespace graspack::executor

@@ -19,8 +19,6 @@ namespace graspack::io {
 namespace fs = std::filesystem;
 
 namespace {
-std::atomic<bool> g_overwrite{false};
-
 // The data must be on disk before the rename makes it visible, or a power
 // loss could leave an empty file under the good name.
 void sync_file(const std::string& path) {
@@ -30,9 +28,6 @@ void sync_file(const std::string& path) {
   ::close(fd);
 }
 }  // namespace
-
-void allow_overwrite(bool allow) noexcept { g_overwrite = allow; }
-bool overwrite_allowed() noexcept { return g_overwrite; }
 
 namespace {
 
@@ -57,10 +52,10 @@ Existing inspect(const std::string& path) {
 
 }  // namespace
 
-void check_writable(const std::string& path) {
+void check_writable(const std::string& path, Overwrite overwrite) {
   if (path == "-") return;
   if (path.empty()) throw InputError("", 0, "an output path is empty");
-  if (inspect(path) == Existing::regular && !g_overwrite)
+  if (inspect(path) == Existing::regular && overwrite == Overwrite::refuse)
     throw InputError(path, 0, "exists; pass --force to overwrite it");
   const fs::path parent = fs::path(path).parent_path();
   std::error_code ec;
@@ -68,7 +63,7 @@ void check_writable(const std::string& path) {
     throw InputError(path, 0, fmt::format("cannot create it: {} is not a folder", parent.string()));
 }
 
-void check_outputs(const std::vector<OutputSpec>& outputs) {
+void check_outputs(const std::vector<OutputSpec>& outputs, Overwrite overwrite) {
   struct Seen {
     const OutputSpec* spec;
     std::string key;
@@ -76,7 +71,7 @@ void check_outputs(const std::vector<OutputSpec>& outputs) {
   std::vector<Seen> seen;
   for (const OutputSpec& o : outputs) {
     if (o.path.empty()) continue;
-    check_writable(o.path);
+    check_writable(o.path, overwrite);
     std::string key;
     struct stat st {};
     if (o.path == "-") {
@@ -103,12 +98,12 @@ bool flush_stdout() noexcept {
   return ok;
 }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+AtomicFile::AtomicFile(std::string path, Overwrite overwrite) : path_(std::move(path)) {
   if (path_ == "-") {
     out_ = &std::cout;
     return;
   }
-  check_writable(path_);
+  check_writable(path_, overwrite);
   if (inspect(path_) == Existing::in_place) {
     // A device or pipe: written where it is, never replaced by a file.
     file_ = std::make_unique<std::ofstream>(path_, std::ios::binary | std::ios::out);
@@ -160,8 +155,8 @@ void AtomicFile::commit() {
   committed_ = true;
 }
 
-void write_file_atomically(const std::string& path, const std::string& content) {
-  AtomicFile f(path);
+void write_file_atomically(const std::string& path, const std::string& content, Overwrite overwrite) {
+  AtomicFile f(path, overwrite);
   f.stream() << content;
   f.commit();
 }

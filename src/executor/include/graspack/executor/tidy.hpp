@@ -21,6 +21,7 @@
 //    object with no place in the tray.
 #include <cstdint>
 #include <string>
+#include <variant>
 #include <vector>
 
 #include "graspack/grasp/evaluate.hpp"
@@ -47,16 +48,27 @@ struct TidyParams {
                                   packing::Margins{packing::Gripper{}.jaw_thickness_mm, packing::Gripper{}.jaw_clearance_mm, 2.0},
                                   false};
   packing::Gripper gripper;
+  std::string planner = "hough";  ///< a registered grasp planner (graspack/grasp/grasp_planner.hpp)
   ExecutionErrors errors;
   int max_attempts = 3;   ///< grasp attempts per object
   bool regrasp_check = true;
 };
 
+/// A step's object found no place in the tray.
+struct NoPlace {
+  friend bool operator==(NoPlace, NoPlace) = default;
+};
+/// What became of a step: no place, no grasp planned (why), or the grasp's
+/// outcome at execution (success included).
+using StepOutcome = std::variant<NoPlace, grasp::PlanStatus, grasp::Outcome>;
+/// The CSV label: no_place, plan:<status>, or the outcome's name.
+std::string to_string(const StepOutcome& o);
+
 struct Step {
   int step = 0;
   int object = -1;               ///< index in the table scene
   std::string name;
-  std::string grasp_outcome;     ///< success, a grasp::Outcome, plan:<status>, or no_place
+  StepOutcome outcome;
   bool placed = false;
   double x_mm = 0, y_mm = 0, yaw_deg = 0;  ///< real pose of the object's box in the tray
   double pos_err_mm = 0;         ///< real box centre minus planned box centre

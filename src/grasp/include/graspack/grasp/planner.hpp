@@ -30,6 +30,8 @@
 #include <vector>
 
 #include "graspack/core/gripper.hpp"
+#include "graspack/grasp/grasp.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/vision/camera.hpp"
 #include "graspack/vision/modeller.hpp"
 
@@ -48,42 +50,29 @@ struct PlannerParams {
   int max_grasps = 8;              ///< how many ranked grasps to return
 };
 
-struct Segment2 {
-  double x0 = 0, y0 = 0, x1 = 0, y1 = 0;
-};
-
-struct Grasp {
-  double x_mm = 0, y_mm = 0;  ///< gripper centre on the table
-  double yaw = 0;             ///< direction in which the jaws close (rad, table frame)
-  double width_mm = 0;        ///< object width between the two grasp regions
-  double opening_mm = 0;      ///< width + 2 clearance: how far the jaws open before closing
-  double contact_mm = 0;      ///< common length of the two grasp regions
-  std::array<Segment2, 2> regions_px{}, regions_mm{};  ///< the two grasp regions
-  double score_length = 0, score_clearance = 0, score_centroid = 0, score = 0;
-  bool refined = false;
-};
-
-enum class PlanStatus { ok, no_contour, no_parallel_pair, edges_too_short, too_wide, collision };
-std::string_view name(PlanStatus s);
 /// The Ceres version the refinement was built with (for run metadata; Ceres
 /// itself stays private to this module).
 std::string_view ceres_version() noexcept;
-
-struct PlanTimings {
-  double hough_us = 0, pairing_us = 0, refine_us = 0;
-};
-
-struct PlanResult {
-  PlanStatus status = PlanStatus::no_contour;
-  std::vector<Grasp> grasps;  ///< best first
-  PlanTimings timings;
-  int peaks = 0, candidates = 0;
-};
 
 /// Plans grasps for one object model. `obstacles` are the outlines (pixels)
 /// of other objects the open jaws must not touch.
 PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& camera, const Gripper& gripper = {},
                        const PlannerParams& params = {},
                        const std::vector<std::vector<cv::Point>>& obstacles = {});
+
+/// The Hough planner behind the GraspPlanner interface (registered as
+/// "hough", and as "hough_unrefined" without the Ceres step).
+class HoughPlanner final : public GraspPlanner {
+ public:
+  explicit HoughPlanner(PlannerParams params = {}) : params_(params) {}
+  PlanResult plan(const vision::ObjectModel& object, const Outlines& obstacles, const vision::Camera& camera,
+                  const Gripper& gripper) const override {
+    return plan_grasps(object, camera, gripper, params_, obstacles);
+  }
+  [[nodiscard]] const PlannerParams& params() const noexcept { return params_; }
+
+ private:
+  PlannerParams params_;
+};
 
 }  // namespace graspack::grasp

@@ -2,8 +2,9 @@
 // Output files appear whole or not at all: everything is written to a
 // temporary file beside the target, synced, and renamed over it on commit(),
 // so a crash, an exception, SIGKILL or Ctrl-C never leaves a half-written
-// result. An existing file is only replaced when overwriting is allowed
-// (the CLI's --force), so a good result is never lost to a mistyped path.
+// result. An existing file is only replaced when the caller says so
+// (Overwrite::replace, the CLI's --force), so a good result is never lost to a
+// mistyped path. The policy travels with each call, never as process state.
 // Only regular files are ever replaced: a character device or a pipe
 // (/dev/null, /dev/stdout, a FIFO) is written in place, a folder or block
 // device is refused, and a symbolic link is followed (its target is replaced,
@@ -16,12 +17,16 @@
 
 namespace graspack::io {
 
+/// May an output replace an existing regular file?
+enum class Overwrite { refuse, replace };
+[[nodiscard]] inline Overwrite overwrite_if(bool force) noexcept { return force ? Overwrite::replace : Overwrite::refuse; }
+
 class AtomicFile {
  public:
   /// `path` "-" writes to standard output (not atomic, flushed on commit).
   /// Missing parent folders are created. Throws InputError when `path`
-  /// exists and overwriting is not allowed.
-  explicit AtomicFile(std::string path);
+  /// exists and `overwrite` is refuse.
+  AtomicFile(std::string path, Overwrite overwrite);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
   /// Removes the temporary file unless commit() succeeded.
@@ -41,13 +46,10 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-/// Process-wide: may outputs replace existing files? Default: no.
-void allow_overwrite(bool allow) noexcept;
-[[nodiscard]] bool overwrite_allowed() noexcept;
 /// Throws InputError("PATH: exists; pass --force to overwrite it") when `path`
-/// exists and overwriting is not allowed. Commands call it for every output
+/// exists and `overwrite` is refuse. Commands call it for every output
 /// before they start working, so a long run is not refused at its end.
-void check_writable(const std::string& path);
+void check_writable(const std::string& path, Overwrite overwrite);
 
 /// One output of a command: the flag (or key) that named it and its path.
 struct OutputSpec {
@@ -58,13 +60,13 @@ struct OutputSpec {
 /// name the same file (the same path, a link to it, or standard output twice)
 /// with "FLAG1 and FLAG2 both name 'PATH'". Character devices such as
 /// /dev/null may be shared: they are sinks. Call before any work.
-void check_outputs(const std::vector<OutputSpec>& outputs);
+void check_outputs(const std::vector<OutputSpec>& outputs, Overwrite overwrite);
 
 /// Flushes standard output and reports whether everything written to it
 /// arrived (false on a full disk, a closed pipe, /dev/full).
 [[nodiscard]] bool flush_stdout() noexcept;
 
 /// Writes `content` to `path` atomically.
-void write_file_atomically(const std::string& path, const std::string& content);
+void write_file_atomically(const std::string& path, const std::string& content, Overwrite overwrite);
 
 }  // namespace graspack::io

@@ -7,11 +7,11 @@
 
 #include <sys/stat.h>
 
-#include "buildinfo.hpp"
+#include "graspack/experiment/buildinfo.hpp"
 #include "graspack/io/atomic_file.hpp"
-#include "experiment.hpp"
+#include "graspack/experiment/metadata.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
 std::string metadata_path(const std::string& csv_path) {
   const auto dot = csv_path.rfind(".csv");
@@ -43,9 +43,9 @@ std::string sidecar_for(const std::string& csv_path) {
   return metadata_path(csv_path);
 }
 
-void write_sidecar(const std::string& csv_path, const std::string& what, double wall_seconds) {
+void write_sidecar(const std::string& csv_path, const std::string& what, double wall_seconds, io::Overwrite overwrite) {
   const std::string meta = sidecar_for(csv_path);
-  if (!meta.empty()) io::write_file_atomically(meta, metadata_json(what, "command line", 1, wall_seconds));
+  if (!meta.empty()) io::write_file_atomically(meta, metadata_json(what, "command line", 1, wall_seconds), overwrite);
 }
 
 void set_command_line(std::vector<std::string> argv) { command_line_store() = std::move(argv); }
@@ -76,4 +76,4 @@ std::string metadata_json(const std::string& experiment, const std::string& conf
   return j.dump(2) + "\n";
 }
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

@@ -1,17 +1,19 @@
-#include "options.hpp"
+#include "graspack/experiment/options.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <charconv>
 #include <set>
 #include <stdexcept>
 #include <string_view>
 
+#include "graspack/instances/br_generator.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/units.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 namespace {
 int to_int(std::string_view s, const std::string& whole) {
   int v = 0;
@@ -46,13 +48,6 @@ std::vector<int> parse_ranges(const std::string& text, int lo, int hi) {
   return {out.begin(), out.end()};
 }
 
-}  // namespace graspack::app
-
-#include <cmath>
-
-#include "graspack/instances/br_generator.hpp"
-
-namespace graspack::app {
 namespace {
 std::vector<std::string> split_list(const std::string& text, char sep = ',') {
   std::vector<std::string> out;
@@ -198,12 +193,6 @@ std::vector<packing::Margins> parse_margins(const std::string& text) {
   return out;
 }
 
-}  // namespace graspack::app
-
-#include "grasp_sweep.hpp"
-
-namespace graspack::app {
-
 std::vector<double> parse_number_list(const std::string& s, double lo, double hi, const char* flag) {
   std::vector<double> out;
   for (const std::string& part : split_list(s)) {
@@ -221,4 +210,4 @@ std::vector<double> parse_number_list(const std::string& s, double lo, double hi
   return out;
 }
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

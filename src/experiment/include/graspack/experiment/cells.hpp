@@ -10,9 +10,10 @@
 #include <string>
 #include <vector>
 
+#include "graspack/io/atomic_file.hpp"
 #include "graspack/io/journal.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
 /// The K-th (1-based) of N contiguous slices of an experiment's cells.
 struct Shard {
@@ -32,6 +33,7 @@ struct RunControl {
   Shard shard;           ///< which slice of the cells to run
   bool resume = false;   ///< continue from the journal of an interrupted run
   std::string config;    ///< the definition file, for the metadata sidecar
+  io::Overwrite overwrite = io::Overwrite::refuse;  ///< may outputs (and a stale journal) be replaced
 };
 
 struct CellOutput {
@@ -60,10 +62,17 @@ struct CellRun {
   int threads = 1;
 };
 
+/// What an experiment run reports: the cells it ran and its summary table.
+struct ExperimentRun {
+  CellRun cells;
+  std::string summary;
+  bool ok = true;  ///< false when a check the experiment asked for failed (exit 1)
+};
+
 /// Runs the shard's cells (skipping those a resumed journal holds), writes
 /// every output atomically plus OUT.meta.json with the shard's place, and
 /// removes the journal. Throws io::InputError for more than kMaxCells. Refuses to replace existing outputs unless
-/// io::overwrite_allowed(), and to ignore a journal unless resuming or forced.
+/// control.overwrite says so, and to ignore a journal unless resuming or forced.
 CellRun run_cells(const CellPlan& plan, const RunControl& control);
 
 /// The journal beside an experiment's first output.
@@ -76,6 +85,6 @@ std::string role_path(const std::string& path, const std::string& role);
 /// writes: `out` for the first role, role_path(out, role) for the others.
 /// Throws io::InputError naming the file when shards are missing, repeated,
 /// of different experiments, or have different headers.
-void merge_shards(const std::vector<std::string>& files, const std::string& out);
+void merge_shards(const std::vector<std::string>& files, const std::string& out, io::Overwrite overwrite);
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

@@ -1,4 +1,4 @@
-#include "png.hpp"
+#include "graspack/experiment/png.hpp"
 
 #include <opencv2/imgcodecs.hpp>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 
 #include "graspack/io/atomic_file.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
 std::string encode_png(const cv::Mat& img) {
   std::vector<std::uint8_t> buf;
@@ -14,6 +14,8 @@ std::string encode_png(const cv::Mat& img) {
   return {buf.begin(), buf.end()};
 }
 
-void write_png(const std::string& path, const cv::Mat& img) { io::write_file_atomically(path, encode_png(img)); }
+void write_png(const std::string& path, const cv::Mat& img, io::Overwrite overwrite) {
+  io::write_file_atomically(path, encode_png(img), overwrite);
+}
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

@@ -7,12 +7,12 @@
 #include <string>
 #include <vector>
 
-#include "cell_run.hpp"
+#include "graspack/experiment/cells.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/packing/online_packer.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
 struct PackSweep {
   std::vector<instances::ItemStream> streams;
@@ -24,6 +24,7 @@ struct PackSweep {
   bool timing = true;
   bool keep_layouts = false;  ///< for --trace, --regions, --svg
   bool validate = false;      ///< check every layout exactly (CGAL) and report it
+  bool trace = false;         ///< as cells: also OUT_trace.csv (placements) and OUT_regions.csv (final free regions)
   int jobs = 0;               ///< 0: all cores
 };
 
@@ -62,6 +63,11 @@ std::vector<PackRow> run_pack_sweep(const PackSweep& sweep);
 CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
                    const std::string& identity);
 
+/// Runs the sweep as cells into `out`; the summary is the density table (and
+/// the exact validation's report, which sets `ok`).
+ExperimentRun run_pack_experiment(const PackSweep& sweep, const std::string& experiment, const std::string& out,
+                                  const RunControl& control, const std::string& identity);
+
 /// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment = {});
 std::string pack_csv_row(const PackSweep& sweep, const PackRow& row, const std::string& experiment = {});
@@ -72,4 +78,4 @@ std::string density_table(const io::CsvTable& csv);
 
 std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s);
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

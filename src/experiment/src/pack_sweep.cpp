@@ -1,4 +1,4 @@
-#include "pack_sweep.hpp"
+#include "graspack/experiment/pack_sweep.hpp"
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
@@ -13,9 +13,10 @@
 #include "graspack/io/text.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/units.hpp"
+#include "graspack/packing/layout_io.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
 using packing::Algorithm;
 using packing::from_mm;
@@ -92,11 +93,12 @@ PackRow run_cell(const PackSweep& sweep, const Cell& c) {
       p.margins = c.margins;
       p.stop_at_first_reject = sweep.stop_at_first_reject;
       return from_layout(c, std::string(packing::name(c.algorithm)), std::string(packing::split_label(c.algorithm, c.split)),
-                         packing::pack_stream(tw, th, boxes, p, sweep.timing), sweep.keep_layouts, sweep.validate);
+                         packing::pack_stream(tw, th, boxes, p, sweep.timing), sweep.keep_layouts || sweep.trace,
+                         sweep.validate);
     }
     case Cell::offline:
       return from_layout(c, "offline_maxrects", "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
-                         sweep.keep_layouts, sweep.validate);
+                         sweep.keep_layouts || sweep.trace, sweep.validate);
     case Cell::bound: {
       PackRow r;
       r.stream = c.stream;
@@ -156,9 +158,36 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
   plan.experiment = experiment;
   plan.identity = identity;
   plan.outputs = {{"rows", out, pack_csv_header(sweep, experiment)}};
+  const auto without_newline = [](std::string h) { return h.substr(0, h.find('\n')); };
+  if (sweep.trace) {
+    plan.outputs.push_back({"trace", role_path(out, "trace"), without_newline(packing::trace_header())});
+    plan.outputs.push_back({"regions", role_path(out, "regions"), without_newline(packing::regions_header())});
+  }
   plan.cells = cells->size();
   plan.run = [&sweep, cells, experiment](std::size_t i) {
-    return io::CellLines{{pack_csv_row(sweep, run_cell(sweep, (*cells)[i]), experiment)}};
+    const PackRow row = run_cell(sweep, (*cells)[i]);
+    io::CellLines lines{{pack_csv_row(sweep, row, experiment)}};
+    if (!sweep.trace) return lines;
+    const auto split = [](const std::string& text) {
+      std::vector<std::string> v;
+      std::size_t a = 0;
+      while (a < text.size()) {
+        const std::size_t b = std::min(text.find('\n', a), text.size());
+        v.push_back(text.substr(a, b - a));
+        a = b + 1;
+      }
+      return v;
+    };
+    std::string trace, regions;
+    if (row.layout) {
+      const auto& s = sweep.streams[row.stream];
+      const packing::LayoutKey key{s.label, s.problem, s.stream_seed, row.algorithm, row.split, row.margins};
+      packing::append_trace(trace, key, *row.layout);
+      if (row.layout->has_free_regions) packing::append_regions(regions, key, *row.layout);
+    }
+    lines.push_back(split(trace));
+    lines.push_back(split(regions));
+    return lines;
   };
   return plan;
 }
@@ -295,4 +324,4 @@ std::string density_table(const io::CsvTable& csv) {
   return out;
 }
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

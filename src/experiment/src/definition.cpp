@@ -1,4 +1,4 @@
-#include "experiment.hpp"
+#include "graspack/experiment/definition.hpp"
 
 #include <fmt/format.h>
 
@@ -7,13 +7,14 @@
 #include <set>
 #include <toml++/toml.h>
 
+#include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
-#include "cell_run.hpp"
-#include "options.hpp"
+#include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/options.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 namespace {
 
 // 100 seeds x 700 BR streams is 70,000 streams, some 7 million items in memory.
@@ -77,6 +78,16 @@ class TomlReader {
     g.max_opening_mm = number(t, "max_opening_mm", g.max_opening_mm, 0.001, 10000);
     g.friction = number(t, "friction", g.friction, 0, 2);
     return g;
+  }
+  /// A registered grasp planner's name ("hough" when absent).
+  std::string planner(const toml::table& t) const {
+    const std::string p = str(t, "planner", "hough");
+    try {
+      (void)grasp::make_grasp_planner(p);
+    } catch (const std::invalid_argument& e) {
+      fail(t.get("planner"), std::string("'planner': ") + e.what());
+    }
+    return p;
   }
   /// A string, or an array of strings joined by commas.
   std::string list(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
@@ -168,63 +179,69 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   if (x.kind != "pack" && x.kind != "grasp" && x.kind != "tidy")
     r.fail(root.get("kind"), fmt::format("unknown kind '{}': expected pack, grasp or tidy", x.kind));
   if (x.kind == "tidy") {
+    TidyOptions& tidy = x.sweep.emplace<TidyOptions>();
     const toml::table& t = r.table(root, "tidy");
-    r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "jaw_length_mm", "jaw_mm",
+    r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw", "jaw_length_mm", "jaw_mm",
                "clearance_mm", "max_opening_mm", "friction"},
            "[tidy]");
-    x.tidy.gripper = r.gripper(t);
+    tidy.gripper = r.gripper(t);
     if (t.get("scene")) {
-      x.tidy.scene = beside(path, r.str(t, "scene"));  // a table of the user's
+      tidy.scene = beside(path, r.str(t, "scene"));  // a table of the user's
     }
-    x.tidy.objects = r.str(t, "objects", "10");
-    r.at(t, "objects", [&] { return parse_ranges(x.tidy.objects, 1, 60); });
-    x.tidy.scenes = static_cast<int>(r.integer(t, "scenes", 1, 1, 100000));
-    x.tidy.seed = static_cast<std::uint64_t>(r.integer(t, "seed", 1, 0, INT64_MAX));
-    x.tidy.jobs = static_cast<int>(r.integer(t, "jobs", 0, 0, 1024));
-    x.tidy.errors = parse_name_list(r.list(t, "errors", "none"));
-    x.tidy.tray = r.str(t, "tray", "380x280");
-    r.at(t, "tray", [&] { return parse_tray(x.tidy.tray, "tray"); });
-    x.tidy.regrasp = r.boolean(t, "regrasp", true);
-    x.tidy.timing = r.boolean(t, "timing", true);
-    x.tidy.out = x.output;
-    check_cells(&t, static_cast<std::size_t>(x.tidy.scenes) * x.tidy.errors.size());
+    tidy.objects = r.str(t, "objects", "10");
+    r.at(t, "objects", [&] { return parse_ranges(tidy.objects, 1, 60); });
+    tidy.scenes = static_cast<int>(r.integer(t, "scenes", 1, 1, 100000));
+    tidy.seed = static_cast<std::uint64_t>(r.integer(t, "seed", 1, 0, INT64_MAX));
+    tidy.jobs = static_cast<int>(r.integer(t, "jobs", 0, 0, 1024));
+    tidy.errors = parse_name_list(r.list(t, "errors", "none"));
+    tidy.tray = r.str(t, "tray", "380x280");
+    r.at(t, "tray", [&] { return parse_tray(tidy.tray, "tray"); });
+    tidy.regrasp = r.boolean(t, "regrasp", true);
+    tidy.planner = r.planner(t);
+    tidy.draw = r.str(t, "draw", "");  // a folder, relative to the working folder like 'output'
+    tidy.timing = r.boolean(t, "timing", true);
+    tidy.out = x.output;
+    check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size());
     return x;
   }
   if (x.kind == "grasp") {
+    GraspOptions& grasp = x.sweep.emplace<GraspOptions>();
     const toml::table& g = r.table(root, "grasp");
-    r.only(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "jaw_length_mm", "jaw_mm",
+    r.only(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "draw", "jaw_length_mm", "jaw_mm",
                "clearance_mm", "max_opening_mm", "friction"},
            "[grasp]");
-    x.grasp.gripper = r.gripper(g);
-    x.grasp.objects = r.list(g, "objects", "paper");
+    grasp.gripper = r.gripper(g);
+    grasp.objects = r.list(g, "objects", "paper");
     if (g.get("scene")) {
       if (g.get("objects")) r.fail(g.get("scene"), "give 'objects' or 'scene', not both");
-      x.grasp.scene = beside(path, r.str(g, "scene"));
+      grasp.scene = beside(path, r.str(g, "scene"));
     }
-    x.grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
-    x.grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
-    x.grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));
-    x.grasp.noises.clear();
+    grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
+    grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
+    grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));
+    grasp.noises.clear();
     if (const toml::node* n = g.get("noise")) {
       if (!n->is_array() || n->as_array()->empty()) r.fail(n, "'noise' must be a non-empty array of numbers");
       for (const auto& e : *n->as_array()) {
         const auto v = e.value<double>();
         if (!v || !(*v >= 0 && *v <= 50)) r.fail(&e, "'noise' values must be numbers in 0..50");
-        x.grasp.noises.push_back(*v);
+        grasp.noises.push_back(*v);
       }
     } else {
-      x.grasp.noises = {2.0};
+      grasp.noises = {2.0};
     }
     if (const toml::node* n = g.get("illumination")) {
       const auto v = n->value<double>();
       if (!v || !(*v >= 0 && *v <= 0.6)) r.fail(n, "'illumination' must be a number in 0..0.6");
-      x.grasp.illumination = *v;
+      grasp.illumination = *v;
     }
-    x.grasp.shadow = r.boolean(g, "shadow", true);
-    x.grasp.timing = r.boolean(g, "timing", true);
-    x.grasp.out = x.output;
-    const std::size_t objects = x.grasp.objects == "paper" ? 6 : x.grasp.objects == "all" ? 32 : 1;  // upper bound
-    check_cells(&g, objects * static_cast<std::size_t>(x.grasp.trials) * x.grasp.noises.size());
+    grasp.shadow = r.boolean(g, "shadow", true);
+    grasp.planner = r.planner(g);
+    grasp.draw = r.str(g, "draw", "");  // a PNG of the first trial
+    grasp.timing = r.boolean(g, "timing", true);
+    grasp.out = x.output;
+    const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" ? 32 : 1;  // upper bound
+    check_cells(&g, objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size());
     return x;
   }
 
@@ -248,16 +265,20 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   const std::vector<std::uint64_t> seeds = r.seeds(inst, "stream_seeds");
   for (int c : classes) x.classes.push_back(instances::BrClass::name(c));
 
+  PackSweep& pack = x.sweep.emplace<PackSweep>();
   const toml::table& pk = r.table(root, "pack");
-  r.only(pk, {"algorithms", "splits", "margins", "reference", "stop_at_first_reject", "timing", "validate"}, "[pack]");
-  x.pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
-  x.pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
-  x.pack.margins = r.at(pk, "margins", [&] { return parse_margins(r.list(pk, "margins", "none")); });
-  x.pack.reference = r.boolean(pk, "reference", false);
-  x.pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
-  x.pack.timing = r.boolean(pk, "timing", false);
-  x.pack.validate = r.boolean(pk, "validate", false);
-  const std::size_t variants = x.pack.margins.size() * (x.pack.algorithms.size() * x.pack.splits.size() + (x.pack.reference ? 2 : 0));
+  r.only(pk, {"algorithms", "splits", "margins", "reference", "stop_at_first_reject", "timing", "validate", "trace", "jobs"},
+         "[pack]");
+  pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
+  pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
+  pack.margins = r.at(pk, "margins", [&] { return parse_margins(r.list(pk, "margins", "none")); });
+  pack.reference = r.boolean(pk, "reference", false);
+  pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
+  pack.timing = r.boolean(pk, "timing", false);
+  pack.validate = r.boolean(pk, "validate", false);
+  pack.trace = r.boolean(pk, "trace", false);
+  pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
+  const std::size_t variants = pack.margins.size() * (pack.algorithms.size() * pack.splits.size() + (pack.reference ? 2 : 0));
   if (!from_file) check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!make_streams) return x;
   if (from_file) {
@@ -265,18 +286,18 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
     const auto [tl, tw] = r.at(inst, "tray", [&] { return parse_tray(r.str(inst, "tray", "587x233"), "tray"); });
     auto all = instances::read_stream_csv_file(resolved, tl, tw);
     for (auto& s : all)
-      if (problems.empty() || std::binary_search(problems.begin(), problems.end(), s.problem)) x.pack.streams.push_back(std::move(s));
-    if (x.pack.streams.empty()) r.fail(inst.get("problems"), "'problems' selects no stream of " + resolved);
-    check_cells(&pk, x.pack.streams.size() * variants);
-    for (const auto& s : x.pack.streams)
+      if (problems.empty() || std::binary_search(problems.begin(), problems.end(), s.problem)) pack.streams.push_back(std::move(s));
+    if (pack.streams.empty()) r.fail(inst.get("problems"), "'problems' selects no stream of " + resolved);
+    check_cells(&pk, pack.streams.size() * variants);
+    for (const auto& s : pack.streams)
       if (std::find(x.classes.begin(), x.classes.end(), s.label) == x.classes.end()) x.classes.push_back(s.label);
     return x;
   }
   for (std::uint64_t seed : seeds) {
     auto s = br_streams(classes, problems, order == "file" ? instances::StreamOrder::file : instances::StreamOrder::shuffled, seed);
-    x.pack.streams.insert(x.pack.streams.end(), s.begin(), s.end());
+    pack.streams.insert(pack.streams.end(), s.begin(), s.end());
   }
   return x;
 }
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

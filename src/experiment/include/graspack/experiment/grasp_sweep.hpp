@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "graspack/experiment/cells.hpp"
 #include "graspack/packing/online_packer.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
-struct RunControl;
 
 struct GraspOptions {
   std::string objects = "paper";  ///< paper, all, or a comma list of shape names and overlapping
@@ -17,6 +17,7 @@ struct GraspOptions {
   /// trial renders it with the trial's seed and noise and grasps its top
   /// (last) object. The CSV's object column is the file's name.
   std::string scene;
+  std::string planner = "hough";   ///< a registered grasp planner (graspack/grasp/grasp_planner.hpp)
   int trials = 100;               ///< per object and noise level
   std::string noise_list = "2";
   std::vector<double> noises = {2.0};
@@ -32,12 +33,9 @@ struct GraspOptions {
 };
 
 /// Runs the trials, writes the CSV (with a leading experiment column when
-/// `experiment` is not empty), prints the Figure-4 style summary.
+/// `experiment` is not empty); the summary is the Figure-4 style table.
 /// One cell per trial; `identity` (default: from the options) guards resume and merge.
-int run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
+ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
                          const std::string& identity = {});
 
-/// "1,2,4" -> numbers in [lo, hi]; throws std::invalid_argument naming `flag`.
-std::vector<double> parse_number_list(const std::string& s, double lo, double hi, const char* flag);
-
-}  // namespace graspack::app
+}  // namespace graspack::experiment

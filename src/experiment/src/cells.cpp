@@ -1,4 +1,4 @@
-#include "cell_run.hpp"
+#include "graspack/experiment/cells.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -12,12 +12,12 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "experiment.hpp"
+#include "graspack/experiment/metadata.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 namespace fs = std::filesystem;
 
 Shard parse_shard(const std::string& text) {
@@ -92,7 +92,7 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
     // The journal may exist (resume); it only must not be one of the outputs.
     const bool journal_exists = fs::exists(jpath);
     if (journal_exists) specs.pop_back();
-    io::check_outputs(specs);
+    io::check_outputs(specs, control.overwrite);
   }
   const std::string identity = fmt::format("{} shard {}/{} cells {}", plan.identity, control.shard.k, control.shard.n, plan.cells);
 
@@ -118,7 +118,7 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
                              result.resumed, done.size(), j.torn_tail ? " (dropped a torn record)" : "");
   } else {
     if (control.resume) std::cerr << fmt::format("{}: no journal {}: nothing to resume, running all cells\n", plan.experiment, jpath);
-    if (!control.resume && fs::exists(jpath, ec) && !io::overwrite_allowed())
+    if (!control.resume && fs::exists(jpath, ec) && control.overwrite == io::Overwrite::refuse)
       throw io::InputError(jpath, 0,
                            "an interrupted run left this journal: pass --resume to continue it or --force to start over");
     journal.emplace(io::JournalWriter::create(jpath, identity));
@@ -165,17 +165,17 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
                 {"resumed_cells", result.resumed}, {"outputs", outs}};
   std::vector<std::unique_ptr<io::AtomicFile>> files;
   for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
-    files.push_back(std::make_unique<io::AtomicFile>(plan.outputs[o].path));
+    files.push_back(std::make_unique<io::AtomicFile>(plan.outputs[o].path, control.overwrite));
     files.back()->stream() << result.csv[o];
   }
-  files.push_back(std::make_unique<io::AtomicFile>(meta));
+  files.push_back(std::make_unique<io::AtomicFile>(meta, control.overwrite));
   files.back()->stream() << m.dump(2) << "\n";
   for (auto& f : files) f->commit();
   journal->finish();
   return result;
 }
 
-void merge_shards(const std::vector<std::string>& files, const std::string& out) {
+void merge_shards(const std::vector<std::string>& files, const std::string& out, io::Overwrite overwrite) {
   if (files.empty()) throw std::invalid_argument("merge: give the shard CSVs");
   struct Part {
     std::string file, meta;
@@ -250,7 +250,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
     std::vector<io::OutputSpec> specs = {{"--out", out}};
     for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"merged " + roles[r], targets[r]});
     specs.push_back({"the merged sidecar", metadata_path(out)});
-    io::check_outputs(specs);
+    io::check_outputs(specs, overwrite);
     for (const auto& s : specs)
       for (const Part& p : parts) {
         std::error_code ec;
@@ -286,7 +286,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
       merged.append(text, nl + 1, std::string::npos);
       if (!merged.empty() && merged.back() != '\n') merged += '\n';
     }
-    outs.push_back(std::make_unique<io::AtomicFile>(targets[r]));
+    outs.push_back(std::make_unique<io::AtomicFile>(targets[r], overwrite));
     outs.back()->stream() << merged;
   }
   nlohmann::ordered_json m = parts.front().json;
@@ -298,9 +298,9 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out)
   }
   m["wall_seconds"] = wall;
   m["merged_from"] = from;
-  outs.push_back(std::make_unique<io::AtomicFile>(metadata_path(out)));
+  outs.push_back(std::make_unique<io::AtomicFile>(metadata_path(out), overwrite));
   outs.back()->stream() << m.dump(2) << "\n";
   for (auto& f : outs) f->commit();
 }
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

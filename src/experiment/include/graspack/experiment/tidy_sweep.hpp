@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
+#include "graspack/experiment/cells.hpp"
 #include "graspack/packing/online_packer.hpp"
 
-namespace graspack::app {
+namespace graspack::experiment {
 
-struct RunControl;
 
 struct TidyOptions {
   std::string scene;                 ///< a scene spec, or empty for random tables
@@ -20,6 +20,7 @@ struct TidyOptions {
   std::string errors_list = "none";
   std::string tray = "380x280";
   bool regrasp = true;
+  std::string planner = "hough";     ///< a registered grasp planner
   bool timing = true;
   bool no_timing = false;
   int jobs = 0;                      ///< the definition's thread count; --jobs overrides
@@ -30,7 +31,7 @@ struct TidyOptions {
 };
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
-int run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
+ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
                         const std::string& identity = {});
 
-}  // namespace graspack::app
+}  // namespace graspack::experiment

@@ -1,0 +1,39 @@
+#pragma once
+// Experiments as data: a TOML file names what a run sweeps and where its CSV
+// goes; `graspack run FILE` executes it. A new experiment is a new file.
+#include <string>
+#include <string_view>
+#include <variant>
+#include <vector>
+
+#include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/experiment/tidy_sweep.hpp"
+#include "graspack/experiment/pack_sweep.hpp"
+
+namespace graspack::experiment {
+
+struct Experiment {
+  std::string file;
+  std::string name;
+  std::string description;
+  std::string kind;    ///< "pack", "grasp" or "tidy": which sweep the file holds
+  std::string output;  ///< CSV path, relative to the working folder
+  /// What the experiment sweeps; a new kind of experiment is a new alternative
+  /// here, its reader in definition.cpp and its runner (README, "Extending graspack").
+  std::variant<PackSweep, GraspOptions, TidyOptions> sweep;
+  std::vector<std::string> classes;  ///< labels, for the summary
+};
+
+/// Runs the experiment into `out` (a shard's path when sharded) and returns
+/// its summary; `identity` guards resume and merge (see cells.hpp).
+ExperimentRun run_experiment(const Experiment& x, const std::string& out, const RunControl& control,
+                             const std::string& identity);
+
+/// Reads and checks an experiment file; throws io::InputError naming file,
+/// line and key on malformed input or unknown keys.
+Experiment read_experiment(const std::string& path);
+/// The same from text in memory; `path` names it in errors. Without
+/// `make_streams` the item streams are checked but not generated (fuzzing).
+Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams = true);
+
+}  // namespace graspack::experiment

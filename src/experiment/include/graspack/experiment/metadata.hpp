@@ -1,0 +1,24 @@
+#pragma once
+// The metadata sidecar beside every result file (NAME.meta.json): what was
+// built with what (buildinfo.hpp), the command line, the machine, the time.
+#include <string>
+
+#include "graspack/io/atomic_file.hpp"
+#include <vector>
+
+namespace graspack::experiment {
+
+/// The metadata sidecar written beside every result CSV (NAME.meta.json).
+std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
+                          double wall_seconds);
+std::string metadata_path(const std::string& csv_path);
+/// The sidecar of a command's CSV output: metadata_path(csv), or "" when the
+/// CSV goes to standard output or a device (nothing to sit beside).
+std::string sidecar_for(const std::string& csv_path);
+/// Writes sidecar_for(csv_path) (if any) for a one-shot command.
+void write_sidecar(const std::string& csv_path, const std::string& what, double wall_seconds, io::Overwrite overwrite);
+/// The command line recorded in every sidecar (set once by main).
+void set_command_line(std::vector<std::string> argv);
+[[nodiscard]] const std::vector<std::string>& command_line();
+
+}  // namespace graspack::experiment

@@ -1,0 +1,295 @@
+// The grasp experiment: plan grasps on rendered scenes and check them against
+// the exact footprints (the paper's Figure 4 success experiment, and timing).
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/experiment/png.hpp"
+#include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/draw.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/target.hpp"
+#include "graspack/core/prng.hpp"
+#include "graspack/instances/stream.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/text.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::experiment {
+namespace {
+
+
+/// The objects of a trial: one library shape, or "overlapping": a box lying
+/// across a remote control (the paper's Figure 5c). Returns the target index.
+int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& scene) {
+  core::SplitMix64 rng(seed);
+  scene.objects.clear();
+  const double x = -120 + 240 * rng.uniform(), y = -80 + 160 * rng.uniform(), th = 2 * CV_PI * rng.uniform();
+  if (object == "overlapping") {
+    vision::SceneObject below, above;
+    below.spec.name = "remote_control";
+    below.x_mm = x * 0.5;
+    below.y_mm = y * 0.5;
+    below.theta = th;
+    above.spec.name = "box";
+    above.x_mm = below.x_mm + 30 * std::cos(th) + 10 * rng.uniform();
+    above.y_mm = below.y_mm + 30 * std::sin(th) + 10 * rng.uniform();
+    above.theta = th + 0.3 + 0.9 * rng.uniform();
+    scene.objects = {below, above};
+    return 1;
+  }
+  vision::SceneObject o;
+  o.spec.name = object;
+  o.spec.seed = seed;
+  o.x_mm = x;
+  o.y_mm = y;
+  o.theta = th;
+  scene.objects = {o};
+  try {
+    vision::check_scene_in_view(scene, "");
+  } catch (const std::exception&) {
+    scene.objects[0].x_mm = scene.objects[0].y_mm = 0;
+  }
+  return 0;
+}
+
+struct Row {
+  std::string object;
+  double noise = 0;
+  int trial = 0;
+  std::uint64_t seed = 0;
+  grasp::PlanStatus status = grasp::PlanStatus::no_contour;
+  bool planned = false;
+  grasp::Outcome outcome = grasp::Outcome::no_contact;
+  grasp::Grasp g;
+  double yaw_err = NAN, width_err = NAN, centre_err = NAN, yaw_err_raw = NAN, width_err_raw = NAN;
+  bool cornell = false;
+  double plan_ms = 0, model_ms = 0;
+  grasp::PlanTimings timings;
+  cv::Mat image;
+  std::vector<vision::ObjectModel> models;  // kept for drawing only
+};
+
+/// The planner under test and, for the Hough planner, the same without its
+/// refinement step (the *_raw columns).
+struct Planners {
+  std::unique_ptr<grasp::GraspPlanner> main, unrefined;
+  explicit Planners(const std::string& name)
+      : main(grasp::make_grasp_planner(name)),
+        unrefined(name == "hough" ? grasp::make_grasp_planner("hough_unrefined") : nullptr) {}
+};
+
+Row run_trial(const GraspOptions& o, const Planners& planners, const vision::Scene* given, const std::string& object, double noise, int trial,
+              bool keep_image) {
+  Row r;
+  r.object = object;
+  r.trial = trial;
+  r.noise = noise;
+  r.seed = core::mix_seed(core::mix_seed(o.seed, core::fnv1a64(object)), static_cast<std::uint64_t>(trial));
+  vision::Scene scene;
+  int target = 0;
+  if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
+    scene = *given;
+    scene.seed = r.seed;
+    scene.render.noise = noise;
+    target = static_cast<int>(scene.objects.size()) - 1;
+  } else {
+    scene.seed = r.seed;
+    scene.render.noise = noise;
+    scene.render.illumination = o.illumination;
+    scene.render.shadow = o.shadow;
+    target = make_scene(object, r.seed, scene);
+  }
+  const cv::Mat img = vision::render(scene);
+  const auto truth = vision::ground_truth(scene);
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const auto models = vision::model_objects(img, scene.camera);
+  const auto t1 = Clock::now();
+  r.model_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
+  if (keep_image) {
+    r.image = img.clone();
+    r.models = models;
+  }
+  const std::optional<grasp::Target> t = grasp::choose_target(models);
+  if (!t) return r;
+  const vision::ObjectModel& model = models[t->model];
+  const auto t2 = Clock::now();
+  const grasp::PlanResult plan = planners.main->plan(model, t->obstacles, scene.camera, o.gripper);
+  r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t2).count() + r.model_ms;
+  r.timings = plan.timings;
+  r.status = plan.status;
+  if (plan.status != grasp::PlanStatus::ok) return r;
+  r.planned = true;
+  r.g = plan.grasps.front();
+  const grasp::Evaluation ev = grasp::evaluate_grasp(r.g, truth, target, o.gripper);
+  r.outcome = ev.outcome;
+  r.centre_err = ev.centre_offset_mm;
+  if (ev.final_width_mm > 0) r.width_err = r.g.width_mm - ev.final_width_mm;
+  const grasp::CornellResult cr = grasp::cornell(r.g, truth[static_cast<std::size_t>(target)]);
+  r.cornell = cr.match;
+  if (truth[static_cast<std::size_t>(target)].straight_sides) r.yaw_err = cr.yaw_err_deg;
+  // The same pair without the Ceres refinement, for its effect (Hough planner only).
+  if (!planners.unrefined) return r;
+  const grasp::PlanResult plan_raw = planners.unrefined->plan(model, t->obstacles, scene.camera, o.gripper);
+  if (plan_raw.status == grasp::PlanStatus::ok) {
+    const grasp::Grasp& g0 = plan_raw.grasps.front();
+    const grasp::Evaluation ev0 = grasp::evaluate_grasp(g0, truth, target, o.gripper);
+    if (ev0.final_width_mm > 0) r.width_err_raw = g0.width_mm - ev0.final_width_mm;
+    if (truth[static_cast<std::size_t>(target)].straight_sides)
+      r.yaw_err_raw = grasp::cornell(g0, truth[static_cast<std::size_t>(target)]).yaw_err_deg;
+  }
+  return r;
+}
+
+void draw(const Row& r, const std::string& path, io::Overwrite overwrite) {
+  cv::Mat img = r.image.clone();
+  for (const auto& m : r.models) grasp::draw_box(img, m.box_px);
+  if (r.planned) grasp::draw_grasp(img, r.g);
+  write_png(path, img, overwrite);
+}
+
+std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }
+
+}  // namespace
+
+ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
+                         const std::string& identity) {
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, control.overwrite);
+  check_gripper(o.gripper, "--");
+  std::vector<std::string> objects;
+  std::optional<vision::Scene> given;
+  if (!o.scene.empty()) {
+    given = vision::parse_scene(o.scene, o.seed);
+    const std::string stem = o.scene.front() == '{' ? "scene" : std::filesystem::path(o.scene).stem().string();
+    objects = {instances::is_valid_label(stem) ? stem : "scene"};
+  } else if (o.objects == "paper") {
+    objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
+  } else if (o.objects == "all") {
+    objects = vision::shape_names();
+    objects.push_back("overlapping");
+  } else {
+    objects = parse_name_list(o.objects);
+    if (objects.empty()) throw std::invalid_argument("--object: no object named");
+  }
+  if (!given)
+    for (const auto& n : objects)
+      if (n != "overlapping") {
+        try {
+          vision::make_shape(vision::ShapeSpec{n});
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
+        }
+      }
+  const Planners planners(o.planner);
+  // One cell per trial, in a fixed order (noise, object, trial).
+  const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
+  std::vector<std::string> header = {"object", "trial", "seed", "noise", "status", "outcome", "yaw_err_deg", "width_err_mm",
+                                     "center_err_mm", "yaw_err_raw_deg", "width_err_raw_mm", "cornell", "score", "opening_mm",
+                                     "plan_ms", "model_ms", "hough_us", "pairing_us", "refine_us"};
+  if (!experiment.empty()) header.insert(header.begin(), "experiment");
+  CellPlan plan;
+  plan.experiment = experiment.empty() ? "grasp" : experiment;
+  plan.identity = !identity.empty() ? identity
+                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
+                                                  o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
+                                                  (o.planner == "hough" ? "" : ":" + o.planner);
+  plan.outputs = {{"rows", o.out, io::csv_line(header)}};
+  plan.cells = o.noises.size() * per_noise;
+  plan.run = [&](std::size_t i) {
+    const std::size_t k = i % per_noise;
+    const bool drawn = !o.draw.empty() && i == 0;
+    const Row r = run_trial(o, planners, given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
+                            static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
+    if (drawn) draw(r, o.draw, control.overwrite);
+    std::vector<std::string> cells = {r.object, io::CsvWriter::cell(r.trial), io::CsvWriter::cell(r.seed),
+                                      io::CsvWriter::cell(r.noise), std::string(grasp::name(r.status)),
+                                      r.planned ? std::string(grasp::name(r.outcome)) : "", num(r.yaw_err), num(r.width_err),
+                                      num(r.centre_err), num(r.yaw_err_raw), num(r.width_err_raw),
+                                      r.planned ? (r.cornell ? "1" : "0") : "", r.planned ? num(r.g.score) : "",
+                                      r.planned ? num(r.g.opening_mm) : "", o.timing ? num(r.plan_ms) : "",
+                                      o.timing ? num(r.model_ms) : "", o.timing ? num(r.timings.hough_us, 1) : "",
+                                      o.timing ? num(r.timings.pairing_us, 1) : "", o.timing ? num(r.timings.refine_us, 1) : ""};
+    if (!experiment.empty()) cells.insert(cells.begin(), experiment);
+    return io::CellLines{{io::csv_line(cells)}};
+  };
+  RunControl ctl = control;
+  if (ctl.jobs == 0) ctl.jobs = o.jobs;
+  ExperimentRun result;
+  result.cells = run_cells(plan, ctl);
+  const CellRun& run = result.cells;
+  std::string& out = result.summary;
+  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(o.out, run.csv.front()), {});
+
+  // Summary like the paper's Figure 4: success per object with failure causes.
+  out += fmt::format("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
+  std::vector<std::pair<std::string, std::string>> groups;  // (noise, object), first-seen order
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    const std::pair<std::string, std::string> g{std::string(csv.text(r, "noise")), std::string(csv.text(r, "object"))};
+    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
+  }
+  for (const auto& [nz, name] : groups) {
+    int n = 0, ok = 0;
+    std::map<std::string, int> why;
+    for (std::size_t r = 0; r < csv.size(); ++r) {
+      if (csv.text(r, "object") != name || csv.text(r, "noise") != nz) continue;
+      ++n;
+      const std::string outcome(csv.text(r, "outcome"));
+      const std::string cause = !outcome.empty() ? outcome : "plan:" + std::string(csv.text(r, "status"));
+      if (cause == "success") ++ok; else ++why[cause];
+    }
+    std::string causes;
+    for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
+    out += fmt::format("{:<18}{:>6}{:>8}{:>8.1f}%  {}\n", name, nz, n, 100.0 * ok / std::max(n, 1), causes.empty() ? "-" : causes);
+  }
+  std::vector<double> plan_ms;
+  double we = 0, wr = 0, ye = 0, yr = 0;
+  int nw = 0, ny = 0;
+  for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (!csv.text(r, "plan_ms").empty()) plan_ms.push_back(csv.number(r, "plan_ms", 0, 1e12));
+    if (!csv.text(r, "width_err_mm").empty() && !csv.text(r, "width_err_raw_mm").empty()) {
+      we += std::fabs(csv.number(r, "width_err_mm", -1e9, 1e9));
+      wr += std::fabs(csv.number(r, "width_err_raw_mm", -1e9, 1e9));
+      ++nw;
+    }
+    if (!csv.text(r, "yaw_err_deg").empty() && !csv.text(r, "yaw_err_raw_deg").empty()) {
+      ye += csv.number(r, "yaw_err_deg", -1e9, 1e9);
+      yr += csv.number(r, "yaw_err_raw_deg", -1e9, 1e9);
+      ++ny;
+    }
+  }
+  if (!plan_ms.empty()) {
+    std::sort(plan_ms.begin(), plan_ms.end());
+    double mean = 0;
+    for (double v : plan_ms) mean += v;
+    mean /= static_cast<double>(plan_ms.size());
+    out += fmt::format("model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
+               "(paper: 26.51 ms mean, 34.45 ms max)\n",
+               plan_ms.size(), mean, plan_ms[plan_ms.size() / 2], plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
+  }
+  if (nw && ny)
+    out += fmt::format("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n",
+               wr / nw, we / nw, yr / ny, ye / ny);
+  out += fmt::format("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed, run.seconds,
+             o.out);
+  return result;
+}
+
+}  // namespace graspack::experiment

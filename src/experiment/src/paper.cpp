@@ -1,0 +1,273 @@
+#include "graspack/experiment/paper.hpp"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <filesystem>
+#include <map>
+#include <numeric>
+#include <ostream>
+#include <set>
+
+#include "graspack/core/prng.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
+#include "graspack/packing/algorithm.hpp"
+
+namespace graspack::experiment {
+namespace fs = std::filesystem;
+
+std::vector<PaperPart> paper_parts(const PaperOptions& o) {
+  std::vector<fs::path> files;
+  std::error_code ec;
+  for (const auto& e : fs::directory_iterator(o.experiments_dir, ec))
+    if (e.path().extension() == ".toml") files.push_back(e.path());
+  if (ec) throw io::InputError(o.experiments_dir, 0, "cannot list the paper's experiment files: " + ec.message());
+  std::sort(files.begin(), files.end());
+  if (files.empty()) throw io::InputError(o.experiments_dir, 0, "holds no experiment files (*.toml)");
+  std::set<std::string> wanted(o.only.begin(), o.only.end());
+  std::vector<PaperPart> parts;
+  for (const fs::path& f : files) {
+    const std::string text = io::TextFile::read(f.string(), std::size_t{1} << 20).text();
+    PaperPart p;
+    p.file = f.string();
+    p.experiment = parse_experiment(text, p.file);
+    Experiment& x = p.experiment;
+    const std::string stem = f.stem().string();
+    if (!wanted.empty() && !wanted.erase(x.name) && !wanted.erase(stem)) continue;
+    // What is computed: the definition and the overrides (not where it goes).
+    p.identity = fmt::format("{}:{:016x}", x.name, core::fnv1a64(text));
+    if (auto* g = std::get_if<GraspOptions>(&x.sweep); g && o.trials) {
+      g->trials = *o.trials;
+      p.identity += fmt::format(":trials={}", *o.trials);
+    }
+    if (auto* t = std::get_if<TidyOptions>(&x.sweep); t && o.tables) {
+      t->scenes = *o.tables;
+      p.identity += fmt::format(":tables={}", *o.tables);
+    }
+    if (auto* s = std::get_if<PackSweep>(&x.sweep); s && o.problems) {
+      const std::vector<int> keep = parse_ranges(*o.problems, 1, 100000, "--problems");
+      std::erase_if(s->streams, [&](const auto& st) { return !std::binary_search(keep.begin(), keep.end(), st.problem); });
+      p.identity += ":problems=" + *o.problems;
+    }
+    // Pictures go to the plots folder, under the file name the part gives them.
+    const auto to_plots = [&](std::string& draw) {
+      if (!draw.empty()) draw = (fs::path(o.plots_dir) / fs::path(draw).filename()).string();
+    };
+    if (auto* g = std::get_if<GraspOptions>(&x.sweep)) to_plots(g->draw);
+    if (auto* t = std::get_if<TidyOptions>(&x.sweep)) to_plots(t->draw);
+    p.out = (fs::path(o.results_dir) / fs::path(x.output).filename()).string();
+    parts.push_back(std::move(p));
+  }
+  if (!wanted.empty())
+    throw std::invalid_argument(fmt::format("--only: no part named '{}' in {}", *wanted.begin(), o.experiments_dir));
+  return parts;
+}
+
+std::vector<io::OutputSpec> part_outputs(const PaperPart& p) {
+  std::vector<io::OutputSpec> out = {{p.experiment.name, p.out}, {p.experiment.name + "'s sidecar", metadata_path(p.out)}};
+  if (const auto* s = std::get_if<PackSweep>(&p.experiment.sweep); s && s->trace) {
+    out.push_back({p.experiment.name + "'s trace", role_path(p.out, "trace")});
+    out.push_back({p.experiment.name + "'s regions", role_path(p.out, "regions")});
+  }
+  if (std::holds_alternative<TidyOptions>(p.experiment.sweep))
+    out.push_back({p.experiment.name + "'s summary", role_path(p.out, "summary")});
+  if (const auto* g = std::get_if<GraspOptions>(&p.experiment.sweep); g && !g->draw.empty())
+    out.push_back({p.experiment.name + "'s drawing", g->draw});
+  return out;
+}
+
+/// A part is done when its sidecar records this identity for the whole run
+/// and every output it lists is there.
+bool part_done(const PaperPart& p) {
+  const std::string meta = metadata_path(p.out);
+  std::error_code ec;
+  if (!fs::is_regular_file(meta, ec)) return false;
+  try {
+    const auto j = nlohmann::json::parse(io::TextFile::read(meta, std::size_t{1} << 20).text());
+    const auto& s = j.at("shard");
+    if (s.at("identity").get<std::string>() != p.identity || s.at("n").get<int>() != 1) return false;
+    for (const auto& o : s.at("outputs"))
+      if (!fs::exists(fs::path(meta).parent_path() / o.at("path").get<std::string>(), ec)) return false;
+    return true;
+  } catch (const std::exception&) {
+    return false;  // not a sidecar of ours: run the part
+  }
+}
+
+int run_paper_parts(const std::vector<PaperPart>& parts, const PaperOptions& o, std::ostream& log) {
+  int ran = 0;
+  for (const PaperPart& p : parts) {
+    if (o.control.resume && part_done(p)) {
+      log << fmt::format("{}: done before, skipped ({})\n", p.experiment.name, p.out);
+      continue;
+    }
+    RunControl ctl = o.control;
+    ctl.config = p.file;
+    const ExperimentRun run = run_experiment(p.experiment, p.out, ctl, p.identity);
+    log << fmt::format("{}: {} cells ({} resumed) in {:.1f} s -> {}\n", p.experiment.name, run.cells.total,
+                       run.cells.resumed, run.cells.seconds, p.out);
+    ++ran;
+  }
+  return ran;
+}
+
+namespace {
+
+double mean(const std::vector<double>& v) { return v.empty() ? 0 : std::accumulate(v.begin(), v.end(), 0.0) / v.size(); }
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))];
+}
+
+/// The paper's numbers, by quantity (experiments/paper/reference.csv).
+struct Reference {
+  std::map<std::string, std::string> value;
+  std::string operator[](const std::string& q) const {
+    const auto it = value.find(q);
+    return it == value.end() ? "–" : it->second;
+  }
+};
+
+std::optional<io::CsvTable> table(const fs::path& file, std::vector<std::string> columns) {
+  std::error_code ec;
+  if (!fs::is_regular_file(file, ec)) return std::nullopt;
+  return io::CsvTable::read(file.string(), std::move(columns));
+}
+
+std::string delivery_section(const io::CsvTable& d, const Reference& ref) {
+  std::map<std::pair<std::string, bool>, std::vector<double>> dens;
+  std::map<std::tuple<std::string, bool, std::string>, std::vector<double>> per_class;
+  double best_dist = 0;
+  for (std::size_t r = 0; r < d.size(); ++r) {
+    const bool margins = d.number(r, "jaw_mm", 0, 1e6) > 0;
+    const std::string a(d.text(r, "algorithm"));
+    const double v = d.number(r, "density", 0, 1);
+    dens[{a, margins}].push_back(v);
+    per_class[{a, margins, std::string(d.text(r, "class"))}].push_back(v);
+    if (a == ref["best_objective"] && !margins) best_dist = std::max(best_dist, v);
+  }
+  std::string md = "## Delivery planning (Bischoff–Ratcliff BR1–BR7, tray 587 × 233 mm)\n\n";
+  md += "| algorithm | mean density, no margins | mean density, gripper margins (8 + 2 mm) |\n|---|---|---|\n";
+  std::vector<std::string> names;
+  for (packing::Algorithm a : packing::all_algorithms()) names.emplace_back(a.name());
+  names.emplace_back("offline_maxrects");
+  std::vector<std::pair<double, std::string>> rank;
+  for (const std::string& a : names) {
+    md += fmt::format("| {} | {:.1f} % | {:.1f} % |\n", a, 100 * mean(dens[{a, false}]), 100 * mean(dens[{a, true}]));
+    const auto alg = packing::parse_algorithm(a);
+    if (alg && packing::is_paper_objective(*alg)) rank.emplace_back(mean(dens[{a, false}]), a);
+  }
+  std::sort(rank.rbegin(), rank.rend());
+  std::vector<std::string> classes;
+  for (std::size_t r = 0; r < d.size(); ++r)
+    if (std::find(classes.begin(), classes.end(), d.text(r, "class")) == classes.end()) classes.emplace_back(d.text(r, "class"));
+  md += "\nMean density per class (%):\n\n| objective | margins |";
+  for (const auto& c : classes) md += " " + c + " |";
+  md += "\n|---|---|";
+  for (std::size_t c = 0; c < classes.size(); ++c) md += "---|";
+  md += "\n";
+  for (bool m : {false, true})
+    for (packing::Algorithm a : packing::all_algorithms()) {
+      if (!packing::is_paper_objective(a)) continue;
+      const std::string n(a.name());
+      md += fmt::format("| {} | {} |", n, m ? "gripper" : "none");
+      for (const auto& c : classes) md += fmt::format(" {:.1f} |", 100 * mean(per_class[{n, m, c}]));
+      md += "\n";
+    }
+  const ValidationCount vc = count_validation(d);
+  md += fmt::format("\nRanking of the paper's objectives: ");
+  for (std::size_t i = 0; i < rank.size(); ++i) md += (i ? " > " : "") + rank[i].second;
+  md += fmt::format(" (paper: {} best). Best single tray with {}: {:.1f} % (paper: up to {} %). Exact validation: {} "
+                    "layouts, {} placements, {} invalid.\n\n",
+                    ref["best_objective"], ref["best_objective"], 100 * best_dist, ref["best_tray_density"], vc.checked,
+                    vc.placements, vc.failed);
+  return md;
+}
+
+}  // namespace
+
+std::string paper_summary(const std::string& results_dir, const std::string& reference_csv) {
+  Reference ref;
+  {
+    const io::CsvTable t = io::CsvTable::read(reference_csv, {"quantity", "paper"});
+    for (std::size_t r = 0; r < t.size(); ++r) ref.value[std::string(t.text(r, "quantity"))] = std::string(t.text(r, "paper"));
+  }
+  const fs::path dir(results_dir);
+  std::string md = "# graspack vs. the paper\n\nGenerated by `graspack paper` from the experiments in "
+                   "`experiments/paper/`; the paper's numbers from `experiments/paper/reference.csv`.\n\n";
+  const auto density = table(dir / "density.csv", {"class", "algorithm", "jaw_mm", "density"});
+  if (density) md += delivery_section(*density, ref);
+  else md += "## Delivery planning\n\nnot run (no density.csv)\n\n";
+
+  if (const auto success = table(dir / "grasp_success.csv", {"object", "outcome", "status"})) {
+    std::map<std::string, std::pair<int, int>> per;
+    std::map<std::string, std::map<std::string, int>> causes;
+    for (std::size_t r = 0; r < success->size(); ++r) {
+      auto& c = per[std::string(success->text(r, "object"))];
+      ++c.second;
+      const std::string out(success->text(r, "outcome")), status(success->text(r, "status"));
+      if (out == "success") ++c.first;
+      else ++causes[std::string(success->text(r, "object"))][out.empty() ? "plan:" + status : out];
+    }
+    md += fmt::format("## Grasp planning (paper Figure 4: {} trials per object on the real robot)\n\n"
+                      "| object | trials | success | failure causes |\n|---|---|---|---|\n",
+                      ref["grasp_trials_per_object"]);
+    for (const auto& [obj, c] : per) {
+      std::string why;
+      for (const auto& [k, v] : causes[obj]) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", k, v);
+      md += fmt::format("| {} | {} | {:.0f} % | {} |\n", obj, c.second, 100.0 * c.first / std::max(c.second, 1),
+                        why.empty() ? "-" : why);
+    }
+  }
+  if (const auto timing = table(dir / "grasp_timing.csv", {"plan_ms"})) {
+    std::vector<double> ms;
+    for (std::size_t r = 0; r < timing->size(); ++r)
+      if (!timing->text(r, "plan_ms").empty()) ms.push_back(timing->number(r, "plan_ms", 0, 1e9));
+    double plan_us_max = 0, delivery_us_sum = 0;
+    std::size_t delivery_runs = 0;
+    const auto delivery_t = table(dir / "delivery_timing.csv", {"items", "plan_us_mean", "plan_us_max"});
+    for (std::size_t r = 0; delivery_t && r < delivery_t->size(); ++r) {
+      if (delivery_t->text(r, "plan_us_max").empty()) continue;
+      plan_us_max = std::max(plan_us_max, delivery_t->number(r, "plan_us_max", 0, 1e12));
+      const auto items = static_cast<std::size_t>(delivery_t->integer(r, "items", 0, INT64_MAX));
+      delivery_us_sum += delivery_t->number(r, "plan_us_mean", 0, 1e12) * static_cast<double>(items);
+      delivery_runs += items;
+    }
+    const double total = mean(ms) + plan_us_max / 1000;
+    md += fmt::format("\n## Computation time (one thread, {} runs, object model included)\n\n"
+                      "| quantity | paper | graspack |\n|---|---|---|\n"
+                      "| grasp planner, mean | {} ms | {:.2f} ms |\n| grasp planner, median | – | {:.2f} ms |\n"
+                      "| grasp planner, p99 | – | {:.2f} ms |\n| grasp planner, max | {} ms | {:.2f} ms |\n"
+                      "| delivery planner, mean per object ({} runs) | – | {:.4f} ms |\n"
+                      "| delivery planner, max per object | {} ms | {:.3f} ms |\n"
+                      "| total (mean grasp + max delivery) | < {} ms | {:.2f} ms |\n\n",
+                      ms.size(), ref["grasp_plan_mean_ms"], mean(ms), quantile(ms, 0.5), quantile(ms, 0.99),
+                      ref["grasp_plan_max_ms"], quantile(ms, 1.0), delivery_runs,
+                      delivery_us_sum / static_cast<double>(std::max<std::size_t>(delivery_runs, 1)) / 1000,
+                      ref["delivery_plan_max_ms"], plan_us_max / 1000, ref["total_plan_ms"], total);
+  }
+  if (const auto tidy = table(dir / "tidy_summary.csv", {"errors", "objects", "moved", "regraspable"})) {
+    std::map<std::string, std::array<int, 3>> ts;
+    for (std::size_t r = 0; r < tidy->size(); ++r) {
+      auto& a = ts[std::string(tidy->text(r, "errors"))];
+      a[0] += static_cast<int>(tidy->integer(r, "objects", 0, 1000));
+      a[1] += static_cast<int>(tidy->integer(r, "moved", 0, 1000));
+      a[2] += static_cast<int>(tidy->integer(r, "regraspable", 0, 1000));
+    }
+    md += "## Tidy-up (paper: the system tidies a table and every stored object is regraspable)\n\n"
+          "| robot errors | objects | delivered | regraspable of delivered |\n|---|---|---|---|\n";
+    for (const auto& [level, a] : ts)
+      md += fmt::format("| {} | {} | {} ({:.0f} %) | {} ({:.0f} %) |\n", level, a[0], a[1], 100.0 * a[1] / std::max(a[0], 1),
+                        a[2], 100.0 * a[2] / std::max(a[1], 1));
+  }
+  return md;
+}
+
+}  // namespace graspack::experiment
