@@ -63,10 +63,17 @@ TEST(Csv, WriterAndTableRoundTrip) {
   EXPECT_EQ(t.line_of(1), 3);
 }
 
-TEST(Csv, WriterRefusesCommasInFields) {
+TEST(Csv, WriterQuotesFieldsTheReaderReadsBackWhole) {
   std::ostringstream out;
-  CsvWriter w(out, {"a"});
-  EXPECT_THROW(w.row("x,y"), std::invalid_argument);
+  CsvWriter w(out, {"a", "b"});
+  w.row("x,y", "say \"hi\"");
+  w.row_cells({"plain", "two\nlines"});
+  EXPECT_EQ(out.str(), "a,b\n\"x,y\",\"say \"\"hi\"\"\"\nplain,\"two\nlines\"\n");
+  const CsvTable t = CsvTable::parse(TextFile::from_string("q.csv", out.str()), {"a", "b"});
+  ASSERT_EQ(t.size(), 2u);
+  EXPECT_EQ(t.text(0, "a"), "x,y");
+  EXPECT_EQ(t.text(0, "b"), "say \"hi\"");
+  EXPECT_EQ(t.text(1, "b"), "two\nlines");
 }
 
 TEST(Csv, TableNamesMissingColumnAndRaggedRow) {

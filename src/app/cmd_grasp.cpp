@@ -69,7 +69,7 @@ Runner add_grasp(CLI::App& app) {
     o->timing = !o->no_timing;
     const ExperimentRun run = run_grasp_experiment(*o, "", *control);
     fmt::print("{}", run.summary);
-    return 0;
+    return run.ok ? 0 : 1;
   };
 }
 

@@ -50,7 +50,7 @@ Runner add_tidy(CLI::App& app) {
     o->timing = !o->no_timing;
     const ExperimentRun run = run_tidy_experiment(*o, "", *control);
     fmt::print("{}", run.summary);
-    return 0;
+    return run.ok ? 0 : 1;
   };
 }
 

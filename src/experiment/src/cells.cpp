@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <charconv>
 #include <chrono>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "graspack/experiment/metadata.hpp"
 #include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
 
@@ -55,6 +57,23 @@ std::string shard_path(const std::string& path, Shard s) {
 std::string role_path(const std::string& path, const std::string& role) { return stem_of(path) + "_" + role + ".csv"; }
 
 std::string journal_path(const std::string& first_output) { return first_output + ".journal"; }
+
+bool cell_failed(const io::CsvTable& t, std::size_t r) {
+  return t.has("cell_status") && t.text(r, "cell_status") == "failed";
+}
+
+std::string failure_note(const CellRun& run, const std::string& out, bool& ok) {
+  if (run.failed == 0) return "";
+  ok = false;
+  return fmt::format("{} cells failed (cell_status failed, error_message in {}); first: {}\n", run.failed, out,
+                     run.first_error);
+}
+
+std::string failed_row(const std::string& header, std::vector<std::string> keys) {
+  const std::size_t columns = static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) + 1;
+  keys.resize(std::max(columns, keys.size()));
+  return io::csv_line(keys);
+}
 
 namespace {
 
@@ -129,12 +148,32 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   std::vector<std::size_t> todo;
   for (std::size_t i = 0; i < done.size(); ++i)
     if (!done[i]) todo.push_back(result.first + i);
+  const auto status = [&](io::CellLines& lines, const std::string& error) {
+    for (std::size_t o = 0; o < plan.outputs.size(); ++o)
+      if (plan.outputs[o].per_cell)
+        for (std::string& line : lines[o]) {
+          line += error.empty() ? ",ok," : ",failed,";
+          io::append_csv_field(line, error);
+        }
+  };
   tbb::task_arena arena(result.threads);
   arena.execute([&] {
     tbb::parallel_for(std::size_t{0}, todo.size(), [&](std::size_t t) {
       const std::size_t cell = todo[t];
-      io::CellLines lines = plan.run(cell);
+      io::CellLines lines;
+      std::string error;
+      try {
+        lines = plan.run(cell);
+      } catch (const std::exception& e) {
+        if (!plan.failed) throw;
+        error = e.what();
+        lines = plan.failed(cell);
+      }
       if (lines.size() != plan.outputs.size()) throw std::logic_error("cell produced the wrong number of outputs");
+      // One line per row (merge counts rows by lines): no line breaks in the message.
+      error = error.substr(0, 1000);
+      std::replace_if(error.begin(), error.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
+      status(lines, error);
       journal->write(cell, lines);
       done[cell - result.first] = std::move(lines);
     });
@@ -142,11 +181,25 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   result.ran = todo.size();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
+  // Failed cells, resumed ones included: their per-cell row ends in ",failed,<message>".
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    if (!plan.outputs[o].per_cell) continue;
+    for (std::size_t i = 0; i < done.size(); ++i)
+      for (const std::string& line : (*done[i])[o]) {
+        if (line.ends_with(",ok,")) continue;
+        const io::CsvTable row = io::CsvTable::parse(
+            io::TextFile::from_string(plan.outputs[o].path, plan.outputs[o].header + ",cell_status,error_message\n" + line + "\n"), {});
+        if (row.size() == 1 && row.text(0, "cell_status") == "failed") {
+          if (result.failed++ == 0)
+            result.first_error = fmt::format("cell {}: {}", result.first + i, row.text(0, "error_message"));
+        }
+      }
+  }
   // Outputs in cell order; all complete in memory before any is renamed into place.
   result.csv.assign(plan.outputs.size(), {});
   for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
     std::string& text = result.csv[o];
-    text = plan.outputs[o].header + "\n";
+    text = plan.outputs[o].header + (plan.outputs[o].per_cell ? ",cell_status,error_message" : "") + "\n";
     for (const auto& cell : done)
       for (const std::string& line : (*cell)[o]) (text += line) += '\n';
   }

@@ -87,6 +87,11 @@ struct Row {
   std::vector<vision::ObjectModel> models;  // kept for drawing only
 };
 
+/// Every trial's scene seed: from the base seed, the object and the trial.
+std::uint64_t trial_seed(std::uint64_t seed, const std::string& object, std::uint64_t trial) {
+  return core::mix_seed(core::mix_seed(seed, core::fnv1a64(object)), trial);
+}
+
 /// The planner under test and, for the Hough planner, the same without its
 /// refinement step (the *_raw columns).
 struct Planners {
@@ -102,7 +107,7 @@ Row run_trial(const GraspOptions& o, const Planners& planners, const vision::Sce
   r.object = object;
   r.trial = trial;
   r.noise = noise;
-  r.seed = core::mix_seed(core::mix_seed(o.seed, core::fnv1a64(object)), static_cast<std::uint64_t>(trial));
+  r.seed = trial_seed(o.seed, object, static_cast<std::uint64_t>(trial));
   vision::Scene scene;
   int target = 0;
   if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
@@ -211,7 +216,17 @@ ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& exp
                                     : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
                                                   o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
                                                   (o.planner == "hough" ? "" : ":" + o.planner);
-  plan.outputs = {{"rows", o.out, io::csv_line(header)}};
+  plan.outputs = {{"rows", o.out, io::csv_line(header), true}};
+  plan.failed = [&, header](std::size_t i) {
+    const std::size_t k = i % per_noise;
+    const std::string& object = objects[k / static_cast<std::size_t>(o.trials)];
+    const auto trial = static_cast<std::uint64_t>(k % static_cast<std::size_t>(o.trials));
+    std::vector<std::string> keys = {object, io::CsvWriter::cell(trial),
+                                     io::CsvWriter::cell(trial_seed(o.seed, object, trial)),
+                                     io::CsvWriter::cell(o.noises[i / per_noise])};
+    if (!experiment.empty()) keys.insert(keys.begin(), experiment);
+    return io::CellLines{{failed_row(io::csv_line(header), std::move(keys))}};
+  };
   plan.cells = o.noises.size() * per_noise;
   plan.run = [&](std::size_t i) {
     const std::size_t k = i % per_noise;
@@ -242,6 +257,7 @@ ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& exp
   out += fmt::format("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
   std::vector<std::pair<std::string, std::string>> groups;  // (noise, object), first-seen order
   for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (cell_failed(csv, r)) continue;
     const std::pair<std::string, std::string> g{std::string(csv.text(r, "noise")), std::string(csv.text(r, "object"))};
     if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
   }
@@ -249,6 +265,7 @@ ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& exp
     int n = 0, ok = 0;
     std::map<std::string, int> why;
     for (std::size_t r = 0; r < csv.size(); ++r) {
+      if (cell_failed(csv, r)) continue;
       if (csv.text(r, "object") != name || csv.text(r, "noise") != nz) continue;
       ++n;
       const std::string outcome(csv.text(r, "outcome"));
@@ -263,6 +280,7 @@ ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& exp
   double we = 0, wr = 0, ye = 0, yr = 0;
   int nw = 0, ny = 0;
   for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (cell_failed(csv, r)) continue;
     if (!csv.text(r, "plan_ms").empty()) plan_ms.push_back(csv.number(r, "plan_ms", 0, 1e12));
     if (!csv.text(r, "width_err_mm").empty() && !csv.text(r, "width_err_raw_mm").empty()) {
       we += std::fabs(csv.number(r, "width_err_mm", -1e9, 1e9));
@@ -289,6 +307,7 @@ ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& exp
                wr / nw, we / nw, yr / ny, ye / ny);
   out += fmt::format("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed, run.seconds,
              o.out);
+  out += failure_note(run, o.out, result.ok);
   return result;
 }
 

@@ -157,13 +157,32 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
   CellPlan plan;
   plan.experiment = experiment;
   plan.identity = identity;
-  plan.outputs = {{"rows", out, pack_csv_header(sweep, experiment)}};
+  plan.outputs = {{"rows", out, pack_csv_header(sweep, experiment), true}};
   const auto without_newline = [](std::string h) { return h.substr(0, h.find('\n')); };
   if (sweep.trace) {
     plan.outputs.push_back({"trace", role_path(out, "trace"), without_newline(packing::trace_header())});
     plan.outputs.push_back({"regions", role_path(out, "regions"), without_newline(packing::regions_header())});
   }
   plan.cells = cells->size();
+  const std::string header = plan.outputs.front().header;
+  plan.failed = [&sweep, cells, experiment, header](std::size_t i) {
+    using C = io::CsvWriter;
+    const Cell& c = (*cells)[i];
+    const auto& s = sweep.streams[c.stream];
+    const std::string algorithm = c.kind == Cell::online    ? std::string(packing::name(c.algorithm))
+                                  : c.kind == Cell::offline ? "offline_maxrects"
+                                                            : "area_bound";
+    std::vector<std::string> keys;
+    if (!experiment.empty()) keys.push_back(experiment);
+    for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), algorithm,
+                          c.kind == Cell::online ? std::string(packing::split_label(c.algorithm, c.split)) : "",
+                          C::cell(c.margins.jaw_mm), C::cell(c.margins.clearance_mm), C::cell(c.margins.safety_mm),
+                          C::cell(s.items.size())})
+      keys.push_back(std::move(v));
+    io::CellLines lines{{failed_row(header, std::move(keys))}};
+    if (sweep.trace) lines.resize(3);
+    return lines;
+  };
   plan.run = [&sweep, cells, experiment](std::size_t i) {
     const PackRow row = run_cell(sweep, (*cells)[i]);
     io::CellLines lines{{pack_csv_row(sweep, row, experiment)}};
@@ -196,6 +215,7 @@ ValidationCount count_validation(const io::CsvTable& csv) {
   ValidationCount c;
   if (!csv.has("valid")) return c;
   for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (cell_failed(csv, r)) continue;
     if (csv.text(r, "valid").empty()) continue;
     ++c.checked;
     c.failed += csv.text(r, "valid") == "0";
@@ -276,8 +296,9 @@ std::string density_table(const io::CsvTable& csv) {
   };
   std::vector<std::string_view> splits;
   for (std::size_t r = 0; r < csv.size(); ++r)
-    if (paper_objective(csv.text(r, "algorithm"))) index_of(splits, csv.text(r, "split"));
+    if (!cell_failed(csv, r) && paper_objective(csv.text(r, "algorithm"))) index_of(splits, csv.text(r, "split"));
   for (std::size_t r = 0; r < csv.size(); ++r) {
+    if (cell_failed(csv, r)) continue;
     const std::string cls(csv.text(r, "class")), a(csv.text(r, "algorithm"));
     index_of(classes, cls);
     const std::string alg = a + (paper_objective(a) && splits.size() > 1 ? "/" + std::string(csv.text(r, "split")) : "");

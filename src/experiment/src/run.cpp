@@ -26,6 +26,7 @@ ExperimentRun run_pack_experiment(const PackSweep& sweep, const std::string& exp
     result.ok = report_validation(csv, report);
     result.summary += report.str();
   }
+  result.summary += failure_note(run, out, result.ok);
   return result;
 }
 

@@ -102,7 +102,13 @@ ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& exper
                                     : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
                                                   o.errors_list, o.tray, o.regrasp, o.timing, gripper_key(o.gripper)) +
                                                   (o.planner == "hough" ? "" : ":" + o.planner);
-  plan.outputs = {{"rows", o.out, io::csv_line(h1)}, {"summary", summary, io::csv_line(h2)}};
+  plan.outputs = {{"rows", o.out, io::csv_line(h1)}, {"summary", summary, io::csv_line(h2), true}};
+  plan.failed = [&, h2](std::size_t i) {  // no steps; the table's summary row says why
+    const Job& j = jobs[i];
+    std::vector<std::string> keys = {io::CsvWriter::cell(j.scene), io::CsvWriter::cell(j.seed), j.errors};
+    if (!experiment.empty()) keys.insert(keys.begin(), experiment);
+    return io::CellLines{{}, {failed_row(io::csv_line(h2), std::move(keys))}};
+  };
   plan.cells = jobs.size();
   plan.run = [&](std::size_t i) {
     Job j = jobs[i];
@@ -163,6 +169,7 @@ ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& exper
     long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
     double dens = 0;
     for (std::size_t r = 0; r < sum.size(); ++r) {
+      if (cell_failed(sum, r)) continue;
       if (sum.text(r, "errors") != level) continue;
       ++t;
       objs += sum.integer(r, "objects", 0, 1000000);
@@ -178,6 +185,7 @@ ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& exper
   }
   out += fmt::format("tables {}-{} of {} ({} resumed) in {:.1f} s -> {} and {}\n", run.first, run.end, run.total, run.resumed,
              run.seconds, o.out, summary);
+  out += failure_note(run, summary, result.ok);
   return result;
 }
 

@@ -11,9 +11,8 @@ namespace graspack::io {
 std::string csv_line(const std::vector<std::string>& cells) {
   std::string line;
   for (std::size_t i = 0; i < cells.size(); ++i) {
-    CsvWriter::check_field(cells[i]);
     if (i) line += ',';
-    line += cells[i];
+    append_csv_field(line, cells[i]);
   }
   return line;
 }
@@ -27,10 +26,17 @@ void CsvWriter::row_cells(const std::vector<std::string>& cells) {
   out_ << csv_line(cells) << '\n';
 }
 
-void CsvWriter::check_field(std::string_view s) {
-  for (char c : s)
-    if (c == ',' || c == '"' || c == '\n' || c == '\r')
-      throw std::invalid_argument(fmt::format("CSV field '{}' contains a comma, quote or line break", s));
+void append_csv_field(std::string& line, std::string_view s) {
+  if (s.find_first_of(",\"\n\r") == std::string_view::npos) {
+    line += s;
+    return;
+  }
+  line += '"';
+  for (char c : s) {
+    if (c == '"') line += '"';
+    line += c;
+  }
+  line += '"';
 }
 
 void CsvWriter::throw_arity(std::size_t got) const {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
 #include "graspack/io/journal.hpp"
 
 namespace graspack::experiment {
@@ -40,6 +41,9 @@ struct CellOutput {
   std::string role;    ///< "rows", "summary": how `graspack merge` names the merged file
   std::string path;
   std::string header;  ///< CSV header line, without newline
+  /// The output with one row per cell: run_cells appends the cell_status
+  /// (ok, failed) and error_message columns to its header and rows.
+  bool per_cell = false;
 };
 
 struct CellPlan {
@@ -50,7 +54,15 @@ struct CellPlan {
   /// Computes one cell: its lines per output, in output order. Called from
   /// several threads at once, each cell exactly once per run.
   std::function<io::CellLines(std::size_t cell)> run;
+  /// The lines of a cell whose run threw (its key columns, the rest empty),
+  /// like OMPL's benchmark records a crashed run: the run goes on, the
+  /// per-cell output says cell_status failed and the error_message.
+  std::function<io::CellLines(std::size_t cell)> failed;
 };
+
+/// A failed cell's row: its key cells, then empty cells up to the header's
+/// column count.
+std::string failed_row(const std::string& header, std::vector<std::string> keys);
 
 /// Cells per experiment: all results are held in memory until written.
 inline constexpr std::size_t kMaxCells = 5'000'000;
@@ -58,9 +70,16 @@ inline constexpr std::size_t kMaxCells = 5'000'000;
 struct CellRun {
   std::vector<std::string> csv;  ///< the text written to each output
   std::size_t total = 0, first = 0, end = 0, resumed = 0, ran = 0;
+  std::size_t failed = 0;        ///< cells of this shard whose run threw (resumed ones included)
+  std::string first_error;       ///< "cell N: message" of the first of them
   double seconds = 0;
   int threads = 1;
 };
+
+/// Whether row `r` of an experiment's CSV records a failed cell (summaries skip them).
+[[nodiscard]] bool cell_failed(const io::CsvTable& t, std::size_t r);
+/// What a summary says about failed cells ("" when none), and `ok` false when any.
+std::string failure_note(const CellRun& run, const std::string& out, bool& ok);
 
 /// What an experiment run reports: the cells it ran and its summary table.
 struct ExperimentRun {

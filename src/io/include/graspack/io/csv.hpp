@@ -16,9 +16,12 @@
 
 namespace graspack::io {
 
-/// One CSV line (no newline) of already formatted cells; throws
-/// std::invalid_argument if a cell holds a comma, quote or line break.
+/// One CSV line (no newline) of already formatted cells; a cell holding a
+/// comma, quote or line break is quoted with its quotes doubled (RFC 4180),
+/// as the reader below expects.
 std::string csv_line(const std::vector<std::string>& cells);
+/// Appends one field to a line, quoted when it must be.
+void append_csv_field(std::string& line, std::string_view field);
 
 class CsvWriter {
  public:
@@ -55,16 +58,13 @@ class CsvWriter {
     if (!first) line_ += ',';
     first = false;
     if constexpr (std::is_convertible_v<T, std::string_view>) {
-      check_field(std::string_view(v));
-      line_ += std::string_view(v);
+      append_csv_field(line_, std::string_view(v));
     } else if constexpr (std::is_same_v<T, bool>) {
       line_ += v ? "1" : "0";
     } else {
       fmt::format_to(std::back_inserter(line_), "{}", v);
     }
   }
-  friend std::string csv_line(const std::vector<std::string>& cells);
-  static void check_field(std::string_view s);
   [[noreturn]] void throw_arity(std::size_t got) const;
 
   std::ostream& out_;

@@ -1,0 +1,128 @@
+// The regression set: stored instances (item streams, camera scenes) re-run
+// with every registered packing algorithm and grasp planner; every value that
+// must not change silently (placements, exact densities, grasp outcomes;
+// never timings) under a key (kind, case, variant, quantity).
+#include "graspack/experiment/regression.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+
+#include "graspack/core/prng.hpp"
+#include "graspack/experiment/pack_sweep.hpp"
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/target.hpp"
+#include "graspack/instances/stream.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/validation/packing_adapter.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using Key = RegressionKey;
+
+// Out of line: inlined into the loops below, GCC 12 at -O3 raises a false -Wrestrict.
+[[gnu::noinline]] Key key(std::string_view kind, const std::string& id, const std::string& variant, std::string_view quantity) {
+  return Key{std::string(kind), id, variant, std::string(quantity)};
+}
+
+void packing_cases(const std::string& dir, RegressionValues& out) {
+  const auto streams = instances::read_stream_csv_file((fs::path(dir) / "streams.csv").string(), 587, 233);
+  for (const auto& s : streams) {
+    const std::string id = fmt::format("{}-{}-{}", s.label, s.problem, s.stream_seed);
+    const auto boxes = item_boxes(s);
+    for (const auto& [mname, m] : {std::pair{"none", packing::Margins::none()}, std::pair{"gripper", packing::Margins::of(packing::Gripper{})}})
+      for (packing::Algorithm a : packing::all_algorithms()) {
+        packing::PackParameters p;
+        p.algorithm = a;
+        p.margins = m;
+        const packing::Layout l = packing::pack_stream(packing::from_mm(587), packing::from_mm(233), boxes, p, false);
+        const validation::Report r = validation::validate(validation::from_layout(l));
+        std::uint64_t h = 0xcbf29ce484222325ull;
+        for (const auto& pl : l.placements) {
+          const std::string cell = pl ? fmt::format("{},{},{},{},{};", pl->item.x, pl->item.y, pl->item.w, pl->item.h, pl->rotated) : "-;";
+          h = core::mix_seed(h, core::fnv1a64(cell));
+        }
+        const std::string variant = fmt::format("{}/{}", packing::name(a), mname);
+        out[key("pack", id, variant, "placed")] = fmt::format("{}", l.placed());
+        out[key("pack", id, variant, "exact_density")] = r.density_exact;
+        out[key("pack", id, variant, "valid")] = std::string(r.valid() ? "1" : "0");
+        out[key("pack", id, variant, "layout_hash")] = fmt::format("{:016x}", h);
+      }
+  }
+}
+
+void grasp_cases(const std::string& dir, RegressionValues& out) {
+  std::vector<fs::path> files;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "scenes"))
+    if (e.path().extension() == ".json") files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  for (const fs::path& f : files) {
+    const vision::Scene s = vision::parse_scene(f.string());
+    const auto models = vision::model_objects(vision::render(s), s.camera);
+    const std::string id = f.stem().string();
+    out[key("grasp", id, std::string("-"), "models")] = fmt::format("{}", models.size());
+    const auto target = grasp::choose_target(models);
+    if (!target) continue;
+    const auto truth = vision::ground_truth(s);
+    for (const grasp::PlannerInfo& info : grasp::grasp_planners()) {  // every registered planner
+      const std::string v(info.name);
+      const auto plan = grasp::make_grasp_planner(info.name)->plan(models[target->model], target->obstacles, s.camera, {});
+      out[key("grasp", id, v, "status")] = std::string(grasp::name(plan.status));
+      if (plan.status != grasp::PlanStatus::ok) continue;
+      const grasp::Grasp& g = plan.grasps.front();
+      out[key("grasp", id, v, "outcome")] =
+          std::string(grasp::name(grasp::evaluate_grasp(g, truth, static_cast<int>(truth.size()) - 1).outcome));
+      out[key("grasp", id, v, "width_mm")] = fmt::format("{:.2f}", g.width_mm);
+      out[key("grasp", id, v, "yaw_deg")] = fmt::format("{:.2f}", std::remainder(g.yaw, CV_PI) * 180 / CV_PI);
+      out[key("grasp", id, v, "x_mm")] = fmt::format("{:.2f}", g.x_mm);
+      out[key("grasp", id, v, "y_mm")] = fmt::format("{:.2f}", g.y_mm);
+    }
+  }
+}
+
+}  // namespace
+
+RegressionValues compute_regression(const std::string& dir) {
+  RegressionValues now;
+  packing_cases(dir, now);
+  grasp_cases(dir, now);
+  return now;
+}
+
+RegressionValues read_regression(const std::string& path) {
+  RegressionValues m;
+  const io::CsvTable t = io::CsvTable::read(path, {"kind", "case", "variant", "quantity", "value"});
+  for (std::size_t r = 0; r < t.size(); ++r)
+    m[{std::string(t.text(r, "kind")), std::string(t.text(r, "case")), std::string(t.text(r, "variant")),
+       std::string(t.text(r, "quantity"))}] = std::string(t.text(r, "value"));
+  return m;
+}
+
+void write_regression(const std::string& path, const RegressionValues& values, io::Overwrite overwrite) {
+  io::AtomicFile f(path, overwrite);
+  io::CsvWriter w(f.stream(), {"kind", "case", "variant", "quantity", "value"});
+  for (const auto& [k, v] : values) w.row(std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), v);
+  f.commit();
+}
+
+std::vector<std::string> regression_differences(const RegressionValues& expected, const RegressionValues& now) {
+  std::vector<std::string> diffs;
+  const auto name = [](const Key& k) { return fmt::format("{} {} {} {}", std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k)); };
+  for (const auto& [k, v] : now) {
+    const auto it = expected.find(k);
+    if (it == expected.end()) diffs.push_back(fmt::format("new      {} = {}", name(k), v));
+    else if (it->second != v) diffs.push_back(fmt::format("changed  {}: expected {}, got {}", name(k), it->second, v));
+  }
+  for (const auto& [k, v] : expected)
+    if (!now.count(k)) diffs.push_back(fmt::format("missing  {} (expected {})", name(k), v));
+  return diffs;
+}
+
+}  // namespace graspack::experiment

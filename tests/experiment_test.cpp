@@ -1,0 +1,88 @@
+// The experiment library as a second program uses it: plan cells, run them
+// journalled, read the CSV. A cell that throws is a row, not the end of the run.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <stdexcept>
+
+#include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/definition.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/io/text.hpp"
+
+namespace {
+using namespace graspack;
+namespace fs = std::filesystem;
+
+struct Scratch {
+  fs::path dir = fs::temp_directory_path() / ("graspack_experiment_test_" + std::to_string(::getpid()));
+  Scratch() { fs::create_directories(dir); }
+  ~Scratch() { fs::remove_all(dir); }
+  [[nodiscard]] std::string file(const std::string& name) const { return (dir / name).string(); }
+};
+
+experiment::CellPlan squares(const std::string& out, std::size_t throwing_cell) {
+  experiment::CellPlan plan;
+  plan.experiment = "squares";
+  plan.identity = "squares-v1";
+  plan.outputs = {{"rows", out, "n,square", true}};
+  plan.cells = 6;
+  plan.run = [throwing_cell](std::size_t i) {
+    if (i == throwing_cell) throw std::runtime_error("the sensor \"fell off\", twice");
+    return io::CellLines{{std::to_string(i) + "," + std::to_string(i * i)}};
+  };
+  plan.failed = [header = plan.outputs.front().header](std::size_t i) {
+    return io::CellLines{{experiment::failed_row(header, {std::to_string(i)})}};
+  };
+  return plan;
+}
+
+TEST(CellRunner, ACellThatThrowsBecomesAFailedRowAndTheRunGoesOn) {
+  Scratch s;
+  const std::string out = s.file("squares.csv");
+  experiment::RunControl control;
+  control.jobs = 2;
+  const experiment::CellRun run = experiment::run_cells(squares(out, 3), control);
+  EXPECT_EQ(run.failed, 1u);
+  EXPECT_NE(run.first_error.find("cell 3"), std::string::npos) << run.first_error;
+  const io::CsvTable t = io::CsvTable::read(out, {"n", "square", "cell_status", "error_message"});
+  ASSERT_EQ(t.size(), 6u);
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    EXPECT_EQ(t.integer(r, "n", 0, 10), static_cast<std::int64_t>(r));
+    EXPECT_EQ(experiment::cell_failed(t, r), r == 3);
+    if (r == 3) {
+      EXPECT_EQ(t.text(r, "square"), "");
+      EXPECT_EQ(t.text(r, "error_message"), "the sensor \"fell off\", twice");  // quoted, read back whole
+    } else {
+      EXPECT_EQ(t.integer(r, "square", 0, 100), static_cast<std::int64_t>(r * r));
+      EXPECT_EQ(t.text(r, "cell_status"), "ok");
+    }
+  }
+}
+
+TEST(CellRunner, WithoutAFailureRuleACellThatThrowsStopsTheRunAndWritesNothing) {
+  Scratch s;
+  const std::string out = s.file("squares.csv");
+  experiment::CellPlan plan = squares(out, 2);
+  plan.failed = nullptr;
+  EXPECT_THROW(experiment::run_cells(plan, {}), std::runtime_error);
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(ExperimentDefinition, AFileParsesIntoItsTypedSweep) {
+  const experiment::Experiment x = experiment::parse_experiment(
+      "name = \"g\"\nkind = \"grasp\"\noutput = \"g.csv\"\n[grasp]\nobjects = \"box\"\ntrials = 3\nplanner = \"hough_unrefined\"\n",
+      "g.toml");
+  const auto* g = std::get_if<experiment::GraspOptions>(&x.sweep);
+  ASSERT_NE(g, nullptr);
+  EXPECT_EQ(g->trials, 3);
+  EXPECT_EQ(g->planner, "hough_unrefined");
+  EXPECT_THROW(experiment::parse_experiment("name = \"g\"\nkind = \"grasp\"\noutput = \"g.csv\"\n[grasp]\nplanner = \"nope\"\n",
+                                            "g.toml"),
+               io::InputError);
+}
+
+}  // namespace
