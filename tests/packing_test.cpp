@@ -216,7 +216,9 @@ TEST(OnlinePacker, RandomStreamsNeverOverlapAndFreeRegionsStayMaximal) {
       }
     }
   }
-  EXPECT_EQ(layouts, 1500 * 13 * 3);
+  int variants = 0;  // (algorithm, split) pairs, from the registry
+  for (Algorithm a : all_algorithms()) variants += a.info().takes_split_rule ? 2 : 1;
+  EXPECT_EQ(layouts, 1500 * variants * 3);
 }
 
 TEST(LayoutIo, MillimetresRoundTripExactly) {

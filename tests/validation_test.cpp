@@ -168,6 +168,8 @@ TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
       }
     }
   }
-  EXPECT_EQ(layouts, 10000 * 13);
+  int variants = 0;  // (algorithm, split) pairs, from the registry
+  for (Algorithm a : all_algorithms()) variants += a.info().takes_split_rule ? 2 : 1;
+  EXPECT_EQ(layouts, 10000 * variants);
   EXPECT_GT(placements, 500000);
 }

@@ -1,8 +1,9 @@
 #pragma once
 // The interface every packing algorithm offers the online packer (private to
 // the packing module): insert a box, report the free space. A new algorithm
-// needs only `insert(w, h) -> optional<Fit>` and, if it keeps free
-// rectangles, `free_rects()`; EngineOf adapts it.
+// needs only `insert(w, h) -> optional<Fit>`; if it keeps maximal free
+// rectangles, `free_rects()`; if it keeps something else worth counting
+// (shelves, skyline segments), `free_region_count()`. EngineOf adapts it.
 #include <memory>
 #include <optional>
 #include <vector>
@@ -42,7 +43,8 @@ class EngineOf final : public Engine {
     }
   }
   [[nodiscard]] std::size_t free_region_count() const override {
-    if constexpr (requires { p_.free_rects(); }) return p_.free_rects().size();
+    if constexpr (requires { p_.free_region_count(); }) return p_.free_region_count();
+    else if constexpr (requires { p_.free_rects(); }) return p_.free_rects().size();
     else if constexpr (requires { p_.regions(); }) return p_.regions().size();
     else if constexpr (requires { p_.skyline(); }) return p_.skyline().size();
     else return 0;

@@ -118,7 +118,7 @@ Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<It
   Layout best;
   bool first = true;
   for (Algorithm a : all_algorithms()) {
-    if (a.info().family != Family::maxrects) continue;
+    if (a.info().family != "maxrects") continue;
     PackParameters p;
     p.algorithm = a;
     p.margins = m;

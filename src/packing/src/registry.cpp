@@ -10,6 +10,7 @@
 #include "graspack/packing/free_region_packer.hpp"
 #include "graspack/packing/guillotine.hpp"
 #include "graspack/packing/maxrects.hpp"
+#include "graspack/packing/shelf.hpp"
 #include "graspack/packing/skyline.hpp"
 
 namespace graspack::packing {
@@ -32,43 +33,35 @@ struct Entry {
 // Order: the paper's objectives first, then the baselines; it is the order of
 // "all" in experiments and of the rows in every table.
 const Entry kRegistry[] = {
-    {{"firstfit", Family::paper_objective, true, true, "",
+    {{"firstfit", kPaperObjective, true, true, "",
       "paper: the first free region (list sorted by corner distance to a tray corner) that holds the box"},
      [](Length w, Length h, SplitRule s) { return engine(FreeRegionPacker(w, h, Objective::firstfit, s)); }},
-    {{"bestfitVol", Family::paper_objective, true, true, "", "paper: the free region of least area that holds the box"},
+    {{"bestfitVol", kPaperObjective, true, true, "", "paper: the free region of least area that holds the box"},
      [](Length w, Length h, SplitRule s) { return engine(FreeRegionPacker(w, h, Objective::bestfitVol, s)); }},
-    {{"bestfitDist", Family::paper_objective, true, true, "",
+    {{"bestfitDist", kPaperObjective, true, true, "",
       "paper: the free region whose nearest corner is closest to a tray corner"},
      [](Length w, Length h, SplitRule s) { return engine(FreeRegionPacker(w, h, Objective::bestfitDist, s)); }},
-    {{"maxrects_bssf", Family::maxrects, true, false, "maximal", "MaxRects, best short side fit"},
+    {{"maxrects_bssf", "maxrects", true, false, "maximal", "MaxRects, best short side fit"},
      [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BSSF)); }},
-    {{"maxrects_blsf", Family::maxrects, true, false, "maximal", "MaxRects, best long side fit"},
+    {{"maxrects_blsf", "maxrects", true, false, "maximal", "MaxRects, best long side fit"},
      [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BLSF)); }},
-    {{"maxrects_baf", Family::maxrects, true, false, "maximal", "MaxRects, best area fit"},
+    {{"maxrects_baf", "maxrects", true, false, "maximal", "MaxRects, best area fit"},
      [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BAF)); }},
-    {{"maxrects_bl", Family::maxrects, true, false, "maximal", "MaxRects, bottom-left"},
+    {{"maxrects_bl", "maxrects", true, false, "maximal", "MaxRects, bottom-left"},
      [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BL)); }},
-    {{"maxrects_cp", Family::maxrects, true, false, "maximal", "MaxRects, contact point"},
+    {{"maxrects_cp", "maxrects", true, false, "maximal", "MaxRects, contact point"},
      [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::CP)); }},
-    {{"skyline_bl", Family::skyline, false, false, "skyline", "Skyline, bottom-left (no waste map)"},
+    {{"skyline_bl", "skyline", false, false, "skyline", "Skyline, bottom-left (no waste map)"},
      [](Length w, Length h, SplitRule) { return engine(SkylinePacker(w, h)); }},
-    {{"guillotine_baf", Family::guillotine, true, false, "guillotine_sas",
+    {{"guillotine_baf", "guillotine", true, false, "guillotine_sas",
       "Guillotine, best area fit, shorter-axis split"},
      [](Length w, Length h, SplitRule) { return engine(GuillotinePacker(w, h)); }},
+    {{"shelf_ff", "shelf", false, false, "shelf", "Shelf first fit: the first shelf that holds the box, else a new shelf"},
+     [](Length w, Length h, SplitRule) { return engine(ShelfPacker(w, h)); }},
 };
 constexpr std::size_t kCount = std::size(kRegistry);
 
 }  // namespace
-
-std::string_view name(Family f) {
-  switch (f) {
-    case Family::paper_objective: return "paper_objective";
-    case Family::maxrects: return "maxrects";
-    case Family::skyline: return "skyline";
-    case Family::guillotine: return "guillotine";
-  }
-  return "?";
-}
 
 Algorithm::Algorithm() : Algorithm(named("bestfitDist")) {}
 

@@ -16,17 +16,14 @@
 
 namespace graspack::packing {
 
-enum class Family {
-  paper_objective,  ///< Baumgartl & Henrich's free-region planner (section 3); sweeps SplitRule
-  maxrects,         ///< Jylänki's maximal rectangles
-  skyline,          ///< Jylänki's skyline (keeps no free rectangles)
-  guillotine,       ///< Jylänki's guillotine split
-};
-std::string_view name(Family f);
+/// Families (a name, so a new family needs no edit here): "paper_objective"
+/// (Baumgartl & Henrich's free-region planner, section 3; sweeps SplitRule),
+/// "maxrects", "skyline", "guillotine" (Jylänki 2010), "shelf".
+inline constexpr std::string_view kPaperObjective = "paper_objective";
 
 struct AlgorithmInfo {
   std::string_view name;          ///< as in CSV, experiment files and on the command line
-  Family family;
+  std::string_view family;        ///< e.g. "maxrects"; the offline reference takes the best of that family
   bool keeps_free_regions;        ///< keeps a free-rectangle list (--regions, free_regions_max count rectangles)
   bool takes_split_rule;          ///< the sweep's split rules apply; otherwise `split_label` is what it always does
   std::string_view split_label;   ///< the split column for algorithms that do not take a split rule
@@ -61,7 +58,7 @@ std::string algorithm_names(std::string_view separator = ", ");
 // Short forms used throughout graspack.
 inline std::string_view name(Algorithm a) { return a.name(); }
 inline std::optional<Algorithm> parse_algorithm(std::string_view s) { return Algorithm::find(s); }
-[[nodiscard]] inline bool is_paper_objective(Algorithm a) { return a.info().family == Family::paper_objective; }
+[[nodiscard]] inline bool is_paper_objective(Algorithm a) { return a.info().family == kPaperObjective; }
 std::string_view name(SplitRule s);
 std::optional<SplitRule> parse_split(std::string_view s);
 /// The split rule an algorithm actually uses ("skyline" for Skyline).
