@@ -43,7 +43,7 @@ graspack_module(vision
   DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp
-  SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp
+  SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp grasp/src/box_planner.cpp
   DEPS graspack::core graspack::vision
   PRIVATE_DEPS Ceres::ceres)
 

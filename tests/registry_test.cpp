@@ -7,6 +7,7 @@
 #include <set>
 #include <string>
 
+#include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/packing/algorithm.hpp"
 #include "graspack/packing/online_packer.hpp"
@@ -62,6 +63,23 @@ TEST(PackingRegistry, EveryAlgorithmIsInTheCommittedDensityResultsAndTheRegressi
     EXPECT_TRUE(regress.count(std::string(a.name())))
         << a.name() << " is missing from the regression set: graspack regress --update";
   }
+}
+
+TEST(GraspPlannerRegistry, EveryPlannerIsMadeByNameAndIsInTheRegressionSet) {
+  const io::CsvTable t = io::CsvTable::read(std::string(GRASPACK_SOURCE_DIR) + "/results/regression/expected.csv",
+                                            {"kind", "variant"});
+  std::set<std::string> in_regression;
+  for (std::size_t r = 0; r < t.size(); ++r)
+    if (t.text(r, "kind") == "grasp") in_regression.insert(std::string(t.text(r, "variant")));
+  std::set<std::string> seen;
+  for (const grasp::PlannerInfo& p : grasp::grasp_planners()) {
+    EXPECT_TRUE(seen.insert(std::string(p.name)).second) << p.name;
+    EXPECT_NE(grasp::make_grasp_planner(p.name), nullptr);
+    EXPECT_FALSE(p.summary.empty()) << p.name;
+    EXPECT_TRUE(in_regression.count(std::string(p.name)))
+        << p.name << " is missing from the regression set: graspack regress --update";
+  }
+  EXPECT_THROW(grasp::make_grasp_planner("no_such_planner"), std::invalid_argument);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "graspack/grasp/box_planner.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/grasp/planner.hpp"
 #include "graspack/grasp/target.hpp"
@@ -26,6 +27,8 @@ const Entry kRegistry[] = {
        p.refine = false;
        return std::unique_ptr<GraspPlanner>(std::make_unique<HoughPlanner>(p));
      }},
+    {{"box", "baseline: across the modelled box's shorter side at its centre (the longer side if blocked)"},
+     [] { return std::unique_ptr<GraspPlanner>(std::make_unique<BoxPlanner>()); }},
 };
 
 }  // namespace
