@@ -19,9 +19,19 @@ foreach(f pack trace)
 endforeach()
 file(STRINGS ${OUT}/pack1.csv lines)
 list(LENGTH lines n)
-# 2 classes x 20 problems x 2 margins x (10 online + 2 reference) + header
-if(NOT n EQUAL 961)
-  message(FATAL_ERROR "expected 961 lines, got ${n}")
+# 2 classes x 20 problems x 2 margins x (every registered algorithm + 2 reference rows) + header
+set(algorithms "")
+foreach(line IN LISTS lines)
+  string(REPLACE "," ";" cells "${line}")
+  list(GET cells 3 a)
+  list(APPEND algorithms ${a})
+endforeach()
+list(REMOVE_DUPLICATES algorithms)
+list(REMOVE_ITEM algorithms algorithm)
+list(LENGTH algorithms n_alg)
+math(EXPR want "2 * 20 * 2 * ${n_alg} + 1")
+if(n_alg LESS 13 OR NOT n EQUAL want)
+  message(FATAL_ERROR "expected ${want} lines (${n_alg} algorithms incl. the 2 references), got ${n}")
 endif()
 
 # An item larger than the tray: one line with file and line, exit 2, no output.

@@ -9,8 +9,12 @@ include(${CMAKE_CURRENT_LIST_DIR}/cli_common.cmake)
 run(0 pack --class BR2 --problems 1-5 --algorithm all --margins none,gripper --validate --no-timing
     --out ${OUT}/v.csv --trace ${OUT}/v_trace.csv --regions ${OUT}/v_regions.csv)
 run(0 validate --trace ${OUT}/v_trace.csv --regions ${OUT}/v_regions.csv --quiet)
-if(NOT last_out MATCHES "100 layouts, [0-9]+ placements: 0 invalid")
-  message(FATAL_ERROR "unexpected summary: ${last_out}")
+# One layout per row of the pack CSV (5 problems x 2 margins x every algorithm).
+file(STRINGS ${OUT}/v.csv packed)
+list(LENGTH packed rows)
+math(EXPR layouts "${rows} - 1")
+if(layouts LESS 100 OR NOT last_out MATCHES "^${layouts} layouts, [0-9]+ placements: 0 invalid")
+  message(FATAL_ERROR "unexpected summary: ${last_out} (want ${layouts} layouts)")
 endif()
 # Keep only region 0 of the first layout: no maximal region lies inside
 # another, so the free space the dropped ones covered is now in none.

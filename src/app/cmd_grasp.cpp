@@ -67,7 +67,7 @@ Runner add_grasp(CLI::App& app) {
     control->overwrite = ctx.overwrite;
     o->noises = parse_number_list(o->noise_list, 0, 50, "--noise");
     o->timing = !o->no_timing;
-    const ExperimentRun run = run_grasp_experiment(*o, "", *control);
+    const ExperimentRun run = run_sweep(*o, RunTarget{"", o->out, "", *control});
     fmt::print("{}", run.summary);
     return run.ok ? 0 : 1;
   };

@@ -48,7 +48,7 @@ Runner add_tidy(CLI::App& app) {
     o->errors = parse_name_list(o->errors_list);
     if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");
     o->timing = !o->no_timing;
-    const ExperimentRun run = run_tidy_experiment(*o, "", *control);
+    const ExperimentRun run = run_sweep(*o, RunTarget{"", o->out, "", *control});
     fmt::print("{}", run.summary);
     return run.ok ? 0 : 1;
   };

@@ -14,6 +14,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "graspack/experiment/options.hpp"
+#include "graspack/instances/br_generator.hpp"
+#include "sweep_reader.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/options.hpp"
 #include "graspack/experiment/metadata.hpp"
@@ -175,8 +178,12 @@ std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string()
 
 }  // namespace
 
-ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
-                         const std::string& identity) {
+ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
+  GraspOptions o = sweep;
+  o.out = target.out;
+  const std::string& experiment = target.experiment;
+  const std::string& identity = target.identity;
+  const RunControl& control = target.control;
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, control.overwrite);
   check_gripper(o.gripper, "--");
   std::vector<std::string> objects;
@@ -309,6 +316,50 @@ ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& exp
              o.out);
   out += failure_note(run, o.out, result.ok);
   return result;
+}
+
+// The [grasp] section of an experiment file.
+GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in) {
+  const TomlReader& r = in.r;
+  const toml::table& root = in.root;
+  GraspOptions grasp;
+  const toml::table& g = r.table(root, "grasp");
+  r.only(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "draw", "jaw_length_mm", "jaw_mm",
+             "clearance_mm", "max_opening_mm", "friction"},
+         "[grasp]");
+  grasp.gripper = r.gripper(g);
+  grasp.objects = r.list(g, "objects", "paper");
+  if (g.get("scene")) {
+    if (g.get("objects")) r.fail(g.get("scene"), "give 'objects' or 'scene', not both");
+    grasp.scene = in.beside(r.str(g, "scene"));
+  }
+  grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
+  grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
+  grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));
+  grasp.noises.clear();
+  if (const toml::node* n = g.get("noise")) {
+    if (!n->is_array() || n->as_array()->empty()) r.fail(n, "'noise' must be a non-empty array of numbers");
+    for (const auto& e : *n->as_array()) {
+      const auto v = e.value<double>();
+      if (!v || !(*v >= 0 && *v <= 50)) r.fail(&e, "'noise' values must be numbers in 0..50");
+      grasp.noises.push_back(*v);
+    }
+  } else {
+    grasp.noises = {2.0};
+  }
+  if (const toml::node* n = g.get("illumination")) {
+    const auto v = n->value<double>();
+    if (!v || !(*v >= 0 && *v <= 0.6)) r.fail(n, "'illumination' must be a number in 0..0.6");
+    grasp.illumination = *v;
+  }
+  grasp.shadow = r.boolean(g, "shadow", true);
+  grasp.planner = r.planner(g);
+  grasp.draw = r.str(g, "draw", "");  // a PNG of the first trial
+  grasp.timing = r.boolean(g, "timing", true);
+  grasp.out = in.x.output;
+  const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" ? 32 : 1;  // upper bound
+  in.check_cells(&g, objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size());
+  return grasp;
 }
 
 }  // namespace graspack::experiment

@@ -1,3 +1,6 @@
+#include "graspack/experiment/options.hpp"
+#include "graspack/instances/br_generator.hpp"
+#include "sweep_reader.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
 
 #include <fmt/format.h>
@@ -8,6 +11,7 @@
 #include <algorithm>
 #include <map>
 #include <numeric>
+#include <sstream>
 
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
@@ -343,6 +347,87 @@ std::string density_table(const io::CsvTable& csv) {
     out += "\n";
   }
   return out;
+}
+
+ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
+  const std::string& experiment = target.experiment;
+  const std::string& out = target.out;
+  const RunControl& control = target.control;
+  const std::string& identity = target.identity;
+  ExperimentRun result;
+  RunControl ctl = control;
+  if (ctl.jobs == 0) ctl.jobs = sweep.jobs;  // the definition's thread count unless --jobs says otherwise
+  result.cells = run_cells(pack_plan(sweep, experiment, out, identity), ctl);
+  const CellRun& run = result.cells;
+  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(out, run.csv.front()), {});
+  result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
+                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(csv));
+  if (sweep.validate) {
+    std::ostringstream report;
+    result.ok = report_validation(csv, report);
+    result.summary += report.str();
+  }
+  result.summary += failure_note(run, out, result.ok);
+  return result;
+}
+
+// The [pack] section of an experiment file.
+PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
+  const TomlReader& r = in.r;
+  const toml::table& root = in.root;
+  PackSweep pack;
+  const toml::table& inst = r.table(root, "instances");
+  r.only(inst, {"classes", "problems", "stream_seeds", "order", "stream", "tray"}, "[instances]");
+  // Either generated Bischoff-Ratcliff streams or the user's own stream file
+  // (a path relative to the experiment file's folder, or absolute).
+  const bool from_file = inst.get("stream") != nullptr;
+  if (from_file) {
+    for (const char* k : {"classes", "stream_seeds", "order"})
+      if (inst.get(k)) r.fail(inst.get(k), fmt::format("'{}' applies to generated classes, not to a 'stream' file", k));
+  } else if (inst.get("tray")) {
+    r.fail(inst.get("tray"), "'tray' applies to a 'stream' file; generated classes use their container floor");
+  }
+  const auto classes = from_file ? std::vector<int>{} : r.at(inst, "classes", [&] { return parse_classes(r.list(inst, "classes")); });
+  const std::string problem_list = r.str(inst, "problems", from_file ? "" : "1-100");
+  const auto problems = problem_list.empty() ? std::vector<int>{}
+                                             : r.at(inst, "problems", [&] { return parse_ranges(problem_list, 1, from_file ? 100000 : 100); });
+  const std::string order = r.str(inst, "order", "shuffled");
+  if (order != "shuffled" && order != "file") r.fail(inst.get("order"), "'order' must be shuffled or file");
+  const std::vector<std::uint64_t> seeds = r.seeds(inst, "stream_seeds");
+  for (int c : classes) in.x.classes.push_back(instances::BrClass::name(c));
+
+  const toml::table& pk = r.table(root, "pack");
+  r.only(pk, {"algorithms", "splits", "margins", "reference", "stop_at_first_reject", "timing", "validate", "trace", "jobs"},
+         "[pack]");
+  pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
+  pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
+  pack.margins = r.at(pk, "margins", [&] { return parse_margins(r.list(pk, "margins", "none")); });
+  pack.reference = r.boolean(pk, "reference", false);
+  pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
+  pack.timing = r.boolean(pk, "timing", false);
+  pack.validate = r.boolean(pk, "validate", false);
+  pack.trace = r.boolean(pk, "trace", false);
+  pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
+  const std::size_t variants = pack.margins.size() * (pack.algorithms.size() * pack.splits.size() + (pack.reference ? 2 : 0));
+  if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
+  if (!in.make_streams) return pack;
+  if (from_file) {
+    const std::string resolved = in.beside(r.str(inst, "stream"));
+    const auto [tl, tw] = r.at(inst, "tray", [&] { return parse_tray(r.str(inst, "tray", "587x233"), "tray"); });
+    auto all = instances::read_stream_csv_file(resolved, tl, tw);
+    for (auto& s : all)
+      if (problems.empty() || std::binary_search(problems.begin(), problems.end(), s.problem)) pack.streams.push_back(std::move(s));
+    if (pack.streams.empty()) r.fail(inst.get("problems"), "'problems' selects no stream of " + resolved);
+    in.check_cells(&pk, pack.streams.size() * variants);
+    for (const auto& s : pack.streams)
+      if (std::find(in.x.classes.begin(), in.x.classes.end(), s.label) == in.x.classes.end()) in.x.classes.push_back(s.label);
+    return pack;
+  }
+  for (std::uint64_t seed : seeds) {
+    auto s = br_streams(classes, problems, order == "file" ? instances::StreamOrder::file : instances::StreamOrder::shuffled, seed);
+    pack.streams.insert(pack.streams.end(), s.begin(), s.end());
+  }
+  return pack;
 }
 
 }  // namespace graspack::experiment

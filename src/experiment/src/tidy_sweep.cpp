@@ -9,6 +9,9 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "graspack/experiment/options.hpp"
+#include "graspack/instances/br_generator.hpp"
+#include "sweep_reader.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/metadata.hpp"
 #include "graspack/io/error.hpp"
@@ -59,8 +62,12 @@ void check_draw_folder(const std::string& dir, io::Overwrite overwrite) {
 
 }  // namespace
 
-ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
-                        const std::string& identity) {
+ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
+  TidyOptions o = sweep;
+  o.out = target.out;
+  const std::string& experiment = target.experiment;
+  const std::string& identity = target.identity;
+  const RunControl& control = target.control;
   const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--summary", summary}}, control.overwrite);
   check_draw_folder(o.draw, control.overwrite);
@@ -187,6 +194,36 @@ ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& exper
              run.seconds, o.out, summary);
   out += failure_note(run, summary, result.ok);
   return result;
+}
+
+// The [tidy] section of an experiment file.
+TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
+  const TomlReader& r = in.r;
+  const toml::table& root = in.root;
+  TidyOptions tidy;
+  const toml::table& t = r.table(root, "tidy");
+  r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw", "jaw_length_mm", "jaw_mm",
+             "clearance_mm", "max_opening_mm", "friction"},
+         "[tidy]");
+  tidy.gripper = r.gripper(t);
+  if (t.get("scene")) {
+    tidy.scene = in.beside(r.str(t, "scene"));  // a table of the user's
+  }
+  tidy.objects = r.str(t, "objects", "10");
+  r.at(t, "objects", [&] { return parse_ranges(tidy.objects, 1, 60); });
+  tidy.scenes = static_cast<int>(r.integer(t, "scenes", 1, 1, 100000));
+  tidy.seed = static_cast<std::uint64_t>(r.integer(t, "seed", 1, 0, INT64_MAX));
+  tidy.jobs = static_cast<int>(r.integer(t, "jobs", 0, 0, 1024));
+  tidy.errors = parse_name_list(r.list(t, "errors", "none"));
+  tidy.tray = r.str(t, "tray", "380x280");
+  r.at(t, "tray", [&] { return parse_tray(tidy.tray, "tray"); });
+  tidy.regrasp = r.boolean(t, "regrasp", true);
+  tidy.planner = r.planner(t);
+  tidy.draw = r.str(t, "draw", "");  // a folder, relative to the working folder like 'output'
+  tidy.timing = r.boolean(t, "timing", true);
+  tidy.out = in.x.output;
+  in.check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size());
+  return tidy;
 }
 
 }  // namespace graspack::experiment

@@ -81,6 +81,14 @@ struct CellRun {
 /// What a summary says about failed cells ("" when none), and `ok` false when any.
 std::string failure_note(const CellRun& run, const std::string& out, bool& ok);
 
+/// Where and how one experiment runs (none of it changes a row).
+struct RunTarget {
+  std::string experiment;  ///< its name: the CSV's leading column, or "" for a one-shot command (no such column)
+  std::string out;         ///< the first output (a shard's path when sharded)
+  std::string identity;    ///< what is computed, guarding resume and merge; "" derives it from the sweep
+  RunControl control;
+};
+
 /// What an experiment run reports: the cells it ran and its summary table.
 struct ExperimentRun {
   CellRun cells;

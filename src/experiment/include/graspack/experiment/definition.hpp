@@ -12,15 +12,17 @@
 
 namespace graspack::experiment {
 
+/// Every kind of experiment: a sweep type with a `kind` name, a read_sweep()
+/// for its section and a run_sweep() (README, "Extending graspack").
+using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions>;
+
 struct Experiment {
   std::string file;
   std::string name;
   std::string description;
   std::string kind;    ///< "pack", "grasp" or "tidy": which sweep the file holds
   std::string output;  ///< CSV path, relative to the working folder
-  /// What the experiment sweeps; a new kind of experiment is a new alternative
-  /// here, its reader in definition.cpp and its runner (README, "Extending graspack").
-  std::variant<PackSweep, GraspOptions, TidyOptions> sweep;
+  Sweep sweep;         ///< what the experiment sweeps
   std::vector<std::string> classes;  ///< labels, for the summary
 };
 

@@ -3,6 +3,8 @@
 // `graspack run` (kind = "grasp").
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
@@ -12,6 +14,7 @@ namespace graspack::experiment {
 
 
 struct GraspOptions {
+  static constexpr std::string_view kind = "grasp";  ///< the experiment file's kind and section
   std::string objects = "paper";  ///< paper, all, or a comma list of shape names and overlapping
   /// A scene of the user's (file or inline JSON) instead of `objects`: every
   /// trial renders it with the trial's seed and noise and grasps its top
@@ -32,10 +35,11 @@ struct GraspOptions {
   std::string draw;
 };
 
-/// Runs the trials, writes the CSV (with a leading experiment column when
-/// `experiment` is not empty); the summary is the Figure-4 style table.
-/// One cell per trial; `identity` (default: from the options) guards resume and merge.
-ExperimentRun run_grasp_experiment(const GraspOptions& o, const std::string& experiment, const RunControl& control,
-                         const std::string& identity = {});
+/// Runs the trials into target.out (one cell per trial); the summary is the
+/// Figure-4 style table.
+ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target);
+struct SweepReader;
+/// Reads the [grasp] section of an experiment file.
+GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in);
 
 }  // namespace graspack::experiment

@@ -5,6 +5,8 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
@@ -15,6 +17,7 @@
 namespace graspack::experiment {
 
 struct PackSweep {
+  static constexpr std::string_view kind = "pack";  ///< the experiment file's kind and section
   std::vector<instances::ItemStream> streams;
   std::vector<packing::Algorithm> algorithms;
   std::vector<packing::SplitRule> splits = {packing::SplitRule::maximal};
@@ -65,8 +68,10 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
 
 /// Runs the sweep as cells into `out`; the summary is the density table (and
 /// the exact validation's report, which sets `ok`).
-ExperimentRun run_pack_experiment(const PackSweep& sweep, const std::string& experiment, const std::string& out,
-                                  const RunControl& control, const std::string& identity);
+ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target);
+struct SweepReader;
+/// Reads the [instances] and [pack] sections of an experiment file.
+PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in);
 
 /// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment = {});

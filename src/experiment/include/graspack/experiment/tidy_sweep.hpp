@@ -3,6 +3,8 @@
 // (kind = "tidy").
 #include <cstdint>
 #include <string>
+#include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
@@ -12,6 +14,7 @@ namespace graspack::experiment {
 
 
 struct TidyOptions {
+  static constexpr std::string_view kind = "tidy";  ///< the experiment file's kind and section
   std::string scene;                 ///< a scene spec, or empty for random tables
   std::string objects = "10";        ///< objects per random table: N or a range like 5-25
   int scenes = 1;                    ///< tables per error level (seeds seed, seed+1, ...)
@@ -31,7 +34,9 @@ struct TidyOptions {
 };
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
-ExperimentRun run_tidy_experiment(const TidyOptions& o, const std::string& experiment, const RunControl& control,
-                        const std::string& identity = {});
+ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target);
+struct SweepReader;
+/// Reads the [tidy] section of an experiment file.
+TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in);
 
 }  // namespace graspack::experiment
