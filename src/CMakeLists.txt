@@ -82,7 +82,7 @@ add_custom_target(graspack_buildinfo
   BYPRODUCTS ${_bi} COMMENT "" VERBATIM)
 graspack_module(experiment
   SOURCES ${_experiment_reader} experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
-          experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp
+          experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp experiment/src/model_sweep.cpp
           experiment/src/run.cpp experiment/src/paper.cpp experiment/src/regression.cpp experiment/src/png.cpp experiment/src/process.cpp
   DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
        graspack::io

@@ -85,4 +85,30 @@ TEST(ExperimentDefinition, AFileParsesIntoItsTypedSweep) {
                io::InputError);
 }
 
+TEST(ExperimentKinds, AModelExperimentFileRunsItsTrialsAsCells) {
+  Scratch s;
+  const experiment::Experiment x = experiment::parse_experiment(
+      "name = \"m\"\nkind = \"model\"\noutput = \"m.csv\"\n[model]\ntrials = 4\nnoise = [1, 2]\nobjects = \"box\"\n"
+      "timing = false\n",
+      "m.toml");
+  ASSERT_TRUE(std::holds_alternative<experiment::ModelSweep>(x.sweep));
+  experiment::RunControl control;
+  control.jobs = 1;
+  const std::string out = s.file("m.csv");
+  const experiment::ExperimentRun run = experiment::run_experiment(x, out, control, "m-test");
+  EXPECT_TRUE(run.ok);
+  const io::CsvTable t = io::CsvTable::read(out, {"experiment", "trial", "object", "noise", "detected", "centre_err_mm"});
+  ASSERT_EQ(t.size(), 4u);
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    EXPECT_EQ(t.text(r, "experiment"), "m");
+    EXPECT_EQ(t.text(r, "object"), "box");
+    EXPECT_EQ(t.number(r, "noise", 0, 50), r % 2 ? 2.0 : 1.0);  // noise levels cycle per object
+    EXPECT_EQ(t.text(r, "detected"), "1");
+    EXPECT_LT(t.number(r, "centre_err_mm", 0, 100), 2.0);  // a box is modelled to within a couple of pixels
+  }
+  EXPECT_THROW(experiment::parse_experiment("name = \"m\"\nkind = \"model\"\noutput = \"m.csv\"\n[model]\nobjects = \"unicorn\"\n",
+                                            "m.toml"),
+               io::InputError);
+}
+
 }  // namespace

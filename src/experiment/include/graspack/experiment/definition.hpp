@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/experiment/model_sweep.hpp"
 #include "graspack/experiment/tidy_sweep.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
 
@@ -14,7 +15,7 @@ namespace graspack::experiment {
 
 /// Every kind of experiment: a sweep type with a `kind` name, a read_sweep()
 /// for its section and a run_sweep() (README, "Extending graspack").
-using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions>;
+using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions, ModelSweep>;
 
 struct Experiment {
   std::string file;

@@ -1,0 +1,34 @@
+#pragma once
+// The object modeller's accuracy (Baumgartl & Henrich, section 3, "object
+// model": contour pixels and the minimum bounding box): each trial renders
+// one library object at a seeded pose and compares the modelled box with the
+// exact one. `graspack model` and experiment files of kind "model" run it.
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <type_traits>
+#include <vector>
+
+#include "graspack/experiment/cells.hpp"
+
+namespace graspack::experiment {
+
+struct ModelSweep {
+  static constexpr std::string_view kind = "model";  ///< the experiment file's kind and section
+  int trials = 1200;                   ///< scenes; objects and noise levels cycle
+  std::vector<double> noises = {1, 2, 4};  ///< sensor noise, grey levels (standard deviation)
+  std::string objects = "all";         ///< all, paper, or one shape name
+  double illumination = 0.25;          ///< uneven lighting strength, 0..0.6
+  bool shadow = true;
+  std::uint64_t seed = 1;              ///< trial t's scene seed mixes it with t
+  int jobs = 0;                        ///< the definition's thread count; --jobs overrides
+  bool timing = true;                  ///< false: model_ms empty (byte-identical CSV across runs)
+};
+
+/// One cell per trial into target.out; the summary is the error table per object and noise.
+ExperimentRun run_sweep(const ModelSweep& sweep, const RunTarget& target);
+struct SweepReader;
+/// Reads the [model] section of an experiment file.
+ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in);
+
+}  // namespace graspack::experiment
