@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
   reg("regress", "Compare the stored regression instances with their expected results", app::add_regress);
   reg("run", "Run one experiment defined in a TOML file under experiments/", app::add_run);
   reg("merge", "Join the shard CSVs of one experiment into the CSV of an unsharded run", app::add_merge);
-  reg("paper", "Run the paper's experiments with embedded defaults and print the summary", app::add_paper);
+  reg("paper", "Run the paper's experiments (experiments/paper/*.toml) and print graspack beside the paper", app::add_paper);
 
   // Outputs are never replaced unless asked: every command takes --force.
   bool force = false;

@@ -7,13 +7,12 @@
 #include <chrono>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 namespace graspack::grasp {
 namespace {
 
-constexpr int kThetaBins = 360;         // 1 degree over [0, 2 pi)
-constexpr int kVoteSpread = 8;          // +-8 degrees around the local normal
-constexpr int kNormalStep = 4;          // tangent from the points 4 before and after
+constexpr int kThetaBins = 360;         // 1 degree over [0, 2 pi); rho bins are 1 px
 constexpr double kTwoPi = 2 * CV_PI;
 
 struct Trig {
@@ -69,94 +68,99 @@ struct ParallelLinesCost {
   bool b_;
 };
 
-}  // namespace
+/// Stage 1's result: the outline about its centroid with outward normals.
+struct Outline {
+  cv::Point2d centroid;
+  std::vector<cv::Point2d> P;  ///< contour pixels relative to the centroid
+  std::vector<double> phi;     ///< outward normal angle of each, [0, 2 pi)
+  double R = 1;                ///< largest distance from the centroid
+};
 
-std::string_view ceres_version() noexcept { return CERES_VERSION_STRING; }
-
-std::string_view name(PlanStatus s) {
-  switch (s) {
-    case PlanStatus::ok: return "ok";
-    case PlanStatus::no_contour: return "no_contour";
-    case PlanStatus::no_parallel_pair: return "no_parallel_pair";
-    case PlanStatus::edges_too_short: return "edges_too_short";
-    case PlanStatus::too_wide: return "too_wide";
-    case PlanStatus::collision: return "collision";
-  }
-  return "?";
-}
-
-PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& cam, const Gripper& gripper,
-                       const PlannerParams& prm, const std::vector<std::vector<cv::Point>>& obstacles) {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  PlanResult res;
-  const std::vector<cv::Point>& C = object.contour;
+/// Stage 1: local outward normals (tangent from the points `step` before and
+/// after; "outward" by the sign that points away from the centroid overall).
+std::optional<Outline> outline_normals(const std::vector<cv::Point>& C, int step) {
   const int n = static_cast<int>(C.size());
-  if (n < 4 * kNormalStep) return res;
+  if (n < 4 * step) return std::nullopt;
   const cv::Moments mo = cv::moments(C);
-  if (mo.m00 <= 0) return res;
-  const cv::Point2d c(mo.m10 / mo.m00, mo.m01 / mo.m00);
-  const double mmpp = cam.mm_per_pixel();
-
-  // Local outward normals.
-  std::vector<double> phi(static_cast<std::size_t>(n));
-  std::vector<cv::Point2d> P(static_cast<std::size_t>(n));
+  if (mo.m00 <= 0) return std::nullopt;
+  Outline o;
+  o.centroid = cv::Point2d(mo.m10 / mo.m00, mo.m01 / mo.m00);
+  const cv::Point2d& c = o.centroid;
+  o.phi.resize(static_cast<std::size_t>(n));
+  o.P.resize(static_cast<std::size_t>(n));
   double outward = 0;
   std::vector<cv::Point2d> normal(static_cast<std::size_t>(n));
   for (int i = 0; i < n; ++i) {
-    const cv::Point a = C[static_cast<std::size_t>((i - kNormalStep + n) % n)], b = C[static_cast<std::size_t>((i + kNormalStep) % n)];
+    const cv::Point a = C[static_cast<std::size_t>((i - step + n) % n)], b = C[static_cast<std::size_t>((i + step) % n)];
     const cv::Point2d t(b.x - a.x, b.y - a.y);
     normal[static_cast<std::size_t>(i)] = cv::Point2d(t.y, -t.x);
-    P[static_cast<std::size_t>(i)] = cv::Point2d(C[static_cast<std::size_t>(i)].x - c.x, C[static_cast<std::size_t>(i)].y - c.y);
-    outward += normal[static_cast<std::size_t>(i)].dot(P[static_cast<std::size_t>(i)]);
+    o.P[static_cast<std::size_t>(i)] = cv::Point2d(C[static_cast<std::size_t>(i)].x - c.x, C[static_cast<std::size_t>(i)].y - c.y);
+    outward += normal[static_cast<std::size_t>(i)].dot(o.P[static_cast<std::size_t>(i)]);
   }
   const double sign = outward >= 0 ? 1 : -1;
-  double R = 1;
   for (int i = 0; i < n; ++i) {
     const cv::Point2d& nv = normal[static_cast<std::size_t>(i)];
-    phi[static_cast<std::size_t>(i)] = wrap(std::atan2(sign * nv.y, sign * nv.x));
-    R = std::max(R, std::hypot(P[static_cast<std::size_t>(i)].x, P[static_cast<std::size_t>(i)].y));
+    o.phi[static_cast<std::size_t>(i)] = wrap(std::atan2(sign * nv.y, sign * nv.x));
+    o.R = std::max(o.R, std::hypot(o.P[static_cast<std::size_t>(i)].x, o.P[static_cast<std::size_t>(i)].y));
   }
+  return o;
+}
 
-  // Accumulator over (theta, rho), rho in [-R, R] at 1 px.
-  const int rbins = 2 * static_cast<int>(std::ceil(R)) + 3, roff = rbins / 2;
-  std::vector<int> acc(static_cast<std::size_t>(kThetaBins * rbins), 0);
+/// Votes over (theta, rho): theta in 1-degree bins, rho in [-R, R] at 1 px.
+struct Accumulator {
+  int rbins = 0, roff = 0;
+  std::vector<int> votes;
+  [[nodiscard]] int at(int t, int r) const { return votes[static_cast<std::size_t>(t * rbins + r)]; }
+};
+
+/// Stage 2: every pixel votes for the lines through it whose normal lies
+/// within +-spread degrees of its own ("the one angle range").
+Accumulator hough_accumulate(const Outline& o, int spread) {
+  Accumulator acc;
+  acc.rbins = 2 * static_cast<int>(std::ceil(o.R)) + 3;
+  acc.roff = acc.rbins / 2;
+  acc.votes.assign(static_cast<std::size_t>(kThetaBins * acc.rbins), 0);
   const Trig& tr = trig();
-  for (int i = 0; i < n; ++i) {
-    const int centre = static_cast<int>(std::lround(phi[static_cast<std::size_t>(i)] * kThetaBins / kTwoPi));
-    const cv::Point2d& p = P[static_cast<std::size_t>(i)];
-    for (int k = -kVoteSpread; k <= kVoteSpread; ++k) {
+  for (std::size_t i = 0; i < o.P.size(); ++i) {
+    const int centre = static_cast<int>(std::lround(o.phi[i] * kThetaBins / kTwoPi));
+    const cv::Point2d& p = o.P[i];
+    for (int k = -spread; k <= spread; ++k) {
       const int t = ((centre + k) % kThetaBins + kThetaBins) % kThetaBins;
       const double rho = p.x * tr.c[static_cast<std::size_t>(t)] + p.y * tr.s[static_cast<std::size_t>(t)];
-      const int r = static_cast<int>(std::lround(rho)) + roff;
-      if (r >= 0 && r < rbins) ++acc[static_cast<std::size_t>(t * rbins + r)];
+      const int r = static_cast<int>(std::lround(rho)) + acc.roff;
+      if (r >= 0 && r < acc.rbins) ++acc.votes[static_cast<std::size_t>(t * acc.rbins + r)];
     }
   }
-  // Peaks: local maxima over +-3 bins in both directions, long enough to hold the jaws.
-  const double min_contact_px = prm.min_contact_mm / mmpp;
-  const int min_votes = std::max(5, static_cast<int>(0.5 * min_contact_px));
-  struct Peak {
-    int t, r, v;
-  };
+  return acc;
+}
+
+struct Peak {
+  int t, r, v;
+};
+
+/// Stage 3: local maxima (long enough to hold the jaws), the strongest first,
+/// plus the opposite side of each.
+std::vector<Peak> find_peaks(const Accumulator& acc, int min_votes, const PlannerParams& prm) {
+  const int rbins = acc.rbins, win = prm.peak_window_bins;
   std::vector<Peak> peaks;
   for (int t = 0; t < kThetaBins; ++t)
     for (int r = 0; r < rbins; ++r) {
-      const int v = acc[static_cast<std::size_t>(t * rbins + r)];
+      const int v = acc.at(t, r);
       if (v < min_votes) continue;
       bool is_max = true;
-      for (int dt = -3; dt <= 3 && is_max; ++dt)
-        for (int dr = -3; dr <= 3 && is_max; ++dr) {
+      for (int dt = -win; dt <= win && is_max; ++dt)
+        for (int dr = -win; dr <= win && is_max; ++dr) {
           if (!dt && !dr) continue;
           const int tt = ((t + dt) % kThetaBins + kThetaBins) % kThetaBins, rr = r + dr;
           if (rr < 0 || rr >= rbins) continue;
-          const int w = acc[static_cast<std::size_t>(tt * rbins + rr)];
+          const int w = acc.at(tt, rr);
           // Ties: the earlier bin wins, so plateaus give one peak.
           if (w > v || (w == v && (dt < 0 || (dt == 0 && dr < 0)))) is_max = false;
         }
       if (is_max) peaks.push_back({t, r, v});
     }
   std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return a.v > b.v || (a.v == b.v && a.t < b.t); });
-  if (peaks.size() > 40) peaks.resize(40);
+  if (peaks.size() > static_cast<std::size_t>(prm.max_peaks)) peaks.resize(static_cast<std::size_t>(prm.max_peaks));
   // The opposite side of every peak, looked up directly: curved outlines
   // (discs, the rattle) give a ridge rather than isolated peaks, so the
   // partner at theta + pi need not be a local maximum of its own.
@@ -164,10 +168,10 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
   for (std::size_t i = 0; i < own_peaks; ++i) {
     Peak best{-1, -1, 0};
     const int opposite = (peaks[i].t + kThetaBins / 2) % kThetaBins;
-    for (int dt = -2; dt <= 2; ++dt) {
+    for (int dt = -prm.opposite_window_deg; dt <= prm.opposite_window_deg; ++dt) {
       const int t = ((opposite + dt) % kThetaBins + kThetaBins) % kThetaBins;
       for (int r = 0; r < rbins; ++r)
-        if (const int v = acc[static_cast<std::size_t>(t * rbins + r)]; v > best.v) best = {t, r, v};
+        if (const int v = acc.at(t, r); v > best.v) best = {t, r, v};
     }
     if (best.v < min_votes) continue;
     const bool known = std::any_of(peaks.begin(), peaks.end(), [&](const Peak& q) {
@@ -176,20 +180,24 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
     });
     if (!known) peaks.push_back(best);
   }
-  res.peaks = static_cast<int>(peaks.size());
+  return peaks;
+}
 
-  // Edge segments of every peak.
+/// Stage 4: the runs of supporting pixels along each peak's line (gaps split
+/// them); runs shorter than half the minimum contact are dropped.
+std::vector<Edge> edge_segments(const Outline& o, const std::vector<Peak>& peaks, int roff, double min_contact_px,
+                                const PlannerParams& prm) {
   std::vector<Edge> edges;
   std::vector<std::pair<double, int>> along;
   for (const Peak& pk : peaks) {
     const double theta = kTwoPi * pk.t / kThetaBins, rho = pk.r - roff;
     const double ct = std::cos(theta), st = std::sin(theta);
     along.clear();
-    for (int i = 0; i < n; ++i) {
-      const cv::Point2d& p = P[static_cast<std::size_t>(i)];
+    for (std::size_t i = 0; i < o.P.size(); ++i) {
+      const cv::Point2d& p = o.P[i];
       if (std::fabs(p.x * ct + p.y * st - rho) > prm.line_tolerance_px) continue;
-      if (angle_diff(phi[static_cast<std::size_t>(i)], theta) > 20 * CV_PI / 180) continue;
-      along.emplace_back(-p.x * st + p.y * ct, i);
+      if (angle_diff(o.phi[i], theta) > prm.edge_normal_tolerance_deg * CV_PI / 180) continue;
+      along.emplace_back(-p.x * st + p.y * ct, static_cast<int>(i));
     }
     std::sort(along.begin(), along.end());
     for (std::size_t a = 0; a < along.size();) {
@@ -202,20 +210,35 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
         e.s0 = along[a].first;
         e.s1 = along[b - 1].first;
         e.votes = pk.v;
-        for (std::size_t k = a; k < b; ++k) e.support.push_back(P[static_cast<std::size_t>(along[k].second)]);
+        for (std::size_t k = a; k < b; ++k) e.support.push_back(o.P[static_cast<std::size_t>(along[k].second)]);
         edges.push_back(std::move(e));
       }
       a = b;
     }
   }
-  const auto t1 = Clock::now();
-  res.timings.hough_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  return edges;
+}
 
-  // Pairs of parallel edges on opposite sides.
-  const double jaw_px = gripper.jaw_length_mm / mmpp, clear_px = gripper.jaw_clearance_mm / mmpp,
-               thick_px = gripper.jaw_thickness_mm / mmpp;
-  bool any_pair = false, any_long = false, any_fits = false;
+/// The gripper in outline pixels.
+struct JawsPx {
+  double length, clearance, thickness, min_contact, mm_per_px;
+};
+
+/// Stage 5's result: rated candidates, best first, and why there are none.
+struct Pairing {
   std::vector<Candidate> cands;
+  bool any_pair = false, any_long = false, any_fits = false;
+};
+
+/// Stage 5: pairs of parallel edges on opposite sides whose common length
+/// holds the jaws, that fit the opening and where the open jaws touch
+/// neither the object nor an obstacle; rated by jaw length, clearance and
+/// torque (the supporting line near the centroid).
+Pairing pair_edges(const std::vector<Edge>& edges, const Outline& o, const std::vector<std::vector<cv::Point>>& obstacles,
+                   const core::Gripper& gripper, const JawsPx& px, const PlannerParams& prm) {
+  Pairing out;
+  const double jaw_px = px.length, clear_px = px.clearance, thick_px = px.thickness, mmpp = px.mm_per_px;
+  const cv::Point2d& c = o.centroid;
   for (std::size_t i = 0; i < edges.size(); ++i)
     for (std::size_t j = 0; j < edges.size(); ++j) {
       const Edge& A = edges[i];
@@ -223,7 +246,7 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
       if (A.theta >= CV_PI + 1e-9 && B.theta >= CV_PI + 1e-9) continue;  // each pair once: A's normal in [0, pi)
       if (A.theta >= CV_PI - 1e-9) continue;
       if (angle_diff(B.theta, A.theta + CV_PI) > prm.parallel_tolerance_deg * CV_PI / 180) continue;
-      any_pair = true;
+      out.any_pair = true;
       // B's extent along d(A.theta) = -d(B.theta) (approximately).
       const double b0 = -B.s1, b1 = -B.s0;
       Candidate k;
@@ -235,12 +258,12 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
       k.ov0 = std::max(A.s0, b0);
       k.ov1 = std::min(A.s1, b1);
       const double L = k.ov1 - k.ov0;
-      if (L < min_contact_px) continue;
-      any_long = true;
+      if (L < px.min_contact) continue;
+      out.any_long = true;
       const double width_px = A.rho + B.rho;
       if (width_px <= 0) continue;
       if (width_px * mmpp + 2 * gripper.jaw_clearance_mm > gripper.max_opening_mm) continue;
-      any_fits = true;
+      out.any_fits = true;
       k.s_jaw = L >= jaw_px ? std::clamp(0.0, k.ov0 + jaw_px / 2, k.ov1 - jaw_px / 2) : 0.5 * (k.ov0 + k.ov1);
       // Open jaws must not touch the object or an obstacle.
       const double ct = std::cos(k.theta), st = std::sin(k.theta);
@@ -253,7 +276,7 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
         return (u > k.rho_a + inner && u < k.rho_a + clear_px + thick_px) ||
                (u < -k.rho_b - inner && u > -k.rho_b - clear_px - thick_px);
       };
-      bool hit = std::any_of(P.begin(), P.end(), blocked);
+      bool hit = std::any_of(o.P.begin(), o.P.end(), blocked);
       for (const auto& ob : obstacles)
         for (const cv::Point& q : ob)
           hit = hit || blocked(cv::Point2d(q.x - c.x, q.y - c.y));
@@ -266,57 +289,51 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
       k.g.score_centroid = std::exp(-(off_mm / prm.centroid_sigma_mm) * (off_mm / prm.centroid_sigma_mm));
       k.g.score = prm.weight_length * k.g.score_length + prm.weight_clearance * k.g.score_clearance +
                   prm.weight_centroid * k.g.score_centroid;
-      cands.push_back(std::move(k));
+      out.cands.push_back(std::move(k));
     }
-  res.candidates = static_cast<int>(cands.size());
-  std::stable_sort(cands.begin(), cands.end(), [](const Candidate& x, const Candidate& y) { return x.g.score > y.g.score; });
-  const auto t2 = Clock::now();
-  res.timings.pairing_us = std::chrono::duration<double, std::micro>(t2 - t1).count();
-  if (cands.empty()) {
-    res.status = !any_pair ? PlanStatus::no_parallel_pair
-                 : !any_long ? PlanStatus::edges_too_short
-                 : !any_fits ? PlanStatus::too_wide
-                             : PlanStatus::collision;
-    return res;
-  }
+  std::stable_sort(out.cands.begin(), out.cands.end(),
+                   [](const Candidate& x, const Candidate& y) { return x.g.score > y.g.score; });
+  return out;
+}
 
-  // Refine the chosen pair: two parallel lines, one direction, Huber loss.
-  if (prm.refine) {
-    Candidate& best = cands.front();
-    double ph = best.theta, ra = best.rho_a, rb = best.rho_b;
-    ceres::Problem problem;
-    // At most 64 evenly spaced pixels per edge: more add time, not accuracy.
-    constexpr std::size_t kMaxSupport = 64;
-    for (int side = 0; side < 2; ++side) {
-      const Edge& e = side ? *best.b : *best.a;
-      const std::size_t step = (e.support.size() + kMaxSupport - 1) / kMaxSupport;
-      for (std::size_t i = 0; i < e.support.size(); i += std::max<std::size_t>(step, 1)) {
-        const cv::Point2d& q = e.support[i];
-        problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ParallelLinesCost, 1, 1, 1, 1>(
-                                     new ParallelLinesCost(q.x, q.y, side == 1)),
-                                 new ceres::HuberLoss(1.0), &ph, &ra, &rb);
-      }
-    }
-    ceres::Solver::Options opt;
-    opt.linear_solver_type = ceres::DENSE_QR;
-    opt.max_num_iterations = 20;
-    opt.num_threads = 1;
-    opt.logging_type = ceres::SILENT;
-    ceres::Solver::Summary summary;
-    ceres::Solve(opt, &problem, &summary);
-    if (summary.IsSolutionUsable() && std::isfinite(ph) && angle_diff(ph, best.theta) < 5 * CV_PI / 180 &&
-        ra + rb > 0) {
-      // Least squares puts each line through the mean of its outline pixels,
-      // whose centres lie on average half a pixel inside the 50 % edge.
-      best.theta = ph;
-      best.rho_a = ra + 0.5;
-      best.rho_b = rb + 0.5;
-      best.g.refined = true;
+/// Stage 6: the chosen pair as two parallel lines sharing one direction,
+/// fitted to the supporting pixels with a Huber loss (Ceres).
+void refine_pair(Candidate& best, const PlannerParams& prm) {
+  double ph = best.theta, ra = best.rho_a, rb = best.rho_b;
+  ceres::Problem problem;
+  const auto max_support = static_cast<std::size_t>(prm.refine_max_support);
+  for (int side = 0; side < 2; ++side) {
+    const Edge& e = side ? *best.b : *best.a;
+    const std::size_t step = (e.support.size() + max_support - 1) / max_support;
+    for (std::size_t i = 0; i < e.support.size(); i += std::max<std::size_t>(step, 1)) {
+      const cv::Point2d& q = e.support[i];
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<ParallelLinesCost, 1, 1, 1, 1>(
+                                   new ParallelLinesCost(q.x, q.y, side == 1)),
+                               new ceres::HuberLoss(1.0), &ph, &ra, &rb);
     }
   }
-  res.timings.refine_us = std::chrono::duration<double, std::micro>(Clock::now() - t2).count();
+  ceres::Solver::Options opt;
+  opt.linear_solver_type = ceres::DENSE_QR;
+  opt.max_num_iterations = prm.refine_max_iterations;
+  opt.num_threads = 1;
+  opt.logging_type = ceres::SILENT;
+  ceres::Solver::Summary summary;
+  ceres::Solve(opt, &problem, &summary);
+  if (summary.IsSolutionUsable() && std::isfinite(ph) && angle_diff(ph, best.theta) < prm.refine_max_turn_deg * CV_PI / 180 &&
+      ra + rb > 0) {
+    // Least squares puts each line through the mean of its outline pixels,
+    // whose centres lie on average half a pixel inside the 50 % edge.
+    best.theta = ph;
+    best.rho_a = ra + 0.5;
+    best.rho_b = rb + 0.5;
+    best.g.refined = true;
+  }
+}
 
-  // Gripper configurations on the table, dropping near-duplicates.
+/// Stage 7: gripper configurations on the table, dropping near-duplicates.
+void project_grasps(std::vector<Candidate>& cands, const Outline& o, const vision::Camera& cam, const core::Gripper& gripper,
+                    double jaw_px, const PlannerParams& prm, PlanResult& res) {
+  const cv::Point2d& c = o.centroid;
   for (Candidate& k : cands) {
     const cv::Point2d nv(std::cos(k.theta), std::sin(k.theta)), dv(-std::sin(k.theta), std::cos(k.theta));
     const auto table = [&](const cv::Point2d& q) {
@@ -339,11 +356,62 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
     bool duplicate = false;
     for (const Grasp& h : res.grasps) {
       const double dyaw = std::fabs(std::remainder(h.yaw - g.yaw, CV_PI));
-      duplicate = duplicate || (dyaw < 3 * CV_PI / 180 && std::hypot(h.x_mm - g.x_mm, h.y_mm - g.y_mm) < 3);
+      duplicate = duplicate || (dyaw < prm.duplicate_yaw_deg * CV_PI / 180 &&
+                                std::hypot(h.x_mm - g.x_mm, h.y_mm - g.y_mm) < prm.duplicate_mm);
     }
     if (!duplicate) res.grasps.push_back(g);
     if (static_cast<int>(res.grasps.size()) >= prm.max_grasps) break;
   }
+}
+
+}  // namespace
+
+std::string_view ceres_version() noexcept { return CERES_VERSION_STRING; }
+
+std::string_view name(PlanStatus s) {
+  switch (s) {
+    case PlanStatus::ok: return "ok";
+    case PlanStatus::no_contour: return "no_contour";
+    case PlanStatus::no_parallel_pair: return "no_parallel_pair";
+    case PlanStatus::edges_too_short: return "edges_too_short";
+    case PlanStatus::too_wide: return "too_wide";
+    case PlanStatus::collision: return "collision";
+  }
+  return "?";
+}
+
+PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& cam, const Gripper& gripper,
+                       const PlannerParams& prm, const std::vector<std::vector<cv::Point>>& obstacles) {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  PlanResult res;
+  const std::optional<Outline> outline = outline_normals(object.contour, prm.normal_step_px);
+  if (!outline) return res;  // no_contour
+  const double mmpp = cam.mm_per_pixel();
+  const JawsPx px{gripper.jaw_length_mm / mmpp, gripper.jaw_clearance_mm / mmpp, gripper.jaw_thickness_mm / mmpp,
+                  prm.min_contact_mm / mmpp, mmpp};
+  const Accumulator acc = hough_accumulate(*outline, prm.vote_spread_deg);
+  const int min_votes = std::max(5, static_cast<int>(0.5 * px.min_contact));
+  const std::vector<Peak> peaks = find_peaks(acc, min_votes, prm);
+  res.peaks = static_cast<int>(peaks.size());
+  const std::vector<Edge> edges = edge_segments(*outline, peaks, acc.roff, px.min_contact, prm);
+  const auto t1 = Clock::now();
+  res.timings.hough_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+
+  Pairing pairing = pair_edges(edges, *outline, obstacles, gripper, px, prm);
+  res.candidates = static_cast<int>(pairing.cands.size());
+  const auto t2 = Clock::now();
+  res.timings.pairing_us = std::chrono::duration<double, std::micro>(t2 - t1).count();
+  if (pairing.cands.empty()) {
+    res.status = !pairing.any_pair   ? PlanStatus::no_parallel_pair
+                 : !pairing.any_long ? PlanStatus::edges_too_short
+                 : !pairing.any_fits ? PlanStatus::too_wide
+                                     : PlanStatus::collision;
+    return res;
+  }
+  if (prm.refine) refine_pair(pairing.cands.front(), prm);
+  res.timings.refine_us = std::chrono::duration<double, std::micro>(Clock::now() - t2).count();
+  project_grasps(pairing.cands, *outline, cam, gripper, px.length, prm, res);
   res.status = PlanStatus::ok;
   return res;
 }

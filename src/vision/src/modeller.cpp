@@ -295,136 +295,162 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
 
 Box min_area_box(const std::vector<cv::Point2f>& points) { return to_box(cv::minAreaRect(points), 0); }
 
-std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, const ModellerParams& p) {
-  CV_Assert(bgr.type() == CV_8UC3);
-  const int W = bgr.cols, H = bgr.rows, f = std::max(1, p.coarse_factor);
-  // Detection on every f-th pixel (no averaging: the noise stays that of the
-  // full image, so one set of thresholds serves both stages).
-  cv::Mat coarse(H / f, W / f, CV_8UC3);
+namespace {
+
+/// Stage 1: every f-th pixel (no averaging: the noise stays that of the full
+/// image, so one set of thresholds serves both stages).
+cv::Mat coarse_samples(const cv::Mat& bgr, int f) {
+  cv::Mat coarse(bgr.rows / f, bgr.cols / f, CV_8UC3);
   for (int y = 0; y < coarse.rows; ++y) {
     const auto* src = bgr.ptr<std::uint8_t>(y * f + f / 2);
     auto* dst = coarse.ptr<std::uint8_t>(y);
     for (int x = 0; x < coarse.cols; ++x)
       for (int c = 0; c < 3; ++c) dst[3 * x + c] = src[3 * (x * f + f / 2) + c];
   }
-  const TableModel table = fit_table(coarse, f, W, H);
+  return coarse;
+}
 
-  const auto thr = [&](double se, double sm) {
-    const double te = std::max(p.chroma_threshold, 6 * se), tb = std::max(p.bright_threshold, 6 * sm);
-    return Thresholds{static_cast<float>(1 / (te * te)), static_cast<float>(1 / (p.dark_threshold * p.dark_threshold)),
-                      static_cast<float>(1 / (tb * tb))};
-  };
-  const Thresholds tc = thr(table.sigma_e_coarse, table.sigma_m_coarse);
-  const Thresholds& tf = tc;
+/// Stage 2's result: the coarse pixels unlike the table, in 8-connected blobs.
+struct Blobs {
+  cv::Mat score, labels, stats;
+  int count = 0;  ///< labels 1..count-1 are blobs
+};
 
-  cv::Mat cmask(coarse.rows, coarse.cols, CV_8U), cscore(coarse.rows, coarse.cols, CV_32F);
+Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresholds& t) {
+  Blobs b;
+  cv::Mat mask(coarse.rows, coarse.cols, CV_8U);
+  b.score.create(coarse.rows, coarse.cols, CV_32F);
   for (int y = 0; y < coarse.rows; ++y) {
     const auto* px = coarse.ptr<std::uint8_t>(y);
-    auto* out = cmask.ptr<std::uint8_t>(y);
-    auto* sc = cscore.ptr<float>(y);
+    auto* out = mask.ptr<std::uint8_t>(y);
+    auto* sc = b.score.ptr<float>(y);
     for (int x = 0; x < coarse.cols; ++x) {
-      sc[x] = score2(px + 3 * x, table.at(x, y), tc);
+      sc[x] = score2(px + 3 * x, table.at(x, y), t);
       out[x] = sc[x] >= 1.f ? 255 : 0;
     }
   }
-  cv::Mat labels, stats, centroids;
-  const int n = cv::connectedComponentsWithStats(cmask, labels, stats, centroids, 8, CV_32S);
+  cv::Mat centroids;
+  b.count = cv::connectedComponentsWithStats(mask, b.labels, b.stats, centroids, 8, CV_32S);
+  return b;
+}
 
-  std::vector<ObjectModel> models;
+/// Stage 3: blob `c`'s outline at full resolution, inside `roi` (the blob's
+/// cells and one around). Only where it matters: cells on the blob's
+/// boundary are scored pixel by pixel, cells wholly inside or outside are
+/// filled. The outline is cut at half the object's contrast (scores are
+/// squared: a quarter).
+cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds& tf, const Blobs& blobs, int c, int f,
+                  cv::Rect& roi) {
+  const int cols = blobs.labels.cols, rows = blobs.labels.rows;
+  const int left = blobs.stats.at<int>(c, cv::CC_STAT_LEFT), top = blobs.stats.at<int>(c, cv::CC_STAT_TOP);
+  const int cx0 = std::max(0, left - 1), cy0 = std::max(0, top - 1);
+  const int cx1 = std::min(cols - 1, left + blobs.stats.at<int>(c, cv::CC_STAT_WIDTH));
+  const int cy1 = std::min(rows - 1, top + blobs.stats.at<int>(c, cv::CC_STAT_HEIGHT));
+  const auto own = [&](int x, int y) { return x >= 0 && y >= 0 && x < cols && y < rows && blobs.labels.at<int>(y, x) == c; };
   std::vector<float> scores;
-  for (int c = 1; c < n; ++c) {
-    if (stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
-    const int left = stats.at<int>(c, cv::CC_STAT_LEFT), top = stats.at<int>(c, cv::CC_STAT_TOP);
-    const int cx0 = std::max(0, left - 1), cy0 = std::max(0, top - 1);
-    const int cx1 = std::min(coarse.cols - 1, left + stats.at<int>(c, cv::CC_STAT_WIDTH));
-    const int cy1 = std::min(coarse.rows - 1, top + stats.at<int>(c, cv::CC_STAT_HEIGHT));
-    const auto own = [&](int x, int y) {
-      return x >= 0 && y >= 0 && x < coarse.cols && y < coarse.rows && labels.at<int>(y, x) == c;
-    };
-    // The object's contrast from its coarse samples; the outline is cut at
-    // half of it (scores are squared: a quarter).
-    scores.clear();
-    for (int y = cy0; y <= cy1; ++y)
-      for (int x = cx0; x <= cx1; ++x)
-        if (own(x, y)) scores.push_back(cscore.at<float>(y, x));
-    const auto mid = scores.begin() + static_cast<std::ptrdiff_t>(scores.size() * 3 / 5);
-    std::nth_element(scores.begin(), mid, scores.end());
-    const float cut = std::max(1.f, *mid * 0.25f);
-    // Full resolution only where it matters: cells on the blob's boundary are
-    // scored pixel by pixel, cells wholly inside or outside are filled.
-    const cv::Rect roi = cv::Rect(cx0 * f, cy0 * f, (cx1 - cx0 + 1) * f, (cy1 - cy0 + 1) * f) & cv::Rect(0, 0, W, H);
-    cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U);
-    for (int y = cy0; y <= cy1; ++y)
-      for (int x = cx0; x <= cx1; ++x) {
-        const bool o = own(x, y);
-        bool boundary = false;
-        for (int dy = -1; dy <= 1 && !boundary; ++dy)
-          for (int dx = -1; dx <= 1 && !boundary; ++dx) boundary = own(x + dx, y + dy) != o;
-        const cv::Rect block = cv::Rect(x * f - roi.x, y * f - roi.y, f, f) & cv::Rect(0, 0, roi.width, roi.height);
-        const float* inv = table.at(x, y);
-        if (!boundary && o) {
-          // A gap narrower than a cell (two objects side by side) can hide
-          // between the coarse samples: probe the cell's rim before filling it.
-          // With the cell's centre (the coarse sample) the corners catch any
-          // gap wider than half a cell.
-          const int e = f - 1;
-          const int probe[4][2] = {{0, 0}, {e, 0}, {0, e}, {e, e}};
-          for (const auto& q : probe) {
-            const int xx = block.x + std::min(q[0], block.width - 1), yy = block.y + std::min(q[1], block.height - 1);
-            if (score2(bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * (roi.x + xx), inv, tf) < cut) {
-              boundary = true;
-              break;
-            }
+  for (int y = cy0; y <= cy1; ++y)
+    for (int x = cx0; x <= cx1; ++x)
+      if (own(x, y)) scores.push_back(blobs.score.at<float>(y, x));
+  const auto mid = scores.begin() + static_cast<std::ptrdiff_t>(scores.size() * 3 / 5);
+  std::nth_element(scores.begin(), mid, scores.end());
+  const float cut = std::max(1.f, *mid * 0.25f);
+  roi = cv::Rect(cx0 * f, cy0 * f, (cx1 - cx0 + 1) * f, (cy1 - cy0 + 1) * f) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U);
+  const auto score_at = [&](int xx, int yy, const float* inv) {  // roi coordinates
+    return score2(bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * (roi.x + xx), inv, tf);
+  };
+  for (int y = cy0; y <= cy1; ++y)
+    for (int x = cx0; x <= cx1; ++x) {
+      const bool o = own(x, y);
+      bool boundary = false;
+      for (int dy = -1; dy <= 1 && !boundary; ++dy)
+        for (int dx = -1; dx <= 1 && !boundary; ++dx) boundary = own(x + dx, y + dy) != o;
+      const cv::Rect block = cv::Rect(x * f - roi.x, y * f - roi.y, f, f) & cv::Rect(0, 0, roi.width, roi.height);
+      const float* inv = table.at(x, y);
+      if (!boundary && o) {
+        // A gap narrower than a cell (two objects side by side) can hide
+        // between the coarse samples: probe the cell's rim before filling it.
+        // With the cell's centre (the coarse sample) the corners catch any
+        // gap wider than half a cell.
+        const int e = f - 1;
+        const int probe[4][2] = {{0, 0}, {e, 0}, {0, e}, {e, e}};
+        for (const auto& q : probe)
+          if (score_at(block.x + std::min(q[0], block.width - 1), block.y + std::min(q[1], block.height - 1), inv) < cut) {
+            boundary = true;
+            break;
           }
-        }
-        if (!boundary) {
-          if (o)
-            for (int yy = block.y; yy < block.y + block.height; ++yy)
-              std::memset(mask.ptr<std::uint8_t>(yy) + block.x, 255, static_cast<std::size_t>(block.width));
-          continue;
-        }
-        for (int yy = block.y; yy < block.y + block.height; ++yy) {
-          const auto* px = bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * roi.x;
-          auto* out = mask.ptr<std::uint8_t>(yy);
-          for (int xx = block.x; xx < block.x + block.width; ++xx)
-            out[xx] = score2(px + 3 * xx, inv, tf) >= cut ? 255 : 0;
-        }
       }
+      if (!boundary) {
+        if (o)
+          for (int yy = block.y; yy < block.y + block.height; ++yy)
+            std::memset(mask.ptr<std::uint8_t>(yy) + block.x, 255, static_cast<std::size_t>(block.width));
+        continue;
+      }
+      for (int yy = block.y; yy < block.y + block.height; ++yy) {
+        auto* out = mask.ptr<std::uint8_t>(yy);
+        for (int xx = block.x; xx < block.x + block.width; ++xx) out[xx] = score_at(xx, yy, inv) >= cut ? 255 : 0;
+      }
+    }
+  return mask;
+}
 
+/// Stage 5: of several objects in one blob, the one on top is whole: not cut
+/// into pieces by another; of those, the one whose outline bulges into its
+/// neighbours along their seams (by more than a pixel), then the most solid.
+std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, bool seam_rule) {
+  std::vector<double> bulge(parts.size(), 0.0);
+  if (parts.size() > 1 && seam_rule) {
+    std::vector<cv::Mat> near(parts.size());
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+    for (std::size_t i = 0; i < parts.size(); ++i) {
+      near[i] = cv::Mat::zeros(roi.size(), CV_8U);
+      cv::drawContours(near[i], std::vector<std::vector<cv::Point>>{parts[i].contour}, 0, cv::Scalar(255), cv::FILLED,
+                       cv::LINE_8, cv::noArray(), INT_MAX, -roi.tl());
+      cv::dilate(near[i], near[i], disc);
+    }
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      for (std::size_t j = 0; j < parts.size(); ++j)
+        if (i != j) {
+          const double v =
+              0.5 * (seam_bulge(parts[i].contour, near[j], roi.tl()) - seam_bulge(parts[j].contour, near[i], roi.tl()));
+          bulge[i] += std::clamp(v, -5.0, 5.0);
+        }
+  }
+  std::size_t uppermost = 0;
+  const auto rank = [&](std::size_t i) {
+    const double b = std::fabs(bulge[i]) >= 1.0 ? bulge[i] : 0.0;
+    return (parts[i].fragmented ? 0.0 : 100.0) + b + solidity(parts[i].contour);
+  };
+  for (std::size_t i = 1; i < parts.size(); ++i)
+    if (rank(i) > rank(uppermost)) uppermost = i;
+  return uppermost;
+}
+
+}  // namespace
+
+std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, const ModellerParams& p) {
+  CV_Assert(bgr.type() == CV_8UC3);
+  const int W = bgr.cols, H = bgr.rows, f = std::max(1, p.coarse_factor);
+  const cv::Mat coarse = coarse_samples(bgr, f);
+  const TableModel table = fit_table(coarse, f, W, H);
+  const double te = std::max(p.chroma_threshold, 6 * table.sigma_e_coarse),
+               tb = std::max(p.bright_threshold, 6 * table.sigma_m_coarse);
+  const Thresholds t{static_cast<float>(1 / (te * te)), static_cast<float>(1 / (p.dark_threshold * p.dark_threshold)),
+                     static_cast<float>(1 / (tb * tb))};
+  const Blobs blobs = detect_blobs(coarse, table, t);
+  std::vector<ObjectModel> models;
+  for (int c = 1; c < blobs.count; ++c) {
+    if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
+    cv::Rect roi;
+    const cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, roi);
+    // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {
-      split_by_colour(bgr, table, f, tf, roi, mask, 0, false, p.min_area_px, parts);
+      split_by_colour(bgr, table, f, t, roi, mask, 0, false, p.min_area_px, parts);
     } else {
       for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), false});
     }
-    // Of several objects in one blob, the one on top is whole: not cut into
-    // pieces by another; of those, the one whose outline bulges into its
-    // neighbours along their seams (by more than a pixel), then the most solid.
-    std::vector<double> bulge(parts.size(), 0.0);
-    if (parts.size() > 1 && p.seam_rule) {
-      std::vector<cv::Mat> near(parts.size());
-      const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
-      for (std::size_t i = 0; i < parts.size(); ++i) {
-        near[i] = cv::Mat::zeros(roi.size(), CV_8U);
-        cv::drawContours(near[i], std::vector<std::vector<cv::Point>>{parts[i].contour}, 0, cv::Scalar(255), cv::FILLED,
-                         cv::LINE_8, cv::noArray(), INT_MAX, -roi.tl());
-        cv::dilate(near[i], near[i], disc);
-      }
-      for (std::size_t i = 0; i < parts.size(); ++i)
-        for (std::size_t j = 0; j < parts.size(); ++j)
-          if (i != j) {
-            const double v = 0.5 * (seam_bulge(parts[i].contour, near[j], roi.tl()) -
-                                    seam_bulge(parts[j].contour, near[i], roi.tl()));
-            bulge[i] += std::clamp(v, -5.0, 5.0);
-          }
-    }
-    std::size_t uppermost = 0;
-    const auto rank = [&](std::size_t i) {
-      const double b = std::fabs(bulge[i]) >= 1.0 ? bulge[i] : 0.0;
-      return (parts[i].fragmented ? 0.0 : 100.0) + b + solidity(parts[i].contour);
-    };
-    for (std::size_t i = 1; i < parts.size(); ++i)
-      if (rank(i) > rank(uppermost)) uppermost = i;
+    const std::size_t uppermost = uppermost_part(parts, roi, p.seam_rule);
     for (std::size_t i = 0; i < parts.size(); ++i) {
       models.push_back(make_model(std::move(parts[i].contour), cam, W, H));
       models.back().occluded = i != uppermost;

@@ -13,7 +13,7 @@
 //    in (outward normal angle theta in [0, 2 pi), signed distance rho from the
 //    object's centroid). Using the outward normal separates the two sides of
 //    an object: a parallel pair is a peak at theta and one at theta + pi.
-//    Each pixel votes only within +-kVoteSpread of its local contour normal
+//    Each pixel votes only within +-vote_spread_deg of its local contour normal
 //    (the "one angle range"), which keeps peaks sharp and the cost low.
 //    Resolution: 1 degree and 1 pixel. At 1 degree the ends of a 120 px edge
 //    drift 1 px from the bin's line, the same as the pixel quantisation.
@@ -39,15 +39,35 @@ namespace graspack::grasp {
 
 using core::Gripper;
 
+/// Every constant of the planner, by stage. Defaults are the values all of
+/// graspack's results were made with; the accumulator resolution (1 degree,
+/// 1 pixel) is fixed.
 struct PlannerParams {
+  // Stage 1, outline normals.
+  int normal_step_px = 4;          ///< tangent from the contour points this many before and after
+  // Stage 2, Hough accumulator.
+  int vote_spread_deg = 8;         ///< a pixel votes within +- this of its local normal
+  // Stage 3, peaks.
+  int peak_window_bins = 3;        ///< a peak is the maximum over +- this many bins in theta and rho
+  int max_peaks = 40;              ///< strongest peaks kept (before the opposite sides are added)
+  int opposite_window_deg = 2;     ///< the opposite side is looked up within +- this of theta + pi
+  // Stage 4, edge segments.
   double line_tolerance_px = 2.0;  ///< supporting pixels lie this close to the line
+  double edge_normal_tolerance_deg = 20.0;  ///< ... and their normal this close to the line's
   double gap_px = 4.0;             ///< larger gaps along a line split it into segments
+  // Stage 5, pairing and rating.
   double min_contact_mm = 6.0;     ///< shortest common edge the jaws may hold
   double parallel_tolerance_deg = 3.0;
   double centroid_sigma_mm = 10.0; ///< torque metric: exp(-(offset / sigma)^2)
   double weight_length = 0.4, weight_clearance = 0.3, weight_centroid = 0.3;
+  // Stage 6, refinement.
   bool refine = true;              ///< Ceres refinement of the chosen pair
+  int refine_max_support = 64;     ///< evenly spaced pixels per edge in the fit (more add time, not accuracy)
+  int refine_max_iterations = 20;
+  double refine_max_turn_deg = 5;  ///< a fit that turns the pair further is discarded
+  // Stage 7, projection onto the table.
   int max_grasps = 8;              ///< how many ranked grasps to return
+  double duplicate_yaw_deg = 3, duplicate_mm = 3;  ///< grasps this close to a better one are dropped
 };
 
 /// The Ceres version the refinement was built with (for run metadata; Ceres
