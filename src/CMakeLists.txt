@@ -48,18 +48,8 @@ graspack_module(grasp
   PRIVATE_DEPS Ceres::ceres)
 
 # experiment: definitions (TOML), the cell planner, the journalled parallel
-# runner, metadata sidecars, and the pack, grasp and tidy sweeps. The reader
-# alone is what the fuzz targets need.
-set(_experiment_reader experiment/src/definition.cpp experiment/src/options.cpp)
-if(GRASPACK_FUZZ)
-  # The readers live in io, instances, packing, vision and the experiment
-  # definition; nothing else is built for fuzzing.
-  add_library(graspack_experiment ${_experiment_reader})
-  target_include_directories(graspack_experiment PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/experiment/include)
-  target_link_libraries(graspack_experiment PUBLIC graspack::instances graspack::packing graspack::grasp graspack::io
-                        PRIVATE tomlplusplus::tomlplusplus fmt::fmt graspack_warnings)
-  return()
-endif()
+# runner, metadata sidecars, and the pack, grasp, tidy and model sweeps (each
+# kind's reader lives beside its runner, so the fuzz build has them all).
 # CGAL stays behind validation/src/validator.cpp (its headers cost ~30 s and
 # 1.2 GB per translation unit); everything else sees a plain header.
 graspack_module(validation
@@ -68,7 +58,9 @@ graspack_module(validation
   PRIVATE_DEPS CGAL::CGAL)
 # GCC 12 with the sanitizers reports a false maybe-uninitialized inside CGAL's
 # filtered predicates (std::pair<Line_2, bool>); it must not fail -Werror builds.
-set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+endif()
 graspack_module(executor
   SOURCES executor/src/tidy.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
@@ -81,7 +73,7 @@ add_custom_target(graspack_buildinfo
           -P ${PROJECT_SOURCE_DIR}/cmake/write_buildinfo.cmake
   BYPRODUCTS ${_bi} COMMENT "" VERBATIM)
 graspack_module(experiment
-  SOURCES ${_experiment_reader} experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
+  SOURCES experiment/src/definition.cpp experiment/src/options.cpp experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
           experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp experiment/src/model_sweep.cpp
           experiment/src/run.cpp experiment/src/paper.cpp experiment/src/regression.cpp experiment/src/png.cpp experiment/src/process.cpp
   DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
@@ -100,7 +92,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake
               ${PROJECT_SOURCE_DIR}/cmake/FindCSV.cmake DESTINATION ${_cfg})
 
-if(NOT GRASPACK_BUILD_CLI)
+if(NOT GRASPACK_BUILD_CLI OR GRASPACK_FUZZ)
   return()
 endif()
 add_subdirectory(app)

@@ -72,7 +72,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--summary", summary}}, control.overwrite);
   check_draw_folder(o.draw, control.overwrite);
   check_gripper(o.gripper, "--");
-  const auto [tw, th] = parse_tray(o.tray);
+  const std::pair<std::int64_t, std::int64_t> tray_um = parse_tray(o.tray);
+  const std::int64_t tw = tray_um.first, th = tray_um.second;  // not a structured binding: the cells capture them
   int lo = 0, hi = 0;
   {
     const auto r = parse_ranges(o.objects, 1, 60, "--objects");
