@@ -324,9 +324,8 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   const toml::table& root = in.root;
   GraspOptions grasp;
   const toml::table& g = r.table(root, "grasp");
-  r.only(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "draw", "jaw_length_mm", "jaw_mm",
-             "clearance_mm", "max_opening_mm", "friction"},
-         "[grasp]");
+  r.only_with_gripper(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "draw"},
+                      "[grasp]");
   grasp.gripper = r.gripper(g);
   grasp.objects = r.list(g, "objects", "paper");
   if (g.get("scene")) {
@@ -336,17 +335,7 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
   grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
   grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));
-  grasp.noises.clear();
-  if (const toml::node* n = g.get("noise")) {
-    if (!n->is_array() || n->as_array()->empty()) r.fail(n, "'noise' must be a non-empty array of numbers");
-    for (const auto& e : *n->as_array()) {
-      const auto v = e.value<double>();
-      if (!v || !(*v >= 0 && *v <= 50)) r.fail(&e, "'noise' values must be numbers in 0..50");
-      grasp.noises.push_back(*v);
-    }
-  } else {
-    grasp.noises = {2.0};
-  }
+  grasp.noises = r.numbers(g, "noise", {2.0}, 0, 50);
   if (const toml::node* n = g.get("illumination")) {
     const auto v = n->value<double>();
     if (!v || !(*v >= 0 && *v <= 0.6)) r.fail(n, "'illumination' must be a number in 0..0.6");

@@ -166,15 +166,7 @@ ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in) {
   r.only(m, {"trials", "noise", "objects", "illumination", "shadow", "seed", "jobs", "timing"}, "[model]");
   ModelSweep s;
   s.trials = static_cast<int>(r.integer(m, "trials", s.trials, 1, 1'000'000));
-  if (const toml::node* n = m.get("noise")) {
-    if (!n->is_array() || n->as_array()->empty()) r.fail(n, "'noise' must be a non-empty array of numbers");
-    s.noises.clear();
-    for (const auto& e : *n->as_array()) {
-      const auto v = e.value<double>();
-      if (!v || !(*v >= 0 && *v <= 50)) r.fail(&e, "'noise' values must be numbers in 0..50");
-      s.noises.push_back(*v);
-    }
-  }
+  s.noises = r.numbers(m, "noise", s.noises, 0, 50);
   s.objects = r.str(m, "objects", s.objects);
   r.at(m, "objects", [&] { return object_names(s.objects); });
   s.illumination = r.number(m, "illumination", s.illumination, 0, 0.6);

@@ -92,6 +92,25 @@ class TomlReader {
     }
     return p;
   }
+  /// A non-empty array of numbers in [lo, hi], or `fallback` when the key is absent.
+  std::vector<double> numbers(const toml::table& t, const char* key, std::vector<double> fallback, double lo,
+                              double hi) const {
+    const toml::node* n = t.get(key);
+    if (!n) return fallback;
+    if (!n->is_array() || n->as_array()->empty()) fail(n, fmt::format("'{}' must be a non-empty array of numbers", key));
+    std::vector<double> out;
+    for (const auto& e : *n->as_array()) {
+      const auto v = e.value<double>();
+      if (!v || !(*v >= lo && *v <= hi)) fail(&e, fmt::format("'{}' values must be numbers in {}..{}", key, lo, hi));
+      out.push_back(*v);
+    }
+    return out;
+  }
+  /// Refuses keys of `t` outside `allowed` and the gripper keys (gripper()).
+  void only_with_gripper(const toml::table& t, std::set<std::string> allowed, const std::string& where) const {
+    allowed.insert({"jaw_length_mm", "jaw_mm", "clearance_mm", "max_opening_mm", "friction"});
+    only(t, allowed, where);
+  }
   /// A string, or an array of strings joined by commas.
   std::string list(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
     const toml::node* n = t.get(key);

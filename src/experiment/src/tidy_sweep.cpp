@@ -203,9 +203,8 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   const toml::table& root = in.root;
   TidyOptions tidy;
   const toml::table& t = r.table(root, "tidy");
-  r.only(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw", "jaw_length_mm", "jaw_mm",
-             "clearance_mm", "max_opening_mm", "friction"},
-         "[tidy]");
+  r.only_with_gripper(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
+                      "[tidy]");
   tidy.gripper = r.gripper(t);
   if (t.get("scene")) {
     tidy.scene = in.beside(r.str(t, "scene"));  // a table of the user's
