@@ -9,6 +9,7 @@
 
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/definition.hpp"
+#include "graspack/experiment/schema.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
@@ -70,6 +71,31 @@ TEST(CellRunner, WithoutAFailureRuleACellThatThrowsStopsTheRunAndWritesNothing) 
   plan.failed = nullptr;
   EXPECT_THROW(experiment::run_cells(plan, {}), std::runtime_error);
   EXPECT_FALSE(fs::exists(out));
+}
+
+struct Trial {
+  std::string name;
+  double value = 0;
+  int hidden = 0;
+};
+
+TEST(Schema, HeaderRowsAndTheRowsReadBackComeFromOneListOfColumns) {
+  const experiment::Schema<Trial> schema({
+      {"name", [](const Trial& t) { return t.name; }, [](Trial& t, std::string_view v) { t.name = v; }},
+      {"value", [](const Trial& t) { return io::CsvWriter::cell(t.value); },
+       [](Trial& t, std::string_view v) { t.value = experiment::read_number(v); }},
+      {"hidden", [](const Trial& t) { return io::CsvWriter::cell(t.hidden); }},  // written, not needed back
+  });
+  EXPECT_EQ(schema.header("exp"), "experiment,name,value,hidden");
+  EXPECT_EQ(schema.header(""), "name,value,hidden");
+  const std::string text = schema.header("exp") + ",cell_status,error_message\n" +
+                           schema.line({"a, \"quoted\" one", 0.1 + 0.2, 7}, "exp") + ",ok,\n" +
+                           schema.line({"lost", 0, 0}, "exp") + ",failed,it threw\n";
+  const std::vector<Trial> rows = schema.read(text, "t.csv");
+  ASSERT_EQ(rows.size(), 1u);  // the failed cell is left out
+  EXPECT_EQ(rows[0].name, "a, \"quoted\" one");
+  EXPECT_EQ(rows[0].value, 0.1 + 0.2);  // shortest round-trip text reads back to the same double
+  EXPECT_EQ(rows[0].hidden, 0);
 }
 
 TEST(ExperimentDefinition, AFileParsesIntoItsTypedSweep) {

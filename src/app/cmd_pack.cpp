@@ -112,9 +112,8 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
   write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
-  const io::CsvTable table = io::CsvTable::parse(io::TextFile::from_string(o.out, csv), {});
-  if (o.out != "-") std::cout << density_table(table);
-  if (o.validate) return report_validation(table, std::cerr) ? 0 : 1;
+  if (o.out != "-") std::cout << density_table(rows);
+  if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
   return 0;
 }
 

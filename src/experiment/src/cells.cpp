@@ -1,4 +1,5 @@
 #include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/schema.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -7,6 +8,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -57,6 +59,23 @@ std::string shard_path(const std::string& path, Shard s) {
 std::string role_path(const std::string& path, const std::string& role) { return stem_of(path) + "_" + role + ".csv"; }
 
 std::string journal_path(const std::string& first_output) { return first_output + ".journal"; }
+
+double read_number(std::string_view cell) {
+  if (cell.empty()) return std::nan("");
+  double v = 0;
+  const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())
+    throw std::logic_error("schema: '" + std::string(cell) + "' is not a number");
+  return v;
+}
+
+std::int64_t read_integer(std::string_view cell) {
+  std::int64_t v = 0;
+  const auto r = std::from_chars(cell.data(), cell.data() + cell.size(), v);
+  if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())
+    throw std::logic_error("schema: '" + std::string(cell) + "' is not an integer");
+  return v;
+}
 
 bool cell_failed(const io::CsvTable& t, std::size_t r) {
   return t.has("cell_status") && t.text(r, "cell_status") == "failed";

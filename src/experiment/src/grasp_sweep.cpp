@@ -22,6 +22,7 @@
 #include "graspack/experiment/metadata.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/experiment/png.hpp"
+#include "graspack/experiment/schema.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/draw.hpp"
@@ -89,6 +90,17 @@ struct Row {
   cv::Mat image;
   std::vector<vision::ObjectModel> models;  // kept for drawing only
 };
+
+grasp::PlanStatus parse_status(std::string_view v) {
+  for (int i = 0; i <= static_cast<int>(grasp::PlanStatus::collision); ++i)
+    if (grasp::name(static_cast<grasp::PlanStatus>(i)) == v) return static_cast<grasp::PlanStatus>(i);
+  throw std::logic_error("schema: unknown plan status " + std::string(v));
+}
+grasp::Outcome parse_outcome(std::string_view v) {
+  for (grasp::Outcome x : grasp::all_outcomes())
+    if (grasp::name(x) == v) return x;
+  throw std::logic_error("schema: unknown outcome " + std::string(v));
+}
 
 /// Every trial's scene seed: from the base seed, the object and the trial.
 std::uint64_t trial_seed(std::uint64_t seed, const std::string& object, std::uint64_t trial) {
@@ -213,17 +225,47 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   const Planners planners(o.planner);
   // One cell per trial, in a fixed order (noise, object, trial).
   const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
-  std::vector<std::string> header = {"object", "trial", "seed", "noise", "status", "outcome", "yaw_err_deg", "width_err_mm",
-                                     "center_err_mm", "yaw_err_raw_deg", "width_err_raw_mm", "cornell", "score", "opening_mm",
-                                     "plan_ms", "model_ms", "hough_us", "pairing_us", "refine_us"};
-  if (!experiment.empty()) header.insert(header.begin(), "experiment");
+  // One row per trial; the summary reads the columns it needs back through the same schema.
+  using C = io::CsvWriter;
+  const auto if_planned = [](const Row& r, std::string v) { return r.planned ? v : std::string(); };
+  const auto timed = [&o](double v, int digits) { return o.timing ? num(v, digits) : std::string(); };
+  const Schema<Row> schema({
+      {"object", [](const Row& r) { return r.object; }, [](Row& r, std::string_view v) { r.object = v; }},
+      {"trial", [](const Row& r) { return C::cell(r.trial); }},
+      {"seed", [](const Row& r) { return C::cell(r.seed); }},
+      {"noise", [](const Row& r) { return C::cell(r.noise); }, [](Row& r, std::string_view v) { r.noise = read_number(v); }},
+      {"status", [](const Row& r) { return std::string(grasp::name(r.status)); },
+       [](Row& r, std::string_view v) { r.status = parse_status(v); }},
+      {"outcome", [&](const Row& r) { return if_planned(r, std::string(grasp::name(r.outcome))); },
+       [](Row& r, std::string_view v) {
+         r.planned = !v.empty();
+         if (r.planned) r.outcome = parse_outcome(v);
+       }},
+      {"yaw_err_deg", [](const Row& r) { return num(r.yaw_err); }, [](Row& r, std::string_view v) { r.yaw_err = read_number(v); }},
+      {"width_err_mm", [](const Row& r) { return num(r.width_err); },
+       [](Row& r, std::string_view v) { r.width_err = read_number(v); }},
+      {"center_err_mm", [](const Row& r) { return num(r.centre_err); }},
+      {"yaw_err_raw_deg", [](const Row& r) { return num(r.yaw_err_raw); },
+       [](Row& r, std::string_view v) { r.yaw_err_raw = read_number(v); }},
+      {"width_err_raw_mm", [](const Row& r) { return num(r.width_err_raw); },
+       [](Row& r, std::string_view v) { r.width_err_raw = read_number(v); }},
+      {"cornell", [&](const Row& r) { return if_planned(r, r.cornell ? "1" : "0"); }},
+      {"score", [&](const Row& r) { return if_planned(r, num(r.g.score)); }},
+      {"opening_mm", [&](const Row& r) { return if_planned(r, num(r.g.opening_mm)); }},
+      {"plan_ms", [&](const Row& r) { return timed(r.plan_ms, 4); }, [](Row& r, std::string_view v) { r.plan_ms = read_number(v); }},
+      {"model_ms", [&](const Row& r) { return timed(r.model_ms, 4); }},
+      {"hough_us", [&](const Row& r) { return timed(r.timings.hough_us, 1); }},
+      {"pairing_us", [&](const Row& r) { return timed(r.timings.pairing_us, 1); }},
+      {"refine_us", [&](const Row& r) { return timed(r.timings.refine_us, 1); }},
+  });
+  const std::string header = schema.header(experiment);
   CellPlan plan;
   plan.experiment = experiment.empty() ? "grasp" : experiment;
   plan.identity = !identity.empty() ? identity
                                     : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
                                                   o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
                                                   (o.planner == "hough" ? "" : ":" + o.planner);
-  plan.outputs = {{"rows", o.out, io::csv_line(header), true}};
+  plan.outputs = {{"rows", o.out, header, true}};
   plan.failed = [&, header](std::size_t i) {
     const std::size_t k = i % per_noise;
     const std::string& object = objects[k / static_cast<std::size_t>(o.trials)];
@@ -232,7 +274,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
                                      io::CsvWriter::cell(trial_seed(o.seed, object, trial)),
                                      io::CsvWriter::cell(o.noises[i / per_noise])};
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
-    return io::CellLines{{failed_row(io::csv_line(header), std::move(keys))}};
+    return io::CellLines{{failed_row(header, std::move(keys))}};
   };
   plan.cells = o.noises.size() * per_noise;
   plan.run = [&](std::size_t i) {
@@ -241,16 +283,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
     const Row r = run_trial(o, planners, given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
                             static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
     if (drawn) draw(r, o.draw, control.overwrite);
-    std::vector<std::string> cells = {r.object, io::CsvWriter::cell(r.trial), io::CsvWriter::cell(r.seed),
-                                      io::CsvWriter::cell(r.noise), std::string(grasp::name(r.status)),
-                                      r.planned ? std::string(grasp::name(r.outcome)) : "", num(r.yaw_err), num(r.width_err),
-                                      num(r.centre_err), num(r.yaw_err_raw), num(r.width_err_raw),
-                                      r.planned ? (r.cornell ? "1" : "0") : "", r.planned ? num(r.g.score) : "",
-                                      r.planned ? num(r.g.opening_mm) : "", o.timing ? num(r.plan_ms) : "",
-                                      o.timing ? num(r.model_ms) : "", o.timing ? num(r.timings.hough_us, 1) : "",
-                                      o.timing ? num(r.timings.pairing_us, 1) : "", o.timing ? num(r.timings.refine_us, 1) : ""};
-    if (!experiment.empty()) cells.insert(cells.begin(), experiment);
-    return io::CellLines{{io::csv_line(cells)}};
+    return io::CellLines{{schema.line(r, experiment)}};
   };
   RunControl ctl = control;
   if (ctl.jobs == 0) ctl.jobs = o.jobs;
@@ -258,45 +291,40 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   result.cells = run_cells(plan, ctl);
   const CellRun& run = result.cells;
   std::string& out = result.summary;
-  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(o.out, run.csv.front()), {});
+  const std::vector<Row> rows = schema.read(run.csv.front(), o.out);
 
   // Summary like the paper's Figure 4: success per object with failure causes.
   out += fmt::format("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
-  std::vector<std::pair<std::string, std::string>> groups;  // (noise, object), first-seen order
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    if (cell_failed(csv, r)) continue;
-    const std::pair<std::string, std::string> g{std::string(csv.text(r, "noise")), std::string(csv.text(r, "object"))};
-    if (std::find(groups.begin(), groups.end(), g) == groups.end()) groups.push_back(g);
-  }
+  std::vector<std::pair<double, std::string>> groups;  // (noise, object), first-seen order
+  for (const Row& r : rows)
+    if (std::find(groups.begin(), groups.end(), std::pair{r.noise, r.object}) == groups.end()) groups.emplace_back(r.noise, r.object);
   for (const auto& [nz, name] : groups) {
     int n = 0, ok = 0;
     std::map<std::string, int> why;
-    for (std::size_t r = 0; r < csv.size(); ++r) {
-      if (cell_failed(csv, r)) continue;
-      if (csv.text(r, "object") != name || csv.text(r, "noise") != nz) continue;
+    for (const Row& r : rows) {
+      if (r.object != name || r.noise != nz) continue;
       ++n;
-      const std::string outcome(csv.text(r, "outcome"));
-      const std::string cause = !outcome.empty() ? outcome : "plan:" + std::string(csv.text(r, "status"));
+      const std::string cause = r.planned ? std::string(grasp::name(r.outcome)) : "plan:" + std::string(grasp::name(r.status));
       if (cause == "success") ++ok; else ++why[cause];
     }
     std::string causes;
     for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
-    out += fmt::format("{:<18}{:>6}{:>8}{:>8.1f}%  {}\n", name, nz, n, 100.0 * ok / std::max(n, 1), causes.empty() ? "-" : causes);
+    out += fmt::format("{:<18}{:>6}{:>8}{:>8.1f}%  {}\n", name, C::cell(nz), n, 100.0 * ok / std::max(n, 1),
+                       causes.empty() ? "-" : causes);
   }
   std::vector<double> plan_ms;
   double we = 0, wr = 0, ye = 0, yr = 0;
   int nw = 0, ny = 0;
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    if (cell_failed(csv, r)) continue;
-    if (!csv.text(r, "plan_ms").empty()) plan_ms.push_back(csv.number(r, "plan_ms", 0, 1e12));
-    if (!csv.text(r, "width_err_mm").empty() && !csv.text(r, "width_err_raw_mm").empty()) {
-      we += std::fabs(csv.number(r, "width_err_mm", -1e9, 1e9));
-      wr += std::fabs(csv.number(r, "width_err_raw_mm", -1e9, 1e9));
+  for (const Row& r : rows) {
+    if (!std::isnan(r.plan_ms)) plan_ms.push_back(r.plan_ms);
+    if (!std::isnan(r.width_err) && !std::isnan(r.width_err_raw)) {
+      we += std::fabs(r.width_err);
+      wr += std::fabs(r.width_err_raw);
       ++nw;
     }
-    if (!csv.text(r, "yaw_err_deg").empty() && !csv.text(r, "yaw_err_raw_deg").empty()) {
-      ye += csv.number(r, "yaw_err_deg", -1e9, 1e9);
-      yr += csv.number(r, "yaw_err_raw_deg", -1e9, 1e9);
+    if (!std::isnan(r.yaw_err) && !std::isnan(r.yaw_err_raw)) {
+      ye += r.yaw_err;
+      yr += r.yaw_err_raw;
       ++ny;
     }
   }

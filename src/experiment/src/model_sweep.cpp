@@ -9,6 +9,7 @@
 #include "graspack/core/prng.hpp"
 #include "graspack/experiment/metadata.hpp"
 #include "graspack/experiment/options.hpp"
+#include "graspack/experiment/schema.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -20,6 +21,7 @@ namespace graspack::experiment {
 namespace {
 
 struct Trial {
+  std::size_t trial = 0;
   std::uint64_t seed = 0;
   std::string object;
   double noise = 0;
@@ -30,6 +32,7 @@ struct Trial {
 
 Trial run_trial(const ModelSweep& o, const std::vector<std::string>& names, std::size_t t) {
   Trial r;
+  r.trial = t;
   r.seed = core::mix_seed(o.seed, static_cast<std::uint64_t>(t));
   r.object = names[t % names.size()];
   r.noise = o.noises[(t / names.size()) % o.noises.size()];
@@ -79,28 +82,27 @@ std::vector<std::string> object_names(const std::string& objects) {
 std::string mm4(double v) { return std::isnan(v) ? std::string() : fmt::format("{:.4f}", v); }
 
 /// Mean and worst box errors per object and noise level.
-std::string summary_table(const io::CsvTable& csv, const std::vector<std::string>& names, const std::vector<double>& noises) {
+std::string summary_table(const std::vector<Trial>& trials, const std::vector<std::string>& names,
+                          const std::vector<double>& noises) {
   std::string out = fmt::format("{:<18}{:>6}{:>7}{:>10}{:>10}{:>10}{:>10}{:>10}{:>10}\n", "object", "noise", "found",
                                 "ctr_mean", "ctr_max", "ang_mean", "ang_max", "|w|_mean", "|h|_mean");
   for (const auto& name : names)
     for (double nz : noises) {
       int n = 0, found = 0, angles = 0;
       double cm = 0, cx = 0, am = 0, ax = 0, wm = 0, hm = 0;
-      for (std::size_t r = 0; r < csv.size(); ++r) {
-        if (cell_failed(csv, r) || csv.text(r, "object") != name || csv.number(r, "noise", 0, 50) != nz) continue;
+      for (const Trial& t : trials) {
+        if (t.object != name || t.noise != nz) continue;
         ++n;
-        if (csv.text(r, "detected") != "1") continue;
+        if (!t.detected) continue;
         ++found;
-        const double c = csv.number(r, "centre_err_mm", 0, 1e9);
-        cm += c;
-        cx = std::max(cx, c);
-        wm += std::fabs(csv.number(r, "w_err_mm", -1e9, 1e9));
-        hm += std::fabs(csv.number(r, "h_err_mm", -1e9, 1e9));
-        if (!csv.text(r, "angle_err_deg").empty()) {
-          const double a = csv.number(r, "angle_err_deg", 0, 360);
+        cm += t.err.centre_mm;
+        cx = std::max(cx, t.err.centre_mm);
+        wm += std::fabs(t.err.width_mm);
+        hm += std::fabs(t.err.height_mm);
+        if (!std::isnan(t.err.angle_deg)) {
           ++angles;
-          am += a;
-          ax = std::max(ax, a);
+          am += t.err.angle_deg;
+          ax = std::max(ax, t.err.angle_deg);
         }
       }
       if (n == 0) continue;
@@ -116,9 +118,26 @@ std::string summary_table(const io::CsvTable& csv, const std::vector<std::string
 
 ExperimentRun run_sweep(const ModelSweep& o, const RunTarget& target) {
   const std::vector<std::string> names = object_names(o.objects);
-  std::vector<std::string> header = {"trial", "seed", "object", "noise", "illumination", "shadow", "detected",
-                                     "centre_err_mm", "angle_err_deg", "w_err_mm", "h_err_mm", "model_ms"};
-  if (!target.experiment.empty()) header.insert(header.begin(), "experiment");
+  using C = io::CsvWriter;
+  const auto if_found = [](const Trial& t, double v) { return t.detected ? mm4(v) : std::string(); };
+  const Schema<Trial> schema({
+      {"trial", [](const Trial& t) { return C::cell(t.trial); }},
+      {"seed", [](const Trial& t) { return C::cell(t.seed); }},
+      {"object", [](const Trial& t) { return t.object; }, [](Trial& t, std::string_view v) { t.object = v; }},
+      {"noise", [](const Trial& t) { return C::cell(t.noise); }, [](Trial& t, std::string_view v) { t.noise = read_number(v); }},
+      {"illumination", [&](const Trial&) { return C::cell(o.illumination); }},
+      {"shadow", [&](const Trial&) { return C::cell(o.shadow); }},
+      {"detected", [](const Trial& t) { return C::cell(t.detected); }, [](Trial& t, std::string_view v) { t.detected = v == "1"; }},
+      {"centre_err_mm", [&](const Trial& t) { return if_found(t, t.err.centre_mm); },
+       [](Trial& t, std::string_view v) { t.err.centre_mm = read_number(v); }},
+      {"angle_err_deg", [&](const Trial& t) { return if_found(t, t.err.angle_deg); },
+       [](Trial& t, std::string_view v) { t.err.angle_deg = read_number(v); }},
+      {"w_err_mm", [&](const Trial& t) { return if_found(t, t.err.width_mm); },
+       [](Trial& t, std::string_view v) { t.err.width_mm = read_number(v); }},
+      {"h_err_mm", [&](const Trial& t) { return if_found(t, t.err.height_mm); },
+       [](Trial& t, std::string_view v) { t.err.height_mm = read_number(v); }},
+      {"model_ms", [&](const Trial& t) { return o.timing ? mm4(t.model_ms) : std::string(); }},
+  });
   CellPlan plan;
   plan.experiment = target.experiment.empty() ? "model" : target.experiment;
   std::string noise_key;
@@ -126,23 +145,14 @@ ExperimentRun run_sweep(const ModelSweep& o, const RunTarget& target) {
   plan.identity = !target.identity.empty() ? target.identity
                                            : fmt::format("model:{}:{}:{}:{}:{}:{}:{}", o.trials, noise_key, o.objects,
                                                          o.illumination, o.shadow, o.seed, o.timing);
-  plan.outputs = {{"rows", target.out, io::csv_line(header), true}};
+  plan.outputs = {{"rows", target.out, schema.header(target.experiment), true}};
   plan.cells = static_cast<std::size_t>(o.trials);
-  const auto lead = [&](std::vector<std::string> cells) {
+  const auto lead = [&](std::vector<std::string> cells) {  // the experiment column of a failed row
     if (!target.experiment.empty()) cells.insert(cells.begin(), target.experiment);
     return cells;
   };
-  plan.run = [&](std::size_t t) {
-    using C = io::CsvWriter;
-    const Trial r = run_trial(o, names, t);
-    const bool d = r.detected;
-    return io::CellLines{{io::csv_line(lead({C::cell(t), C::cell(r.seed), r.object, C::cell(r.noise), C::cell(o.illumination),
-                                             C::cell(o.shadow), C::cell(d), d ? mm4(r.err.centre_mm) : "",
-                                             d ? mm4(r.err.angle_deg) : "", d ? mm4(r.err.width_mm) : "",
-                                             d ? mm4(r.err.height_mm) : "", o.timing ? mm4(r.model_ms) : ""}))}};
-  };
+  plan.run = [&](std::size_t t) { return io::CellLines{{schema.line(run_trial(o, names, t), target.experiment)}}; };
   plan.failed = [&](std::size_t t) {
-    using C = io::CsvWriter;
     const std::vector<std::string> keys =
         lead({C::cell(t), C::cell(core::mix_seed(o.seed, t)), names[t % names.size()],
               C::cell(o.noises[(t / names.size()) % o.noises.size()])});
@@ -152,8 +162,7 @@ ExperimentRun run_sweep(const ModelSweep& o, const RunTarget& target) {
   if (ctl.jobs == 0) ctl.jobs = o.jobs;
   ExperimentRun result;
   result.cells = run_cells(plan, ctl);
-  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(target.out, result.cells.csv.front()), {});
-  result.summary = summary_table(csv, names, o.noises) +
+  result.summary = summary_table(schema.read(result.cells.csv.front(), target.out), names, o.noises) +
                    fmt::format("trials {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", result.cells.first, result.cells.end,
                                result.cells.total, result.cells.resumed, result.cells.seconds, target.out);
   result.summary += failure_note(result.cells, target.out, result.ok);

@@ -85,7 +85,18 @@ PackRow from_layout(const Cell& c, std::string algorithm, std::string split, pac
   return r;
 }
 
+PackRow compute_cell(const PackSweep& sweep, const Cell& c);
+
 PackRow run_cell(const PackSweep& sweep, const Cell& c) {
+  PackRow r = compute_cell(sweep, c);
+  const auto& s = sweep.streams[c.stream];
+  r.label = s.label;
+  r.problem = s.problem;
+  r.stream_seed = s.stream_seed;
+  return r;
+}
+
+PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
   const auto& s = sweep.streams[c.stream];
   const Length tw = s.tray_length_um, th = s.tray_width_um;
   const std::vector<packing::ItemBox> boxes = item_boxes(s);
@@ -187,9 +198,10 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
     if (sweep.trace) lines.resize(3);
     return lines;
   };
-  plan.run = [&sweep, cells, experiment](std::size_t i) {
+  auto schema = std::make_shared<const Schema<PackRow>>(pack_schema(sweep.validate));
+  plan.run = [&sweep, cells, experiment, schema](std::size_t i) {
     const PackRow row = run_cell(sweep, (*cells)[i]);
-    io::CellLines lines{{pack_csv_row(sweep, row, experiment)}};
+    io::CellLines lines{{schema->line(row, experiment)}};
     if (!sweep.trace) return lines;
     const auto split = [](const std::string& text) {
       std::vector<std::string> v;
@@ -215,28 +227,25 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
   return plan;
 }
 
-ValidationCount count_validation(const io::CsvTable& csv) {
+ValidationCount count_validation(const std::vector<PackRow>& rows) {
   ValidationCount c;
-  if (!csv.has("valid")) return c;
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    if (cell_failed(csv, r)) continue;
-    if (csv.text(r, "valid").empty()) continue;
+  for (const PackRow& r : rows) {
+    if (!r.valid) continue;
     ++c.checked;
-    c.failed += csv.text(r, "valid") == "0";
-    if (!csv.text(r, "placed").empty()) c.placements += static_cast<std::size_t>(csv.integer(r, "placed", 0, INT64_MAX));
+    c.failed += !*r.valid;
+    c.placements += r.placed.value_or(0);
   }
   return c;
 }
 
-bool report_validation(const io::CsvTable& csv, std::ostream& out) {
-  const ValidationCount c = count_validation(csv);
+bool report_validation(const std::vector<PackRow>& rows, std::ostream& out) {
+  const ValidationCount c = count_validation(rows);
   out << fmt::format("validated {} layouts ({} placements) exactly: {} failed\n", c.checked, c.placements, c.failed);
   int shown = 0;
-  for (std::size_t r = 0; r < csv.size() && c.failed; ++r)
-    if (csv.text(r, "valid") == "0" && shown++ < 5)
+  for (const PackRow& r : rows)
+    if (r.valid == false && shown++ < 5)
       out << fmt::format("  {} problem {} {} {} ({} violations; `graspack pack --trace` and `graspack validate` name them)\n",
-                         csv.text(r, "class"), csv.text(r, "problem"), csv.text(r, "algorithm"), csv.text(r, "split"),
-                         csv.text(r, "violations"));
+                         r.label, r.problem, r.algorithm, r.split, r.violations);
   return c.failed == 0;
 }
 
@@ -245,42 +254,80 @@ template <typename T>
 std::string opt(const std::optional<T>& v) {
   return v ? fmt::format("{}", *v) : std::string();
 }
+template <typename T>
+std::optional<T> read_opt(std::string_view v) {
+  if (v.empty()) return std::nullopt;
+  if constexpr (std::is_floating_point_v<T>) return read_number(v);
+  else return static_cast<T>(read_integer(v));
+}
 }  // namespace
 
+Schema<PackRow> pack_schema(bool validate) {
+  using C = io::CsvWriter;
+  using R = PackRow;
+  std::vector<Column<R>> cols = {
+      {"class", [](const R& r) { return r.label; }, [](R& r, std::string_view v) { r.label = v; }},
+      {"problem", [](const R& r) { return C::cell(r.problem); },
+       [](R& r, std::string_view v) { r.problem = static_cast<int>(read_integer(v)); }},
+      {"stream_seed", [](const R& r) { return C::cell(r.stream_seed); },
+       [](R& r, std::string_view v) { r.stream_seed = static_cast<std::uint64_t>(read_integer(v)); }},
+      {"algorithm", [](const R& r) { return r.algorithm; }, [](R& r, std::string_view v) { r.algorithm = v; }},
+      {"split", [](const R& r) { return r.split; }, [](R& r, std::string_view v) { r.split = v; }},
+      {"jaw_mm", [](const R& r) { return C::cell(r.margins.jaw_mm); },
+       [](R& r, std::string_view v) { r.margins.jaw_mm = read_number(v); }},
+      {"clearance_mm", [](const R& r) { return C::cell(r.margins.clearance_mm); },
+       [](R& r, std::string_view v) { r.margins.clearance_mm = read_number(v); }},
+      {"safety_mm", [](const R& r) { return C::cell(r.margins.safety_mm); },
+       [](R& r, std::string_view v) { r.margins.safety_mm = read_number(v); }},
+      {"items", [](const R& r) { return C::cell(r.items); },
+       [](R& r, std::string_view v) { r.items = static_cast<std::size_t>(read_integer(v)); }},
+      {"placed", [](const R& r) { return opt(r.placed); }, [](R& r, std::string_view v) { r.placed = read_opt<std::size_t>(v); }},
+      {"rejected", [](const R& r) { return opt(r.rejected); }},
+      {"density", [](const R& r) { return C::cell(r.density); }, [](R& r, std::string_view v) { r.density = read_number(v); }},
+      {"enlarged_density", [](const R& r) { return opt(r.enlarged_density); }},
+      {"free_regions_max", [](const R& r) { return opt(r.free_regions_max); }},
+      {"plan_us_mean", [](const R& r) { return opt(r.plan_us_mean); },
+       [](R& r, std::string_view v) { r.plan_us_mean = read_opt<double>(v); }},
+      {"plan_us_max", [](const R& r) { return opt(r.plan_us_max); },
+       [](R& r, std::string_view v) { r.plan_us_max = read_opt<double>(v); }},
+  };
+  if (validate) {
+    cols.push_back({"valid", [](const R& r) { return r.valid ? C::cell(*r.valid) : std::string(); },
+                    [](R& r, std::string_view v) {
+                      if (!v.empty()) r.valid = v == "1";
+                    }});
+    cols.push_back({"exact_density", [](const R& r) { return r.exact_density; },
+                    [](R& r, std::string_view v) { r.exact_density = v; }});
+    cols.push_back({"violations", [](const R& r) { return r.valid ? C::cell(r.violations) : std::string(); },
+                    [](R& r, std::string_view v) {
+                      if (!v.empty()) r.violations = static_cast<std::size_t>(read_integer(v));
+                    }});
+  }
+  return Schema<PackRow>(std::move(cols));
+}
+
+std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::string& what) {
+  const std::string header = csv_text.substr(0, csv_text.find('\n'));
+  const bool validated = ("," + header + ",").find(",valid,") != std::string::npos;
+  return pack_schema(validated).read(csv_text, what);
+}
+
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment) {
-  std::vector<std::string> header = {"class", "problem", "stream_seed", "algorithm", "split", "jaw_mm",
-                                     "clearance_mm", "safety_mm", "items", "placed", "rejected", "density",
-                                     "enlarged_density", "free_regions_max", "plan_us_mean", "plan_us_max"};
-  if (sweep.validate) header.insert(header.end(), {"valid", "exact_density", "violations"});
-  if (!experiment.empty()) header.insert(header.begin(), "experiment");
-  return io::csv_line(header);
+  return pack_schema(sweep.validate).header(experiment);
 }
 
 std::string pack_csv_row(const PackSweep& sweep, const PackRow& r, const std::string& experiment) {
-  using C = io::CsvWriter;
-  const auto& s = sweep.streams[r.stream];
-  std::vector<std::string> cells;
-  if (!experiment.empty()) cells.push_back(experiment);
-  for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), r.algorithm, r.split,
-                        C::cell(r.margins.jaw_mm), C::cell(r.margins.clearance_mm), C::cell(r.margins.safety_mm),
-                        C::cell(r.items), opt(r.placed), opt(r.rejected), C::cell(r.density), opt(r.enlarged_density),
-                        opt(r.free_regions_max), opt(r.plan_us_mean), opt(r.plan_us_max)})
-    cells.push_back(std::move(v));
-  if (sweep.validate) {
-    cells.push_back(r.valid ? C::cell(*r.valid) : std::string());
-    cells.push_back(r.exact_density);
-    cells.push_back(r.valid ? C::cell(r.violations) : std::string());
-  }
-  return io::csv_line(cells);
+  return pack_schema(sweep.validate).line(r, experiment);
 }
 
 std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment) {
-  std::string out = pack_csv_header(sweep, experiment) + "\n";
-  for (const PackRow& r : rows) (out += pack_csv_row(sweep, r, experiment)) += '\n';
+  const Schema<PackRow> schema = pack_schema(sweep.validate);
+  std::string out = schema.header(experiment) + "\n";
+  for (const PackRow& r : rows) (out += schema.line(r, experiment)) += '\n';
   return out;
 }
 
-std::string density_table(const io::CsvTable& csv) {
+std::string density_table(const std::vector<PackRow>& rows) {
   // (margins, class, algorithm) -> sum, count; keep first-seen orders.
   std::vector<std::string> classes, algorithms;
   std::vector<packing::Margins> margins;
@@ -298,26 +345,19 @@ std::string density_table(const io::CsvTable& csv) {
     const auto alg = packing::parse_algorithm(a);
     return alg && alg->info().takes_split_rule;
   };
-  std::vector<std::string_view> splits;
-  for (std::size_t r = 0; r < csv.size(); ++r)
-    if (!cell_failed(csv, r) && paper_objective(csv.text(r, "algorithm"))) index_of(splits, csv.text(r, "split"));
-  for (std::size_t r = 0; r < csv.size(); ++r) {
-    if (cell_failed(csv, r)) continue;
-    const std::string cls(csv.text(r, "class")), a(csv.text(r, "algorithm"));
-    index_of(classes, cls);
-    const std::string alg = a + (paper_objective(a) && splits.size() > 1 ? "/" + std::string(csv.text(r, "split")) : "");
+  std::vector<std::string> splits;
+  for (const PackRow& r : rows)
+    if (paper_objective(r.algorithm)) index_of(splits, r.split);
+  for (const PackRow& r : rows) {
+    index_of(classes, r.label);
+    const std::string alg = r.algorithm + (paper_objective(r.algorithm) && splits.size() > 1 ? "/" + r.split : "");
     index_of(algorithms, alg);
-    packing::Margins mg;
-    mg.jaw_mm = csv.number(r, "jaw_mm", 0, 1e6);
-    mg.clearance_mm = csv.number(r, "clearance_mm", 0, 1e6);
-    mg.safety_mm = csv.number(r, "safety_mm", 0, 1e6);
-    const std::size_t m = index_of(margins, mg);
-    const double density = csv.number(r, "density", 0, 1);
-    auto& acc_cell = acc[{m, cls, alg}];
-    acc_cell.first += density;
+    const std::size_t m = index_of(margins, r.margins);
+    auto& acc_cell = acc[{m, r.label, alg}];
+    acc_cell.first += r.density;
     acc_cell.second += 1;
     auto& b = best[{m, alg}];
-    b = std::max(b, density);
+    b = std::max(b, r.density);
   }
   std::string out;
   for (std::size_t m = 0; m < margins.size(); ++m) {
@@ -359,12 +399,12 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   if (ctl.jobs == 0) ctl.jobs = sweep.jobs;  // the definition's thread count unless --jobs says otherwise
   result.cells = run_cells(pack_plan(sweep, experiment, out, identity), ctl);
   const CellRun& run = result.cells;
-  const io::CsvTable csv = io::CsvTable::parse(io::TextFile::from_string(out, run.csv.front()), {});
+  const std::vector<PackRow> rows = pack_schema(sweep.validate).read(run.csv.front(), out);
   result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
-                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(csv));
+                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows));
   if (sweep.validate) {
     std::ostringstream report;
-    result.ok = report_validation(csv, report);
+    result.ok = report_validation(rows, report);
     result.summary += report.str();
   }
   result.summary += failure_note(run, out, result.ok);

@@ -16,6 +16,7 @@
 #include "graspack/experiment/metadata.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/experiment/png.hpp"
+#include "graspack/experiment/schema.hpp"
 #include "graspack/executor/tidy.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/core/prng.hpp"
@@ -60,6 +61,20 @@ void check_draw_folder(const std::string& dir, io::Overwrite overwrite) {
   }
 }
 
+/// A row of each output: one per step, one per table.
+struct StepRow {
+  int scene = 0;
+  std::uint64_t seed = 0;
+  std::string errors;
+  executor::Step s;
+};
+struct TableRow {
+  int scene = 0;
+  std::uint64_t seed = 0;
+  std::string errors;
+  executor::TidySummary m;
+};
+
 }  // namespace
 
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
@@ -95,27 +110,65 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     }
   }
   const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
-  // Steps: one row each; summaries in their own file (one row per table).
-  std::vector<std::string> h1 = {"scene", "seed", "errors", "step", "object", "name", "grasp_outcome", "placed", "x_mm",
-                                 "y_mm", "yaw_deg", "pos_err_mm", "collision", "regraspable", "stored", "plan_ms"};
-  std::vector<std::string> h2 = {"scene", "seed", "errors", "objects", "moved", "left_behind", "density", "collisions",
-                                 "regraspable", "regraspable_fraction", "tray_valid", "steps", "first_violation"};
-  if (!experiment.empty()) {
-    h1.insert(h1.begin(), "experiment");
-    h2.insert(h2.begin(), "experiment");
-  }
+  // Steps: one row each; summaries in their own file (one row per table),
+  // which the summary reads back through its schema.
+  using C = io::CsvWriter;
+  const auto mm3 = [](double v) { return fmt::format("{:.3f}", v); };
+  const Schema<StepRow> steps({
+      {"scene", [](const StepRow& r) { return C::cell(r.scene); }},
+      {"seed", [](const StepRow& r) { return C::cell(r.seed); }},
+      {"errors", [](const StepRow& r) { return r.errors; }},
+      {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
+      {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
+      {"name", [](const StepRow& r) { return r.s.name; }},
+      {"grasp_outcome", [](const StepRow& r) { return executor::to_string(r.s.outcome); }},
+      {"placed", [](const StepRow& r) { return C::cell(r.s.placed); }},
+      {"x_mm", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.x_mm) : ""; }},
+      {"y_mm", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.y_mm) : ""; }},
+      {"yaw_deg", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.yaw_deg) : ""; }},
+      {"pos_err_mm", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.pos_err_mm) : ""; }},
+      {"collision", [](const StepRow& r) { return C::cell(r.s.collision); }},
+      {"regraspable", [](const StepRow& r) { return C::cell(r.s.regraspable); }},
+      {"stored", [](const StepRow& r) { return C::cell(r.s.stored); }},
+      {"plan_ms", [&](const StepRow& r) { return o.timing ? mm3(r.s.plan_ms) : ""; }},
+  });
+  const Schema<TableRow> tables({
+      {"scene", [](const TableRow& r) { return C::cell(r.scene); }},
+      {"seed", [](const TableRow& r) { return C::cell(r.seed); }},
+      {"errors", [](const TableRow& r) { return r.errors; }, [](TableRow& r, std::string_view v) { r.errors = v; }},
+      {"objects", [](const TableRow& r) { return C::cell(r.m.objects); },
+       [](TableRow& r, std::string_view v) { r.m.objects = static_cast<int>(read_integer(v)); }},
+      {"moved", [](const TableRow& r) { return C::cell(r.m.moved); },
+       [](TableRow& r, std::string_view v) { r.m.moved = static_cast<int>(read_integer(v)); }},
+      {"left_behind", [](const TableRow& r) { return C::cell(r.m.left_behind); }},
+      {"density", [](const TableRow& r) { return fmt::format("{:.6f}", r.m.density); },
+       [](TableRow& r, std::string_view v) { r.m.density = read_number(v); }},
+      {"collisions", [](const TableRow& r) { return C::cell(r.m.collisions); },
+       [](TableRow& r, std::string_view v) { r.m.collisions = static_cast<int>(read_integer(v)); }},
+      {"regraspable", [](const TableRow& r) { return C::cell(r.m.regraspable); },
+       [](TableRow& r, std::string_view v) { r.m.regraspable = static_cast<int>(read_integer(v)); }},
+      {"regraspable_fraction",
+       [](const TableRow& r) {
+         return fmt::format("{:.4f}", r.m.moved ? static_cast<double>(r.m.regraspable) / r.m.moved : 0.0);
+       }},
+      {"tray_valid", [](const TableRow& r) { return C::cell(r.m.tray_valid); },
+       [](TableRow& r, std::string_view v) { r.m.tray_valid = v == "1"; }},
+      {"steps", [](const TableRow& r) { return C::cell(r.m.steps); }},
+      {"first_violation", [](const TableRow& r) { return no_commas(r.m.first_violation); }},
+  });
+  const std::string h1 = steps.header(experiment), h2 = tables.header(experiment);
   CellPlan plan;
   plan.experiment = experiment.empty() ? "tidy" : experiment;
   plan.identity = !identity.empty() ? identity
                                     : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
                                                   o.errors_list, o.tray, o.regrasp, o.timing, gripper_key(o.gripper)) +
                                                   (o.planner == "hough" ? "" : ":" + o.planner);
-  plan.outputs = {{"rows", o.out, io::csv_line(h1)}, {"summary", summary, io::csv_line(h2), true}};
+  plan.outputs = {{"rows", o.out, h1}, {"summary", summary, h2, true}};
   plan.failed = [&, h2](std::size_t i) {  // no steps; the table's summary row says why
     const Job& j = jobs[i];
     std::vector<std::string> keys = {io::CsvWriter::cell(j.scene), io::CsvWriter::cell(j.seed), j.errors};
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
-    return io::CellLines{{}, {failed_row(io::csv_line(h2), std::move(keys))}};
+    return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
   plan.cells = jobs.size();
   plan.run = [&](std::size_t i) {
@@ -140,26 +193,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       if (!r.tray_scene.objects.empty())
         write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(r.tray_scene), control.overwrite);
     }
-    using C = io::CsvWriter;
     io::CellLines lines(2);
-    for (const auto& s : j.result.steps) {
-      std::vector<std::string> c = {C::cell(j.scene), C::cell(j.seed), j.errors, C::cell(s.step), C::cell(s.object),
-                                    s.name, executor::to_string(s.outcome), C::cell(s.placed),
-                                    s.placed ? fmt::format("{:.3f}", s.x_mm) : "", s.placed ? fmt::format("{:.3f}", s.y_mm) : "",
-                                    s.placed ? fmt::format("{:.3f}", s.yaw_deg) : "",
-                                    s.placed ? fmt::format("{:.3f}", s.pos_err_mm) : "", C::cell(s.collision),
-                                    C::cell(s.regraspable), C::cell(s.stored), o.timing ? fmt::format("{:.3f}", s.plan_ms) : ""};
-      if (!experiment.empty()) c.insert(c.begin(), experiment);
-      lines[0].push_back(io::csv_line(c));
-    }
-    const auto& m = j.result.summary;
-    std::vector<std::string> c = {C::cell(j.scene), C::cell(j.seed), j.errors, C::cell(m.objects), C::cell(m.moved),
-                                  C::cell(m.left_behind), fmt::format("{:.6f}", m.density), C::cell(m.collisions),
-                                  C::cell(m.regraspable),
-                                  fmt::format("{:.4f}", m.moved ? static_cast<double>(m.regraspable) / m.moved : 0.0),
-                                  C::cell(m.tray_valid), C::cell(m.steps), no_commas(m.first_violation)};
-    if (!experiment.empty()) c.insert(c.begin(), experiment);
-    lines[1].push_back(io::csv_line(c));
+    for (const auto& step : j.result.steps) lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, step}, experiment));
+    lines[1].push_back(tables.line(TableRow{j.scene, j.seed, j.errors, j.result.summary}, experiment));
     return lines;
   };
   RunControl ctl = control;
@@ -169,23 +205,22 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   const CellRun& run = result.cells;
   std::string& out = result.summary;
 
-  // Summary per error level, from the summary CSV (resumed tables included).
-  const io::CsvTable sum = io::CsvTable::parse(io::TextFile::from_string(summary, run.csv[1]), {});
+  // Summary per error level, from the tables' rows (resumed tables included).
+  const std::vector<TableRow> rows = tables.read(run.csv[1], summary);
   out += fmt::format("{:<8}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors", "tables", "objects", "moved", "density",
              "collisions", "regrasp", "valid");
   for (const std::string& level : o.errors) {
     long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
     double dens = 0;
-    for (std::size_t r = 0; r < sum.size(); ++r) {
-      if (cell_failed(sum, r)) continue;
-      if (sum.text(r, "errors") != level) continue;
+    for (const TableRow& r : rows) {
+      if (r.errors != level) continue;
       ++t;
-      objs += sum.integer(r, "objects", 0, 1000000);
-      moved += sum.integer(r, "moved", 0, 1000000);
-      coll += sum.integer(r, "collisions", 0, 1000000);
-      regr += sum.integer(r, "regraspable", 0, 1000000);
-      valid += sum.integer(r, "tray_valid", 0, 1);
-      dens += sum.number(r, "density", 0, 1);
+      objs += r.m.objects;
+      moved += r.m.moved;
+      coll += r.m.collisions;
+      regr += r.m.regraspable;
+      valid += r.m.tray_valid;
+      dens += r.m.density;
     }
     out += fmt::format("{:<8}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level, t, objs,
                100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L),

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/schema.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/packing/online_packer.hpp"
@@ -32,7 +33,10 @@ struct PackSweep {
 };
 
 struct PackRow {
-  std::size_t stream = 0;  ///< index into PackSweep::streams
+  std::size_t stream = 0;  ///< index into PackSweep::streams (not read back from a CSV)
+  std::string label;       ///< the stream's class label, problem and seed
+  int problem = 0;
+  std::uint64_t stream_seed = 0;
   std::string algorithm, split;
   packing::Margins margins;
   std::size_t items = 0;
@@ -50,10 +54,10 @@ struct PackRow {
 struct ValidationCount {
   std::size_t checked = 0, failed = 0, placements = 0;
 };
-/// Counts the validated rows of a pack CSV (its valid and placed columns).
-ValidationCount count_validation(const io::CsvTable& csv);
+/// Counts the validated rows (their valid and placed values).
+ValidationCount count_validation(const std::vector<PackRow>& rows);
 /// Prints "validated N layouts (P placements): F failed" and the first failures; true when none failed.
-bool report_validation(const io::CsvTable& csv, std::ostream& out);
+bool report_validation(const std::vector<PackRow>& rows, std::ostream& out);
 
 /// Checks that every item fits the empty tray bare; throws io::InputError
 /// naming the stream, item and file line otherwise.
@@ -79,7 +83,12 @@ std::string pack_csv_row(const PackSweep& sweep, const PackRow& row, const std::
 std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment = {});
 
 /// Mean density (%) per class and algorithm from a pack CSV, one table per margin setting.
-std::string density_table(const io::CsvTable& csv);
+std::string density_table(const std::vector<PackRow>& rows);
+
+/// The columns of a pack CSV (with the validation columns when `validate`).
+Schema<PackRow> pack_schema(bool validate);
+/// The rows of a pack CSV text graspack wrote (failed cells left out).
+std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::string& what);
 
 std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s);
 
