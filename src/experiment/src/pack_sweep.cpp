@@ -316,10 +316,6 @@ std::string pack_csv_header(const PackSweep& sweep, const std::string& experimen
   return pack_schema(sweep.validate).header(experiment);
 }
 
-std::string pack_csv_row(const PackSweep& sweep, const PackRow& r, const std::string& experiment) {
-  return pack_schema(sweep.validate).line(r, experiment);
-}
-
 std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment) {
   const Schema<PackRow> schema = pack_schema(sweep.validate);
   std::string out = schema.header(experiment) + "\n";

@@ -79,10 +79,9 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in);
 
 /// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment = {});
-std::string pack_csv_row(const PackSweep& sweep, const PackRow& row, const std::string& experiment = {});
 std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment = {});
 
-/// Mean density (%) per class and algorithm from a pack CSV, one table per margin setting.
+/// Mean density (%) per class and algorithm over pack rows, one table per margin setting.
 std::string density_table(const std::vector<PackRow>& rows);
 
 /// The columns of a pack CSV (with the validation columns when `validate`).
