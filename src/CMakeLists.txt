@@ -44,13 +44,14 @@ graspack_module(vision
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp
   SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp grasp/src/box_planner.cpp
+          grasp/src/exact_region.cpp
   DEPS graspack::core graspack::vision
-  PRIVATE_DEPS Ceres::ceres)
+  PRIVATE_DEPS Ceres::ceres CGAL::CGAL)
 
 # experiment: definitions (TOML), the cell planner, the journalled parallel
 # runner, metadata sidecars, and the pack, grasp, tidy and model sweeps (each
 # kind's reader lives beside its runner, so the fuzz build has them all).
-# CGAL stays behind validation/src/validator.cpp (its headers cost ~30 s and
+# CGAL stays behind validation/src/validator.cpp and grasp/src/exact_region.cpp (its headers cost ~30 s and
 # 1.2 GB per translation unit); everything else sees a plain header.
 graspack_module(validation
   SOURCES validation/src/validator.cpp validation/src/packing_adapter.cpp
@@ -59,7 +60,7 @@ graspack_module(validation
 # GCC 12 with the sanitizers reports a false maybe-uninitialized inside CGAL's
 # filtered predicates (std::pair<Line_2, bool>); it must not fail -Werror builds.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  set_source_files_properties(validation/src/validator.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+  set_source_files_properties(validation/src/validator.cpp grasp/src/exact_region.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
 graspack_module(executor
   SOURCES executor/src/tidy.cpp

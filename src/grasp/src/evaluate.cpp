@@ -5,54 +5,29 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "exact_region.hpp"
+
 namespace graspack::grasp {
 namespace {
 
-struct P2 {
-  double u, v;
+using detail::ExactRegion;
+
+// Far enough to stand for "unbounded" in a window: larger than any table.
+constexpr double kFar = 1e4;
+
+/// The grasp frame: u along the closing direction, v along the jaws, origin
+/// at the gripper centre.
+struct Frame {
+  Eigen::Vector2d o, eu, ev;
+  Frame(const Grasp& g) : o(g.x_mm, g.y_mm), eu(std::cos(g.yaw), std::sin(g.yaw)), ev(-std::sin(g.yaw), std::cos(g.yaw)) {}
+  [[nodiscard]] double u(const Eigen::Vector2d& p) const { return (p - o).dot(eu); }
+  [[nodiscard]] double v(const Eigen::Vector2d& p) const { return (p - o).dot(ev); }
+  /// The window u0 <= u <= u1, v0 <= v <= v1 in table millimetres.
+  [[nodiscard]] std::array<Eigen::Vector2d, 4> window(double u0, double u1, double v0, double v1) const {
+    const auto at = [&](double u, double v) -> Eigen::Vector2d { return o + u * eu + v * ev; };
+    return {at(u0, v0), at(u1, v0), at(u1, v1), at(u0, v1)};
+  }
 };
-using Poly = std::vector<P2>;
-
-/// Sutherland-Hodgman clip against u >= a (sign +1) or u <= a (sign -1) on
-/// axis 0 (u) or 1 (v). The window is convex, so non-convex polygons clip
-/// correctly (degenerate connecting edges have no area).
-Poly clip(const Poly& in, int axis, double a, int sign) {
-  Poly out;
-  const auto coord = [axis](const P2& p) { return axis == 0 ? p.u : p.v; };
-  const auto inside = [&](const P2& p) { return sign * (coord(p) - a) >= 0; };
-  for (std::size_t i = 0; i < in.size(); ++i) {
-    const P2& p = in[i];
-    const P2& q = in[(i + 1) % in.size()];
-    const bool ip = inside(p), iq = inside(q);
-    if (ip) out.push_back(p);
-    if (ip != iq) {
-      const double t = (a - coord(p)) / (coord(q) - coord(p));
-      out.push_back({p.u + t * (q.u - p.u), p.v + t * (q.v - p.v)});
-    }
-  }
-  return out;
-}
-
-Poly clip_box(Poly p, double u0, double u1, double v0, double v1) {
-  p = clip(p, 0, u0, +1);
-  if (!p.empty()) p = clip(p, 0, u1, -1);
-  if (!p.empty()) p = clip(p, 1, v0, +1);
-  if (!p.empty()) p = clip(p, 1, v1, -1);
-  return p;
-}
-
-double area(const Poly& p) {
-  double a = 0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    const P2& s = p[i];
-    const P2& t = p[(i + 1) % p.size()];
-    a += s.u * t.v - t.u * s.v;
-  }
-  return std::fabs(a) / 2;
-}
-
-constexpr double kAreaEps = 1e-6;  // mm^2: below this a clip is a touch, not an overlap
-constexpr double kBig = 1e6;
 
 }  // namespace
 
@@ -77,66 +52,52 @@ const std::vector<Outcome>& all_outcomes() {
 Evaluation evaluate_grasp(const Grasp& g, const std::vector<vision::TruthObject>& objects, int target,
                           const Gripper& gr, const EvalParams& ep) {
   Evaluation ev;
-  // Grasp frame: u along the closing direction, v along the jaws.
-  const double cu = std::cos(g.yaw), su = std::sin(g.yaw);
-  const auto to_frame = [&](const Eigen::Vector2d& p) {
-    const double x = p.x() - g.x_mm, y = p.y() - g.y_mm;
-    return P2{x * cu + y * su, -x * su + y * cu};
-  };
-  std::vector<std::vector<Poly>> shapes;
-  for (const auto& o : objects) {
-    std::vector<Poly> parts;
-    for (const auto& part : o.parts) {
-      Poly q;
-      for (const auto& v : part) q.push_back(to_frame(v));
-      parts.push_back(std::move(q));
-    }
-    shapes.push_back(std::move(parts));
-  }
+  const Frame f(g);
+  std::vector<ExactRegion> regions;
+  regions.reserve(objects.size());
+  for (const auto& o : objects) regions.emplace_back(o.parts, o.holes);
+  const auto t = static_cast<std::size_t>(target);
   const double half_open = g.opening_mm / 2, T = gr.jaw_thickness_mm, hl = gr.jaw_length_mm / 2;
-  // Objects under the target (earlier and overlapping it) are below the jaws.
-  std::vector<bool> below(shapes.size(), false);
-  for (std::size_t i = 0; i < static_cast<std::size_t>(target) && i < shapes.size(); ++i)
-    for (const Poly& p : shapes[i])
-      for (const Poly& t : shapes[static_cast<std::size_t>(target)]) {
-        double u0 = kBig, u1 = -kBig, v0 = kBig, v1 = -kBig;
-        for (const P2& q : t) {
-          u0 = std::min(u0, q.u);
-          u1 = std::max(u1, q.u);
-          v0 = std::min(v0, q.v);
-          v1 = std::max(v1, q.v);
-        }
-        // Overlap with the target's bounding box in the grasp frame (a conservative "lies under").
-        if (area(clip_box(p, u0, u1, v0, v1)) > kAreaEps) below[i] = true;
-      }
+  // Objects under the target (earlier and overlapping it) are below the jaws:
+  // those overlapping the target's bounding box in the grasp frame (a
+  // conservative "lies under").
+  double tu0 = kFar, tu1 = -kFar, tv0 = kFar, tv1 = -kFar;
+  for (const auto& part : objects[t].parts)
+    for (const auto& p : part) {
+      tu0 = std::min(tu0, f.u(p));
+      tu1 = std::max(tu1, f.u(p));
+      tv0 = std::min(tv0, f.v(p));
+      tv1 = std::max(tv1, f.v(p));
+    }
+  std::vector<bool> below(objects.size(), false);
+  for (std::size_t i = 0; i < t && i < objects.size(); ++i) below[i] = !regions[i].clip(f.window(tu0, tu1, tv0, tv1)).empty();
   // 1. Descent: the open jaws against every object.
-  for (std::size_t i = 0; i < shapes.size(); ++i)
+  for (std::size_t i = 0; i < objects.size(); ++i)
     if (!below[i])
-      for (const Poly& p : shapes[i])
       for (int s : {+1, -1}) {
         const double u0 = s > 0 ? half_open : -half_open - T, u1 = s > 0 ? half_open + T : -half_open;
-        if (area(clip_box(p, u0, u1, -hl, hl)) > kAreaEps) {
+        if (!regions[i].clip(f.window(u0, u1, -hl, hl)).empty()) {
           ev.outcome = Outcome::collision_on_descent;
           ev.collided_with = static_cast<int>(i);
           return ev;
         }
       }
-  // 2. Closing: each jaw sweeps the strip |v| <= hl from the open position inwards.
+  // 2. Closing: each jaw sweeps the strip |v| <= hl from the open position
+  // inwards and stops at the first point it meets.
   double contact_u[2] = {0, 0};
   for (int side = 0; side < 2; ++side) {
     const int s = side == 0 ? +1 : -1;
-    double first = -kBig;  // the first thing the jaw meets, as s * u (larger = met earlier)
+    double first = -kFar;  // as s * u: larger = met earlier
     int first_obj = -1;
-    for (std::size_t i = 0; i < shapes.size(); ++i)
-      for (const Poly& p : below[i] ? std::vector<Poly>{} : shapes[i]) {
-        const Poly c = clip_box(p, s > 0 ? -kBig : -half_open, s > 0 ? half_open : kBig, -hl, hl);
-        if (area(c) <= kAreaEps) continue;
-        for (const P2& q : c)
-          if (s * q.u > first) {
-            first = s * q.u;
-            first_obj = static_cast<int>(i);
-          }
-      }
+    const auto swept = s > 0 ? f.window(-kFar, half_open, -hl, hl) : f.window(-half_open, kFar, -hl, hl);
+    for (std::size_t i = 0; i < objects.size(); ++i) {
+      if (below[i]) continue;
+      for (const auto& q : regions[i].clip(swept))
+        if (s * f.u(q) > first) {
+          first = s * f.u(q);
+          first_obj = static_cast<int>(i);
+        }
+    }
     if (first_obj < 0) {
       ev.outcome = Outcome::no_contact;
       return ev;
@@ -154,21 +115,17 @@ Evaluation evaluate_grasp(const Grasp& g, const std::vector<vision::TruthObject>
     ev.outcome = Outcome::too_wide;
     return ev;
   }
-  // 3. Contact intervals along the jaws.
+  // 3. Contact intervals along the jaws: the target within the pads'
+  // compliance of each closed face.
   double lo[2], hi[2];
   for (int side = 0; side < 2; ++side) {
-    const int s = side == 0 ? +1 : -1;
-    lo[side] = kBig;
-    hi[side] = -kBig;
     const double face = contact_u[side];
-    for (const Poly& p : shapes[static_cast<std::size_t>(target)]) {
-      const Poly c = s > 0 ? clip_box(p, face - ep.compliance_mm, face, -hl, hl)
-                           : clip_box(p, face, face + ep.compliance_mm, -hl, hl);
-      if (area(c) <= kAreaEps) continue;
-      for (const P2& q : c) {
-        lo[side] = std::min(lo[side], q.v);
-        hi[side] = std::max(hi[side], q.v);
-      }
+    lo[side] = kFar;
+    hi[side] = -kFar;
+    const auto band = side == 0 ? f.window(face - ep.compliance_mm, face, -hl, hl) : f.window(face, face + ep.compliance_mm, -hl, hl);
+    for (const auto& q : regions[t].clip(band)) {
+      lo[side] = std::min(lo[side], f.v(q));
+      hi[side] = std::max(hi[side], f.v(q));
     }
     ev.contact_mm[side] = std::max(0.0, hi[side] - lo[side]);
   }

@@ -52,11 +52,14 @@ double gauss(SplitMix64& rng) {
 /// then averaged down. Pixel (x, y) covers [x - 0.5, x + 0.5] x [y - 0.5, y + 0.5].
 /// (OpenCV's LINE_AA fill grows shapes by about half a pixel, which would
 /// bias every measurement against the ground truth.)
-cv::Mat coverage(const Camera& cam, const std::vector<Polygon2>& parts, cv::Rect& roi) {
+cv::Mat coverage(const Camera& cam, const std::vector<Polygon2>& parts, const std::vector<Polygon2>& holes,
+                 cv::Rect& roi) {
   constexpr int kS = 16;
   std::vector<std::vector<Eigen::Vector2d>> px;
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
-  for (const auto& p : parts) {
+  std::vector<Polygon2> all = parts;
+  all.insert(all.end(), holes.begin(), holes.end());
+  for (const auto& p : all) {
     std::vector<Eigen::Vector2d> q;
     for (const auto& v : p) {
       q.push_back(cam.table_to_pixel(v));
@@ -87,7 +90,8 @@ cv::Mat coverage(const Camera& cam, const std::vector<Polygon2>& parts, cv::Rect
   cv::Mat big = cv::Mat::zeros(roi.height * kS, roi.width * kS, CV_8U);
   // One polygon at a time: fillPoly's even-odd rule would cut the overlap of
   // two parts out of their union.
-  for (const auto& h : hi) cv::fillPoly(big, std::vector<std::vector<cv::Point>>{h}, cv::Scalar(255), cv::LINE_8, kShift);
+  for (std::size_t i = 0; i < hi.size(); ++i)
+    cv::fillPoly(big, std::vector<std::vector<cv::Point>>{hi[i]}, cv::Scalar(i < parts.size() ? 255 : 0), cv::LINE_8, kShift);
   cv::Mat small;
   cv::resize(big, small, roi.size(), 0, 0, cv::INTER_AREA);
   small.convertTo(small, CV_32F, 1.0 / 255);
@@ -107,6 +111,7 @@ std::vector<TruthObject> ground_truth(const Scene& scene) {
     t.theta = o.theta;
     t.straight_sides = s.straight_sides;
     for (const auto& p : s.parts) t.parts.push_back(place(p, o.x_mm, o.y_mm, o.theta));
+    for (const auto& p : s.holes) t.holes.push_back(place(p, o.x_mm, o.y_mm, o.theta));
     min_box(t.parts, t);
     out.push_back(std::move(t));
   }
@@ -132,10 +137,11 @@ cv::Mat render(const Scene& scene) {
   if (rp.shadow) {
     cv::Mat soft = cv::Mat::zeros(H, W, CV_32F);
     for (const TruthObject& t : truth) {
-      std::vector<Polygon2> shifted;
+      std::vector<Polygon2> shifted, shifted_holes;
       for (const auto& p : t.parts) shifted.push_back(place(p, rp.shadow_offset_mm, -rp.shadow_offset_mm, 0));
+      for (const auto& p : t.holes) shifted_holes.push_back(place(p, rp.shadow_offset_mm, -rp.shadow_offset_mm, 0));
       cv::Rect roi;
-      const cv::Mat c = coverage(scene.camera, shifted, roi);
+      const cv::Mat c = coverage(scene.camera, shifted, shifted_holes, roi);
       if (!c.empty()) {
         cv::Mat dst = soft(roi);
         cv::max(dst, c, dst);
@@ -151,7 +157,7 @@ cv::Mat render(const Scene& scene) {
     const Shape s = make_shape(o.spec);
     const std::array<int, 3> col = o.has_colour ? o.colour : s.colour;
     cv::Rect roi;
-    const cv::Mat cover = coverage(scene.camera, truth[i].parts, roi);
+    const cv::Mat cover = coverage(scene.camera, truth[i].parts, truth[i].holes, roi);
     const double period = 6 + 6 * rng.uniform(), phase = 2 * CV_PI * rng.uniform();
     const double dir = o.theta + CV_PI * rng.uniform();
     const double cd = std::cos(dir), sd = std::sin(dir);
@@ -385,6 +391,15 @@ std::string scene_truth_json(const Scene& scene) {
       parts.push_back(poly);
     }
     o["footprint_mm"] = parts;
+    if (!t.holes.empty()) {
+      nlohmann::ordered_json holes = nlohmann::ordered_json::array();
+      for (const auto& p : t.holes) {
+        nlohmann::ordered_json poly = nlohmann::ordered_json::array();
+        for (const auto& v : p) poly.push_back({v.x(), v.y()});
+        holes.push_back(poly);
+      }
+      o["holes_mm"] = holes;
+    }
     objs.push_back(o);
   }
   j["objects"] = objs;

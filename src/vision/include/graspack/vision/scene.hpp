@@ -46,6 +46,7 @@ struct TruthObject {
   std::string name;
   double x_mm = 0, y_mm = 0, theta = 0;
   std::vector<Polygon2> parts;
+  std::vector<Polygon2> holes;  ///< cut out of the parts' union
   bool straight_sides = true;
   double box_cx = 0, box_cy = 0, box_w = 0, box_h = 0, box_angle = 0;  ///< w >= h, angle of the w side (rad)
 };

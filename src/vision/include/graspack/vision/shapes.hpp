@@ -2,7 +2,7 @@
 // Object footprints on the table, modelled after the paper's test objects
 // (Figure 4: baby's rattle, salt and pepper shakers, remote control, music
 // player, a box) plus generic shapes. A footprint is a union of simple
-// polygons in the object's own frame (mm, counter-clockwise); curved
+// polygons in the object's own frame (mm, counter-clockwise), less its holes; curved
 // boundaries are sampled finely (every 1.5 degrees or better).
 #include <Eigen/Core>
 #include <array>
@@ -25,6 +25,7 @@ struct ShapeSpec {
 struct Shape {
   std::string name;
   std::vector<Polygon2> parts;  ///< union of these, object frame, mm
+  std::vector<Polygon2> holes;  ///< cut out of the union (a ring's hole, a handle's eye), object frame, mm
   bool straight_sides = true;   ///< false for discs, ellipses and the rattle (no box angle to speak of)
   std::array<int, 3> colour{};  ///< default BGR colour
 };
