@@ -19,7 +19,7 @@ struct ShapeSpec {
   double width_mm = 0;        ///< 0: the library default
   double height_mm = 0;       ///< 0: the library default
   double radius_mm = 0;       ///< corner or disc radius, 0: default
-  std::uint64_t seed = 0;     ///< random polygons only
+  std::uint64_t seed = 0;     ///< the member of a random family (see shape_families())
 };
 
 struct Shape {
@@ -32,6 +32,12 @@ struct Shape {
 
 /// Names the library knows, paper's objects first.
 const std::vector<std::string>& shape_names();
+/// The seeded random families (ShapeSpec::seed picks the member): the
+/// generic polygons and the unknown-object families — star, crown, comb,
+/// fork, fourier (organic outlines), ring (a hole), wrench (thin handle, hole,
+/// open jaw), bone. A family member's longer side is 60-100 mm unless
+/// width_mm gives it.
+const std::vector<std::string>& shape_families();
 /// The paper's Figure 4 objects.
 const std::vector<std::string>& paper_objects();
 /// Builds a shape; throws std::invalid_argument on an unknown name or a bad size.
