@@ -189,3 +189,53 @@ TEST(Modeller, SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlon
   EXPECT_GE(seam, solid);
   EXPECT_GT(seam, 0.85);
 }
+
+TEST(Shapes, EveryFamilyMemberIsASimpleOutlineOfTheAdvertisedSize) {
+  for (const std::string& family : shape_families())
+    for (std::uint64_t seed = 0; seed < 40; ++seed) {
+      ShapeSpec spec;
+      spec.name = family;
+      spec.seed = seed;
+      const Shape s = make_shape(spec);
+      ASSERT_FALSE(s.parts.empty()) << family;
+      std::vector<cv::Point2f> pts;
+      for (const auto* set : {&s.parts, &s.holes})
+        for (const Polygon2& p : *set) {
+          EXPECT_EQ(polygon_problem(p), "") << family << " seed " << seed;
+          for (const auto& v : p) pts.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+        }
+      if (family == "convex_polygon" || family == "nonconvex_polygon") continue;  // sized by width/height instead
+      const Box b = min_area_box(pts);
+      EXPECT_GE(b.w, 59.9) << family << " seed " << seed;  // float box corners
+      EXPECT_LE(b.w, 100.1) << family << " seed " << seed;
+    }
+}
+
+TEST(Shapes, PolygonProblemsAreNamed) {
+  EXPECT_EQ(polygon_problem({{0, 0}, {10, 0}, {0, 10}}), "");
+  EXPECT_NE(polygon_problem({{0, 0}, {10, 0}}).find("at least 3"), std::string::npos);
+  EXPECT_NE(polygon_problem({{0, 0}, {10, 0}, {20, 0}}).find("no area"), std::string::npos);
+  EXPECT_NE(polygon_problem({{0, 0}, {10, 10}, {10, 0}, {0, 4}}).find("cross"), std::string::npos);  // a bow tie
+  EXPECT_NE(polygon_problem({{0, 0}, {10, 0}, {10, 10}, {0, 10}, {0, 0.0 / 0.0}}).find("finite"), std::string::npos);
+  EXPECT_NE(polygon_problem({{0, 0}, {10, 0}, {5, 0}, {5, 5}}).find("fold"), std::string::npos);
+}
+
+TEST(Render, AHoleShowsTheTable) {
+  const Scene s = parse_scene(R"({"objects": [{"shape": "ring", "seed": 3}]})");
+  const TruthObject t = ground_truth(s).front();
+  ASSERT_EQ(t.holes.size(), 1u);
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& v : t.holes.front()) c += v;
+  c /= static_cast<double>(t.holes.front().size());
+  const cv::Mat img = render(s);
+  const Eigen::Vector2d px = s.camera.table_to_pixel(c);
+  const cv::Vec3b hole = img.at<cv::Vec3b>(static_cast<int>(px.y()), static_cast<int>(px.x()));
+  const Eigen::Vector2d wall = s.camera.table_to_pixel(t.parts.front().front() * 0.97 + c * 0.03);
+  const cv::Vec3b body = img.at<cv::Vec3b>(static_cast<int>(wall.y()), static_cast<int>(wall.x()));
+  const auto dist = [](const cv::Vec3b& a, const std::array<int, 3>& b) {
+    return std::abs(a[0] - b[0]) + std::abs(a[1] - b[1]) + std::abs(a[2] - b[2]);
+  };
+  const std::array<int, 3> table = s.render.table_colour;
+  EXPECT_LT(dist(hole, table), 60);
+  EXPECT_GT(dist(body, table), 100);
+}

@@ -8,6 +8,7 @@
 #include <stdexcept>
 
 #include "graspack/core/prng.hpp"
+#include "graspack/vision/modeller.hpp"
 
 namespace graspack::vision {
 namespace {
@@ -45,20 +46,16 @@ Polygon2 scaled(const Polygon2& p, double sx, double sy, double dx = 0, double d
   return out;
 }
 
-/// Centres the shape on its axis-aligned box and scales it uniformly so the
+/// Centres the shape on its minimum-area box and scales it uniformly so the
 /// longer side of that box is `length` mm.
 void normalise(Shape& s, double length) {
-  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  std::vector<cv::Point2f> pts;
   for (const auto& p : s.parts)
-    for (const auto& v : p) {
-      x0 = std::min(x0, v.x());
-      y0 = std::min(y0, v.y());
-      x1 = std::max(x1, v.x());
-      y1 = std::max(y1, v.y());
-    }
-  const double k = length / std::max(x1 - x0, y1 - y0), cx = (x0 + x1) / 2, cy = (y0 + y1) / 2;
+    for (const auto& v : p) pts.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+  const Box b = min_area_box(pts);
+  const double k = length / b.w;
   for (auto* set : {&s.parts, &s.holes})
-    for (auto& p : *set) p = scaled(p, k, k, -k * cx, -k * cy);
+    for (auto& p : *set) p = scaled(p, k, k, -k * b.cx, -k * b.cy);
 }
 
 /// The unknown-object families: seeded random outlines of kinds a tidy-up
@@ -217,6 +214,53 @@ const std::vector<std::string>& paper_objects() {
   static const std::vector<std::string> names = {"rattle", "salt_shaker", "pepper_shaker", "remote_control",
                                                  "music_player", "box"};
   return names;
+}
+
+std::string polygon_problem(const Polygon2& in) {
+  Polygon2 p;
+  for (const auto& v : in) {
+    if (!std::isfinite(v.x()) || !std::isfinite(v.y())) return "a coordinate is not a finite number";
+    if (p.empty() || v != p.back()) p.push_back(v);
+  }
+  while (p.size() > 1 && p.front() == p.back()) p.pop_back();
+  const std::size_t n = p.size();
+  if (n < 3) return fmt::format("{} distinct points; a polygon needs at least 3", n);
+  double area2 = 0, scale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    area2 += p[i].x() * p[(i + 1) % n].y() - p[(i + 1) % n].x() * p[i].y();
+    scale = std::max(scale, p[i].cwiseAbs().maxCoeff());
+  }
+  if (std::fabs(area2) <= 1e-12 * std::max(1.0, scale * scale)) return "the polygon has no area";
+  const auto orient = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    const double d = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+    return (d > 0) - (d < 0);
+  };
+  const auto on = [](const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
+    return std::min(a.x(), b.x()) <= c.x() && c.x() <= std::max(a.x(), b.x()) && std::min(a.y(), b.y()) <= c.y() &&
+           c.y() <= std::max(a.y(), b.y());
+  };
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto &a = p[i], &b = p[(i + 1) % n];
+    for (std::size_t j = i + 1; j < n; ++j) {
+      const bool adjacent = j == i + 1 || (i == 0 && j == n - 1);
+      const auto &c = p[j], &d = p[(j + 1) % n];
+      const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+      if (adjacent) {
+        // Neighbours share a vertex; they must not fold back over each other.
+        const bool wrap = j != i + 1;
+        const auto& shared = wrap ? a : b;
+        const auto& x = wrap ? b : a;
+        const auto& y = wrap ? c : d;
+        if (orient(x, shared, y) == 0 && (x - shared).dot(y - shared) > 0)
+          return fmt::format("edges {} and {} fold back over each other", i + 1, j + 1);
+        continue;
+      }
+      const bool cross = (o1 * o2 < 0 && o3 * o4 < 0) || (o1 == 0 && on(a, b, c)) || (o2 == 0 && on(a, b, d)) ||
+                         (o3 == 0 && on(c, d, a)) || (o4 == 0 && on(c, d, b));
+      if (cross) return fmt::format("edges {} and {} cross (the outline intersects itself)", i + 1, j + 1);
+    }
+  }
+  return {};
 }
 
 Polygon2 place(const Polygon2& p, double x, double y, double theta) {

@@ -43,6 +43,11 @@ const std::vector<std::string>& paper_objects();
 /// Builds a shape; throws std::invalid_argument on an unknown name or a bad size.
 Shape make_shape(const ShapeSpec& spec);
 
+/// What is wrong with a polygon as a footprint outline, or empty when it is
+/// fine: fewer than 3 distinct points, a non-finite coordinate, no area, or
+/// edges that cross or touch (not simple). O(n^2) in the vertex count.
+std::string polygon_problem(const Polygon2& p);
+
 /// Transforms object-frame points by the pose (x, y, theta).
 Polygon2 place(const Polygon2& p, double x, double y, double theta);
 
