@@ -1,33 +1,44 @@
 // Grasp planning speed, object model included (paper: 26.51 ms mean,
-// 34.45 ms max over 6,000 runs). One thread, 640 x 480, one object.
+// 34.45 ms max over 6,000 runs; issue 15's target for the antipodal planner:
+// mean <= 1.5 ms, max <= 5 ms). One thread, 640 x 480, one object; every
+// registered planner on the paper's objects and one member of each family.
 //   build/release/bench/grasp_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   build/release/bench/grasp_bench --benchmark_filter=antipodal
 #include <benchmark/benchmark.h>
 
 #include <opencv2/core/utility.hpp>
 
-#include "graspack/grasp/planner.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/target.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 
 namespace {
 using namespace graspack;
 
-void BM_ModelAndPlan(benchmark::State& state, const std::string& shape) {
+void BM_ModelAndPlan(benchmark::State& state, const std::string& planner_name, const std::string& shape) {
   cv::setNumThreads(1);
   vision::Scene s;
   s.seed = 3;
   vision::SceneObject o;
   o.spec.name = shape;
+  o.spec.seed = 3;
   o.x_mm = 15;
   o.y_mm = -10;
   o.theta = 0.7;
   s.objects = {o};
   const cv::Mat img = vision::render(s);
+  const auto planner = grasp::make_grasp_planner(planner_name);
   double hough = 0, pairing = 0, refine = 0;
   std::size_t n = 0;
   for (auto _ : state) {
     const auto models = vision::model_objects(img, s.camera);
-    const auto plan = grasp::plan_grasps(models.front(), s.camera);
+    const auto target = grasp::choose_target(models);
+    if (!target) {
+      state.SkipWithError("no object modelled");
+      return;
+    }
+    const auto plan = planner->plan(models[target->model], target->obstacles, s.camera, core::Gripper{});
     hough += plan.timings.hough_us;
     pairing += plan.timings.pairing_us;
     refine += plan.timings.refine_us;
@@ -41,10 +52,17 @@ void BM_ModelAndPlan(benchmark::State& state, const std::string& shape) {
 
 }  // namespace
 
-BENCHMARK_CAPTURE(BM_ModelAndPlan, rattle, std::string("rattle"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelAndPlan, salt_shaker, std::string("salt_shaker"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelAndPlan, pepper_shaker, std::string("pepper_shaker"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelAndPlan, remote_control, std::string("remote_control"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelAndPlan, music_player, std::string("music_player"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelAndPlan, box, std::string("box"))->Unit(benchmark::kMicrosecond);
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  std::vector<std::string> shapes = vision::paper_objects();
+  for (const auto& f : vision::shape_families()) shapes.push_back(f);
+  for (const auto& p : grasp::grasp_planners())
+    for (const auto& shape : shapes)
+      benchmark::RegisterBenchmark(("BM_ModelAndPlan/" + std::string(p.name) + "/" + shape).c_str(), BM_ModelAndPlan,
+                                   std::string(p.name), shape)
+          ->Unit(benchmark::kMicrosecond);
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -44,7 +44,7 @@ graspack_module(vision
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp
   SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp grasp/src/box_planner.cpp
-          grasp/src/exact_region.cpp
+          grasp/src/antipodal_planner.cpp grasp/src/oracle.cpp grasp/src/exact_region.cpp
   DEPS graspack::core graspack::vision
   PRIVATE_DEPS Ceres::ceres CGAL::CGAL)
 

@@ -37,16 +37,31 @@ Runner add_grasp(CLI::App& app) {
       "  graspack grasp --object rattle --trials 1 --draw rattle.png --out rattle.csv\n"
       "  graspack grasp --scene instances/regression/scenes/overlapping.json --trials 20 --jaw-length-mm 30 --out mine.csv");
   auto* object = app.add_option("--object", o->objects,
-                                 "paper (the paper's Figure 4 objects and overlapping objects), all, or a comma list "
-                                 "of shape names and overlapping")
+                                 "paper (the paper's Figure 4 objects and overlapping objects), all, families (the seeded "
+                                 "random shape families), or a comma list of shape names and overlapping")
                      ->capture_default_str();
   app.add_option("--scene", o->scene,
                  "A scene of your own instead of --object (JSON file, inline JSON, or a ground truth that "
                  "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object")
       ->excludes(object);
-  app.add_option("--planner", o->planner, "Grasp planner: " + grasp::grasp_planner_names())
-      ->check(grasp_planner_check())
+  app.add_option("--planner", o->planner,
+                 "Grasp planners, a comma list (each meets the same scenes): " + grasp::grasp_planner_names())
+      ->check(CLI::Validator(
+          [](std::string& v) {
+            const auto names = parse_name_list(v);
+            if (names.empty()) return std::string("no planner named");
+            for (const auto& n : names)
+              try {
+                (void)grasp::make_grasp_planner(n);
+              } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+              }
+            return std::string();
+          },
+          "PLANNER[,PLANNER...]"))
       ->capture_default_str();
+  app.add_flag("--bound", o->bound,
+               "Also search the exact footprints for any grasp the judge accepts (column graspable: the bound on success)");
   app.add_option("--trials", o->trials, "Trials per object")->check(CLI::Range(1, 1000000))->capture_default_str();
   app.add_option("--noise", o->noise_list, "Sensor noise levels, comma list (grey levels, standard deviation)")
       ->capture_default_str();

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <iostream>
 #include <map>
+#include <tuple>
 #include <memory>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
@@ -27,6 +28,7 @@
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/draw.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/oracle.hpp"
 #include "graspack/grasp/target.hpp"
 #include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
@@ -75,6 +77,7 @@ int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& sce
 }
 
 struct Row {
+  std::string planner;
   std::string object;
   double noise = 0;
   int trial = 0;
@@ -85,6 +88,7 @@ struct Row {
   grasp::Grasp g;
   double yaw_err = NAN, width_err = NAN, centre_err = NAN, yaw_err_raw = NAN, width_err_raw = NAN;
   bool cornell = false;
+  int graspable = -1;  // the exhaustive search on the exact footprints: 1 found, 0 none, -1 not run
   double plan_ms = 0, model_ms = 0;
   grasp::PlanTimings timings;
   cv::Mat image;
@@ -116,9 +120,10 @@ struct Planners {
         unrefined(name == "hough" ? grasp::make_grasp_planner("hough_unrefined") : nullptr) {}
 };
 
-Row run_trial(const GraspOptions& o, const Planners& planners, const vision::Scene* given, const std::string& object, double noise, int trial,
-              bool keep_image) {
+Row run_trial(const GraspOptions& o, const std::string& planner, const Planners& planners, const vision::Scene* given,
+              const std::string& object, double noise, int trial, bool keep_image) {
   Row r;
+  r.planner = planner;
   r.object = object;
   r.trial = trial;
   r.noise = noise;
@@ -139,6 +144,7 @@ Row run_trial(const GraspOptions& o, const Planners& planners, const vision::Sce
   }
   const cv::Mat img = vision::render(scene);
   const auto truth = vision::ground_truth(scene);
+  if (o.bound) r.graspable = grasp::exhaustive_grasp(truth, target, o.gripper).grasp.has_value() ? 1 : 0;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
   const auto models = vision::model_objects(img, scene.camera);
@@ -209,6 +215,8 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   } else if (o.objects == "all") {
     objects = vision::shape_names();
     objects.push_back("overlapping");
+  } else if (o.objects == "families") {
+    objects = vision::shape_families();
   } else {
     objects = parse_name_list(o.objects);
     if (objects.empty()) throw std::invalid_argument("--object: no object named");
@@ -222,14 +230,19 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
           throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
         }
       }
-  const Planners planners(o.planner);
-  // One cell per trial, in a fixed order (noise, object, trial).
+  const std::vector<std::string> planner_names = parse_name_list(o.planner);
+  if (planner_names.empty()) throw std::invalid_argument("--planner: no planner named");
+  std::vector<Planners> planners;
+  for (const std::string& p : planner_names) planners.emplace_back(p);
+  // One cell per trial, in a fixed order (planner, noise, object, trial).
   const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
+  const std::size_t per_planner = o.noises.size() * per_noise;
   // One row per trial; the summary reads the columns it needs back through the same schema.
   using C = io::CsvWriter;
   const auto if_planned = [](const Row& r, std::string v) { return r.planned ? v : std::string(); };
   const auto timed = [&o](double v, int digits) { return o.timing ? num(v, digits) : std::string(); };
   const Schema<Row> schema({
+      {"planner", [](const Row& r) { return r.planner; }, [](Row& r, std::string_view v) { r.planner = v; }},
       {"object", [](const Row& r) { return r.object; }, [](Row& r, std::string_view v) { r.object = v; }},
       {"trial", [](const Row& r) { return C::cell(r.trial); }},
       {"seed", [](const Row& r) { return C::cell(r.seed); }},
@@ -250,6 +263,8 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
       {"width_err_raw_mm", [](const Row& r) { return num(r.width_err_raw); },
        [](Row& r, std::string_view v) { r.width_err_raw = read_number(v); }},
       {"cornell", [&](const Row& r) { return if_planned(r, r.cornell ? "1" : "0"); }},
+      {"graspable", [](const Row& r) { return r.graspable < 0 ? std::string() : std::to_string(r.graspable); },
+       [](Row& r, std::string_view v) { r.graspable = v.empty() ? -1 : v == "1" ? 1 : 0; }},
       {"score", [&](const Row& r) { return if_planned(r, num(r.g.score)); }},
       {"opening_mm", [&](const Row& r) { return if_planned(r, num(r.g.opening_mm)); }},
       {"plan_ms", [&](const Row& r) { return timed(r.plan_ms, 4); }, [](Row& r, std::string_view v) { r.plan_ms = read_number(v); }},
@@ -264,24 +279,24 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   plan.identity = !identity.empty() ? identity
                                     : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
                                                   o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
-                                                  (o.planner == "hough" ? "" : ":" + o.planner);
+                                                  ":" + o.planner + (o.bound ? ":bound" : "");
   plan.outputs = {{"rows", o.out, header, true}};
   plan.failed = [&, header](std::size_t i) {
-    const std::size_t k = i % per_noise;
+    const std::size_t j = i % per_planner, k = j % per_noise;
     const std::string& object = objects[k / static_cast<std::size_t>(o.trials)];
     const auto trial = static_cast<std::uint64_t>(k % static_cast<std::size_t>(o.trials));
-    std::vector<std::string> keys = {object, io::CsvWriter::cell(trial),
+    std::vector<std::string> keys = {planner_names[i / per_planner], object, io::CsvWriter::cell(trial),
                                      io::CsvWriter::cell(trial_seed(o.seed, object, trial)),
-                                     io::CsvWriter::cell(o.noises[i / per_noise])};
+                                     io::CsvWriter::cell(o.noises[j / per_noise])};
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{failed_row(header, std::move(keys))}};
   };
-  plan.cells = o.noises.size() * per_noise;
+  plan.cells = planners.size() * per_planner;
   plan.run = [&](std::size_t i) {
-    const std::size_t k = i % per_noise;
+    const std::size_t p = i / per_planner, j = i % per_planner, k = j % per_noise;
     const bool drawn = !o.draw.empty() && i == 0;
-    const Row r = run_trial(o, planners, given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)], o.noises[i / per_noise],
-                            static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
+    const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)],
+                            o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
     if (drawn) draw(r, o.draw, control.overwrite);
     return io::CellLines{{schema.line(r, experiment)}};
   };
@@ -293,23 +308,31 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   std::string& out = result.summary;
   const std::vector<Row> rows = schema.read(run.csv.front(), o.out);
 
-  // Summary like the paper's Figure 4: success per object with failure causes.
-  out += fmt::format("{:<18}{:>6}{:>8}{:>9}  {}\n", "object", "noise", "trials", "success", "failures");
-  std::vector<std::pair<double, std::string>> groups;  // (noise, object), first-seen order
+  // Summary like the paper's Figure 4: success per object with failure
+  // causes; with several planners, one block per planner; with the bound,
+  // the share of trials that admit a grasp at all.
+  const bool several = planner_names.size() > 1;
+  const bool bounded = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.graspable >= 0; });
+  out += fmt::format("{}{:<18}{:>6}{:>8}{:>9}{}  {}\n", several ? fmt::format("{:<12}", "planner") : "", "object", "noise", "trials",
+                     "success", bounded ? fmt::format("{:>9}", "bound") : "", "failures");
+  std::vector<std::tuple<std::string, double, std::string>> groups;  // (planner, noise, object), first-seen order
   for (const Row& r : rows)
-    if (std::find(groups.begin(), groups.end(), std::pair{r.noise, r.object}) == groups.end()) groups.emplace_back(r.noise, r.object);
-  for (const auto& [nz, name] : groups) {
-    int n = 0, ok = 0;
+    if (std::find(groups.begin(), groups.end(), std::tuple{r.planner, r.noise, r.object}) == groups.end())
+      groups.emplace_back(r.planner, r.noise, r.object);
+  for (const auto& [pl, nz, name] : groups) {
+    int n = 0, ok = 0, graspable = 0;
     std::map<std::string, int> why;
     for (const Row& r : rows) {
-      if (r.object != name || r.noise != nz) continue;
+      if (r.planner != pl || r.object != name || r.noise != nz) continue;
       ++n;
+      graspable += r.graspable > 0;
       const std::string cause = r.planned ? std::string(grasp::name(r.outcome)) : "plan:" + std::string(grasp::name(r.status));
       if (cause == "success") ++ok; else ++why[cause];
     }
     std::string causes;
     for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
-    out += fmt::format("{:<18}{:>6}{:>8}{:>8.1f}%  {}\n", name, C::cell(nz), n, 100.0 * ok / std::max(n, 1),
+    out += fmt::format("{}{:<18}{:>6}{:>8}{:>8.1f}%{}  {}\n", several ? fmt::format("{:<12}", pl) : "", name, C::cell(nz), n,
+                       100.0 * ok / std::max(n, 1), bounded ? fmt::format("{:>8.1f}%", 100.0 * graspable / std::max(n, 1)) : "",
                        causes.empty() ? "-" : causes);
   }
   std::vector<double> plan_ms;
@@ -352,7 +375,7 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   const toml::table& root = in.root;
   GraspOptions grasp;
   const toml::table& g = r.table(root, "grasp");
-  r.only_with_gripper(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "draw"},
+  r.only_with_gripper(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "bound", "draw"},
                       "[grasp]");
   grasp.gripper = r.gripper(g);
   grasp.objects = r.list(g, "objects", "paper");
@@ -370,12 +393,13 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
     grasp.illumination = *v;
   }
   grasp.shadow = r.boolean(g, "shadow", true);
-  grasp.planner = r.planner(g);
+  grasp.planner = r.planner_list(g);
+  grasp.bound = r.boolean(g, "bound", false);
   grasp.draw = r.str(g, "draw", "");  // a PNG of the first trial
   grasp.timing = r.boolean(g, "timing", true);
   grasp.out = in.x.output;
-  const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" ? 32 : 1;  // upper bound
-  in.check_cells(&g, objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size());
+  const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" || grasp.objects == "families" ? 32 : 1;  // upper bound
+  in.check_cells(&g, parse_name_list(grasp.planner).size() * objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size());
   return grasp;
 }
 

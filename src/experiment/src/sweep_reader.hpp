@@ -92,6 +92,19 @@ class TomlReader {
     }
     return p;
   }
+  /// One registered planner or several (a string or an array of names), as
+  /// a comma list; "hough" when absent.
+  std::string planner_list(const toml::table& t) const {
+    const std::string text = list(t, "planner", "hough");
+    for (const std::string& p : parse_name_list(text)) {
+      try {
+        (void)grasp::make_grasp_planner(p);
+      } catch (const std::invalid_argument& e) {
+        fail(t.get("planner"), std::string("'planner': ") + e.what());
+      }
+    }
+    return text;
+  }
   /// A non-empty array of numbers in [lo, hi], or `fallback` when the key is absent.
   std::vector<double> numbers(const toml::table& t, const char* key, std::vector<double> fallback, double lo,
                               double hi) const {

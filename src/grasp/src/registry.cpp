@@ -5,6 +5,7 @@
 
 #include <stdexcept>
 
+#include "graspack/grasp/antipodal_planner.hpp"
 #include "graspack/grasp/box_planner.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/grasp/planner.hpp"
@@ -27,6 +28,8 @@ const Entry kRegistry[] = {
        p.refine = false;
        return std::unique_ptr<GraspPlanner>(std::make_unique<HoughPlanner>(p));
      }},
+    {{"antipodal", "whole contour: outermost contacts in every jaw strip, friction cones, clearance, robustness to pose error"},
+     [] { return std::unique_ptr<GraspPlanner>(std::make_unique<AntipodalPlanner>()); }},
     {{"box", "baseline: across the modelled box's shorter side at its centre (the longer side if blocked)"},
      [] { return std::unique_ptr<GraspPlanner>(std::make_unique<BoxPlanner>()); }},
 };

@@ -15,12 +15,18 @@ namespace graspack::experiment {
 
 struct GraspOptions {
   static constexpr std::string_view kind = "grasp";  ///< the experiment file's kind and section
-  std::string objects = "paper";  ///< paper, all, or a comma list of shape names and overlapping
+  std::string objects = "paper";  ///< paper, all, families, or a comma list of shape names and overlapping
   /// A scene of the user's (file or inline JSON) instead of `objects`: every
   /// trial renders it with the trial's seed and noise and grasps its top
   /// (last) object. The CSV's object column is the file's name.
   std::string scene;
-  std::string planner = "hough";   ///< a registered grasp planner (graspack/grasp/grasp_planner.hpp)
+  /// Registered grasp planners (graspack/grasp/grasp_planner.hpp), a comma
+  /// list: every planner meets the same scenes (the seed does not depend on
+  /// the planner), so their rows pair up.
+  std::string planner = "hough";
+  /// Also search the exact footprints for any grasp the judge accepts
+  /// (grasp/oracle.hpp): the graspable column, the bound on success.
+  bool bound = false;
   int trials = 100;               ///< per object and noise level
   std::string noise_list = "2";
   std::vector<double> noises = {2.0};

@@ -19,6 +19,7 @@ struct Grasp {
   double contact_mm = 0;      ///< common length of the two grasp regions
   std::array<Segment2, 2> regions_px{}, regions_mm{};  ///< the two grasp regions
   double score_length = 0, score_clearance = 0, score_centroid = 0, score = 0;
+  double robustness = -1;     ///< share of perturbed grasps that still hold on the model; -1: not checked (planner-specific)
   bool refined = false;
 };
 

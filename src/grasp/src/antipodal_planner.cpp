@@ -1,0 +1,303 @@
+#include "graspack/grasp/antipodal_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <opencv2/imgproc.hpp>
+
+#include "strip_profile.hpp"
+
+namespace graspack::grasp {
+namespace {
+
+using detail::Dir;
+using detail::kInf;
+using detail::Profile;
+using detail::Pt;
+using detail::window_max;
+using detail::window_min;
+constexpr double kDeg = CV_PI / 180;
+
+struct Candidate {
+  double theta = 0;
+  double uc = 0, vc = 0;  ///< gripper centre in the direction's (u, v) frame
+  double opening = 0, width = 0;
+  double face_hi = 0, face_lo = 0;  ///< faces (u) where the jaws stop
+  double c_hi[2] = {0, 0}, c_lo[2] = {0, 0};  ///< contact intervals along v: [c_lo, c_hi] on the + and - side
+  double contact = 0, score = 0, robustness = 0;
+};
+
+/// The judge's rules on the model (points as discs of radius `bias`): does a
+/// grasp at centre (x, y), closing along theta with this opening, hold?
+struct Check {
+  bool holds = false;
+  double width = 0, contact[2] = {0, 0}, lo[2] = {0, 0}, hi[2] = {0, 0}, face[2] = {0, 0};
+};
+
+Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double x, double y, double theta, double opening,
+                     const core::Gripper& gr, double bias) {
+  Check r;
+  const Dir d(theta);
+  const Pt o{x, y};
+  const double uo = d.u(o), vo = d.v(o);
+  const double half = opening / 2, T = gr.jaw_thickness_mm, hl = gr.jaw_length_mm / 2;
+  double fmax = -kInf, fmin = kInf;
+  for (const Pt& p : P) {
+    const double u = d.u(p) - uo, v = d.v(p) - vo;
+    if (std::fabs(v) > hl + bias) continue;
+    if ((u + bias > half && u - bias < half + T) || (u - bias < -half && u + bias > -half - T)) return r;  // descent
+    if (std::fabs(v) > hl) continue;
+    if (u + bias <= half) fmax = std::max(fmax, u + bias);
+    if (u - bias >= -half) fmin = std::min(fmin, u - bias);
+  }
+  if (!(fmax > fmin)) return r;
+  for (const Pt& q : Q) {
+    const double u = d.u(q) - uo, v = d.v(q) - vo;
+    if (std::fabs(v) <= hl + bias && u > -half - T - bias && u < half + T + bias) return r;
+  }
+  r.width = fmax - fmin;
+  r.face[0] = fmax;
+  r.face[1] = fmin;
+  if (r.width > gr.max_opening_mm) return r;
+  constexpr double kPads = 1.0, kHold = 5.0;  // the judge's compliance and shortest contact (EvalParams)
+  r.lo[0] = r.lo[1] = kInf;
+  r.hi[0] = r.hi[1] = -kInf;
+  for (const Pt& p : P) {
+    const double u = d.u(p) - uo, v = d.v(p) - vo;
+    if (std::fabs(v) > hl) continue;
+    for (int s = 0; s < 2; ++s)
+      if (s == 0 ? u + bias >= fmax - kPads && u + bias <= half : u - bias <= fmin + kPads && u - bias >= -half) {
+        r.lo[s] = std::min(r.lo[s], v);
+        r.hi[s] = std::max(r.hi[s], v);
+      }
+  }
+  for (int s = 0; s < 2; ++s) r.contact[s] = std::max(0.0, r.hi[s] - r.lo[s]);
+  const double gap = std::max({0.0, r.lo[0] - r.hi[1], r.lo[1] - r.hi[0]});
+  r.holds = gap <= gr.friction * r.width && std::min(r.contact[0], r.contact[1]) >= kHold;
+  return r;
+}
+
+struct Search {
+  std::vector<Candidate> cands;
+  bool any_fits = false, any_long = false, any_antipodal = false;
+  // Scratch space, reused by every direction.
+  Profile pr;
+  std::vector<double> u, v, core_hi, core_lo, ext_hi, ext_lo, neg;
+  std::vector<int> queue;
+  std::vector<Pt> q;
+};
+
+/// One closing direction: every jaw position along the jaws.
+void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt>& Q, const Pt& centroid,
+                    const core::Gripper& gr, const AntipodalParams& prm, double bias, Search& out) {
+  const Dir d(theta);
+  Profile& pr = out.pr;
+  detail::build_profile(&P, 1, d, prm.bin_mm, pr, out.u, out.v);
+  const int H = std::max(1, static_cast<int>(std::lround(gr.jaw_length_mm / 2 / prm.bin_mm)));
+  const int E = static_cast<int>(std::ceil(prm.jaw_end_margin_mm / prm.bin_mm));
+  window_max(pr.hi, H, out.core_hi, out.queue);
+  window_min(pr.lo, H, out.core_lo, out.queue, out.neg);
+  window_max(pr.hi, H + E, out.ext_hi, out.queue);
+  window_min(pr.lo, H + E, out.ext_lo, out.queue, out.neg);
+  out.q.clear();  // neighbours in this direction's frame
+  for (const Pt& p : Q) out.q.push_back({d.u(p), d.v(p)});
+  const double cu = d.u(centroid), cv = d.v(centroid);
+  const int step = std::max(1, static_cast<int>(std::lround(prm.offset_step_mm / prm.bin_mm)));
+  const double T = gr.jaw_thickness_mm, cl = gr.jaw_clearance_mm;
+  const std::size_t first = out.cands.size();
+  for (int k = H; k + H <= pr.n; k += step) {
+    const auto K = static_cast<std::size_t>(k);
+    if (!std::isfinite(out.core_hi[K]) || !std::isfinite(out.core_lo[K])) continue;
+    const double fhi = out.core_hi[K] + bias, flo = out.core_lo[K] - bias, width = fhi - flo;
+    const double a = out.ext_hi[K] + bias, b = out.ext_lo[K] - bias;
+    const double opening = a - b + 2 * cl;
+    if (opening > gr.max_opening_mm) continue;
+    out.any_fits = true;
+    double lo[2], hi[2];
+    if (!detail::contact_interval(pr, k - H, k + H, true, fhi - bias, prm.compliance_mm, lo[0], hi[0]) ||
+        !detail::contact_interval(pr, k - H, k + H, false, flo + bias, prm.compliance_mm, lo[1], hi[1]))
+      continue;
+    // Bins are counted whole; the contact is at least one bin shorter.
+    const double contact = std::min(hi[0] - lo[0], hi[1] - lo[1]) - prm.bin_mm;
+    if (contact < prm.min_contact_mm) continue;
+    out.any_long = true;
+    const double gap = std::max({0.0, lo[0] - hi[1], lo[1] - hi[0]});
+    if (gap > prm.friction_share * gr.friction * width) continue;
+    out.any_antipodal = true;
+    const double uc = (a + b) / 2, vc = pr.v_at(k), half = opening / 2;
+    const double reach_v = gr.jaw_length_mm / 2 + prm.jaw_end_margin_mm + prm.obstacle_margin_mm;
+    const double reach_u = half + T + prm.obstacle_margin_mm;
+    const bool blocked = std::any_of(out.q.begin(), out.q.end(), [&](const Pt& p) {
+      return std::fabs(p.y - vc) <= reach_v && std::fabs(p.x - uc) <= reach_u;
+    });
+    if (blocked) continue;
+    Candidate c;
+    c.theta = theta;
+    c.uc = uc;
+    c.vc = vc;
+    c.opening = opening;
+    c.width = width;
+    c.face_hi = fhi;
+    c.face_lo = flo;
+    for (int s = 0; s < 2; ++s) {
+      c.c_lo[s] = lo[s];
+      c.c_hi[s] = hi[s];
+    }
+    c.contact = contact;
+    const double along = (vc - cv) / prm.centroid_sigma_mm, across = (uc - cu) / prm.centroid_sigma_mm;
+    c.score = 0.4 * std::min(1.0, contact / gr.jaw_length_mm) + 0.2 * (1 - gap / (gr.friction * width + 1e-9)) +
+              0.2 / (1 + along * along + across * across) +
+              0.2 * std::clamp((gr.max_opening_mm - opening) / gr.max_opening_mm, 0.0, 1.0);
+    // Keep the direction's best few, best first (the rest never reach the robustness checks).
+    auto pos = out.cands.end();
+    while (pos != out.cands.begin() + static_cast<std::ptrdiff_t>(first) && (pos - 1)->score < c.score) --pos;
+    if (pos - out.cands.begin() - static_cast<std::ptrdiff_t>(first) >= prm.per_direction) continue;
+    out.cands.insert(pos, c);
+    if (out.cands.size() - first > static_cast<std::size_t>(prm.per_direction)) out.cands.pop_back();
+  }
+}
+
+bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol) {
+  const double dyaw = std::fabs(std::remainder(a.theta - b.theta, CV_PI));
+  if (dyaw >= yaw_tol) return false;
+  const Dir da(a.theta), db(b.theta);
+  const double ax = a.uc * da.c - a.vc * da.s, ay = a.uc * da.s + a.vc * da.c;
+  const double bx = b.uc * db.c - b.vc * db.s, by = b.uc * db.s + b.vc * db.c;
+  return std::hypot(ax - bx, ay - by) < mm_tol;
+}
+
+}  // namespace
+
+PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outlines& obstacles, const vision::Camera& camera,
+                                  const core::Gripper& gripper) const {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  const AntipodalParams& prm = params_;
+  PlanResult res;
+  if (object.contour.size() < 3) return res;  // no_contour
+  // The dense outline (every contour pixel) for the checks on the model, and
+  // a simplified one for the search: its reach per bin is exact for the
+  // polyline, and a quarter-pixel simplification is far below the pads'
+  // compliance while it cuts the vertices to a fraction.
+  std::vector<Pt> P, S, Q;
+  P.reserve(object.contour.size());
+  Pt centroid;
+  for (const cv::Point& q : object.contour) {
+    const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
+    P.push_back({t.x(), t.y()});
+    centroid.x += t.x();
+    centroid.y += t.y();
+  }
+  centroid.x /= static_cast<double>(P.size());
+  centroid.y /= static_cast<double>(P.size());
+  std::vector<cv::Point> simple;
+  cv::approxPolyDP(object.contour, simple, prm.simplify_px, true);
+  for (const cv::Point& q : simple) {
+    const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
+    S.push_back({t.x(), t.y()});
+  }
+  for (const auto& outline : obstacles)
+    for (const cv::Point& q : outline) {
+      const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
+      Q.push_back({t.x(), t.y()});
+    }
+  const double bias = prm.edge_bias_px * camera.mm_per_pixel();
+  // Coarse directions, then the best few refined.
+  Search search;
+  const int coarse = std::max(1, static_cast<int>(std::lround(180 / prm.coarse_step_deg)));
+  for (int i = 0; i < coarse; ++i) scan_direction(CV_PI * i / coarse, S, Q, centroid, gripper, prm, bias, search);
+  std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  std::vector<double> refined;
+  for (const Candidate& c : search.cands) {
+    if (static_cast<int>(refined.size()) >= prm.fine_directions) break;
+    if (std::none_of(refined.begin(), refined.end(), [&](double t) { return std::fabs(std::remainder(t - c.theta, CV_PI)) < 1e-9; }))
+      refined.push_back(c.theta);
+  }
+  const int fine = std::max(0, static_cast<int>(std::floor(prm.coarse_step_deg / 2 / prm.fine_step_deg)));
+  for (double t : refined)
+    for (int j = -fine; j <= fine; ++j)
+      if (j != 0) scan_direction(std::fmod(t + j * prm.fine_step_deg * kDeg + CV_PI, CV_PI), S, Q, centroid, gripper, prm, bias, search);
+  std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  res.candidates = static_cast<int>(search.cands.size());
+  const auto t1 = Clock::now();
+  res.timings.pairing_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
+  if (search.cands.empty()) {
+    res.status = !search.any_fits        ? PlanStatus::too_wide
+                 : !search.any_long      ? PlanStatus::edges_too_short
+                 : !search.any_antipodal ? PlanStatus::no_parallel_pair
+                                         : PlanStatus::collision;
+    return res;
+  }
+  // Robustness of the best distinct candidates.
+  std::vector<Candidate> best;
+  for (const Candidate& c : search.cands) {
+    if (static_cast<int>(best.size()) >= prm.robust_candidates) break;
+    if (std::any_of(best.begin(), best.end(), [&](const Candidate& b) {
+          return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm);
+        }))
+      continue;
+    best.push_back(c);
+  }
+  std::vector<Pt> nearP, nearQ;
+  for (Candidate& c : best) {
+    const Dir d(c.theta);
+    // Only what lies near the jaws can decide a perturbed grasp.
+    const double cx = c.uc * d.c - c.vc * d.s, cy = c.uc * d.s + c.vc * d.c;
+    const double reach = std::hypot(c.opening / 2 + gripper.jaw_thickness_mm + prm.perturb_across_mm,
+                                    gripper.jaw_length_mm / 2 + prm.perturb_along_mm) + 2 * bias + 1;
+    const auto close = [&](const Pt& p) { return std::hypot(p.x - cx, p.y - cy) <= reach; };
+    nearP.clear();
+    nearQ.clear();
+    std::copy_if(P.begin(), P.end(), std::back_inserter(nearP), close);
+    std::copy_if(Q.begin(), Q.end(), std::back_inserter(nearQ), close);
+    int holds = 0, tried = 0;
+    const auto variant = [&](double dyaw, double dv, double du) {
+      const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
+      // Turning the gripper about its centre is the modeller's yaw error.
+      holds += check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, bias).holds;
+      ++tried;
+    };
+    for (double dyaw : {-prm.perturb_yaw_deg, 0.0, prm.perturb_yaw_deg})
+      for (double dv : {-prm.perturb_along_mm, 0.0, prm.perturb_along_mm}) variant(dyaw * kDeg, dv, 0);
+    variant(0, 0, -prm.perturb_across_mm);
+    variant(0, 0, prm.perturb_across_mm);
+    c.robustness = static_cast<double>(holds) / tried;
+  }
+  std::stable_sort(best.begin(), best.end(), [](const Candidate& a, const Candidate& b) {
+    return a.robustness + 0.3 * a.score > b.robustness + 0.3 * b.score;
+  });
+  res.timings.refine_us = std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
+  for (const Candidate& c : best) {
+    if (static_cast<int>(res.grasps.size()) >= prm.max_grasps) break;
+    const Dir d(c.theta);
+    const auto table = [&d](double u, double v) { return Eigen::Vector2d(u * d.c - v * d.s, u * d.s + v * d.c); };
+    Grasp g;
+    const Eigen::Vector2d centre = table(c.uc, c.vc);
+    g.x_mm = centre.x();
+    g.y_mm = centre.y();
+    g.yaw = c.theta;
+    g.width_mm = c.width;
+    g.opening_mm = c.opening;
+    g.contact_mm = c.contact;
+    for (int s = 0; s < 2; ++s) {
+      const double face = s == 0 ? c.face_hi : c.face_lo;
+      const Eigen::Vector2d a = table(face, c.c_lo[s]), b = table(face, c.c_hi[s]);
+      g.regions_mm[static_cast<std::size_t>(s)] = Segment2{a.x(), a.y(), b.x(), b.y()};
+      const Eigen::Vector2d pa = camera.table_to_pixel(a), pb = camera.table_to_pixel(b);
+      g.regions_px[static_cast<std::size_t>(s)] = Segment2{pa.x(), pa.y(), pb.x(), pb.y()};
+    }
+    g.score_length = std::min(1.0, c.contact / gripper.jaw_length_mm);
+    g.score_clearance = std::clamp((gripper.max_opening_mm - c.opening) / gripper.max_opening_mm, 0.0, 1.0);
+    const double dc = std::hypot(centre.x() - centroid.x, centre.y() - centroid.y) / prm.centroid_sigma_mm;
+    g.score_centroid = std::exp(-dc * dc);
+    g.score = c.score;
+    g.robustness = c.robustness;
+    res.grasps.push_back(g);
+  }
+  res.status = PlanStatus::ok;
+  return res;
+}
+
+}  // namespace graspack::grasp
