@@ -37,7 +37,7 @@ struct Check {
 };
 
 Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double x, double y, double theta, double opening,
-                     const core::Gripper& gr, double bias) {
+                     const core::Gripper& gr, double bias, double pads, double hold) {
   Check r;
   const Dir d(theta);
   const Pt o{x, y};
@@ -61,7 +61,7 @@ Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double 
   r.face[0] = fmax;
   r.face[1] = fmin;
   if (r.width > gr.max_opening_mm) return r;
-  constexpr double kPads = 1.0, kHold = 5.0;  // the judge's compliance and shortest contact (EvalParams)
+  const double kPads = pads, kHold = hold;
   r.lo[0] = r.lo[1] = kInf;
   r.hi[0] = r.hi[1] = -kInf;
   for (const Pt& p : P) {
@@ -81,6 +81,7 @@ Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double 
 
 struct Search {
   std::vector<Candidate> cands;
+  std::vector<std::pair<double, double>> near_miss;  ///< per direction scanned: (longest contact that fits, theta)
   bool any_fits = false, any_long = false, any_antipodal = false;
   // Scratch space, reused by every direction.
   Profile pr;
@@ -107,6 +108,7 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
   const int step = std::max(1, static_cast<int>(std::lround(prm.offset_step_mm / prm.bin_mm)));
   const double T = gr.jaw_thickness_mm, cl = gr.jaw_clearance_mm;
   const std::size_t first = out.cands.size();
+  double longest = -kInf;
   for (int k = H; k + H <= pr.n; k += step) {
     const auto K = static_cast<std::size_t>(k);
     if (!std::isfinite(out.core_hi[K]) || !std::isfinite(out.core_lo[K])) continue;
@@ -121,6 +123,7 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
       continue;
     // Bins are counted whole; the contact is at least one bin shorter.
     const double contact = std::min(hi[0] - lo[0], hi[1] - lo[1]) - prm.bin_mm;
+    longest = std::max(longest, contact);
     if (contact < prm.min_contact_mm) continue;
     out.any_long = true;
     const double gap = std::max({0.0, lo[0] - hi[1], lo[1] - hi[0]});
@@ -157,6 +160,91 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
     out.cands.insert(pos, c);
     if (out.cands.size() - first > static_cast<std::size_t>(prm.per_direction)) out.cands.pop_back();
   }
+  out.near_miss.emplace_back(longest, theta);
+}
+
+/// The outline as straight stretches: the contour simplified (Douglas-
+/// Peucker at `eps` px), a line fitted to the pixels of each stretch (total
+/// least squares: the stretch's direction and place to a fraction of a
+/// pixel, where the simplified polygon's own vertices are off by up to eps),
+/// each line moved outwards by r, and consecutive lines intersected. The
+/// intersections are a mitred offset: a straight edge moves by r, a corner
+/// of angle a by r / sin(a / 2), at most limit x r from where the contour
+/// put it.
+std::vector<cv::Point2d> fitted_outline(const std::vector<cv::Point>& contour, double eps, double r, double limit) {
+  std::vector<cv::Point> dp;
+  cv::approxPolyDP(contour, dp, eps, true);
+  const std::size_t n = dp.size(), m = contour.size();
+  if (n < 3) return {};
+  // The simplified vertices are contour points, in the contour's order.
+  std::vector<std::size_t> at(n);
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t tries = 0;
+    while (contour[j % m] != dp[i] && tries++ < m) ++j;
+    at[i] = j % m;
+  }
+  double area2 = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    area2 += static_cast<double>(dp[i].x) * dp[(i + 1) % n].y - static_cast<double>(dp[(i + 1) % n].x) * dp[i].y;
+  const double out = area2 > 0 ? 1 : -1;
+  // Line i: through point c with unit direction d (from vertex i to i + 1), outward normal nrm.
+  struct Line {
+    cv::Point2d c, d, nrm;
+  };
+  std::vector<Line> lines(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const cv::Point2d a(dp[i]), b(dp[(i + 1) % n]);
+    cv::Point2d d = b - a;
+    const double len = std::hypot(d.x, d.y);
+    d = len > 0 ? d / len : cv::Point2d(1, 0);
+    // Fit to the stretch's pixels when there are enough of them.
+    const std::size_t first = at[i], count = (at[(i + 1) % n] + m - first) % m + 1;
+    cv::Point2d c = (a + b) * 0.5;
+    if (count >= 4) {
+      double sx = 0, sy = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        sx += contour[(first + k) % m].x;
+        sy += contour[(first + k) % m].y;
+      }
+      const cv::Point2d mean(sx / static_cast<double>(count), sy / static_cast<double>(count));
+      double xx = 0, xy = 0, yy = 0;
+      for (std::size_t k = 0; k < count; ++k) {
+        const double x = contour[(first + k) % m].x - mean.x, y = contour[(first + k) % m].y - mean.y;
+        xx += x * x;
+        xy += x * y;
+        yy += y * y;
+      }
+      const double phi = 0.5 * std::atan2(2 * xy, xx - yy);
+      cv::Point2d fd(std::cos(phi), std::sin(phi));
+      if (fd.dot(d) < 0) fd = -fd;
+      if (fd.dot(d) > std::cos(20 * kDeg)) {  // a fit that turns the stretch far is a curve: keep the chord
+        c = mean;
+        d = fd;
+      }
+    }
+    const cv::Point2d nrm(out * d.y, -out * d.x);
+    lines[i] = {c + nrm * r, d, nrm};
+  }
+  std::vector<cv::Point2d> res(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Line& p = lines[(i + n - 1) % n];
+    const Line& q = lines[i];
+    const cv::Point2d v(dp[i]);
+    // Where the contour put the vertex, moved out along both neighbours' normals.
+    const cv::Point2d fallback = v + (p.nrm + q.nrm) * (r / std::max(1e-9, std::hypot((p.nrm + q.nrm).x, (p.nrm + q.nrm).y)));
+    const double det = p.d.x * q.d.y - p.d.y * q.d.x;
+    cv::Point2d x = fallback;
+    if (std::fabs(det) > 0.05) {  // lines at more than ~3 degrees: intersect them
+      const cv::Point2d w = q.c - p.c;
+      const double t = (w.x * q.d.y - w.y * q.d.x) / det;
+      x = p.c + p.d * t;
+    }
+    const cv::Point2d shift = x - v;
+    const double len = std::hypot(shift.x, shift.y);
+    res[i] = len > limit * r ? v + shift * (limit * r / len) : x;
+  }
+  return res;
 }
 
 bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol) {
@@ -177,44 +265,70 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
   const AntipodalParams& prm = params_;
   PlanResult res;
   if (object.contour.size() < 3) return res;  // no_contour
-  // The dense outline (every contour pixel) for the checks on the model, and
-  // a simplified one for the search: its reach per bin is exact for the
-  // polyline, and a quarter-pixel simplification is far below the pads'
-  // compliance while it cuts the vertices to a fraction.
-  std::vector<Pt> P, S, Q;
-  P.reserve(object.contour.size());
-  Pt centroid;
-  for (const cv::Point& q : object.contour) {
-    const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
-    P.push_back({t.x(), t.y()});
-    centroid.x += t.x();
-    centroid.y += t.y();
-  }
-  centroid.x /= static_cast<double>(P.size());
-  centroid.y /= static_cast<double>(P.size());
-  std::vector<cv::Point> simple;
-  cv::approxPolyDP(object.contour, simple, prm.simplify_px, true);
-  for (const cv::Point& q : simple) {
+  // The object's outline as the search sees it: the contour simplified
+  // (Douglas-Peucker, which removes the pixel staircase but keeps corners)
+  // and pushed out with mitred corners. Contour pixels sit about half a pixel
+  // inside the 50 % edge, and a sharp tip loses more: where it is thinner
+  // than a pixel it is not segmented at all. A mitred offset by r moves a
+  // straight edge by r and a corner of angle a by r / sin(a / 2), which is
+  // about what the segmentation cut off, so spikes get their tips back.
+  const std::vector<cv::Point2d> grown = fitted_outline(object.contour, prm.simplify_px, prm.edge_bias_px, prm.mitre_limit);
+  if (grown.size() < 3) return res;
+  std::vector<Pt> S, P, Q;  // searched outline, the same resampled densely (the checks), neighbours
+  for (const cv::Point2d& q : grown) {
     const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
     S.push_back({t.x(), t.y()});
+  }
+  for (std::size_t i = 0; i < S.size(); ++i) {
+    const Pt& a = S[i];
+    const Pt& b = S[(i + 1) % S.size()];
+    const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / prm.check_spacing_mm)));
+    for (int k = 0; k < n; ++k) P.push_back({a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n});
+  }
+  Pt centroid;
+  {
+    const cv::Moments m = cv::moments(object.contour);
+    if (m.m00 <= 0) return res;
+    const Eigen::Vector2d t = camera.pixel_to_table({m.m10 / m.m00, m.m01 / m.m00});
+    centroid = {t.x(), t.y()};
   }
   for (const auto& outline : obstacles)
     for (const cv::Point& q : outline) {
       const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
       Q.push_back({t.x(), t.y()});
     }
-  const double bias = prm.edge_bias_px * camera.mm_per_pixel();
-  // Coarse directions, then the best few refined.
+  constexpr double bias = 0;  // in the outline already
+  // Directions: a coarse fan, plus the normals of the outline's straight
+  // stretches (a jaw flush on one touches it along its whole length: the
+  // antipodal sampler's contact normals); then the best few refined, and
+  // where fewer pass, the directions that came closest.
   Search search;
+  std::vector<double> dirs;
+  const auto add_dir = [&dirs](double t) {
+    t = std::fmod(std::fmod(t, CV_PI) + CV_PI, CV_PI);
+    if (std::none_of(dirs.begin(), dirs.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
+      dirs.push_back(t);
+  };
   const int coarse = std::max(1, static_cast<int>(std::lround(180 / prm.coarse_step_deg)));
-  for (int i = 0; i < coarse; ++i) scan_direction(CV_PI * i / coarse, S, Q, centroid, gripper, prm, bias, search);
+  for (int i = 0; i < coarse; ++i) add_dir(CV_PI * i / coarse);
+  std::vector<cv::Point> stretches;
+  cv::approxPolyDP(object.contour, stretches, prm.stretch_simplify_px, true);
+  for (std::size_t i = 0; i < stretches.size(); ++i) {
+    const Eigen::Vector2d a = camera.pixel_to_table({stretches[i].x, stretches[i].y});
+    const Eigen::Vector2d b = camera.pixel_to_table({stretches[(i + 1) % stretches.size()].x, stretches[(i + 1) % stretches.size()].y});
+    if ((b - a).norm() >= prm.stretch_min_mm) add_dir(std::atan2(b.y() - a.y(), b.x() - a.x()) + CV_PI / 2);
+  }
+  for (double t : dirs) scan_direction(t, S, Q, centroid, gripper, prm, bias, search);
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   std::vector<double> refined;
-  for (const Candidate& c : search.cands) {
-    if (static_cast<int>(refined.size()) >= prm.fine_directions) break;
-    if (std::none_of(refined.begin(), refined.end(), [&](double t) { return std::fabs(std::remainder(t - c.theta, CV_PI)) < 1e-9; }))
-      refined.push_back(c.theta);
-  }
+  const auto refine = [&](double t) {
+    if (static_cast<int>(refined.size()) < prm.fine_directions &&
+        std::none_of(refined.begin(), refined.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 1e-9; }))
+      refined.push_back(t);
+  };
+  for (const Candidate& c : search.cands) refine(c.theta);
+  std::stable_sort(search.near_miss.begin(), search.near_miss.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
+  for (const auto& [contact, t] : search.near_miss) refine(t);
   const int fine = std::max(0, static_cast<int>(std::floor(prm.coarse_step_deg / 2 / prm.fine_step_deg)));
   for (double t : refined)
     for (int j = -fine; j <= fine; ++j)
@@ -230,18 +344,12 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
                                          : PlanStatus::collision;
     return res;
   }
-  // Robustness of the best distinct candidates.
+  // Robustness of the best distinct candidates, a batch at a time: when no
+  // candidate of a batch is robust, the next batch is checked too (hard
+  // objects admit few good grasps, and the score alone does not find them).
   std::vector<Candidate> best;
-  for (const Candidate& c : search.cands) {
-    if (static_cast<int>(best.size()) >= prm.robust_candidates) break;
-    if (std::any_of(best.begin(), best.end(), [&](const Candidate& b) {
-          return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm);
-        }))
-      continue;
-    best.push_back(c);
-  }
   std::vector<Pt> nearP, nearQ;
-  for (Candidate& c : best) {
+  const auto robustness = [&](Candidate& c) {
     const Dir d(c.theta);
     // Only what lies near the jaws can decide a perturbed grasp.
     const double cx = c.uc * d.c - c.vc * d.s, cy = c.uc * d.s + c.vc * d.c;
@@ -256,7 +364,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     const auto variant = [&](double dyaw, double dv, double du) {
       const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
       // Turning the gripper about its centre is the modeller's yaw error.
-      holds += check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, bias).holds;
+      holds += check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, bias, prm.check_pads_mm, prm.check_contact_mm).holds;
       ++tried;
     };
     for (double dyaw : {-prm.perturb_yaw_deg, 0.0, prm.perturb_yaw_deg})
@@ -264,6 +372,21 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     variant(0, 0, -prm.perturb_across_mm);
     variant(0, 0, prm.perturb_across_mm);
     c.robustness = static_cast<double>(holds) / tried;
+  };
+  std::size_t next = 0;
+  for (int batch = 0; batch < prm.robust_batches; ++batch) {
+    const std::size_t before = best.size();
+    for (; next < search.cands.size() && best.size() < before + static_cast<std::size_t>(prm.robust_candidates); ++next) {
+      const Candidate& c = search.cands[next];
+      if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }))
+        best.push_back(c);
+    }
+    bool robust = false;
+    for (std::size_t i = before; i < best.size(); ++i) {
+      robustness(best[i]);
+      robust = robust || best[i].robustness >= prm.robust_enough;
+    }
+    if (robust || next >= search.cands.size()) break;
   }
   std::stable_sort(best.begin(), best.end(), [](const Candidate& a, const Candidate& b) {
     return a.robustness + 0.3 * a.score > b.robustness + 0.3 * b.score;

@@ -22,8 +22,10 @@
 //  - neighbours: no other outline inside the jaws' swept strip;
 //  - robustness: the share of perturbed grasps (yaw and position off by the
 //    modeller's errors) that still hold on the model.
-// Contour pixels sit about half a pixel inside the object's 50 % edge; the
-// outline is pushed out by `edge_bias_px` where the object's reach matters.
+// Contour pixels sit about half a pixel inside the object's 50 % edge, and
+// sharp tips thinner than a pixel are not segmented at all: the searched
+// outline is the simplified contour pushed out by `edge_bias_px` with mitred
+// corners, which gives spikes their tips back.
 //
 // Speed (one thread): the outline is projected once per direction onto the
 // jaw axis and binned (bin_mm); the reach of the object in every jaw strip
@@ -36,22 +38,30 @@ namespace graspack::grasp {
 struct AntipodalParams {
   double coarse_step_deg = 5;      ///< closing directions over [0, 180) at this step
   double fine_step_deg = 1;        ///< then around the best coarse directions at this step
-  int fine_directions = 6;         ///< how many coarse directions are refined (+- half the coarse step)
+  int fine_directions = 6;         ///< how many directions are refined (+- half the coarse step)
+  double stretch_simplify_px = 1.0;///< straight stretches: the contour simplified to this (Douglas-Peucker) ...
+  double stretch_min_mm = 4.0;     ///< ... edges at least this long add their normal as a direction
   double bin_mm = 0.5;             ///< resolution along the jaws
-  double simplify_px = 0.25;       ///< the searched outline is the contour simplified to this (Douglas-Peucker)
+  double simplify_px = 0.7;        ///< the searched outline is the contour simplified to this (Douglas-Peucker)
   int per_direction = 6;           ///< best jaw positions kept per direction
   double offset_step_mm = 1.0;     ///< jaw positions tried along the jaws
   double jaw_end_margin_mm = 1.5;  ///< the object's reach is taken this far beyond the jaws' ends
-  double edge_bias_px = 0.6;       ///< outline pushed out by this (pixel centres lie inside the edge)
-  double compliance_mm = 0.8;      ///< contact = outline within this of the face (the judge's pads give 1 mm)
-  double min_contact_mm = 5.5;     ///< contact the search asks for (the judge holds with 5 mm); robustness ranks the rest
+  double edge_bias_px = 0.5;       ///< outline pushed out by this, corners mitred (pixel centres lie inside the edge)
+  double mitre_limit = 5;          ///< a corner moves at most this x edge_bias_px
+  double check_spacing_mm = 0.5;   ///< the robustness checks sample the outline this densely
+  double compliance_mm = 0.9;      ///< contact = outline within this of the face (the judge's pads give 1 mm)
+  double min_contact_mm = 5.0;     ///< contact the search asks for (the judge holds with 5 mm); robustness ranks the rest
   double friction_share = 0.8;     ///< the search asks for a gap <= this x mu x width
   double obstacle_margin_mm = 1.5; ///< neighbours keep this far from the jaws' swept strip
   double centroid_sigma_mm = 15;   ///< torque term: 1 / (1 + (offset of the jaw centre from the centroid / sigma)^2)
   // Robustness: each of the best candidates is checked on the model under
   // these perturbations (a 3 x 3 grid of yaw x shift along the jaws, plus
-  // shifts across), with the judge's own thresholds.
-  int robust_candidates = 12;
+  // shifts across), with the judge's rules and slightly stricter thresholds.
+  int robust_candidates = 12;      ///< checked per batch ...
+  int robust_batches = 4;          ///< ... and further batches while none is robust_enough
+  double robust_enough = 0.8;
+  double check_pads_mm = 0.8;      ///< the checks' pad compliance (the judge's is 1 mm) ...
+  double check_contact_mm = 5.5;   ///< ... and shortest contact (the judge's is 5 mm): a margin for the model's error
   double perturb_yaw_deg = 2.0;
   double perturb_along_mm = 1.5;
   double perturb_across_mm = 0.8;

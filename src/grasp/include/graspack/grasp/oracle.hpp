@@ -9,8 +9,10 @@
 // jaws at `offset_step_mm`, with the jaws opened just wider than the object
 // within the jaw strip (a wider opening can only add collisions), is screened
 // on the exact footprint's reach per bin with thresholds relaxed by the
-// bins' error, and every candidate that passes is put to the judge; the first
-// the judge accepts is returned. Holes are not searched for room for a jaw
+// bins' error; the candidates that pass are put to the judge in order of
+// their estimated margin, and the first the judge accepts is returned. A
+// coarse pass (4x the steps, 16 judged) runs first, since most objects admit
+// many grasps. Holes are not searched for room for a jaw
 // (the jaws close on the outside), so the bound ignores grasps of a ring's
 // wall from inside its hole.
 #include <optional>
@@ -28,7 +30,7 @@ struct OracleParams {
   double offset_step_mm = 0.25; ///< jaw positions along the jaws
   double bin_mm = 0.125;        ///< screening resolution along the jaws
   double margin_mm = 0.05;      ///< the jaws open this much wider than the object on each side
-  int max_judged = 4000;        ///< judge calls before giving up (reported as not found)
+  int max_judged = 2000;        ///< judge calls in the full pass before giving up (reported as not found)
 };
 
 struct OracleResult {
