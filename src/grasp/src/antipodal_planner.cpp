@@ -318,6 +318,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     const Eigen::Vector2d b = camera.pixel_to_table({stretches[(i + 1) % stretches.size()].x, stretches[(i + 1) % stretches.size()].y});
     if ((b - a).norm() >= prm.stretch_min_mm) add_dir(std::atan2(b.y() - a.y(), b.x() - a.x()) + CV_PI / 2);
   }
+  std::vector<double> scanned = dirs;
   for (double t : dirs) scan_direction(t, S, Q, centroid, gripper, prm, bias, search);
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   std::vector<double> refined;
@@ -332,7 +333,10 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
   const int fine = std::max(0, static_cast<int>(std::floor(prm.coarse_step_deg / 2 / prm.fine_step_deg)));
   for (double t : refined)
     for (int j = -fine; j <= fine; ++j)
-      if (j != 0) scan_direction(std::fmod(t + j * prm.fine_step_deg * kDeg + CV_PI, CV_PI), S, Q, centroid, gripper, prm, bias, search);
+      if (j != 0) {
+        scanned.push_back(std::fmod(t + j * prm.fine_step_deg * kDeg + CV_PI, CV_PI));
+        scan_direction(scanned.back(), S, Q, centroid, gripper, prm, bias, search);
+      }
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   res.candidates = static_cast<int>(search.cands.size());
   const auto t1 = Clock::now();
@@ -374,19 +378,38 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     c.robustness = static_cast<double>(holds) / tried;
   };
   std::size_t next = 0;
-  for (int batch = 0; batch < prm.robust_batches; ++batch) {
-    const std::size_t before = best.size();
-    for (; next < search.cands.size() && best.size() < before + static_cast<std::size_t>(prm.robust_candidates); ++next) {
-      const Candidate& c = search.cands[next];
-      if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }))
-        best.push_back(c);
+  const auto check_batches = [&] {
+    for (int batch = 0; batch < prm.robust_batches; ++batch) {
+      const std::size_t before = best.size();
+      for (; next < search.cands.size() && best.size() < before + static_cast<std::size_t>(prm.robust_candidates); ++next) {
+        const Candidate& c = search.cands[next];
+        if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }))
+          best.push_back(c);
+      }
+      bool robust = false;
+      for (std::size_t i = before; i < best.size(); ++i) {
+        robustness(best[i]);
+        robust = robust || best[i].robustness >= prm.robust_enough;
+      }
+      if (robust || next >= search.cands.size()) return true;
     }
-    bool robust = false;
-    for (std::size_t i = before; i < best.size(); ++i) {
-      robustness(best[i]);
-      robust = robust || best[i].robustness >= prm.robust_enough;
+    return false;
+  };
+  check_batches();
+  // Still nothing robust: a hard object. Search every direction at the fine
+  // step and check what that adds.
+  if (std::none_of(best.begin(), best.end(), [&](const Candidate& c) { return c.robustness >= prm.robust_enough; })) {
+    const std::size_t old = search.cands.size();
+    const int all = std::max(1, static_cast<int>(std::lround(180 / prm.fine_step_deg)));
+    for (int i = 0; i < all; ++i) {
+      const double t = CV_PI * i / all;
+      if (std::none_of(scanned.begin(), scanned.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
+        scan_direction(t, S, Q, centroid, gripper, prm, bias, search);
     }
-    if (robust || next >= search.cands.size()) break;
+    std::stable_sort(search.cands.begin() + static_cast<std::ptrdiff_t>(old), search.cands.end(),
+                     [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+    next = old;
+    check_batches();
   }
   std::stable_sort(best.begin(), best.end(), [](const Candidate& a, const Candidate& b) {
     return a.robustness + 0.3 * a.score > b.robustness + 0.3 * b.score;
