@@ -224,6 +224,32 @@ struct JawsPx {
   double length, clearance, thickness, min_contact, mm_per_px;
 };
 
+/// Whether the open jaws of candidate k come down on the object or an
+/// obstacle. Contour pixels sit about half a pixel inside the true edge, so a
+/// pixel counts as reaching edge_bias_px further; the jaws' strip is searched
+/// jaw_end_margin_px beyond their ends, and a pixel must keep
+/// descent_margin_px from the jaw's inner face. Pixels may stick out past the
+/// line by the line tolerance where that is inside the clearance (the jaw
+/// then closes on them).
+bool jaws_blocked(const Candidate& k, const Outline& o, const std::vector<std::vector<cv::Point>>& obstacles, const JawsPx& px,
+                  const PlannerParams& prm) {
+  const double half = px.length / 2 + prm.jaw_end_margin_mm / px.mm_per_px, clear = px.clearance, thick = px.thickness;
+  const double inner = clear - prm.edge_bias_px - prm.descent_margin_px;
+  const double ct = std::cos(k.theta), st = std::sin(k.theta);
+  const auto blocked = [&](const cv::Point2d& q) {
+    const double u = q.x * ct + q.y * st, v = -q.x * st + q.y * ct;
+    if (std::fabs(v - k.s_jaw) > half) return false;
+    return (u > k.rho_a + inner && u < k.rho_a + clear + thick + prm.edge_bias_px) ||
+           (u < -k.rho_b - inner && u > -k.rho_b - clear - thick - prm.edge_bias_px);
+  };
+  if (std::any_of(o.P.begin(), o.P.end(), blocked)) return true;
+  const cv::Point2d& c = o.centroid;
+  for (const auto& ob : obstacles)
+    for (const cv::Point& q : ob)
+      if (blocked(cv::Point2d(q.x - c.x, q.y - c.y))) return true;
+  return false;
+}
+
 /// Stage 5's result: rated candidates, best first, and why there are none.
 struct Pairing {
   std::vector<Candidate> cands;
@@ -237,8 +263,7 @@ struct Pairing {
 Pairing pair_edges(const std::vector<Edge>& edges, const Outline& o, const std::vector<std::vector<cv::Point>>& obstacles,
                    const core::Gripper& gripper, const JawsPx& px, const PlannerParams& prm) {
   Pairing out;
-  const double jaw_px = px.length, clear_px = px.clearance, thick_px = px.thickness, mmpp = px.mm_per_px;
-  const cv::Point2d& c = o.centroid;
+  const double jaw_px = px.length, mmpp = px.mm_per_px;
   for (std::size_t i = 0; i < edges.size(); ++i)
     for (std::size_t j = 0; j < edges.size(); ++j) {
       const Edge& A = edges[i];
@@ -266,21 +291,7 @@ Pairing pair_edges(const std::vector<Edge>& edges, const Outline& o, const std::
       out.any_fits = true;
       k.s_jaw = L >= jaw_px ? std::clamp(0.0, k.ov0 + jaw_px / 2, k.ov1 - jaw_px / 2) : 0.5 * (k.ov0 + k.ov1);
       // Open jaws must not touch the object or an obstacle.
-      const double ct = std::cos(k.theta), st = std::sin(k.theta);
-      const auto blocked = [&](const cv::Point2d& q) {
-        const double u = q.x * ct + q.y * st, v = -q.x * st + q.y * ct;
-        if (std::fabs(v - k.s_jaw) > jaw_px / 2) return false;
-        // Contour noise may stick out by the line tolerance; beyond that, a
-        // point between the jaw's inner face and its back is a collision.
-        const double inner = std::max(0.5 * clear_px, prm.line_tolerance_px + 0.5);
-        return (u > k.rho_a + inner && u < k.rho_a + clear_px + thick_px) ||
-               (u < -k.rho_b - inner && u > -k.rho_b - clear_px - thick_px);
-      };
-      bool hit = std::any_of(o.P.begin(), o.P.end(), blocked);
-      for (const auto& ob : obstacles)
-        for (const cv::Point& q : ob)
-          hit = hit || blocked(cv::Point2d(q.x - c.x, q.y - c.y));
-      if (hit) continue;
+      if (jaws_blocked(k, o, obstacles, px, prm)) continue;
       k.g.contact_mm = std::min(L, jaw_px) * mmpp;
       k.g.score_length = std::min(1.0, L * mmpp / gripper.jaw_length_mm);
       k.g.score_clearance = std::clamp((gripper.max_opening_mm - (width_px * mmpp + 2 * gripper.jaw_clearance_mm)) /
@@ -409,7 +420,16 @@ PlanResult plan_grasps(const vision::ObjectModel& object, const vision::Camera& 
                                      : PlanStatus::collision;
     return res;
   }
-  if (prm.refine) refine_pair(pairing.cands.front(), prm);
+  if (prm.refine) {
+    // The refined pair moves the jaws: check them again, and keep the
+    // unrefined pair when the refined one would come down on something.
+    const Candidate before = pairing.cands.front();
+    refine_pair(pairing.cands.front(), prm);
+    if (pairing.cands.front().g.refined && jaws_blocked(pairing.cands.front(), *outline, obstacles, px, prm)) {
+      pairing.cands.front() = before;
+      res.refine_rejected = true;
+    }
+  }
   res.timings.refine_us = std::chrono::duration<double, std::micro>(Clock::now() - t2).count();
   project_grasps(pairing.cands, *outline, cam, gripper, px.length, prm, res);
   res.status = PlanStatus::ok;

@@ -35,6 +35,7 @@ struct PlanResult {
   std::vector<Grasp> grasps;  ///< best first
   PlanTimings timings;
   int peaks = 0, candidates = 0;
+  bool refine_rejected = false;  ///< the refinement's pair would collide; the unrefined one was kept
 };
 
 }  // namespace graspack::grasp

@@ -23,7 +23,13 @@
 //  - A third metric (paper's "supporting line", Figure 5): the line joining
 //    the two grasp regions should pass near the centroid (small torque).
 //  - The chosen pair is refined with Ceres: two parallel lines sharing one
-//    direction fitted to the supporting pixels with a Huber loss.
+//    direction fitted to the supporting pixels with a Huber loss; the jaws
+//    are checked again after the fit (the unrefined pair is kept when the
+//    refined one would collide).
+//  - Open jaws: contour pixels are taken half a pixel further out (they sit
+//    inside the 50 % edge), must keep a margin from the jaws' inner faces,
+//    and are checked a little beyond the jaws' ends (issue 15: most of the
+//    paper planner's descent collisions were sub-millimetre near misses).
 #include <array>
 #include <string>
 #include <string_view>
@@ -60,6 +66,10 @@ struct PlannerParams {
   double parallel_tolerance_deg = 3.0;
   double centroid_sigma_mm = 10.0; ///< torque metric: exp(-(offset / sigma)^2)
   double weight_length = 0.4, weight_clearance = 0.3, weight_centroid = 0.3;
+  // Open jaws (stages 5 and 6): see jaws_blocked in planner.cpp.
+  double edge_bias_px = 0.5;       ///< contour pixels lie this far inside the true edge
+  double descent_margin_px = 0.0;  ///< an outline pixel keeps this far from a jaw's inner face
+  double jaw_end_margin_mm = 0.5;  ///< the jaws' strip is checked this far beyond their ends
   // Stage 6, refinement.
   bool refine = true;              ///< Ceres refinement of the chosen pair
   int refine_max_support = 64;     ///< evenly spaced pixels per edge in the fit (more add time, not accuracy)
