@@ -335,11 +335,9 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
                        100.0 * ok / std::max(n, 1), bounded ? fmt::format("{:>8.1f}%", 100.0 * graspable / std::max(n, 1)) : "",
                        causes.empty() ? "-" : causes);
   }
-  std::vector<double> plan_ms;
   double we = 0, wr = 0, ye = 0, yr = 0;
   int nw = 0, ny = 0;
   for (const Row& r : rows) {
-    if (!std::isnan(r.plan_ms)) plan_ms.push_back(r.plan_ms);
     if (!std::isnan(r.width_err) && !std::isnan(r.width_err_raw)) {
       we += std::fabs(r.width_err);
       wr += std::fabs(r.width_err_raw);
@@ -351,14 +349,19 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
       ++ny;
     }
   }
-  if (!plan_ms.empty()) {
+  for (const std::string& pl : planner_names) {
+    std::vector<double> plan_ms;
+    for (const Row& r : rows)
+      if (r.planner == pl && !std::isnan(r.plan_ms)) plan_ms.push_back(r.plan_ms);
+    if (plan_ms.empty()) continue;
     std::sort(plan_ms.begin(), plan_ms.end());
     double mean = 0;
     for (double v : plan_ms) mean += v;
     mean /= static_cast<double>(plan_ms.size());
-    out += fmt::format("model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
-               "(paper: 26.51 ms mean, 34.45 ms max)\n",
-               plan_ms.size(), mean, plan_ms[plan_ms.size() / 2], plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
+    out += fmt::format("{}model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
+                       "(paper: 26.51 ms mean, 34.45 ms max)\n",
+                       several ? pl + ": " : "", plan_ms.size(), mean, plan_ms[plan_ms.size() / 2],
+                       plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
   }
   if (nw && ny)
     out += fmt::format("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n",
