@@ -40,7 +40,8 @@ graspack_module(packing
   DEPS graspack::core graspack::io)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
-  DEPS Eigen3::Eigen opencv_core opencv_imgproc graspack::core graspack::io
+          vision/src/outline_io.cpp
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp
   SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp grasp/src/box_planner.cpp

@@ -40,10 +40,19 @@ Runner add_grasp(CLI::App& app) {
                                  "paper (the paper's Figure 4 objects and overlapping objects), all, families (the seeded "
                                  "random shape families), or a comma list of shape names and overlapping")
                      ->capture_default_str();
-  app.add_option("--scene", o->scene,
+  auto* scene = app.add_option("--scene", o->scene,
                  "A scene of your own instead of --object (JSON file, inline JSON, or a ground truth that "
                  "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object")
       ->excludes(object);
+  app.add_option("--objects", o->objects_dir,
+                             "A folder of your own objects instead of --object: polygon files (.csv x_mm,y_mm per line, "
+                             ".json {\"points_mm\": [[x, y], ...]}) and silhouette images (PNG, ...), one object per file, "
+                             "each a row per trial named by the file's stem")
+      ->excludes(object)
+      ->excludes(scene);
+  app.add_option("--mask-length-mm", o->mask_length_mm, "Silhouette images are scaled so their box's longer side is this (mm)")
+      ->check(CLI::Range(0.001, 1000.0))
+      ->capture_default_str();
   app.add_option("--planner", o->planner,
                  "Grasp planners, a comma list (each meets the same scenes): " + grasp::grasp_planner_names())
       ->check(CLI::Validator(

@@ -36,6 +36,7 @@
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/vision/modeller.hpp"
+#include "graspack/vision/outline_io.hpp"
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::experiment {
@@ -44,7 +45,7 @@ namespace {
 
 /// The objects of a trial: one library shape, or "overlapping": a box lying
 /// across a remote control (the paper's Figure 5c). Returns the target index.
-int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& scene) {
+int make_scene(const std::string& object, const vision::ShapeSpec* custom, std::uint64_t seed, vision::Scene& scene) {
   core::SplitMix64 rng(seed);
   scene.objects.clear();
   const double x = -120 + 240 * rng.uniform(), y = -80 + 160 * rng.uniform(), th = 2 * CV_PI * rng.uniform();
@@ -62,7 +63,8 @@ int make_scene(const std::string& object, std::uint64_t seed, vision::Scene& sce
     return 1;
   }
   vision::SceneObject o;
-  o.spec.name = object;
+  if (custom) o.spec = *custom;
+  else o.spec.name = object;
   o.spec.seed = seed;
   o.x_mm = x;
   o.y_mm = y;
@@ -121,7 +123,8 @@ struct Planners {
 };
 
 Row run_trial(const GraspOptions& o, const std::string& planner, const Planners& planners, const vision::Scene* given,
-              const std::string& object, double noise, int trial, bool keep_image) {
+              const std::map<std::string, vision::ShapeSpec>& own, const std::string& object, double noise, int trial,
+              bool keep_image) {
   Row r;
   r.planner = planner;
   r.object = object;
@@ -140,7 +143,8 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
     scene.render.noise = noise;
     scene.render.illumination = o.illumination;
     scene.render.shadow = o.shadow;
-    target = make_scene(object, r.seed, scene);
+    const auto it = own.find(object);
+    target = make_scene(object, it == own.end() ? nullptr : &it->second, r.seed, scene);
   }
   const cv::Mat img = vision::render(scene);
   const auto truth = vision::ground_truth(scene);
@@ -205,11 +209,21 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, control.overwrite);
   check_gripper(o.gripper, "--");
   std::vector<std::string> objects;
+  std::map<std::string, vision::ShapeSpec> own;  // the user's objects (--objects DIR), by name
   std::optional<vision::Scene> given;
   if (!o.scene.empty()) {
     given = vision::parse_scene(o.scene, o.seed);
     const std::string stem = o.scene.front() == '{' ? "scene" : std::filesystem::path(o.scene).stem().string();
     objects = {instances::is_valid_label(stem) ? stem : "scene"};
+  } else if (!o.objects_dir.empty()) {
+    for (const std::string& f : vision::object_files(o.objects_dir)) {
+      vision::ShapeSpec spec = vision::shape_from_file(f, o.mask_length_mm);
+      if (!instances::is_valid_label(spec.label))
+        throw io::InputError(f, 0, "the file's name must be a label (letters, digits, '_', '-', '.') to name its rows");
+      if (own.count(spec.label)) throw io::InputError(f, 0, fmt::format("a second object named '{}' in the folder", spec.label));
+      objects.push_back(spec.label);
+      own.emplace(spec.label, std::move(spec));
+    }
   } else if (o.objects == "paper") {
     objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
   } else if (o.objects == "all") {
@@ -221,11 +235,11 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
     objects = parse_name_list(o.objects);
     if (objects.empty()) throw std::invalid_argument("--object: no object named");
   }
-  if (!given)
+  if (!given && own.empty())
     for (const auto& n : objects)
       if (n != "overlapping") {
         try {
-          vision::make_shape(vision::ShapeSpec{n});
+          vision::make_shape(n);
         } catch (const std::invalid_argument& e) {
           throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
         }
@@ -277,7 +291,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   CellPlan plan;
   plan.experiment = experiment.empty() ? "grasp" : experiment;
   plan.identity = !identity.empty() ? identity
-                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects, o.scene, o.trials, o.noise_list,
+                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects_dir.empty() ? o.objects : "dir=" + o.objects_dir + ":" + C::cell(o.mask_length_mm), o.scene, o.trials, o.noise_list,
                                                   o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
                                                   ":" + o.planner + (o.bound ? ":bound" : "");
   plan.outputs = {{"rows", o.out, header, true}};
@@ -295,7 +309,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   plan.run = [&](std::size_t i) {
     const std::size_t p = i / per_planner, j = i % per_planner, k = j % per_noise;
     const bool drawn = !o.draw.empty() && i == 0;
-    const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, objects[k / static_cast<std::size_t>(o.trials)],
+    const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, own, objects[k / static_cast<std::size_t>(o.trials)],
                             o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
     if (drawn) draw(r, o.draw, control.overwrite);
     return io::CellLines{{schema.line(r, experiment)}};
@@ -378,7 +392,8 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   const toml::table& root = in.root;
   GraspOptions grasp;
   const toml::table& g = r.table(root, "grasp");
-  r.only_with_gripper(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "bound", "draw"},
+  r.only_with_gripper(g, {"objects", "scene", "trials", "noise", "illumination", "shadow", "seed", "timing", "jobs", "planner", "bound", "draw",
+                          "objects_dir", "mask_length_mm"},
                       "[grasp]");
   grasp.gripper = r.gripper(g);
   grasp.objects = r.list(g, "objects", "paper");
@@ -386,6 +401,11 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
     if (g.get("objects")) r.fail(g.get("scene"), "give 'objects' or 'scene', not both");
     grasp.scene = in.beside(r.str(g, "scene"));
   }
+  if (g.get("objects_dir")) {
+    if (g.get("objects") || g.get("scene")) r.fail(g.get("objects_dir"), "give one of 'objects', 'scene' or 'objects_dir'");
+    grasp.objects_dir = in.beside(r.str(g, "objects_dir"));
+  }
+  grasp.mask_length_mm = r.number(g, "mask_length_mm", 80, 0.001, 1000);
   grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
   grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
   grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));

@@ -75,7 +75,7 @@ std::vector<std::string> object_names(const std::string& objects) {
   const std::vector<std::string> names = objects == "all"     ? vision::shape_names()
                                          : objects == "paper" ? vision::paper_objects()
                                                               : std::vector<std::string>{objects};
-  for (const auto& n : names) vision::make_shape(vision::ShapeSpec{n});  // throws on unknown names
+  for (const auto& n : names) vision::make_shape(n);  // throws on unknown names
   return names;
 }
 

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -10,6 +11,8 @@
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/vision/modeller.hpp"
+#include "graspack/vision/outline_io.hpp"
+#include "outline_json.hpp"
 
 namespace graspack::vision {
 namespace {
@@ -321,10 +324,41 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
     const json& o = j["objects"][i];
     const std::string path = fmt::format("scene.objects[{}]", i);
     if (!o.is_object()) bad(src, path + ": expected an object");
-    only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour"}, src, path);
+    only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour", "points_mm", "holes_mm",
+             "file", "mask", "length_mm"},
+         src, path);
     if (!o.contains("shape") || !o["shape"].is_string()) bad(src, path + ".shape: expected a shape name");
     SceneObject so;
     so.spec.name = o["shape"].get<std::string>();
+    if (so.spec.name == "polygon" || so.spec.name == "mask") {
+      // The user's own footprint: inline points, a polygon file or a silhouette image.
+      const auto beside = [&src](const std::string& f) {
+        const std::filesystem::path fp(f);
+        if (fp.is_absolute() || src == "--scene" || !std::filesystem::is_regular_file(src)) return f;
+        return (std::filesystem::path(src).parent_path() / fp).string();
+      };
+      const auto file_key = [&](const char* key) {
+        if (!o[key].is_string()) bad(src, fmt::format("{}.{}: expected a file name", path, key));
+        return beside(o[key].get<std::string>());
+      };
+      const int given = o.contains("points_mm") + o.contains("file") + o.contains("mask");
+      if (given != 1) bad(src, path + ": a polygon needs exactly one of points_mm, file (polygon CSV or JSON) or mask (image)");
+      if (o.contains("points_mm")) {
+        nlohmann::json poly = {{"points_mm", o["points_mm"]}};
+        if (o.contains("holes_mm")) poly["holes_mm"] = o["holes_mm"];
+        so.spec = polygon_from_json(poly, src, path);
+        so.spec.label = "polygon";
+      } else if (o.contains("file")) {
+        so.spec = polygon_from_file(file_key("file"));
+      } else {
+        so.spec = polygon_from_mask(file_key("mask"), number(o, "length_mm", 80, 0.001, 1000, src, path));
+      }
+      if (o.contains("holes_mm") && !o.contains("points_mm")) bad(src, path + ".holes_mm: only beside points_mm");
+      if (o.contains("length_mm") && !o.contains("mask")) bad(src, path + ".length_mm: only beside mask");
+    } else {
+      for (const char* k : {"points_mm", "holes_mm", "file", "mask", "length_mm"})
+        if (o.contains(k)) bad(src, fmt::format("{}.{}: only for shape \"polygon\"", path, k));
+    }
     so.x_mm = number(o, "x_mm", 0, -1e4, 1e4, src, path);
     so.y_mm = number(o, "y_mm", 0, -1e4, 1e4, src, path);
     so.theta = number(o, "theta", 0, -100, 100, src, path);
@@ -425,6 +459,20 @@ std::string scene_truth_json(const Scene& scene) {
     if (so.spec.width_mm > 0) o["width_mm"] = so.spec.width_mm;
     if (so.spec.height_mm > 0) o["height_mm"] = so.spec.height_mm;
     if (so.spec.radius_mm > 0) o["radius_mm"] = so.spec.radius_mm;
+    if (so.spec.name == "polygon") {  // the outline itself, so the spec reads back without its files
+      o["shape"] = "polygon";
+      const auto pts = [](const Polygon2& p) {
+        nlohmann::ordered_json a = nlohmann::ordered_json::array();
+        for (const auto& v : p) a.push_back({v.x(), v.y()});
+        return a;
+      };
+      o["points_mm"] = pts(so.spec.outline.front());
+      if (!so.spec.outline_holes.empty()) {
+        nlohmann::ordered_json h = nlohmann::ordered_json::array();
+        for (const auto& p : so.spec.outline_holes) h.push_back(pts(p));
+        o["holes_mm"] = h;
+      }
+    }
     o["seed"] = so.spec.seed;
     if (so.has_colour) o["colour"] = so.colour;
     sobjs.push_back(o);

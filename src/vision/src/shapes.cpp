@@ -271,6 +271,12 @@ Polygon2 place(const Polygon2& p, double x, double y, double theta) {
   return out;
 }
 
+Shape make_shape(const std::string& name) {
+  ShapeSpec spec;
+  spec.name = name;
+  return make_shape(spec);
+}
+
 Shape make_shape(const ShapeSpec& spec) {
   for (double v : {spec.width_mm, spec.height_mm, spec.radius_mm})
     if (!std::isfinite(v) || v < 0 || v > 1000)
@@ -332,6 +338,12 @@ Shape make_shape(const ShapeSpec& spec) {
     }
     s.parts = {p};
     s.colour = convex ? std::array<int, 3>{40, 170, 60} : std::array<int, 3>{180, 40, 160};
+  } else if (n == "polygon") {
+    if (spec.outline.empty()) throw std::invalid_argument("shape 'polygon': no outline given (points_mm, file or mask)");
+    s.parts = spec.outline;
+    s.holes = spec.outline_holes;
+    if (!spec.label.empty()) s.name = spec.label;
+    s.colour = {60, 90, 200};
   } else if (core::SplitMix64 rng(core::mix_seed(spec.seed, core::fnv1a64(n))); make_family(n, rng, s)) {
     normalise(s, pick(spec.width_mm, 60 + 40 * rng.uniform()));
   } else {

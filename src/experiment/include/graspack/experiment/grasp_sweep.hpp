@@ -20,6 +20,11 @@ struct GraspOptions {
   /// trial renders it with the trial's seed and noise and grasps its top
   /// (last) object. The CSV's object column is the file's name.
   std::string scene;
+  /// A folder of the user's objects instead of `objects`: polygon files
+  /// (.csv, .json) and silhouette images (traced at mask_length_mm), one
+  /// object per file named by its stem (graspack/vision/outline_io.hpp).
+  std::string objects_dir;
+  double mask_length_mm = 80;
   /// Registered grasp planners (graspack/grasp/grasp_planner.hpp), a comma
   /// list: every planner meets the same scenes (the seed does not depend on
   /// the planner), so their rows pair up.

@@ -15,11 +15,15 @@ namespace graspack::vision {
 using Polygon2 = std::vector<Eigen::Vector2d>;
 
 struct ShapeSpec {
-  std::string name;           ///< a library name, see shape_names()
+  std::string name;           ///< a library name (see shape_names()), or "polygon" for `outline`
   double width_mm = 0;        ///< 0: the library default
   double height_mm = 0;       ///< 0: the library default
   double radius_mm = 0;       ///< corner or disc radius, 0: default
   std::uint64_t seed = 0;     ///< the member of a random family (see shape_families())
+  /// name "polygon": the user's own footprint, object frame (mm), each
+  /// polygon simple (see polygon_problem); `label` names it in results.
+  std::vector<Polygon2> outline, outline_holes;
+  std::string label;
 };
 
 struct Shape {
@@ -42,6 +46,8 @@ const std::vector<std::string>& shape_families();
 const std::vector<std::string>& paper_objects();
 /// Builds a shape; throws std::invalid_argument on an unknown name or a bad size.
 Shape make_shape(const ShapeSpec& spec);
+/// A library shape at its default size (seed 0 for the families).
+Shape make_shape(const std::string& name);
 
 /// What is wrong with a polygon as a footprint outline, or empty when it is
 /// fine: fewer than 3 distinct points, a non-finite coordinate, no area, or
