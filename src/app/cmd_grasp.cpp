@@ -7,6 +7,7 @@
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
 #include "graspack/experiment/options.hpp"
+#include "graspack/experiment/photo.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 
 namespace graspack::app {
@@ -28,6 +29,7 @@ void add_gripper_options(CLI::App& app, packing::Gripper& g) {
 
 Runner add_grasp(CLI::App& app) {
   auto o = std::make_shared<GraspOptions>();
+  auto photo = std::make_shared<PhotoOptions>();
   app.description(
       "Plan parallel-jaw grasps from rendered camera images and check each one against the exact footprints:\n"
       "each trial renders a fresh scene (new seed, pose, noise), models the top object, plans, evaluates.\n"
@@ -53,8 +55,8 @@ Runner add_grasp(CLI::App& app) {
   app.add_option("--mask-length-mm", o->mask_length_mm, "Silhouette images are scaled so their box's longer side is this (mm)")
       ->check(CLI::Range(0.001, 1000.0))
       ->capture_default_str();
-  app.add_option("--planner", o->planner,
-                 "Grasp planners, a comma list (each meets the same scenes): " + grasp::grasp_planner_names())
+  auto* planner = app.add_option("--planner", o->planner,
+                 "Grasp planners, a comma list (each meets the same scenes; with --image the default is antipodal): " + grasp::grasp_planner_names())
       ->check(CLI::Validator(
           [](std::string& v) {
             const auto names = parse_name_list(v);
@@ -87,7 +89,27 @@ Runner add_grasp(CLI::App& app) {
                  "Draw the first trial like the paper's Figure 5: grasp regions (red), supporting line (green), "
       "bounding boxes (light blue)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");
-  return [o, control](const Context& ctx) {
+  auto* image = app.add_option("--image", photo->image,
+                               "A real photo instead of rendered trials: model it, plan every whole object, write the grasps "
+                               "(table mm and pixels, best first; no outcome: there is no ground truth) to --out and a "
+                               "drawing to --draw. The table must be one smooth colour and show at the image border.")
+                    ->excludes(object)
+                    ->excludes(scene);
+  app.add_option("--camera", photo->camera,
+                 "With --image: the camera as JSON (file or inline): {\"height_mm\", \"x_mm\", \"y_mm\", \"yaw\" (pose "
+                 "straight down over the table), \"fx\", \"fy\", \"cx\", \"cy\", \"k1\", \"k2\" (intrinsics, radial "
+                 "distortion)}, each optional; a ground truth graspack render wrote works too")
+      ->needs(image);
+  return [o, control, photo, image, planner](const Context& ctx) {
+    if (!image->empty()) {
+      photo->planner = planner->count() ? o->planner : "antipodal";
+      photo->gripper = o->gripper;
+      photo->out = o->out;
+      photo->draw = o->draw;
+      const PhotoResult r = plan_photo(*photo, ctx.overwrite);
+      fmt::print("{}", r.summary);
+      return 0;
+    }
     control->overwrite = ctx.overwrite;
     o->noises = parse_number_list(o->noise_list, 0, 50, "--noise");
     o->timing = !o->no_timing;

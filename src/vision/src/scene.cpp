@@ -235,7 +235,43 @@ std::array<int, 3> colour(const json& j, const std::string& src, const std::stri
   return c;
 }
 
+Camera camera_from_json(const json& c, const std::string& src, const std::string& path, int width, int height) {
+  if (!c.is_object()) bad(src, path + ": expected an object");
+  only(c, {"height_mm", "x_mm", "y_mm", "yaw", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, path);
+  Intrinsics k;
+  k.width = static_cast<int>(number(c, "width", width, 16, 8192, src, path));
+  k.height = static_cast<int>(number(c, "height", height, 16, 8192, src, path));
+  k.fx = number(c, "fx", 600, 1, 1e5, src, path);
+  k.fy = number(c, "fy", k.fx, 1, 1e5, src, path);
+  k.cx = number(c, "cx", (k.width - 1) / 2.0, -1e4, 1e4, src, path);
+  k.cy = number(c, "cy", (k.height - 1) / 2.0, -1e4, 1e4, src, path);
+  k.k1 = number(c, "k1", 0, -1, 1, src, path);
+  k.k2 = number(c, "k2", 0, -1, 1, src, path);
+  return Camera::looking_down(number(c, "height_mm", 500, 50, 5000, src, path), number(c, "x_mm", 0, -1e4, 1e4, src, path),
+                              number(c, "y_mm", 0, -1e4, 1e4, src, path), number(c, "yaw", 0, -10, 10, src, path), k);
+}
+
 }  // namespace
+
+Camera parse_camera(const std::string& spec, int width, int height) {
+  const bool inline_json = !spec.empty() && spec.front() == '{';
+  const std::string src = inline_json ? "--camera" : spec;
+  const std::string text = inline_json ? spec : io::TextFile::read(spec, std::size_t{1} << 20).text();
+  json j;
+  try {
+    j = json::parse(text);
+  } catch (const json::exception& e) {
+    throw io::InputError(src, 0, fmt::format("malformed JSON: {}", e.what()));
+  }
+  if (!j.is_object()) bad(src, "a camera must be a JSON object");
+  // A ground truth graspack render wrote, or a scene, carries its camera inside.
+  if (j.contains("scene") && j["scene"].is_object()) j = json(j["scene"]);
+  if (j.contains("objects")) {
+    if (!j.contains("camera")) return camera_from_json(json::object(), src, "camera", width, height);
+    return camera_from_json(j["camera"], src, "scene.camera", width, height);
+  }
+  return camera_from_json(j, src, "camera", width, height);
+}
 
 Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing) {
   const bool inline_json = !spec.empty() && spec.front() == '{';
@@ -280,24 +316,7 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
     if (!j["seed"].is_number_unsigned()) bad(src, "scene.seed: expected a non-negative integer");
     scene.seed = j["seed"].get<std::uint64_t>();
   }
-  if (j.contains("camera")) {
-    const json& c = j["camera"];
-    if (!c.is_object()) bad(src, "scene.camera: expected an object");
-    only(c, {"height_mm", "x_mm", "y_mm", "yaw", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, "scene.camera");
-    Intrinsics k;
-    k.width = static_cast<int>(number(c, "width", 640, 16, 4096, src, "scene.camera"));
-    k.height = static_cast<int>(number(c, "height", 480, 16, 4096, src, "scene.camera"));
-    k.fx = number(c, "fx", 600, 1, 1e5, src, "scene.camera");
-    k.fy = number(c, "fy", k.fx, 1, 1e5, src, "scene.camera");
-    k.cx = number(c, "cx", (k.width - 1) / 2.0, -1e4, 1e4, src, "scene.camera");
-    k.cy = number(c, "cy", (k.height - 1) / 2.0, -1e4, 1e4, src, "scene.camera");
-    k.k1 = number(c, "k1", 0, -1, 1, src, "scene.camera");
-    k.k2 = number(c, "k2", 0, -1, 1, src, "scene.camera");
-    scene.camera = Camera::looking_down(number(c, "height_mm", 500, 50, 5000, src, "scene.camera"),
-                                        number(c, "x_mm", 0, -1e4, 1e4, src, "scene.camera"),
-                                        number(c, "y_mm", 0, -1e4, 1e4, src, "scene.camera"),
-                                        number(c, "yaw", 0, -10, 10, src, "scene.camera"), k);
-  }
+  if (j.contains("camera")) scene.camera = camera_from_json(j["camera"], src, "scene.camera", 640, 480);
   if (j.contains("render")) {
     const json& r = j["render"];
     if (!r.is_object()) bad(src, "scene.render: expected an object");

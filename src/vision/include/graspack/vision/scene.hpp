@@ -62,6 +62,14 @@ cv::Mat render(const Scene& scene);
 Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing = 1);
 /// A scene from JSON text; `source` names it in errors.
 Scene parse_scene_json(const std::string& text, const std::string& source, std::uint64_t seed_if_missing = 1);
+/// A camera looking straight down at the table (JSON inline or a file):
+///   {"height_mm": 500, "x_mm": 0, "y_mm": 0, "yaw": 0,      pose over the table (mm, rad)
+///    "width": 640, "height": 480, "fx": 600, "fy": 600,      intrinsics (pixels)
+///    "cx": 319.5, "cy": 239.5, "k1": 0, "k2": 0}             principal point, radial distortion
+/// Every key is optional (the defaults are the simulated wrist camera; width
+/// and height default to the given image size). A scene file or a ground
+/// truth that graspack render wrote is accepted too (its camera is used).
+Camera parse_camera(const std::string& spec, int width, int height);
 /// Checks every object lies wholly inside the image; throws io::InputError naming it.
 void check_scene_in_view(const Scene& scene, const std::string& source);
 

@@ -1,0 +1,89 @@
+#include "graspack/experiment/photo.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <sstream>
+
+#include "graspack/experiment/options.hpp"
+#include "graspack/experiment/png.hpp"
+#include "graspack/grasp/draw.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/target.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::experiment {
+
+PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
+  io::check_outputs({{"--out", o.out}, {"--draw", o.draw}}, overwrite);
+  const std::vector<std::string> planners = parse_name_list(o.planner);
+  std::vector<std::unique_ptr<grasp::GraspPlanner>> made;
+  for (const auto& p : planners) made.push_back(grasp::make_grasp_planner(p));
+  if (!std::filesystem::is_regular_file(o.image)) throw io::InputError(o.image, 0, "no such image file");
+  const cv::Mat img = cv::imread(o.image, cv::IMREAD_COLOR);
+  if (img.empty()) throw io::InputError(o.image, 0, "not an image OpenCV can read");
+  const vision::Camera cam = o.camera.empty() ? vision::Camera::looking_down(500, 0, 0, 0, [&] {
+    vision::Intrinsics k;
+    k.width = img.cols;
+    k.height = img.rows;
+    k.cx = (img.cols - 1) / 2.0;
+    k.cy = (img.rows - 1) / 2.0;
+    return k;
+  }())
+                                              : vision::parse_camera(o.camera, img.cols, img.rows);
+  if (cam.intrinsics().width != img.cols || cam.intrinsics().height != img.rows)
+    throw io::InputError(o.camera.front() == '{' ? "--camera" : o.camera, 0,
+                         fmt::format("the camera is {} x {} pixels, the image {} x {}", cam.intrinsics().width,
+                                     cam.intrinsics().height, img.cols, img.rows));
+  const auto models = vision::model_objects(img, cam);
+  std::ostringstream csv;
+  io::CsvWriter w(csv, {"image", "planner", "object", "top", "rank", "status", "x_mm", "y_mm", "yaw_deg", "width_mm", "opening_mm",
+                        "contact_mm", "score", "robustness", "x_px", "y_px", "region1_x0_px", "region1_y0_px", "region1_x1_px",
+                        "region1_y1_px", "region2_x0_px", "region2_y0_px", "region2_x1_px", "region2_y1_px"});
+  const std::string name = std::filesystem::path(o.image).filename().string();
+  cv::Mat drawing = img.clone();
+  PhotoResult res;
+  res.objects = static_cast<int>(models.size());
+  const auto top = grasp::choose_target(models, grasp::TargetRule{true});
+  const auto num = [](double v) { return fmt::format("{:.3f}", v); };
+  for (std::size_t p = 0; p < made.size(); ++p)
+    for (std::size_t m = 0; m < models.size(); ++m) {
+      if (models[m].occluded || models[m].touches_border) continue;
+      const bool is_top = top && top->model == m;
+      const grasp::PlanResult plan = made[p]->plan(models[m], grasp::obstacles_for(models, m), cam, o.gripper);
+      if (p == 0) {
+        grasp::draw_box(drawing, models[m].box_px);
+        if (!plan.grasps.empty()) {
+          grasp::draw_grasp(drawing, plan.grasps.front());
+          ++res.planned;
+        }
+      }
+      if (plan.grasps.empty()) {
+        w.row_cells({name, planners[p], std::to_string(m), is_top ? "1" : "0", "", std::string(grasp::name(plan.status)), "", "", "",
+                     "", "", "", "", "", "", "", "", "", "", "", "", "", "", ""});
+        continue;
+      }
+      for (std::size_t r = 0; r < plan.grasps.size(); ++r) {
+        const grasp::Grasp& g = plan.grasps[r];
+        const Eigen::Vector2d px = cam.table_to_pixel({g.x_mm, g.y_mm});
+        const auto& a = g.regions_px[0];
+        const auto& b = g.regions_px[1];
+        w.row_cells({name, planners[p], std::to_string(m), is_top ? "1" : "0", std::to_string(r + 1), "ok", num(g.x_mm), num(g.y_mm),
+                     num(g.yaw * 180 / CV_PI), num(g.width_mm), num(g.opening_mm), num(g.contact_mm), num(g.score),
+                     g.robustness < 0 ? std::string() : num(g.robustness), num(px.x()), num(px.y()), num(a.x0), num(a.y0), num(a.x1),
+                     num(a.y1), num(b.x0), num(b.y0), num(b.x1), num(b.y1)});
+      }
+    }
+  if (!o.draw.empty()) write_png(o.draw, drawing, overwrite);
+  io::write_file_atomically(o.out, csv.str(), overwrite);
+  res.summary = fmt::format("{}: {} objects modelled, {} with a grasp ({}) -> {}{}\n", o.image, res.objects, res.planned, planners.front(),
+                            o.out, o.draw.empty() ? "" : ", " + o.draw);
+  return res;
+}
+
+}  // namespace graspack::experiment
