@@ -138,3 +138,98 @@ TEST(ExperimentKinds, AModelExperimentFileRunsItsTrialsAsCells) {
 }
 
 }  // namespace
+
+// --- your own objects and photos --------------------------------------------
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/experiment/photo.hpp"
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/vision/outline_io.hpp"
+#include "graspack/vision/scene.hpp"
+
+TEST(Photo, APngGraspackRenderedIsPlannedAndTheGraspHoldsOnItsTruth) {
+  const Scratch s;
+  const vision::Scene scene = vision::parse_scene(
+      R"({"seed": 9, "objects": [{"shape": "fork", "seed": 4, "x_mm": -50, "theta": 0.4},
+                                 {"shape": "star", "seed": 2, "x_mm": 60, "y_mm": 20}]})");
+  ASSERT_TRUE(cv::imwrite(s.file("photo.png"), vision::render(scene)));  // a plain PNG from here on
+  io::write_file_atomically(s.file("camera.json"), vision::scene_truth_json(scene), io::Overwrite::refuse);
+  experiment::PhotoOptions o;
+  o.image = s.file("photo.png");
+  o.camera = s.file("camera.json");
+  o.out = s.file("grasps.csv");
+  o.draw = s.file("grasps.png");
+  const experiment::PhotoResult r = experiment::plan_photo(o, io::Overwrite::refuse);
+  EXPECT_EQ(r.objects, 2);
+  EXPECT_EQ(r.planned, 2);
+  EXPECT_TRUE(fs::is_regular_file(o.draw));
+  // Each object's best grasp, read back from the CSV, holds on the truth.
+  const auto truth = vision::ground_truth(scene);
+  const io::TextFile csv = io::TextFile::read(o.out);
+  int judged = 0;
+  for (const io::Line& l : csv.csv_lines()) {
+    if (l.number == 1 || l.fields[4] != "1") continue;
+    grasp::Grasp g;
+    g.x_mm = std::stod(std::string(l.fields[6]));
+    g.y_mm = std::stod(std::string(l.fields[7]));
+    g.yaw = std::stod(std::string(l.fields[8])) * CV_PI / 180;
+    g.opening_mm = std::stod(std::string(l.fields[10]));
+    const auto near = [&](const vision::TruthObject& t) { return std::hypot(t.x_mm - g.x_mm, t.y_mm - g.y_mm) < 40; };
+    const int target = near(truth[0]) ? 0 : 1;
+    EXPECT_EQ(grasp::evaluate_grasp(g, truth, target).outcome, grasp::Outcome::success) << l.number;
+    ++judged;
+  }
+  EXPECT_EQ(judged, 2);
+  // Outputs are checked before any work: a second run refuses to overwrite.
+  EXPECT_THROW(experiment::plan_photo(o, io::Overwrite::refuse), io::InputError);
+}
+
+TEST(OwnObjects, PolygonFilesAndSilhouettesBecomeFootprints) {
+  const Scratch s;
+  io::write_file_atomically(s.file("plate.csv"), "x_mm,y_mm\n0,0\n60,0\n60,40\n0,40\n\n20,10\n40,10\n40,30\n20,30\n",
+                            io::Overwrite::refuse);
+  const vision::ShapeSpec plate = vision::polygon_from_file(s.file("plate.csv"));
+  EXPECT_EQ(plate.label, "plate");
+  ASSERT_EQ(plate.outline.size(), 1u);
+  EXPECT_EQ(plate.outline_holes.size(), 1u);
+  // A silhouette of a 200 x 100 px rectangle, traced at 80 mm: 80 x 40 mm.
+  cv::Mat mask(200, 300, CV_8U, cv::Scalar(255));
+  mask(cv::Rect(50, 50, 200, 100)).setTo(0);
+  ASSERT_TRUE(cv::imwrite(s.file("bar.png"), mask));
+  const vision::Shape bar = vision::make_shape(vision::polygon_from_mask(s.file("bar.png"), 80));
+  double area = 0;
+  const auto& p = bar.parts.front();
+  for (std::size_t i = 0; i < p.size(); ++i) area += p[i].x() * p[(i + 1) % p.size()].y() - p[(i + 1) % p.size()].x() * p[i].y();
+  EXPECT_NEAR(std::fabs(area) / 2, 80 * 40, 80 * 40 * 0.03);
+  // Bad outlines name the file and the problem.
+  io::write_file_atomically(s.file("bow.json"), R"({"points_mm": [[0, 0], [10, 10], [10, 0], [0, 4]]})", io::Overwrite::refuse);
+  try {
+    (void)vision::polygon_from_file(s.file("bow.json"));
+    FAIL() << "a self-intersecting outline was accepted";
+  } catch (const io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("bow.json"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("cross"), std::string::npos);
+  }
+  io::write_file_atomically(s.file("two.csv"), "0,0\n1,x\n", io::Overwrite::refuse);
+  try {
+    (void)vision::polygon_from_file(s.file("two.csv"));
+    FAIL();
+  } catch (const io::InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+  }
+  // A folder of them is a grasp experiment with one object per file.
+  fs::create_directories(s.dir / "objects");
+  fs::copy_file(s.file("plate.csv"), s.dir / "objects" / "plate.csv");
+  fs::copy_file(s.file("bar.png"), s.dir / "objects" / "bar.png");
+  experiment::GraspOptions g;
+  g.objects_dir = (s.dir / "objects").string();
+  g.planner = "antipodal";
+  g.trials = 3;
+  g.timing = false;
+  const auto run = experiment::run_sweep(g, experiment::RunTarget{"", s.file("own.csv"), "", {}});
+  EXPECT_TRUE(run.ok);
+  EXPECT_NE(run.summary.find("plate"), std::string::npos);
+  EXPECT_NE(run.summary.find("bar"), std::string::npos);
+}

@@ -146,3 +146,87 @@ TEST(Cornell, MatchesTheShortSideGraspAndRejectsATurnedOne) {
   EXPECT_TRUE(grasp::cornell(at(1, 1, CV_PI / 2 + 0.1, 44), t).match);
   EXPECT_FALSE(grasp::cornell(at(0, 0, CV_PI / 4, 44), t).match);  // 45 degrees off both
 }
+
+// --- the antipodal planner and the exhaustive bound --------------------------
+
+#include "graspack/grasp/antipodal_planner.hpp"
+#include "graspack/grasp/oracle.hpp"
+
+namespace {
+grasp::PlanResult antipodal(const vision::ObjectModel& m, const grasp::Outlines& obstacles = {}) {
+  return grasp::AntipodalPlanner().plan(m, obstacles, kCam, core::Gripper{});
+}
+}  // namespace
+
+TEST(Antipodal, RectangleIsGraspedAcrossItsShortSideAtItsCentre) {
+  const auto plan = antipodal(model_of(rect(80, 40, 0.3, 10, -5)));
+  ASSERT_EQ(plan.status, grasp::PlanStatus::ok);
+  const grasp::Grasp& g = plan.grasps.front();
+  EXPECT_LT(yaw_diff_deg(g.yaw, 0.3 + CV_PI / 2), 2.0);
+  EXPECT_NEAR(g.width_mm, 40, 1.0);
+  EXPECT_LT(std::hypot(g.x_mm - 10, g.y_mm + 5), 3.0);
+  EXPECT_GE(g.robustness, 0.8);
+  EXPECT_EQ(grasp::evaluate_grasp(g, {truth_of(rect(80, 40, 0.3, 10, -5))}, 0).outcome, Outcome::success);
+}
+
+TEST(Antipodal, UnknownObjectsAreGraspedWhereThePaperPlannerFails) {
+  // Rendered members of families without parallel edges (stars, organic
+  // outlines, combs), each graspable at all (the bound): the antipodal planner
+  // must hold nearly all of them, the paper's Hough planner far fewer.
+  int graspable = 0, antipodal_ok = 0, hough_ok = 0;
+  for (const char* family : {"star", "fourier", "nonconvex_polygon", "comb"})
+    for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+      vision::Scene s;
+      s.seed = seed;
+      vision::SceneObject o;
+      o.spec.name = family;
+      o.spec.seed = seed;
+      o.theta = 0.37 * static_cast<double>(seed);
+      s.objects = {o};
+      const auto truth = vision::ground_truth(s);
+      if (!grasp::exhaustive_grasp(truth, 0).grasp) continue;
+      ++graspable;
+      const auto models = vision::model_objects(vision::render(s), s.camera);
+      ASSERT_FALSE(models.empty()) << family << " " << seed;
+      const auto a = antipodal(models.front());
+      antipodal_ok += a.status == grasp::PlanStatus::ok &&
+                      grasp::evaluate_grasp(a.grasps.front(), truth, 0).outcome == Outcome::success;
+      const auto h = grasp::plan_grasps(models.front(), s.camera);
+      hough_ok += h.status == grasp::PlanStatus::ok &&
+                  grasp::evaluate_grasp(h.grasps.front(), truth, 0).outcome == Outcome::success;
+    }
+  ASSERT_GE(graspable, 20);
+  EXPECT_GE(antipodal_ok, graspable - 2);
+  EXPECT_LT(hough_ok, antipodal_ok);
+}
+
+TEST(Antipodal, NeighboursBlockTheJawsAndTooWideIsAStatus) {
+  // Neighbours beside both long edges: only the 100 mm direction is left.
+  const auto m = model_of(rect(100, 40));
+  const grasp::Outlines sides = {model_of(rect(30, 10, 0, 0, 27)).contour, model_of(rect(30, 10, 0, 0, -27)).contour};
+  const auto plan = antipodal(m, sides);
+  ASSERT_EQ(plan.status, grasp::PlanStatus::ok);
+  EXPECT_LT(yaw_diff_deg(plan.grasps.front().yaw, 0), 3.0);
+  EXPECT_EQ(antipodal(model_of(rect(140, 120, 0.2))).status, grasp::PlanStatus::too_wide);
+}
+
+TEST(Antipodal, SameInputSameGrasps) {
+  const vision::ObjectModel m = model_of(rect(70, 45, 1.1, 20, 10));
+  const auto a = antipodal(m), b = antipodal(m);
+  ASSERT_EQ(a.grasps.size(), b.grasps.size());
+  for (std::size_t i = 0; i < a.grasps.size(); ++i) {
+    EXPECT_EQ(a.grasps[i].x_mm, b.grasps[i].x_mm);
+    EXPECT_EQ(a.grasps[i].yaw, b.grasps[i].yaw);
+  }
+}
+
+TEST(Oracle, ATriangleAdmitsNoGraspAndARectangleDoes) {
+  // Every side of an equilateral triangle faces a corner: no 5 mm contact on
+  // the corner's jaw, in any direction.
+  const vision::Polygon2 tri = {{-30, -17.32}, {30, -17.32}, {0, 34.64}};
+  const auto none = grasp::exhaustive_grasp({truth_of(tri)}, 0);
+  EXPECT_FALSE(none.grasp.has_value());
+  const auto some = grasp::exhaustive_grasp({truth_of(rect(60, 30, 0.4))}, 0);
+  ASSERT_TRUE(some.grasp.has_value());
+  EXPECT_EQ(grasp::evaluate_grasp(*some.grasp, {truth_of(rect(60, 30, 0.4))}, 0).outcome, Outcome::success);
+}

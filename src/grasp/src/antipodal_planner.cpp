@@ -83,6 +83,7 @@ struct Search {
   std::vector<Candidate> cands;
   std::vector<std::pair<double, double>> near_miss;  ///< per direction scanned: (longest contact that fits, theta)
   bool any_fits = false, any_long = false, any_antipodal = false;
+  bool whole_fits = false;  ///< some direction's whole width fits the opening
   // Scratch space, reused by every direction.
   Profile pr;
   std::vector<double> u, v, core_hi, core_lo, ext_hi, ext_lo, neg;
@@ -109,6 +110,14 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
   const double T = gr.jaw_thickness_mm, cl = gr.jaw_clearance_mm;
   const std::size_t first = out.cands.size();
   double longest = -kInf;
+  {
+    double top = -kInf, bottom = kInf;
+    for (int j = 0; j < pr.n; ++j) {
+      top = std::max(top, pr.hi[static_cast<std::size_t>(j)]);
+      bottom = std::min(bottom, pr.lo[static_cast<std::size_t>(j)]);
+    }
+    out.whole_fits = out.whole_fits || top - bottom + 2 * (bias + gr.jaw_clearance_mm) <= gr.max_opening_mm;
+  }
   for (int k = H; k + H <= pr.n; k += step) {
     const auto K = static_cast<std::size_t>(k);
     if (!std::isfinite(out.core_hi[K]) || !std::isfinite(out.core_lo[K])) continue;
@@ -342,7 +351,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
   const auto t1 = Clock::now();
   res.timings.pairing_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
   if (search.cands.empty()) {
-    res.status = !search.any_fits        ? PlanStatus::too_wide
+    res.status = !search.any_fits || !search.whole_fits ? PlanStatus::too_wide
                  : !search.any_long      ? PlanStatus::edges_too_short
                  : !search.any_antipodal ? PlanStatus::no_parallel_pair
                                          : PlanStatus::collision;

@@ -72,7 +72,8 @@ struct AntipodalParams {
 class AntipodalPlanner final : public GraspPlanner {
  public:
   explicit AntipodalPlanner(AntipodalParams params = {}) : params_(params) {}
-  /// Status when there is no grasp: too_wide (no direction fits the opening),
+  /// Status when there is no grasp: too_wide (in no direction does the whole
+  /// object fit the opening, or no jaw strip does),
   /// edges_too_short (contacts everywhere shorter than min_contact_mm),
   /// no_parallel_pair (long contacts, but never inside the friction cones),
   /// collision (every remaining grasp blocked by a neighbour). Timings:
