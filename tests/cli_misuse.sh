@@ -88,6 +88,16 @@ if [ -w /dev/full ]; then
 fi
 expect_error "--object 'nosuch': unknown shape" "$GP" grasp --object box,nosuch --trials 1 --out gx.csv
 expect_error "--object excludes --scene" "$GP" grasp --object box --scene s.json --trials 1 --out gx.csv
+# Bad shapes of one's own: the file and the object named, exit 2.
+printf '{"objects": [{"shape": "polygon", "points_mm": [[0, 0], [10, 10], [10, 0], [0, 4]]}]}' > bow_scene.json
+expect_error "^graspack: error: bow_scene.json: scene.objects\[0\]: outline: edges 1 and 3 cross" "$GP" render --scene bow_scene.json --out bow.png
+printf '{"objects": [{"shape": "polygon", "points_mm": [[0, 0], [10, 0]]}]}' > two_scene.json
+expect_error "2 distinct points; a polygon needs at least 3" "$GP" render --scene two_scene.json --out two.png
+printf '{"objects": [{"shape": "polygon", "points_mm": [[0, 0], [900, 0], [900, 900]], "x_mm": 0}]}' > big_scene.json
+expect_error "off the table" "$GP" render --scene big_scene.json --out big.png
+mkdir -p own_objects && printf '0,0\n40,0\n40,x\n' > own_objects/cup.csv
+expect_error "own_objects/cup.csv:3: expected x_mm,y_mm, got '40,x'" "$GP" grasp --objects own_objects --trials 1 --out gx.csv
+expect_error "^graspack: error: nosuch.png: no such image file" "$GP" grasp --image nosuch.png --out gx.csv
 printf 'name = "g"\nkind = "grasp"\noutput = "g.csv"\n[grasp]\nobjects = "box"\nscene = "s.json"\n' > g.toml
 expect_error "g.toml:6: give 'objects' or 'scene', not both" "$GP" run g.toml
 # [instances] stream = a file of one's own (beside the experiment), with its tray.
@@ -142,9 +152,9 @@ cmp -s rt1.png rt2.png || fail "a scene read back from its ground truth renders 
 # A scene of one's own as a grasp experiment; an object set as a comma list.
 printf 'name = "own"\nkind = "grasp"\noutput = "own.csv"\n[grasp]\nscene = "rt1.json"\ntrials = 2\ntiming = false\njaw_length_mm = 15\n' > own.toml
 "$GP" run own.toml > /dev/null
-[ "$(cut -d, -f2 own.csv | sort | uniq -c | awk '$2=="rt1"{print $1}')" = 2 ] || fail "the scene experiment did not run 2 trials of rt1: $(cat own.csv)"
+[ "$(cut -d, -f3 own.csv | sort | uniq -c | awk '$2=="rt1"{print $1}')" = 2 ] || fail "the scene experiment did not run 2 trials of rt1: $(cat own.csv)"
 "$GP" grasp --object box,rattle --trials 1 --no-timing --out set.csv > /dev/null
-[ "$(tail -n +2 set.csv | cut -d, -f1 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
+[ "$(tail -n +2 set.csv | cut -d, -f2 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
 (cd exp && "$GP" run p.toml > /dev/null)
 [ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,10,11)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
 echo "misuse test passed: $cases cases"
