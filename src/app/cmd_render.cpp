@@ -63,8 +63,11 @@ Runner add_render(CLI::App& app) {
       "  {\"seed\": 3, \"render\": {\"noise\": 2, \"shadow\": true},\n"
       "   \"objects\": [{\"shape\": \"remote_control\", \"x_mm\": 10, \"y_mm\": -5, \"theta\": 0.4}]}\n"
       "Shapes: rattle, salt_shaker, pepper_shaker, remote_control, music_player, box, rectangle,\n"
-      "rounded_rectangle, ellipse, l_shape, convex_polygon, nonconvex_polygon (sizes width_mm, height_mm,\n"
-      "radius_mm; 0 = default). Render keys: noise (grey levels), blur (px), illumination (0..0.6),\n"
+      "rounded_rectangle, ellipse, l_shape (sizes width_mm, height_mm, radius_mm; 0 = default); seeded\n"
+      "families (seed picks the member): convex_polygon, nonconvex_polygon (width_mm, height_mm), star,\n"
+      "crown, comb, fork, fourier, ring, wrench, bone (width_mm: the longer side); your own: {\"shape\": \"polygon\", \"points_mm\":\n"
+      "[[x, y], ...], \"holes_mm\": [...]} or \"file\": \"cup.csv\" (x_mm,y_mm per line) or {\"shape\":\n"
+      "\"mask\", \"mask\": \"cup.png\", \"length_mm\": 80} (a silhouette image). Render keys: noise (grey levels), blur (px), illumination (0..0.6),\n"
       "table_texture, object_texture, shadow, shadow_strength, shadow_offset_mm, table_colour [b,g,r].\n"
       "Camera keys: height_mm (500), x_mm, y_mm, yaw, width, height, fx, fy, cx, cy, k1, k2.");
   app.add_option("--scene", o->scene, "Scene spec: shape name, inline JSON or JSON file")->required();
