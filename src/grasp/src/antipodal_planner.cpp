@@ -373,18 +373,24 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     nearQ.clear();
     std::copy_if(P.begin(), P.end(), std::back_inserter(nearP), close);
     std::copy_if(Q.begin(), Q.end(), std::back_inserter(nearQ), close);
-    int holds = 0, tried = 0;
+    double holds = 0;
+    int tried = 0;
     const auto variant = [&](double dyaw, double dv, double du) {
       const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
       // Turning the gripper about its centre is the modeller's yaw error.
-      holds += check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, bias, prm.check_pads_mm, prm.check_contact_mm).holds;
+      const Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, bias, prm.check_pads_mm, prm.check_contact_mm);
+      // A variant that holds counts fully once its shorter contact has
+      // margin_mm to spare, partly below that (how far it is from failing).
+      if (k.holds)
+        holds += prm.contact_margin_mm <= 0 ? 1.0
+                 : std::clamp(0.5 + 0.5 * (std::min(k.contact[0], k.contact[1]) - prm.check_contact_mm) / prm.contact_margin_mm, 0.5, 1.0);
       ++tried;
     };
     for (double dyaw : {-prm.perturb_yaw_deg, 0.0, prm.perturb_yaw_deg})
       for (double dv : {-prm.perturb_along_mm, 0.0, prm.perturb_along_mm}) variant(dyaw * kDeg, dv, 0);
     variant(0, 0, -prm.perturb_across_mm);
     variant(0, 0, prm.perturb_across_mm);
-    c.robustness = static_cast<double>(holds) / tried;
+    c.robustness = holds / tried;
   };
   std::size_t next = 0;
   const auto check_batches = [&] {

@@ -62,6 +62,7 @@ struct AntipodalParams {
   double robust_enough = 0.8;
   double check_pads_mm = 0.8;      ///< the checks' pad compliance (the judge's is 1 mm) ...
   double check_contact_mm = 5.5;   ///< ... and shortest contact (the judge's is 5 mm): a margin for the model's error
+  double contact_margin_mm = 2.0;  ///< a variant that holds counts half, rising to fully with this much contact to spare
   double perturb_yaw_deg = 2.0;
   double perturb_along_mm = 1.5;
   double perturb_across_mm = 0.8;
