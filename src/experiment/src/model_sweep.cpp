@@ -74,7 +74,8 @@ Trial run_trial(const ModelSweep& o, const std::vector<std::string>& names, std:
 std::vector<std::string> object_names(const std::string& objects) {
   const std::vector<std::string> names = objects == "all"     ? vision::shape_names()
                                          : objects == "paper" ? vision::paper_objects()
-                                                              : std::vector<std::string>{objects};
+                                         : objects == "families" ? vision::shape_families()
+                                                              : parse_name_list(objects);
   for (const auto& n : names) vision::make_shape(n);  // throws on unknown names
   return names;
 }
@@ -176,7 +177,7 @@ ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in) {
   ModelSweep s;
   s.trials = static_cast<int>(r.integer(m, "trials", s.trials, 1, 1'000'000));
   s.noises = r.numbers(m, "noise", s.noises, 0, 50);
-  s.objects = r.str(m, "objects", s.objects);
+  s.objects = r.list(m, "objects", s.objects);
   r.at(m, "objects", [&] { return object_names(s.objects); });
   s.illumination = r.number(m, "illumination", s.illumination, 0, 0.6);
   s.shadow = r.boolean(m, "shadow", s.shadow);
