@@ -29,7 +29,7 @@ struct Candidate {
   double contact = 0, score = 0, robustness = 0;
 };
 
-/// The judge's rules on the model (points as discs of radius `bias`): does a
+/// The judge's rules on the model (the grown outline, sampled densely): does a
 /// grasp at centre (x, y), closing along theta with this opening, hold?
 struct Check {
   bool holds = false;
@@ -37,7 +37,7 @@ struct Check {
 };
 
 Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double x, double y, double theta, double opening,
-                     const core::Gripper& gr, double bias, double pads, double hold) {
+                     const core::Gripper& gr, double pads, double hold) {
   Check r;
   const Dir d(theta);
   const Pt o{x, y};
@@ -46,16 +46,16 @@ Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double 
   double fmax = -kInf, fmin = kInf;
   for (const Pt& p : P) {
     const double u = d.u(p) - uo, v = d.v(p) - vo;
-    if (std::fabs(v) > hl + bias) continue;
-    if ((u + bias > half && u - bias < half + T) || (u - bias < -half && u + bias > -half - T)) return r;  // descent
     if (std::fabs(v) > hl) continue;
-    if (u + bias <= half) fmax = std::max(fmax, u + bias);
-    if (u - bias >= -half) fmin = std::min(fmin, u - bias);
+    if ((u > half && u < half + T) || (u < -half && u > -half - T)) return r;  // descent
+    if (std::fabs(v) > hl) continue;
+    if (u <= half) fmax = std::max(fmax, u);
+    if (u >= -half) fmin = std::min(fmin, u);
   }
   if (!(fmax > fmin)) return r;
   for (const Pt& q : Q) {
     const double u = d.u(q) - uo, v = d.v(q) - vo;
-    if (std::fabs(v) <= hl + bias && u > -half - T - bias && u < half + T + bias) return r;
+    if (std::fabs(v) <= hl && u > -half - T && u < half + T) return r;
   }
   r.width = fmax - fmin;
   r.face[0] = fmax;
@@ -68,7 +68,7 @@ Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double 
     const double u = d.u(p) - uo, v = d.v(p) - vo;
     if (std::fabs(v) > hl) continue;
     for (int s = 0; s < 2; ++s)
-      if (s == 0 ? u + bias >= fmax - kPads && u + bias <= half : u - bias <= fmin + kPads && u - bias >= -half) {
+      if (s == 0 ? u >= fmax - kPads && u <= half : u <= fmin + kPads && u >= -half) {
         r.lo[s] = std::min(r.lo[s], v);
         r.hi[s] = std::max(r.hi[s], v);
       }
@@ -93,7 +93,7 @@ struct Search {
 
 /// One closing direction: every jaw position along the jaws.
 void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt>& Q, const Pt& centroid,
-                    const core::Gripper& gr, const AntipodalParams& prm, double bias, Search& out) {
+                    const core::Gripper& gr, const AntipodalParams& prm, Search& out) {
   const Dir d(theta);
   Profile& pr = out.pr;
   detail::build_profile(&P, 1, d, prm.bin_mm, pr, out.u, out.v);
@@ -116,19 +116,19 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
       top = std::max(top, pr.hi[static_cast<std::size_t>(j)]);
       bottom = std::min(bottom, pr.lo[static_cast<std::size_t>(j)]);
     }
-    out.whole_fits = out.whole_fits || top - bottom + 2 * (bias + gr.jaw_clearance_mm) <= gr.max_opening_mm;
+    out.whole_fits = out.whole_fits || top - bottom + 2 * gr.jaw_clearance_mm <= gr.max_opening_mm;
   }
   for (int k = H; k + H <= pr.n; k += step) {
     const auto K = static_cast<std::size_t>(k);
     if (!std::isfinite(out.core_hi[K]) || !std::isfinite(out.core_lo[K])) continue;
-    const double fhi = out.core_hi[K] + bias, flo = out.core_lo[K] - bias, width = fhi - flo;
-    const double a = out.ext_hi[K] + bias, b = out.ext_lo[K] - bias;
+    const double fhi = out.core_hi[K], flo = out.core_lo[K], width = fhi - flo;
+    const double a = out.ext_hi[K], b = out.ext_lo[K];
     const double opening = a - b + 2 * cl;
     if (opening > gr.max_opening_mm) continue;
     out.any_fits = true;
     double lo[2], hi[2];
-    if (!detail::contact_interval(pr, k - H, k + H, true, fhi - bias, prm.compliance_mm, lo[0], hi[0]) ||
-        !detail::contact_interval(pr, k - H, k + H, false, flo + bias, prm.compliance_mm, lo[1], hi[1]))
+    if (!detail::contact_interval(pr, k - H, k + H, true, fhi, prm.compliance_mm, lo[0], hi[0]) ||
+        !detail::contact_interval(pr, k - H, k + H, false, flo, prm.compliance_mm, lo[1], hi[1]))
       continue;
     // Bins are counted whole; the contact is at least one bin shorter.
     const double contact = std::min(hi[0] - lo[0], hi[1] - lo[1]) - prm.bin_mm;
@@ -306,7 +306,6 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
       const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
       Q.push_back({t.x(), t.y()});
     }
-  constexpr double bias = 0;  // in the outline already
   // Directions: a coarse fan, plus the normals of the outline's straight
   // stretches (a jaw flush on one touches it along its whole length: the
   // antipodal sampler's contact normals); then the best few refined, and
@@ -328,7 +327,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     if ((b - a).norm() >= prm.stretch_min_mm) add_dir(std::atan2(b.y() - a.y(), b.x() - a.x()) + CV_PI / 2);
   }
   std::vector<double> scanned = dirs;
-  for (double t : dirs) scan_direction(t, S, Q, centroid, gripper, prm, bias, search);
+  for (double t : dirs) scan_direction(t, S, Q, centroid, gripper, prm, search);
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   std::vector<double> refined;
   const auto refine = [&](double t) {
@@ -344,7 +343,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     for (int j = -fine; j <= fine; ++j)
       if (j != 0) {
         scanned.push_back(std::fmod(t + j * prm.fine_step_deg * kDeg + CV_PI, CV_PI));
-        scan_direction(scanned.back(), S, Q, centroid, gripper, prm, bias, search);
+        scan_direction(scanned.back(), S, Q, centroid, gripper, prm, search);
       }
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   res.candidates = static_cast<int>(search.cands.size());
@@ -367,7 +366,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     // Only what lies near the jaws can decide a perturbed grasp.
     const double cx = c.uc * d.c - c.vc * d.s, cy = c.uc * d.s + c.vc * d.c;
     const double reach = std::hypot(c.opening / 2 + gripper.jaw_thickness_mm + prm.perturb_across_mm,
-                                    gripper.jaw_length_mm / 2 + prm.perturb_along_mm) + 2 * bias + 1;
+                                    gripper.jaw_length_mm / 2 + prm.perturb_along_mm) + 1;
     const auto close = [&](const Pt& p) { return std::hypot(p.x - cx, p.y - cy) <= reach; };
     nearP.clear();
     nearQ.clear();
@@ -378,7 +377,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     const auto variant = [&](double dyaw, double dv, double du) {
       const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
       // Turning the gripper about its centre is the modeller's yaw error.
-      const Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, bias, prm.check_pads_mm, prm.check_contact_mm);
+      const Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm);
       // A variant that holds counts fully once its shorter contact has
       // margin_mm to spare, partly below that (how far it is from failing).
       if (k.holds)
@@ -419,7 +418,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     for (int i = 0; i < all; ++i) {
       const double t = CV_PI * i / all;
       if (std::none_of(scanned.begin(), scanned.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
-        scan_direction(t, S, Q, centroid, gripper, prm, bias, search);
+        scan_direction(t, S, Q, centroid, gripper, prm, search);
     }
     std::stable_sort(search.cands.begin() + static_cast<std::ptrdiff_t>(old), search.cands.end(),
                      [](const Candidate& a, const Candidate& b) { return a.score > b.score; });

@@ -92,13 +92,6 @@ inline void build_profile(const std::vector<Pt>* loops, std::size_t count, const
   }
 }
 
-inline Profile profile(const std::vector<std::vector<Pt>>& loops, const Dir& d, double bin) {
-  Profile pr;
-  std::vector<double> u, v;
-  build_profile(loops.data(), loops.size(), d, bin, pr, u, v);
-  return pr;
-}
-
 /// For each k, the maximum of a[k - half .. k + half - 1] (clamped to the
 /// array): a monotonic queue, O(n). `queue` is scratch space.
 inline void window_max(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<int>& queue) {
@@ -124,19 +117,6 @@ inline void window_min(const std::vector<double>& a, int half, std::vector<doubl
   window_max(scratch, half, out, queue);
   for (double& x : out) x = -x;
 }
-inline std::vector<double> window_max(const std::vector<double>& a, int half) {
-  std::vector<double> out;
-  std::vector<int> q;
-  window_max(a, half, out, q);
-  return out;
-}
-inline std::vector<double> window_min(const std::vector<double>& a, int half) {
-  std::vector<double> out, scratch;
-  std::vector<int> q;
-  window_min(a, half, out, q, scratch);
-  return out;
-}
-
 /// The contact interval on one side of a jaw strip: the bins of [k0, k1)
 /// whose reach lies within `band` of the face (hi side: reach >= face -
 /// band; lo side: reach <= face + band), from the first such bin's start to

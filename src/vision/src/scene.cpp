@@ -417,6 +417,19 @@ void check_scene_in_view(const Scene& scene, const std::string& source) {
       }
 }
 
+namespace {
+nlohmann::ordered_json polygon_json(const Polygon2& p) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& v : p) a.push_back({v.x(), v.y()});
+  return a;
+}
+nlohmann::ordered_json polygons_json(const std::vector<Polygon2>& ps) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (const auto& p : ps) a.push_back(polygon_json(p));
+  return a;
+}
+}  // namespace
+
 std::string scene_truth_json(const Scene& scene) {
   nlohmann::ordered_json j;
   j["seed"] = scene.seed;
@@ -437,22 +450,8 @@ std::string scene_truth_json(const Scene& scene) {
     o["pose"] = {{"x_mm", t.x_mm}, {"y_mm", t.y_mm}, {"theta", t.theta}};
     o["straight_sides"] = t.straight_sides;
     o["min_box"] = {{"cx_mm", t.box_cx}, {"cy_mm", t.box_cy}, {"w_mm", t.box_w}, {"h_mm", t.box_h}, {"angle", t.box_angle}};
-    nlohmann::ordered_json parts = nlohmann::ordered_json::array();
-    for (const auto& p : t.parts) {
-      nlohmann::ordered_json poly = nlohmann::ordered_json::array();
-      for (const auto& v : p) poly.push_back({v.x(), v.y()});
-      parts.push_back(poly);
-    }
-    o["footprint_mm"] = parts;
-    if (!t.holes.empty()) {
-      nlohmann::ordered_json holes = nlohmann::ordered_json::array();
-      for (const auto& p : t.holes) {
-        nlohmann::ordered_json poly = nlohmann::ordered_json::array();
-        for (const auto& v : p) poly.push_back({v.x(), v.y()});
-        holes.push_back(poly);
-      }
-      o["holes_mm"] = holes;
-    }
+    o["footprint_mm"] = polygons_json(t.parts);
+    if (!t.holes.empty()) o["holes_mm"] = polygons_json(t.holes);
     objs.push_back(o);
   }
   j["objects"] = objs;
@@ -480,17 +479,8 @@ std::string scene_truth_json(const Scene& scene) {
     if (so.spec.radius_mm > 0) o["radius_mm"] = so.spec.radius_mm;
     if (so.spec.name == "polygon") {  // the outline itself, so the spec reads back without its files
       o["shape"] = "polygon";
-      const auto pts = [](const Polygon2& p) {
-        nlohmann::ordered_json a = nlohmann::ordered_json::array();
-        for (const auto& v : p) a.push_back({v.x(), v.y()});
-        return a;
-      };
-      o["points_mm"] = pts(so.spec.outline.front());
-      if (!so.spec.outline_holes.empty()) {
-        nlohmann::ordered_json h = nlohmann::ordered_json::array();
-        for (const auto& p : so.spec.outline_holes) h.push_back(pts(p));
-        o["holes_mm"] = h;
-      }
+      o["points_mm"] = polygon_json(so.spec.outline.front());
+      if (!so.spec.outline_holes.empty()) o["holes_mm"] = polygons_json(so.spec.outline_holes);
     }
     o["seed"] = so.spec.seed;
     if (so.has_colour) o["colour"] = so.colour;
