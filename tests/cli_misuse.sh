@@ -35,6 +35,9 @@ expect_error "--problems: range '0' in '0' is outside 1..100" "$GP" pack --class
 expect_error "--objects: range '61'" "$GP" tidy --objects 61
 expect_error "--friction: -1 is outside" "$GP" grasp --friction -1 --trials 1
 expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
+expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws$" "$GP" pack --class BR1 --policy foo
+expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
+expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
 expect_error "s.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" pack --stream s.csv --tray 100x50
 expect_error "^graspack: error: --class: unknown instance class 'BR99': expected BR0..BR15$" "$GP" generate --class BR99
 expect_error "^graspack: error: --class: unknown instance class 'BR99'" "$GP" pack --class BR1,BR99
@@ -156,5 +159,5 @@ printf 'name = "own"\nkind = "grasp"\noutput = "own.csv"\n[grasp]\nscene = "rt1.
 "$GP" grasp --object box,rattle --trials 1 --no-timing --out set.csv > /dev/null
 [ "$(tail -n +2 set.csv | cut -d, -f2 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
 (cd exp && "$GP" run p.toml > /dev/null)
-[ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,10,11)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
+[ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,12,13)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
 echo "misuse test passed: $cases cases"

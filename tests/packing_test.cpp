@@ -121,6 +121,75 @@ TEST(OnlinePacker, MarginsGoOnTheJawSidesAndTheItemSitsInside) {
   EXPECT_EQ(pl2->enlarged.w * pl2->enlarged.h, from_mm(62) * from_mm(32));
 }
 
+TEST(MarginPolicy, SharedLetsTwoItemsShareTheJawStripBetweenThem) {
+  // A 40 x 50 mm tray and two 40 x 10 mm items, jaws across their width
+  // (zones 10 mm deep above and below). The paper reserves 30 mm of height
+  // per item, so the second does not fit; shared stacks them with one zone
+  // strip between them serving both.
+  PackParameters prm;
+  prm.margins = Margins::of(Gripper{});
+  OnlinePacker paper(from_mm(40), from_mm(50), prm);
+  EXPECT_TRUE(paper.place(from_mm(40), from_mm(10)));
+  EXPECT_FALSE(paper.place(from_mm(40), from_mm(10)));
+  prm.margins.policy = MarginPolicy::shared;
+  OnlinePacker shared(from_mm(40), from_mm(50), prm);
+  const auto a = shared.place(from_mm(40), from_mm(10));
+  const auto b = shared.place(from_mm(40), from_mm(10));
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->jaw_axis, Axis::y);
+  const Length gap = std::max(a->item.y, b->item.y) - std::min(a->item.y1(), b->item.y1());
+  EXPECT_EQ(gap, from_mm(10));  // one 10 mm strip, shared
+  EXPECT_FALSE(shared.place(from_mm(1), from_mm(1)));  // what is left is zones and walls' strips
+}
+
+TEST(MarginPolicy, JawsZonesAreAsLongAsTheJawPlusClearanceAndCentred) {
+  Margins m = Margins::of(Gripper{});  // jaw 8, clearance 2, jaw length 20
+  m.policy = MarginPolicy::jaws;
+  const Rect item{from_mm(100), from_mm(50), from_mm(60), from_mm(15)};
+  const auto z = jaw_zones(item, Axis::y, m);
+  ASSERT_EQ(z.size(), 2u);
+  EXPECT_EQ(z[0], (Rect{from_mm(118), from_mm(40), from_mm(24), from_mm(10)}));
+  EXPECT_EQ(z[1], (Rect{from_mm(118), from_mm(65), from_mm(24), from_mm(10)}));
+  // A side shorter than the jaw: the zone overhangs it equally on both ends.
+  const auto zx = jaw_zones(item, Axis::x, m);
+  EXPECT_EQ(zx[0], (Rect{from_mm(90), from_mm(45.5), from_mm(10), from_mm(24)}));
+  EXPECT_EQ(enlarge(item, Axis::x, m), (Rect{from_mm(90), from_mm(45.5), from_mm(80), from_mm(24)}));
+  m.policy = MarginPolicy::shared;
+  EXPECT_EQ(jaw_zones(item, Axis::y, m)[1], (Rect{from_mm(100), from_mm(65), from_mm(60), from_mm(10)}));
+}
+
+TEST(MarginPolicy, FreeJawAxisTurnsTheZonesWhereTheyFit) {
+  // A 50 x 30 mm item in a 70 x 30 mm tray: jaws across the 30 mm width
+  // need 50 mm of height, so it fits only with the jaws across its 50 mm
+  // length (50 + 2 x 2 clearance <= the 110 mm opening), zones left and right.
+  PackParameters prm;
+  prm.margins = Margins::of(Gripper{});
+  prm.margins.free_jaw_axis = true;
+  OnlinePacker p(from_mm(70), from_mm(30), prm);
+  const auto pl = p.place(from_mm(50), from_mm(30));
+  ASSERT_TRUE(pl);
+  EXPECT_EQ(pl->jaw_axis, Axis::x);
+  EXPECT_EQ(pl->item, (Rect{from_mm(10), 0, from_mm(50), from_mm(30)}));
+  prm.margins.free_jaw_axis = false;
+  EXPECT_FALSE(OnlinePacker(from_mm(70), from_mm(30), prm).place(from_mm(50), from_mm(30)));
+  prm.margins.free_jaw_axis = true;
+  prm.margins.max_opening_mm = 53;  // 50 + 2 x 2 no longer fits the opening
+  EXPECT_FALSE(OnlinePacker(from_mm(70), from_mm(30), prm).place(from_mm(50), from_mm(30)));
+}
+
+TEST(MarginPolicy, BaselinesAndTheGuillotineSplitRefuseTheNewPolicies) {
+  PackParameters prm;
+  prm.margins = Margins::of(Gripper{});
+  prm.margins.policy = MarginPolicy::shared;
+  prm.algorithm = Algorithm::named("maxrects_bssf");
+  EXPECT_THROW(OnlinePacker(from_mm(100), from_mm(100), prm), std::invalid_argument);
+  prm.algorithm = Algorithm::named("firstfit");
+  prm.split = SplitRule::guillotine;
+  EXPECT_THROW(OnlinePacker(from_mm(100), from_mm(100), prm), std::invalid_argument);
+  prm.split = SplitRule::maximal;
+  EXPECT_NO_THROW(OnlinePacker(from_mm(100), from_mm(100), prm));
+}
+
 TEST(OnlinePacker, DensityCountsRealFootprintsNotMargins) {
   PackParameters prm;
   prm.margins = {5.0, 0.0, 0.0};

@@ -68,7 +68,7 @@ TEST(Validator, BlockedJawZoneIsCaught) {
   in.tray_h = 10;
   // A's jaws close along y: zones of depth 2 below and above it. B sits in the upper one.
   ItemInput a = item(2, 2, 8, 5, "A");
-  a.jaw_zones = jaw_zones(Rect{2, 2, 6, 3}, Axis::y, 2);
+  a.jaw_zones = {rectangle(2, 0, 8, 2), rectangle(2, 5, 8, 7)};
   in.items = {a, item(6, 6, 10, 9, "B")};
   const Report r = validate(in);
   ASSERT_EQ(r.violations.size(), 1u);
@@ -76,11 +76,28 @@ TEST(Validator, BlockedJawZoneIsCaught) {
   EXPECT_EQ(r.violations[0].message, "jaw_zone_blocked: jaw zone 2 of A is blocked by B (2 mm²)");
   // A jaw zone against the wall counts too.
   in.items = {a};
-  in.items[0].jaw_zones = jaw_zones(Rect{2, 1, 6, 3}, Axis::y, 2);
+  in.items[0].jaw_zones = {rectangle(2, -1, 8, 1), rectangle(2, 4, 8, 6)};
   in.items[0].footprint = rectangle(2, 1, 8, 4);
   const Report w = validate(in);
   ASSERT_EQ(w.violations.size(), 1u);
   EXPECT_EQ(w.violations[0].message, "jaw_zone_outside_tray: jaw zone 1 of A reaches 6 mm² beyond the tray wall");
+}
+
+TEST(Validator, SafetyGapIsCheckedAgainstItemsAndWalls) {
+  LayoutInput in;
+  in.tray_w = 20;
+  in.tray_h = 10;
+  // A asks for 2 of clear space all round; B is 1 away from it, and A is 1 from the bottom wall.
+  ItemInput a = item(2, 1, 8, 5, "A");
+  a.keep_clear = rectangle(0, -1, 10, 7);
+  in.items = {a, item(9, 2, 12, 4, "B")};
+  const auto m = messages(validate(in));
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_EQ(m[0], "too_close: the safety gap of A reaches 10 mm² beyond the tray wall");
+  EXPECT_EQ(m[1], "too_close: B reaches 2 mm² into the safety gap of A");
+  in.items[1] = item(10, 2, 12, 4, "B");  // exactly at the gap: touching is fine
+  in.items[0].keep_clear = rectangle(0, 0, 10, 7);
+  EXPECT_TRUE(validate(in).valid());
 }
 
 TEST(Validator, FreeRegionCoveringAnItemIsCaught) {
@@ -172,4 +189,50 @@ TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
   for (Algorithm a : all_algorithms()) variants += a.info().takes_split_rule ? 2 : 1;
   EXPECT_EQ(layouts, 10000 * variants);
   EXPECT_GT(placements, 500000);
+}
+
+TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {
+  // Random trays, items, margins, jaw lengths and openings (micrometres),
+  // every policy x jaw-axis rule x paper objective: the validator checks the
+  // zones each policy promises, and sharing must actually happen.
+  using namespace graspack::packing;
+  graspack::core::SplitMix64 rng(16);
+  int layouts = 0, shared_strips = 0;
+  for (int trial = 0; trial < 1500; ++trial) {
+    const Length W = 20 + static_cast<Length>(rng.below(60)), H = 20 + static_cast<Length>(rng.below(60));
+    std::vector<ItemBox> items(3 + rng.below(25));
+    for (auto& it : items) {
+      it.length = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
+      it.width = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
+    }
+    Margins m{0.001 * static_cast<double>(1 + rng.below(4)), 0.001 * static_cast<double>(rng.below(3)),
+              0.001 * static_cast<double>(rng.below(3))};
+    m.jaw_length_mm = 0.001 * static_cast<double>(1 + rng.below(12));
+    m.max_opening_mm = 0.001 * static_cast<double>(5 + rng.below(40));
+    for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws})
+      for (bool free_axis : {false, true})
+        for (const char* a : {"firstfit", "bestfitVol", "bestfitDist"}) {
+          PackParameters prm;
+          prm.algorithm = Algorithm::named(a);
+          prm.margins = m;
+          prm.margins.policy = policy;
+          prm.margins.free_jaw_axis = free_axis;
+          const Layout l = pack_stream(W, H, items, prm, false);
+          const Report r = validate(from_layout(l));
+          ASSERT_TRUE(r.valid()) << a << " " << name(policy) << (free_axis ? " free" : "") << " trial " << trial << ": "
+                                 << r.violations[0].message;
+          ASSERT_NEAR(r.density, l.density(), 1e-12);
+          ++layouts;
+          if (policy == MarginPolicy::paper) continue;
+          std::vector<Rect> zones;
+          for (const auto& p : l.placements)
+            if (p)
+              for (const Rect& z : jaw_zones(p->item, p->jaw_axis, prm.margins)) {
+                shared_strips += std::any_of(zones.begin(), zones.end(), [&](const Rect& o) { return o.overlaps(z); });
+                zones.push_back(z);
+              }
+        }
+  }
+  EXPECT_EQ(layouts, 1500 * 3 * 2 * 3);
+  EXPECT_GT(shared_strips, 1000);
 }

@@ -33,6 +33,8 @@ struct PackOptions {
   std::string splits = "maximal";
   double jaw_mm = 0, clearance_mm = 0, safety_mm = 0;
   std::string margins;
+  std::string policies = "paper";
+  std::string jaw_axes = "fixed";
   bool reference = false;
   bool stop_at_first_reject = false;
   bool no_timing = false;
@@ -69,6 +71,15 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   sweep.splits = parse_splits(o.splits);
   sweep.margins = o.margins.empty() ? std::vector{parse_margin_values(o.jaw_mm, o.clearance_mm, o.safety_mm)}
                                     : parse_margins(o.margins);
+  const auto flag = [](const char* name, auto parse) {
+    try {
+      return parse();
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(fmt::format("{}: {}", name, e.what()));
+    }
+  };
+  sweep.policies = flag("--policy", [&] { return parse_policies(o.policies); });
+  sweep.free_jaw_axis = flag("--jaw-axis", [&] { return parse_jaw_axes(o.jaw_axes); });
   sweep.reference = o.reference;
   sweep.stop_at_first_reject = o.stop_at_first_reject;
   sweep.timing = !o.no_timing;
@@ -128,6 +139,7 @@ Runner add_pack(CLI::App& app) {
       "Examples:\n"
       "  graspack pack --class BR1-BR7 --algorithm all --margins none,gripper --out results/pack.csv\n"
       "  graspack pack --class BR3 --problems 1 --algorithm bestfitDist --trace t.csv --svg layout.svg\n"
+      "  graspack pack --class BR1-BR7 --problems 1-10 --margins gripper --policy paper,shared,jaws --validate\n"
       "  graspack pack --stream instances/streams/BR1.csv --jaw-mm 8 --clearance-mm 2");
   auto* cls = app.add_option("--class", o->classes, "Bischoff-Ratcliff classes to generate streams for: BR1-BR7, BR3 or BR1,BR5");
   auto* stream = app.add_option("--stream", o->stream_file, "Stream CSV to pack instead (graspack generate --stream)")
@@ -162,6 +174,16 @@ Runner add_pack(CLI::App& app) {
                                  "with them): none, gripper (the default gripper: jaw 8 mm + clearance 2 mm), or "
                                  "JAW/CLEARANCE/SAFETY in mm, e.g. 8/2/1");
   for (auto* f : {jaw, clear, safety}) margins->excludes(f);
+  app.add_option("--policy", o->policies,
+                 "Comma list of margin policies: paper (enlarged boxes disjoint, the reproduction), shared (items "
+                 "the safety margin apart, jaw zones free of other items but free to overlap other zones), jaws "
+                 "(like shared, zones only jaw length + 2 x clearance long, centred on the side). shared and jaws "
+                 "need the paper's objectives with the maximal split")
+      ->capture_default_str();
+  app.add_option("--jaw-axis", o->jaw_axes,
+                 "Comma list: fixed (the jaws close across the shorter side) and/or free (per placement, either pair "
+                 "of sides that fits the 110 mm opening with clearance; paper's objectives only)")
+      ->capture_default_str();
   app.add_flag("--reference", o->reference,
                "Add the offline reference rows: offline_maxrects (stream sorted by decreasing area, best MaxRects "
                "rule) and area_bound (min(1, item area / tray area))");

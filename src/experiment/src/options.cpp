@@ -163,6 +163,28 @@ packing::Margins parse_margin_values(double jaw, double clearance, double safety
   return {jaw, clearance, safety};
 }
 
+std::vector<packing::MarginPolicy> parse_policies(const std::string& text) {
+  std::vector<packing::MarginPolicy> out;
+  for (const std::string& name : split_list(text)) {
+    const auto p = packing::parse_policy(name);
+    if (!p) throw std::invalid_argument(fmt::format("unknown margin policy '{}': expected {}", name, packing::policy_names()));
+    if (std::find(out.begin(), out.end(), *p) == out.end()) out.push_back(*p);
+  }
+  if (out.empty()) throw std::invalid_argument("no margin policy given");
+  return out;
+}
+
+std::vector<bool> parse_jaw_axes(const std::string& text) {
+  std::vector<bool> out;
+  for (const std::string& name : split_list(text)) {
+    if (name != "fixed" && name != "free")
+      throw std::invalid_argument(fmt::format("unknown jaw-axis rule '{}': expected fixed or free", name));
+    if (std::find(out.begin(), out.end(), name == "free") == out.end()) out.push_back(name == "free");
+  }
+  if (out.empty()) throw std::invalid_argument("no jaw-axis rule given");
+  return out;
+}
+
 std::vector<packing::Margins> parse_margins(const std::string& text) {
   std::vector<packing::Margins> out;
   for (const std::string& item : split_list(text)) {

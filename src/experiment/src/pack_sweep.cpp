@@ -136,25 +136,48 @@ namespace {
 std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
   std::vector<Cell> cells;
   for (std::size_t s = 0; s < sweep.streams.size(); ++s)
-    for (const auto& m : sweep.margins) {
-      for (Algorithm a : sweep.algorithms) {
-        if (a.info().takes_split_rule) {
-          for (auto split : sweep.splits) cells.push_back({s, m, Cell::online, a, split});
-        } else {
-          cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal});
+    for (const auto& margins : sweep.margins)
+      for (const auto policy : sweep.policies)
+        for (const bool free_axis : sweep.free_jaw_axis) {
+          packing::Margins m = margins;
+          m.policy = policy;
+          m.free_jaw_axis = free_axis;
+          const bool plain = policy == packing::MarginPolicy::paper && !free_axis;
+          if (!plain && margins.empty()) continue;  // without margins every policy packs the same
+          for (Algorithm a : sweep.algorithms) {
+            if (!plain && !packing::is_paper_objective(a)) continue;  // the policies need the paper's objectives
+            if (a.info().takes_split_rule) {
+              for (auto split : sweep.splits)
+                if (plain || split == packing::SplitRule::maximal) cells.push_back({s, m, Cell::online, a, split});
+            } else {
+              cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal});
+            }
+          }
+          if (sweep.reference && plain) {
+            cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
+            cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
+          }
         }
-      }
-      if (sweep.reference) {
-        cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
-        cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
-      }
-    }
   return cells;
 }
 }  // namespace
 
+void check_policies(const PackSweep& sweep) {
+  const bool any_margins = std::any_of(sweep.margins.begin(), sweep.margins.end(), [](const auto& m) { return !m.empty(); });
+  const bool extended = std::any_of(sweep.policies.begin(), sweep.policies.end(),
+                                    [](auto p) { return p != packing::MarginPolicy::paper; }) ||
+                        std::find(sweep.free_jaw_axis.begin(), sweep.free_jaw_axis.end(), true) != sweep.free_jaw_axis.end();
+  if (!any_margins || !extended) return;
+  const bool maximal = std::find(sweep.splits.begin(), sweep.splits.end(), packing::SplitRule::maximal) != sweep.splits.end();
+  if (!maximal || std::none_of(sweep.algorithms.begin(), sweep.algorithms.end(), packing::is_paper_objective))
+    throw std::invalid_argument(
+        "the margin policies shared and jaws and a free jaw axis need one of the paper's objectives (firstfit, "
+        "bestfitVol, bestfitDist) with the maximal split rule");
+}
+
 std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
   check_items_fit_tray(sweep.streams);
+  check_policies(sweep);
   const std::vector<Cell> cells = enumerate_cells(sweep);
   std::vector<PackRow> rows(cells.size());
   const int jobs = sweep.jobs > 0 ? sweep.jobs : tbb::this_task_arena::max_concurrency();
@@ -168,6 +191,7 @@ std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
 CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
                    const std::string& identity) {
   check_items_fit_tray(sweep.streams);
+  check_policies(sweep);
   auto cells = std::make_shared<const std::vector<Cell>>(enumerate_cells(sweep));
   CellPlan plan;
   plan.experiment = experiment;
@@ -192,6 +216,7 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
     for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), algorithm,
                           c.kind == Cell::online ? std::string(packing::split_label(c.algorithm, c.split)) : "",
                           C::cell(c.margins.jaw_mm), C::cell(c.margins.clearance_mm), C::cell(c.margins.safety_mm),
+                          std::string(packing::name(c.margins.policy)), C::cell(int{c.margins.free_jaw_axis}),
                           C::cell(s.items.size())})
       keys.push_back(std::move(v));
     io::CellLines lines{{failed_row(header, std::move(keys))}};
@@ -279,6 +304,14 @@ Schema<PackRow> pack_schema(bool validate) {
        [](R& r, std::string_view v) { r.margins.clearance_mm = read_number(v); }},
       {"safety_mm", [](const R& r) { return C::cell(r.margins.safety_mm); },
        [](R& r, std::string_view v) { r.margins.safety_mm = read_number(v); }},
+      {"policy", [](const R& r) { return std::string(packing::name(r.margins.policy)); },
+       [](R& r, std::string_view v) {
+         const auto p = packing::parse_policy(v);
+         if (!p) throw std::invalid_argument(fmt::format("unknown margin policy '{}'", v));
+         r.margins.policy = *p;
+       }},
+      {"free_jaw_axis", [](const R& r) { return C::cell(int{r.margins.free_jaw_axis}); },
+       [](R& r, std::string_view v) { r.margins.free_jaw_axis = read_integer(v) == 1; }},
       {"items", [](const R& r) { return C::cell(r.items); },
        [](R& r, std::string_view v) { r.items = static_cast<std::size_t>(read_integer(v)); }},
       {"placed", [](const R& r) { return opt(r.placed); }, [](R& r, std::string_view v) { r.placed = read_opt<std::size_t>(v); }},
@@ -357,8 +390,11 @@ std::string density_table(const std::vector<PackRow>& rows) {
   }
   std::string out;
   for (std::size_t m = 0; m < margins.size(); ++m) {
-    out += fmt::format("Mean density (%) — margins: jaw {} mm, clearance {} mm, safety {} mm\n", margins[m].jaw_mm,
+    out += fmt::format("Mean density (%) — margins: jaw {} mm, clearance {} mm, safety {} mm", margins[m].jaw_mm,
                        margins[m].clearance_mm, margins[m].safety_mm);
+    if (!margins[m].empty())
+      out += fmt::format(", policy {}{}", packing::name(margins[m].policy), margins[m].free_jaw_axis ? ", free jaw axis" : "");
+    out += "\n";
     std::size_t width = 6;
     for (const auto& a : algorithms) width = std::max(width, a.size());
     out += fmt::format("{:<{}}", "algorithm", width + 1);
@@ -433,18 +469,22 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
   for (int c : classes) in.x.classes.push_back(instances::BrClass::name(c));
 
   const toml::table& pk = r.table(root, "pack");
-  r.only(pk, {"algorithms", "splits", "margins", "reference", "stop_at_first_reject", "timing", "validate", "trace", "jobs"},
+  r.only(pk, {"algorithms", "splits", "margins", "policies", "jaw_axes", "reference", "stop_at_first_reject", "timing",
+              "validate", "trace", "jobs"},
          "[pack]");
   pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
   pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
   pack.margins = r.at(pk, "margins", [&] { return parse_margins(r.list(pk, "margins", "none")); });
+  pack.policies = r.at(pk, "policies", [&] { return parse_policies(r.list(pk, "policies", "paper")); });
+  pack.free_jaw_axis = r.at(pk, "jaw_axes", [&] { return parse_jaw_axes(r.list(pk, "jaw_axes", "fixed")); });
   pack.reference = r.boolean(pk, "reference", false);
   pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
   pack.timing = r.boolean(pk, "timing", false);
   pack.validate = r.boolean(pk, "validate", false);
   pack.trace = r.boolean(pk, "trace", false);
   pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
-  const std::size_t variants = pack.margins.size() * (pack.algorithms.size() * pack.splits.size() + (pack.reference ? 2 : 0));
+  const std::size_t variants = pack.margins.size() * pack.policies.size() * pack.free_jaw_axis.size() *
+                               (pack.algorithms.size() * pack.splits.size() + (pack.reference ? 2 : 0));
   if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!in.make_streams) return pack;
   if (from_file) {

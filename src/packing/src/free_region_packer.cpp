@@ -97,6 +97,16 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
   return Fit{box, best_rot, best};
 }
 
+void FreeRegionPacker::occupy(const Rect& r) {
+  if (split_ != SplitRule::maximal)
+    throw std::invalid_argument("taking an arbitrary rectangle needs the maximal split rule (guillotine regions cut only at a corner)");
+  if (!r.empty()) split_maximal(r);
+}
+
+bool FreeRegionPacker::holds(const Rect& r) const noexcept {
+  return std::any_of(regions_.begin(), regions_.end(), [&](const FreeRegion& f) { return f.rect.contains(r); });
+}
+
 void FreeRegionPacker::split_maximal(const Rect& box) {
   pieces_.clear();
   // Keep list order among the survivors; every overlapped region is split.

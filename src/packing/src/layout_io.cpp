@@ -44,12 +44,14 @@ Length parse_mm_exact(std::string_view text) {
 }
 
 std::string trace_header() {
-  return "class,problem,stream_seed,algorithm,split,tray_w_mm,tray_h_mm,jaw_mm,clearance_mm,safety_mm,seq,item,"
-         "x_mm,y_mm,w_mm,h_mm,rotated,jaw_axis,region_index,free_regions\n";
+  return "class,problem,stream_seed,algorithm,split,tray_w_mm,tray_h_mm,jaw_mm,clearance_mm,safety_mm,policy,"
+         "jaw_length_mm,free_jaw_axis,max_opening_mm,seq,item,x_mm,y_mm,w_mm,h_mm,rotated,jaw_axis,region_index,"
+         "free_regions\n";
 }
 
 std::string regions_header() {
-  return "class,problem,stream_seed,algorithm,split,jaw_mm,clearance_mm,safety_mm,order,x_mm,y_mm,w_mm,h_mm\n";
+  return "class,problem,stream_seed,algorithm,split,jaw_mm,clearance_mm,safety_mm,policy,jaw_length_mm,free_jaw_axis,"
+         "max_opening_mm,order,x_mm,y_mm,w_mm,h_mm\n";
 }
 
 namespace {
@@ -57,8 +59,9 @@ std::string key_prefix(const LayoutKey& k) {
   return fmt::format("{},{},{},{},{}", k.label, k.problem, k.stream_seed, k.algorithm, k.split);
 }
 std::string margin_cells(const Margins& m) {
-  return fmt::format("{},{},{}", format_mm(from_mm(m.jaw_mm)), format_mm(from_mm(m.clearance_mm)),
-                     format_mm(from_mm(m.safety_mm)));
+  return fmt::format("{},{},{},{},{},{},{}", format_mm(from_mm(m.jaw_mm)), format_mm(from_mm(m.clearance_mm)),
+                     format_mm(from_mm(m.safety_mm)), name(m.policy), format_mm(from_mm(m.jaw_length_mm)),
+                     int{m.free_jaw_axis}, format_mm(from_mm(m.max_opening_mm)));
 }
 }  // namespace
 
@@ -96,8 +99,20 @@ LayoutKey read_key(const io::CsvTable& t, std::size_t r) {
   return k;
 }
 Length mm(const io::CsvTable& t, std::size_t r, std::string_view col, bool allow_negative = false);
+/// The policy columns are optional: traces written before them are `paper`.
 Margins read_margins(const io::CsvTable& t, std::size_t r) {
-  return {to_mm(mm(t, r, "jaw_mm")), to_mm(mm(t, r, "clearance_mm")), to_mm(mm(t, r, "safety_mm"))};
+  Margins m{to_mm(mm(t, r, "jaw_mm")), to_mm(mm(t, r, "clearance_mm")), to_mm(mm(t, r, "safety_mm"))};
+  if (t.has("policy")) {
+    const auto p = parse_policy(t.text(r, "policy"));
+    if (!p)
+      throw io::InputError(t.file(), t.line_of(r), fmt::format("column 'policy': expected one of {}, got '{}'",
+                                                               policy_names(), t.text(r, "policy")));
+    m.policy = *p;
+  }
+  if (t.has("jaw_length_mm")) m.jaw_length_mm = to_mm(mm(t, r, "jaw_length_mm"));
+  if (t.has("free_jaw_axis")) m.free_jaw_axis = t.integer(r, "free_jaw_axis", 0, 1) == 1;
+  if (t.has("max_opening_mm")) m.max_opening_mm = to_mm(mm(t, r, "max_opening_mm"));
+  return m;
 }
 Length mm(const io::CsvTable& t, std::size_t r, std::string_view col, bool allow_negative) {
   try {
@@ -209,12 +224,26 @@ std::string layout_svg(const Layout& layout, const std::string& title) {
                    X(r.x), Y(r.y1()), static_cast<double>(r.w) * scale, static_cast<double>(r.h) * scale, c, c,
                    X(r.x) + 4 + 10.0 * static_cast<double>(i % 3), Y(r.y1()) + 14 + 12.0 * static_cast<double>(i % 2), c, i + 1);
   }
+  const Margins& m = layout.params.margins;
+  const auto rect = [&](const Rect& r, const char* style) {
+    fmt::format_to(std::back_inserter(s), "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" {}/>\n", X(r.x),
+                   Y(r.y1()), static_cast<double>(r.w) * scale, static_cast<double>(r.h) * scale, style);
+  };
+  // Under `paper` the enlarged box is the item's own; under shared and jaws
+  // only the zones (drawn translucent, so shared strips show darker) and the
+  // safety gap are.
   for (const auto& p : layout.placements) {
     if (!p) continue;
-    fmt::format_to(std::back_inserter(s),
-                   "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#cccccc\" stroke=\"#888888\"/>\n",
-                   X(p->enlarged.x), Y(p->enlarged.y1()), static_cast<double>(p->enlarged.w) * scale,
-                   static_cast<double>(p->enlarged.h) * scale);
+    if (m.policy == MarginPolicy::paper)
+      rect(p->enlarged, "fill=\"#cccccc\" stroke=\"#888888\"");
+    else if (from_mm(m.safety_mm) > 0)
+      rect(safety_zone(p->item, m), "fill=\"none\" stroke=\"#888888\" stroke-dasharray=\"4 3\"");
+  }
+  for (const auto& p : layout.placements)
+    if (p)
+      for (const Rect& z : jaw_zones(p->item, p->jaw_axis, m)) rect(z, "fill=\"#ff7f00\" fill-opacity=\"0.35\"");
+  for (const auto& p : layout.placements) {
+    if (!p) continue;
     fmt::format_to(std::back_inserter(s),
                    "<rect x=\"{:.2f}\" y=\"{:.2f}\" width=\"{:.2f}\" height=\"{:.2f}\" fill=\"#202020\"/>\n", X(p->item.x),
                    Y(p->item.y1()), static_cast<double>(p->item.w) * scale, static_cast<double>(p->item.h) * scale);

@@ -1,6 +1,9 @@
 #include "graspack/packing/online_packer.hpp"
 
 #include "engine.hpp"
+#include "zone_packer.hpp"
+
+#include <fmt/format.h>
 
 #include <algorithm>
 #include <chrono>
@@ -12,9 +15,74 @@ Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
   return from_mm(m.safety_mm) + (along == jaw_axis ? from_mm(m.jaw_mm) + from_mm(m.clearance_mm) : 0);
 }
 
+namespace {
+constexpr MarginPolicy kPolicies[] = {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws};
+/// floor(a / 2), also for negative a (micrometres stay deterministic).
+constexpr Length half_floor(Length a) { return a >= 0 ? a / 2 : -((1 - a) / 2); }
+Objective objective_of(Algorithm a) {
+  if (a.name() == "firstfit") return Objective::firstfit;
+  if (a.name() == "bestfitVol") return Objective::bestfitVol;
+  return Objective::bestfitDist;
+}
+Rect bounding(const Rect& a, const Rect& b) {
+  const Length x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  return Rect{x0, y0, std::max(a.x1(), b.x1()) - x0, std::max(a.y1(), b.y1()) - y0};
+}
+}  // namespace
+
+std::string_view name(MarginPolicy p) {
+  switch (p) {
+    case MarginPolicy::paper: return "paper";
+    case MarginPolicy::shared: return "shared";
+    case MarginPolicy::jaws: return "jaws";
+  }
+  return "paper";
+}
+
+std::optional<MarginPolicy> parse_policy(std::string_view s) {
+  for (MarginPolicy p : kPolicies)
+    if (name(p) == s) return p;
+  return std::nullopt;
+}
+
+std::string policy_names(std::string_view separator) {
+  std::string out;
+  for (MarginPolicy p : kPolicies) (out += out.empty() ? "" : std::string(separator)) += name(p);
+  return out;
+}
+
+Length Margins::zone_depth() const { return from_mm(jaw_mm) + from_mm(clearance_mm); }
+
+bool Margins::empty() const { return zone_depth() == 0 && from_mm(safety_mm) == 0; }
+
+Rect safety_zone(const Rect& item, const Margins& m) {
+  const Length s = from_mm(m.safety_mm);
+  return Rect{item.x - s, item.y - s, item.w + 2 * s, item.h + 2 * s};
+}
+
+std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m) {
+  const Length d = m.zone_depth();
+  if (d <= 0) return {};
+  const bool along_y = jaw_axis == Axis::y;  // zones below and above the item
+  const Length side = along_y ? item.w : item.h;
+  Length from = 0, len = side;  // along the side, relative to its start
+  if (m.policy == MarginPolicy::jaws) {
+    len = from_mm(m.jaw_length_mm) + 2 * from_mm(m.clearance_mm);
+    from = half_floor(side - len);
+  }
+  if (along_y)
+    return {Rect{item.x + from, item.y - d, len, d}, Rect{item.x + from, item.y1(), len, d}};
+  return {Rect{item.x - d, item.y + from, d, len}, Rect{item.x1(), item.y + from, d, len}};
+}
+
 Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m) {
-  const Length mx = margin_along(Axis::x, jaw_axis, m), my = margin_along(Axis::y, jaw_axis, m);
-  return Rect{item.x - mx, item.y - my, item.w + 2 * mx, item.h + 2 * my};
+  if (m.policy == MarginPolicy::paper) {
+    const Length mx = margin_along(Axis::x, jaw_axis, m), my = margin_along(Axis::y, jaw_axis, m);
+    return Rect{item.x - mx, item.y - my, item.w + 2 * mx, item.h + 2 * my};
+  }
+  Rect box = safety_zone(item, m);
+  for (const Rect& z : jaw_zones(item, jaw_axis, m)) box = bounding(box, z);
+  return box;
 }
 
 OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& params)
@@ -25,10 +93,25 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
+  if (m.policy == MarginPolicy::jaws && from_mm(m.jaw_length_mm) <= 0)
+    throw std::invalid_argument("margin policy 'jaws' needs a positive jaw length");
+  if (m.free_jaw_axis && from_mm(m.max_opening_mm) <= 0)
+    throw std::invalid_argument("a free jaw axis needs the gripper's positive maximum opening");
+  if (m.policy != MarginPolicy::paper || m.free_jaw_axis) {
+    if (!is_paper_objective(params.algorithm) || params.split != SplitRule::maximal)
+      throw std::invalid_argument(fmt::format(
+          "margin policy '{}'{} needs one of the paper's objectives with the maximal split rule (not {}, {})",
+          name(m.policy), m.free_jaw_axis ? " with a free jaw axis" : "", params.algorithm.name(), name(params.split)));
+    zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, objective_of(params.algorithm), m);
+  }
 }
 
 OnlinePacker::OnlinePacker(const OnlinePacker& o)
-    : tray_w_(o.tray_w_), tray_h_(o.tray_h_), params_(o.params_), engine_(o.engine_->clone()) {}
+    : tray_w_(o.tray_w_),
+      tray_h_(o.tray_h_),
+      params_(o.params_),
+      engine_(o.engine_->clone()),
+      zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr) {}
 OnlinePacker& OnlinePacker::operator=(const OnlinePacker& o) {
   if (this != &o) *this = OnlinePacker(o);
   return *this;
@@ -39,6 +122,7 @@ OnlinePacker::~OnlinePacker() = default;
 
 std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
   if (length <= 0 || width <= 0) throw std::invalid_argument("item sides must be positive");
+  if (zones_) return zones_->place(length, width, jaws_across);
   // Unrotated: the item's length runs along x. The jaws close across the
   // chosen side, so that side (x for length, y for width) gets the jaw margins.
   const JawsAcross jaws = jaws_across.value_or(width <= length ? JawsAcross::width : JawsAcross::length);
@@ -62,9 +146,16 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
 
 bool OnlinePacker::has_free_regions() const noexcept { return params_.algorithm.info().keeps_free_regions; }
 
-std::size_t OnlinePacker::free_region_count() const noexcept { return engine_->free_region_count(); }
+std::size_t OnlinePacker::free_region_count() const noexcept {
+  return zones_ ? zones_->regions().size() : engine_->free_region_count();
+}
 
-std::vector<Rect> OnlinePacker::free_regions() const { return engine_->free_regions(); }
+std::vector<Rect> OnlinePacker::free_regions() const {
+  if (!zones_) return engine_->free_regions();
+  std::vector<Rect> out;
+  for (const FreeRegion& f : zones_->regions()) out.push_back(f.rect);
+  return out;
+}
 
 std::size_t Layout::placed() const {
   return static_cast<std::size_t>(std::count_if(placements.begin(), placements.end(), [](const auto& p) { return p.has_value(); }));

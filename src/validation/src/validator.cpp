@@ -169,6 +169,7 @@ struct Checker {
     const std::size_t n = in.items.size();
     std::vector<Shape> items(n), enlarged(n);
     std::vector<std::vector<Shape>> zones(n);
+    std::vector<std::optional<Shape>> clear(n);
     std::vector<bool> usable(n, false);
     for (std::size_t i = 0; i < n; ++i) {
       const ItemInput& it = in.items[i];
@@ -183,6 +184,13 @@ struct Checker {
         }
       } else {
         enlarged[i] = items[i];
+      }
+      if (it.keep_clear) {
+        clear[i] = make_shape(*it.keep_clear);
+        if (!clear[i]->ok) {
+          add(Check::bad_polygon, int(i), -1, 0, fmt::format("safety gap of {} {}", it.name, clear[i]->why));
+          usable[i] = false;
+        }
       }
       for (const Polygon& z : it.jaw_zones) {
         zones[i].push_back(make_shape(z));
@@ -211,6 +219,20 @@ struct Checker {
           overlapping = true;
           add(Check::items_overlap, int(i), int(j), a,
               fmt::format("{} and {} overlap by {}", ni, in.items[j].name, area_text(mm2(a))));
+        }
+      }
+      if (clear[i]) {
+        if (!inside_tray(*clear[i])) {
+          const FT a = outside_area(*clear[i]);
+          add(Check::too_close, int(i), -1, a,
+              fmt::format("the safety gap of {} reaches {} beyond the tray wall", ni, area_text(mm2(a))));
+        }
+        for (std::size_t j = 0; j < n; ++j) {
+          if (j == i || !usable[j] || same_group(i, j)) continue;
+          const FT a = overlap(*clear[i], items[j]);
+          if (a > 0)
+            add(Check::too_close, int(i), int(j), a,
+                fmt::format("{} reaches {} into the safety gap of {}", in.items[j].name, area_text(mm2(a)), ni));
         }
       }
       for (std::size_t z = 0; z < zones[i].size(); ++z) {
@@ -382,6 +404,7 @@ std::string_view name(Check c) {
     case Check::items_overlap: return "items_overlap";
     case Check::jaw_zone_outside_tray: return "jaw_zone_outside_tray";
     case Check::jaw_zone_blocked: return "jaw_zone_blocked";
+    case Check::too_close: return "too_close";
     case Check::free_region_outside_tray: return "free_region_outside_tray";
     case Check::free_region_covers_item: return "free_region_covers_item";
     case Check::free_space_lost: return "free_space_lost";

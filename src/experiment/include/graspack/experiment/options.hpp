@@ -54,6 +54,10 @@ std::vector<packing::Algorithm> parse_algorithms(const std::string& text);
 std::vector<packing::SplitRule> parse_splits(const std::string& text);
 /// Comma list of none / gripper / J/C/S.
 std::vector<packing::Margins> parse_margins(const std::string& text);
+/// "paper,shared,jaws" (graspack/packing/online_packer.hpp, MarginPolicy).
+std::vector<packing::MarginPolicy> parse_policies(const std::string& text);
+/// "fixed" (jaws across the shorter side), "free" (per placement, either pair of sides that fits the gripper).
+std::vector<bool> parse_jaw_axes(const std::string& text);
 packing::Margins parse_margin_values(double jaw, double clearance, double safety);
 
 }  // namespace graspack::experiment

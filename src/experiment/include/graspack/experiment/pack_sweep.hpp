@@ -1,5 +1,5 @@
 #pragma once
-// A pack sweep: streams x margin settings x algorithms x split rules, each
+// A pack sweep: streams x margin settings x policies x algorithms x split rules, each
 // cell packed independently (in parallel with oneTBB) and reported in a
 // fixed order, so the CSV does not depend on the thread count.
 #include <optional>
@@ -23,6 +23,12 @@ struct PackSweep {
   std::vector<packing::Algorithm> algorithms;
   std::vector<packing::SplitRule> splits = {packing::SplitRule::maximal};
   std::vector<packing::Margins> margins = {packing::Margins::none()};
+  /// Each margin setting under each policy and jaw-axis rule. Combinations
+  /// that cannot differ (no margins but a policy other than paper) and those
+  /// an algorithm does not support (the baselines take `paper` with a fixed
+  /// jaw axis only; the policies need the maximal split rule) are left out.
+  std::vector<packing::MarginPolicy> policies = {packing::MarginPolicy::paper};
+  std::vector<bool> free_jaw_axis = {false};
   bool reference = false;  ///< add offline_maxrects and area_bound rows
   bool stop_at_first_reject = false;
   bool timing = true;

@@ -53,8 +53,14 @@ class FreeRegionPacker {
 
   /// Places a w x h box (0 degrees) or h x w (90 degrees); nullopt when it fits nowhere.
   std::optional<Fit> insert(Length w, Length h);
+  /// Marks `r` as taken: every region it overlaps is split. Maximal split
+  /// rule only (throws std::invalid_argument under guillotine).
+  void occupy(const Rect& r);
+  /// Whether `r` lies inside one free region, i.e. is free (maximal split rule).
+  [[nodiscard]] bool holds(const Rect& r) const noexcept;
   /// The free regions in list order.
   [[nodiscard]] const std::vector<FreeRegion>& regions() const noexcept { return regions_; }
+  [[nodiscard]] Objective objective() const noexcept { return objective_; }
   [[nodiscard]] Length tray_w() const noexcept { return tray_w_; }
   [[nodiscard]] Length tray_h() const noexcept { return tray_h_; }
 

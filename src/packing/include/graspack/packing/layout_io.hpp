@@ -4,12 +4,14 @@
 //
 // Trace CSV, one row per placement:
 //   class,problem,stream_seed,algorithm,split,tray_w_mm,tray_h_mm,jaw_mm,
-//   clearance_mm,safety_mm,seq,item,x_mm,y_mm,w_mm,h_mm,rotated,jaw_axis,
-//   region_index,free_regions
-// (x, y, w, h: the real footprint; the enlarged box follows from the margins
-// and jaw_axis, the axis along which the jaws close). Regions CSV, one row per
-// final free region:
-//   class,problem,stream_seed,algorithm,split,jaw_mm,clearance_mm,safety_mm,order,x_mm,y_mm,w_mm,h_mm.
+//   clearance_mm,safety_mm,policy,jaw_length_mm,free_jaw_axis,max_opening_mm,
+//   seq,item,x_mm,y_mm,w_mm,h_mm,rotated,jaw_axis,region_index,free_regions
+// (x, y, w, h: the real footprint; the enlarged box and the jaw zones follow
+// from the margins, the policy and jaw_axis, the axis along which the jaws
+// close; the four policy columns are optional on reading, `paper` without
+// them). Regions CSV, one row per final free region:
+//   class,problem,stream_seed,algorithm,split,jaw_mm,clearance_mm,safety_mm,
+//   policy,jaw_length_mm,free_jaw_axis,max_opening_mm,order,x_mm,y_mm,w_mm,h_mm.
 // Millimetres are written with at most three decimals and read back exactly.
 #include <cstdint>
 #include <ostream>

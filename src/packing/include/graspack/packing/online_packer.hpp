@@ -10,6 +10,14 @@
 // safety margin on all four. Enlarged boxes never overlap and stay inside the
 // tray, so each jaw also finds room between the item and the tray wall.
 // Density counts the real footprints only.
+//
+// Where graspack goes beyond the paper (MarginPolicy): the exact validator
+// asks less than disjoint enlarged boxes — every item inside the tray, items
+// disjoint, each item's jaw zones inside the tray and free of *other items*.
+// Only one object is grasped at a time, so neighbours' jaw zones may share a
+// strip. `shared` and `jaws` pack to that rule with two maximal-rectangle
+// maps (free of items; free of items and zones): a candidate is free exactly
+// when it lies inside one rectangle of the right map.
 #include <memory>
 #include <optional>
 #include <string>
@@ -26,13 +34,45 @@ namespace graspack::packing {
 using core::Gripper;
 
 
+/// What the regrasp margins keep free, each checked by the exact validator
+/// with the zones it promises (validation/packing_adapter.hpp).
+enum class MarginPolicy {
+  /// The paper: the box grown by jaw + clearance on the jaw sides and by the
+  /// safety margin all round; enlarged boxes disjoint (gap 2 x safety).
+  paper,
+  /// Items at least the safety margin apart and from the walls (the larger of
+  /// the two margins, not the sum); each item's jaw zones (jaw + clearance
+  /// deep, along its whole jaw sides) inside the tray and free of every other
+  /// item, but free to overlap other items' jaw zones.
+  shared,
+  /// Like shared, but a jaw zone is only as long as the jaw plus a clearance
+  /// at each end, centred on the side: the regrasp closes on the side's middle.
+  jaws,
+};
+std::string_view name(MarginPolicy p);
+std::optional<MarginPolicy> parse_policy(std::string_view s);
+/// "paper, shared, jaws" for help texts and errors.
+std::string policy_names(std::string_view separator = ", ");
+
 /// Margins added to an item's box, millimetres (rounded to micrometres).
 struct Margins {
   double jaw_mm = 0.0;        ///< jaw thickness, on each of the two jaw sides
   double clearance_mm = 0.0;  ///< clearance, on each of the two jaw sides
   double safety_mm = 0.0;     ///< uniform, on all four sides
+  MarginPolicy policy = MarginPolicy::paper;
+  double jaw_length_mm = 20.0;   ///< jaws policy: a zone is this + 2 x clearance long
+  /// Per placement, choose which pair of sides gets the jaw zones among the
+  /// sides that fit the gripper (side + 2 x clearance <= max_opening_mm).
+  bool free_jaw_axis = false;
+  double max_opening_mm = 110.0;
   static Margins none() { return {}; }
-  static Margins of(const Gripper& g) { return {g.jaw_thickness_mm, g.jaw_clearance_mm, 0.0}; }
+  static Margins of(const Gripper& g) {
+    return {g.jaw_thickness_mm, g.jaw_clearance_mm, 0.0, MarginPolicy::paper, g.jaw_length_mm, false, g.max_opening_mm};
+  }
+  /// Jaw thickness + clearance: how deep a jaw zone is.
+  [[nodiscard]] Length zone_depth() const;
+  /// True when no margin of any kind applies (every policy packs the same).
+  [[nodiscard]] bool empty() const;
   friend bool operator==(const Margins&, const Margins&) = default;
 };
 
@@ -52,20 +92,31 @@ enum class Axis { x, y };
 /// two sides of an item along tray axis `along` is the safety margin, plus
 /// jaw + clearance when the jaws close along that axis.
 Length margin_along(Axis along, Axis jaw_axis, const Margins& m);
-/// The box an item reserves: its footprint grown by margin_along() on every side.
+/// The box an item reserves: under `paper` its footprint grown by
+/// margin_along() on every side; under `shared` and `jaws` the bounding box
+/// of its safety gap and its jaw zones (what must be free of other items).
 Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m);
+/// The two jaw zones beside the sides along `jaw_axis` (empty without
+/// jaw + clearance): along the whole side, or under `jaws` as long as the jaw
+/// plus a clearance at each end, centred on the side.
+std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m);
+/// The footprint grown by the safety margin: no other item and no wall may
+/// lie inside it (the footprint itself when there is no safety margin).
+Rect safety_zone(const Rect& item, const Margins& m);
 
 struct Placement {
   Rect item;              ///< the real footprint in the tray
-  Rect enlarged;          ///< footprint plus margins: what the packer reserved
+  Rect enlarged;          ///< footprint plus margins: enlarge() of the footprint
   bool rotated = false;   ///< item length along the tray's y axis
   Axis jaw_axis = Axis::y;
-  int region_index = 0;   ///< list position of the chosen free region
+  int region_index = 0;   ///< list position of the chosen free region (shared, jaws: beside a jaw zone, the
+                          ///< position in the list free of zones, counted after the list free of items)
   int free_regions = 0;   ///< free regions after the placement
 };
 
 namespace detail {
 class Engine;
+class ZonePacker;
 }
 
 /// One online delivery planner: feed it items in arrival order.
@@ -81,6 +132,7 @@ class OnlinePacker {
   /// `jaws`, by default the shorter side. nullopt when it fits nowhere.
   std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws = std::nullopt);
   /// The free rectangles in list order; empty for Skyline, which keeps none.
+  /// Under `shared` and `jaws`: the rectangles free of items (zones may lie in them).
   [[nodiscard]] std::vector<Rect> free_regions() const;
   [[nodiscard]] bool has_free_regions() const noexcept;
   [[nodiscard]] std::size_t free_region_count() const noexcept;
@@ -89,7 +141,8 @@ class OnlinePacker {
  private:
   Length tray_w_, tray_h_;
   PackParameters params_;
-  std::unique_ptr<detail::Engine> engine_;  // the registered algorithm (registry.cpp)
+  std::unique_ptr<detail::Engine> engine_;     // the registered algorithm (registry.cpp)
+  std::unique_ptr<detail::ZonePacker> zones_;  // shared, jaws, free jaw axis (zone_packer.hpp); engine_ unused then
 };
 
 /// One item of a stream, as the planner sees it.

@@ -7,10 +7,12 @@
 
 namespace graspack::validation {
 
-/// The two jaw zones of a placed item: strips as long as the jaw sides and
-/// jaw + clearance deep, on the sides along `jaw_axis`. Empty without margins.
-std::vector<Polygon> jaw_zones(const packing::Rect& item, packing::Axis jaw_axis, packing::Length depth);
-
+/// What each policy promises (packing::MarginPolicy), as the validator
+/// checks it: the jaw zones of packing::jaw_zones() free of other items and
+/// inside the tray; with a safety margin, packing::safety_zone() free of other
+/// items and walls; the free regions cover the tray less the enlarged boxes
+/// (`paper`) or less the footprints (`shared`, `jaws`: the regions free of
+/// items, in which zones may lie).
 LayoutInput from_layout(const packing::Layout& layout);
 LayoutInput from_stored(const packing::StoredLayout& layout);
 

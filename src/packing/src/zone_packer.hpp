@@ -1,0 +1,54 @@
+#pragma once
+// The regrasp-aware placement behind MarginPolicy::shared and ::jaws and the
+// free jaw axis (online_packer.hpp): the paper's objectives and corner rule
+// (Baumgartl & Henrich, section 3) over two maps of maximal free rectangles.
+//
+//   items_  free of footprints (under `paper`: of enlarged boxes). A new
+//           item's safety zone and jaw zones must lie inside it.
+//   zones_  free of footprints and jaw zones. A new footprint must lie inside it.
+//
+// A rectangle is free in a map exactly when one maximal rectangle of that map
+// contains it, so each question a placement asks is one scan of one list.
+// Candidates: the enlarged box at the nearest-to-a-tray-corner corner of an
+// items_ region (the paper's rule; the zones may reach a wall or lie on a
+// neighbour's zone strip), kept when its footprint is free in zones_; only
+// when no such candidate exists, the footprint at that corner of a zones_
+// region (snug against a neighbour's jaw zone), kept when its safety zone and
+// jaw zones are free in items_. Each is scored by the objective on its own
+// map's region (the leftover around the enlarged box, or around the
+// footprint); ties keep list order, then 0 before 90 degrees, then the
+// default jaw axis before the other. firstfit takes the first valid one.
+#include <optional>
+#include <vector>
+
+#include "graspack/packing/free_region_packer.hpp"
+#include "graspack/packing/online_packer.hpp"
+
+namespace graspack::packing::detail {
+
+class ZonePacker {
+ public:
+  ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m);
+  std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws);
+  /// An object already in the tray: its footprint (and, with margins, its
+  /// jaw zones along `jaw_axis`) are taken from both maps.
+  void occupy(const Rect& item, Axis jaw_axis);
+  [[nodiscard]] const std::vector<FreeRegion>& regions() const noexcept { return items_.regions(); }
+
+ private:
+  struct Orientation {
+    Length w = 0, h = 0;  ///< footprint in the tray
+    Axis jaw_axis = Axis::y;
+    bool rotated = false;
+    Rect enlarged;        ///< enlarge() of the footprint at the origin
+  };
+  [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
+
+  Objective objective_;
+  Margins margins_;
+  bool shared_;  // shared or jaws: zones may overlap zones
+  FreeRegionPacker items_, zones_;
+  std::vector<Orientation> orientations_;  // scratch
+};
+
+}  // namespace graspack::packing::detail
