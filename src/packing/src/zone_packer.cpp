@@ -70,7 +70,11 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     const FreeRegion& r = ri[i];
     for (const Orientation& o : orientations_) {
       if (o.enlarged.w > r.rect.w || o.enlarged.h > r.rect.h) continue;
-      const Key key = score(objective_, r.rect, o.enlarged.w, o.enlarged.h);
+      // Under shared and jaws the zones are not the item's alone (they may
+      // lie on neighbours' zones), so the fit that counts is the
+      // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
+      // against 73.4 % scoring the enlarged box.
+      const Key key = shared_ ? score(objective_, r.rect, o.w, o.h) : score(objective_, r.rect, o.enlarged.w, o.enlarged.h);
       if (best && !(key < best->key)) continue;
       const Rect e = box_at_corner(r.rect, r.corner, o.enlarged.w, o.enlarged.h);
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
@@ -79,10 +83,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     }
     if (objective_ == Objective::firstfit && best) break;
   }
-  // Beside a neighbour's zone only when the paper's rule finds no place:
-  // as equal competitors these candidates, scored on the tighter map, win
-  // too often and leave slivers (BR1-BR7, bestfitDist: 66.2 % against
-  // 70.5 % under `jaws`, 69.4 % against 69.5 % under `shared`).
+  // Beside a neighbour's zone only when the paper's rule finds no place: as
+  // equal competitors these candidates, in the tighter map, win too often and
+  // leave slivers (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   if (shared_ && !best) {
     const auto& rz = zones_.regions();
     for (std::size_t j = 0; j < rz.size(); ++j) {

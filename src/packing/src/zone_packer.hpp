@@ -14,10 +14,11 @@
 // neighbour's zone strip), kept when its footprint is free in zones_; only
 // when no such candidate exists, the footprint at that corner of a zones_
 // region (snug against a neighbour's jaw zone), kept when its safety zone and
-// jaw zones are free in items_. Each is scored by the objective on its own
-// map's region (the leftover around the enlarged box, or around the
-// footprint); ties keep list order, then 0 before 90 degrees, then the
-// default jaw axis before the other. firstfit takes the first valid one.
+// jaw zones are free in items_. Each is scored by the objective on the
+// leftover around the footprint in its region (under `paper` with a free jaw
+// axis: around the enlarged box, the item's own); ties keep list order, then
+// 0 before 90 degrees, then the default jaw axis before the other. firstfit
+// takes the first valid one.
 #include <optional>
 #include <vector>
 
