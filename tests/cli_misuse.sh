@@ -38,6 +38,11 @@ expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
 expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws$" "$GP" pack --class BR1 --policy foo
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
 expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
+"$GP" pack --class BR3 --problems 1 --trace state.csv --out state_rows.csv > /dev/null
+{ head -n 3 state.csv; sed -n 2p state.csv | awk -F, -v OFS=, '{$15 = 2; print}'; } > overlap.csv
+expect_error "^graspack: error: overlap.csv:4: tray item 2 (.*) overlaps tray item 0 " "$GP" pack --class BR4 --tray-state overlap.csv
+expect_error "^graspack: error: state.csv:2: skyline_bl cannot start from a partly filled tray" "$GP" pack --class BR4 --tray-state state.csv --algorithm skyline_bl
+expect_error "^graspack: error: state.csv:2: the tray state's tray is 587 x 233 mm, the stream's 300 x 200 mm" "$GP" pack --stream s.csv --tray 300x200 --tray-state state.csv
 expect_error "s.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" pack --stream s.csv --tray 100x50
 expect_error "^graspack: error: --class: unknown instance class 'BR99': expected BR0..BR15$" "$GP" generate --class BR99
 expect_error "^graspack: error: --class: unknown instance class 'BR99'" "$GP" pack --class BR1,BR99

@@ -300,3 +300,94 @@ TEST(LayoutIo, MillimetresRoundTripExactly) {
   EXPECT_THROW(parse_mm_exact("1e3"), std::invalid_argument);
   EXPECT_THROW(parse_mm_exact("1."), std::invalid_argument);
 }
+
+namespace {
+/// A random stream of boxes that fit a 300 x 200 mm tray.
+std::vector<ItemBox> random_items(graspack::core::SplitMix64& rng, std::size_t n) {
+  std::vector<ItemBox> items(n);
+  for (auto& it : items) {
+    it.length = from_mm(10) + static_cast<Length>(rng.below(static_cast<std::uint64_t>(from_mm(90))));
+    it.width = from_mm(10) + static_cast<Length>(rng.below(static_cast<std::uint64_t>(from_mm(60))));
+  }
+  return items;
+}
+}  // namespace
+
+TEST(PartlyFilledTray, PackingInTwoHalvesThroughASavedTraceEqualsOneGo) {
+  graspack::core::SplitMix64 rng(7);
+  for (int trial = 0; trial < 30; ++trial) {
+    const std::vector<ItemBox> items = random_items(rng, 40);
+    const std::size_t half = 5 + rng.below(30);
+    for (const char* a : {"bestfitDist", "firstfit", "maxrects_bssf", "maxrects_cp"})
+      for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws}) {
+        if (policy != MarginPolicy::paper && std::string_view(a).starts_with("maxrects")) continue;
+        PackParameters prm;
+        prm.algorithm = Algorithm::named(a);
+        prm.margins = Margins::of(Gripper{});
+        prm.margins.policy = policy;
+        prm.margins.free_jaw_axis = policy == MarginPolicy::jaws;
+        const Length W = from_mm(300), H = from_mm(200);
+        const Layout whole = pack_stream(W, H, items, prm, false);
+        const Layout first = pack_stream(W, H, {items.begin(), items.begin() + static_cast<long>(half)}, prm, false);
+        // The tray state as a user saves it: the first half's trace, read back.
+        std::string trace = trace_header();
+        append_trace(trace, LayoutKey{"s", 1, 0, a, "maximal", prm.margins}, first);
+        const auto stored = read_layouts(graspack::io::TextFile::from_string("state.csv", trace), std::nullopt);
+        ASSERT_EQ(stored.size(), 1u);
+        ASSERT_EQ(stored[0].margins, prm.margins);
+        std::vector<TrayItem> state;
+        for (const auto& row : stored[0].rows) state.push_back({row.placement.item, row.placement.jaw_axis});
+        const Layout second = pack_stream(W, H, {items.begin() + static_cast<long>(half), items.end()}, prm, false, state);
+        for (std::size_t i = half; i < items.size(); ++i) {
+          const auto& w = whole.placements[i];
+          const auto& s = second.placements[i - half];
+          ASSERT_EQ(w.has_value(), s.has_value()) << a << " trial " << trial << " item " << i;
+          if (!w) continue;
+          EXPECT_EQ(w->item, s->item) << a << " " << name(policy) << " trial " << trial << " item " << i;
+          EXPECT_EQ(w->jaw_axis, s->jaw_axis);
+          EXPECT_EQ(w->region_index, s->region_index);
+          EXPECT_EQ(w->free_regions, s->free_regions);
+        }
+        EXPECT_EQ(whole.free_regions, second.free_regions);
+        EXPECT_DOUBLE_EQ(whole.density(), second.density());
+      }
+  }
+}
+
+TEST(PartlyFilledTray, OccupyingOnTopOfAnItemNamesBoth) {
+  PackParameters prm;
+  OnlinePacker p(from_mm(100), from_mm(100), prm);
+  p.occupy({Rect{0, 0, from_mm(40), from_mm(30)}, Axis::y});
+  try {
+    p.occupy({Rect{from_mm(39), from_mm(10), from_mm(20), from_mm(20)}, Axis::y});
+    FAIL() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "tray item 1 (20 x 20 mm at 39, 10) overlaps tray item 0 (40 x 30 mm at 0, 0)");
+  }
+  EXPECT_THROW(p.occupy({Rect{from_mm(90), 0, from_mm(20), from_mm(20)}, Axis::y}), std::invalid_argument);  // past the wall
+  prm.algorithm = Algorithm::named("skyline_bl");
+  OnlinePacker sky(from_mm(100), from_mm(100), prm);
+  EXPECT_THROW(sky.occupy({Rect{0, 0, from_mm(10), from_mm(10)}, Axis::y}), std::invalid_argument);
+}
+
+TEST(PartlyFilledTray, MovingAnItemWhereItLandedFreesWhereItWasPlanned) {
+  for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared}) {
+    PackParameters prm;
+    prm.margins = Margins::of(Gripper{});
+    prm.margins.policy = policy;
+    OnlinePacker p(from_mm(200), from_mm(100), prm);
+    const auto a = p.place(from_mm(60), from_mm(40));
+    ASSERT_TRUE(a);
+    // It landed 7 mm further right than planned.
+    const TrayItem landed{Rect{a->item.x + from_mm(7), a->item.y, a->item.w, a->item.h}, a->jaw_axis};
+    p.move(0, landed);
+    OnlinePacker expected(from_mm(200), from_mm(100), prm);
+    expected.occupy(landed);
+    EXPECT_EQ(p.free_regions(), expected.free_regions());
+    ASSERT_EQ(p.tray_items().size(), 1u);
+    EXPECT_EQ(p.tray_items()[0], landed);
+    const auto b = p.place(from_mm(60), from_mm(40));
+    ASSERT_TRUE(b);
+    EXPECT_FALSE(b->item.overlaps(landed.item));
+  }
+}

@@ -42,6 +42,7 @@ struct PackOptions {
   int jobs = 0;
   std::string out = "-";
   std::string trace, regions, svg;
+  std::string tray_state;
 };
 
 int run_pack(const PackOptions& o, io::Overwrite overwrite) {
@@ -80,6 +81,17 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   };
   sweep.policies = flag("--policy", [&] { return parse_policies(o.policies); });
   sweep.free_jaw_axis = flag("--jaw-axis", [&] { return parse_jaw_axes(o.jaw_axes); });
+  if (!o.tray_state.empty()) {
+    packing::Length tw = 0, th = 0;
+    sweep.tray_state = read_tray_state(o.tray_state, &tw, &th, &sweep.tray_state_lines);
+    sweep.tray_state_file = o.tray_state;
+    for (const auto& s : sweep.streams)
+      if (s.tray_length_um != tw || s.tray_width_um != th)
+        throw io::InputError(o.tray_state, sweep.tray_state_lines.front(),
+                             fmt::format("the tray state's tray is {} x {} mm, the stream's {} x {} mm",
+                                         packing::format_mm(tw), packing::format_mm(th),
+                                         packing::format_mm(s.tray_length_um), packing::format_mm(s.tray_width_um)));
+  }
   sweep.reference = o.reference;
   sweep.stop_at_first_reject = o.stop_at_first_reject;
   sweep.timing = !o.no_timing;
@@ -140,6 +152,7 @@ Runner add_pack(CLI::App& app) {
       "  graspack pack --class BR1-BR7 --algorithm all --margins none,gripper --out results/pack.csv\n"
       "  graspack pack --class BR3 --problems 1 --algorithm bestfitDist --trace t.csv --svg layout.svg\n"
       "  graspack pack --class BR1-BR7 --problems 1-10 --margins gripper --policy paper,shared,jaws --validate\n"
+      "  graspack pack --class BR3 --problems 1 --trace t.csv --out a.csv && graspack pack --class BR4 --problems 1 --tray-state t.csv --out b.csv\n"
       "  graspack pack --stream instances/streams/BR1.csv --jaw-mm 8 --clearance-mm 2");
   auto* cls = app.add_option("--class", o->classes, "Bischoff-Ratcliff classes to generate streams for: BR1-BR7, BR3 or BR1,BR5");
   auto* stream = app.add_option("--stream", o->stream_file, "Stream CSV to pack instead (graspack generate --stream)")
@@ -200,6 +213,11 @@ Runner add_pack(CLI::App& app) {
   app.add_option("--trace", o->trace, "Write one row per placement of every layout to this CSV");
   app.add_option("--regions", o->regions, "Write the final free regions of every layout to this CSV");
   app.add_option("--svg", o->svg, "Draw the first layout (free regions numbered in list order) as SVG");
+  app.add_option("--tray-state", o->tray_state,
+                 "Start every stream from a partly filled tray: the --trace CSV of one earlier layout (its footprints "
+                 "and jaw axes; zones from this run's margins and policy). The paper's objectives (maximal split) and "
+                 "MaxRects only; --validate then checks the old items too")
+      ->check(CLI::ExistingFile);
   app.callback([cls, stream] {
     if (cls->count() == 0 && stream->count() == 0) throw CLI::RequiredError("--class or --stream");
   });

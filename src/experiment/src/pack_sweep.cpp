@@ -33,6 +33,22 @@ std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s) {
   return boxes;
 }
 
+std::vector<packing::TrayItem> read_tray_state(const std::string& path, packing::Length* tray_w, packing::Length* tray_h,
+                                               std::vector<long>* lines) {
+  const auto layouts = packing::read_layouts(path, "");
+  if (layouts.size() != 1)
+    throw io::InputError(path, layouts[1].first_line,
+                         fmt::format("holds {} layouts; a tray state is the trace of one", layouts.size()));
+  *tray_w = layouts[0].tray_w;
+  *tray_h = layouts[0].tray_h;
+  std::vector<packing::TrayItem> out;
+  for (const auto& row : layouts[0].rows) {
+    out.push_back({row.placement.item, row.placement.jaw_axis});
+    lines->push_back(layouts[0].first_line + static_cast<long>(lines->size()));  // rows of a layout are contiguous
+  }
+  return out;
+}
+
 void check_items_fit_tray(const std::vector<instances::ItemStream>& streams) {
   for (const auto& s : streams) {
     const auto big = std::max(s.tray_length_um, s.tray_width_um), small = std::min(s.tray_length_um, s.tray_width_um);
@@ -108,7 +124,8 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
       p.margins = c.margins;
       p.stop_at_first_reject = sweep.stop_at_first_reject;
       return from_layout(c, std::string(packing::name(c.algorithm)), std::string(packing::split_label(c.algorithm, c.split)),
-                         packing::pack_stream(tw, th, boxes, p, sweep.timing), sweep.keep_layouts || sweep.trace,
+                         packing::pack_stream(tw, th, boxes, p, sweep.timing, sweep.tray_state),
+                         sweep.keep_layouts || sweep.trace,
                          sweep.validate);
     }
     case Cell::offline:
@@ -175,9 +192,33 @@ void check_policies(const PackSweep& sweep) {
         "bestfitVol, bestfitDist) with the maximal split rule");
 }
 
+/// Every online cell starts from the same tray state: try it once per
+/// parameter set before any work, so a bad state is one error, not a row each.
+void check_tray_state(const PackSweep& sweep) {
+  if (sweep.tray_state.empty()) return;
+  for (const auto& s : sweep.streams)
+    if (s.tray_length_um != sweep.streams.front().tray_length_um || s.tray_width_um != sweep.streams.front().tray_width_um)
+      throw std::invalid_argument("--tray-state: the streams have different trays");
+  for (const Cell& c : enumerate_cells(sweep)) {
+    if (c.kind != Cell::online || c.stream != 0) continue;
+    packing::PackParameters p;
+    p.algorithm = c.algorithm;
+    p.split = c.split;
+    p.margins = c.margins;
+    packing::OnlinePacker packer(sweep.streams.front().tray_length_um, sweep.streams.front().tray_width_um, p);
+    for (std::size_t k = 0; k < sweep.tray_state.size(); ++k) try {
+        packer.occupy(sweep.tray_state[k]);
+      } catch (const std::invalid_argument& e) {
+        throw io::InputError(sweep.tray_state_file, k < sweep.tray_state_lines.size() ? sweep.tray_state_lines[k] : 0,
+                             e.what());
+      }
+  }
+}
+
 std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
   check_items_fit_tray(sweep.streams);
   check_policies(sweep);
+  check_tray_state(sweep);
   const std::vector<Cell> cells = enumerate_cells(sweep);
   std::vector<PackRow> rows(cells.size());
   const int jobs = sweep.jobs > 0 ? sweep.jobs : tbb::this_task_arena::max_concurrency();

@@ -1,8 +1,8 @@
 #pragma once
 // The interface every packing algorithm offers the online packer (private to
 // the packing module): insert a box, report the free space. A new algorithm
-// needs only `insert(w, h) -> optional<Fit>`; if it keeps maximal free
-// rectangles, `free_rects()`; if it keeps something else worth counting
+// needs only `insert(w, h) -> optional<Fit>`; to start from a partly filled
+// tray, `occupy(rect)`; if it keeps maximal free rectangles, `free_rects()`; if it keeps something else worth counting
 // (shelves, skyline segments), `free_region_count()`. EngineOf adapts it.
 #include <memory>
 #include <optional>
@@ -19,6 +19,9 @@ class Engine {
   virtual ~Engine() = default;
   [[nodiscard]] virtual std::unique_ptr<Engine> clone() const = 0;
   virtual std::optional<Fit> insert(Length w, Length h) = 0;
+  /// Takes `r` as if a box had been inserted there; false when the algorithm
+  /// cannot (its free space is not a set of rectangles any box may cut).
+  virtual bool occupy(const Rect& r) = 0;
   /// The free rectangles in the algorithm's list order; empty if it keeps none.
   [[nodiscard]] virtual std::vector<Rect> free_regions() const = 0;
   /// Size of what it keeps (free rectangles, or skyline segments).
@@ -31,6 +34,14 @@ class EngineOf final : public Engine {
   explicit EngineOf(Packer p) : p_(std::move(p)) {}
   [[nodiscard]] std::unique_ptr<Engine> clone() const override { return std::make_unique<EngineOf>(*this); }
   std::optional<Fit> insert(Length w, Length h) override { return p_.insert(w, h); }
+  bool occupy(const Rect& r) override {
+    if constexpr (requires { p_.occupy(r); }) {
+      p_.occupy(r);
+      return true;
+    } else {
+      return false;
+    }
+  }
   [[nodiscard]] std::vector<Rect> free_regions() const override {
     if constexpr (requires { p_.free_rects(); }) {
       return p_.free_rects();

@@ -110,6 +110,7 @@ OnlinePacker::OnlinePacker(const OnlinePacker& o)
     : tray_w_(o.tray_w_),
       tray_h_(o.tray_h_),
       params_(o.params_),
+      tray_(o.tray_),
       engine_(o.engine_->clone()),
       zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr) {}
 OnlinePacker& OnlinePacker::operator=(const OnlinePacker& o) {
@@ -122,7 +123,11 @@ OnlinePacker::~OnlinePacker() = default;
 
 std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
   if (length <= 0 || width <= 0) throw std::invalid_argument("item sides must be positive");
-  if (zones_) return zones_->place(length, width, jaws_across);
+  if (zones_) {
+    std::optional<Placement> p = zones_->place(length, width, jaws_across);
+    if (p) tray_.push_back({p->item, p->jaw_axis});
+    return p;
+  }
   // Unrotated: the item's length runs along x. The jaws close across the
   // chosen side, so that side (x for length, y for width) gets the jaw margins.
   const JawsAcross jaws = jaws_across.value_or(width <= length ? JawsAcross::width : JawsAcross::length);
@@ -141,7 +146,51 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   const Length iw = p.rotated ? width : length, ih = p.rotated ? length : width;
   p.item = Rect{p.enlarged.x + margin_along(Axis::x, p.jaw_axis, params_.margins),
                 p.enlarged.y + margin_along(Axis::y, p.jaw_axis, params_.margins), iw, ih};
+  tray_.push_back({p.item, p.jaw_axis});
   return p;
+}
+
+namespace {
+std::string describe(std::size_t index, const Rect& r) {
+  return fmt::format("tray item {} ({} x {} mm at {}, {})", index, to_mm(r.w), to_mm(r.h), to_mm(r.x), to_mm(r.y));
+}
+}  // namespace
+
+void OnlinePacker::check_free(const TrayItem& t, std::size_t ignore) const {
+  const Rect& r = t.item;
+  if (r.w <= 0 || r.h <= 0) throw std::invalid_argument("a tray item must have positive sides");
+  if (r.x < 0 || r.y < 0 || r.x1() > tray_w_ || r.y1() > tray_h_)
+    throw std::invalid_argument(fmt::format("{} leaves the {} x {} mm tray", describe(ignore, r), to_mm(tray_w_), to_mm(tray_h_)));
+  for (std::size_t k = 0; k < tray_.size(); ++k)
+    if (k != ignore && tray_[k].item.overlaps(r))
+      throw std::invalid_argument(fmt::format("{} overlaps {}", describe(ignore, r), describe(k, tray_[k].item)));
+}
+
+void OnlinePacker::take(const TrayItem& t) {
+  if (zones_) {
+    zones_->occupy(t.item, t.jaw_axis);
+  } else if (!engine_->occupy(enlarge(t.item, t.jaw_axis, params_.margins))) {
+    throw std::invalid_argument(fmt::format("{} cannot start from a partly filled tray (it keeps no free rectangles "
+                                            "to cut; the paper's objectives and MaxRects can)",
+                                            params_.algorithm.name()));
+  }
+}
+
+void OnlinePacker::occupy(const TrayItem& t) {
+  check_free(t, tray_.size());
+  take(t);
+  tray_.push_back(t);
+}
+
+void OnlinePacker::move(std::size_t index, const TrayItem& real) {
+  if (index >= tray_.size()) throw std::out_of_range("tray item index");
+  check_free(real, index);
+  std::vector<TrayItem> items = tray_;
+  items[index] = real;
+  OnlinePacker fresh(tray_w_, tray_h_, params_);
+  for (const TrayItem& t : items) fresh.take(t);
+  fresh.tray_ = std::move(items);
+  *this = std::move(fresh);
 }
 
 bool OnlinePacker::has_free_regions() const noexcept { return params_.algorithm.info().keeps_free_regions; }
@@ -163,6 +212,7 @@ std::size_t Layout::placed() const {
 
 double Layout::density() const {
   Area a = 0;
+  for (const TrayItem& t : occupied) a += t.item.area();
   for (const auto& p : placements)
     if (p) a += p->item.area();
   return static_cast<double>(a) / (static_cast<double>(tray_w) * static_cast<double>(tray_h));
@@ -176,12 +226,14 @@ double Layout::enlarged_density() const {
 }
 
 Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
-                   bool measure_time) {
+                   bool measure_time, const std::vector<TrayItem>& tray_state) {
   Layout out;
   out.tray_w = tray_w;
   out.tray_h = tray_h;
   out.params = params;
+  out.occupied = tray_state;
   OnlinePacker packer(tray_w, tray_h, params);
+  for (const TrayItem& t : tray_state) packer.occupy(t);
   out.placements.reserve(items.size());
   if (measure_time) out.plan_us.reserve(items.size());
   out.free_regions_max = packer.free_region_count();

@@ -29,6 +29,11 @@ struct PackSweep {
   /// jaw axis only; the policies need the maximal split rule) are left out.
   std::vector<packing::MarginPolicy> policies = {packing::MarginPolicy::paper};
   std::vector<bool> free_jaw_axis = {false};
+  /// Objects already in the tray before every stream (graspack pack --tray-state):
+  /// taken by every online algorithm; the reference rows ignore them.
+  std::vector<packing::TrayItem> tray_state;
+  std::string tray_state_file;  ///< where they came from, for messages
+  std::vector<long> tray_state_lines;
   bool reference = false;  ///< add offline_maxrects and area_bound rows
   bool stop_at_first_reject = false;
   bool timing = true;
@@ -64,6 +69,12 @@ struct ValidationCount {
 ValidationCount count_validation(const std::vector<PackRow>& rows);
 /// Prints "validated N layouts (P placements): F failed" and the first failures; true when none failed.
 bool report_validation(const std::vector<PackRow>& rows, std::ostream& out);
+
+/// Reads the tray state of `graspack pack --tray-state`: the trace CSV of one
+/// layout (its footprints and jaw axes, in placement order). Throws
+/// io::InputError naming the file (and line) otherwise.
+std::vector<packing::TrayItem> read_tray_state(const std::string& path, packing::Length* tray_w, packing::Length* tray_h,
+                                               std::vector<long>* lines);
 
 /// Checks that every item fits the empty tray bare; throws io::InputError
 /// naming the stream, item and file line otherwise.

@@ -23,6 +23,8 @@ class MaxRectsPacker {
  public:
   MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic);
   std::optional<Fit> insert(Length w, Length h);
+  /// Marks `r` as taken (an object already in the tray), as if it had been inserted there.
+  void occupy(const Rect& r) { place(r); }
   [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return free_; }
 
  private:

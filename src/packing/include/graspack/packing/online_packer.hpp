@@ -114,6 +114,14 @@ struct Placement {
   int free_regions = 0;   ///< free regions after the placement
 };
 
+/// An object in the tray: its footprint and the axis its jaws close along.
+/// Its zones follow from the packer's margins and policy.
+struct TrayItem {
+  Rect item;
+  Axis jaw_axis = Axis::y;
+  friend bool operator==(const TrayItem&, const TrayItem&) = default;
+};
+
 namespace detail {
 class Engine;
 class ZonePacker;
@@ -131,6 +139,20 @@ class OnlinePacker {
   /// Places an item of footprint length x width; the jaws close across
   /// `jaws`, by default the shorter side. nullopt when it fits nowhere.
   std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws = std::nullopt);
+  /// Starts from a partly filled tray: `t` is taken as if it had been placed
+  /// there (its enlarged box under `paper`, its footprint and jaw zones under
+  /// shared and jaws), so occupying what an earlier run placed, in its
+  /// order, leaves the same free regions. Throws std::invalid_argument when
+  /// it leaves the tray or overlaps a tray item (naming both), or when the
+  /// algorithm keeps no free rectangles to cut (Skyline, Guillotine, Shelf;
+  /// the paper's objectives need the maximal split rule).
+  void occupy(const TrayItem& t);
+  /// Tells the planner where tray item `index` (in the order of
+  /// tray_items()) really is, e.g. where the robot put it. The free regions
+  /// are rebuilt from every tray item in order; throws like occupy().
+  void move(std::size_t index, const TrayItem& real);
+  /// Everything in the tray, occupied and placed, in that order.
+  [[nodiscard]] const std::vector<TrayItem>& tray_items() const noexcept { return tray_; }
   /// The free rectangles in list order; empty for Skyline, which keeps none.
   /// Under `shared` and `jaws`: the rectangles free of items (zones may lie in them).
   [[nodiscard]] std::vector<Rect> free_regions() const;
@@ -139,8 +161,12 @@ class OnlinePacker {
   [[nodiscard]] const PackParameters& params() const noexcept { return params_; }
 
  private:
+  void take(const TrayItem& t);
+  void check_free(const TrayItem& t, std::size_t ignore) const;
+
   Length tray_w_, tray_h_;
   PackParameters params_;
+  std::vector<TrayItem> tray_;
   std::unique_ptr<detail::Engine> engine_;     // the registered algorithm (registry.cpp)
   std::unique_ptr<detail::ZonePacker> zones_;  // shared, jaws, free jaw axis (zone_packer.hpp); engine_ unused then
 };
@@ -154,6 +180,7 @@ struct ItemBox {
 struct Layout {
   Length tray_w = 0, tray_h = 0;
   PackParameters params;
+  std::vector<TrayItem> occupied;                    ///< what the tray held before the stream (pack_stream's tray_state)
   std::vector<std::optional<Placement>> placements;  ///< one per item offered, in order
   std::vector<double> plan_us;                       ///< planning time per item offered (empty without timing)
   std::vector<Rect> free_regions;                    ///< final free regions, list order
@@ -161,12 +188,13 @@ struct Layout {
   std::size_t free_regions_max = 0;
   std::size_t offered = 0;  ///< items offered (less than the stream with stop_at_first_reject)
   [[nodiscard]] std::size_t placed() const;
-  [[nodiscard]] double density() const;           ///< real footprint area / tray area
+  [[nodiscard]] double density() const;           ///< real footprint area (occupied included) / tray area
   [[nodiscard]] double enlarged_density() const;  ///< enlarged area / tray area
 };
 
+/// Packs `items` in order into a tray that already holds `tray_state`.
 Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
-                   bool measure_time);
+                   bool measure_time, const std::vector<TrayItem>& tray_state = {});
 
 /// Sorts by decreasing area (stable) and packs with every MaxRects rule; returns the densest layout.
 Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
