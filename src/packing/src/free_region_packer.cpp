@@ -4,7 +4,6 @@
 #include <array>
 #include <stdexcept>
 
-#include "maximal_split.hpp"
 
 namespace graspack::packing {
 
@@ -21,32 +20,65 @@ Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h) {
 FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split)
     : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split) {
   check_tray(tray_w, tray_h);
-  regions_.reserve(64);
-  pieces_.reserve(64);
-  regions_.push_back(make_region(Rect{0, 0, tray_w, tray_h}));
+  for (auto* v : {&rects_, &pieces_}) v->reserve(64);
+  for (auto* v : {&meta_, &piece_meta_}) v->reserve(64);
+  rects_.push_back(Rect{0, 0, tray_w, tray_h});
+  meta_.push_back(make_meta(rects_.back()));
 }
 
-FreeRegion FreeRegionPacker::make_region(const Rect& r) {
-  FreeRegion f{r, next_id_++, 0, Corner::bottom_left};
+FreeRegionPacker::Meta FreeRegionPacker::make_meta(const Rect& r) {
+  Meta m{next_id_++, 0, Corner::bottom_left};
   const std::array<std::pair<Length, Length>, 4> corners = {
       {{r.x, r.y}, {r.x1(), r.y}, {r.x, r.y1()}, {r.x1(), r.y1()}}};
   for (std::size_t k = 0; k < 4; ++k) {
     const Length dx = std::min(corners[k].first, tray_w_ - corners[k].first);
     const Length dy = std::min(corners[k].second, tray_h_ - corners[k].second);
     const Area d2 = dx * dx + dy * dy;
-    if (k == 0 || d2 < f.corner_dist2) {
-      f.corner_dist2 = d2;
-      f.corner = static_cast<Corner>(k);
+    if (k == 0 || d2 < m.corner_dist2) {
+      m.corner_dist2 = d2;
+      m.corner = static_cast<Corner>(k);
     }
   }
-  return f;
+  return m;
 }
 
-void FreeRegionPacker::add_sorted(FreeRegion r) {
-  // New regions have the largest id, so they go after every equal distance.
-  const auto pos = std::upper_bound(regions_.begin(), regions_.end(), r.corner_dist2,
-                                    [](Area d, const FreeRegion& f) { return d < f.corner_dist2; });
-  regions_.insert(pos, r);
+std::vector<FreeRegion> FreeRegionPacker::regions() const {
+  std::vector<FreeRegion> out;
+  out.reserve(rects_.size());
+  for (std::size_t i = 0; i < rects_.size(); ++i)
+    out.push_back(FreeRegion{rects_[i], meta_[i].id, meta_[i].corner_dist2, meta_[i].corner});
+  return out;
+}
+
+void FreeRegionPacker::add_pieces() {
+  // Formation order is id order; a stable sort by distance keeps it among
+  // equals, and the merge puts old regions first on ties: the order that
+  // inserting the pieces one by one after their equals gives, in one pass.
+  piece_meta_.clear();
+  for (const Rect& p : pieces_) piece_meta_.push_back(make_meta(p));
+  const std::size_t k = pieces_.size();
+  if (k == 0) return;
+  for (std::size_t i = 1; i < k; ++i)  // insertion sort: a handful of pieces
+    for (std::size_t j = i; j > 0 && piece_meta_[j].corner_dist2 < piece_meta_[j - 1].corner_dist2; --j) {
+      std::swap(piece_meta_[j], piece_meta_[j - 1]);
+      std::swap(pieces_[j], pieces_[j - 1]);
+    }
+  // Merge from the back, in place: regions nearer than every piece stay put.
+  const std::size_t n = rects_.size();
+  rects_.resize(n + k);
+  meta_.resize(n + k);
+  std::size_t i = n, j = k, out = n + k;
+  while (j > 0) {
+    if (i > 0 && meta_[i - 1].corner_dist2 > piece_meta_[j - 1].corner_dist2) {
+      --i;
+      rects_[--out] = rects_[i];
+      meta_[out] = meta_[i];
+    } else {
+      --j;
+      rects_[--out] = pieces_[j];
+      meta_[out] = piece_meta_[j];
+    }
+  }
 }
 
 std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
@@ -55,41 +87,42 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
   bool best_rot = false;
   Area best_vol = 0;
   std::pair<Length, Length> best_dist{0, 0};
-  for (std::size_t i = 0; i < regions_.size(); ++i) {
-    const Rect& f = regions_[i].rect;
-    for (int rot = 0; rot < 2; ++rot) {
-      const Length bw = rot ? h : w;
-      const Length bh = rot ? w : h;
-      if (bw > f.w || bh > f.h) continue;
-      bool better = false;
-      switch (objective_) {
-        case Objective::firstfit:
-          better = best < 0;
-          break;
-        case Objective::bestfitVol: {
+  const std::size_t n = rects_.size();
+  const Rect* rects = rects_.data();
+  switch (objective_) {
+    case Objective::firstfit:
+      for (std::size_t i = 0; i < n && best < 0; ++i) {
+        const Rect& f = rects[i];
+        if (w <= f.w && h <= f.h) best = static_cast<int>(i);
+        else if (h <= f.w && w <= f.h) best = static_cast<int>(i), best_rot = true;
+      }
+      break;
+    case Objective::bestfitVol:
+      for (std::size_t i = 0; i < n; ++i) {
+        const Rect& f = rects[i];
+        for (int rot = 0; rot < 2; ++rot) {
+          const Length bw = rot ? h : w, bh = rot ? w : h;
+          if (bw > f.w || bh > f.h) continue;
           const Area v = f.area() - bw * bh;
-          better = best < 0 || v < best_vol;
-          if (better) best_vol = v;
-          break;
+          if (best < 0 || v < best_vol) best_vol = v, best = static_cast<int>(i), best_rot = rot != 0;
         }
-        case Objective::bestfitDist: {
-          const Length a = f.w - bw, b = f.h - bh;
+      }
+      break;
+    case Objective::bestfitDist:
+      for (std::size_t i = 0; i < n; ++i) {
+        const Rect& f = rects[i];
+        for (int rot = 0; rot < 2; ++rot) {
+          const Length a = f.w - (rot ? h : w), b = f.h - (rot ? w : h);
+          if (a < 0 || b < 0) continue;
           const std::pair<Length, Length> d = a < b ? std::pair{a, b} : std::pair{b, a};
-          better = best < 0 || d < best_dist;
-          if (better) best_dist = d;
-          break;
+          if (best < 0 || d < best_dist) best_dist = d, best = static_cast<int>(i), best_rot = rot != 0;
         }
       }
-      if (better) {
-        best = static_cast<int>(i);
-        best_rot = rot != 0;
-      }
-    }
-    if (objective_ == Objective::firstfit && best >= 0) break;
+      break;
   }
   if (best < 0) return std::nullopt;
-  const FreeRegion& chosen = regions_[static_cast<std::size_t>(best)];
-  const Rect box = box_at_corner(chosen.rect, chosen.corner, best_rot ? h : w, best_rot ? w : h);
+  const std::size_t chosen = static_cast<std::size_t>(best);
+  const Rect box = box_at_corner(rects_[chosen], meta_[chosen].corner, best_rot ? h : w, best_rot ? w : h);
   if (split_ == SplitRule::maximal)
     split_maximal(box);
   else
@@ -104,27 +137,85 @@ void FreeRegionPacker::occupy(const Rect& r) {
 }
 
 bool FreeRegionPacker::holds(const Rect& r) const noexcept {
-  return std::any_of(regions_.begin(), regions_.end(), [&](const FreeRegion& f) { return f.rect.contains(r); });
+  return std::any_of(rects_.begin(), rects_.end(), [&](const Rect& f) { return f.contains(r); });
 }
 
 void FreeRegionPacker::split_maximal(const Rect& box) {
+  // Pieces left, right, below and above the box from every region it
+  // overlaps, as in MaxRects; then each piece contained in another is dropped.
+  // The containment test is where the time goes (the corner rule cuts more
+  // regions per box than MaxRects' bottom-left: 8.5 pieces per insert
+  // against 5.8 on BR7), and two facts make it cheap without changing its
+  // answer: a piece lies inside another piece only if both are on the same
+  // side of the box (a left piece spans the box's rows and ends at its left
+  // edge, which no right, lower or upper piece reaches), and inside a
+  // surviving region only if that region ends exactly at the box's edge on
+  // that side (it spans rows the box spans, so it cannot reach past the edge
+  // without overlapping the box).
   pieces_.clear();
-  // Keep list order among the survivors; every overlapped region is split.
+  for (auto& v : by_side_) v.clear();
+  for (auto& v : touching_) v.clear();
   std::size_t kept = 0;
-  for (std::size_t i = 0; i < regions_.size(); ++i) {
-    if (regions_[i].rect.overlaps(box))
-      detail::maximal_pieces(regions_[i].rect, box, pieces_);
-    else
-      regions_[kept++] = regions_[i];
+  const std::size_t n = rects_.size();
+  const Length bx0 = box.x, by0 = box.y, bx1 = box.x1(), by1 = box.y1();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Rect f = rects_[i];
+    const Length fx1 = f.x1(), fy1 = f.y1();
+    if (f.x < bx1 && bx0 < fx1 && f.y < by1 && by0 < fy1) {
+      const auto piece = [&](const Rect& r, std::size_t side) {
+        by_side_[side].push_back(static_cast<std::uint32_t>(pieces_.size()));
+        pieces_.push_back(r);
+      };
+      if (bx0 > f.x) piece(Rect{f.x, f.y, bx0 - f.x, f.h}, 0);
+      if (bx1 < fx1) piece(Rect{bx1, f.y, fx1 - bx1, f.h}, 1);
+      if (by0 > f.y) piece(Rect{f.x, f.y, f.w, by0 - f.y}, 2);
+      if (by1 < fy1) piece(Rect{f.x, by1, f.w, fy1 - by1}, 3);
+      continue;
+    }
+    if (fx1 == bx0) touching_[0].push_back(kept);
+    if (f.x == bx1) touching_[1].push_back(kept);
+    if (fy1 == by0) touching_[2].push_back(kept);
+    if (f.y == by1) touching_[3].push_back(kept);
+    rects_[kept] = f;
+    meta_[kept++] = meta_[i];
   }
-  regions_.resize(kept);
-  detail::prune_pieces(pieces_, regions_, [](const FreeRegion& f) -> const Rect& { return f.rect; });
-  for (const Rect& p : pieces_) add_sorted(make_region(p));
+  rects_.resize(kept);
+  meta_.resize(kept);
+  // Branch-free: these run for every pair of candidates.
+  const auto inside = [](const Rect& o, const Rect& p) {
+    return (o.x <= p.x) & (o.y <= p.y) & (p.x + p.w <= o.x + o.w) & (p.y + p.h <= o.y + o.h);
+  };
+  // Side by side, each in formation order: the order detail::prune_pieces
+  // visits them in, restricted to the pieces that can contain each other.
+  const std::size_t k = pieces_.size();
+  for (std::size_t side = 0; side < 4; ++side)
+    for (const std::uint32_t i : by_side_[side]) {
+      const Rect p = pieces_[i];
+      bool dropped = false;
+      for (const std::uint32_t j : by_side_[side]) {
+        const Rect& q = pieces_[j];
+        if (j != i && q.w > 0 && inside(q, p) && (j < i || !(q == p))) {
+          dropped = true;
+          break;
+        }
+      }
+      for (const std::size_t t : touching_[side]) {
+        if (dropped) break;
+        dropped = inside(rects_[t], p);
+      }
+      if (dropped) pieces_[i].w = 0;  // as in detail::prune_pieces: what it contained, its container contains
+    }
+  std::size_t out = 0;
+  for (std::size_t i = 0; i < k; ++i)
+    if (!pieces_[i].empty()) pieces_[out++] = pieces_[i];
+  pieces_.resize(out);
+  add_pieces();
 }
 
 void FreeRegionPacker::split_guillotine(int index, const Rect& box) {
-  const Rect f = regions_[static_cast<std::size_t>(index)].rect;
-  regions_.erase(regions_.begin() + index);
+  const Rect f = rects_[static_cast<std::size_t>(index)];
+  rects_.erase(rects_.begin() + index);
+  meta_.erase(meta_.begin() + index);
   const Length rest_w = f.w - box.w, rest_h = f.h - box.h;
   const Length side_x = box.x == f.x ? box.x1() : f.x;  // x of the strip beside the box
   const Length side_y = box.y == f.y ? box.y1() : f.y;  // y of the strip above/below it
@@ -134,8 +225,10 @@ void FreeRegionPacker::split_guillotine(int index, const Rect& box) {
   // B: cut along its horizontal side (full-width strip above or below it).
   const Rect b1{f.x, side_y, f.w, rest_h}, b2{side_x, box_y, rest_w, box.h};
   const bool use_a = std::max(a1.area(), a2.area()) >= std::max(b1.area(), b2.area());
+  pieces_.clear();
   for (const Rect& r : use_a ? std::array{a1, a2} : std::array{b1, b2})
-    if (!r.empty()) add_sorted(make_region(r));
+    if (!r.empty()) pieces_.push_back(r);
+  add_pieces();
 }
 
 }  // namespace graspack::packing

@@ -201,9 +201,7 @@ std::size_t OnlinePacker::free_region_count() const noexcept {
 
 std::vector<Rect> OnlinePacker::free_regions() const {
   if (!zones_) return engine_->free_regions();
-  std::vector<Rect> out;
-  for (const FreeRegion& f : zones_->regions()) out.push_back(f.rect);
-  return out;
+  return zones_->regions();
 }
 
 std::size_t Layout::placed() const {

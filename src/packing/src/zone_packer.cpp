@@ -65,9 +65,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     int index;
   };
   std::optional<Best> best;
-  const auto& ri = items_.regions();
+  const auto& ri = items_.free_rects();
   for (std::size_t i = 0; i < ri.size(); ++i) {
-    const FreeRegion& r = ri[i];
+    const FreeRegion r{ri[i], 0, 0, items_.corner(i)};
     for (const Orientation& o : orientations_) {
       if (o.enlarged.w > r.rect.w || o.enlarged.h > r.rect.h) continue;
       // Under shared and jaws the zones are not the item's alone (they may
@@ -87,9 +87,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // equal competitors these candidates, in the tighter map, win too often and
   // leave slivers (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   if (shared_ && !best) {
-    const auto& rz = zones_.regions();
+    const auto& rz = zones_.free_rects();
     for (std::size_t j = 0; j < rz.size(); ++j) {
-      const FreeRegion& r = rz[j];
+      const FreeRegion r{rz[j], 0, 0, zones_.corner(j)};
       for (const Orientation& o : orientations_) {
         if (o.w > r.rect.w || o.h > r.rect.h) continue;
         const Key key = score(objective_, r.rect, o.w, o.h);
@@ -109,7 +109,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   p.enlarged = enlarge(p.item, p.jaw_axis, margins_);
   p.region_index = best->index;
   occupy(p.item, p.jaw_axis);
-  p.free_regions = static_cast<int>(items_.regions().size());
+  p.free_regions = static_cast<int>(items_.free_rects().size());
   return p;
 }
 

@@ -34,7 +34,7 @@ class ZonePacker {
   /// An object already in the tray: its footprint (and, with margins, its
   /// jaw zones along `jaw_axis`) are taken from both maps.
   void occupy(const Rect& item, Axis jaw_axis);
-  [[nodiscard]] const std::vector<FreeRegion>& regions() const noexcept { return items_.regions(); }
+  [[nodiscard]] const std::vector<Rect>& regions() const noexcept { return items_.free_rects(); }
 
  private:
   struct Orientation {

@@ -18,6 +18,7 @@
 //    chosen region becomes the box plus two rectangles, cut so that the larger
 //    of the two is as large as possible.
 //  - bestfitVol compares areas (the paper says "volume" of a 2D region).
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <vector>
@@ -59,14 +60,27 @@ class FreeRegionPacker {
   /// Whether `r` lies inside one free region, i.e. is free (maximal split rule).
   [[nodiscard]] bool holds(const Rect& r) const noexcept;
   /// The free regions in list order.
-  [[nodiscard]] const std::vector<FreeRegion>& regions() const noexcept { return regions_; }
+  [[nodiscard]] std::vector<FreeRegion> regions() const;
+  /// Their rectangles alone, in list order (what the scans read).
+  [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return rects_; }
+  /// The corner of region `i` nearest a tray corner: where a box goes.
+  [[nodiscard]] Corner corner(std::size_t i) const noexcept { return meta_[i].corner; }
   [[nodiscard]] Objective objective() const noexcept { return objective_; }
   [[nodiscard]] Length tray_w() const noexcept { return tray_w_; }
   [[nodiscard]] Length tray_h() const noexcept { return tray_h_; }
 
  private:
-  FreeRegion make_region(const Rect& r);
-  void add_sorted(FreeRegion r);
+  // The list is kept as two parallel arrays so the scans (candidates,
+  // overlaps, containment) stream through rectangles only, as MaxRects does.
+  struct Meta {
+    std::uint64_t id = 0;
+    Area corner_dist2 = 0;
+    Corner corner = Corner::bottom_left;
+  };
+  Meta make_meta(const Rect& r);
+  /// Adds `pieces_` (new regions, in order of formation) to the sorted list
+  /// in one merge: each goes after every region of equal distance.
+  void add_pieces();
   void split_maximal(const Rect& box);
   void split_guillotine(int index, const Rect& box);
 
@@ -74,8 +88,13 @@ class FreeRegionPacker {
   Objective objective_;
   SplitRule split_;
   std::uint64_t next_id_ = 0;
-  std::vector<FreeRegion> regions_;
-  std::vector<Rect> pieces_;  // scratch, kept to avoid allocation per insert
+  std::vector<Rect> rects_;
+  std::vector<Meta> meta_;
+  // Scratch, kept to avoid allocation per insert.
+  std::vector<Rect> pieces_;
+  std::vector<Meta> piece_meta_;
+  std::array<std::vector<std::size_t>, 4> touching_;  // survivors ending on the box's edge line, per side
+  std::array<std::vector<std::uint32_t>, 4> by_side_;  // piece indices left, right, below, above the box
 };
 
 /// The rectangle of a w x h box put into `region` at `corner`.
