@@ -4,6 +4,9 @@
 //
 // BM_PackBR7: whole BR7 streams (100 problems, default seed, no margins);
 //   us_per_item is the mean planning time per offered item.
+// BM_PolicyBR7: bestfitDist on the same streams with the default gripper's
+//   margins under each margin policy, fixed and free jaw axis (the policies'
+//   target: at most 2x the paper policy per item).
 // BM_ItemLatency: every single placement of the 100 BR7 streams timed on its
 //   own, 5 times; per placement the fastest run counts (noise floor removed);
 //   reports median, p99 and maximum over all placements, and the raw maximum.
@@ -57,6 +60,24 @@ void BM_PackBR7(benchmark::State& state) {
     items += s.size();
   }
   state.SetLabel(std::string(packing::name(prm.algorithm)));
+  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(items) * 1e-6,
+                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_PolicyBR7(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.margins = packing::Margins::of(packing::Gripper{});
+  prm.margins.policy = static_cast<packing::MarginPolicy>(state.range(0));
+  prm.margins.free_jaw_axis = state.range(1) != 0;
+  const auto& streams = br7_streams();
+  std::size_t k = 0, items = 0;
+  for (auto _ : state) {
+    const auto& s = streams[k++ % streams.size()];
+    packing::OnlinePacker p(kTrayW, kTrayH, prm);
+    for (const auto& it : s) benchmark::DoNotOptimize(p.place(it.length, it.width));
+    items += s.size();
+  }
+  state.SetLabel(std::string(packing::name(prm.margins.policy)) + (prm.margins.free_jaw_axis ? "+free_jaw_axis" : ""));
   state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(items) * 1e-6,
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
@@ -161,6 +182,7 @@ void scaling_args(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
+BENCHMARK(BM_PolicyBR7)->ArgsProduct({{0, 1, 2}, {0, 1}});
 BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {

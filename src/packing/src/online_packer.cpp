@@ -1,6 +1,7 @@
 #include "graspack/packing/online_packer.hpp"
 
 #include "engine.hpp"
+#include "zone_geometry.hpp"
 #include "zone_packer.hpp"
 
 #include <fmt/format.h>
@@ -17,16 +18,10 @@ Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
 
 namespace {
 constexpr MarginPolicy kPolicies[] = {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws};
-/// floor(a / 2), also for negative a (micrometres stay deterministic).
-constexpr Length half_floor(Length a) { return a >= 0 ? a / 2 : -((1 - a) / 2); }
 Objective objective_of(Algorithm a) {
   if (a.name() == "firstfit") return Objective::firstfit;
   if (a.name() == "bestfitVol") return Objective::bestfitVol;
   return Objective::bestfitDist;
-}
-Rect bounding(const Rect& a, const Rect& b) {
-  const Length x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
-  return Rect{x0, y0, std::max(a.x1(), b.x1()) - x0, std::max(a.y1(), b.y1()) - y0};
 }
 }  // namespace
 
@@ -55,35 +50,15 @@ Length Margins::zone_depth() const { return from_mm(jaw_mm) + from_mm(clearance_
 
 bool Margins::empty() const { return zone_depth() == 0 && from_mm(safety_mm) == 0; }
 
-Rect safety_zone(const Rect& item, const Margins& m) {
-  const Length s = from_mm(m.safety_mm);
-  return Rect{item.x - s, item.y - s, item.w + 2 * s, item.h + 2 * s};
-}
+Rect safety_zone(const Rect& item, const Margins& m) { return detail::ZoneGeometry(m).safety_zone(item); }
 
 std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m) {
-  const Length d = m.zone_depth();
-  if (d <= 0) return {};
-  const bool along_y = jaw_axis == Axis::y;  // zones below and above the item
-  const Length side = along_y ? item.w : item.h;
-  Length from = 0, len = side;  // along the side, relative to its start
-  if (m.policy == MarginPolicy::jaws) {
-    len = from_mm(m.jaw_length_mm) + 2 * from_mm(m.clearance_mm);
-    from = half_floor(side - len);
-  }
-  if (along_y)
-    return {Rect{item.x + from, item.y - d, len, d}, Rect{item.x + from, item.y1(), len, d}};
-  return {Rect{item.x - d, item.y + from, d, len}, Rect{item.x1(), item.y + from, d, len}};
+  Rect z[2];
+  const int n = detail::ZoneGeometry(m).zones(item, jaw_axis, z);
+  return {z, z + n};
 }
 
-Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m) {
-  if (m.policy == MarginPolicy::paper) {
-    const Length mx = margin_along(Axis::x, jaw_axis, m), my = margin_along(Axis::y, jaw_axis, m);
-    return Rect{item.x - mx, item.y - my, item.w + 2 * mx, item.h + 2 * my};
-  }
-  Rect box = safety_zone(item, m);
-  for (const Rect& z : jaw_zones(item, jaw_axis, m)) box = bounding(box, z);
-  return box;
-}
+Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m) { return detail::ZoneGeometry(m).enlarge(item, jaw_axis); }
 
 OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& params)
     : tray_w_(tray_w),

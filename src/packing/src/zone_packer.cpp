@@ -1,5 +1,7 @@
 #include "zone_packer.hpp"
 
+#include <algorithm>
+#include <array>
 #include <stdexcept>
 #include <utility>
 
@@ -26,35 +28,53 @@ Key score(Objective objective, const Rect& region, Length w, Length h) {
 ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m)
     : objective_(objective),
       margins_(m),
+      geometry_(m),
       shared_(m.policy != MarginPolicy::paper),
       items_(tray_w, tray_h, objective),
-      zones_(tray_w, tray_h, objective) {}
+      zones_(tray_w, tray_h, objective),
+      clearance_(from_mm(m.clearance_mm)),
+      max_opening_(from_mm(m.max_opening_mm)) {}
 
 bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
-  if (!items_.holds(safety_zone(item, margins_))) return false;
-  for (const Rect& z : jaw_zones(item, jaw_axis, margins_))
-    if (!items_.holds(z)) return false;
-  return true;
+  // Inside the tray first: most candidates beside a wall fail here, without a scan.
+  const Rect tray{0, 0, items_.tray_w(), items_.tray_h()};
+  const Rect safe = geometry_.safety_zone(item);
+  Rect z[2];
+  const int n = geometry_.zones(item, jaw_axis, z);
+  if (!tray.contains(safe)) return false;
+  for (int i = 0; i < n; ++i)
+    if (!tray.contains(z[i])) return false;
+  // One pass for all three (a rejected item asks this of every region it fits).
+  bool found[3] = {false, n < 1, n < 2};
+  for (const Rect& f : items_.free_rects()) {
+    found[0] = found[0] || f.contains(safe);
+    found[1] = found[1] || f.contains(z[0]);
+    found[2] = found[2] || f.contains(z[1]);
+    if (found[0] && found[1] && found[2]) return true;
+  }
+  return false;
 }
 
 std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
   // Unrotated the item's length runs along x; jaws across the width close along y.
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
-  std::vector<JawsAcross> choices{jaws.value_or(by_default)};
+  std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
+  int n_choices = 1;
   if (!jaws && margins_.free_jaw_axis) {
     const JawsAcross other = by_default == JawsAcross::width ? JawsAcross::length : JawsAcross::width;
     const Length side = other == JawsAcross::width ? width : length;
-    if (side + 2 * from_mm(margins_.clearance_mm) <= from_mm(margins_.max_opening_mm)) choices.push_back(other);
+    if (side + 2 * clearance_ <= max_opening_) choices[static_cast<std::size_t>(n_choices++)] = other;
   }
   orientations_.clear();
-  for (const JawsAcross choice : choices)
+  for (int c = 0; c < n_choices; ++c)
     for (const bool rotated : {false, true}) {
+      const JawsAcross choice = choices[static_cast<std::size_t>(c)];
       Orientation o;
       o.rotated = rotated;
       o.w = rotated ? width : length;
       o.h = rotated ? length : width;
       o.jaw_axis = ((choice == JawsAcross::width) != rotated) ? Axis::y : Axis::x;
-      o.enlarged = enlarge(Rect{0, 0, o.w, o.h}, o.jaw_axis, margins_);
+      o.enlarged = geometry_.enlarge(Rect{0, 0, o.w, o.h}, o.jaw_axis);
       orientations_.push_back(o);
     }
 
@@ -65,36 +85,50 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     int index;
   };
   std::optional<Best> best;
+  // Quick rejects: no orientation's enlarged box (footprint) fits a region
+  // narrower or lower than the smallest of them.
+  Length ew = kMaxLength, eh = kMaxLength, fw = kMaxLength, fh = kMaxLength;
+  for (const Orientation& o : orientations_) {
+    ew = std::min(ew, o.enlarged.w), eh = std::min(eh, o.enlarged.h);
+    fw = std::min(fw, o.w), fh = std::min(fh, o.h);
+  }
   const auto& ri = items_.free_rects();
   for (std::size_t i = 0; i < ri.size(); ++i) {
-    const FreeRegion r{ri[i], 0, 0, items_.corner(i)};
+    const Rect& r = ri[i];
+    if (r.w < ew || r.h < eh) continue;
     for (const Orientation& o : orientations_) {
-      if (o.enlarged.w > r.rect.w || o.enlarged.h > r.rect.h) continue;
+      if (o.enlarged.w > r.w || o.enlarged.h > r.h) continue;
       // Under shared and jaws the zones are not the item's alone (they may
       // lie on neighbours' zones), so the fit that counts is the
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
-      const Key key = shared_ ? score(objective_, r.rect, o.w, o.h) : score(objective_, r.rect, o.enlarged.w, o.enlarged.h);
+      const Key key = shared_ ? score(objective_, r, o.w, o.h) : score(objective_, r, o.enlarged.w, o.enlarged.h);
       if (best && !(key < best->key)) continue;
-      const Rect e = box_at_corner(r.rect, r.corner, o.enlarged.w, o.enlarged.h);
+      const Rect e = box_at_corner(r, items_.corner(i), o.enlarged.w, o.enlarged.h);
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
       if (shared_ && !zones_.holds(item)) continue;  // on a neighbour's jaw zone
       best = Best{key, item, &o, static_cast<int>(i)};
     }
     if (objective_ == Objective::firstfit && best) break;
   }
+  // The footprint fits no region free of items: nothing can fit.
+  const bool bare_fits = best || std::any_of(ri.begin(), ri.end(), [&](const Rect& r) {
+                           return std::any_of(orientations_.begin(), orientations_.end(),
+                                              [&](const Orientation& o) { return o.w <= r.w && o.h <= r.h; });
+                         });
   // Beside a neighbour's zone only when the paper's rule finds no place: as
   // equal competitors these candidates, in the tighter map, win too often and
   // leave slivers (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
-  if (shared_ && !best) {
+  if (shared_ && !best && bare_fits) {
     const auto& rz = zones_.free_rects();
     for (std::size_t j = 0; j < rz.size(); ++j) {
-      const FreeRegion r{rz[j], 0, 0, zones_.corner(j)};
+      const Rect& r = rz[j];
+      if (r.w < fw || r.h < fh) continue;
       for (const Orientation& o : orientations_) {
-        if (o.w > r.rect.w || o.h > r.rect.h) continue;
-        const Key key = score(objective_, r.rect, o.w, o.h);
+        if (o.w > r.w || o.h > r.h) continue;
+        const Key key = score(objective_, r, o.w, o.h);
         if (best && !(key < best->key)) continue;
-        const Rect item = box_at_corner(r.rect, r.corner, o.w, o.h);
+        const Rect item = box_at_corner(r, zones_.corner(j), o.w, o.h);
         if (!zones_free_of_items(item, o.jaw_axis)) continue;
         best = Best{key, item, &o, static_cast<int>(ri.size() + j)};
       }
@@ -106,7 +140,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   p.item = best->item;
   p.jaw_axis = best->o->jaw_axis;
   p.rotated = best->o->rotated;
-  p.enlarged = enlarge(p.item, p.jaw_axis, margins_);
+  p.enlarged = geometry_.enlarge(p.item, p.jaw_axis);
   p.region_index = best->index;
   occupy(p.item, p.jaw_axis);
   p.free_regions = static_cast<int>(items_.free_rects().size());
@@ -115,12 +149,13 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
 
 void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
   if (!shared_) {
-    items_.occupy(enlarge(item, jaw_axis, margins_));
+    items_.occupy(geometry_.enlarge(item, jaw_axis));
     return;
   }
   items_.occupy(item);
   zones_.occupy(item);
-  for (const Rect& z : jaw_zones(item, jaw_axis, margins_)) zones_.occupy(z);
+  Rect z[2];
+  for (int i = 0, n = geometry_.zones(item, jaw_axis, z); i < n; ++i) zones_.occupy(z[i]);
 }
 
 }  // namespace graspack::packing::detail

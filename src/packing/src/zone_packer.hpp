@@ -24,6 +24,7 @@
 
 #include "graspack/packing/free_region_packer.hpp"
 #include "graspack/packing/online_packer.hpp"
+#include "zone_geometry.hpp"
 
 namespace graspack::packing::detail {
 
@@ -47,8 +48,10 @@ class ZonePacker {
 
   Objective objective_;
   Margins margins_;
+  ZoneGeometry geometry_;
   bool shared_;  // shared or jaws: zones may overlap zones
   FreeRegionPacker items_, zones_;
+  Length clearance_, max_opening_;
   std::vector<Orientation> orientations_;  // scratch
 };
 

@@ -1,0 +1,59 @@
+#pragma once
+// The zones each margin policy promises (online_packer.hpp), in micrometres
+// converted once: the public enlarge(), jaw_zones() and safety_zone() and the
+// zone packer's inner loops share this one definition.
+#include <algorithm>
+
+#include "graspack/packing/online_packer.hpp"
+
+namespace graspack::packing::detail {
+
+struct ZoneGeometry {
+  Length depth = 0;     ///< jaw + clearance
+  Length safety = 0;
+  Length zone_len = 0;  ///< jaws policy: jaw length + 2 clearance; 0: the whole side
+  bool paper = true;
+
+  explicit ZoneGeometry(const Margins& m)
+      : depth(m.zone_depth()),
+        safety(from_mm(m.safety_mm)),
+        zone_len(m.policy == MarginPolicy::jaws ? from_mm(m.jaw_length_mm) + 2 * from_mm(m.clearance_mm) : 0),
+        paper(m.policy == MarginPolicy::paper) {}
+
+  /// floor(a / 2), also for negative a (micrometres stay deterministic).
+  static constexpr Length half_floor(Length a) { return a >= 0 ? a / 2 : -((1 - a) / 2); }
+
+  [[nodiscard]] Rect safety_zone(const Rect& r) const {
+    return Rect{r.x - safety, r.y - safety, r.w + 2 * safety, r.h + 2 * safety};
+  }
+  /// Writes the two zones of `r` to out[0..1]; returns how many (0 without jaw + clearance).
+  int zones(const Rect& r, Axis jaw_axis, Rect* out) const {
+    if (depth <= 0) return 0;
+    const bool along_y = jaw_axis == Axis::y;  // zones below and above the item
+    const Length side = along_y ? r.w : r.h;
+    const Length len = zone_len > 0 ? zone_len : side;
+    const Length from = zone_len > 0 ? half_floor(side - len) : 0;  // along the side, from its start
+    if (along_y) {
+      out[0] = Rect{r.x + from, r.y - depth, len, depth};
+      out[1] = Rect{r.x + from, r.y1(), len, depth};
+    } else {
+      out[0] = Rect{r.x - depth, r.y + from, depth, len};
+      out[1] = Rect{r.x1(), r.y + from, depth, len};
+    }
+    return 2;
+  }
+  [[nodiscard]] Rect enlarge(const Rect& r, Axis jaw_axis) const {
+    if (paper) {
+      const Length mx = safety + (jaw_axis == Axis::x ? depth : 0), my = safety + (jaw_axis == Axis::y ? depth : 0);
+      return Rect{r.x - mx, r.y - my, r.w + 2 * mx, r.h + 2 * my};
+    }
+    Rect box = safety_zone(r), z[2];
+    for (int i = 0, n = zones(r, jaw_axis, z); i < n; ++i) {
+      const Length x0 = std::min(box.x, z[i].x), y0 = std::min(box.y, z[i].y);
+      box = Rect{x0, y0, std::max(box.x1(), z[i].x1()) - x0, std::max(box.y1(), z[i].y1()) - y0};
+    }
+    return box;
+  }
+};
+
+}  // namespace graspack::packing::detail
