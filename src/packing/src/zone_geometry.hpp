@@ -42,13 +42,20 @@ struct ZoneGeometry {
     }
     return 2;
   }
+  /// The zones grown by the safety margin: under shared and jaws no other
+  /// item comes closer than that to an item's jaws either.
+  int guarded_zones(const Rect& r, Axis jaw_axis, Rect* out) const {
+    const int n = zones(r, jaw_axis, out);
+    for (int i = 0; i < n; ++i) out[i] = safety_zone(out[i]);
+    return n;
+  }
   [[nodiscard]] Rect enlarge(const Rect& r, Axis jaw_axis) const {
     if (paper) {
       const Length mx = safety + (jaw_axis == Axis::x ? depth : 0), my = safety + (jaw_axis == Axis::y ? depth : 0);
       return Rect{r.x - mx, r.y - my, r.w + 2 * mx, r.h + 2 * my};
     }
     Rect box = safety_zone(r), z[2];
-    for (int i = 0, n = zones(r, jaw_axis, z); i < n; ++i) {
+    for (int i = 0, n = guarded_zones(r, jaw_axis, z); i < n; ++i) {
       const Length x0 = std::min(box.x, z[i].x), y0 = std::min(box.y, z[i].y);
       box = Rect{x0, y0, std::max(box.x1(), z[i].x1()) - x0, std::max(box.y1(), z[i].y1()) - y0};
     }

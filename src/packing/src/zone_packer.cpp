@@ -40,7 +40,7 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
   const Rect tray{0, 0, items_.tray_w(), items_.tray_h()};
   const Rect safe = geometry_.safety_zone(item);
   Rect z[2];
-  const int n = geometry_.zones(item, jaw_axis, z);
+  const int n = geometry_.guarded_zones(item, jaw_axis, z);
   if (!tray.contains(safe)) return false;
   for (int i = 0; i < n; ++i)
     if (!tray.contains(z[i])) return false;
@@ -155,7 +155,7 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
   items_.occupy(item);
   zones_.occupy(item);
   Rect z[2];
-  for (int i = 0, n = geometry_.zones(item, jaw_axis, z); i < n; ++i) zones_.occupy(z[i]);
+  for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) zones_.occupy(z[i]);
 }
 
 }  // namespace graspack::packing::detail

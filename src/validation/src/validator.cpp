@@ -248,6 +248,10 @@ struct Checker {
           if (a > 0)
             add(Check::jaw_zone_blocked, int(i), int(j), a,
                 fmt::format("jaw zone {} of {} is blocked by {} ({})", z + 1, ni, in.items[j].name, area_text(mm2(a))));
+          else if (const FT g = clear[j] ? overlap(zone, *clear[j]) : FT(0); g > 0)
+            add(Check::too_close, int(i), int(j), g,
+                fmt::format("jaw zone {} of {} reaches {} into the safety gap of {}", z + 1, ni, area_text(mm2(g)),
+                            in.items[j].name));
         }
       }
     }

@@ -42,10 +42,18 @@ struct ExecutionErrors {
 
 struct TidyParams {
   double tray_w_mm = 380, tray_h_mm = 280;  ///< the tray beside the table
-  /// bestfitDist with the gripper's jaw margins and a 2 mm safety margin: the
-  /// modelled box is a little off the real one, and walls do not give.
+  /// bestfitDist with the gripper's jaw margins under the `shared` policy
+  /// (neighbours' jaw zones may share a strip) and a 4 mm safety margin: the
+  /// modelled box is a little off the real one and the robot errs, so objects
+  /// keep 4 mm from each other, from each other's jaw zones and from the
+  /// walls (the paper's rule with 2 mm kept 4 mm between objects and 2 from
+  /// the walls; in the tidy experiment this moves more objects with fewer
+  /// collisions at every error level). The zones run along the whole jaw
+  /// sides, which is what the tray check asks (`jaws` would need the regrasp
+  /// to close on the sides' middles); the jaw axis stays fixed.
   packing::PackParameters packing{packing::Algorithm::named("bestfitDist"), packing::SplitRule::maximal,
-                                  packing::Margins{packing::Gripper{}.jaw_thickness_mm, packing::Gripper{}.jaw_clearance_mm, 2.0},
+                                  packing::Margins{packing::Gripper{}.jaw_thickness_mm, packing::Gripper{}.jaw_clearance_mm,
+                                                   4.0, packing::MarginPolicy::shared},
                                   false};
   packing::Gripper gripper;
   std::string planner = "hough";  ///< a registered grasp planner (graspack/grasp/grasp_planner.hpp)

@@ -40,10 +40,11 @@ enum class MarginPolicy {
   /// The paper: the box grown by jaw + clearance on the jaw sides and by the
   /// safety margin all round; enlarged boxes disjoint (gap 2 x safety).
   paper,
-  /// Items at least the safety margin apart and from the walls (the larger of
-  /// the two margins, not the sum); each item's jaw zones (jaw + clearance
-  /// deep, along its whole jaw sides) inside the tray and free of every other
-  /// item, but free to overlap other items' jaw zones.
+  /// Items at least the safety margin apart, from the walls and from each
+  /// other's jaw zones (the larger of the two margins, not the sum); each
+  /// item's jaw zones (jaw + clearance deep, along its whole jaw sides)
+  /// inside the tray and free of every other item, but free to overlap other
+  /// items' jaw zones.
   shared,
   /// Like shared, but a jaw zone is only as long as the jaw plus a clearance
   /// at each end, centred on the side: the regrasp closes on the side's middle.
@@ -100,8 +101,9 @@ Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m);
 /// jaw + clearance): along the whole side, or under `jaws` as long as the jaw
 /// plus a clearance at each end, centred on the side.
 std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m);
-/// The footprint grown by the safety margin: no other item and no wall may
-/// lie inside it (the footprint itself when there is no safety margin).
+/// The footprint grown by the safety margin: no other item, no other item's
+/// jaw zone (under shared and jaws) and no wall may lie inside it (the
+/// footprint itself when there is no safety margin).
 Rect safety_zone(const Rect& item, const Margins& m);
 
 struct Placement {

@@ -31,8 +31,8 @@ struct ItemInput {
   std::vector<Polygon> jaw_zones;   ///< strips the jaws need beside it (empty: no margins)
   std::string name;                 ///< how reports name it, e.g. "item 3 (stream item 17)"
   int group = -1;                   ///< parts of one object share a group (>= 0): they may overlap each other
-  /// The footprint grown by its safety gap: no wall and no other item may
-  /// reach into it (unset: no gap asked for).
+  /// The footprint grown by its safety gap: no wall, no other item and no
+  /// other item's jaw zone may reach into it (unset: no gap asked for).
   std::optional<Polygon> keep_clear = std::nullopt;
 };
 
@@ -51,7 +51,7 @@ enum class Check {
   items_overlap,
   jaw_zone_outside_tray,
   jaw_zone_blocked,
-  too_close,              ///< another item or a wall inside an item's safety gap
+  too_close,              ///< another item, its jaw zone or a wall inside an item's safety gap
   free_region_outside_tray,
   free_region_covers_item,
   free_space_lost,        ///< free space not covered by any free region
