@@ -21,6 +21,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <string>
 #include <vector>
 
 #include "graspack/instances/br_generator.hpp"
@@ -48,9 +49,8 @@ const std::vector<std::vector<packing::ItemBox>>& br7_streams() {
 
 const packing::Length kTrayW = packing::from_mm(587), kTrayH = packing::from_mm(233);
 
-void BM_PackBR7(benchmark::State& state) {
-  packing::PackParameters prm;
-  prm.algorithm = Algorithm::at(static_cast<std::size_t>(state.range(0)));
+/// Packs the BR7 streams in turn, one per iteration; us_per_item per offered item.
+void pack_br7(benchmark::State& state, const packing::PackParameters& prm, std::string label) {
   const auto& streams = br7_streams();
   std::size_t k = 0, items = 0;
   for (auto _ : state) {
@@ -59,9 +59,15 @@ void BM_PackBR7(benchmark::State& state) {
     for (const auto& it : s) benchmark::DoNotOptimize(p.place(it.length, it.width));
     items += s.size();
   }
-  state.SetLabel(std::string(packing::name(prm.algorithm)));
+  state.SetLabel(label);
   state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(items) * 1e-6,
                                                      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_PackBR7(benchmark::State& state) {
+  packing::PackParameters prm;
+  prm.algorithm = Algorithm::at(static_cast<std::size_t>(state.range(0)));
+  pack_br7(state, prm, std::string(packing::name(prm.algorithm)));
 }
 
 void BM_PolicyBR7(benchmark::State& state) {
@@ -69,17 +75,7 @@ void BM_PolicyBR7(benchmark::State& state) {
   prm.margins = packing::Margins::of(packing::Gripper{});
   prm.margins.policy = static_cast<packing::MarginPolicy>(state.range(0));
   prm.margins.free_jaw_axis = state.range(1) != 0;
-  const auto& streams = br7_streams();
-  std::size_t k = 0, items = 0;
-  for (auto _ : state) {
-    const auto& s = streams[k++ % streams.size()];
-    packing::OnlinePacker p(kTrayW, kTrayH, prm);
-    for (const auto& it : s) benchmark::DoNotOptimize(p.place(it.length, it.width));
-    items += s.size();
-  }
-  state.SetLabel(std::string(packing::name(prm.margins.policy)) + (prm.margins.free_jaw_axis ? "+free_jaw_axis" : ""));
-  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(items) * 1e-6,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  pack_br7(state, prm, std::string(packing::name(prm.margins.policy)) + (prm.margins.free_jaw_axis ? "+free_jaw_axis" : ""));
 }
 
 void BM_ItemLatency(benchmark::State& state) {
