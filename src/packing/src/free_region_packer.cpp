@@ -85,8 +85,7 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
   int best = -1;
   bool best_rot = false;
-  Area best_vol = 0;
-  std::pair<Length, Length> best_dist{0, 0};
+  std::pair<Area, Area> best_key{0, 0};
   const std::size_t n = rects_.size();
   const Rect* rects = rects_.data();
   switch (objective_) {
@@ -98,24 +97,14 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
       }
       break;
     case Objective::bestfitVol:
+    case Objective::bestfitDist:
       for (std::size_t i = 0; i < n; ++i) {
         const Rect& f = rects[i];
         for (int rot = 0; rot < 2; ++rot) {
           const Length bw = rot ? h : w, bh = rot ? w : h;
           if (bw > f.w || bh > f.h) continue;
-          const Area v = f.area() - bw * bh;
-          if (best < 0 || v < best_vol) best_vol = v, best = static_cast<int>(i), best_rot = rot != 0;
-        }
-      }
-      break;
-    case Objective::bestfitDist:
-      for (std::size_t i = 0; i < n; ++i) {
-        const Rect& f = rects[i];
-        for (int rot = 0; rot < 2; ++rot) {
-          const Length a = f.w - (rot ? h : w), b = f.h - (rot ? w : h);
-          if (a < 0 || b < 0) continue;
-          const std::pair<Length, Length> d = a < b ? std::pair{a, b} : std::pair{b, a};
-          if (best < 0 || d < best_dist) best_dist = d, best = static_cast<int>(i), best_rot = rot != 0;
+          const std::pair<Area, Area> key = fit_key(objective_, f, bw, bh);
+          if (best < 0 || key < best_key) best_key = key, best = static_cast<int>(i), best_rot = rot != 0;
         }
       }
       break;

@@ -13,7 +13,7 @@
 
 namespace graspack::packing {
 Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
-  return from_mm(m.safety_mm) + (along == jaw_axis ? from_mm(m.jaw_mm) + from_mm(m.clearance_mm) : 0);
+  return detail::ZoneGeometry(m).margin_along(along, jaw_axis);
 }
 
 namespace {

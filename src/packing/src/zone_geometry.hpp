@@ -49,9 +49,11 @@ struct ZoneGeometry {
     for (int i = 0; i < n; ++i) out[i] = safety_zone(out[i]);
     return n;
   }
+  /// The paper's margin on each side along `along`: safety, plus the zone when the jaws close along it.
+  [[nodiscard]] Length margin_along(Axis along, Axis jaw_axis) const { return safety + (along == jaw_axis ? depth : 0); }
   [[nodiscard]] Rect enlarge(const Rect& r, Axis jaw_axis) const {
     if (paper) {
-      const Length mx = safety + (jaw_axis == Axis::x ? depth : 0), my = safety + (jaw_axis == Axis::y ? depth : 0);
+      const Length mx = margin_along(Axis::x, jaw_axis), my = margin_along(Axis::y, jaw_axis);
       return Rect{r.x - mx, r.y - my, r.w + 2 * mx, r.h + 2 * my};
     }
     Rect box = safety_zone(r), z[2];

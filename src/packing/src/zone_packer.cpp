@@ -6,28 +6,11 @@
 #include <utility>
 
 namespace graspack::packing::detail {
-namespace {
-
 using Key = std::pair<Area, Area>;
-
-/// The objective's measure of a w x h box in `region` (smaller is better).
-Key score(Objective objective, const Rect& region, Length w, Length h) {
-  switch (objective) {
-    case Objective::firstfit: return {0, 0};
-    case Objective::bestfitVol: return {region.area() - w * h, 0};
-    case Objective::bestfitDist: {
-      const Length a = region.w - w, b = region.h - h;
-      return a < b ? Key{a, b} : Key{b, a};
-    }
-  }
-  return {0, 0};
-}
-
-}  // namespace
 
 ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m)
     : objective_(objective),
-      margins_(m),
+      free_jaw_axis_(m.free_jaw_axis),
       geometry_(m),
       shared_(m.policy != MarginPolicy::paper),
       items_(tray_w, tray_h, objective),
@@ -60,7 +43,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
   std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
   int n_choices = 1;
-  if (!jaws && margins_.free_jaw_axis) {
+  if (!jaws && free_jaw_axis_) {
     const JawsAcross other = by_default == JawsAcross::width ? JawsAcross::length : JawsAcross::width;
     const Length side = other == JawsAcross::width ? width : length;
     if (side + 2 * clearance_ <= max_opening_) choices[static_cast<std::size_t>(n_choices++)] = other;
@@ -102,7 +85,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       // lie on neighbours' zones), so the fit that counts is the
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
-      const Key key = shared_ ? score(objective_, r, o.w, o.h) : score(objective_, r, o.enlarged.w, o.enlarged.h);
+      const Key key = shared_ ? fit_key(objective_, r, o.w, o.h) : fit_key(objective_, r, o.enlarged.w, o.enlarged.h);
       if (best && !(key < best->key)) continue;
       const Rect e = box_at_corner(r, items_.corner(i), o.enlarged.w, o.enlarged.h);
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
@@ -126,7 +109,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       if (r.w < fw || r.h < fh) continue;
       for (const Orientation& o : orientations_) {
         if (o.w > r.w || o.h > r.h) continue;
-        const Key key = score(objective_, r, o.w, o.h);
+        const Key key = fit_key(objective_, r, o.w, o.h);
         if (best && !(key < best->key)) continue;
         const Rect item = box_at_corner(r, zones_.corner(j), o.w, o.h);
         if (!zones_free_of_items(item, o.jaw_axis)) continue;

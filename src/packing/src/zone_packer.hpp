@@ -47,7 +47,7 @@ class ZonePacker {
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
 
   Objective objective_;
-  Margins margins_;
+  bool free_jaw_axis_;
   ZoneGeometry geometry_;
   bool shared_;  // shared or jaws: zones may overlap zones
   FreeRegionPacker items_, zones_;

@@ -21,6 +21,7 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "graspack/packing/geometry.hpp"
@@ -96,6 +97,21 @@ class FreeRegionPacker {
   std::array<std::vector<std::size_t>, 4> touching_;  // survivors ending on the box's edge line, per side
   std::array<std::vector<std::uint32_t>, 4> by_side_;  // piece indices left, right, below, above the box
 };
+
+/// The objectives' measure of a w x h box that fits `region`, smaller is
+/// better: bestfitVol the leftover area, bestfitDist the sorted pair of
+/// per-axis leftovers; firstfit ranks every fit alike (list order decides).
+inline std::pair<Area, Area> fit_key(Objective objective, const Rect& region, Length w, Length h) {
+  switch (objective) {
+    case Objective::bestfitVol: return {region.area() - w * h, 0};
+    case Objective::bestfitDist: {
+      const Length a = region.w - w, b = region.h - h;
+      return a < b ? std::pair{a, b} : std::pair{b, a};
+    }
+    case Objective::firstfit: break;
+  }
+  return {0, 0};
+}
 
 /// The rectangle of a w x h box put into `region` at `corner`.
 Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h);
