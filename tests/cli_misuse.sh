@@ -41,6 +41,10 @@ expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margi
 "$GP" pack --class BR3 --problems 1 --trace state.csv --out state_rows.csv > /dev/null
 { head -n 3 state.csv; sed -n 2p state.csv | awk -F, -v OFS=, '{$15 = 2; print}'; } > overlap.csv
 expect_error "^graspack: error: overlap.csv:4: tray item 2 (.*) overlaps tray item 0 " "$GP" pack --class BR4 --tray-state overlap.csv
+"$GP" pack --class BR3 --problems 1-2 --trace two.csv --out two_rows.csv > /dev/null
+expect_error "^graspack: error: two.csv:[0-9]*: holds 2 layouts; a tray state is the trace of one$" "$GP" pack --class BR4 --tray-state two.csv
+sed '2s/,paper,/,loose,/' state.csv > badpolicy.csv
+expect_error "^graspack: error: badpolicy.csv:2: column 'policy': expected one of paper, shared, jaws, got 'loose'$" "$GP" pack --class BR4 --tray-state badpolicy.csv
 expect_error "^graspack: error: state.csv:2: skyline_bl cannot start from a partly filled tray" "$GP" pack --class BR4 --tray-state state.csv --algorithm skyline_bl
 expect_error "^graspack: error: state.csv:2: the tray state's tray is 587 x 233 mm, the stream's 300 x 200 mm" "$GP" pack --stream s.csv --tray 300x200 --tray-state state.csv
 expect_error "s.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" pack --stream s.csv --tray 100x50
