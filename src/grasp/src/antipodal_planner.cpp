@@ -256,6 +256,14 @@ std::vector<cv::Point2d> fitted_outline(const std::vector<cv::Point>& contour, d
   return res;
 }
 
+/// Millimetres per pixel at the object (the camera looks straight down, so
+/// one figure holds for the whole object).
+double pixel_mm(const vision::Camera& camera, const vision::ObjectModel& object) {
+  const cv::Point& p = object.contour.front();
+  const Eigen::Vector2d a = camera.pixel_to_table({p.x, p.y}), b = camera.pixel_to_table({p.x + 1.0, p.y});
+  return (a - b).norm();
+}
+
 bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol) {
   const double dyaw = std::fabs(std::remainder(a.theta - b.theta, CV_PI));
   if (dyaw >= yaw_tol) return false;
@@ -391,13 +399,43 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     variant(0, 0, prm.perturb_across_mm);
     c.robustness = holds / tried;
   };
+  // The searched outline is fitted lines: where the pixels scatter (noise,
+  // texture at the edge) some lie outside it. The open jaws must clear the
+  // contour itself, so each candidate that reaches the checks has its
+  // opening widened (and centre moved) until the raw contour, pushed out by
+  // edge_bias_px, clears the jaws with jaw_end_margin_mm beyond their ends;
+  // a candidate that then no longer fits the gripper is dropped.
+  std::vector<Pt> R;
+  R.reserve(object.contour.size());
+  for (const cv::Point& q : object.contour) {
+    const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
+    R.push_back({t.x(), t.y()});
+  }
+  const double raw_bias = prm.edge_bias_px * pixel_mm(camera, object);
+  const auto clear_raw_contour = [&](Candidate& c) {
+    const Dir d(c.theta);
+    const double reach_v = gripper.jaw_length_mm / 2 + prm.jaw_end_margin_mm;
+    double a = c.uc + (c.opening / 2 - gripper.jaw_clearance_mm), b = c.uc - (c.opening / 2 - gripper.jaw_clearance_mm);
+    for (const Pt& p : R) {
+      if (std::fabs(d.v(p) - c.vc) > reach_v) continue;
+      const double u = d.u(p);
+      a = std::max(a, u + raw_bias);
+      b = std::min(b, u - raw_bias);
+    }
+    const double opening = a - b + 2 * gripper.jaw_clearance_mm;
+    if (opening > gripper.max_opening_mm) return false;
+    c.uc = (a + b) / 2;
+    c.opening = opening;
+    return true;
+  };
   std::size_t next = 0;
   const auto check_batches = [&] {
     for (int batch = 0; batch < prm.robust_batches; ++batch) {
       const std::size_t before = best.size();
       for (; next < search.cands.size() && best.size() < before + static_cast<std::size_t>(prm.robust_candidates); ++next) {
-        const Candidate& c = search.cands[next];
-        if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }))
+        Candidate c = search.cands[next];
+        if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }) &&
+            clear_raw_contour(c))
           best.push_back(c);
       }
       bool robust = false;

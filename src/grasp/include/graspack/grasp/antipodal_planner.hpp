@@ -25,7 +25,10 @@
 // Contour pixels sit about half a pixel inside the object's 50 % edge, and
 // sharp tips thinner than a pixel are not segmented at all: the searched
 // outline is the simplified contour pushed out by `edge_bias_px` with mitred
-// corners, which gives spikes their tips back.
+// corners, which gives spikes their tips back. The open jaws of every
+// candidate that reaches the robustness checks must also clear the raw
+// contour (where noisy pixels scatter outside the fitted lines); the opening
+// is widened for it.
 //
 // Speed (one thread): the outline is projected once per direction onto the
 // jaw axis and binned (bin_mm); the reach of the object in every jaw strip
@@ -42,7 +45,14 @@ struct AntipodalParams {
   double stretch_simplify_px = 1.0;///< straight stretches: the contour simplified to this (Douglas-Peucker) ...
   double stretch_min_mm = 4.0;     ///< ... edges at least this long add their normal as a direction
   double bin_mm = 0.5;             ///< resolution along the jaws
-  double simplify_px = 0.7;        ///< the searched outline is the contour simplified to this (Douglas-Peucker)
+  /// The searched outline is the contour simplified to this (Douglas-Peucker),
+  /// a line fitted to each stretch's pixels. Above 1 px on purpose: a
+  /// straight edge a few degrees off the pixel grid is a staircase of 1 px
+  /// steps, and a tolerance under a step keeps every step as an axis-aligned
+  /// stretch, so a jaw nearly parallel to the edge sees a long flat contact
+  /// the object does not have (convex polygons: 93 % at 0.7 px, 96 % at
+  /// 1.3-1.8 px, bound 97 %).
+  double simplify_px = 1.5;
   int per_direction = 6;           ///< best jaw positions kept per direction
   double offset_step_mm = 1.0;     ///< jaw positions tried along the jaws
   double jaw_end_margin_mm = 1.5;  ///< the object's reach is taken this far beyond the jaws' ends
