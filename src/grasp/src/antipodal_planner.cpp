@@ -86,8 +86,7 @@ struct Search {
   bool whole_fits = false;  ///< some direction's whole width fits the opening
   // Scratch space, reused by every direction.
   Profile pr;
-  std::vector<double> u, v, core_hi, core_lo, ext_hi, ext_lo, neg;
-  std::vector<int> queue;
+  std::vector<double> u, v, core_hi, core_lo, ext_hi, ext_lo, prefix, suffix;
   std::vector<Pt> q;
 };
 
@@ -98,11 +97,19 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
   Profile& pr = out.pr;
   detail::build_profile(&P, 1, d, prm.bin_mm, pr, out.u, out.v);
   const int H = std::max(1, static_cast<int>(std::lround(gr.jaw_length_mm / 2 / prm.bin_mm)));
-  const int E = static_cast<int>(std::ceil(prm.jaw_end_margin_mm / prm.bin_mm));
-  window_max(pr.hi, H, out.core_hi, out.queue);
-  window_min(pr.lo, H, out.core_lo, out.queue, out.neg);
-  window_max(pr.hi, H + E, out.ext_hi, out.queue);
-  window_min(pr.lo, H + E, out.ext_lo, out.queue, out.neg);
+  const int E = std::max(0, static_cast<int>(std::ceil(prm.jaw_end_margin_mm / prm.bin_mm)));
+  window_max(pr.hi, H, out.core_hi, out.prefix, out.suffix);
+  window_min(pr.lo, H, out.core_lo, out.prefix, out.suffix);
+  // The reach E bins beyond the jaws' ends: for E < H the strip of 2(H + E)
+  // bins is the union of the strips at k - E and k + E, both inside the
+  // profile since H <= k <= n - H; only a margin as long as half a jaw needs
+  // windows of its own.
+  const bool union_of_strips = E < H;
+  if (!union_of_strips) {
+    window_max(pr.hi, H + E, out.ext_hi, out.prefix, out.suffix);
+    window_min(pr.lo, H + E, out.ext_lo, out.prefix, out.suffix);
+  }
+  const auto UE = static_cast<std::size_t>(E);
   out.q.clear();  // neighbours in this direction's frame
   for (const Pt& p : Q) out.q.push_back({d.u(p), d.v(p)});
   const double cu = d.u(centroid), cv = d.v(centroid);
@@ -122,7 +129,8 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
     const auto K = static_cast<std::size_t>(k);
     if (!std::isfinite(out.core_hi[K]) || !std::isfinite(out.core_lo[K])) continue;
     const double fhi = out.core_hi[K], flo = out.core_lo[K], width = fhi - flo;
-    const double a = out.ext_hi[K], b = out.ext_lo[K];
+    const double a = union_of_strips ? std::max(out.core_hi[K - UE], out.core_hi[K + UE]) : out.ext_hi[K];
+    const double b = union_of_strips ? std::min(out.core_lo[K - UE], out.core_lo[K + UE]) : out.ext_lo[K];
     const double opening = a - b + 2 * cl;
     if (opening > gr.max_opening_mm) continue;
     out.any_fits = true;

@@ -25,13 +25,12 @@ std::vector<Screened> screen(const std::vector<std::vector<detail::Pt>>& loops, 
   const int dirs = std::max(1, static_cast<int>(std::lround(180 / step_deg)));
   const double slack = 2 * bin_mm;  // a contact counted from whole bins is off by at most one bin at each end
   Profile pr;
-  std::vector<double> u, v, top, bottom, scratch;
-  std::vector<int> queue;
+  std::vector<double> u, v, top, bottom, prefix, suffix;
   for (int i = 0; i < dirs; ++i) {
     const Dir d(CV_PI * i / dirs);
     build_profile(loops.data(), loops.size(), d, bin_mm, pr, u, v);
-    window_max(pr.hi, H, top, queue);
-    window_min(pr.lo, H, bottom, queue, scratch);
+    window_max(pr.hi, H, top, prefix, suffix);
+    window_min(pr.lo, H, bottom, prefix, suffix);
     for (int k = H; k + H <= pr.n; k += step) {
       const auto K = static_cast<std::size_t>(k);
       const double fhi = top[K], flo = bottom[K], width = fhi - flo;

@@ -92,30 +92,48 @@ inline void build_profile(const std::vector<Pt>* loops, std::size_t count, const
   }
 }
 
-/// For each k, the maximum of a[k - half .. k + half - 1] (clamped to the
-/// array): a monotonic queue, O(n). `queue` is scratch space.
-inline void window_max(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<int>& queue) {
-  const int n = static_cast<int>(a.size());
-  out.assign(a.size(), -kInf);
-  queue.resize(a.size());
-  int head = 0, tail = 0, next = 0;  // queue[head, tail): indices with decreasing values
-  for (int k = 0; k < n; ++k) {
-    const int hi = std::min(n - 1, k + half - 1), lo = k - half;
-    for (; next <= hi; ++next) {
-      while (tail > head && a[static_cast<std::size_t>(queue[static_cast<std::size_t>(tail - 1)])] <= a[static_cast<std::size_t>(next)]) --tail;
-      queue[static_cast<std::size_t>(tail++)] = next;
-    }
-    while (tail > head && queue[static_cast<std::size_t>(head)] < lo) ++head;
-    if (tail > head) out[static_cast<std::size_t>(k)] = a[static_cast<std::size_t>(queue[static_cast<std::size_t>(head)])];
+/// For each k, the extreme (maximum when `Max`, else minimum) of
+/// a[k - half .. k + half - 1], clamped to the array; -inf / +inf where the
+/// window holds nothing. Van Herk / Gil-Werman: the array is cut into blocks
+/// of the window's length, and every window is the suffix of one block and
+/// the prefix of the next, so it costs three comparisons per element and no
+/// data-dependent branches (a monotonic queue branches on every value, and
+/// this runs four times per closing direction). `prefix` and `suffix` are
+/// scratch space.
+template <bool Max>
+inline void window_extreme(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<double>& prefix,
+                           std::vector<double>& suffix) {
+  const std::size_t n = a.size();
+  const double none = Max ? -kInf : kInf;
+  out.assign(n, none);
+  if (n == 0 || half <= 0) return;
+  const auto w = static_cast<std::size_t>(2 * half);
+  // Padded so that every window's last index k + half - 1 is inside.
+  const std::size_t padded = (n + static_cast<std::size_t>(half) + w - 1) / w * w;
+  const auto better = [](double x, double y) { return Max ? std::max(x, y) : std::min(x, y); };
+  prefix.resize(padded);
+  suffix.resize(padded);
+  for (std::size_t i = 0; i < padded; ++i) {
+    const double x = i < n ? a[i] : none;
+    prefix[i] = i % w == 0 ? x : better(prefix[i - 1], x);
+  }
+  for (std::size_t i = padded; i-- > 0;) {
+    const double x = i < n ? a[i] : none;
+    suffix[i] = i % w == w - 1 ? x : better(suffix[i + 1], x);
+  }
+  const auto h = static_cast<std::size_t>(half);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t last = k + h - 1;
+    out[k] = k < h ? prefix[last] : better(suffix[k - h], prefix[last]);
   }
 }
-/// The same for the minimum.
-inline void window_min(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<int>& queue,
-                       std::vector<double>& scratch) {
-  scratch.resize(a.size());
-  for (std::size_t i = 0; i < a.size(); ++i) scratch[i] = -a[i];
-  window_max(scratch, half, out, queue);
-  for (double& x : out) x = -x;
+inline void window_max(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<double>& prefix,
+                       std::vector<double>& suffix) {
+  window_extreme<true>(a, half, out, prefix, suffix);
+}
+inline void window_min(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<double>& prefix,
+                       std::vector<double>& suffix) {
+  window_extreme<false>(a, half, out, prefix, suffix);
 }
 /// The contact interval on one side of a jaw strip: the bins of [k0, k1)
 /// whose reach lies within `band` of the face (hi side: reach >= face -
