@@ -41,6 +41,7 @@ graspack_test(grasp_test SOURCES grasp_test.cpp DEPS graspack::grasp)
 graspack_test(evaluate_test SOURCES evaluate_test.cpp DEPS graspack::grasp)
 graspack_test(executor_test SOURCES executor_test.cpp DEPS graspack::executor)
 graspack_test(experiment_test SOURCES experiment_test.cpp DEPS graspack::experiment)
+graspack_test(compare_test SOURCES compare_test.cpp DEPS graspack::experiment)
 add_test(NAME cli.tidy_deterministic COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_tidy.cmake)
 # The regression on stored instances: a change that alters a layout or a grasp fails here.
 add_test(NAME cli.regress COMMAND ${GP} regress WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -125,6 +125,13 @@ sed 's|^tray = "300x250"|tray = "300x250"\nproblems = "2"|' exp/p.toml > exp/p4.
 expect_error "p4.toml:7: 'problems' selects no stream of exp/items.csv" "$GP" run exp/p4.toml
 printf 'name = "t"\nkind = "pack"\noutput = "t.csv"\n[instances]\nclasses = "BR1"\ntray = "300x250"\n[pack]\nalgorithms = "bestfitDist"\n' > exp/p5.toml
 expect_error "p5.toml:6: 'tray' applies to a 'stream' file" "$GP" run exp/p5.toml
+# graspack compare: bad columns and duplicate observations name file and line; --out is checked first.
+printf 'problem,algorithm,density\n1,a,0.5\n1,a,0.6\n1,b,0.7\n' > cmp.csv
+expect_error "cmp.csv:1: missing column 'nope' in the header" "$GP" compare cmp.csv --factor nope
+expect_error "cmp.csv:3: a second row for algorithm = a with the same key columns as line 2" "$GP" compare cmp.csv --factor algorithm
+expect_error "cmp.csv:2: column 'algorithm': expected a number, got 'a'" "$GP" compare cmp.csv --factor problem --metric algorithm
+expect_error "s.csv: exists; pass --force" "$GP" compare cmp.csv --factor algorithm --out s.csv
+expect_error "adir: is a folder" "$GP" compare cmp.csv --factor algorithm --out adir
 echo "refused: $cases cases"
 
 # Outputs that are not regular files are written in place, never replaced.

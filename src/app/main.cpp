@@ -48,6 +48,8 @@ int main(int argc, char** argv) {
   reg("regress", "Compare the stored regression instances with their expected results", app::add_regress);
   reg("run", "Run one experiment defined in a TOML file under experiments/", app::add_run);
   reg("merge", "Join the shard CSVs of one experiment into the CSV of an unsharded run", app::add_merge);
+  reg("compare", "Paired statistics of one factor's levels in a results CSV (CI, Wilcoxon, Holm, wins/ties/losses)",
+      app::add_compare);
   reg("paper", "Run the paper's experiments (experiments/paper/*.toml) and print graspack beside the paper", app::add_paper);
 
   // Outputs are never replaced unless asked: every command takes --force.

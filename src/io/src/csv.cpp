@@ -110,6 +110,7 @@ CsvTable CsvTable::parse(TextFile file, const std::vector<std::string>& required
   if (c.records.empty()) throw InputError(t.file_, 1, "empty CSV file: expected a header line");
   const std::vector<std::string>& header = c.records.front();
   const long header_line = c.lines.front();
+  t.header_ = header;
   for (std::size_t i = 0; i < header.size(); ++i)
     if (!t.columns_.emplace(header[i], i).second)
       throw InputError(t.file_, header_line, fmt::format("duplicate column '{}' in the header", header[i]));

@@ -88,6 +88,8 @@ class CsvTable {
   [[nodiscard]] const std::string& file() const noexcept { return file_; }
   [[nodiscard]] long line_of(std::size_t row) const { return rows_[row].number; }
   [[nodiscard]] bool has(std::string_view column) const;
+  /// The header's column names, in order.
+  [[nodiscard]] const std::vector<std::string>& header() const noexcept { return header_; }
 
   [[nodiscard]] std::string_view text(std::size_t row, std::string_view column) const;
   [[nodiscard]] std::int64_t integer(std::size_t row, std::string_view column, std::int64_t lo,
@@ -103,6 +105,7 @@ class CsvTable {
   };
   std::string file_;
   std::unordered_map<std::string, std::size_t> columns_;
+  std::vector<std::string> header_;
   std::vector<Row> rows_;
 };
 

@@ -1,0 +1,69 @@
+// graspack compare: paired statistics of one factor's levels in a results CSV.
+#include <fmt/format.h>
+
+#include <memory>
+
+#include "graspack/experiment/compare.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "commands.hpp"
+
+namespace graspack::app {
+
+Runner add_compare(CLI::App& app) {
+  struct Options {
+    std::string file, out, by, keys;
+    CompareOptions compare;
+  };
+  auto o = std::make_shared<Options>();
+  app.description(
+      "Compare the levels of one factor (algorithm, split, policy, planner, noise, ...) in any results CSV,\n"
+      "paired: rows that agree on every key column except the factor are one observation under each level\n"
+      "(the same problem, stream seed and margins packed by two algorithms). For every pair of levels (or\n"
+      "every level against --baseline), per group of --by: the mean paired difference level - baseline with\n"
+      "its 95 % t interval, wins/ties/losses (higher counts as better), Wilcoxon's signed-rank test (zero\n"
+      "differences dropped; exact up to 50 pairs without tied magnitudes, else the normal approximation with\n"
+      "tie and continuity correction) and the p-value Holm-adjusted over the pairs of the group.\n"
+      "Key columns by default: the parameter columns graspack writes (class, problem, stream_seed, split,\n"
+      "jaw_mm, clearance_mm, safety_mm, policy, free_jaw_axis, planner, object, trial, seed, noise, scene,\n"
+      "errors, ...) that the file has, minus the factor, the metric and --by; --keys names them instead.\n"
+      "Examples:\n"
+      "  graspack compare results/density.csv --factor algorithm --baseline bestfitDist --by jaw_mm\n"
+      "  graspack compare results/grasp_planners.csv --factor planner --metric outcome=success --by noise\n"
+      "  graspack compare results/policies.csv --factor policy --baseline paper --out policy_pairs.csv");
+  app.add_option("file", o->file, "Results CSV with a header (graspack's or your own)")->required();
+  app.add_option("--factor", o->compare.factor, "The column whose levels are compared")->required();
+  app.add_option("--metric", o->compare.metric,
+                 "A numeric column (higher is better; empty cells are unmeasured), or COLUMN=VALUE: 1 where the "
+                 "column holds VALUE, else 0 (e.g. outcome=success)")
+      ->capture_default_str();
+  app.add_option("--baseline", o->compare.baseline, "Compare every level with this one (default: every pair of levels)");
+  app.add_option("--by", o->by, "Comma list of columns: one table per combination of their values");
+  app.add_option("--keys", o->keys, "Comma list of the columns that identify an observation (default: see above)");
+  app.add_option("--out", o->out, "Also write the comparisons as tidy CSV (one row per pair of levels and group)");
+  return [o](const Context& ctx) {
+    const auto split = [](const std::string& s) {
+      std::vector<std::string> v;
+      std::size_t a = 0;
+      while (a <= s.size() && !s.empty()) {
+        const std::size_t b = s.find(',', a);
+        const std::string item = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
+        if (item.empty()) throw std::invalid_argument(fmt::format("an empty column name in '{}'", s));
+        v.push_back(item);
+        if (b == std::string::npos) break;
+        a = b + 1;
+      }
+      return v;
+    };
+    o->compare.by = split(o->by);
+    o->compare.keys = split(o->keys);
+    if (!o->out.empty()) io::check_outputs({{"--out", o->out}}, ctx.overwrite);
+    const CompareResult res = compare_csv(o->file, o->compare);
+    if (res.rows.empty())
+      throw std::invalid_argument(fmt::format("{}: fewer than two levels of {} to compare", o->file, o->compare.factor));
+    if (!o->out.empty()) io::write_file_atomically(o->out, comparison_csv(o->compare, res), ctx.overwrite);
+    fmt::print("{}", comparison_table(o->compare, res));
+    return 0;
+  };
+}
+
+}  // namespace graspack::app

@@ -1,0 +1,284 @@
+#include "graspack/experiment/compare.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <boost/math/distributions/normal.hpp>
+#include <boost/math/distributions/students_t.hpp>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <set>
+#include <unordered_map>
+
+#include "graspack/experiment/cells.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/error.hpp"
+
+namespace graspack::experiment {
+
+SignedRank wilcoxon_signed_rank(const std::vector<double>& differences, int exact_limit) {
+  SignedRank r;
+  std::vector<double> d;
+  for (double x : differences)
+    if (x != 0) d.push_back(x);
+  r.n = static_cast<int>(d.size());
+  if (r.n == 0) return r;
+  // Average ranks of |d|; tied magnitudes share their mean rank.
+  std::vector<std::size_t> order(d.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return std::fabs(d[a]) < std::fabs(d[b]); });
+  double tie_term = 0;  // sum of t^3 - t over groups of tied magnitudes
+  bool tied = false;
+  for (std::size_t i = 0; i < order.size();) {
+    std::size_t j = i;
+    while (j + 1 < order.size() && std::fabs(d[order[j + 1]]) == std::fabs(d[order[i]])) ++j;
+    const double rank = (static_cast<double>(i) + static_cast<double>(j)) / 2 + 1;
+    const auto t = static_cast<double>(j - i + 1);
+    if (t > 1) {
+      tied = true;
+      tie_term += t * t * t - t;
+    }
+    for (std::size_t k = i; k <= j; ++k) (d[order[k]] > 0 ? r.w_plus : r.w_minus) += rank;
+    i = j + 1;
+  }
+  const double n = r.n;
+  if (!tied && r.n <= exact_limit) {
+    // The null distribution of W+: every subset of the ranks 1..n equally
+    // likely; counts[s] = subsets with rank sum s (exact in a double up to n = 50).
+    const int total = r.n * (r.n + 1) / 2;
+    std::vector<double> counts(static_cast<std::size_t>(total) + 1, 0);
+    counts[0] = 1;
+    for (int k = 1; k <= r.n; ++k)
+      for (int s = total; s >= k; --s) counts[static_cast<std::size_t>(s)] += counts[static_cast<std::size_t>(s - k)];
+    const auto w = static_cast<int>(std::lround(r.w_plus));
+    double below = 0, above = 0;
+    for (int s = 0; s <= total; ++s) {
+      if (s <= w) below += counts[static_cast<std::size_t>(s)];
+      if (s >= w) above += counts[static_cast<std::size_t>(s)];
+    }
+    const double all = std::ldexp(1.0, r.n);
+    r.p = std::min(1.0, 2 * std::min(below, above) / all);
+    r.exact = true;
+    return r;
+  }
+  r.exact = false;
+  const double mean = n * (n + 1) / 4;
+  const double var = n * (n + 1) * (2 * n + 1) / 24 - tie_term / 48;
+  if (var <= 0) return r;  // p = 1
+  const double dev = r.w_plus - mean;
+  const double corrected = std::max(0.0, std::fabs(dev) - 0.5);
+  const boost::math::normal_distribution<double> normal;
+  r.p = std::min(1.0, 2 * boost::math::cdf(boost::math::complement(normal, corrected / std::sqrt(var))));
+  return r;
+}
+
+std::vector<double> holm_adjust(const std::vector<double>& p) {
+  const std::size_t m = p.size();
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return p[a] < p[b]; });
+  std::vector<double> out(m);
+  double running = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    running = std::max(running, std::min(1.0, static_cast<double>(m - i) * p[order[i]]));
+    out[order[i]] = running;
+  }
+  return out;
+}
+
+MeanInterval t_interval(const std::vector<double>& x, double level) {
+  MeanInterval r;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  r.low = r.high = nan;
+  if (x.empty()) {
+    r.mean = nan;
+    return r;
+  }
+  const auto n = static_cast<double>(x.size());
+  r.mean = std::accumulate(x.begin(), x.end(), 0.0) / n;
+  if (x.size() < 2) return r;
+  double ss = 0;
+  for (double v : x) ss += (v - r.mean) * (v - r.mean);
+  const double se = std::sqrt(ss / (n - 1) / n);
+  const boost::math::students_t_distribution<double> t(n - 1);
+  const double half = boost::math::quantile(boost::math::complement(t, (1 - level) / 2)) * se;
+  r.low = r.mean - half;
+  r.high = r.mean + half;
+  return r;
+}
+
+namespace {
+
+/// The parameter columns graspack's experiments write: what identifies an
+/// observation, as opposed to what was measured on it.
+const std::vector<std::string>& parameter_columns() {
+  static const std::vector<std::string> k = {
+      "experiment", "class",  "problem", "stream_seed", "algorithm", "split",     "jaw_mm",    "clearance_mm",
+      "safety_mm",  "policy", "free_jaw_axis", "margins", "tie_break", "tray_w_mm", "tray_h_mm", "jaw_length_mm",
+      "max_opening_mm", "planner", "object", "trial", "seed", "noise", "illumination", "shadow", "scene", "errors"};
+  return k;
+}
+
+struct Observation {
+  std::vector<std::string> group;
+  std::map<std::string, double> value;  // by level
+};
+
+}  // namespace
+
+CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
+  std::string metric = o.metric, metric_value;
+  const bool indicator = metric.find('=') != std::string::npos;
+  if (indicator) {
+    metric_value = metric.substr(metric.find('=') + 1);
+    metric = metric.substr(0, metric.find('='));
+  }
+  std::vector<std::string> required = {o.factor, metric};
+  required.insert(required.end(), o.by.begin(), o.by.end());
+  required.insert(required.end(), o.keys.begin(), o.keys.end());
+  const io::CsvTable t = io::CsvTable::read(path, required);
+  const auto excluded = [&](const std::string& c) {
+    return c == o.factor || c == metric || std::find(o.by.begin(), o.by.end(), c) != o.by.end();
+  };
+  CompareResult res;
+  if (!o.keys.empty()) {
+    for (const auto& k : o.keys)
+      if (!excluded(k)) res.keys.push_back(k);
+  } else {
+    for (const auto& c : t.header())
+      if (!excluded(c) && std::find(parameter_columns().begin(), parameter_columns().end(), c) != parameter_columns().end())
+        res.keys.push_back(c);
+  }
+  // Observations by (group, key); each level at most once.
+  std::map<std::vector<std::string>, Observation> obs;
+  std::map<std::vector<std::string>, std::set<std::string>> levels_of_group;
+  std::map<std::pair<std::vector<std::string>, std::string>, long> seen_at;
+  for (std::size_t r = 0; r < t.size(); ++r) {
+    if (cell_failed(t, r)) continue;
+    std::vector<std::string> group, id;
+    for (const auto& b : o.by) group.emplace_back(t.text(r, b));
+    id = group;
+    for (const auto& k : res.keys) id.emplace_back(t.text(r, k));
+    const std::string level(t.text(r, o.factor));
+    const std::string_view cell = t.text(r, metric);
+    levels_of_group[group].insert(level);
+    if (!indicator && cell.empty()) continue;  // not measured in this row: the observation is unpaired
+    const double v = indicator ? (cell == metric_value ? 1.0 : 0.0)
+                               : t.number(r, metric, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+    const auto [it, fresh] = seen_at.emplace(std::make_pair(id, level), t.line_of(r));
+    if (!fresh)
+      throw io::InputError(t.file(), t.line_of(r),
+                           fmt::format("a second row for {} = {} with the same key columns as line {} ({}); name the "
+                                       "columns that tell them apart with --keys",
+                                       o.factor, level, it->second, fmt::join(res.keys, ",")));
+    Observation& ob = obs[id];
+    ob.group = group;
+    ob.value[level] = v;
+  }
+  if (!o.baseline.empty() && std::none_of(levels_of_group.begin(), levels_of_group.end(),
+                                          [&](const auto& g) { return g.second.count(o.baseline) > 0; }))
+    throw io::InputError(t.file(), 0, fmt::format("--baseline {}: no row has {} = {}", o.baseline, o.factor, o.baseline));
+  for (const auto& [group, levels] : levels_of_group) {
+    if (!o.baseline.empty() && !levels.count(o.baseline)) continue;  // a group without the baseline has nothing to compare
+    std::vector<std::pair<std::string, std::string>> pairs;  // (level, baseline)
+    for (const auto& a : levels)
+      for (const auto& b : levels) {
+        if (a == b) continue;
+        if (!o.baseline.empty() ? b == o.baseline : a > b) pairs.emplace_back(a, b);
+      }
+    const std::size_t first = res.rows.size();
+    for (const auto& [a, b] : pairs) {
+      Comparison c;
+      c.group = group;
+      c.level = a;
+      c.baseline = b;
+      std::vector<double> diff;
+      double sa = 0, sb = 0;
+      for (const auto& [id, ob] : obs) {
+        if (ob.group != group) continue;
+        const auto ia = ob.value.find(a), ib = ob.value.find(b);
+        if (ia == ob.value.end() && ib == ob.value.end()) continue;
+        if (ia == ob.value.end() || ib == ob.value.end()) {
+          ++c.unpaired;
+          continue;
+        }
+        const double d = ia->second - ib->second;
+        diff.push_back(d);
+        sa += ia->second;
+        sb += ib->second;
+        (d > 0 ? c.wins : d < 0 ? c.losses : c.ties) += 1;
+      }
+      c.pairs = diff.size();
+      c.mean_level = c.pairs ? sa / static_cast<double>(c.pairs) : std::numeric_limits<double>::quiet_NaN();
+      c.mean_baseline = c.pairs ? sb / static_cast<double>(c.pairs) : std::numeric_limits<double>::quiet_NaN();
+      c.difference = t_interval(diff);
+      c.test = wilcoxon_signed_rank(diff, o.exact_limit);
+      res.rows.push_back(std::move(c));
+    }
+    // Holm over the comparisons that have pairs: a pair of levels never
+    // measured on the same observations is no test.
+    std::vector<double> p;
+    std::vector<std::size_t> tested;
+    for (std::size_t i = first; i < res.rows.size(); ++i)
+      if (res.rows[i].pairs > 0) {
+        p.push_back(res.rows[i].test.p);
+        tested.push_back(i);
+      }
+    const std::vector<double> adjusted = holm_adjust(p);
+    for (std::size_t j = 0; j < tested.size(); ++j) res.rows[tested[j]].p_holm = adjusted[j];
+  }
+  return res;
+}
+
+namespace {
+std::string num(double v, int digits) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }
+std::string pval(double p) { return p < 1e-4 ? fmt::format("{:.2e}", p) : fmt::format("{:.4f}", p); }
+}  // namespace
+
+std::string comparison_csv(const CompareOptions& o, const CompareResult& res) {
+  std::vector<std::string> header = o.by;
+  for (const char* c : {"factor", "metric", "level", "baseline", "pairs", "unpaired", "mean_level", "mean_baseline",
+                        "mean_diff", "ci_low", "ci_high", "wins", "ties", "losses", "w_plus", "w_minus", "p_value",
+                        "p_method", "p_holm"})
+    header.emplace_back(c);
+  std::string out = io::csv_line(header) + "\n";
+  for (const Comparison& c : res.rows) {
+    std::vector<std::string> cells = c.group;
+    for (std::string v : {o.factor, o.metric, c.level, c.baseline, std::to_string(c.pairs), std::to_string(c.unpaired),
+                          num(c.mean_level, 6), num(c.mean_baseline, 6), num(c.difference.mean, 6),
+                          num(c.difference.low, 6), num(c.difference.high, 6), std::to_string(c.wins),
+                          std::to_string(c.ties), std::to_string(c.losses), num(c.test.w_plus, 1),
+                          num(c.test.w_minus, 1), c.pairs ? fmt::format("{:.6g}", c.test.p) : std::string(),
+                          std::string(!c.pairs ? "" : c.test.exact ? "exact" : "normal"),
+                          c.pairs ? fmt::format("{:.6g}", c.p_holm) : std::string()})
+      cells.push_back(std::move(v));
+    out += io::csv_line(cells) + "\n";
+  }
+  return out;
+}
+
+std::string comparison_table(const CompareOptions& o, const CompareResult& res) {
+  std::string out = fmt::format("{} by {}, paired on {} (difference = level - baseline; 95 % t interval; Wilcoxon "
+                                "signed-rank, Holm-adjusted per group)\n",
+                                o.metric, o.factor, res.keys.empty() ? std::string("nothing") : fmt::format("{}", fmt::join(res.keys, ",")));
+  std::string by_head;
+  for (const auto& b : o.by) by_head += fmt::format("{:<10} ", b);
+  out += fmt::format("{}{:<16} {:<16} {:>6} {:>10} {:>24} {:>14} {:>10} {:>10}\n", by_head, "level", "baseline", "pairs",
+                     "mean_diff", "95% CI", "win/tie/loss", "p", "p_holm");
+  for (const Comparison& c : res.rows) {
+    std::string g;
+    for (const auto& v : c.group) g += fmt::format("{:<10} ", v);
+    out += fmt::format("{}{:<16} {:<16} {:>6} {:>10} {:>24} {:>14} {:>10} {:>10}{}\n", g, c.level, c.baseline, c.pairs,
+                       num(c.difference.mean, 5),
+                       std::isnan(c.difference.low) ? std::string("-")
+                                                    : fmt::format("[{:.5f}, {:.5f}]", c.difference.low, c.difference.high),
+                       fmt::format("{}/{}/{}", c.wins, c.ties, c.losses), c.pairs ? pval(c.test.p) : "-",
+                       c.pairs ? pval(c.p_holm) : "-",
+                       c.unpaired ? fmt::format("  ({} unpaired)", c.unpaired) : std::string());
+  }
+  return out;
+}
+
+}  // namespace graspack::experiment
