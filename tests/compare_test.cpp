@@ -144,6 +144,29 @@ TEST(Compare, IndicatorMetricsAndUnpairedRows) {
   EXPECT_EQ(c.ties, 1);
 }
 
+// Ten arrival orders of three problems: averaged over stream_seed, the
+// pairs are the three problems and each difference is the mean of its orders.
+TEST(Compare, AveragingAwayAKeyPairsTheRemainingObservations) {
+  std::string text = "problem,stream_seed,algorithm,density\n";
+  for (int p = 1; p <= 3; ++p)
+    for (int seed = 1; seed <= 10; ++seed) {
+      text += std::to_string(p) + "," + std::to_string(seed) + ",a,0.5\n";
+      text += std::to_string(p) + "," + std::to_string(seed) + ",b," + (seed <= 5 ? "0.6" : "0.5") + "\n";
+    }
+  const Csv csv(text);
+  CompareOptions o;
+  o.factor = "algorithm";
+  o.baseline = "a";
+  EXPECT_EQ(compare_csv(csv.path.string(), o).rows.front().pairs, 30u);
+  o.average = {"stream_seed"};
+  const CompareResult r = compare_csv(csv.path.string(), o);
+  EXPECT_EQ(r.keys, (std::vector<std::string>{"problem"}));
+  ASSERT_EQ(r.rows.size(), 1u);
+  EXPECT_EQ(r.rows.front().pairs, 3u);
+  EXPECT_NEAR(r.rows.front().difference.mean, 0.05, 1e-12);
+  EXPECT_EQ(r.rows.front().wins, 3);
+}
+
 TEST(Compare, DuplicateObservationsNameTheirLines) {
   const Csv csv("problem,algorithm,density\n1,a,0.5\n1,a,0.6\n1,b,0.7\n");
   CompareOptions o;

@@ -11,7 +11,7 @@ namespace graspack::app {
 
 Runner add_compare(CLI::App& app) {
   struct Options {
-    std::string file, out, by, keys;
+    std::string file, out, by, keys, average;
     CompareOptions compare;
   };
   auto o = std::make_shared<Options>();
@@ -27,7 +27,7 @@ Runner add_compare(CLI::App& app) {
       "jaw_mm, clearance_mm, safety_mm, policy, free_jaw_axis, planner, object, trial, seed, noise, scene,\n"
       "errors, ...) that the file has, minus the factor, the metric and --by; --keys names them instead.\n"
       "Examples:\n"
-      "  graspack compare results/density.csv --factor algorithm --baseline bestfitDist --by jaw_mm\n"
+      "  graspack compare results/density.csv --factor algorithm --baseline bestfitDist --by jaw_mm,split --average stream_seed\n"
       "  graspack compare results/grasp_planners.csv --factor planner --metric outcome=success --by noise\n"
       "  graspack compare results/policies.csv --factor policy --baseline paper --out policy_pairs.csv");
   app.add_option("file", o->file, "Results CSV with a header (graspack's or your own)")->required();
@@ -39,6 +39,9 @@ Runner add_compare(CLI::App& app) {
   app.add_option("--baseline", o->compare.baseline, "Compare every level with this one (default: every pair of levels)");
   app.add_option("--by", o->by, "Comma list of columns: one table per combination of their values");
   app.add_option("--keys", o->keys, "Comma list of the columns that identify an observation (default: see above)");
+  app.add_option("--average", o->average,
+                 "Comma list of key columns averaged away before pairing (e.g. stream_seed: one value per problem over "
+                 "its arrival orders, so the pairs are independent problems)");
   app.add_option("--out", o->out, "Also write the comparisons as tidy CSV (one row per pair of levels and group)");
   return [o](const Context& ctx) {
     const auto split = [](const std::string& s) {
@@ -56,6 +59,7 @@ Runner add_compare(CLI::App& app) {
     };
     o->compare.by = split(o->by);
     o->compare.keys = split(o->keys);
+    o->compare.average = split(o->average);
     if (!o->out.empty()) io::check_outputs({{"--out", o->out}}, ctx.overwrite);
     const CompareResult res = compare_csv(o->file, o->compare);
     if (res.rows.empty())

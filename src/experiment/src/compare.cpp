@@ -12,6 +12,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "graspack/core/prng.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
@@ -109,6 +110,28 @@ MeanInterval t_interval(const std::vector<double>& x, double level) {
   return r;
 }
 
+MeanInterval bootstrap_interval(const std::vector<double>& x, std::uint64_t seed, int resamples, double level) {
+  MeanInterval r = t_interval(x, level);  // the mean; NaN bounds below two values
+  if (x.size() < 2 || resamples < 1) return r;
+  core::SplitMix64 rng(seed);
+  std::vector<double> means(static_cast<std::size_t>(resamples));
+  for (double& m : means) {
+    double sum = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) sum += x[rng.below(x.size())];
+    m = sum / static_cast<double>(x.size());
+  }
+  std::sort(means.begin(), means.end());
+  const auto at = [&](double q) {  // the q-quantile, linear between order statistics
+    const double pos = q * static_cast<double>(means.size() - 1);
+    const auto i = static_cast<std::size_t>(pos);
+    const double f = pos - static_cast<double>(i);
+    return i + 1 < means.size() ? means[i] * (1 - f) + means[i + 1] * f : means[i];
+  };
+  r.low = at((1 - level) / 2);
+  r.high = at(1 - (1 - level) / 2);
+  return r;
+}
+
 namespace {
 
 /// The parameter columns graspack's experiments write: what identifies an
@@ -138,9 +161,11 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
   std::vector<std::string> required = {o.factor, metric};
   required.insert(required.end(), o.by.begin(), o.by.end());
   required.insert(required.end(), o.keys.begin(), o.keys.end());
+  required.insert(required.end(), o.average.begin(), o.average.end());
   const io::CsvTable t = io::CsvTable::read(path, required);
   const auto excluded = [&](const std::string& c) {
-    return c == o.factor || c == metric || std::find(o.by.begin(), o.by.end(), c) != o.by.end();
+    return c == o.factor || c == metric || std::find(o.by.begin(), o.by.end(), c) != o.by.end() ||
+           std::find(o.average.begin(), o.average.end(), c) != o.average.end();
   };
   CompareResult res;
   if (!o.keys.empty()) {
@@ -155,6 +180,7 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
   std::map<std::vector<std::string>, Observation> obs;
   std::map<std::vector<std::string>, std::set<std::string>> levels_of_group;
   std::map<std::pair<std::vector<std::string>, std::string>, long> seen_at;
+  std::map<std::pair<std::vector<std::string>, std::string>, std::pair<double, int>> averaged;  // with --average
   for (std::size_t r = 0; r < t.size(); ++r) {
     if (cell_failed(t, r)) continue;
     std::vector<std::string> group, id;
@@ -168,6 +194,12 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     const double v = indicator ? (cell == metric_value ? 1.0 : 0.0)
                                : t.number(r, metric, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
     const auto [it, fresh] = seen_at.emplace(std::make_pair(id, level), t.line_of(r));
+    if (!fresh && !o.average.empty()) {
+      auto& [sum, count] = averaged[{id, level}];
+      sum += v;
+      ++count;
+      continue;
+    }
     if (!fresh)
       throw io::InputError(t.file(), t.line_of(r),
                            fmt::format("a second row for {} = {} with the same key columns as line {} ({}); name the "
@@ -176,7 +208,10 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     Observation& ob = obs[id];
     ob.group = group;
     ob.value[level] = v;
+    if (!o.average.empty()) averaged[{id, level}] = {v, 1};
   }
+  for (const auto& [id_level, sum_count] : averaged)
+    obs[id_level.first].value[id_level.second] = sum_count.first / sum_count.second;
   if (!o.baseline.empty() && std::none_of(levels_of_group.begin(), levels_of_group.end(),
                                           [&](const auto& g) { return g.second.count(o.baseline) > 0; }))
     throw io::InputError(t.file(), 0, fmt::format("--baseline {}: no row has {} = {}", o.baseline, o.factor, o.baseline));
@@ -234,7 +269,9 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
 
 namespace {
 std::string num(double v, int digits) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }
-std::string pval(double p) { return p < 1e-4 ? fmt::format("{:.2e}", p) : fmt::format("{:.4f}", p); }
+std::string pval(double p) {
+  return p < 1e-300 ? std::string("<1e-300") : p < 1e-4 ? fmt::format("{:.2e}", p) : fmt::format("{:.4f}", p);
+}
 }  // namespace
 
 std::string comparison_csv(const CompareOptions& o, const CompareResult& res) {
@@ -260,9 +297,10 @@ std::string comparison_csv(const CompareOptions& o, const CompareResult& res) {
 }
 
 std::string comparison_table(const CompareOptions& o, const CompareResult& res) {
-  std::string out = fmt::format("{} by {}, paired on {} (difference = level - baseline; 95 % t interval; Wilcoxon "
+  std::string out = fmt::format("{} by {}, paired on {}{} (difference = level - baseline; 95 % t interval; Wilcoxon "
                                 "signed-rank, Holm-adjusted per group)\n",
-                                o.metric, o.factor, res.keys.empty() ? std::string("nothing") : fmt::format("{}", fmt::join(res.keys, ",")));
+                                o.metric, o.factor, res.keys.empty() ? std::string("nothing") : fmt::format("{}", fmt::join(res.keys, ",")),
+                                o.average.empty() ? std::string() : fmt::format(", averaged over {}", fmt::join(o.average, ",")));
   std::string by_head;
   for (const auto& b : o.by) by_head += fmt::format("{:<10} ", b);
   out += fmt::format("{}{:<16} {:<16} {:>6} {:>10} {:>24} {:>14} {:>10} {:>10}\n", by_head, "level", "baseline", "pairs",

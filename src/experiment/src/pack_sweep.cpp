@@ -2,6 +2,8 @@
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
+#include "graspack/experiment/compare.hpp"
+#include "graspack/core/prng.hpp"
 
 #include <fmt/format.h>
 #include <tbb/global_control.h>
@@ -403,6 +405,8 @@ std::string density_table(const std::vector<PackRow>& rows) {
   std::vector<packing::Margins> margins;
   std::map<std::tuple<std::size_t, std::string, std::string>, std::pair<double, int>> acc;
   std::map<std::pair<std::size_t, std::string>, double> best;
+  // (margins, class, algorithm) -> problem -> sum, count over its arrival orders and rows
+  std::map<std::tuple<std::size_t, std::string, std::string>, std::map<int, std::pair<double, int>>> problems;
   auto index_of = [](auto& v, const auto& x) {
     auto it = std::find(v.begin(), v.end(), x);
     if (it == v.end()) {
@@ -426,6 +430,9 @@ std::string density_table(const std::vector<PackRow>& rows) {
     auto& acc_cell = acc[{m, r.label, alg}];
     acc_cell.first += r.density;
     acc_cell.second += 1;
+    auto& per_problem = problems[{m, r.label, alg}][r.problem];
+    per_problem.first += r.density;
+    per_problem.second += 1;
     auto& b = best[{m, alg}];
     b = std::max(b, r.density);
   }
@@ -456,6 +463,33 @@ std::string density_table(const std::vector<PackRow>& rows) {
         n += it->second.second;
       }
       out += fmt::format("{:>7.1f}{:>7.1f}\n", n ? 100.0 * sum / n : 0.0, 100.0 * best[{m, a}]);
+    }
+    // The uncertainty of those means over the problems drawn: each problem's
+    // mean over its arrival orders is one value, resampled (seeded, so the
+    // summary is reproducible).
+    out += "95 % CI of the mean (%), bootstrap over problems (2,000 resamples, seeded)\n";
+    out += fmt::format("{:<{}}", "algorithm", width + 1);
+    for (const auto& c : classes) out += fmt::format("{:>12}", c);
+    out += fmt::format("{:>12}\n", "all");
+    for (const auto& a : algorithms) {
+      out += fmt::format("{:<{}}", a, width + 1);
+      std::vector<double> all;
+      const auto cell = [&](const std::vector<double>& v, std::uint64_t salt) {
+        const MeanInterval ci = bootstrap_interval(v, core::mix_seed(core::fnv1a64(a), salt));
+        return std::isnan(ci.low) ? fmt::format("{:>12}", "-") : fmt::format("{:>12}", fmt::format("{:.1f}-{:.1f}", 100 * ci.low, 100 * ci.high));
+      };
+      for (std::size_t c = 0; c < classes.size(); ++c) {
+        const auto it = problems.find({m, classes[c], a});
+        if (it == problems.end()) {
+          out += fmt::format("{:>12}", "-");
+          continue;
+        }
+        std::vector<double> v;
+        for (const auto& [problem, sc] : it->second) v.push_back(sc.first / sc.second);
+        all.insert(all.end(), v.begin(), v.end());
+        out += cell(v, c + 1);
+      }
+      out += cell(all, 0) + "\n";
     }
     out += "\n";
   }

@@ -14,6 +14,7 @@
 // pairs of the group, and wins / ties / losses. The t and normal
 // distributions are Boost.Math's.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,12 +37,22 @@ struct MeanInterval {
 /// The mean with its Student t confidence interval at `level`.
 MeanInterval t_interval(const std::vector<double>& x, double level = 0.95);
 
+/// The mean with a percentile bootstrap interval at `level`: `resamples`
+/// resamples of x with replacement drawn from SplitMix64(seed), so the same
+/// values and seed give the same interval on every machine.
+MeanInterval bootstrap_interval(const std::vector<double>& x, std::uint64_t seed, int resamples = 2000,
+                                double level = 0.95);
+
 struct CompareOptions {
   std::string factor;               ///< the column whose levels are compared
   std::string metric = "density";   ///< a numeric column, or COLUMN=VALUE: 1 where it holds, else 0
   std::string baseline;             ///< compare every level with this one; empty: every pair of levels
   std::vector<std::string> by;      ///< one table per combination of these columns
   std::vector<std::string> keys;    ///< what pairs rows; empty: the parameter columns graspack writes that the file has
+  /// Key columns averaged away before pairing: rows that agree on every other
+  /// key are one observation, their mean (e.g. stream_seed: one value per
+  /// problem over its arrival orders, so the pairs are independent problems).
+  std::vector<std::string> average;
   int exact_limit = 50;
 };
 
