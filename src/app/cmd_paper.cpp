@@ -117,10 +117,10 @@ Runner add_paper(CLI::App& app) {
       "the paper's (experiments/paper/reference.csv): delivery density per class and objective (validated\n"
       "exactly), grasp success per object, computation time over 6,000 runs, the tidy-up. Writes\n"
       "results/paper/*.csv, SUMMARY.md and plots. About six minutes on two cores. Every part is journalled:\n"
-      "after a kill, --resume skips the finished parts and continues the interrupted one.\n"
-      "Examples:\n"
-      "  graspack paper --force\n"
-      "  graspack paper --only paper_grasp_success --trials 5 --results my_paper --force");
+      "after a kill, --resume skips the finished parts and continues the interrupted one. A quick look at one\n"
+      "part: --only paper_grasp_success --trials 5 --results my_paper (seconds; no plots).\n"
+      "Example:\n"
+      "  graspack paper --force");
   PaperOptions& o = f->o;
   app.add_option("--experiments", o.experiments_dir, "Folder with the parts (*.toml) and reference.csv")->capture_default_str();
   app.add_option("--instances", o.instances_dir, "Folder that receives streams/BR1..BR7.csv")->capture_default_str();
