@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "graspack/experiment/compare.hpp"
+#include "graspack/experiment/options.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "commands.hpp"
 
@@ -44,22 +45,9 @@ Runner add_compare(CLI::App& app) {
                  "its arrival orders, so the pairs are independent problems)");
   app.add_option("--out", o->out, "Also write the comparisons as tidy CSV (one row per pair of levels and group)");
   return [o](const Context& ctx) {
-    const auto split = [](const std::string& s) {
-      std::vector<std::string> v;
-      std::size_t a = 0;
-      while (a <= s.size() && !s.empty()) {
-        const std::size_t b = s.find(',', a);
-        const std::string item = s.substr(a, b == std::string::npos ? std::string::npos : b - a);
-        if (item.empty()) throw std::invalid_argument(fmt::format("an empty column name in '{}'", s));
-        v.push_back(item);
-        if (b == std::string::npos) break;
-        a = b + 1;
-      }
-      return v;
-    };
-    o->compare.by = split(o->by);
-    o->compare.keys = split(o->keys);
-    o->compare.average = split(o->average);
+    o->compare.by = parse_name_list(o->by);
+    o->compare.keys = parse_name_list(o->keys);
+    o->compare.average = parse_name_list(o->average);
     if (!o->out.empty()) io::check_outputs({{"--out", o->out}}, ctx.overwrite);
     const CompareResult res = compare_csv(o->file, o->compare);
     if (res.rows.empty())

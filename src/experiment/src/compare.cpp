@@ -144,10 +144,16 @@ const std::vector<std::string>& parameter_columns() {
   return k;
 }
 
-struct Observation {
-  std::vector<std::string> group;
-  std::map<std::string, double> value;  // by level
+/// One observation's values under one level: their sum and count (more than
+/// one only with --average), and the line of the first for error messages.
+struct Measured {
+  double sum = 0;
+  int count = 0;
+  long first_line = 0;
+  [[nodiscard]] double value() const { return sum / count; }
 };
+/// Per group (the `by` values): observations by their key values, each with its levels.
+using Observations = std::map<std::vector<std::string>, std::map<std::string, Measured>>;
 
 }  // namespace
 
@@ -176,16 +182,13 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
       if (!excluded(c) && std::find(parameter_columns().begin(), parameter_columns().end(), c) != parameter_columns().end())
         res.keys.push_back(c);
   }
-  // Observations by (group, key); each level at most once.
-  std::map<std::vector<std::string>, Observation> obs;
+  // Observations by group and key; each level at most once unless averaged.
+  std::map<std::vector<std::string>, Observations> obs;
   std::map<std::vector<std::string>, std::set<std::string>> levels_of_group;
-  std::map<std::pair<std::vector<std::string>, std::string>, long> seen_at;
-  std::map<std::pair<std::vector<std::string>, std::string>, std::pair<double, int>> averaged;  // with --average
   for (std::size_t r = 0; r < t.size(); ++r) {
     if (cell_failed(t, r)) continue;
     std::vector<std::string> group, id;
     for (const auto& b : o.by) group.emplace_back(t.text(r, b));
-    id = group;
     for (const auto& k : res.keys) id.emplace_back(t.text(r, k));
     const std::string level(t.text(r, o.factor));
     const std::string_view cell = t.text(r, metric);
@@ -193,25 +196,16 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     if (!indicator && cell.empty()) continue;  // not measured in this row: the observation is unpaired
     const double v = indicator ? (cell == metric_value ? 1.0 : 0.0)
                                : t.number(r, metric, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
-    const auto [it, fresh] = seen_at.emplace(std::make_pair(id, level), t.line_of(r));
-    if (!fresh && !o.average.empty()) {
-      auto& [sum, count] = averaged[{id, level}];
-      sum += v;
-      ++count;
-      continue;
-    }
-    if (!fresh)
+    Measured& m = obs[group][id][level];
+    if (m.count > 0 && o.average.empty())
       throw io::InputError(t.file(), t.line_of(r),
                            fmt::format("a second row for {} = {} with the same key columns as line {} ({}); name the "
                                        "columns that tell them apart with --keys",
-                                       o.factor, level, it->second, fmt::join(res.keys, ",")));
-    Observation& ob = obs[id];
-    ob.group = group;
-    ob.value[level] = v;
-    if (!o.average.empty()) averaged[{id, level}] = {v, 1};
+                                       o.factor, level, m.first_line, fmt::join(res.keys, ",")));
+    if (m.count == 0) m.first_line = t.line_of(r);
+    m.sum += v;
+    ++m.count;
   }
-  for (const auto& [id_level, sum_count] : averaged)
-    obs[id_level.first].value[id_level.second] = sum_count.first / sum_count.second;
   if (!o.baseline.empty() && std::none_of(levels_of_group.begin(), levels_of_group.end(),
                                           [&](const auto& g) { return g.second.count(o.baseline) > 0; }))
     throw io::InputError(t.file(), 0, fmt::format("--baseline {}: no row has {} = {}", o.baseline, o.factor, o.baseline));
@@ -231,18 +225,18 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
       c.baseline = b;
       std::vector<double> diff;
       double sa = 0, sb = 0;
-      for (const auto& [id, ob] : obs) {
-        if (ob.group != group) continue;
-        const auto ia = ob.value.find(a), ib = ob.value.find(b);
-        if (ia == ob.value.end() && ib == ob.value.end()) continue;
-        if (ia == ob.value.end() || ib == ob.value.end()) {
+      for (const auto& [id, values] : obs[group]) {
+        const auto ia = values.find(a), ib = values.find(b);
+        if (ia == values.end() && ib == values.end()) continue;
+        if (ia == values.end() || ib == values.end()) {
           ++c.unpaired;
           continue;
         }
-        const double d = ia->second - ib->second;
+        const double va = ia->second.value(), vb = ib->second.value();
+        const double d = va - vb;
         diff.push_back(d);
-        sa += ia->second;
-        sb += ib->second;
+        sa += va;
+        sb += vb;
         (d > 0 ? c.wins : d < 0 ? c.losses : c.ties) += 1;
       }
       c.pairs = diff.size();

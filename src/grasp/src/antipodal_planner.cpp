@@ -264,14 +264,6 @@ std::vector<cv::Point2d> fitted_outline(const std::vector<cv::Point>& contour, d
   return res;
 }
 
-/// Millimetres per pixel at the object (the camera looks straight down, so
-/// one figure holds for the whole object).
-double pixel_mm(const vision::Camera& camera, const vision::ObjectModel& object) {
-  const cv::Point& p = object.contour.front();
-  const Eigen::Vector2d a = camera.pixel_to_table({p.x, p.y}), b = camera.pixel_to_table({p.x + 1.0, p.y});
-  return (a - b).norm();
-}
-
 bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol) {
   const double dyaw = std::fabs(std::remainder(a.theta - b.theta, CV_PI));
   if (dyaw >= yaw_tol) return false;
@@ -419,7 +411,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
     R.push_back({t.x(), t.y()});
   }
-  const double raw_bias = prm.edge_bias_px * pixel_mm(camera, object);
+  const double raw_bias = prm.edge_bias_px * camera.mm_per_pixel();
   const auto clear_raw_contour = [&](Candidate& c) {
     const Dir d(c.theta);
     const double reach_v = gripper.jaw_length_mm / 2 + prm.jaw_end_margin_mm;

@@ -98,7 +98,7 @@ inline void build_profile(const std::vector<Pt>* loops, std::size_t count, const
 /// of the window's length, and every window is the suffix of one block and
 /// the prefix of the next, so it costs three comparisons per element and no
 /// data-dependent branches (a monotonic queue branches on every value, and
-/// this runs four times per closing direction). `prefix` and `suffix` are
+/// this runs twice per closing direction). `prefix` and `suffix` are
 /// scratch space.
 template <bool Max>
 inline void window_extreme(const std::vector<double>& a, int half, std::vector<double>& out, std::vector<double>& prefix,
