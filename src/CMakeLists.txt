@@ -63,6 +63,13 @@ graspack_module(validation
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set_source_files_properties(validation/src/validator.cpp grasp/src/exact_region.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
 endif()
+# No fuzz target reaches CGAL (the readers only parse), so in the fuzz build its
+# two units go without instrumentation: about a quarter of the compile time
+# (64 s against 227 s for exact_region.cpp), the fuzzers see the same code.
+if(GRASPACK_FUZZ)
+  set_source_files_properties(validation/src/validator.cpp grasp/src/exact_region.cpp PROPERTIES COMPILE_OPTIONS
+                              "-fno-sanitize=all;-O1;-g0")
+endif()
 graspack_module(executor
   SOURCES executor/src/tidy.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)

@@ -58,7 +58,9 @@ if(NOT GRASPACK_SANITIZE)
   # the paper once), and one exactly validated layout of 100,000 placements.
   add_test(NAME cli.examples COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/cli_examples.py ${GP} ${PROJECT_SOURCE_DIR})
   add_test(NAME cli.validate_100k COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate_large.sh ${GP})
-  set_tests_properties(cli.examples cli.validate_100k PROPERTIES TIMEOUT 3000)
+  # COST: started first, so the rest of the suite runs beside them (on a fresh
+  # clone ctest has no timings yet and would start them last).
+  set_tests_properties(cli.examples cli.validate_100k PROPERTIES TIMEOUT 3000 COST 1000)
 endif()
 
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)

@@ -17,6 +17,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 DATA = ["experiments", "instances", "results", "plots"]
 COMMAND = re.compile(r"^(scripts/)?graspack |^parallel |^#!/bin/bash")
@@ -97,7 +98,7 @@ def main():
     if shutil.which("parallel") is None:
         print("GNU parallel is not installed (apt-get install parallel)")
         return 1
-    seen, failed = set(), 0
+    seen, unique = set(), []
     for name, script in examples:
         # The same commands (comments and spacing aside) run once.
         lines = [re.sub(r"\s+#.*$", "", l).strip() for l in script.split("\n")]
@@ -107,9 +108,16 @@ def main():
         if key in seen:
             continue
         seen.add(key)
-        failed += not run(name, script, gp, src, bindir)
+        unique.append((name, script))
+    # Two at a time (each in its own folder): the quick start, which reproduces
+    # the paper and is the longest by far, comes first, and the others run
+    # beside its single-threaded timing phase instead of after it.
+    workers = max(1, min(2, os.cpu_count() or 1))
+    with ThreadPoolExecutor(max_workers=workers) as pool:
+        results = list(pool.map(lambda e: run(e[0], e[1], gp, src, bindir), unique))
+    failed = results.count(False)
     shutil.rmtree(bindir)
-    print(f"{len(seen) - failed} passed, {failed} failed")
+    print(f"{len(unique) - failed} passed, {failed} failed")
     return 1 if failed else 0
 
 
