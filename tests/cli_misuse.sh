@@ -38,6 +38,8 @@ expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
 expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws$" "$GP" pack --class BR1 --policy foo
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
 expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
+expect_error "^graspack: error: --tie-seeds: bad range list 'abc'" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
+expect_error "^graspack: error: --tie-seeds: a trace, regions or drawing holds the layouts of one tie seed" "$GP" pack --class BR1 --tie-seeds 0-2 --trace t.csv --out ties.csv
 "$GP" pack --class BR3 --problems 1 --trace state.csv --out state_rows.csv > /dev/null
 { head -n 3 state.csv; sed -n 2p state.csv | awk -F, -v OFS=, '{$15 = 2; print}'; } > overlap.csv
 expect_error "^graspack: error: overlap.csv:4: tray item 2 (.*) overlaps tray item 0 " "$GP" pack --class BR4 --tray-state overlap.csv
@@ -175,5 +177,5 @@ printf 'name = "own"\nkind = "grasp"\noutput = "own.csv"\n[grasp]\nscene = "rt1.
 "$GP" grasp --object box,rattle --trials 1 --no-timing --out set.csv > /dev/null
 [ "$(tail -n +2 set.csv | cut -d, -f2 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
 (cd exp && "$GP" run p.toml > /dev/null)
-[ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,12,13)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
+[ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,13,14)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
 echo "misuse test passed: $cases cases"

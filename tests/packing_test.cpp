@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <vector>
 
 #include "graspack/core/prng.hpp"
@@ -389,5 +390,53 @@ TEST(PartlyFilledTray, MovingAnItemWhereItLandedFreesWhereItWasPlanned) {
     const auto b = p.place(from_mm(60), from_mm(40));
     ASSERT_TRUE(b);
     EXPECT_FALSE(b->item.overlaps(landed.item));
+  }
+}
+
+// Exact ties: a 10 x 10 box in the corner of a 100 x 100 tray leaves two
+// maximal rectangles, 90 x 100 and 100 x 90, which every rule scores alike
+// for a second 10 x 10 box (Guillotine's split leaves two unequal ones). List
+// order always takes the older one; a tie seed takes either, the same one for
+// the same seed.
+TEST(TieSeed, ExactTiesFollowTheSeedNotTheList) {
+  for (const char* a : {"firstfit", "bestfitVol", "bestfitDist", "maxrects_bssf", "maxrects_baf", "maxrects_cp"}) {
+    const auto second_box = [&](std::uint64_t seed) {
+      PackParameters p;
+      p.algorithm = Algorithm::named(a);
+      p.tie_seed = seed;
+      OnlinePacker packer(100, 100, p);
+      EXPECT_TRUE(packer.place(10, 10).has_value());
+      const auto b = packer.place(10, 10);
+      EXPECT_TRUE(b.has_value());
+      return b ? b->item : Rect{};
+    };
+    const Rect list_order = second_box(0);
+    std::vector<Rect> seen;
+    for (std::uint64_t seed = 1; seed <= 32; ++seed) {
+      const Rect r = second_box(seed);
+      EXPECT_EQ(r, second_box(seed)) << a << " seed " << seed;
+      if (std::find(seen.begin(), seen.end(), r) == seen.end()) seen.push_back(r);
+    }
+    EXPECT_GE(seen.size(), 2u) << a << ": the seeds never left list order";
+    EXPECT_NE(std::find(seen.begin(), seen.end(), list_order), seen.end()) << a;
+  }
+}
+
+// Shelf first fit ranks every candidate (lowest shelf, then orientation): no tie.
+TEST(TieSeed, ShelfFirstFitHasNoTies) {
+  graspack::core::SplitMix64 rng(5);
+  std::vector<ItemBox> items(40);
+  for (auto& it : items) it = {static_cast<Length>(5 + rng.below(20)), static_cast<Length>(5 + rng.below(20))};
+  PackParameters p;
+  p.algorithm = Algorithm::named("shelf_ff");
+  const Layout base = pack_stream(120, 90, items, p, false);
+  p.tie_seed = 7;
+  const Layout seeded = pack_stream(120, 90, items, p, false);
+  ASSERT_EQ(base.placements.size(), seeded.placements.size());
+  for (std::size_t i = 0; i < base.placements.size(); ++i) {
+    ASSERT_EQ(base.placements[i].has_value(), seeded.placements[i].has_value());
+    if (base.placements[i]) {
+      EXPECT_EQ(base.placements[i]->item, seeded.placements[i]->item);
+    }
   }
 }

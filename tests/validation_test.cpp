@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cmath>
 
 #include "graspack/core/prng.hpp"
@@ -189,6 +191,53 @@ TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
   for (Algorithm a : all_algorithms()) variants += a.info().takes_split_rule ? 2 : 1;
   EXPECT_EQ(layouts, 10000 * variants);
   EXPECT_GT(placements, 500000);
+}
+
+TEST(Validator, SeededTieOrdersLeaveEveryLayoutValid) {
+  // Few distinct item sizes on small integer trays make exact ties common:
+  // every algorithm under three tie seeds (and the policies under the paper's
+  // objectives) must still give valid layouts, and the seeds must change
+  // layouts where the rule has ties to break (never for shelf first fit).
+  using namespace graspack::packing;
+  graspack::core::SplitMix64 rng(23);
+  std::map<std::string, int> changed;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Length W = 30 + static_cast<Length>(rng.below(50)), H = 30 + static_cast<Length>(rng.below(50));
+    const Length sizes[3] = {1 + static_cast<Length>(rng.below(10)), 1 + static_cast<Length>(rng.below(10)),
+                             1 + static_cast<Length>(rng.below(10))};
+    std::vector<ItemBox> items(5 + rng.below(40));
+    for (auto& it : items) it = {sizes[rng.below(3)], sizes[rng.below(3)]};
+    for (const Algorithm& a : all_algorithms())
+      for (const bool margins : {false, true}) {
+        PackParameters prm;
+        prm.algorithm = a;
+        if (margins) {
+          if (!is_paper_objective(a)) continue;
+          prm.margins = Margins{0.001, 0.001, 0.0};
+          prm.margins.policy = static_cast<MarginPolicy>(trial % 3);
+          prm.margins.jaw_length_mm = 0.003;
+          prm.margins.max_opening_mm = 0.02;
+          prm.margins.free_jaw_axis = trial % 2 == 1;
+        }
+        const Layout base = pack_stream(W, H, items, prm, false);
+        for (std::uint64_t seed : {1, 2, 3}) {
+          prm.tie_seed = seed;
+          const Layout l = pack_stream(W, H, items, prm, false);
+          const Report r = validate(from_layout(l));
+          ASSERT_TRUE(r.valid()) << a.name() << " tie seed " << seed << " trial " << trial << ": " << r.violations[0].message;
+          for (std::size_t i = 0; i < l.placements.size(); ++i)
+            if (l.placements[i].has_value() != base.placements[i].has_value() ||
+                (l.placements[i] && l.placements[i]->item != base.placements[i]->item)) {
+              ++changed[std::string(a.name())];
+              break;
+            }
+        }
+      }
+  }
+  for (const Algorithm& a : all_algorithms()) {
+    if (a.name() == "shelf_ff") EXPECT_EQ(changed[std::string(a.name())], 0);
+    else EXPECT_GT(changed[std::string(a.name())], 20) << a.name();
+  }
 }
 
 TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {

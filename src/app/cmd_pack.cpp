@@ -35,6 +35,7 @@ struct PackOptions {
   std::string margins;
   std::string policies = "paper";
   std::string jaw_axes = "fixed";
+  std::string tie_seeds = "0";
   bool reference = false;
   bool stop_at_first_reject = false;
   bool no_timing = false;
@@ -81,6 +82,13 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   };
   sweep.policies = flag("--policy", [&] { return parse_policies(o.policies); });
   sweep.free_jaw_axis = flag("--jaw-axis", [&] { return parse_jaw_axes(o.jaw_axes); });
+  sweep.tie_seeds.clear();
+  for (const int s : parse_ranges(o.tie_seeds, 0, 1'000'000, "--tie-seeds")) sweep.tie_seeds.push_back(static_cast<std::uint64_t>(s));
+  sweep.keep_layouts = !o.trace.empty() || !o.regions.empty() || !o.svg.empty();
+  flag("--tie-seeds", [&] {
+    check_tie_seeds(sweep);
+    return 0;
+  });
   if (!o.tray_state.empty()) {
     packing::Length tw = 0, th = 0;
     sweep.tray_state = read_tray_state(o.tray_state, &tw, &th, &sweep.tray_state_lines);
@@ -135,7 +143,7 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
   write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
-  if (o.out != "-") std::cout << density_table(rows);
+  if (o.out != "-") std::cout << density_table(rows) << tie_table(rows);
   if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
   return 0;
 }
@@ -196,6 +204,11 @@ Runner add_pack(CLI::App& app) {
   app.add_option("--jaw-axis", o->jaw_axes,
                  "Comma list: fixed (the jaws close across the shorter side) and/or free (per placement, either pair "
                  "of sides that fits the 110 mm opening with clearance; paper's objectives only)")
+      ->capture_default_str();
+  app.add_option("--tie-seeds", o->tie_seeds,
+                 "Exact ties: 0 keeps each algorithm's list order (as published); a range list like 0-10 packs every "
+                 "stream once per seed, ties then taken in a seeded order, and the summary shows how far each class "
+                 "mean moves (column tie_seed; one seed only with --trace, --regions, --svg)")
       ->capture_default_str();
   app.add_flag("--reference", o->reference,
                "Add the offline reference rows: offline_maxrects (stream sorted by decreasing area, best MaxRects "

@@ -73,6 +73,7 @@ struct Cell {
   enum Kind { online, offline, bound } kind;
   Algorithm algorithm;
   packing::SplitRule split;
+  std::uint64_t tie_seed = 0;
 };
 
 PackRow from_layout(const Cell& c, std::string algorithm, std::string split, packing::Layout&& l, bool keep,
@@ -89,6 +90,7 @@ PackRow from_layout(const Cell& c, std::string algorithm, std::string split, pac
   r.algorithm = std::move(algorithm);
   r.split = std::move(split);
   r.margins = c.margins;
+  if (c.kind == Cell::online) r.tie_seed = c.tie_seed;
   r.items = l.offered;
   r.placed = l.placed();
   r.rejected = l.offered - *r.placed;
@@ -125,6 +127,7 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
       p.split = c.split;
       p.margins = c.margins;
       p.stop_at_first_reject = sweep.stop_at_first_reject;
+      p.tie_seed = c.tie_seed;
       return from_layout(c, std::string(packing::name(c.algorithm)), std::string(packing::split_label(c.algorithm, c.split)),
                          packing::pack_stream(tw, th, boxes, p, sweep.timing, sweep.tray_state),
                          sweep.keep_layouts || sweep.trace,
@@ -165,11 +168,13 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
           if (!plain && margins.empty()) continue;  // without margins every policy packs the same
           for (Algorithm a : sweep.algorithms) {
             if (!plain && !packing::is_paper_objective(a)) continue;  // the policies need the paper's objectives
-            if (a.info().takes_split_rule) {
-              for (auto split : sweep.splits)
-                if (plain || split == packing::SplitRule::maximal) cells.push_back({s, m, Cell::online, a, split});
-            } else {
-              cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal});
+            for (const std::uint64_t tie : sweep.tie_seeds) {
+              if (a.info().takes_split_rule) {
+                for (auto split : sweep.splits)
+                  if (plain || split == packing::SplitRule::maximal) cells.push_back({s, m, Cell::online, a, split, tie});
+              } else {
+                cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal, tie});
+              }
             }
           }
           if (sweep.reference && plain) {
@@ -180,6 +185,17 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
   return cells;
 }
 }  // namespace
+
+/// Trace rows are keyed by stream, algorithm and margins: layouts of two tie
+/// seeds would share keys.
+void check_tie_seeds(const PackSweep& sweep) {
+  if ((sweep.trace || sweep.keep_layouts) && sweep.tie_seeds.size() > 1)
+    throw std::invalid_argument("a trace, regions or drawing holds the layouts of one tie seed; run one tie seed per trace");
+  std::vector<std::uint64_t> sorted = sweep.tie_seeds;
+  std::sort(sorted.begin(), sorted.end());
+  if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
+    throw std::invalid_argument("a tie seed is listed twice");
+}
 
 void check_policies(const PackSweep& sweep) {
   const bool any_margins = std::any_of(sweep.margins.begin(), sweep.margins.end(), [](const auto& m) { return !m.empty(); });
@@ -220,6 +236,7 @@ void check_tray_state(const PackSweep& sweep) {
 std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
   check_items_fit_tray(sweep.streams);
   check_policies(sweep);
+  check_tie_seeds(sweep);
   check_tray_state(sweep);
   const std::vector<Cell> cells = enumerate_cells(sweep);
   std::vector<PackRow> rows(cells.size());
@@ -235,6 +252,7 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
                    const std::string& identity) {
   check_items_fit_tray(sweep.streams);
   check_policies(sweep);
+  check_tie_seeds(sweep);
   auto cells = std::make_shared<const std::vector<Cell>>(enumerate_cells(sweep));
   CellPlan plan;
   plan.experiment = experiment;
@@ -260,7 +278,7 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
                           c.kind == Cell::online ? std::string(packing::split_label(c.algorithm, c.split)) : "",
                           C::cell(c.margins.jaw_mm), C::cell(c.margins.clearance_mm), C::cell(c.margins.safety_mm),
                           std::string(packing::name(c.margins.policy)), C::cell(int{c.margins.free_jaw_axis}),
-                          C::cell(s.items.size())})
+                          c.kind == Cell::online ? C::cell(c.tie_seed) : std::string(), C::cell(s.items.size())})
       keys.push_back(std::move(v));
     io::CellLines lines{{failed_row(header, std::move(keys))}};
     if (sweep.trace) lines.resize(3);
@@ -355,6 +373,8 @@ Schema<PackRow> pack_schema(bool validate) {
        }},
       {"free_jaw_axis", [](const R& r) { return C::cell(int{r.margins.free_jaw_axis}); },
        [](R& r, std::string_view v) { r.margins.free_jaw_axis = read_integer(v) == 1; }},
+      {"tie_seed", [](const R& r) { return opt(r.tie_seed); },
+       [](R& r, std::string_view v) { r.tie_seed = read_opt<std::uint64_t>(v); }},
       {"items", [](const R& r) { return C::cell(r.items); },
        [](R& r, std::string_view v) { r.items = static_cast<std::size_t>(read_integer(v)); }},
       {"placed", [](const R& r) { return opt(r.placed); }, [](R& r, std::string_view v) { r.placed = read_opt<std::size_t>(v); }},
@@ -496,6 +516,86 @@ std::string density_table(const std::vector<PackRow>& rows) {
   return out;
 }
 
+std::string tie_table(const std::vector<PackRow>& rows) {
+  std::vector<std::uint64_t> seeds;
+  for (const PackRow& r : rows)
+    if (r.tie_seed && std::find(seeds.begin(), seeds.end(), *r.tie_seed) == seeds.end()) seeds.push_back(*r.tie_seed);
+  if (seeds.size() < 2) return {};
+  std::sort(seeds.begin(), seeds.end());
+  const bool list_order = seeds.front() == 0;
+  std::vector<std::string> classes, algorithms;
+  std::vector<packing::Margins> margins;
+  // (margins, class or "" for all, algorithm, tie seed) -> sum, count
+  std::map<std::tuple<std::size_t, std::string, std::string, std::uint64_t>, std::pair<double, int>> acc;
+  const auto index_of = [](auto& v, const auto& x) {
+    const auto it = std::find(v.begin(), v.end(), x);
+    if (it != v.end()) return static_cast<std::size_t>(it - v.begin());
+    v.push_back(x);
+    return v.size() - 1;
+  };
+  std::vector<std::string> splits;
+  for (const PackRow& r : rows)
+    if (r.tie_seed && packing::parse_algorithm(r.algorithm) && packing::parse_algorithm(r.algorithm)->info().takes_split_rule)
+      index_of(splits, r.split);
+  for (const PackRow& r : rows) {
+    if (!r.tie_seed) continue;
+    const auto a = packing::parse_algorithm(r.algorithm);
+    const std::string alg = r.algorithm + (a && a->info().takes_split_rule && splits.size() > 1 ? "/" + r.split : "");
+    index_of(classes, r.label);
+    index_of(algorithms, alg);
+    const std::size_t m = index_of(margins, r.margins);
+    for (const std::string& c : {r.label, std::string()}) {
+      auto& cell = acc[{m, c, alg, *r.tie_seed}];
+      cell.first += r.density;
+      cell.second += 1;
+    }
+  }
+  std::string out;
+  for (std::size_t m = 0; m < margins.size(); ++m) {
+    out += fmt::format("Tie sensitivity — margins: jaw {} mm, clearance {} mm, safety {} mm", margins[m].jaw_mm,
+                       margins[m].clearance_mm, margins[m].safety_mm);
+    if (!margins[m].empty())
+      out += fmt::format(", policy {}{}", packing::name(margins[m].policy), margins[m].free_jaw_axis ? ", free jaw axis" : "");
+    out += fmt::format("\nmean density (%) {} and [lowest, highest] shift of the mean under {} seeded tie orders (points)\n",
+                       list_order ? "under list order (tie seed 0)" : "over the tie seeds",
+                       seeds.size() - (list_order ? 1 : 0));
+    std::size_t width = 6;
+    for (const auto& a : algorithms) width = std::max(width, a.size());
+    std::vector<std::string> columns = classes;
+    columns.emplace_back();
+    out += fmt::format("{:<{}}", "algorithm", width + 1);
+    for (const auto& c : columns) out += fmt::format("{:>20}", c.empty() ? "all" : c);
+    out += "\n";
+    for (const auto& a : algorithms) {
+      out += fmt::format("{:<{}}", a, width + 1);
+      for (const auto& c : columns) {
+        std::vector<std::pair<std::uint64_t, double>> means;
+        for (const std::uint64_t s : seeds) {
+          const auto it = acc.find({m, c, a, s});
+          if (it != acc.end()) means.emplace_back(s, 100.0 * it->second.first / it->second.second);
+        }
+        if (means.size() < 2) {
+          out += fmt::format("{:>20}", "-");
+          continue;
+        }
+        double ref = 0;
+        if (list_order && means.front().first == 0) {
+          ref = means.front().second;
+          means.erase(means.begin());
+        } else {
+          for (const auto& [s, v] : means) ref += v / static_cast<double>(means.size());
+        }
+        double lo = means.front().second - ref, hi = lo;
+        for (const auto& [s, v] : means) lo = std::min(lo, v - ref), hi = std::max(hi, v - ref);
+        out += fmt::format("{:>20}", fmt::format("{:.1f} [{:+.2f}, {:+.2f}]", ref, lo, hi));
+      }
+      out += "\n";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   const std::string& experiment = target.experiment;
   const std::string& out = target.out;
@@ -508,7 +608,7 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   const CellRun& run = result.cells;
   const std::vector<PackRow> rows = pack_schema(sweep.validate).read(run.csv.front(), out);
   result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
-                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows));
+                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows) + tie_table(rows));
   if (sweep.validate) {
     std::ostringstream report;
     result.ok = report_validation(rows, report);
@@ -544,22 +644,24 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
   for (int c : classes) in.x.classes.push_back(instances::BrClass::name(c));
 
   const toml::table& pk = r.table(root, "pack");
-  r.only(pk, {"algorithms", "splits", "margins", "policies", "jaw_axes", "reference", "stop_at_first_reject", "timing",
-              "validate", "trace", "jobs"},
+  r.only(pk, {"algorithms", "splits", "margins", "policies", "jaw_axes", "tie_seeds", "reference", "stop_at_first_reject",
+              "timing", "validate", "trace", "jobs"},
          "[pack]");
   pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
   pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
   pack.margins = r.at(pk, "margins", [&] { return parse_margins(r.list(pk, "margins", "none")); });
   pack.policies = r.at(pk, "policies", [&] { return parse_policies(r.list(pk, "policies", "paper")); });
   pack.free_jaw_axis = r.at(pk, "jaw_axes", [&] { return parse_jaw_axes(r.list(pk, "jaw_axes", "fixed")); });
+  if (pk.get("tie_seeds")) pack.tie_seeds = r.seeds(pk, "tie_seeds");
   pack.reference = r.boolean(pk, "reference", false);
   pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
   pack.timing = r.boolean(pk, "timing", false);
   pack.validate = r.boolean(pk, "validate", false);
   pack.trace = r.boolean(pk, "trace", false);
+  if (pk.get("tie_seeds")) r.at(pk, "tie_seeds", [&] { check_tie_seeds(pack); });
   pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
   const std::size_t variants = pack.margins.size() * pack.policies.size() * pack.free_jaw_axis.size() *
-                               (pack.algorithms.size() * pack.splits.size() + (pack.reference ? 2 : 0));
+                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 2 : 0));
   if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!in.make_streams) return pack;
   if (from_file) {

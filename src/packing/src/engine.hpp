@@ -66,6 +66,6 @@ class EngineOf final : public Engine {
 };
 
 /// The registered algorithm's engine for a w x h tray.
-std::unique_ptr<Engine> make_engine(Algorithm a, Length w, Length h, SplitRule split);
+std::unique_ptr<Engine> make_engine(Algorithm a, Length w, Length h, SplitRule split, std::uint64_t tie_seed);
 
 }  // namespace graspack::packing::detail

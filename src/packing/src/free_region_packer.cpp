@@ -17,8 +17,9 @@ Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h) {
   return {region.x, region.y, w, h};
 }
 
-FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split)
-    : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split) {
+FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split,
+                                   std::uint64_t tie_seed)
+    : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split), tie_seed_(tie_seed) {
   check_tray(tray_w, tray_h);
   for (auto* v : {&rects_, &pieces_}) v->reserve(64);
   for (auto* v : {&meta_, &piece_meta_}) v->reserve(64);
@@ -88,13 +89,36 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
   std::pair<Area, Area> best_key{0, 0};
   const std::size_t n = rects_.size();
   const Rect* rects = rects_.data();
+  std::uint64_t best_tie = 0;
+  // Seeded ties: the list is sorted by corner distance, so a later region of
+  // equal fit is a tie only at the same distance.
+  const auto wins_tie = [&](std::size_t i, int rot) {
+    if (meta_[i].corner_dist2 != meta_[static_cast<std::size_t>(best)].corner_dist2) return false;
+    const std::uint64_t t = tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot));
+    if (t >= best_tie) return false;
+    best_tie = t;
+    return true;
+  };
+  const auto take = [&](std::size_t i, int rot) {
+    best = static_cast<int>(i), best_rot = rot != 0;
+    if (tie_seed_ != 0) best_tie = tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot));
+  };
   switch (objective_) {
     case Objective::firstfit:
       for (std::size_t i = 0; i < n && best < 0; ++i) {
         const Rect& f = rects[i];
-        if (w <= f.w && h <= f.h) best = static_cast<int>(i);
-        else if (h <= f.w && w <= f.h) best = static_cast<int>(i), best_rot = true;
+        if (w <= f.w && h <= f.h) take(i, 0);
+        else if (h <= f.w && w <= f.h) take(i, 1);
       }
+      if (tie_seed_ != 0 && best >= 0)
+        for (std::size_t i = static_cast<std::size_t>(best); i < n; ++i) {
+          const Rect& f = rects[i];
+          if (meta_[i].corner_dist2 != meta_[static_cast<std::size_t>(best)].corner_dist2) break;
+          for (int rot = 0; rot < 2; ++rot) {
+            const Length bw = rot ? h : w, bh = rot ? w : h;
+            if (bw <= f.w && bh <= f.h && wins_tie(i, rot)) best = static_cast<int>(i), best_rot = rot != 0;
+          }
+        }
       break;
     case Objective::bestfitVol:
     case Objective::bestfitDist:
@@ -104,7 +128,8 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
           const Length bw = rot ? h : w, bh = rot ? w : h;
           if (bw > f.w || bh > f.h) continue;
           const std::pair<Area, Area> key = fit_key(objective_, f, bw, bh);
-          if (best < 0 || key < best_key) best_key = key, best = static_cast<int>(i), best_rot = rot != 0;
+          if (best < 0 || key < best_key) best_key = key, take(i, rot);
+          else if (tie_seed_ != 0 && key == best_key && wins_tie(i, rot)) best = static_cast<int>(i), best_rot = rot != 0;
         }
       }
       break;

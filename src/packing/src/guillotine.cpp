@@ -5,7 +5,7 @@
 
 namespace graspack::packing {
 
-GuillotinePacker::GuillotinePacker(Length tray_w, Length tray_h) {
+GuillotinePacker::GuillotinePacker(Length tray_w, Length tray_h, std::uint64_t tie_seed) : tie_seed_(tie_seed) {
   check_tray(tray_w, tray_h);
   free_.push_back(Rect{0, 0, tray_w, tray_h});
 }
@@ -15,16 +15,21 @@ std::optional<Fit> GuillotinePacker::insert(Length w, Length h) {
   Area best_area = std::numeric_limits<Area>::max();
   int best = -1;
   bool best_rot = false;
+  std::uint64_t best_tie = 0;
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const Rect& f = free_[i];
     for (int rot = 0; rot < 2; ++rot) {
       const Length bw = rot ? h : w, bh = rot ? w : h;
       if (bw > f.w || bh > f.h) continue;
       const Area leftover = f.area() - bw * bh;
-      if (leftover < best_area) {
+      const bool tie = leftover == best_area;
+      if (tie && tie_seed_ == 0) continue;
+      const std::uint64_t t = tie_seed_ != 0 ? tie_rank(tie_seed_, f, static_cast<std::uint64_t>(rot)) : 0;
+      if (leftover < best_area || (tie && t < best_tie)) {
         best_area = leftover;
         best = static_cast<int>(i);
         best_rot = rot != 0;
+        best_tie = t;
       }
     }
   }

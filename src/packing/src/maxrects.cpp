@@ -8,8 +8,8 @@
 
 namespace graspack::packing {
 
-MaxRectsPacker::MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic)
-    : tray_w_(tray_w), tray_h_(tray_h), heuristic_(heuristic) {
+MaxRectsPacker::MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic, std::uint64_t tie_seed)
+    : tray_w_(tray_w), tray_h_(tray_h), heuristic_(heuristic), tie_seed_(tie_seed) {
   check_tray(tray_w, tray_h);
   free_.reserve(64);
   pieces_.reserve(64);
@@ -36,6 +36,7 @@ std::optional<Fit> MaxRectsPacker::insert(Length w, Length h) {
   Length best1 = kInf, best2 = kInf;
   int best = -1;
   bool best_rot = false;
+  std::uint64_t best_tie = 0;
   for (std::size_t i = 0; i < free_.size(); ++i) {
     const Rect& f = free_[i];
     for (int rot = 0; rot < 2; ++rot) {
@@ -50,11 +51,15 @@ std::optional<Fit> MaxRectsPacker::insert(Length w, Length h) {
         case MaxRectsHeuristic::BL: s1 = f.y + bh; s2 = f.x; break;
         case MaxRectsHeuristic::CP: s1 = -contact_score(Rect{f.x, f.y, bw, bh}); s2 = 0; break;
       }
-      if (s1 < best1 || (s1 == best1 && s2 < best2)) {
+      const bool tie = s1 == best1 && s2 == best2;
+      if (tie && tie_seed_ == 0) continue;
+      const std::uint64_t t = tie_seed_ != 0 ? tie_rank(tie_seed_, f, static_cast<std::uint64_t>(rot)) : 0;
+      if (s1 < best1 || (s1 == best1 && s2 < best2) || (tie && t < best_tie)) {
         best1 = s1;
         best2 = s2;
         best = static_cast<int>(i);
         best_rot = rot != 0;
+        best_tie = t;
       }
     }
   }

@@ -64,7 +64,7 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
     : tray_w_(tray_w),
       tray_h_(tray_h),
       params_(params),
-      engine_(detail::make_engine(params.algorithm, tray_w, tray_h, params.split)) {
+      engine_(detail::make_engine(params.algorithm, tray_w, tray_h, params.split, params.tie_seed)) {
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
@@ -77,7 +77,7 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
       throw std::invalid_argument(fmt::format(
           "margin policy '{}'{} needs one of the paper's objectives with the maximal split rule (not {}, {})",
           name(m.policy), m.free_jaw_axis ? " with a free jaw axis" : "", params.algorithm.name(), name(params.split)));
-    zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, objective_of(params.algorithm), m);
+    zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, objective_of(params.algorithm), m, params.tie_seed);
   }
 }
 

@@ -18,7 +18,7 @@ namespace {
 
 using detail::Engine;
 using detail::EngineOf;
-using Factory = std::unique_ptr<Engine> (*)(Length w, Length h, SplitRule split);
+using Factory = std::unique_ptr<Engine> (*)(Length w, Length h, SplitRule split, std::uint64_t tie_seed);
 
 template <class Packer>
 std::unique_ptr<Engine> engine(Packer p) {
@@ -35,29 +35,30 @@ struct Entry {
 const Entry kRegistry[] = {
     {{"firstfit", kPaperObjective, true, true, "",
       "paper: the first free region (list sorted by corner distance to a tray corner) that holds the box"},
-     [](Length w, Length h, SplitRule s) { return engine(FreeRegionPacker(w, h, Objective::firstfit, s)); }},
+     [](Length w, Length h, SplitRule s, std::uint64_t t) { return engine(FreeRegionPacker(w, h, Objective::firstfit, s, t)); }},
     {{"bestfitVol", kPaperObjective, true, true, "", "paper: the free region of least area that holds the box"},
-     [](Length w, Length h, SplitRule s) { return engine(FreeRegionPacker(w, h, Objective::bestfitVol, s)); }},
+     [](Length w, Length h, SplitRule s, std::uint64_t t) { return engine(FreeRegionPacker(w, h, Objective::bestfitVol, s, t)); }},
     {{"bestfitDist", kPaperObjective, true, true, "",
       "paper: the free region whose nearest corner is closest to a tray corner"},
-     [](Length w, Length h, SplitRule s) { return engine(FreeRegionPacker(w, h, Objective::bestfitDist, s)); }},
+     [](Length w, Length h, SplitRule s, std::uint64_t t) { return engine(FreeRegionPacker(w, h, Objective::bestfitDist, s, t)); }},
     {{"maxrects_bssf", "maxrects", true, false, "maximal", "MaxRects, best short side fit"},
-     [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BSSF)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BSSF, t)); }},
     {{"maxrects_blsf", "maxrects", true, false, "maximal", "MaxRects, best long side fit"},
-     [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BLSF)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BLSF, t)); }},
     {{"maxrects_baf", "maxrects", true, false, "maximal", "MaxRects, best area fit"},
-     [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BAF)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BAF, t)); }},
     {{"maxrects_bl", "maxrects", true, false, "maximal", "MaxRects, bottom-left"},
-     [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BL)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::BL, t)); }},
     {{"maxrects_cp", "maxrects", true, false, "maximal", "MaxRects, contact point"},
-     [](Length w, Length h, SplitRule) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::CP)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(MaxRectsPacker(w, h, MaxRectsHeuristic::CP, t)); }},
     {{"skyline_bl", "skyline", false, false, "skyline", "Skyline, bottom-left (no waste map)"},
-     [](Length w, Length h, SplitRule) { return engine(SkylinePacker(w, h)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(SkylinePacker(w, h, t)); }},
     {{"guillotine_baf", "guillotine", true, false, "guillotine_sas",
       "Guillotine, best area fit, shorter-axis split"},
-     [](Length w, Length h, SplitRule) { return engine(GuillotinePacker(w, h)); }},
+     [](Length w, Length h, SplitRule, std::uint64_t t) { return engine(GuillotinePacker(w, h, t)); }},
     {{"shelf_ff", "shelf", false, false, "shelf", "Shelf first fit: the first shelf that holds the box, else a new shelf"},
-     [](Length w, Length h, SplitRule) { return engine(ShelfPacker(w, h)); }},
+     // First fit is a total order (lowest shelf, then the taller orientation): no ties to break.
+     [](Length w, Length h, SplitRule, std::uint64_t) { return engine(ShelfPacker(w, h)); }},
 };
 constexpr std::size_t kCount = std::size(kRegistry);
 
@@ -111,8 +112,8 @@ std::string_view split_label(Algorithm a, SplitRule s) {
 }
 
 namespace detail {
-std::unique_ptr<Engine> make_engine(Algorithm a, Length w, Length h, SplitRule split) {
-  return kRegistry[a.index()].make(w, h, split);
+std::unique_ptr<Engine> make_engine(Algorithm a, Length w, Length h, SplitRule split, std::uint64_t tie_seed) {
+  return kRegistry[a.index()].make(w, h, split, tie_seed);
 }
 }  // namespace detail
 

@@ -5,7 +5,8 @@
 
 namespace graspack::packing {
 
-SkylinePacker::SkylinePacker(Length tray_w, Length tray_h) : tray_w_(tray_w), tray_h_(tray_h) {
+SkylinePacker::SkylinePacker(Length tray_w, Length tray_h, std::uint64_t tie_seed)
+    : tray_w_(tray_w), tray_h_(tray_h), tie_seed_(tie_seed) {
   check_tray(tray_w, tray_h);
   sky_.push_back(Segment{0, 0, tray_w});
 }
@@ -29,18 +30,24 @@ std::optional<Fit> SkylinePacker::insert(Length w, Length h) {
   int best = -1;
   Rect box{};
   bool best_rot = false;
+  std::uint64_t best_tie = 0;
   for (std::size_t i = 0; i < sky_.size(); ++i) {
     for (int rot = 0; rot < 2; ++rot) {
       const Length bw = rot ? h : w, bh = rot ? w : h;
       const Length y = rest_height(i, bw, bh);
       if (y < 0) continue;
       // Bottom-left: lowest top edge, then the narrower segment (less waste).
-      if (y + bh < best_top || (y + bh == best_top && sky_[i].w < best_seg_w)) {
+      const Rect here{sky_[i].x, y, bw, bh};
+      const bool tie = y + bh == best_top && sky_[i].w == best_seg_w;
+      if (tie && tie_seed_ == 0) continue;
+      const std::uint64_t t = tie_seed_ != 0 ? tie_rank(tie_seed_, here, static_cast<std::uint64_t>(rot)) : 0;
+      if (y + bh < best_top || (y + bh == best_top && sky_[i].w < best_seg_w) || (tie && t < best_tie)) {
         best_top = y + bh;
         best_seg_w = sky_[i].w;
         best = static_cast<int>(i);
         best_rot = rot != 0;
-        box = Rect{sky_[i].x, y, bw, bh};
+        best_tie = t;
+        box = here;
       }
     }
   }

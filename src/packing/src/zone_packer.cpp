@@ -8,7 +8,7 @@
 namespace graspack::packing::detail {
 using Key = std::pair<Area, Area>;
 
-ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m)
+ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed)
     : objective_(objective),
       free_jaw_axis_(m.free_jaw_axis),
       geometry_(m),
@@ -16,7 +16,8 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       items_(tray_w, tray_h, objective),
       zones_(tray_w, tray_h, objective),
       clearance_(from_mm(m.clearance_mm)),
-      max_opening_(from_mm(m.max_opening_mm)) {}
+      max_opening_(from_mm(m.max_opening_mm)),
+      tie_seed_(tie_seed) {}
 
 bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
   // Inside the tray first: most candidates beside a wall fail here, without a scan.
@@ -66,8 +67,23 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     Rect item;
     const Orientation* o;
     int index;
+    Area dist2;          // the region's corner distance (its list's sort key)
+    std::uint64_t tie;   // tie_rank, with a tie seed
   };
   std::optional<Best> best;
+  // Whether a candidate of score `key` in a region at `dist2` displaces the
+  // best: a better score, or with a tie seed an exact tie it ranks first.
+  const auto better = [&](const Key& key, Area dist2) {
+    if (!best || key < best->key) return true;
+    return tie_seed_ != 0 && key == best->key && dist2 == best->dist2;
+  };
+  const auto rank = [&](const Rect& item, const Orientation& o) {
+    return tie_seed_ != 0 ? tie_rank(tie_seed_, item, static_cast<std::uint64_t>(&o - orientations_.data())) : 0;
+  };
+  // With a tie seed, firstfit goes on through the regions at the first valid one's distance.
+  const auto stop_scan = [&](Area next_dist2) {
+    return objective_ == Objective::firstfit && best && (tie_seed_ == 0 || next_dist2 != best->dist2);
+  };
   // Quick rejects: no orientation's enlarged box (footprint) fits a region
   // narrower or lower than the smallest of them.
   Length ew = kMaxLength, eh = kMaxLength, fw = kMaxLength, fh = kMaxLength;
@@ -78,6 +94,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   const auto& ri = items_.free_rects();
   for (std::size_t i = 0; i < ri.size(); ++i) {
     const Rect& r = ri[i];
+    const Area d2 = items_.corner_dist2(i);
+    if (stop_scan(d2)) break;
     if (r.w < ew || r.h < eh) continue;
     for (const Orientation& o : orientations_) {
       if (o.enlarged.w > r.w || o.enlarged.h > r.h) continue;
@@ -86,13 +104,14 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
       const Key key = shared_ ? fit_key(objective_, r, o.w, o.h) : fit_key(objective_, r, o.enlarged.w, o.enlarged.h);
-      if (best && !(key < best->key)) continue;
+      if (!better(key, d2)) continue;
       const Rect e = box_at_corner(r, items_.corner(i), o.enlarged.w, o.enlarged.h);
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
+      const std::uint64_t t = rank(item, o);
+      if (best && !(key < best->key) && t >= best->tie) continue;  // a tie it does not win
       if (shared_ && !zones_.holds(item)) continue;  // on a neighbour's jaw zone
-      best = Best{key, item, &o, static_cast<int>(i)};
+      best = Best{key, item, &o, static_cast<int>(i), d2, t};
     }
-    if (objective_ == Objective::firstfit && best) break;
   }
   // The footprint fits no region free of items: nothing can fit.
   const bool bare_fits = best || std::any_of(ri.begin(), ri.end(), [&](const Rect& r) {
@@ -106,16 +125,19 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     const auto& rz = zones_.free_rects();
     for (std::size_t j = 0; j < rz.size(); ++j) {
       const Rect& r = rz[j];
+      const Area d2 = zones_.corner_dist2(j);
+      if (stop_scan(d2)) break;
       if (r.w < fw || r.h < fh) continue;
       for (const Orientation& o : orientations_) {
         if (o.w > r.w || o.h > r.h) continue;
         const Key key = fit_key(objective_, r, o.w, o.h);
-        if (best && !(key < best->key)) continue;
+        if (!better(key, d2)) continue;
         const Rect item = box_at_corner(r, zones_.corner(j), o.w, o.h);
+        const std::uint64_t t = rank(item, o);
+        if (best && !(key < best->key) && t >= best->tie) continue;
         if (!zones_free_of_items(item, o.jaw_axis)) continue;
-        best = Best{key, item, &o, static_cast<int>(ri.size() + j)};
+        best = Best{key, item, &o, static_cast<int>(ri.size() + j), d2, t};
       }
-      if (objective_ == Objective::firstfit && best) break;
     }
   }
   if (!best) return std::nullopt;

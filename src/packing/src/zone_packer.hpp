@@ -17,8 +17,9 @@
 // jaw zones are free in items_. Each is scored by the objective on the
 // leftover around the footprint in its region (under `paper` with a free jaw
 // axis: around the enlarged box, the item's own); ties keep list order, then
-// 0 before 90 degrees, then the default jaw axis before the other. firstfit
-// takes the first valid one.
+// 0 before 90 degrees, then the default jaw axis before the other (with a tie
+// seed: equal scores in regions at the same corner distance are ranked by
+// tie_rank of the footprint and orientation). firstfit takes the first valid one.
 #include <optional>
 #include <vector>
 
@@ -30,7 +31,8 @@ namespace graspack::packing::detail {
 
 class ZonePacker {
  public:
-  ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m);
+  /// `tie_seed` as in PackParameters: 0 keeps list order on exact ties.
+  ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed = 0);
   std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws);
   /// An object already in the tray: its footprint (and, with margins, its
   /// jaw zones along `jaw_axis`) are taken from both maps.
@@ -52,6 +54,7 @@ class ZonePacker {
   bool shared_;  // shared or jaws: zones may overlap zones
   FreeRegionPacker items_, zones_;
   Length clearance_, max_opening_;
+  std::uint64_t tie_seed_;
   std::vector<Orientation> orientations_;  // scratch
 };
 

@@ -29,6 +29,9 @@ struct PackSweep {
   /// jaw axis only; the policies need the maximal split rule) are left out.
   std::vector<packing::MarginPolicy> policies = {packing::MarginPolicy::paper};
   std::vector<bool> free_jaw_axis = {false};
+  /// Each online cell once per tie seed (PackParameters::tie_seed; 0: list
+  /// order). With more than one, the summary adds the tie-sensitivity table.
+  std::vector<std::uint64_t> tie_seeds = {0};
   /// Objects already in the tray before every stream (graspack pack --tray-state):
   /// taken by every online algorithm; the reference rows ignore them.
   std::vector<packing::TrayItem> tray_state;
@@ -50,6 +53,7 @@ struct PackRow {
   std::uint64_t stream_seed = 0;
   std::string algorithm, split;
   packing::Margins margins;
+  std::optional<std::uint64_t> tie_seed;  ///< online rows; the reference rows take none
   std::size_t items = 0;
   std::optional<std::size_t> placed, rejected, free_regions_max;
   double density = 0;
@@ -81,6 +85,9 @@ std::vector<packing::TrayItem> read_tray_state(const std::string& path, packing:
 void check_items_fit_tray(const std::vector<instances::ItemStream>& streams);
 
 std::vector<PackRow> run_pack_sweep(const PackSweep& sweep);
+/// Throws std::invalid_argument when a tie seed repeats, or when layouts are
+/// kept for a trace (keyed without the tie seed) under more than one.
+void check_tie_seeds(const PackSweep& sweep);
 
 /// The sweep as cells for run_cells (one CSV row each, in the order of
 /// run_pack_sweep). `sweep` must outlive the plan.
@@ -100,6 +107,10 @@ std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, c
 
 /// Mean density (%) per class and algorithm over pack rows, one table per margin setting.
 std::string density_table(const std::vector<PackRow>& rows);
+/// With rows of more than one tie seed: per margin setting, algorithm and
+/// class the mean under list order (seed 0) and the range of the means over
+/// the tie seeds, i.e. how far exact ties alone move each number. Empty otherwise.
+std::string tie_table(const std::vector<PackRow>& rows);
 
 /// The columns of a pack CSV (with the validation columns when `validate`).
 Schema<PackRow> pack_schema(bool validate);

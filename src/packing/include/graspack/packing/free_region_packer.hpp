@@ -51,7 +51,11 @@ struct Fit {
 
 class FreeRegionPacker {
  public:
-  FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split = SplitRule::maximal);
+  /// `tie_seed` 0: exact ties go by list order (the paper's: corner distance,
+  /// then age); otherwise equal corner distances among equal fits (and the two
+  /// rotations of one region) are ranked by tie_rank(tie_seed, region, rotation).
+  FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split = SplitRule::maximal,
+                   std::uint64_t tie_seed = 0);
 
   /// Places a w x h box (0 degrees) or h x w (90 degrees); nullopt when it fits nowhere.
   std::optional<Fit> insert(Length w, Length h);
@@ -66,6 +70,8 @@ class FreeRegionPacker {
   [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return rects_; }
   /// The corner of region `i` nearest a tray corner: where a box goes.
   [[nodiscard]] Corner corner(std::size_t i) const noexcept { return meta_[i].corner; }
+  /// Squared distance of that corner to its tray corner: the list's sort key.
+  [[nodiscard]] Area corner_dist2(std::size_t i) const noexcept { return meta_[i].corner_dist2; }
   [[nodiscard]] Objective objective() const noexcept { return objective_; }
   [[nodiscard]] Length tray_w() const noexcept { return tray_w_; }
   [[nodiscard]] Length tray_h() const noexcept { return tray_h_; }
@@ -88,6 +94,7 @@ class FreeRegionPacker {
   Length tray_w_, tray_h_;
   Objective objective_;
   SplitRule split_;
+  std::uint64_t tie_seed_;
   std::uint64_t next_id_ = 0;
   std::vector<Rect> rects_;
   std::vector<Meta> meta_;

@@ -49,4 +49,23 @@ struct Rect {
   friend constexpr bool operator==(const Rect&, const Rect&) = default;
 };
 
+/// Seeded order among exact ties (PackParameters::tie_seed): candidates that
+/// an algorithm's rule ranks equal are taken in the order of this hash of the
+/// candidate (its rectangle and a variant such as the rotation) instead of
+/// the order the algorithm happens to keep its lists in. Seed 0 is not used:
+/// it means list order.
+inline std::uint64_t tie_rank(std::uint64_t seed, const Rect& r, std::uint64_t variant) noexcept {
+  // SplitMix64's finaliser over the fields, chained: portable and cheap.
+  const auto mix = [](std::uint64_t z) {
+    z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+    z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+    return z ^ (z >> 31);
+  };
+  std::uint64_t h = mix(seed + 0x9e3779b97f4a7c15ull);
+  for (const std::uint64_t v : {static_cast<std::uint64_t>(r.x), static_cast<std::uint64_t>(r.y),
+                                static_cast<std::uint64_t>(r.w), static_cast<std::uint64_t>(r.h), variant})
+    h = mix(h ^ (v + 0x9e3779b97f4a7c15ull));
+  return h;
+}
+
 }  // namespace graspack::packing

@@ -12,11 +12,14 @@ namespace graspack::packing {
 
 class GuillotinePacker {
  public:
-  GuillotinePacker(Length tray_w, Length tray_h);
+  /// `tie_seed` 0: of equal leftover areas the first free rectangle wins;
+  /// otherwise the one tie_rank(tie_seed, free rectangle, rotation) ranks first.
+  GuillotinePacker(Length tray_w, Length tray_h, std::uint64_t tie_seed = 0);
   std::optional<Fit> insert(Length w, Length h);
   [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return free_; }
 
  private:
+  std::uint64_t tie_seed_;
   std::vector<Rect> free_;
 };
 

@@ -21,7 +21,9 @@ enum class MaxRectsHeuristic {
 
 class MaxRectsPacker {
  public:
-  MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic);
+  /// `tie_seed` 0: of equal scores the first in the free list wins (Jylänki's
+  /// rule); otherwise the one tie_rank(tie_seed, free rectangle, rotation) ranks first.
+  MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic, std::uint64_t tie_seed = 0);
   std::optional<Fit> insert(Length w, Length h);
   /// Marks `r` as taken (an object already in the tray), as if it had been inserted there.
   void occupy(const Rect& r) { place(r); }
@@ -33,6 +35,7 @@ class MaxRectsPacker {
 
   Length tray_w_, tray_h_;
   MaxRectsHeuristic heuristic_;
+  std::uint64_t tie_seed_;
   std::vector<Rect> free_;
   std::vector<Rect> used_;  // for the contact-point score
   std::vector<Rect> pieces_;

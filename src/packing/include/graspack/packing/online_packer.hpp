@@ -82,6 +82,14 @@ struct PackParameters {
   SplitRule split = SplitRule::maximal;  ///< free-region planner only
   Margins margins;
   bool stop_at_first_reject = false;     ///< end the stream at the first item that fits nowhere
+  /// 0 (default): exact ties go by each algorithm's list order, as published.
+  /// Otherwise candidates its rule ranks equal are taken in a seeded order
+  /// (tie_rank in geometry.hpp): under the paper's objectives equal fits at
+  /// the same corner distance, and the two rotations of one region; under
+  /// MaxRects, Skyline and Guillotine equal scores. Shelf first fit has no
+  /// ties. Which differences between algorithms exceed this noise is what
+  /// experiments/ties.toml measures.
+  std::uint64_t tie_seed = 0;
 };
 
 /// Which side of the item the jaws close across.

@@ -12,7 +12,9 @@ namespace graspack::packing {
 
 class SkylinePacker {
  public:
-  SkylinePacker(Length tray_w, Length tray_h);
+  /// `tie_seed` 0: of equal (top, segment width) the leftmost wins; otherwise
+  /// the one tie_rank(tie_seed, box, rotation) ranks first.
+  SkylinePacker(Length tray_w, Length tray_h, std::uint64_t tie_seed = 0);
   std::optional<Fit> insert(Length w, Length h);
   struct Segment {
     Length x, y, w;  ///< the skyline is at height y over [x, x + w]
@@ -25,6 +27,7 @@ class SkylinePacker {
   void add_level(std::size_t i, const Rect& box);
 
   Length tray_w_, tray_h_;
+  std::uint64_t tie_seed_;
   std::vector<Segment> sky_;
 };
 
