@@ -233,3 +233,21 @@ TEST(OwnObjects, PolygonFilesAndSilhouettesBecomeFootprints) {
   EXPECT_NE(run.summary.find("plate"), std::string::npos);
   EXPECT_NE(run.summary.find("bar"), std::string::npos);
 }
+
+// Every experiment file the checkout ships parses (and its cell count passes
+// the limits), including those too long to run in the suite (ties.toml).
+#include <fstream>
+#include <sstream>
+
+TEST(ExperimentFiles, EveryShippedDefinitionParses) {
+  int files = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::filesystem::path(GRASPACK_SOURCE_DIR) / "experiments")) {
+    if (e.path().extension() != ".toml") continue;
+    std::ifstream in(e.path());
+    std::stringstream text;
+    text << in.rdbuf();
+    EXPECT_NO_THROW((void)graspack::experiment::parse_experiment(text.str(), e.path().string(), false)) << e.path();
+    ++files;
+  }
+  EXPECT_GE(files, 16);
+}

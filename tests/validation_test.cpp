@@ -193,6 +193,40 @@ TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
   EXPECT_GT(placements, 500000);
 }
 
+TEST(Validator, OfflineGlobalBestFitLayoutsAreValidAndPlaceTheStreamsItems) {
+  // Random trays and streams, with and without margins: the global best fit
+  // reference is a layout like any other (valid, the paper's margin rule), it
+  // places only the stream's items (each size as often as offered, turned or
+  // not), and it reaches at least the density of the online rule it runs.
+  using namespace graspack::packing;
+  graspack::core::SplitMix64 rng(31);
+  int layouts = 0, at_least_online = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Length W = 20 + static_cast<Length>(rng.below(80)), H = 20 + static_cast<Length>(rng.below(80));
+    std::vector<ItemBox> items(3 + rng.below(40));
+    for (auto& it : items)
+      it = {1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
+            1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
+    const Margins m = trial % 2 ? Margins{0.001 * static_cast<double>(1 + rng.below(3)), 0.001, 0.0} : Margins::none();
+    const Layout g = pack_global_best_fit(W, H, items, m);
+    const Report r = validate(from_layout(g));
+    ASSERT_TRUE(r.valid()) << "trial " << trial << ": " << r.violations[0].message;
+    ASSERT_EQ(g.placements.size(), items.size());
+    std::map<std::pair<Length, Length>, int> offered, placed;
+    for (const auto& it : items) ++offered[{std::min(it.length, it.width), std::max(it.length, it.width)}];
+    for (const auto& p : g.placements)
+      if (p) ++placed[{std::min(p->item.w, p->item.h), std::max(p->item.w, p->item.h)}];
+    for (const auto& [size, n] : placed) EXPECT_LE(n, offered[size]) << "trial " << trial;
+    PackParameters online;
+    online.algorithm = g.params.algorithm;
+    online.margins = m;
+    at_least_online += g.density() >= pack_stream(W, H, items, online, false).density();
+    ++layouts;
+  }
+  EXPECT_EQ(layouts, 300);
+  EXPECT_GE(at_least_online, 270);  // offline is not always denser, but nearly always
+}
+
 TEST(Validator, SeededTieOrdersLeaveEveryLayoutValid) {
   // Few distinct item sizes on small integer trays make exact ties common:
   // every algorithm under three tie seeds (and the policies under the paper's

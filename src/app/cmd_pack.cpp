@@ -143,7 +143,7 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
   write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
-  if (o.out != "-") std::cout << density_table(rows) << tie_table(rows);
+  if (o.out != "-") std::cout << density_table(rows) << ratio_table(rows) << tie_table(rows);
   if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
   return 0;
 }
@@ -212,7 +212,9 @@ Runner add_pack(CLI::App& app) {
       ->capture_default_str();
   app.add_flag("--reference", o->reference,
                "Add the offline reference rows: offline_maxrects (stream sorted by decreasing area, best MaxRects "
-               "rule) and area_bound (min(1, item area / tray area))");
+               "rule), offline_global (global best fit: each step the best item, region and rotation over all "
+               "remaining items, best of the MaxRects rules, bestfitVol and bestfitDist) and area_bound "
+               "(min(1, item area / tray area))");
   app.add_flag("--stop-at-first-reject", o->stop_at_first_reject,
                "End each stream at the first item that fits nowhere (default: reject it and go on)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");

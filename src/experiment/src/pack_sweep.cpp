@@ -70,7 +70,7 @@ namespace {
 struct Cell {
   std::size_t stream;
   packing::Margins margins;
-  enum Kind { online, offline, bound } kind;
+  enum Kind { online, offline, global, bound } kind;
   Algorithm algorithm;
   packing::SplitRule split;
   std::uint64_t tie_seed = 0;
@@ -136,6 +136,9 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
     case Cell::offline:
       return from_layout(c, "offline_maxrects", "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
                          sweep.keep_layouts || sweep.trace, sweep.validate);
+    case Cell::global:
+      return from_layout(c, "offline_global", "maximal", packing::pack_global_best_fit(tw, th, boxes, c.margins),
+                         sweep.keep_layouts || sweep.trace, sweep.validate);
     case Cell::bound: {
       PackRow r;
       r.stream = c.stream;
@@ -179,6 +182,7 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
           }
           if (sweep.reference && plain) {
             cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
+            cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
           }
         }
@@ -271,6 +275,7 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
     const auto& s = sweep.streams[c.stream];
     const std::string algorithm = c.kind == Cell::online    ? std::string(packing::name(c.algorithm))
                                   : c.kind == Cell::offline ? "offline_maxrects"
+                                  : c.kind == Cell::global  ? "offline_global"
                                                             : "area_bound";
     std::vector<std::string> keys;
     if (!experiment.empty()) keys.push_back(experiment);
@@ -516,6 +521,63 @@ std::string density_table(const std::vector<PackRow>& rows) {
   return out;
 }
 
+std::string ratio_table(const std::vector<PackRow>& rows) {
+  // (margins, class, problem, stream seed) -> the denser offline layout
+  const auto offline = [](const std::string& a) { return a == "offline_maxrects" || a == "offline_global"; };
+  std::vector<packing::Margins> margins;
+  std::map<std::tuple<std::size_t, std::string, int, std::uint64_t>, double> best;
+  const auto margin_index = [&](const packing::Margins& m) {
+    const auto it = std::find(margins.begin(), margins.end(), m);
+    if (it != margins.end()) return static_cast<std::size_t>(it - margins.begin());
+    margins.push_back(m);
+    return margins.size() - 1;
+  };
+  for (const PackRow& r : rows)
+    if (offline(r.algorithm)) {
+      double& b = best[{margin_index(r.margins), r.label, r.problem, r.stream_seed}];
+      b = std::max(b, r.density);
+    }
+  if (best.empty()) return {};
+  std::vector<std::string> algorithms;
+  std::map<std::pair<std::size_t, std::string>, std::vector<double>> ratios;
+  for (const PackRow& r : rows) {
+    // Online rows under list order, with the rules the references keep (the
+    // paper's margin policy, jaws across the shorter side).
+    if (!r.tie_seed || *r.tie_seed != 0) continue;
+    const auto it = std::find(margins.begin(), margins.end(), r.margins);
+    if (it == margins.end()) continue;
+    const auto b = best.find({static_cast<std::size_t>(it - margins.begin()), r.label, r.problem, r.stream_seed});
+    if (b == best.end() || b->second <= 0) continue;
+    const auto alg = packing::parse_algorithm(r.algorithm);
+    const std::string name = r.algorithm + (alg && alg->info().takes_split_rule && r.split != "maximal" ? "/" + r.split : "");
+    if (std::find(algorithms.begin(), algorithms.end(), name) == algorithms.end()) algorithms.push_back(name);
+    ratios[{static_cast<std::size_t>(it - margins.begin()), name}].push_back(r.density / b->second);
+  }
+  std::string out;
+  for (std::size_t m = 0; m < margins.size(); ++m) {
+    out += fmt::format("Competitive ratio per tray — margins: jaw {} mm, clearance {} mm, safety {} mm: online density / "
+                       "the denser of offline_maxrects and offline_global on the same stream\n",
+                       margins[m].jaw_mm, margins[m].clearance_mm, margins[m].safety_mm);
+    std::size_t width = 9;
+    for (const auto& a : algorithms) width = std::max(width, a.size());
+    out += fmt::format("{:<{}}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10}\n", "algorithm", width + 1, "trays", "mean", "p5", "median",
+                       "min", "share>=1");
+    for (const auto& a : algorithms) {
+      const auto it = ratios.find({m, a});
+      if (it == ratios.end()) continue;
+      std::vector<double> v = it->second;
+      std::sort(v.begin(), v.end());
+      const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+      const auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))]; };
+      const auto at_least = std::count_if(v.begin(), v.end(), [](double x) { return x >= 1; });
+      out += fmt::format("{:<{}}{:>8}{:>8.3f}{:>8.3f}{:>8.3f}{:>8.3f}{:>9.1f}%\n", a, width + 1, v.size(), mean, q(0.05),
+                         q(0.5), v.front(), 100.0 * static_cast<double>(at_least) / static_cast<double>(v.size()));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::string tie_table(const std::vector<PackRow>& rows) {
   std::vector<std::uint64_t> seeds;
   for (const PackRow& r : rows)
@@ -608,7 +670,7 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   const CellRun& run = result.cells;
   const std::vector<PackRow> rows = pack_schema(sweep.validate).read(run.csv.front(), out);
   result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
-                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows) + tie_table(rows));
+                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows) + ratio_table(rows) + tie_table(rows));
   if (sweep.validate) {
     std::ostringstream report;
     result.ok = report_validation(rows, report);
@@ -661,7 +723,7 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
   if (pk.get("tie_seeds")) r.at(pk, "tie_seeds", [&] { check_tie_seeds(pack); });
   pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
   const std::size_t variants = pack.margins.size() * pack.policies.size() * pack.free_jaw_axis.size() *
-                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 2 : 0));
+                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 3 : 0));
   if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!in.make_streams) return pack;
   if (from_file) {

@@ -83,6 +83,12 @@ void FreeRegionPacker::add_pieces() {
 }
 
 std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
+  const std::optional<Candidate> c = find(w, h);
+  if (!c) return std::nullopt;
+  return insert_at(*c, w, h);
+}
+
+std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Length h) const {
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
   int best = -1;
   bool best_rot = false;
@@ -135,13 +141,17 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
       break;
   }
   if (best < 0) return std::nullopt;
-  const std::size_t chosen = static_cast<std::size_t>(best);
-  const Rect box = box_at_corner(rects_[chosen], meta_[chosen].corner, best_rot ? h : w, best_rot ? w : h);
+  return Candidate{best_key, meta_[static_cast<std::size_t>(best)].corner_dist2, best, best_rot};
+}
+
+Fit FreeRegionPacker::insert_at(const Candidate& c, Length w, Length h) {
+  const std::size_t chosen = static_cast<std::size_t>(c.index);
+  const Rect box = box_at_corner(rects_[chosen], meta_[chosen].corner, c.rotated ? h : w, c.rotated ? w : h);
   if (split_ == SplitRule::maximal)
     split_maximal(box);
   else
-    split_guillotine(best, box);
-  return Fit{box, best_rot, best};
+    split_guillotine(c.index, box);
+  return Fit{box, c.rotated, c.index};
 }
 
 void FreeRegionPacker::occupy(const Rect& r) {

@@ -30,7 +30,7 @@ Length MaxRectsPacker::contact_score(const Rect& r) const {
   return score;
 }
 
-std::optional<Fit> MaxRectsPacker::insert(Length w, Length h) {
+std::optional<MaxRectsPacker::Candidate> MaxRectsPacker::find(Length w, Length h) const {
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
   constexpr Length kInf = std::numeric_limits<Length>::max();
   Length best1 = kInf, best2 = kInf;
@@ -64,10 +64,20 @@ std::optional<Fit> MaxRectsPacker::insert(Length w, Length h) {
     }
   }
   if (best < 0) return std::nullopt;
-  const Rect& f = free_[static_cast<std::size_t>(best)];
-  const Rect box{f.x, f.y, best_rot ? h : w, best_rot ? w : h};
+  return Candidate{best1, best2, best, best_rot};
+}
+
+Fit MaxRectsPacker::insert_at(const Candidate& c, Length w, Length h) {
+  const Rect& f = free_[static_cast<std::size_t>(c.index)];
+  const Rect box{f.x, f.y, c.rotated ? h : w, c.rotated ? w : h};
   place(box);
-  return Fit{box, best_rot, best};
+  return Fit{box, c.rotated, c.index};
+}
+
+std::optional<Fit> MaxRectsPacker::insert(Length w, Length h) {
+  const std::optional<Candidate> c = find(w, h);
+  if (!c) return std::nullopt;
+  return insert_at(*c, w, h);
 }
 
 void MaxRectsPacker::place(const Rect& box) {

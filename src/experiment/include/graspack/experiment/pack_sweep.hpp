@@ -107,6 +107,10 @@ std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, c
 
 /// Mean density (%) per class and algorithm over pack rows, one table per margin setting.
 std::string density_table(const std::vector<PackRow>& rows);
+/// With offline reference rows: per margin setting and online algorithm (list
+/// order, the references' margin policy), the distribution over trays of online density / the denser offline
+/// reference on the same stream. Empty otherwise.
+std::string ratio_table(const std::vector<PackRow>& rows);
 /// With rows of more than one tie seed: per margin setting, algorithm and
 /// class the mean under list order (seed 0) and the range of the means over
 /// the tie seeds, i.e. how far exact ties alone move each number. Empty otherwise.

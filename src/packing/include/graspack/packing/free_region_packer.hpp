@@ -59,6 +59,19 @@ class FreeRegionPacker {
 
   /// Places a w x h box (0 degrees) or h x w (90 degrees); nullopt when it fits nowhere.
   std::optional<Fit> insert(Length w, Length h);
+  /// Where insert() would put it, without putting it: the objective's key
+  /// (fit_key; smaller is better, then the region's corner distance), the
+  /// region and the rotation. The offline global best fit compares these
+  /// across items.
+  struct Candidate {
+    std::pair<Area, Area> key;
+    Area corner_dist2 = 0;
+    int index = -1;
+    bool rotated = false;
+  };
+  [[nodiscard]] std::optional<Candidate> find(Length w, Length h) const;
+  /// Puts the box find() chose for w x h.
+  Fit insert_at(const Candidate& c, Length w, Length h);
   /// Marks `r` as taken: every region it overlaps is split. Maximal split
   /// rule only (throws std::invalid_argument under guillotine).
   void occupy(const Rect& r);

@@ -25,6 +25,18 @@ class MaxRectsPacker {
   /// rule); otherwise the one tie_rank(tie_seed, free rectangle, rotation) ranks first.
   MaxRectsPacker(Length tray_w, Length tray_h, MaxRectsHeuristic heuristic, std::uint64_t tie_seed = 0);
   std::optional<Fit> insert(Length w, Length h);
+  /// Where insert() would put a w x h box, without putting it: the
+  /// heuristic's score (smaller is better, compared as (s1, s2)), the free
+  /// rectangle and the rotation. The offline global best fit compares these
+  /// across items.
+  struct Candidate {
+    Length s1 = 0, s2 = 0;
+    int index = -1;
+    bool rotated = false;
+  };
+  [[nodiscard]] std::optional<Candidate> find(Length w, Length h) const;
+  /// Puts the box find() chose for w x h.
+  Fit insert_at(const Candidate& c, Length w, Length h);
   /// Marks `r` as taken (an object already in the tray), as if it had been inserted there.
   void occupy(const Rect& r) { place(r); }
   [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return free_; }

@@ -208,5 +208,13 @@ Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& ite
 
 /// Sorts by decreasing area (stable) and packs with every MaxRects rule; returns the densest layout.
 Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
+/// Offline global best fit (Jylänki 2010): every step places the item,
+/// free rectangle and rotation that the rule scores best over all remaining
+/// items, until none fits; run with each MaxRects rule and the paper's
+/// bestfitVol and bestfitDist (maximal split, corner rule), the densest
+/// layout returned (its params name the rule). Margins under the paper's
+/// policy with the jaws across the shorter side, as online. Placements are
+/// in the order placed, the items left over after them (nullopt).
+Layout pack_global_best_fit(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
 
 }  // namespace graspack::packing
