@@ -424,6 +424,15 @@ std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, c
   return out;
 }
 
+namespace {
+/// "margins: jaw 8 mm, clearance 2 mm, safety 0 mm, policy paper[, free jaw axis]": the heading of each summary table.
+std::string margins_heading(const packing::Margins& m) {
+  std::string h = fmt::format("margins: jaw {} mm, clearance {} mm, safety {} mm", m.jaw_mm, m.clearance_mm, m.safety_mm);
+  if (!m.empty()) h += fmt::format(", policy {}{}", packing::name(m.policy), m.free_jaw_axis ? ", free jaw axis" : "");
+  return h;
+}
+}  // namespace
+
 std::string density_table(const std::vector<PackRow>& rows) {
   // (margins, class, algorithm) -> sum, count; keep first-seen orders.
   std::vector<std::string> classes, algorithms;
@@ -463,11 +472,7 @@ std::string density_table(const std::vector<PackRow>& rows) {
   }
   std::string out;
   for (std::size_t m = 0; m < margins.size(); ++m) {
-    out += fmt::format("Mean density (%) — margins: jaw {} mm, clearance {} mm, safety {} mm", margins[m].jaw_mm,
-                       margins[m].clearance_mm, margins[m].safety_mm);
-    if (!margins[m].empty())
-      out += fmt::format(", policy {}{}", packing::name(margins[m].policy), margins[m].free_jaw_axis ? ", free jaw axis" : "");
-    out += "\n";
+    out += "Mean density (%) — " + margins_heading(margins[m]) + "\n";
     std::size_t width = 6;
     for (const auto& a : algorithms) width = std::max(width, a.size());
     out += fmt::format("{:<{}}", "algorithm", width + 1);
@@ -555,9 +560,8 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
   }
   std::string out;
   for (std::size_t m = 0; m < margins.size(); ++m) {
-    out += fmt::format("Competitive ratio per tray — margins: jaw {} mm, clearance {} mm, safety {} mm: online density / "
-                       "the denser of offline_maxrects and offline_global on the same stream\n",
-                       margins[m].jaw_mm, margins[m].clearance_mm, margins[m].safety_mm);
+    out += "Competitive ratio per tray — " + margins_heading(margins[m]) +
+           ": online density / the denser of offline_maxrects and offline_global on the same stream\n";
     std::size_t width = 9;
     for (const auto& a : algorithms) width = std::max(width, a.size());
     out += fmt::format("{:<{}}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10}\n", "algorithm", width + 1, "trays", "mean", "p5", "median",
@@ -614,10 +618,7 @@ std::string tie_table(const std::vector<PackRow>& rows) {
   }
   std::string out;
   for (std::size_t m = 0; m < margins.size(); ++m) {
-    out += fmt::format("Tie sensitivity — margins: jaw {} mm, clearance {} mm, safety {} mm", margins[m].jaw_mm,
-                       margins[m].clearance_mm, margins[m].safety_mm);
-    if (!margins[m].empty())
-      out += fmt::format(", policy {}{}", packing::name(margins[m].policy), margins[m].free_jaw_axis ? ", free jaw axis" : "");
+    out += "Tie sensitivity — " + margins_heading(margins[m]);
     out += fmt::format("\nmean density (%) {} and [lowest, highest] shift of the mean under {} seeded tie orders (points)\n",
                        list_order ? "under list order (tie seed 0)" : "over the tie seeds",
                        seeds.size() - (list_order ? 1 : 0));
