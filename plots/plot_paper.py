@@ -25,7 +25,7 @@ def rows(name):
 density = rows("density.csv")
 # Every algorithm the run packed with, in the CSV's order (the registry's), the
 # offline reference last; the bound is a number, not a layout.
-algs = list(dict.fromkeys(r["algorithm"] for r in density if r["algorithm"] != "area_bound"))
+algs = list(dict.fromkeys(r["algorithm"] for r in density if not r["algorithm"].endswith("_bound")))
 classes = [f"BR{c}" for c in range(1, 8)]
 
 # 1. Density per class and algorithm, mean with standard deviation (no margins).

@@ -6,7 +6,10 @@ table, the Examples of one --help) runs in its own scratch copy of the
 checkout's data folders, with `graspack` on PATH being the built binary, and
 must exit 0. `scripts/graspack X` is the same command as `graspack X` once
 built; `scripts/test` (this very suite) is left out. A SLURM array script runs
-once per array task with the variables SLURM sets.
+once per array task with the variables SLURM sets. `graspack paper` runs with
+100 grasp trials per object (`--trials 100`): every part, the summary and the
+plots as in the full run, without the full run's 6,000 timing images, which
+take five minutes on one core.
 
     cli_examples.py GRASPACK_BINARY SOURCE_DIR
 """
@@ -66,6 +69,7 @@ def help_examples(gp):
 def run(name, script, gp, src, bindir):
     script = "\n".join(l for l in script.split("\n") if not re.match(r"^\s*scripts/(test|fuzz)\b", l))
     script = re.sub(r"(^|\s)scripts/graspack ", r"\1graspack ", script, flags=re.M)
+    script = re.sub(r"^(\s*graspack paper\b)(?![^\n]*--trials)", r"\1 --trials 100", script, flags=re.M)
     work = tempfile.mkdtemp(prefix="example_")
     try:
         for d in DATA:

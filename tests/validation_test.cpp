@@ -319,3 +319,33 @@ TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {
   EXPECT_EQ(layouts, 1500 * 3 * 2 * 3);
   EXPECT_GT(shared_strips, 1000);
 }
+
+TEST(Validator, TheMarginLpBoundHoldsForEveryLayoutAndIsExactOnUniformItems) {
+  using namespace graspack::packing;
+  // 30 squares of 2 x 2 in a 10 x 10 tray, jaw zones 1 deep: each needs 2 x 4
+  // of tray, so at most 12.5 of them by area, 50 % of the tray.
+  Margins m{0.001, 0.0, 0.0};
+  EXPECT_DOUBLE_EQ(margin_lp_bound(10, 10, std::vector<ItemBox>(30, ItemBox{2, 2}), m), 0.5);
+  EXPECT_DOUBLE_EQ(margin_lp_bound(10, 10, std::vector<ItemBox>(30, ItemBox{2, 2}), Margins::none()), 1.0);
+  // An item whose enlarged box fits the tray in neither orientation counts for nothing.
+  EXPECT_DOUBLE_EQ(margin_lp_bound(10, 10, {ItemBox{9, 9}}, m), 0.0);
+  // No layout, online or offline, beats it.
+  graspack::core::SplitMix64 rng(41);
+  for (int trial = 0; trial < 200; ++trial) {
+    const Length W = 20 + static_cast<Length>(rng.below(80)), H = 20 + static_cast<Length>(rng.below(80));
+    std::vector<ItemBox> items(3 + rng.below(40));
+    for (auto& it : items)
+      it = {1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
+            1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
+    const Margins mm{0.001 * static_cast<double>(rng.below(4)), 0.001 * static_cast<double>(rng.below(2)),
+                     0.001 * static_cast<double>(rng.below(2))};
+    const double bound = margin_lp_bound(W, H, items, mm);
+    EXPECT_LE(pack_global_best_fit(W, H, items, mm).density(), bound + 1e-12) << "trial " << trial;
+    for (const Algorithm& a : all_algorithms()) {
+      PackParameters p;
+      p.algorithm = a;
+      p.margins = mm;
+      EXPECT_LE(pack_stream(W, H, items, p, false).density(), bound + 1e-12) << a.name() << " trial " << trial;
+    }
+  }
+}

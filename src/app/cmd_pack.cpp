@@ -213,8 +213,9 @@ Runner add_pack(CLI::App& app) {
   app.add_flag("--reference", o->reference,
                "Add the offline reference rows: offline_maxrects (stream sorted by decreasing area, best MaxRects "
                "rule), offline_global (global best fit: each step the best item, region and rotation over all "
-               "remaining items, best of the MaxRects rules, bestfitVol and bestfitDist) and area_bound "
-               "(min(1, item area / tray area))");
+               "remaining items, best of the MaxRects rules, bestfitVol and bestfitDist), area_bound "
+               "(min(1, item area / tray area)) and lp_bound (with margins tighter: the LP relaxation of the knapsack "
+               "of footprint area whose enlarged boxes fit the tray's area)");
   app.add_flag("--stop-at-first-reject", o->stop_at_first_reject,
                "End each stream at the first item that fits nowhere (default: reject it and go on)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");

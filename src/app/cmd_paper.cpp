@@ -81,11 +81,14 @@ int run_paper(PaperFlags& f, io::Overwrite overwrite) {
   io::check_outputs(report_files, report);
 
   write_streams(o, overwrite);
-  run_paper_parts(parts, o, std::cerr);
+  const int ran = run_paper_parts(parts, o, std::cerr);
   const std::string reference = (fs::path(o.experiments_dir) / "reference.csv").string();
   std::string md = paper_summary(o.results_dir, reference);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  md += fmt::format("\nWall time of this run: {:.0f} s on {} hardware threads.\n", secs, tbb::this_task_arena::max_concurrency());
+  md += fmt::format("\nWall time of this run: {:.0f} s on {} hardware threads{}.\n", secs, tbb::this_task_arena::max_concurrency(),
+                    ran < static_cast<int>(parts.size())
+                        ? fmt::format(" (resumed: {} of {} parts run, each part's own time is in its .meta.json)", ran, parts.size())
+                        : std::string());
   io::write_file_atomically((dir / "SUMMARY.md").string(), md, report);
   io::write_file_atomically((dir / "paper.meta.json").string(),
                             metadata_json("paper", o.experiments_dir, tbb::this_task_arena::max_concurrency(), secs), report);

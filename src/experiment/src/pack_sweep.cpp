@@ -70,7 +70,7 @@ namespace {
 struct Cell {
   std::size_t stream;
   packing::Margins margins;
-  enum Kind { online, offline, global, bound } kind;
+  enum Kind { online, offline, global, bound, lp_bound } kind;
   Algorithm algorithm;
   packing::SplitRule split;
   std::uint64_t tie_seed = 0;
@@ -151,6 +151,16 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
       r.density = std::min(1.0, area / (static_cast<double>(tw) * static_cast<double>(th)));
       return r;
     }
+    case Cell::lp_bound: {
+      PackRow r;
+      r.stream = c.stream;
+      r.algorithm = "lp_bound";
+      r.split = "none";
+      r.margins = c.margins;
+      r.items = boxes.size();
+      r.density = packing::margin_lp_bound(tw, th, boxes, c.margins);
+      return r;
+    }
   }
   throw std::logic_error("unknown cell kind");
 }
@@ -184,6 +194,7 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
             cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
+            cells.push_back({s, m, Cell::lp_bound, Algorithm(), packing::SplitRule::maximal});
           }
         }
   return cells;
@@ -276,7 +287,8 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
     const std::string algorithm = c.kind == Cell::online    ? std::string(packing::name(c.algorithm))
                                   : c.kind == Cell::offline ? "offline_maxrects"
                                   : c.kind == Cell::global  ? "offline_global"
-                                                            : "area_bound";
+                                  : c.kind == Cell::bound   ? "area_bound"
+                                                            : "lp_bound";
     std::vector<std::string> keys;
     if (!experiment.empty()) keys.push_back(experiment);
     for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), algorithm,
@@ -537,12 +549,16 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
     margins.push_back(m);
     return margins.size() - 1;
   };
-  for (const PackRow& r : rows)
+  std::map<std::tuple<std::size_t, std::string, int, std::uint64_t>, double> bound;
+  for (const PackRow& r : rows) {
     if (offline(r.algorithm)) {
       double& b = best[{margin_index(r.margins), r.label, r.problem, r.stream_seed}];
       b = std::max(b, r.density);
     }
+    if (r.algorithm == "lp_bound") bound[{margin_index(r.margins), r.label, r.problem, r.stream_seed}] = r.density;
+  }
   if (best.empty()) return {};
+  std::map<std::pair<std::size_t, std::string>, std::vector<double>> of_bound;
   std::vector<std::string> algorithms;
   std::map<std::pair<std::size_t, std::string>, std::vector<double>> ratios;
   for (const PackRow& r : rows) {
@@ -551,10 +567,13 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
     if (!r.tie_seed || *r.tie_seed != 0) continue;
     const auto it = std::find(margins.begin(), margins.end(), r.margins);
     if (it == margins.end()) continue;
-    const auto b = best.find({static_cast<std::size_t>(it - margins.begin()), r.label, r.problem, r.stream_seed});
+    const auto key = std::tuple{static_cast<std::size_t>(it - margins.begin()), r.label, r.problem, r.stream_seed};
+    const auto b = best.find(key);
     if (b == best.end() || b->second <= 0) continue;
     const auto alg = packing::parse_algorithm(r.algorithm);
     const std::string name = r.algorithm + (alg && alg->info().takes_split_rule && r.split != "maximal" ? "/" + r.split : "");
+    if (const auto u = bound.find(key); u != bound.end() && u->second > 0)
+      of_bound[{std::get<0>(key), name}].push_back(r.density / u->second);
     if (std::find(algorithms.begin(), algorithms.end(), name) == algorithms.end()) algorithms.push_back(name);
     ratios[{static_cast<std::size_t>(it - margins.begin()), name}].push_back(r.density / b->second);
   }
@@ -564,8 +583,8 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
            ": online density / the denser of offline_maxrects and offline_global on the same stream\n";
     std::size_t width = 9;
     for (const auto& a : algorithms) width = std::max(width, a.size());
-    out += fmt::format("{:<{}}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10}\n", "algorithm", width + 1, "trays", "mean", "p5", "median",
-                       "min", "share>=1");
+    out += fmt::format("{:<{}}{:>8}{:>8}{:>8}{:>8}{:>8}{:>10}{:>11}\n", "algorithm", width + 1, "trays", "mean", "p5",
+                       "median", "min", "share>=1", "of bound");
     for (const auto& a : algorithms) {
       const auto it = ratios.find({m, a});
       if (it == ratios.end()) continue;
@@ -574,8 +593,11 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
       const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
       const auto q = [&](double p) { return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))]; };
       const auto at_least = std::count_if(v.begin(), v.end(), [](double x) { return x >= 1; });
-      out += fmt::format("{:<{}}{:>8}{:>8.3f}{:>8.3f}{:>8.3f}{:>8.3f}{:>9.1f}%\n", a, width + 1, v.size(), mean, q(0.05),
-                         q(0.5), v.front(), 100.0 * static_cast<double>(at_least) / static_cast<double>(v.size()));
+      const auto ob = of_bound.find({m, a});
+      const std::string of = ob == of_bound.end() ? "-" : fmt::format("{:.3f}", std::accumulate(ob->second.begin(), ob->second.end(), 0.0) /
+                                                                                    static_cast<double>(ob->second.size()));
+      out += fmt::format("{:<{}}{:>8}{:>8.3f}{:>8.3f}{:>8.3f}{:>8.3f}{:>9.1f}%{:>11}\n", a, width + 1, v.size(), mean, q(0.05),
+                         q(0.5), v.front(), 100.0 * static_cast<double>(at_least) / static_cast<double>(v.size()), of);
     }
     out += "\n";
   }
@@ -724,7 +746,7 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
   if (pk.get("tie_seeds")) r.at(pk, "tie_seeds", [&] { check_tie_seeds(pack); });
   pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
   const std::size_t variants = pack.margins.size() * pack.policies.size() * pack.free_jaw_axis.size() *
-                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 3 : 0));
+                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 4 : 0));
   if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!in.make_streams) return pack;
   if (from_file) {

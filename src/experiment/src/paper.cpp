@@ -159,6 +159,7 @@ std::string delivery_section(const std::vector<PackRow>& d, const Reference& ref
   for (packing::Algorithm a : packing::all_algorithms()) names.emplace_back(a.name());
   names.emplace_back("offline_maxrects");
   names.emplace_back("offline_global");
+  names.emplace_back("lp_bound");
   std::vector<std::pair<double, std::string>> rank;
   for (const std::string& a : names) {
     md += fmt::format("| {} | {:.1f} % | {:.1f} % |\n", a, 100 * mean(dens[{a, false}]), 100 * mean(dens[{a, true}]));

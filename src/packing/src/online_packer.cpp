@@ -227,6 +227,36 @@ Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& ite
   return out;
 }
 
+double margin_lp_bound(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
+  if (m.policy != MarginPolicy::paper || m.free_jaw_axis)
+    throw std::invalid_argument("the margin LP bound holds for the paper's margin policy with a fixed jaw axis");
+  struct Piece {
+    double footprint, enlarged;
+  };
+  std::vector<Piece> pieces;
+  for (const ItemBox& it : items) {
+    const Axis jaw_axis = it.width <= it.length ? Axis::y : Axis::x;
+    const Rect e = enlarge(Rect{0, 0, it.length, it.width}, jaw_axis, m);
+    if (!((e.w <= tray_w && e.h <= tray_h) || (e.h <= tray_w && e.w <= tray_h))) continue;  // never placeable
+    pieces.push_back({static_cast<double>(it.length) * static_cast<double>(it.width), static_cast<double>(e.area())});
+  }
+  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
+    return a.footprint * b.enlarged > b.footprint * a.enlarged;  // best ratio first
+  });
+  const double tray = static_cast<double>(tray_w) * static_cast<double>(tray_h);
+  double room = tray, value = 0;
+  for (const Piece& p : pieces) {
+    if (p.enlarged <= room) {
+      room -= p.enlarged;
+      value += p.footprint;
+    } else {
+      value += p.footprint * room / p.enlarged;
+      break;
+    }
+  }
+  return std::min(1.0, value / tray);
+}
+
 Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
   std::vector<ItemBox> sorted = items;
   std::stable_sort(sorted.begin(), sorted.end(),

@@ -109,7 +109,8 @@ std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, c
 std::string density_table(const std::vector<PackRow>& rows);
 /// With offline reference rows: per margin setting and online algorithm (list
 /// order, the references' margin policy), the distribution over trays of online density / the denser offline
-/// reference on the same stream. Empty otherwise.
+/// reference on the same stream, and the mean of online density / lp_bound
+/// (the fraction of what was possible at most). Empty otherwise.
 std::string ratio_table(const std::vector<PackRow>& rows);
 /// With rows of more than one tie seed: per margin setting, algorithm and
 /// class the mean under list order (seed 0) and the range of the means over

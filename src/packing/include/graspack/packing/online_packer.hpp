@@ -216,5 +216,15 @@ Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<It
 /// policy with the jaws across the shorter side, as online. Placements are
 /// in the order placed, the items left over after them (nullopt).
 Layout pack_global_best_fit(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
+/// An upper bound on the density of any layout of `items` under the paper's
+/// margin rule (enlarged boxes disjoint inside the tray, jaws across the
+/// shorter side): the LP relaxation of the 0/1 knapsack "most footprint area
+/// whose enlarged boxes' total area fits the tray", over the items whose
+/// enlarged box fits the empty tray. A single-constraint LP, solved exactly
+/// by Dantzig's greedy (ratio footprint / enlarged area, the last item
+/// fractional). Without margins it is the area bound, min(1, item area / tray
+/// area); with them it is tighter. Not a bound for the shared or jaws
+/// policies, whose zones may overlap.
+double margin_lp_bound(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
 
 }  // namespace graspack::packing
