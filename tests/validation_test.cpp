@@ -159,17 +159,28 @@ TEST(Validator, RotatedSliversAreJudgedExactly) {
   }
 }
 
+
+namespace {
+/// A random stream for a W x H tray: n items, each side drawn up to half the tray's (length, then width).
+std::vector<graspack::packing::ItemBox> random_items(graspack::core::SplitMix64& rng, graspack::packing::Length W,
+                                                      graspack::packing::Length H, std::uint64_t n) {
+  using graspack::packing::Length;
+  std::vector<graspack::packing::ItemBox> items(n);
+  for (auto& it : items) {
+    it.length = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
+    it.width = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
+  }
+  return items;
+}
+}  // namespace
+
 TEST(Validator, EveryPackerLayoutOnTenThousandRandomStreamsIsValid) {
   using namespace graspack::packing;
   graspack::core::SplitMix64 rng(4);
   int layouts = 0, placements = 0;
   for (int trial = 0; trial < 10000; ++trial) {
     const Length W = 10 + static_cast<Length>(rng.below(40)), H = 10 + static_cast<Length>(rng.below(40));
-    std::vector<ItemBox> items(3 + rng.below(30));
-    for (auto& it : items) {
-      it.length = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
-      it.width = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
-    }
+    const std::vector<ItemBox> items = random_items(rng, W, H, 3 + rng.below(30));
     const Margins m = trial % 2 ? Margins{0.001, 0.001, 0.0} : Margins{0.0, 0.0, trial % 4 == 2 ? 0.001 : 0.0};
     for (Algorithm a : all_algorithms()) {
       for (SplitRule s : {SplitRule::maximal, SplitRule::guillotine}) {
@@ -203,10 +214,7 @@ TEST(Validator, OfflineGlobalBestFitLayoutsAreValidAndPlaceTheStreamsItems) {
   int layouts = 0, at_least_online = 0;
   for (int trial = 0; trial < 300; ++trial) {
     const Length W = 20 + static_cast<Length>(rng.below(80)), H = 20 + static_cast<Length>(rng.below(80));
-    std::vector<ItemBox> items(3 + rng.below(40));
-    for (auto& it : items)
-      it = {1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
-            1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
+    const std::vector<ItemBox> items = random_items(rng, W, H, 3 + rng.below(40));
     const Margins m = trial % 2 ? Margins{0.001 * static_cast<double>(1 + rng.below(3)), 0.001, 0.0} : Margins::none();
     const Layout g = pack_global_best_fit(W, H, items, m);
     const Report r = validate(from_layout(g));
@@ -283,11 +291,7 @@ TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {
   int layouts = 0, shared_strips = 0;
   for (int trial = 0; trial < 1500; ++trial) {
     const Length W = 20 + static_cast<Length>(rng.below(60)), H = 20 + static_cast<Length>(rng.below(60));
-    std::vector<ItemBox> items(3 + rng.below(25));
-    for (auto& it : items) {
-      it.length = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
-      it.width = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
-    }
+    const std::vector<ItemBox> items = random_items(rng, W, H, 3 + rng.below(25));
     Margins m{0.001 * static_cast<double>(1 + rng.below(4)), 0.001 * static_cast<double>(rng.below(3)),
               0.001 * static_cast<double>(rng.below(3))};
     m.jaw_length_mm = 0.001 * static_cast<double>(1 + rng.below(12));
@@ -333,10 +337,7 @@ TEST(Validator, TheMarginLpBoundHoldsForEveryLayoutAndIsExactOnUniformItems) {
   graspack::core::SplitMix64 rng(41);
   for (int trial = 0; trial < 200; ++trial) {
     const Length W = 20 + static_cast<Length>(rng.below(80)), H = 20 + static_cast<Length>(rng.below(80));
-    std::vector<ItemBox> items(3 + rng.below(40));
-    for (auto& it : items)
-      it = {1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
-            1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
+    const std::vector<ItemBox> items = random_items(rng, W, H, 3 + rng.below(40));
     const Margins mm{0.001 * static_cast<double>(rng.below(4)), 0.001 * static_cast<double>(rng.below(2)),
                      0.001 * static_cast<double>(rng.below(2))};
     const double bound = margin_lp_bound(W, H, items, mm);

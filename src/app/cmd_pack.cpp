@@ -84,11 +84,6 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   sweep.free_jaw_axis = flag("--jaw-axis", [&] { return parse_jaw_axes(o.jaw_axes); });
   sweep.tie_seeds.clear();
   for (const int s : parse_ranges(o.tie_seeds, 0, 1'000'000, "--tie-seeds")) sweep.tie_seeds.push_back(static_cast<std::uint64_t>(s));
-  sweep.keep_layouts = !o.trace.empty() || !o.regions.empty() || !o.svg.empty();
-  flag("--tie-seeds", [&] {
-    check_tie_seeds(sweep);
-    return 0;
-  });
   if (!o.tray_state.empty()) {
     packing::Length tw = 0, th = 0;
     sweep.tray_state = read_tray_state(o.tray_state, &tw, &th, &sweep.tray_state_lines);
@@ -104,6 +99,10 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   sweep.stop_at_first_reject = o.stop_at_first_reject;
   sweep.timing = !o.no_timing;
   sweep.keep_layouts = !o.trace.empty() || !o.regions.empty() || !o.svg.empty();
+  flag("--tie-seeds", [&] {
+    check_tie_seeds(sweep);
+    return 0;
+  });
   sweep.jobs = o.jobs;
   sweep.validate = o.validate;
 

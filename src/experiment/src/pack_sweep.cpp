@@ -107,6 +107,18 @@ PackRow from_layout(const Cell& c, std::string algorithm, std::string split, pac
 
 PackRow compute_cell(const PackSweep& sweep, const Cell& c);
 
+/// The algorithm column of a cell's row.
+std::string algorithm_of(const Cell& c) {
+  switch (c.kind) {
+    case Cell::online: return std::string(packing::name(c.algorithm));
+    case Cell::offline: return "offline_maxrects";
+    case Cell::global: return "offline_global";
+    case Cell::bound: return "area_bound";
+    case Cell::lp_bound: return "lp_bound";
+  }
+  throw std::logic_error("unknown cell kind");
+}
+
 PackRow run_cell(const PackSweep& sweep, const Cell& c) {
   PackRow r = compute_cell(sweep, c);
   const auto& s = sweep.streams[c.stream];
@@ -134,31 +146,26 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
                          sweep.validate);
     }
     case Cell::offline:
-      return from_layout(c, "offline_maxrects", "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
+      return from_layout(c, algorithm_of(c), "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
                          sweep.keep_layouts || sweep.trace, sweep.validate);
     case Cell::global:
-      return from_layout(c, "offline_global", "maximal", packing::pack_global_best_fit(tw, th, boxes, c.margins),
+      return from_layout(c, algorithm_of(c), "maximal", packing::pack_global_best_fit(tw, th, boxes, c.margins),
                          sweep.keep_layouts || sweep.trace, sweep.validate);
-    case Cell::bound: {
+    case Cell::bound:
+    case Cell::lp_bound: {  // a number, not a layout
       PackRow r;
       r.stream = c.stream;
-      r.algorithm = "area_bound";
+      r.algorithm = algorithm_of(c);
       r.split = "none";
       r.margins = c.margins;
       r.items = boxes.size();
-      double area = 0;
-      for (const auto& b : boxes) area += static_cast<double>(b.length) * static_cast<double>(b.width);
-      r.density = std::min(1.0, area / (static_cast<double>(tw) * static_cast<double>(th)));
-      return r;
-    }
-    case Cell::lp_bound: {
-      PackRow r;
-      r.stream = c.stream;
-      r.algorithm = "lp_bound";
-      r.split = "none";
-      r.margins = c.margins;
-      r.items = boxes.size();
-      r.density = packing::margin_lp_bound(tw, th, boxes, c.margins);
+      if (c.kind == Cell::lp_bound) {
+        r.density = packing::margin_lp_bound(tw, th, boxes, c.margins);
+      } else {
+        double area = 0;
+        for (const auto& b : boxes) area += static_cast<double>(b.length) * static_cast<double>(b.width);
+        r.density = std::min(1.0, area / (static_cast<double>(tw) * static_cast<double>(th)));
+      }
       return r;
     }
   }
@@ -284,11 +291,7 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
     using C = io::CsvWriter;
     const Cell& c = (*cells)[i];
     const auto& s = sweep.streams[c.stream];
-    const std::string algorithm = c.kind == Cell::online    ? std::string(packing::name(c.algorithm))
-                                  : c.kind == Cell::offline ? "offline_maxrects"
-                                  : c.kind == Cell::global  ? "offline_global"
-                                  : c.kind == Cell::bound   ? "area_bound"
-                                                            : "lp_bound";
+    const std::string algorithm = algorithm_of(c);
     std::vector<std::string> keys;
     if (!experiment.empty()) keys.push_back(experiment);
     for (std::string v : {C::cell(s.label), C::cell(s.problem), C::cell(s.stream_seed), algorithm,
