@@ -65,6 +65,7 @@ find_package(TBB REQUIRED)
 find_package(Boost 1.74 REQUIRED)
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(CSV REQUIRED)
+find_package(glpk REQUIRED)
 
 find_package(Git QUIET)
 

@@ -15,6 +15,9 @@
 // BM_StreamLength: streams of 10 to 10,000 items of 8-32 mm into a square tray
 //   whose area equals the items' (so every length fills it alike); the cost
 //   per placement as streams grow.
+// BM_KnapsackBound: packing::knapsack_bound (GLPK) on problems 1-5 of a class,
+//   one per iteration, without margins (0) and with the gripper's (1); the
+//   cost of one bound row of experiments/bounds.toml.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -27,6 +30,7 @@
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
+#include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace {
@@ -167,6 +171,21 @@ void BM_StreamLength(benchmark::State& state) {
   pack_items(state, prm, items, side, side);
 }
 
+void BM_KnapsackBound(benchmark::State& state) {
+  const int cls = static_cast<int>(state.range(0));
+  std::vector<std::vector<packing::ItemBox>> streams;
+  for (int p = 1; p <= 5; ++p) {
+    const auto s = instances::make_stream(instances::generate_br_problem(cls, p), "BR", instances::StreamOrder::shuffled);
+    std::vector<packing::ItemBox> boxes;
+    for (const auto& it : s.items) boxes.push_back({it.length_um, it.width_um});
+    streams.push_back(std::move(boxes));
+  }
+  const packing::Margins m = state.range(1) ? packing::Margins::of(packing::Gripper{}) : packing::Margins::none();
+  std::size_t k = 0;
+  for (auto _ : state) benchmark::DoNotOptimize(packing::knapsack_bound(kTrayW, kTrayH, streams[k++ % streams.size()], m));
+  state.SetLabel("BR" + std::to_string(cls) + (state.range(1) ? " gripper margins" : " no margins"));
+}
+
 void all_algorithms(benchmark::internal::Benchmark* b) {
   for (Algorithm a : packing::all_algorithms()) b->Arg(static_cast<int>(a.index()));
 }
@@ -185,4 +204,5 @@ BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {
   for (Algorithm a : packing::all_algorithms())
     for (int n : {10, 100, 1000, 10000}) b->Args({static_cast<int>(a.index()), n});
 })->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_KnapsackBound)->ArgsProduct({{1, 3, 5, 7}, {0, 1}})->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

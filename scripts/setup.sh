@@ -9,7 +9,7 @@ GRASPACK_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 GRASPACK_PACKAGES=(
   cmake ninja-build g++ git pkg-config
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev libopencv-dev
-  libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev libcsv-dev libboost-dev
+  libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev libcsv-dev libboost-dev libglpk-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   python3 python3-matplotlib parallel
   clang libclang-rt-14-dev

@@ -37,8 +37,9 @@ graspack_module(instances
 graspack_module(packing
   SOURCES packing/src/free_region_packer.cpp packing/src/maxrects.cpp packing/src/skyline.cpp
           packing/src/guillotine.cpp packing/src/shelf.cpp packing/src/registry.cpp packing/src/online_packer.cpp packing/src/zone_packer.cpp packing/src/layout_io.cpp
-          packing/src/global_best_fit.cpp
-  DEPS graspack::core graspack::io)
+          packing/src/global_best_fit.cpp packing/src/knapsack_bound.cpp
+  DEPS graspack::core graspack::io
+  PRIVATE_DEPS glpk::glpk)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
           vision/src/outline_io.cpp
@@ -102,7 +103,7 @@ configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/graspackConfig.cmake.i
                               ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake INSTALL_DESTINATION ${_cfg})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake
-              ${PROJECT_SOURCE_DIR}/cmake/FindCSV.cmake DESTINATION ${_cfg})
+              ${PROJECT_SOURCE_DIR}/cmake/FindCSV.cmake ${PROJECT_SOURCE_DIR}/cmake/Findglpk.cmake DESTINATION ${_cfg})
 
 if(NOT GRASPACK_BUILD_CLI OR GRASPACK_FUZZ)
   return()

@@ -3,7 +3,7 @@ include(GoogleTest)
 # Labels: `ctest -L quick` (well under 30 s) for the edit-compile-test loop;
 # CI runs everything. The slow ones are property sweeps and end-to-end runs.
 set(GRASPACK_SLOW_GTESTS
-    "Validator.EveryPackerLayoutOnTenThousandRandomStreamsIsValid:Modeller.SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlone")
+    "Validator.EveryPackerLayoutOnTenThousandRandomStreamsIsValid:Validator.NoLayoutBeatsTheKnapsackBoundAndItIsNeverLooserThanTheAreaLp:Modeller.SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlone")
 set(GRASPACK_SLOW_CLI_TESTS cli.misuse cli.shard_merge cli.resume_after_kill cli.install_and_consume cli.examples
     cli.validate_100k)
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "graspack/core/prng.hpp"
+#include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/online_packer.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/validation/validator.hpp"
@@ -349,4 +350,60 @@ TEST(Validator, TheMarginLpBoundHoldsForEveryLayoutAndIsExactOnUniformItems) {
       EXPECT_LE(pack_stream(W, H, items, p, false).density(), bound + 1e-12) << a.name() << " trial " << trial;
     }
   }
+}
+
+TEST(Validator, TheKnapsackBoundIsTighterThanAreaAndOptimalWhenALayoutReachesIt) {
+  using namespace graspack::packing;
+  // Four 6 x 6 squares in a 10 x 10 tray: area allows all of them (100 %),
+  // but each strip holds one square's 6 of its 10, so the LP allows 10/6 of a
+  // square (60 %) and the integer program one (36 %), which a layout reaches.
+  const KnapsackBound b = knapsack_bound(10, 10, std::vector<ItemBox>(4, ItemBox{6, 6}), Margins::none());
+  EXPECT_DOUBLE_EQ(b.lp_density, 0.6);
+  EXPECT_NEAR(b.density, 0.36, 1e-12);
+  EXPECT_NEAR(b.layout_density, 0.36, 1e-12);
+  EXPECT_EQ(b.status, BoundStatus::optimal);
+  // Rotation: a 10 x 2 item fills a 2 x 10 tray turned.
+  EXPECT_NEAR(knapsack_bound(2, 10, {ItemBox{10, 2}}, Margins::none()).density, 1.0, 1e-12);
+  // An item that fits in neither orientation counts for nothing.
+  EXPECT_EQ(knapsack_bound(10, 10, {ItemBox{11, 3}}, Margins::none()).density, 0.0);
+  // Lengths without a common unit are rounded down to at most max_units
+  // nodes: looser, still a bound (one 600,001 x 600,001 fits a 1,000,003 tray).
+  const KnapsackBound coarse = knapsack_bound(1'000'003, 1'000'003, std::vector<ItemBox>(4, ItemBox{600'001, 600'001}),
+                                              Margins::none());
+  EXPECT_GE(coarse.density, coarse.layout_density - 1e-12);
+  EXPECT_LT(coarse.density, 0.7);
+  // The zones of the shared and jaws policies may overlap: not its model.
+  Margins shared{0.001, 0.0, 0.0};
+  shared.policy = MarginPolicy::shared;
+  EXPECT_THROW(knapsack_bound(10, 10, {ItemBox{2, 2}}, shared), std::invalid_argument);
+}
+
+TEST(Validator, NoLayoutBeatsTheKnapsackBoundAndItIsNeverLooserThanTheAreaLp) {
+  using namespace graspack::packing;
+  graspack::core::SplitMix64 rng(43);
+  int tighter = 0, stopped = 0;
+  BoundParameters few;  // stopped searches must bound too
+  few.node_limit = 20;
+  for (int trial = 0; trial < 120; ++trial) {
+    const Length W = 20 + static_cast<Length>(rng.below(80)), H = 20 + static_cast<Length>(rng.below(80));
+    const std::vector<ItemBox> items = random_items(rng, W, H, 3 + rng.below(20));
+    const Margins mm{0.001 * static_cast<double>(rng.below(4)), 0.001 * static_cast<double>(rng.below(2)),
+                     0.001 * static_cast<double>(rng.below(2))};
+    const KnapsackBound b = knapsack_bound(W, H, items, mm, few);
+    stopped += b.status == BoundStatus::time_out;
+    EXPECT_LE(b.density, b.lp_density + 1e-9) << "trial " << trial;
+    // The strips hold at most the tray's area of enlarged boxes: the area LP's constraint and more.
+    EXPECT_LE(b.lp_density, margin_lp_bound(W, H, items, mm) + 1e-9) << "trial " << trial;
+    tighter += b.density < margin_lp_bound(W, H, items, mm) - 0.01;
+    EXPECT_LE(b.layout_density, b.density + 1e-9) << "trial " << trial;
+    EXPECT_EQ(b.status == BoundStatus::optimal, b.layout_density >= b.density - 1e-9) << "trial " << trial;
+    for (const Algorithm& a : all_algorithms()) {
+      PackParameters p;
+      p.algorithm = a;
+      p.margins = mm;
+      EXPECT_LE(pack_stream(W, H, items, p, false).density(), b.density + 1e-9) << a.name() << " trial " << trial;
+    }
+  }
+  EXPECT_GT(tighter, 40);  // it says something the area LP does not
+  EXPECT_GT(stopped, 10);
 }

@@ -37,6 +37,9 @@ struct PackOptions {
   std::string jaw_axes = "fixed";
   std::string tie_seeds = "0";
   bool reference = false;
+  bool knapsack_bound = false;
+  int bound_nodes = packing::BoundParameters{}.node_limit;
+  double bound_seconds = packing::BoundParameters{}.time_limit_s;
   bool stop_at_first_reject = false;
   bool no_timing = false;
   bool validate = false;
@@ -96,6 +99,11 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
                                          packing::format_mm(s.tray_length_um), packing::format_mm(s.tray_width_um)));
   }
   sweep.reference = o.reference;
+  sweep.knapsack_bound = o.knapsack_bound;
+  sweep.bound.node_limit = o.bound_nodes;
+  if (!(o.bound_seconds >= 0.001 && o.bound_seconds <= 86'400))  // CLI::Range lets NaN through
+    throw std::invalid_argument(fmt::format("--bound-seconds: {} is not a number of seconds in 0.001..86400", o.bound_seconds));
+  sweep.bound.time_limit_s = o.bound_seconds;
   sweep.stop_at_first_reject = o.stop_at_first_reject;
   sweep.timing = !o.no_timing;
   sweep.keep_layouts = !o.trace.empty() || !o.regions.empty() || !o.svg.empty();
@@ -142,7 +150,7 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
     if (f) f->commit();
   write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
-  if (o.out != "-") std::cout << density_table(rows) << ratio_table(rows) << tie_table(rows);
+  if (o.out != "-") std::cout << density_table(rows) << ratio_table(rows) << bound_table(rows) << tie_table(rows);
   if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
   return 0;
 }
@@ -215,6 +223,21 @@ Runner add_pack(CLI::App& app) {
                "remaining items, best of the MaxRects rules, bestfitVol and bestfitDist), area_bound "
                "(min(1, item area / tray area)) and lp_bound (with margins tighter: the LP relaxation of the knapsack "
                "of footprint area whose enlarged boxes fit the tray's area)");
+  app.add_flag("--knapsack-bound", o->knapsack_bound,
+               "Add a knapsack_bound row per stream (no margins, or the paper's policy with a fixed jaw axis): an "
+               "upper bound on any layout's density, the bar relaxation of the 2D knapsack solved as an integer "
+               "program with GLPK (both strip directions, one program); columns bound_lp (its LP relaxation), "
+               "bound_status (optimal: a layout reaches it; bound: solved; time-out: node or time limit hit, the "
+               "value still a bound), bound_nodes. Up to a few seconds per stream on the large classes");
+  app.add_option("--bound-nodes", o->bound_nodes,
+                 "Most branch-and-bound nodes per knapsack bound (fewer on large programs: 100,000 / columns); a "
+                 "deterministic limit")
+      ->check(CLI::Range(1, 1'000'000))
+      ->capture_default_str();
+  app.add_option("--bound-seconds", o->bound_seconds,
+                 "Wall-clock safety limit per knapsack bound, seconds (a hit makes the row depend on the machine)")
+      ->check(CLI::Range(0.001, 86'400.0))
+      ->capture_default_str();
   app.add_flag("--stop-at-first-reject", o->stop_at_first_reject,
                "End each stream at the first item that fits nowhere (default: reject it and go on)");
   app.add_flag("--no-timing", o->no_timing, "Leave the timing columns empty (byte-identical CSV across runs)");

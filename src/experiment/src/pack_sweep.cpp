@@ -70,7 +70,7 @@ namespace {
 struct Cell {
   std::size_t stream;
   packing::Margins margins;
-  enum Kind { online, offline, global, bound, lp_bound } kind;
+  enum Kind { online, offline, global, bound, lp_bound, knapsack } kind;
   Algorithm algorithm;
   packing::SplitRule split;
   std::uint64_t tie_seed = 0;
@@ -115,6 +115,7 @@ std::string algorithm_of(const Cell& c) {
     case Cell::global: return "offline_global";
     case Cell::bound: return "area_bound";
     case Cell::lp_bound: return "lp_bound";
+    case Cell::knapsack: return "knapsack_bound";
   }
   throw std::logic_error("unknown cell kind");
 }
@@ -152,14 +153,21 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
       return from_layout(c, algorithm_of(c), "maximal", packing::pack_global_best_fit(tw, th, boxes, c.margins),
                          sweep.keep_layouts || sweep.trace, sweep.validate);
     case Cell::bound:
-    case Cell::lp_bound: {  // a number, not a layout
+    case Cell::lp_bound:
+    case Cell::knapsack: {  // a number, not a layout
       PackRow r;
       r.stream = c.stream;
       r.algorithm = algorithm_of(c);
       r.split = "none";
       r.margins = c.margins;
       r.items = boxes.size();
-      if (c.kind == Cell::lp_bound) {
+      if (c.kind == Cell::knapsack) {
+        const packing::KnapsackBound b = packing::knapsack_bound(tw, th, boxes, c.margins, sweep.bound);
+        r.density = b.density;
+        r.bound_lp = b.lp_density;
+        r.bound_status = packing::name(b.status);
+        r.bound_nodes = b.nodes;
+      } else if (c.kind == Cell::lp_bound) {
         r.density = packing::margin_lp_bound(tw, th, boxes, c.margins);
       } else {
         double area = 0;
@@ -203,6 +211,7 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
             cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::lp_bound, Algorithm(), packing::SplitRule::maximal});
           }
+          if (sweep.knapsack_bound && plain) cells.push_back({s, m, Cell::knapsack, Algorithm(), packing::SplitRule::maximal});
         }
   return cells;
 }
@@ -304,7 +313,7 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
     if (sweep.trace) lines.resize(3);
     return lines;
   };
-  auto schema = std::make_shared<const Schema<PackRow>>(pack_schema(sweep.validate));
+  auto schema = std::make_shared<const Schema<PackRow>>(pack_schema(sweep.validate, sweep.knapsack_bound));
   plan.run = [&sweep, cells, experiment, schema](std::size_t i) {
     const PackRow row = run_cell(sweep, (*cells)[i]);
     io::CellLines lines{{schema->line(row, experiment)}};
@@ -368,7 +377,7 @@ std::optional<T> read_opt(std::string_view v) {
 }
 }  // namespace
 
-Schema<PackRow> pack_schema(bool validate) {
+Schema<PackRow> pack_schema(bool validate, bool bounds) {
   using C = io::CsvWriter;
   using R = PackRow;
   std::vector<Column<R>> cols = {
@@ -407,6 +416,14 @@ Schema<PackRow> pack_schema(bool validate) {
       {"plan_us_max", [](const R& r) { return opt(r.plan_us_max); },
        [](R& r, std::string_view v) { r.plan_us_max = read_opt<double>(v); }},
   };
+  if (bounds) {
+    cols.push_back({"bound_lp", [](const R& r) { return opt(r.bound_lp); },
+                    [](R& r, std::string_view v) { r.bound_lp = read_opt<double>(v); }});
+    cols.push_back({"bound_status", [](const R& r) { return r.bound_status; },
+                    [](R& r, std::string_view v) { r.bound_status = v; }});
+    cols.push_back({"bound_nodes", [](const R& r) { return opt(r.bound_nodes); },
+                    [](R& r, std::string_view v) { r.bound_nodes = read_opt<std::int64_t>(v); }});
+  }
   if (validate) {
     cols.push_back({"valid", [](const R& r) { return r.valid ? C::cell(*r.valid) : std::string(); },
                     [](R& r, std::string_view v) {
@@ -425,15 +442,16 @@ Schema<PackRow> pack_schema(bool validate) {
 std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::string& what) {
   const std::string header = csv_text.substr(0, csv_text.find('\n'));
   const bool validated = ("," + header + ",").find(",valid,") != std::string::npos;
-  return pack_schema(validated).read(csv_text, what);
+  const bool bounds = ("," + header + ",").find(",bound_status,") != std::string::npos;
+  return pack_schema(validated, bounds).read(csv_text, what);
 }
 
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment) {
-  return pack_schema(sweep.validate).header(experiment);
+  return pack_schema(sweep.validate, sweep.knapsack_bound).header(experiment);
 }
 
 std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment) {
-  const Schema<PackRow> schema = pack_schema(sweep.validate);
+  const Schema<PackRow> schema = pack_schema(sweep.validate, sweep.knapsack_bound);
   std::string out = schema.header(experiment) + "\n";
   for (const PackRow& r : rows) (out += schema.line(r, experiment)) += '\n';
   return out;
@@ -558,7 +576,10 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
       double& b = best[{margin_index(r.margins), r.label, r.problem, r.stream_seed}];
       b = std::max(b, r.density);
     }
-    if (r.algorithm == "lp_bound") bound[{margin_index(r.margins), r.label, r.problem, r.stream_seed}] = r.density;
+    if (r.algorithm == "lp_bound" || r.algorithm == "knapsack_bound") {  // the tighter of the two
+      const auto [it, fresh] = bound.try_emplace({margin_index(r.margins), r.label, r.problem, r.stream_seed}, r.density);
+      if (!fresh) it->second = std::min(it->second, r.density);
+    }
   }
   if (best.empty()) return {};
   std::map<std::pair<std::size_t, std::string>, std::vector<double>> of_bound;
@@ -603,6 +624,68 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
                          q(0.5), v.front(), 100.0 * static_cast<double>(at_least) / static_cast<double>(v.size()), of);
     }
     out += "\n";
+  }
+  return out;
+}
+
+std::string bound_table(const std::vector<PackRow>& rows) {
+  // (margins, class) -> the knapsack bounds, their LPs, statuses, and the
+  // denser offline layout of each stream for the gap.
+  struct Acc {
+    double bound = 0, lp = 0, gap = 0;
+    int n = 0, gaps = 0;
+    std::map<std::string, int> status;
+  };
+  std::vector<packing::Margins> margins;
+  std::vector<std::string> classes;
+  const auto index_of = [](auto& v, const auto& x) {
+    const auto it = std::find(v.begin(), v.end(), x);
+    if (it != v.end()) return static_cast<std::size_t>(it - v.begin());
+    v.push_back(x);
+    return v.size() - 1;
+  };
+  std::map<std::tuple<std::size_t, std::string, int, std::uint64_t>, double> layout;
+  for (const PackRow& r : rows)
+    if (r.algorithm == "offline_maxrects" || r.algorithm == "offline_global") {
+      double& d = layout[{index_of(margins, r.margins), r.label, r.problem, r.stream_seed}];
+      d = std::max(d, r.density);
+    }
+  std::map<std::pair<std::size_t, std::size_t>, Acc> acc;
+  for (const PackRow& r : rows) {
+    if (r.algorithm != "knapsack_bound") continue;
+    const std::size_t m = index_of(margins, r.margins);
+    Acc& a = acc[{m, index_of(classes, r.label)}];
+    a.bound += r.density;
+    a.lp += r.bound_lp.value_or(r.density);
+    ++a.n;
+    ++a.status[r.bound_status];
+    if (const auto l = layout.find({m, r.label, r.problem, r.stream_seed}); l != layout.end()) {
+      a.gap += r.density - l->second;
+      ++a.gaps;
+    }
+  }
+  if (acc.empty()) return {};
+  std::string out;
+  for (std::size_t m = 0; m < margins.size(); ++m) {
+    bool any = false;
+    for (std::size_t c = 0; c < classes.size(); ++c) any = any || acc.count({m, c});
+    if (!any) continue;
+    out += "Knapsack bound (bar relaxation, GLPK) — " + margins_heading(margins[m]) + "\n";
+    out += fmt::format("{:<8}{:>8}{:>9}{:>9}{:>12}{:>9}{:>7}{:>10}\n", "class", "trays", "bound", "LP", "gap to best",
+                       "optimal", "bound", "time-out");
+    for (std::size_t c = 0; c < classes.size(); ++c) {
+      const auto it = acc.find({m, c});
+      if (it == acc.end()) continue;
+      const Acc& a = it->second;
+      const auto count = [&](const char* k) {
+        const auto s = a.status.find(k);
+        return s == a.status.end() ? 0 : s->second;
+      };
+      out += fmt::format("{:<8}{:>8}{:>9.1f}{:>9.1f}{:>12}{:>9}{:>7}{:>10}\n", classes[c], a.n, 100 * a.bound / a.n,
+                         100 * a.lp / a.n, a.gaps ? fmt::format("{:.1f}", 100 * a.gap / a.gaps) : std::string("-"),
+                         count("optimal"), count("bound"), count("time-out"));
+    }
+    out += "(bound, LP: mean %; gap: mean bound - the denser offline layout, points)\n\n";
   }
   return out;
 }
@@ -694,9 +777,9 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   if (ctl.jobs == 0) ctl.jobs = sweep.jobs;  // the definition's thread count unless --jobs says otherwise
   result.cells = run_cells(pack_plan(sweep, experiment, out, identity), ctl);
   const CellRun& run = result.cells;
-  const std::vector<PackRow> rows = pack_schema(sweep.validate).read(run.csv.front(), out);
+  const std::vector<PackRow> rows = pack_schema(sweep.validate, sweep.knapsack_bound).read(run.csv.front(), out);
   result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
-                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows) + ratio_table(rows) + tie_table(rows));
+                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows) + ratio_table(rows) + bound_table(rows) + tie_table(rows));
   if (sweep.validate) {
     std::ostringstream report;
     result.ok = report_validation(rows, report);
@@ -733,7 +816,7 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
 
   const toml::table& pk = r.table(root, "pack");
   r.only(pk, {"algorithms", "splits", "margins", "policies", "jaw_axes", "tie_seeds", "reference", "stop_at_first_reject",
-              "timing", "validate", "trace", "jobs"},
+              "timing", "validate", "trace", "jobs", "knapsack_bound", "bound_nodes", "bound_seconds"},
          "[pack]");
   pack.algorithms = r.at(pk, "algorithms", [&] { return parse_algorithms(r.list(pk, "algorithms")); });
   pack.splits = r.at(pk, "splits", [&] { return parse_splits(r.list(pk, "splits", "maximal")); });
@@ -742,6 +825,9 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
   pack.free_jaw_axis = r.at(pk, "jaw_axes", [&] { return parse_jaw_axes(r.list(pk, "jaw_axes", "fixed")); });
   if (pk.get("tie_seeds")) pack.tie_seeds = r.seeds(pk, "tie_seeds");
   pack.reference = r.boolean(pk, "reference", false);
+  pack.knapsack_bound = r.boolean(pk, "knapsack_bound", false);
+  pack.bound.node_limit = static_cast<int>(r.integer(pk, "bound_nodes", pack.bound.node_limit, 1, 1'000'000));
+  pack.bound.time_limit_s = r.number(pk, "bound_seconds", pack.bound.time_limit_s, 0.001, 86'400);
   pack.stop_at_first_reject = r.boolean(pk, "stop_at_first_reject", false);
   pack.timing = r.boolean(pk, "timing", false);
   pack.validate = r.boolean(pk, "validate", false);
@@ -749,7 +835,8 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
   if (pk.get("tie_seeds")) r.at(pk, "tie_seeds", [&] { check_tie_seeds(pack); });
   pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
   const std::size_t variants = pack.margins.size() * pack.policies.size() * pack.free_jaw_axis.size() *
-                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 4 : 0));
+                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 4 : 0) +
+                                (pack.knapsack_bound ? 1 : 0));
   if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!in.make_streams) return pack;
   if (from_file) {

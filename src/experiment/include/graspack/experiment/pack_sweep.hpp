@@ -13,6 +13,7 @@
 #include "graspack/experiment/schema.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/csv.hpp"
+#include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::experiment {
@@ -37,7 +38,12 @@ struct PackSweep {
   std::vector<packing::TrayItem> tray_state;
   std::string tray_state_file;  ///< where they came from, for messages
   std::vector<long> tray_state_lines;
-  bool reference = false;  ///< add offline_maxrects and area_bound rows
+  bool reference = false;  ///< add offline_maxrects, offline_global, area_bound and lp_bound rows
+  /// Add a knapsack_bound row per stream and margin setting under the paper's
+  /// policy (packing::knapsack_bound: GLPK, seconds per stream on the large
+  /// classes), with the columns bound_lp, bound_status, bound_nodes.
+  bool knapsack_bound = false;
+  packing::BoundParameters bound;
   bool stop_at_first_reject = false;
   bool timing = true;
   bool keep_layouts = false;  ///< for --trace, --regions, --svg
@@ -58,6 +64,10 @@ struct PackRow {
   std::optional<std::size_t> placed, rejected, free_regions_max;
   double density = 0;
   std::optional<double> enlarged_density, plan_us_mean, plan_us_max;
+  // knapsack_bound rows (PackSweep::knapsack_bound): density is the bound.
+  std::optional<double> bound_lp;
+  std::string bound_status;
+  std::optional<std::int64_t> bound_nodes;
   std::optional<packing::Layout> layout;
   // With PackSweep::validate (reference bound rows have no layout to check):
   std::optional<bool> valid;
@@ -112,13 +122,17 @@ std::string density_table(const std::vector<PackRow>& rows);
 /// reference on the same stream, and the mean of online density / lp_bound
 /// (the fraction of what was possible at most). Empty otherwise.
 std::string ratio_table(const std::vector<PackRow>& rows);
+/// Per margin setting and class: the mean knapsack_bound, its LP, the gap
+/// to the denser offline layout and the count of each status (empty without
+/// knapsack_bound rows).
+std::string bound_table(const std::vector<PackRow>& rows);
 /// With rows of more than one tie seed: per margin setting, algorithm and
 /// class the mean under list order (seed 0) and the range of the means over
 /// the tie seeds, i.e. how far exact ties alone move each number. Empty otherwise.
 std::string tie_table(const std::vector<PackRow>& rows);
 
 /// The columns of a pack CSV (with the validation columns when `validate`).
-Schema<PackRow> pack_schema(bool validate);
+Schema<PackRow> pack_schema(bool validate, bool bounds = false);
 /// The rows of a pack CSV text graspack wrote (failed cells left out).
 std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::string& what);
 
