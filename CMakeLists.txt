@@ -15,6 +15,7 @@ option(GRASPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 option(GRASPACK_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(GRASPACK_BUILD_BENCH "Build the Google Benchmark targets" ON)
 option(GRASPACK_FUZZ "Build the libraries and the libFuzzer targets of the input readers only (clang)" OFF)
+option(GRASPACK_PYTHON "Build the Python module (pybind11; off when pybind11 or Python's headers are missing)" ON)
 option(GRASPACK_BUILD_CLI "Build the graspack command (off: only the libraries, e.g. inside another project)" ON)
 if(NOT GRASPACK_BUILD_CLI)
   set(GRASPACK_BUILD_TESTS OFF)
@@ -74,6 +75,27 @@ if(GRASPACK_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
+# The Python module, for Debian's interpreter (python3-numpy, python3-pytest
+# are its packages; a pyenv python3 first on PATH would lack them). Not in
+# the sanitizer and fuzz builds: an instrumented module needs the sanitizer
+# runtime preloaded into the interpreter.
+if(GRASPACK_PYTHON AND NOT GRASPACK_SANITIZE AND NOT GRASPACK_FUZZ AND GRASPACK_BUILD_CLI)
+  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+  if(Python3_FOUND)
+    set(PYBIND11_FINDPYTHON ON)
+    find_package(pybind11 2.10 CONFIG QUIET)
+  endif()
+  if(Python3_FOUND AND pybind11_FOUND)
+    add_subdirectory(python)
+    set(GRASPACK_HAVE_PYTHON ON)
+  else()
+    message(STATUS "graspack: Python module off (pybind11-dev or python3-dev missing)")
+  endif()
+endif()
+
 if(GRASPACK_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
@@ -84,3 +106,4 @@ if(GRASPACK_BUILD_BENCH)
   find_package(benchmark REQUIRED)
   add_subdirectory(bench)
 endif()
+

@@ -12,6 +12,7 @@ GRASPACK_PACKAGES=(
   libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev libcsv-dev libboost-dev libglpk-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   python3 python3-matplotlib parallel
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
   clang libclang-rt-14-dev
 )
 

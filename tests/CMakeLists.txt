@@ -63,6 +63,14 @@ if(NOT GRASPACK_SANITIZE)
   set_tests_properties(cli.examples cli.validate_100k PROPERTIES TIMEOUT 3000 COST 1000)
 endif()
 
+if(GRASPACK_HAVE_PYTHON)
+  # The Python module (tests/python, pytest under Debian's interpreter), also
+  # against the CLI's CSVs, and the example script.
+  add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASPACK_BIN=$<TARGET_FILE:graspack>;GRASPACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+endif()
+
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS _cli_tests)
   if(t IN_LIST GRASPACK_SLOW_CLI_TESTS)

@@ -1,0 +1,113 @@
+"""graspack from Python: instances, the delivery planner, exact validation,
+scenes, grasp planning and experiments, on numpy arrays.
+
+Units are millimetres and radians. Errors raise ValueError (bad values; its
+subclass graspack.InputError for malformed files, naming file and line) or
+RuntimeError, with the messages of the graspack command line.
+
+    import graspack
+    items = graspack.generate("BR3", problem=1)          # dict of numpy columns
+    layout = graspack.pack(graspack.items(items), algorithm="bestfitDist", margins="gripper")
+    layout.density, graspack.validate(layout)["valid"]
+"""
+import json as _json
+
+import numpy as _np
+
+from ._graspack import (  # noqa: F401  (the public names)
+    Grasp,
+    InputError,
+    Layout,
+    Packer,
+    Truth,
+    evaluate,
+    knapsack_bound,
+    pack as _pack,
+    plan_grasp,
+    validate,
+)
+from . import _graspack
+
+__all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "render", "plan_grasp",
+           "evaluate", "run", "to_dataframe", "Grasp", "Truth", "InputError"]
+
+
+def generate(cls="BR3", problem=None, stream=True, seed=1):
+    """Bischoff-Ratcliff instances as numpy columns (a dict).
+
+    cls: "BR0".."BR15" (BR1-BR7 exactly as published); problem: one number,
+    a list, or None for all 100; stream=True gives the online item stream
+    (one row per box in arrival order, seeded shuffle `seed`: problem, seq,
+    type, length_mm, width_mm, height_mm), stream=False the box types
+    (problem, type, length_mm, width_mm, height_mm, quantity).
+    """
+    if problem is None:
+        problems = list(range(1, 101))
+    elif isinstance(problem, (int, _np.integer)):
+        problems = [int(problem)]
+    else:
+        problems = [int(p) for p in problem]
+    return _graspack._generate(str(cls), problems, bool(stream), int(seed))
+
+
+def items(table):
+    """An (N, 2) array of length, width (mm) from generate()'s dict, a pandas
+    DataFrame with length_mm and width_mm, or anything array-like."""
+    if isinstance(table, dict) or hasattr(table, "columns"):
+        return _np.column_stack([_np.asarray(table["length_mm"], float), _np.asarray(table["width_mm"], float)])
+    return _np.asarray(table, float)
+
+
+def pack(items_mm, tray=(587, 233), algorithm="bestfitDist", margins=None, policy="paper", free_jaw_axis=False,
+         split="maximal", tie_seed=0):
+    """Packs the items in order into the tray; returns a Layout.
+
+    items_mm: (N, 2) length, width in mm (or generate()'s dict); margins:
+    None, "gripper", "J/C/S" in mm or a dict (jaw_mm, clearance_mm,
+    safety_mm, jaw_length_mm, max_opening_mm); policy: paper, shared, jaws;
+    algorithm: any of `graspack pack --help` (bestfitDist, firstfit,
+    bestfitVol, maxrects_bssf, ...). layout.placements is (N, 7): placed, x,
+    y, w, h, rotated, jaw axis (0 x, 1 y).
+    """
+    return _pack(items(items_mm), tuple(tray), algorithm, margins, policy, free_jaw_axis, split, tie_seed)
+
+
+def render(scene, seed=1, noise=None):
+    """Renders a scene (a library shape name such as "box", a JSON spec inline
+    or a path to one): returns (image, truth), image an (H, W, 3) uint8 BGR
+    array, truth a Truth (truth.json is the ground truth as JSON text; see
+    truth_dict) to evaluate grasps against and to take the camera from."""
+    return _graspack._render(str(scene), int(seed), noise)
+
+
+def truth_dict(truth):
+    """The ground truth of render() as a dict (objects, poses, footprints, camera)."""
+    return _json.loads(truth.json)
+
+
+def run(experiment_file, out="", jobs=0, shard="1/1", force=False, resume=False):
+    """Runs an experiment definition (TOML), as `graspack run`: returns the
+    path of the CSV written. Outputs are relative to the working directory,
+    as on the command line; force=True replaces existing outputs. Raises
+    RuntimeError when a cell failed (the summary says which)."""
+    path, ok, summary = _graspack._run(str(experiment_file), str(out), int(jobs), str(shard), bool(force), bool(resume))
+    if not ok:
+        raise RuntimeError(summary.strip().splitlines()[-1] if summary.strip() else "experiment failed")
+    return path
+
+
+def to_dataframe(result):
+    """Any graspack result as a pandas DataFrame (pandas must be installed):
+    generate()'s dict, a Layout (one row per offered item), a path to a
+    results CSV, or plan_grasp()'s dict (one row per grasp)."""
+    import pandas as pd
+
+    if isinstance(result, str):
+        return pd.read_csv(result)
+    if isinstance(result, Layout):
+        cols = ["placed", "x_mm", "y_mm", "w_mm", "h_mm", "rotated", "jaw_axis_y"]
+        return pd.DataFrame(result.placements, columns=cols)
+    if isinstance(result, dict) and "grasps" in result:
+        return pd.DataFrame([{k: getattr(g, k) for k in ("x_mm", "y_mm", "yaw", "width_mm", "opening_mm", "contact_mm",
+                                                         "score", "refined")} for g in result["grasps"]])
+    return pd.DataFrame(result)

@@ -1,0 +1,191 @@
+"""The Python module against the command line: same inputs, same numbers.
+
+Run by ctest (python.pytest) with PYTHONPATH at the built package and
+GRASPACK_BIN the built command.
+"""
+import csv
+import io
+import os
+import subprocess
+import sys
+import threading
+
+import numpy as np
+import pytest
+
+import graspack
+
+GP = os.environ.get("GRASPACK_BIN", "graspack")
+SOURCE = os.environ.get("GRASPACK_SOURCE_DIR", os.path.join(os.path.dirname(__file__), "..", ".."))
+
+
+def cli(*args, cwd=None):
+    return subprocess.run([GP, *args], check=True, capture_output=True, text=True, cwd=cwd).stdout
+
+
+def rows(text):
+    return list(csv.DictReader(io.StringIO(text)))
+
+
+def test_generate_matches_the_cli_stream():
+    d = graspack.generate("BR3", problem=[1, 2], seed=7)
+    want = rows(cli("generate", "--class", "BR3", "--problems", "1-2", "--stream", "--stream-seed", "7"))
+    assert len(d["seq"]) == len(want)
+    assert d["problem"].dtype == np.int64
+    for i, r in enumerate(want):
+        assert (d["problem"][i], d["seq"][i], d["type"][i]) == (int(r["problem"]), int(r["seq"]), int(r["type"]))
+        assert (d["length_mm"][i], d["width_mm"][i], d["height_mm"][i]) == (
+            float(r["length_mm"]), float(r["width_mm"]), float(r["height_mm"]))
+
+
+def test_generate_box_types_count_the_stream():
+    types = graspack.generate("BR1", problem=5, stream=False)
+    stream = graspack.generate("BR1", problem=5)
+    assert types["quantity"].sum() == len(stream["seq"])
+
+
+@pytest.mark.parametrize("algorithm,margins,policy", [("bestfitDist", None, "paper"), ("firstfit", "gripper", "paper"),
+                                                      ("bestfitDist", "gripper", "jaws"), ("maxrects_bssf", None, "paper")])
+def test_pack_matches_the_cli(tmp_path, algorithm, margins, policy):
+    args = ["pack", "--class", "BR3", "--problems", "4", "--algorithm", algorithm, "--policy", policy, "--no-timing",
+            "--out", str(tmp_path / "rows.csv"), "--trace", str(tmp_path / "trace.csv")]
+    if margins:
+        args += ["--margins", margins]
+    cli(*args)
+    want = rows((tmp_path / "rows.csv").read_text())[0]
+    trace = rows((tmp_path / "trace.csv").read_text())
+    layout = graspack.pack(graspack.generate("BR3", problem=4), algorithm=algorithm, margins=margins, policy=policy)
+    assert layout.density == float(want["density"])
+    assert layout.placed == int(want["placed"]) == len(trace)
+    placed = layout.placements[layout.placements[:, 0] == 1]
+    for got, t in zip(placed, trace):
+        assert tuple(got[1:5]) == (float(t["x_mm"]), float(t["y_mm"]), float(t["w_mm"]), float(t["h_mm"]))
+        assert "xy"[int(got[6])] == t["jaw_axis"]
+
+
+def test_the_streaming_packer_places_as_pack_does_and_refuses_overlaps():
+    items = graspack.items(graspack.generate("BR2", problem=3))
+    layout = graspack.pack(items, margins="gripper")
+    packer = graspack.Packer(margins="gripper")
+    for row, (length, width) in zip(layout.placements, items):
+        got = packer.place(length, width)
+        assert (got is None) == (row[0] == 0)
+        if got is not None:
+            assert got[:4] == tuple(row[1:5])
+    assert np.array_equal(packer.free_regions(), layout.free_regions)
+    fresh = graspack.Packer()
+    fresh.occupy(0, 0, 100, 50)
+    with pytest.raises(ValueError, match="overlaps"):
+        fresh.occupy(50, 20, 100, 50)
+    assert fresh.place(587, 233) is None  # the tray is no longer empty
+
+
+def test_validate_reports_the_exact_check():
+    layout = graspack.pack(graspack.generate("BR5", problem=2), margins="gripper", policy="shared", free_jaw_axis=True)
+    report = graspack.validate(layout)
+    assert report["valid"] and report["violations"] == []
+    assert abs(report["density"] - layout.density) < 1e-12
+    p, q = map(int, report["density_exact"].split("/"))
+    assert abs(p / q - layout.density) < 1e-12
+
+
+def test_knapsack_bound_bounds_every_algorithm():
+    items = graspack.items(graspack.generate("BR1", problem=2))
+    bound = graspack.knapsack_bound(items, margins="gripper")
+    assert bound["status"] in ("optimal", "bound", "time-out")
+    for a in ("bestfitDist", "firstfit", "bestfitVol", "maxrects_bssf", "skyline_bl"):
+        assert graspack.pack(items, algorithm=a, margins="gripper").density <= bound["density"] + 1e-12
+
+
+@pytest.mark.parametrize("call,message", [
+    (lambda: graspack.pack([[700, 300]]), "does not fit the tray"),
+    (lambda: graspack.pack([[float("nan"), 3]]), "nan mm is not a length"),
+    (lambda: graspack.pack([[10, 3]], algorithm="nope"), "unknown algorithm 'nope'"),
+    (lambda: graspack.pack([[10, 3]], policy="loose"), "unknown margin policy 'loose'"),
+    (lambda: graspack.pack([[10, 3]], margins={"jaw": 3}), "unknown key 'jaw'"),
+    (lambda: graspack.pack([[10, 3]], tray=(0, 233)), "tray length"),
+    (lambda: graspack.pack(np.zeros(3)), r"\(N, 2\) array"),
+    (lambda: graspack.generate("BR99"), "BR99"),
+    (lambda: graspack.generate("BR1", problem=101), "not in 1..100"),
+    (lambda: graspack.render("no_such_shape"), "no_such_shape"),
+    (lambda: graspack.plan_grasp(np.zeros((4, 4))), r"\(H, W, 3\)"),
+    (lambda: graspack.Packer().occupy(-1, 0, 1, 1), ">= 0"),
+    (lambda: graspack.pack([[10, 3]], algorithm="skyline_bl", policy="shared", margins="gripper"), "shared"),
+])
+def test_bad_input_raises_value_error_with_the_cli_message(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+def test_malformed_experiment_files_raise_input_error_naming_file_and_line(tmp_path):
+    bad = tmp_path / "bad.toml"
+    bad.write_text('name = "x"\nkind = "pack"\noutput = "o.csv"\n[instances]\nclasses = "BR1"\n[pack]\nalgorithms = 3\n')
+    with pytest.raises(graspack.InputError, match=r"bad\.toml:7"):
+        graspack.run(str(bad))
+    assert not (tmp_path / "o.csv").exists()
+
+
+def test_render_plan_and_evaluate_a_grasp():
+    image, truth = graspack.render("box", seed=3)
+    assert image.shape == (480, 640, 3) and image.dtype == np.uint8
+    assert graspack.truth_dict(truth)["objects"][0]["min_box"]
+    result = graspack.plan_grasp(image, truth, planner="hough")
+    assert result["status"] == "ok" and result["grasps"]
+    assert graspack.evaluate(result["grasps"][0], truth)["success"]
+    empty = graspack.plan_grasp(np.full((480, 640, 3), (110, 125, 105), np.uint8))
+    assert empty["status"] == "no_contour" and empty["grasps"] == []
+
+
+def test_run_writes_the_cli_csv_byte_for_byte(tmp_path):
+    exp = tmp_path / "tiny.toml"
+    exp.write_text('name = "tiny"\nkind = "pack"\noutput = "py.csv"\n[instances]\nclasses = "BR1-BR2"\n'
+                   'problems = "1-3"\n[pack]\nalgorithms = "paper"\nmargins = ["none", "gripper"]\n')
+    cwd = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        path = graspack.run(str(exp), jobs=2)
+        with pytest.raises(ValueError, match="exists"):
+            graspack.run(str(exp))  # never replaced without force
+        assert graspack.run(str(exp), force=True) == path
+    finally:
+        os.chdir(cwd)
+    cli("run", str(exp), "--out", str(tmp_path / "cli.csv"), "--jobs", "1", cwd=tmp_path)
+    assert (tmp_path / path).read_bytes() == (tmp_path / "cli.csv").read_bytes()
+
+
+def test_long_calls_release_the_gil():
+    # A Python thread keeps running while pack() works in C++.
+    items = np.tile(graspack.items(graspack.generate("BR7", problem=1)), (40, 1))
+    ticks = []
+    stop = threading.Event()
+
+    def tick():
+        while not stop.is_set():
+            ticks.append(1)
+            stop.wait(0.001)
+
+    t = threading.Thread(target=tick)
+    t.start()
+    for _ in range(5):
+        graspack.pack(items, algorithm="bestfitDist", tray=(5000, 5000))
+    stop.set()
+    t.join()
+    assert len(ticks) > 5
+
+
+def test_to_dataframe():
+    pd = pytest.importorskip("pandas")
+    df = graspack.to_dataframe(graspack.generate("BR1", problem=1))
+    assert list(df.columns)[:2] == ["problem", "seq"] and len(df) > 0
+    layout = graspack.to_dataframe(graspack.pack(graspack.generate("BR1", problem=1)))
+    assert layout["placed"].sum() > 0
+    assert isinstance(df, pd.DataFrame)
+
+
+def test_the_example_script_runs(tmp_path):
+    pytest.importorskip("matplotlib")
+    script = os.path.join(SOURCE, "examples", "compare_objectives.py")
+    env = dict(os.environ, MPLBACKEND="Agg")
+    out = subprocess.run([sys.executable, script, "--class", "BR2", "--problems", "5", "--out", str(tmp_path / "f.png")],
+                         check=True, capture_output=True, text=True, env=env).stdout
+    assert "bestfitDist" in out and (tmp_path / "f.png").stat().st_size > 1000
