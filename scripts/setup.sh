@@ -13,6 +13,7 @@ GRASPACK_PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   python3 python3-matplotlib parallel
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
+  slurm-wlm munge
   clang libclang-rt-14-dev
 )
 

@@ -79,3 +79,13 @@ foreach(t IN LISTS _cli_tests)
     set_tests_properties(${t} PROPERTIES LABELS quick)
   endif()
 endforeach()
+
+# The README's SLURM array script on a real one-node SLURM (tests/slurm/run.sh
+# starts and stops munged, slurmctld and slurmd in a temporary folder), and
+# its GNU parallel lines; skipped, with the reason in the output, where the
+# daemons cannot run. Not in the sanitizer build: it tests the cluster path,
+# not the code, and release covers it.
+if(NOT GRASPACK_SANITIZE)
+  add_test(NAME slurm.array_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/run.sh ${GP} ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm.array_merge PROPERTIES LABELS "slurm;slow" SKIP_RETURN_CODE 77 TIMEOUT 600 RUN_SERIAL OFF)
+endif()
