@@ -173,6 +173,16 @@ struct Truth {
   std::string json;
 };
 
+/// The camera: None (the simulated wrist camera), a Truth from render()
+/// (its scene's camera) or a JSON camera spec (graspack render --help).
+vision::Camera camera_of(const py::object& camera, int width, int height) {
+  if (camera.is_none()) return vision::Camera::looking_down();
+  if (py::isinstance<Truth>(camera)) return camera.cast<const Truth&>().scene.camera;
+  if (py::isinstance<py::str>(camera))
+    return vision::parse_camera(camera.cast<std::string>(), width > 0 ? width : 640, height > 0 ? height : 480);
+  throw std::invalid_argument("camera: None, a Truth from render() or a JSON camera spec");
+}
+
 cv::Mat image_of(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 3 || a.shape(2) != 3) throw std::invalid_argument("image: want an (H, W, 3) uint8 BGR array");
   cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC3);
@@ -327,6 +337,18 @@ PYBIND11_MODULE(_graspack, m) {
           },
           py::arg("x"), py::arg("y"), py::arg("w"), py::arg("h"), py::arg("jaw_axis") = "y",
           "Marks an object already in the tray (its footprint in mm and jaw axis)")
+      .def(
+          "move",
+          [](packing::OnlinePacker& p, std::size_t index, double x, double y, double w, double h, const std::string& jaw_axis) {
+            if (index >= p.tray_items().size())
+              throw std::invalid_argument("move: no tray item " + std::to_string(index) + " (the tray holds " +
+                                          std::to_string(p.tray_items().size()) + ")");
+            if (!std::isfinite(x) || !std::isfinite(y) || x < 0 || y < 0)
+              throw std::invalid_argument("move: x and y must be finite and >= 0 mm");
+            p.move(index, {{packing::from_mm(x), packing::from_mm(y), mm_to_um(w, "w"), mm_to_um(h, "h")}, axis_of(jaw_axis)});
+          },
+          py::arg("index"), py::arg("x"), py::arg("y"), py::arg("w"), py::arg("h"), py::arg("jaw_axis") = "y",
+          "Tells the planner where tray item `index` (occupied and placed, in order) really is, e.g. where the robot put it")
       .def("free_regions", [](const packing::OnlinePacker& p) { return rects(p.free_regions()); })
       .def_property_readonly("tray_items", [](const packing::OnlinePacker& p) {
         std::vector<packing::Rect> r;
@@ -413,19 +435,50 @@ PYBIND11_MODULE(_graspack, m) {
                ", width_mm=" + std::to_string(g.width_mm) + ")";
       });
 
+  py::class_<vision::ObjectModel>(m, "ObjectModel", "One object as the modeller sees it: outline pixels and minimum box")
+      .def_property_readonly("box_mm", [](const vision::ObjectModel& o) {
+        return py::make_tuple(o.box_mm.cx, o.box_mm.cy, o.box_mm.w, o.box_mm.h, o.box_mm.angle);
+      }, "(cx, cy, w, h, angle) on the table, mm and rad, w >= h")
+      .def_property_readonly("box_px", [](const vision::ObjectModel& o) {
+        return py::make_tuple(o.box_px.cx, o.box_px.cy, o.box_px.w, o.box_px.h, o.box_px.angle);
+      })
+      .def_property_readonly("contour", [](const vision::ObjectModel& o) {
+        py::array_t<int> a({static_cast<py::ssize_t>(o.contour.size()), py::ssize_t{2}});
+        auto r = a.mutable_unchecked<2>();
+        for (std::size_t i = 0; i < o.contour.size(); ++i) {
+          r(static_cast<py::ssize_t>(i), 0) = o.contour[i].x;
+          r(static_cast<py::ssize_t>(i), 1) = o.contour[i].y;
+        }
+        return a;
+      }, "(N, 2) outline pixels x, y")
+      .def_readonly("occluded", &vision::ObjectModel::occluded)
+      .def_readonly("touches_border", &vision::ObjectModel::touches_border);
+
+  m.def(
+      "model",
+      [](const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& image, const py::object& camera) {
+        const cv::Mat img = image_of(image);
+        const vision::Camera cam = camera_of(camera, img.cols, img.rows);
+        py::gil_scoped_release release;
+        return vision::model_objects(img, cam);
+      },
+      py::arg("image"), py::arg("camera") = py::none(),
+      "The object modeller: every object in the image, unoccluded ones first, larger first");
+
   m.def(
       "plan_grasp",
-      [](const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& image, const py::object& camera,
-         const py::object& gripper, const std::string& planner) {
-        const cv::Mat img = image_of(image);
-        vision::Camera cam = vision::Camera::looking_down();
-        if (py::isinstance<Truth>(camera)) cam = camera.cast<const Truth&>().scene.camera;
-        else if (py::isinstance<py::str>(camera)) cam = vision::parse_camera(camera.cast<std::string>(), img.cols, img.rows);
-        else if (!camera.is_none()) throw std::invalid_argument("camera: None, a Truth from render() or a JSON camera spec");
+      [](const py::object& object, const py::object& camera, const py::object& gripper, const std::string& planner) {
         const core::Gripper g = gripper_of(gripper);
         const auto p = grasp::make_grasp_planner(planner);
         grasp::PlanResult r;
-        {
+        if (py::isinstance<vision::ObjectModel>(object)) {
+          const vision::ObjectModel& model = object.cast<const vision::ObjectModel&>();
+          const vision::Camera cam = camera_of(camera, 0, 0);
+          py::gil_scoped_release release;
+          r = p->plan(model, {}, cam, g);
+        } else {
+          const cv::Mat img = image_of(object.cast<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>>());
+          const vision::Camera cam = camera_of(camera, img.cols, img.rows);
           py::gil_scoped_release release;
           const auto models = vision::model_objects(img, cam);
           if (const auto t = grasp::choose_target(models)) r = p->plan(models[t->model], t->obstacles, cam, g);
@@ -435,8 +488,9 @@ PYBIND11_MODULE(_graspack, m) {
         out["grasps"] = r.grasps;
         return out;
       },
-      py::arg("image"), py::arg("camera") = py::none(), py::arg("gripper") = py::none(), py::arg("planner") = "hough",
-      "Models the image's top object and plans grasps: {'status', 'grasps' (best first)}");
+      py::arg("object"), py::arg("camera") = py::none(), py::arg("gripper") = py::none(), py::arg("planner") = "hough",
+      "Plans grasps for an image's top object (its neighbours as obstacles) or for one ObjectModel from model() "
+      "(no obstacles): {'status', 'grasps' (best first)}");
 
   m.def(
       "evaluate",

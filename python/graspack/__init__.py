@@ -18,18 +18,20 @@ from ._graspack import (  # noqa: F401  (the public names)
     Grasp,
     InputError,
     Layout,
+    ObjectModel,
     Packer,
     Truth,
     evaluate,
     knapsack_bound,
+    model,
     pack as _pack,
     plan_grasp,
     validate,
 )
 from . import _graspack
 
-__all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "render", "plan_grasp",
-           "evaluate", "run", "to_dataframe", "Grasp", "Truth", "InputError"]
+__all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "render", "model", "plan_grasp",
+           "evaluate", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict"]
 
 
 def generate(cls="BR3", problem=None, stream=True, seed=1):

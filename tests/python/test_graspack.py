@@ -136,6 +136,30 @@ def test_render_plan_and_evaluate_a_grasp():
     assert empty["status"] == "no_contour" and empty["grasps"] == []
 
 
+def test_model_then_plan_a_model():
+    image, truth = graspack.render("box", seed=5)
+    models = graspack.model(image, truth)
+    assert len(models) == 1 and not models[0].occluded
+    box = graspack.truth_dict(truth)["objects"][0]["min_box"]
+    cx, cy, w, h, angle = models[0].box_mm
+    assert abs(w - max(box["w_mm"], box["h_mm"])) < 2 and abs(h - min(box["w_mm"], box["h_mm"])) < 2
+    assert models[0].contour.shape[1] == 2
+    plan = graspack.plan_grasp(models[0], truth, planner="antipodal")
+    assert plan["status"] == "ok" and graspack.evaluate(plan["grasps"][0], truth)["success"]
+
+
+def test_the_packer_is_told_where_an_object_really_landed():
+    packer = graspack.Packer()
+    first = packer.place(100, 50)
+    second = packer.place(100, 50)
+    packer.move(0, first[0] + 3, first[1] + 2, first[2], first[3], first[5])  # it landed 3 mm / 2 mm off
+    assert tuple(packer.tray_items[0]) == (first[0] + 3, first[1] + 2, first[2], first[3])
+    with pytest.raises(ValueError, match="overlaps"):
+        packer.move(0, second[0], second[1], first[2], first[3], first[5])  # onto the second item
+    with pytest.raises(ValueError, match="no tray item 5"):
+        packer.move(5, 0, 0, 1, 1)
+
+
 def test_run_writes_the_cli_csv_byte_for_byte(tmp_path):
     exp = tmp_path / "tiny.toml"
     exp.write_text('name = "tiny"\nkind = "pack"\noutput = "py.csv"\n[instances]\nclasses = "BR1-BR2"\n'
