@@ -39,6 +39,8 @@ expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected 
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
 expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
 expect_error "^graspack: error: --tie-seeds: bad range list 'abc'" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
+expect_error "^graspack: error: --safety: safety '4x': a margin in mm, errors or errors:K" "$GP" tidy --safety 4x --out td.csv
+expect_error "^graspack: error: --safety: safety 'errors:0': k must be in" "$GP" tidy --safety errors:0 --out td.csv
 expect_error "^graspack: error: --bound-nodes: Value 0 not in range" "$GP" pack --class BR1 --knapsack-bound --bound-nodes 0 --out kb.csv
 expect_error "^graspack: error: --bound-seconds: nan is not a number of seconds" "$GP" pack --class BR1 --knapsack-bound --bound-seconds nan --out kb.csv
 expect_error "^graspack: error: --tie-seeds: a trace, regions or drawing holds the layouts of one tie seed" "$GP" pack --class BR1 --tie-seeds 0-2 --trace t.csv --out ties.csv

@@ -55,3 +55,24 @@ TEST(Tidy, SameSeedSameSteps) {
   }
   EXPECT_THROW(executor::ExecutionErrors::level("extreme"), std::invalid_argument);
 }
+
+TEST(Tidy, ErrorSizedSafetyMarginFollowsTheErrorModel) {
+  using graspack::executor::ExecutionErrors;
+  using graspack::executor::error_safety_mm;
+  // No errors: the floor (the modeller's allowance).
+  EXPECT_DOUBLE_EQ(error_safety_mm(ExecutionErrors::level("none")), 4.0);
+  EXPECT_DOUBLE_EQ(error_safety_mm(ExecutionErrors::level("none"), 2.0, 50.0, 0.0), 0.0);
+  // Position only, 1 mm at pick and place: sigma = sqrt(2), the gap covers
+  // k sqrt(2) sigma of relative motion = 2 k.
+  ExecutionErrors pos;
+  pos.position_mm = 1;
+  EXPECT_NEAR(error_safety_mm(pos, 3.0, 50.0, 0.0), 6.0, 1e-12);
+  // A yaw error moves the ends by half-length x angle: 1 degree at 50 mm, at pick and place.
+  ExecutionErrors yaw;
+  yaw.yaw_deg = 1;
+  EXPECT_NEAR(error_safety_mm(yaw, 1.0, 50.0, 0.0), std::sqrt(2.0) * 50 * std::sqrt(2.0) * M_PI / 180, 1e-12);
+  // The documented levels, and more margin for more error.
+  EXPECT_NEAR(error_safety_mm(ExecutionErrors::level("medium")), 6.5, 0.05);
+  EXPECT_NEAR(error_safety_mm(ExecutionErrors::level("high")), 19.5, 0.05);
+  EXPECT_LT(error_safety_mm(ExecutionErrors::level("high"), 1.0), error_safety_mm(ExecutionErrors::level("high"), 2.0));
+}

@@ -30,6 +30,11 @@ Runner add_tidy(CLI::App& app) {
                  "Comma list of error levels: none, low (0.5 mm, 0.5 deg, 0.3 mm opening, 0.5 mm slip), medium (1, 1, "
                  "0.5, 1), high (3, 3, 1.5, 3); standard deviations")
       ->capture_default_str();
+  auto safety = std::make_shared<std::string>();
+  app.add_option("--safety", *safety,
+                 "Comma list of safety margins to compare, each on the same tables: a margin in mm (4 is the "
+                 "executor's fixed default) or errors / errors:K, sized from the error level as K sqrt(2) sigma of "
+                 "where an object lands (K = 2; floor 4 mm; README, graspack tidy); adds the columns safety, safety_mm");
   app.add_option("--tray", o->tray, "Tray size LxW in mm")->capture_default_str();
   app.add_option("--planner", o->planner, "Grasp planner, for picking and the regrasp check: " + grasp::grasp_planner_names())
       ->check(grasp_planner_check())
@@ -43,8 +48,16 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images and its final tray (like Figure 5d)");
-  return [o, control](const Context& ctx) {
+  return [o, control, safety](const Context& ctx) {
     control->overwrite = ctx.overwrite;
+    o->safety = parse_name_list(*safety);
+    for (const auto& m : o->safety) {
+      try {
+        (void)tidy_safety_mm(m, {});
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("--safety: ") + e.what());
+      }
+    }
     o->errors = parse_name_list(o->errors_list);
     if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");
     o->timing = !o->no_timing;

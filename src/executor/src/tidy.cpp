@@ -116,6 +116,13 @@ ExecutionErrors ExecutionErrors::level(const std::string& name) {
   throw std::invalid_argument(fmt::format("unknown error level '{}': expected none, low, medium or high", name));
 }
 
+double error_safety_mm(const ExecutionErrors& e, double k, double half_length_mm, double floor_mm) {
+  constexpr double rad = CV_PI / 180;
+  const double turn = std::sqrt(2 * std::pow(e.yaw_deg * rad, 2) + std::pow(e.slip_deg * rad, 2));
+  const double sigma = std::sqrt(2 * e.position_mm * e.position_mm + e.slip_mm * e.slip_mm + std::pow(half_length_mm * turn, 2));
+  return std::max(floor_mm, k * std::sqrt(2.0) * sigma);
+}
+
 vision::Scene random_table(int n, std::uint64_t seed) {
   if (n < 1 || n > 60) throw std::invalid_argument("a table holds 1..60 objects");
   SplitMix64 rng(core::mix_seed(seed, 0x7ab1e));

@@ -1,5 +1,6 @@
 // The tidy-up experiment: the mock executor, end to end, one cell per table.
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -35,6 +36,8 @@ struct Job {
   int scene = 0;
   std::uint64_t seed = 0;
   std::string errors;
+  std::string safety;  ///< the TidyOptions::safety level (empty: none given)
+  double safety_mm = 0;
   int objects = 0;
   executor::TidyResult result;
 };
@@ -65,17 +68,37 @@ void check_draw_folder(const std::string& dir, io::Overwrite overwrite) {
 struct StepRow {
   int scene = 0;
   std::uint64_t seed = 0;
-  std::string errors;
+  std::string errors, safety;
+  double safety_mm = 0;
   executor::Step s;
 };
 struct TableRow {
   int scene = 0;
   std::uint64_t seed = 0;
-  std::string errors;
+  std::string errors, safety;
+  double safety_mm = 0;
   executor::TidySummary m;
 };
 
+
 }  // namespace
+
+double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors& e) {
+  if (level == "errors") return executor::error_safety_mm(e);
+  if (level.rfind("errors:", 0) == 0) {
+    const double k = read_number(std::string_view(level).substr(7));
+    if (!(k > 0 && k <= 10)) throw std::invalid_argument(fmt::format("safety '{}': k must be in (0, 10]", level));
+    return executor::error_safety_mm(e, k);
+  }
+  double mm = 0;
+  try {
+    mm = read_number(level);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("safety '{}': a margin in mm, errors or errors:K", level));
+  }
+  if (!(mm >= 0 && mm <= 100)) throw std::invalid_argument(fmt::format("safety '{}': a margin in 0..100 mm", level));
+  return mm;
+}
 
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   TidyOptions o = sweep;
@@ -96,28 +119,40 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     hi = r.back();
   }
   // One cell per table: error levels in the given order, seeds seed, seed+1, ...
+  // With safety levels, each error level once per margin, on the same tables.
   std::vector<Job> jobs;
+  const bool by_safety = !o.safety.empty();
+  const std::vector<std::string> margins = by_safety ? o.safety : std::vector<std::string>{""};
   for (const std::string& level : o.errors) {
-    executor::ExecutionErrors::level(level);  // validates the name
-    for (int k = 0; k < o.scenes; ++k) {
-      Job j;
-      j.scene = static_cast<int>(jobs.size());
-      j.seed = o.seed + static_cast<std::uint64_t>(k);
-      j.errors = level;
-      core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
-      j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
-      jobs.push_back(j);
-    }
+    const executor::ExecutionErrors errors = executor::ExecutionErrors::level(level);  // validates the name
+    for (const std::string& margin : margins)
+      for (int k = 0; k < o.scenes; ++k) {
+        Job j;
+        j.scene = static_cast<int>(jobs.size());
+        j.seed = o.seed + static_cast<std::uint64_t>(k);
+        j.errors = level;
+        j.safety = margin;
+        j.safety_mm = by_safety ? tidy_safety_mm(margin, errors) : executor::TidyParams{}.packing.margins.safety_mm;
+        core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
+        j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
+        jobs.push_back(j);
+      }
   }
   const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
   // Steps: one row each; summaries in their own file (one row per table),
   // which the summary reads back through its schema.
   using C = io::CsvWriter;
   const auto mm3 = [](double v) { return fmt::format("{:.3f}", v); };
-  const Schema<StepRow> steps({
+  std::vector<Column<StepRow>> step_cols = {
       {"scene", [](const StepRow& r) { return C::cell(r.scene); }},
       {"seed", [](const StepRow& r) { return C::cell(r.seed); }},
       {"errors", [](const StepRow& r) { return r.errors; }},
+  };
+  if (by_safety) {
+    step_cols.push_back({"safety", [](const StepRow& r) { return r.safety; }});
+    step_cols.push_back({"safety_mm", [](const StepRow& r) { return fmt::format("{:.3f}", r.safety_mm); }});
+  }
+  std::vector<Column<StepRow>> step_rest = {
       {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
       {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
       {"name", [](const StepRow& r) { return r.s.name; }},
@@ -131,11 +166,20 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       {"regraspable", [](const StepRow& r) { return C::cell(r.s.regraspable); }},
       {"stored", [](const StepRow& r) { return C::cell(r.s.stored); }},
       {"plan_ms", [&](const StepRow& r) { return o.timing ? mm3(r.s.plan_ms) : ""; }},
-  });
-  const Schema<TableRow> tables({
+  };
+  step_cols.insert(step_cols.end(), step_rest.begin(), step_rest.end());
+  const Schema<StepRow> steps(std::move(step_cols));
+  std::vector<Column<TableRow>> table_cols = {
       {"scene", [](const TableRow& r) { return C::cell(r.scene); }},
       {"seed", [](const TableRow& r) { return C::cell(r.seed); }},
       {"errors", [](const TableRow& r) { return r.errors; }, [](TableRow& r, std::string_view v) { r.errors = v; }},
+  };
+  if (by_safety) {
+    table_cols.push_back({"safety", [](const TableRow& r) { return r.safety; }, [](TableRow& r, std::string_view v) { r.safety = v; }});
+    table_cols.push_back({"safety_mm", [](const TableRow& r) { return fmt::format("{:.3f}", r.safety_mm); },
+                          [](TableRow& r, std::string_view v) { r.safety_mm = read_number(v); }});
+  }
+  std::vector<Column<TableRow>> table_rest = {
       {"objects", [](const TableRow& r) { return C::cell(r.m.objects); },
        [](TableRow& r, std::string_view v) { r.m.objects = static_cast<int>(read_integer(v)); }},
       {"moved", [](const TableRow& r) { return C::cell(r.m.moved); },
@@ -155,18 +199,25 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
        [](TableRow& r, std::string_view v) { r.m.tray_valid = v == "1"; }},
       {"steps", [](const TableRow& r) { return C::cell(r.m.steps); }},
       {"first_violation", [](const TableRow& r) { return no_commas(r.m.first_violation); }},
-  });
+  };
+  table_cols.insert(table_cols.end(), table_rest.begin(), table_rest.end());
+  const Schema<TableRow> tables(std::move(table_cols));
   const std::string h1 = steps.header(experiment), h2 = tables.header(experiment);
   CellPlan plan;
   plan.experiment = experiment.empty() ? "tidy" : experiment;
   plan.identity = !identity.empty() ? identity
                                     : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
                                                   o.errors_list, o.tray, o.regrasp, o.timing, gripper_key(o.gripper)) +
-                                                  (o.planner == "hough" ? "" : ":" + o.planner);
+                                                  (o.planner == "hough" ? "" : ":" + o.planner) +
+                                                  (by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "");
   plan.outputs = {{"rows", o.out, h1}, {"summary", summary, h2, true}};
   plan.failed = [&, h2](std::size_t i) {  // no steps; the table's summary row says why
     const Job& j = jobs[i];
     std::vector<std::string> keys = {io::CsvWriter::cell(j.scene), io::CsvWriter::cell(j.seed), j.errors};
+    if (by_safety) {
+      keys.push_back(j.safety);
+      keys.push_back(fmt::format("{:.3f}", j.safety_mm));
+    }
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
@@ -180,6 +231,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     p.gripper = o.gripper;
     p.packing.margins.jaw_mm = o.gripper.jaw_thickness_mm;
     p.packing.margins.clearance_mm = o.gripper.jaw_clearance_mm;
+    p.packing.margins.safety_mm = j.safety_mm;
     p.regrasp_check = o.regrasp;
     p.planner = o.planner;
     const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
@@ -194,8 +246,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
         write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(r.tray_scene), control.overwrite);
     }
     io::CellLines lines(2);
-    for (const auto& step : j.result.steps) lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, step}, experiment));
-    lines[1].push_back(tables.line(TableRow{j.scene, j.seed, j.errors, j.result.summary}, experiment));
+    for (const auto& step : j.result.steps)
+      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, step}, experiment));
+    lines[1].push_back(tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.result.summary}, experiment));
     return lines;
   };
   RunControl ctl = control;
@@ -207,13 +260,15 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
 
   // Summary per error level, from the tables' rows (resumed tables included).
   const std::vector<TableRow> rows = tables.read(run.csv[1], summary);
-  out += fmt::format("{:<8}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors", "tables", "objects", "moved", "density",
-             "collisions", "regrasp", "valid");
-  for (const std::string& level : o.errors) {
+  out += fmt::format("{:<8}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors", by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
+                     "tables", "objects", "moved", "density", "collisions", "regrasp", "valid");
+  for (const std::string& level : o.errors)
+   for (const std::string& margin : margins) {
     long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
-    double dens = 0;
+    double dens = 0, mm = 0;
     for (const TableRow& r : rows) {
-      if (r.errors != level) continue;
+      if (r.errors != level || r.safety != margin) continue;
+      mm = r.safety_mm;
       ++t;
       objs += r.m.objects;
       moved += r.m.moved;
@@ -222,7 +277,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       valid += r.m.tray_valid;
       dens += r.m.density;
     }
-    out += fmt::format("{:<8}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level, t, objs,
+    out += fmt::format("{:<8}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level,
+                       by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "", t, objs,
                100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L),
                valid, t);
   }
@@ -238,7 +294,7 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   const toml::table& root = in.root;
   TidyOptions tidy;
   const toml::table& t = r.table(root, "tidy");
-  r.only_with_gripper(t, {"objects", "scenes", "errors", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
+  r.only_with_gripper(t, {"objects", "scenes", "errors", "safety", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
                       "[tidy]");
   tidy.gripper = r.gripper(t);
   if (t.get("scene")) {
@@ -250,6 +306,13 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   tidy.seed = static_cast<std::uint64_t>(r.integer(t, "seed", 1, 0, INT64_MAX));
   tidy.jobs = static_cast<int>(r.integer(t, "jobs", 0, 0, 1024));
   tidy.errors = parse_name_list(r.list(t, "errors", "none"));
+  if (t.get("safety")) {
+    tidy.safety = parse_name_list(r.list(t, "safety"));
+    r.at(t, "safety", [&] {
+      for (const auto& m : tidy.safety) tidy_safety_mm(m, {});
+      if (tidy.safety.empty()) throw std::invalid_argument("'safety' lists no margin");
+    });
+  }
   tidy.tray = r.str(t, "tray", "380x280");
   r.at(t, "tray", [&] { return parse_tray(tidy.tray, "tray"); });
   tidy.regrasp = r.boolean(t, "regrasp", true);
@@ -257,7 +320,7 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   tidy.draw = r.str(t, "draw", "");  // a folder, relative to the working folder like 'output'
   tidy.timing = r.boolean(t, "timing", true);
   tidy.out = in.x.output;
-  in.check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size());
+  in.check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size() * std::max<std::size_t>(1, tidy.safety.size()));
   return tidy;
 }
 

@@ -40,6 +40,22 @@ struct ExecutionErrors {
   static ExecutionErrors level(const std::string& name);  ///< none, low, medium, high
 };
 
+/// A safety margin sized from the robot's errors instead of fixed (beyond
+/// the paper): how far an object lands from its planned box, per axis,
+///     sigma = sqrt(2 position^2 + slip^2 + (half_length * turn)^2),
+///     turn  = sqrt(2 yaw^2 + slip_turn^2)   (radians),
+/// since the gripper errs at pick and at place, the object slips once along
+/// the jaws, and the yaw errors turn it about the grip near its centre, which
+/// moves its ends by the half-length times the angle. Two neighbours err
+/// independently, so their gap must cover sqrt(2) sigma of relative motion:
+///     margin = max(floor_mm, k * sqrt(2) * sigma).
+/// half_length_mm 50 is half a typical library object's long side (median
+/// 42 mm, the remote control's 85 mm); the opening error changes whether a
+/// grasp holds, not where the object lands, and is left out. The floor
+/// keeps the fixed margin's allowance for the modeller's box error. With
+/// k = 2: none and low 4 mm (the floor), medium 6.5 mm, high 19.5 mm.
+double error_safety_mm(const ExecutionErrors& e, double k = 2.0, double half_length_mm = 50.0, double floor_mm = 4.0);
+
 struct TidyParams {
   double tray_w_mm = 380, tray_h_mm = 280;  ///< the tray beside the table
   /// bestfitDist with the gripper's jaw margins under the `shared` policy

@@ -7,6 +7,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "graspack/executor/tidy.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/packing/online_packer.hpp"
 
@@ -22,6 +23,10 @@ struct TidyOptions {
   std::vector<std::string> errors = {"none"};  ///< error levels: none, low, medium, high
   std::string errors_list = "none";
   std::string tray = "380x280";
+  /// Safety margins to compare, each a sweep level: "4" (mm, fixed) or
+  /// "errors" / "errors:K" (executor::error_safety_mm of the error level,
+  /// k = 2 or K). Empty: the executor's fixed 4 mm, and no safety columns.
+  std::vector<std::string> safety;
   bool regrasp = true;
   std::string planner = "hough";     ///< a registered grasp planner
   bool timing = true;
@@ -32,6 +37,10 @@ struct TidyOptions {
   std::string summary;               ///< default: OUT with _summary.csv
   std::string draw;                  ///< folder for step images and the final tray (first table only)
 };
+
+/// A TidyOptions::safety level's margin under errors `e` (mm); throws
+/// std::invalid_argument naming the level when it is none of the forms.
+double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors& e);
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target);
