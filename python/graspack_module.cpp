@@ -15,11 +15,9 @@
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
 #include <opencv2/core.hpp>
 
 #include "graspack/core/gripper.hpp"
-#include "graspack/core/prng.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/definition.hpp"
 #include "graspack/experiment/options.hpp"
@@ -28,8 +26,8 @@
 #include "graspack/grasp/target.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
+#include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
-#include "graspack/io/text.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "graspack/packing/online_packer.hpp"
@@ -513,20 +511,16 @@ PYBIND11_MODULE(_graspack, m) {
   m.def(
       "_run",
       [](const std::string& file, const std::string& out, int jobs, const std::string& shard, bool force, bool resume) {
-        const std::string text = io::TextFile::read(file, std::size_t{1} << 20).text();
-        const experiment::Experiment x = experiment::parse_experiment(text, file);
         experiment::RunControl c;
         c.jobs = jobs;
         c.resume = resume;
         c.shard = experiment::parse_shard(shard);
-        c.config = file;
-        c.overwrite = force ? io::Overwrite::replace : io::Overwrite::refuse;
-        const std::string identity = x.name + ":" + fmt::format("{:016x}", core::fnv1a64(text));
-        const std::string path = experiment::shard_path(out.empty() ? x.output : out, c.shard);
+        c.overwrite = io::overwrite_if(force);
+        std::string path;
         experiment::ExperimentRun run;
         {
           py::gil_scoped_release release;
-          run = experiment::run_experiment(x, path, c, identity);
+          run = experiment::run_experiment_file(file, out, c, &path);
         }
         return py::make_tuple(path, run.ok, run.summary);
       },

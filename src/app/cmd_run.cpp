@@ -8,9 +8,7 @@
 #include "graspack/experiment/cells.hpp"
 #include "commands.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/core/prng.hpp"
 #include "graspack/io/csv.hpp"
-#include "graspack/io/text.hpp"
 
 namespace graspack::app {
 namespace {
@@ -23,15 +21,10 @@ struct RunOptions {
 };
 
 int run_run(RunOptions& o, io::Overwrite overwrite) {
-  const std::string text = io::TextFile::read(o.file, std::size_t{1} << 20).text();
-  Experiment x = parse_experiment(text, o.file);
   o.control.shard = parse_shard(o.shard);
-  o.control.config = o.file;
   o.control.overwrite = overwrite;
-  // What is computed is the definition itself; --out, --jobs and the shard do not change a row.
-  const std::string identity = fmt::format("{}:{:016x}", x.name, core::fnv1a64(text));
-  const std::string out = shard_path(o.out.empty() ? x.output : o.out, o.control.shard);
-  const ExperimentRun run = run_experiment(x, out, o.control, identity);
+  std::string path;
+  const ExperimentRun run = run_experiment_file(o.file, o.out, o.control, &path);
   fmt::print("{}", run.summary);
   return run.ok ? 0 : 1;
 }

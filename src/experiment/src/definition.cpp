@@ -10,6 +10,7 @@
 #include <utility>
 #include <variant>
 
+#include "graspack/core/prng.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/error.hpp"
@@ -43,6 +44,15 @@ void read_kind(const std::string& kind, const SweepReader& in, Sweep& out) {
 }
 
 }  // namespace
+
+ExperimentRun run_experiment_file(const std::string& file, const std::string& out, RunControl control, std::string* path) {
+  const std::string text = io::TextFile::read(file, std::size_t{1} << 20).text();
+  const Experiment x = parse_experiment(text, file);
+  control.config = file;
+  // What is computed is the definition itself; the output, the threads and the shard do not change a row.
+  *path = shard_path(out.empty() ? x.output : out, control.shard);
+  return run_experiment(x, *path, control, fmt::format("{}:{:016x}", x.name, core::fnv1a64(text)));
+}
 
 Experiment read_experiment(const std::string& path) {
   return parse_experiment(io::TextFile::read(path, std::size_t{1} << 20).text(), path);

@@ -466,6 +466,32 @@ std::string margins_heading(const packing::Margins& m) {
 }
 }  // namespace
 
+namespace {
+/// The position of `x` in `v`, appended when new: the tables keep first-seen orders.
+template <typename T>
+std::size_t first_seen(std::vector<T>& v, const T& x) {
+  const auto it = std::find(v.begin(), v.end(), x);
+  if (it != v.end()) return static_cast<std::size_t>(it - v.begin());
+  v.push_back(x);
+  return v.size() - 1;
+}
+
+/// (margin setting, class, problem, stream seed): one stream under one margin setting.
+using StreamKey = std::tuple<std::size_t, std::string, int, std::uint64_t>;
+
+/// Per stream, the denser of its offline_maxrects and offline_global layouts;
+/// margin settings are indexed into `margins` in first-seen order.
+std::map<StreamKey, double> best_offline(const std::vector<PackRow>& rows, std::vector<packing::Margins>& margins) {
+  std::map<StreamKey, double> best;
+  for (const PackRow& r : rows)
+    if (r.algorithm == "offline_maxrects" || r.algorithm == "offline_global") {
+      double& b = best[{first_seen(margins, r.margins), r.label, r.problem, r.stream_seed}];
+      b = std::max(b, r.density);
+    }
+  return best;
+}
+}  // namespace
+
 std::string density_table(const std::vector<PackRow>& rows) {
   // (margins, class, algorithm) -> sum, count; keep first-seen orders.
   std::vector<std::string> classes, algorithms;
@@ -474,26 +500,18 @@ std::string density_table(const std::vector<PackRow>& rows) {
   std::map<std::pair<std::size_t, std::string>, double> best;
   // (margins, class, algorithm) -> problem -> sum, count over its arrival orders and rows
   std::map<std::tuple<std::size_t, std::string, std::string>, std::map<int, std::pair<double, int>>> problems;
-  auto index_of = [](auto& v, const auto& x) {
-    auto it = std::find(v.begin(), v.end(), x);
-    if (it == v.end()) {
-      v.push_back(x);
-      return v.size() - 1;
-    }
-    return static_cast<std::size_t>(it - v.begin());
-  };
   const auto paper_objective = [](std::string_view a) {  // the algorithms a split rule applies to
     const auto alg = packing::parse_algorithm(a);
     return alg && alg->info().takes_split_rule;
   };
   std::vector<std::string> splits;
   for (const PackRow& r : rows)
-    if (paper_objective(r.algorithm)) index_of(splits, r.split);
+    if (paper_objective(r.algorithm)) first_seen(splits, r.split);
   for (const PackRow& r : rows) {
-    index_of(classes, r.label);
+    first_seen(classes, r.label);
     const std::string alg = r.algorithm + (paper_objective(r.algorithm) && splits.size() > 1 ? "/" + r.split : "");
-    index_of(algorithms, alg);
-    const std::size_t m = index_of(margins, r.margins);
+    first_seen(algorithms, alg);
+    const std::size_t m = first_seen(margins, r.margins);
     auto& acc_cell = acc[{m, r.label, alg}];
     acc_cell.first += r.density;
     acc_cell.second += 1;
@@ -560,27 +578,14 @@ std::string density_table(const std::vector<PackRow>& rows) {
 }
 
 std::string ratio_table(const std::vector<PackRow>& rows) {
-  // (margins, class, problem, stream seed) -> the denser offline layout
-  const auto offline = [](const std::string& a) { return a == "offline_maxrects" || a == "offline_global"; };
   std::vector<packing::Margins> margins;
-  std::map<std::tuple<std::size_t, std::string, int, std::uint64_t>, double> best;
-  const auto margin_index = [&](const packing::Margins& m) {
-    const auto it = std::find(margins.begin(), margins.end(), m);
-    if (it != margins.end()) return static_cast<std::size_t>(it - margins.begin());
-    margins.push_back(m);
-    return margins.size() - 1;
-  };
-  std::map<std::tuple<std::size_t, std::string, int, std::uint64_t>, double> bound;
-  for (const PackRow& r : rows) {
-    if (offline(r.algorithm)) {
-      double& b = best[{margin_index(r.margins), r.label, r.problem, r.stream_seed}];
-      b = std::max(b, r.density);
-    }
+  const std::map<StreamKey, double> best = best_offline(rows, margins);
+  std::map<StreamKey, double> bound;
+  for (const PackRow& r : rows)
     if (r.algorithm == "lp_bound" || r.algorithm == "knapsack_bound") {  // the tighter of the two
-      const auto [it, fresh] = bound.try_emplace({margin_index(r.margins), r.label, r.problem, r.stream_seed}, r.density);
+      const auto [it, fresh] = bound.try_emplace({first_seen(margins, r.margins), r.label, r.problem, r.stream_seed}, r.density);
       if (!fresh) it->second = std::min(it->second, r.density);
     }
-  }
   if (best.empty()) return {};
   std::map<std::pair<std::size_t, std::string>, std::vector<double>> of_bound;
   std::vector<std::string> algorithms;
@@ -638,23 +643,12 @@ std::string bound_table(const std::vector<PackRow>& rows) {
   };
   std::vector<packing::Margins> margins;
   std::vector<std::string> classes;
-  const auto index_of = [](auto& v, const auto& x) {
-    const auto it = std::find(v.begin(), v.end(), x);
-    if (it != v.end()) return static_cast<std::size_t>(it - v.begin());
-    v.push_back(x);
-    return v.size() - 1;
-  };
-  std::map<std::tuple<std::size_t, std::string, int, std::uint64_t>, double> layout;
-  for (const PackRow& r : rows)
-    if (r.algorithm == "offline_maxrects" || r.algorithm == "offline_global") {
-      double& d = layout[{index_of(margins, r.margins), r.label, r.problem, r.stream_seed}];
-      d = std::max(d, r.density);
-    }
+  const std::map<StreamKey, double> layout = best_offline(rows, margins);
   std::map<std::pair<std::size_t, std::size_t>, Acc> acc;
   for (const PackRow& r : rows) {
     if (r.algorithm != "knapsack_bound") continue;
-    const std::size_t m = index_of(margins, r.margins);
-    Acc& a = acc[{m, index_of(classes, r.label)}];
+    const std::size_t m = first_seen(margins, r.margins);
+    Acc& a = acc[{m, first_seen(classes, r.label)}];
     a.bound += r.density;
     a.lp += r.bound_lp.value_or(r.density);
     ++a.n;
@@ -701,23 +695,17 @@ std::string tie_table(const std::vector<PackRow>& rows) {
   std::vector<packing::Margins> margins;
   // (margins, class or "" for all, algorithm, tie seed) -> sum, count
   std::map<std::tuple<std::size_t, std::string, std::string, std::uint64_t>, std::pair<double, int>> acc;
-  const auto index_of = [](auto& v, const auto& x) {
-    const auto it = std::find(v.begin(), v.end(), x);
-    if (it != v.end()) return static_cast<std::size_t>(it - v.begin());
-    v.push_back(x);
-    return v.size() - 1;
-  };
   std::vector<std::string> splits;
   for (const PackRow& r : rows)
     if (r.tie_seed && packing::parse_algorithm(r.algorithm) && packing::parse_algorithm(r.algorithm)->info().takes_split_rule)
-      index_of(splits, r.split);
+      first_seen(splits, r.split);
   for (const PackRow& r : rows) {
     if (!r.tie_seed) continue;
     const auto a = packing::parse_algorithm(r.algorithm);
     const std::string alg = r.algorithm + (a && a->info().takes_split_rule && splits.size() > 1 ? "/" + r.split : "");
-    index_of(classes, r.label);
-    index_of(algorithms, alg);
-    const std::size_t m = index_of(margins, r.margins);
+    first_seen(classes, r.label);
+    first_seen(algorithms, alg);
+    const std::size_t m = first_seen(margins, r.margins);
     for (const std::string& c : {r.label, std::string()}) {
       auto& cell = acc[{m, c, alg, *r.tie_seed}];
       cell.first += r.density;

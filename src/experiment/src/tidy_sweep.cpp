@@ -80,6 +80,25 @@ struct TableRow {
   executor::TidySummary m;
 };
 
+std::string mm3(double v) { return fmt::format("{:.3f}", v); }
+
+/// The columns both files start with: scene, seed, errors and, when safety
+/// margins are compared, safety and safety_mm.
+template <typename Row>
+std::vector<Column<Row>> key_columns(bool by_safety) {
+  using C = io::CsvWriter;
+  std::vector<Column<Row>> cols = {
+      {"scene", [](const Row& r) { return C::cell(r.scene); }},
+      {"seed", [](const Row& r) { return C::cell(r.seed); }},
+      {"errors", [](const Row& r) { return r.errors; }, [](Row& r, std::string_view v) { r.errors = v; }},
+  };
+  if (by_safety) {
+    cols.push_back({"safety", [](const Row& r) { return r.safety; }, [](Row& r, std::string_view v) { r.safety = v; }});
+    cols.push_back({"safety_mm", [](const Row& r) { return mm3(r.safety_mm); },
+                    [](Row& r, std::string_view v) { r.safety_mm = read_number(v); }});
+  }
+  return cols;
+}
 
 }  // namespace
 
@@ -142,17 +161,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   // Steps: one row each; summaries in their own file (one row per table),
   // which the summary reads back through its schema.
   using C = io::CsvWriter;
-  const auto mm3 = [](double v) { return fmt::format("{:.3f}", v); };
-  std::vector<Column<StepRow>> step_cols = {
-      {"scene", [](const StepRow& r) { return C::cell(r.scene); }},
-      {"seed", [](const StepRow& r) { return C::cell(r.seed); }},
-      {"errors", [](const StepRow& r) { return r.errors; }},
-  };
-  if (by_safety) {
-    step_cols.push_back({"safety", [](const StepRow& r) { return r.safety; }});
-    step_cols.push_back({"safety_mm", [](const StepRow& r) { return fmt::format("{:.3f}", r.safety_mm); }});
-  }
-  std::vector<Column<StepRow>> step_rest = {
+  std::vector<Column<StepRow>> step_cols = key_columns<StepRow>(by_safety);
+  const std::vector<Column<StepRow>> step_rest = {
       {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
       {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
       {"name", [](const StepRow& r) { return r.s.name; }},
@@ -169,17 +179,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   };
   step_cols.insert(step_cols.end(), step_rest.begin(), step_rest.end());
   const Schema<StepRow> steps(std::move(step_cols));
-  std::vector<Column<TableRow>> table_cols = {
-      {"scene", [](const TableRow& r) { return C::cell(r.scene); }},
-      {"seed", [](const TableRow& r) { return C::cell(r.seed); }},
-      {"errors", [](const TableRow& r) { return r.errors; }, [](TableRow& r, std::string_view v) { r.errors = v; }},
-  };
-  if (by_safety) {
-    table_cols.push_back({"safety", [](const TableRow& r) { return r.safety; }, [](TableRow& r, std::string_view v) { r.safety = v; }});
-    table_cols.push_back({"safety_mm", [](const TableRow& r) { return fmt::format("{:.3f}", r.safety_mm); },
-                          [](TableRow& r, std::string_view v) { r.safety_mm = read_number(v); }});
-  }
-  std::vector<Column<TableRow>> table_rest = {
+  std::vector<Column<TableRow>> table_cols = key_columns<TableRow>(by_safety);
+  const std::vector<Column<TableRow>> table_rest = {
       {"objects", [](const TableRow& r) { return C::cell(r.m.objects); },
        [](TableRow& r, std::string_view v) { r.m.objects = static_cast<int>(read_integer(v)); }},
       {"moved", [](const TableRow& r) { return C::cell(r.m.moved); },
@@ -216,7 +217,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     std::vector<std::string> keys = {io::CsvWriter::cell(j.scene), io::CsvWriter::cell(j.seed), j.errors};
     if (by_safety) {
       keys.push_back(j.safety);
-      keys.push_back(fmt::format("{:.3f}", j.safety_mm));
+      keys.push_back(mm3(j.safety_mm));
     }
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
@@ -260,27 +261,28 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
 
   // Summary per error level, from the tables' rows (resumed tables included).
   const std::vector<TableRow> rows = tables.read(run.csv[1], summary);
-  out += fmt::format("{:<8}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors", by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
-                     "tables", "objects", "moved", "density", "collisions", "regrasp", "valid");
-  for (const std::string& level : o.errors)
-   for (const std::string& margin : margins) {
-    long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
-    double dens = 0, mm = 0;
-    for (const TableRow& r : rows) {
-      if (r.errors != level || r.safety != margin) continue;
-      mm = r.safety_mm;
-      ++t;
-      objs += r.m.objects;
-      moved += r.m.moved;
-      coll += r.m.collisions;
-      regr += r.m.regraspable;
-      valid += r.m.tray_valid;
-      dens += r.m.density;
+  out += fmt::format("{:<8}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors",
+                     by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "", "tables", "objects", "moved", "density", "collisions", "regrasp", "valid");
+  for (const std::string& level : o.errors) {
+    for (const std::string& margin : margins) {
+      long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
+      double dens = 0, mm = 0;
+      for (const TableRow& r : rows) {
+        if (r.errors != level || r.safety != margin) continue;
+        mm = r.safety_mm;
+        ++t;
+        objs += r.m.objects;
+        moved += r.m.moved;
+        coll += r.m.collisions;
+        regr += r.m.regraspable;
+        valid += r.m.tray_valid;
+        dens += r.m.density;
+      }
+      out += fmt::format("{:<8}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level,
+                         by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "", t, objs,
+                         100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll,
+                         100.0 * regr / std::max(moved, 1L), valid, t);
     }
-    out += fmt::format("{:<8}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level,
-                       by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "", t, objs,
-               100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L),
-               valid, t);
   }
   out += fmt::format("tables {}-{} of {} ({} resumed) in {:.1f} s -> {} and {}\n", run.first, run.end, run.total, run.resumed,
              run.seconds, o.out, summary);

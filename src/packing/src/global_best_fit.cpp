@@ -36,7 +36,7 @@ Layout global_best_fit(Packer packer, Length tray_w, Length tray_h, const std::v
       Size z;
       z.length = it.length;
       z.width = it.width;
-      z.jaw_axis = it.width <= it.length ? Axis::y : Axis::x;
+      z.jaw_axis = default_jaw_axis(it.length, it.width);
       z.enlarged = enlarge(Rect{0, 0, it.length, it.width}, z.jaw_axis, m);
       z.enlarged_rotated = enlarge(Rect{0, 0, it.width, it.length}, other(z.jaw_axis), m);
       sizes.push_back(z);

@@ -254,7 +254,7 @@ KnapsackBound knapsack_bound(Length tray_w, Length tray_h, const std::vector<Ite
   for (std::size_t t = 0; t < sizes.size(); ++t) {
     const auto [l, w] = sizes[t];
     value[t] = static_cast<double>(l) * static_cast<double>(w) / tray;
-    const Axis jaw_axis = w <= l ? Axis::y : Axis::x;
+    const Axis jaw_axis = default_jaw_axis(l, w);
     const Rect e = enlarge(Rect{0, 0, l, w}, jaw_axis, m);
     if (e.w <= tray_w && e.h <= tray_h) pieces.push_back({e.w, e.h, t});
     if (e.w != e.h && e.h <= tray_w && e.w <= tray_h) pieces.push_back({e.h, e.w, t});

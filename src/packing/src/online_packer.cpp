@@ -235,7 +235,7 @@ double margin_lp_bound(Length tray_w, Length tray_h, const std::vector<ItemBox>&
   };
   std::vector<Piece> pieces;
   for (const ItemBox& it : items) {
-    const Axis jaw_axis = it.width <= it.length ? Axis::y : Axis::x;
+    const Axis jaw_axis = default_jaw_axis(it.length, it.width);
     const Rect e = enlarge(Rect{0, 0, it.length, it.width}, jaw_axis, m);
     if (!((e.w <= tray_w && e.h <= tray_h) || (e.h <= tray_w && e.w <= tray_h))) continue;  // never placeable
     pieces.push_back({static_cast<double>(it.length) * static_cast<double>(it.width), static_cast<double>(e.area())});

@@ -32,6 +32,12 @@ struct Experiment {
 ExperimentRun run_experiment(const Experiment& x, const std::string& out, const RunControl& control,
                              const std::string& identity);
 
+/// What `graspack run FILE` does: reads the definition, runs it into `out`
+/// (empty: the file's own output), the shard's path when control.shard
+/// slices it, with the experiment's name and a hash of the file's text as
+/// identity; `path` gets the CSV's path.
+ExperimentRun run_experiment_file(const std::string& file, const std::string& out, RunControl control, std::string* path);
+
 /// Reads and checks an experiment file; throws io::InputError naming file,
 /// line and key on malformed input or unknown keys.
 Experiment read_experiment(const std::string& path);

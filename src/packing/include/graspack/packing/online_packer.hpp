@@ -96,6 +96,9 @@ struct PackParameters {
 enum class JawsAcross { width, length };
 /// The tray axis along which the jaws close once placed.
 enum class Axis { x, y };
+/// An unrotated item's jaw axis (its length along x) when nobody chooses:
+/// the jaws close across the shorter side, as OnlinePacker::place does.
+constexpr Axis default_jaw_axis(Length length, Length width) noexcept { return width <= length ? Axis::y : Axis::x; }
 
 /// The paper's regrasp-margin rule, in one place: the margin on each of the
 /// two sides of an item along tray axis `along` is the safety margin, plus
