@@ -116,6 +116,11 @@ expect_error "off the table" "$GP" render --scene big_scene.json --out big.png
 mkdir -p own_objects && printf '0,0\n40,0\n40,x\n' > own_objects/cup.csv
 expect_error "own_objects/cup.csv:3: expected x_mm,y_mm, got '40,x'" "$GP" grasp --objects own_objects --trials 1 --out gx.csv
 expect_error "^graspack: error: nosuch.png: no such image file" "$GP" grasp --image nosuch.png --out gx.csv
+printf 'name = "kb"\nkind = "pack"\noutput = "kb.csv"\n[instances]\nclasses = "BR1"\nproblems = "1"\n[pack]\nalgorithms = "bestfitDist"\nknapsack_bound = true\nbound_nodes = 0\n' > kb.toml
+expect_error "kb.toml:10: 'bound_nodes' must be an integer in 1..1000000" "$GP" run kb.toml
+printf 'name = "ts"\nkind = "tidy"\noutput = "ts.csv"\n[tidy]\nsafety = ["4", "errors:x"]\n' > ts.toml
+expect_error "ts.toml:5: .*safety 'errors:x': a margin in mm, errors or errors:K" "$GP" run ts.toml
+expect_error "^graspack: error: --safety: safety 'errors:nan': k must be in" "$GP" tidy --safety errors:nan --out td.csv
 printf 'name = "g"\nkind = "grasp"\noutput = "g.csv"\n[grasp]\nobjects = "box"\nscene = "s.json"\n' > g.toml
 expect_error "g.toml:6: give 'objects' or 'scene', not both" "$GP" run g.toml
 # [instances] stream = a file of one's own (beside the experiment), with its tray.

@@ -103,18 +103,20 @@ std::vector<Column<Row>> key_columns(bool by_safety) {
 }  // namespace
 
 double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors& e) {
+  const auto number = [&](std::string_view text) {
+    try {
+      return read_number(text);
+    } catch (const std::exception&) {
+      throw std::invalid_argument(fmt::format("safety '{}': a margin in mm, errors or errors:K", level));
+    }
+  };
   if (level == "errors") return executor::error_safety_mm(e);
   if (level.rfind("errors:", 0) == 0) {
-    const double k = read_number(std::string_view(level).substr(7));
+    const double k = number(std::string_view(level).substr(7));
     if (!(k > 0 && k <= 10)) throw std::invalid_argument(fmt::format("safety '{}': k must be in (0, 10]", level));
     return executor::error_safety_mm(e, k);
   }
-  double mm = 0;
-  try {
-    mm = read_number(level);
-  } catch (const std::exception&) {
-    throw std::invalid_argument(fmt::format("safety '{}': a margin in mm, errors or errors:K", level));
-  }
+  const double mm = number(level);
   if (!(mm >= 0 && mm <= 100)) throw std::invalid_argument(fmt::format("safety '{}': a margin in 0..100 mm", level));
   return mm;
 }
