@@ -73,7 +73,7 @@ if(GRASPACK_FUZZ)
                               "-fno-sanitize=all;-O1;-g0")
 endif()
 graspack_module(executor
-  SOURCES executor/src/tidy.cpp
+  SOURCES executor/src/tidy.cpp executor/src/observe.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
 
 set(_bi ${CMAKE_CURRENT_BINARY_DIR}/generated/graspack_buildinfo.hpp)

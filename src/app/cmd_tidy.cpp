@@ -35,6 +35,16 @@ Runner add_tidy(CLI::App& app) {
                  "Comma list of safety margins to compare, each on the same tables: a margin in mm (4 is the "
                  "executor's fixed default) or errors / errors:K, sized from the error level as K sqrt(2) sigma of "
                  "where an object lands (K = 2; floor 4 mm; README, graspack tidy); adds the columns safety, safety_mm");
+  auto loops = std::make_shared<std::string>();
+  app.add_option("--loop", *loops,
+                 "Comma list of tray loops to compare on the same tables: open (plan on where objects were planned "
+                 "to go, the paper), observe (model the tray after every placement, plan on the observed boxes), "
+                 "correct (observe, and regrasp and re-place an object seen breaking the tray's rules); adds the "
+                 "columns loop, action, round, fault, issues, seen, observe_ms and the summary's loop columns");
+  app.add_option("--faults", o->faults,
+                 "Seeded faults besides the errors: slip:P (an object slides 4-8 mm after release), drop:P (it drops "
+                 "on the way, up to 40 mm off and 45 deg turned), noise:P (a tray image with a burst of noise), "
+                 "comma-separated, P in [0, 1]; adds the loop's columns");
   app.add_option("--tray", o->tray, "Tray size LxW in mm")->capture_default_str();
   app.add_option("--planner", o->planner, "Grasp planner, for picking and the regrasp check: " + grasp::grasp_planner_names())
       ->check(grasp_planner_check())
@@ -48,7 +58,7 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images and its final tray (like Figure 5d)");
-  return [o, control, safety](const Context& ctx) {
+  return [o, control, safety, loops](const Context& ctx) {
     control->overwrite = ctx.overwrite;
     o->safety = parse_name_list(*safety);
     for (const auto& m : o->safety) {
@@ -57,6 +67,19 @@ Runner add_tidy(CLI::App& app) {
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("--safety: ") + e.what());
       }
+    }
+    o->loops = parse_name_list(*loops);
+    for (const auto& l : o->loops) {
+      try {
+        (void)executor::tray_loop_named(l);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("--loop: ") + e.what());
+      }
+    }
+    try {
+      (void)executor::Faults::parse(o->faults);
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(std::string("--faults: ") + e.what());
     }
     o->errors = parse_name_list(o->errors_list);
     if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");

@@ -2,7 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
+#include <optional>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -12,6 +14,7 @@
 #include "graspack/grasp/target.hpp"
 #include "graspack/validation/validator.hpp"
 #include "graspack/vision/modeller.hpp"
+#include "graspack/executor/observe.hpp"
 
 namespace graspack::executor {
 namespace {
@@ -71,8 +74,7 @@ validation::Polygon to_polygon(const vision::Polygon2& p) {
   return out;
 }
 
-/// Jaw zones of a stored object: beside the long sides of the box the
-/// planner worked with (its model), carried along by the real motion.
+/// Jaw zones of a stored object: beside the long sides of a box.
 std::vector<validation::Polygon> jaw_zones(const vision::Box& b, double depth) {
   if (depth <= 0) return {};
   const double c = std::cos(b.angle), s = std::sin(b.angle);
@@ -82,6 +84,12 @@ std::vector<validation::Polygon> jaw_zones(const vision::Box& b, double depth) {
           {corner(-hw, -hh - depth), corner(hw, -hh - depth), corner(hw, -hh), corner(-hw, -hh)}};
 }
 
+/// The exact check of the tray: real footprints, and jaw zones beside the
+/// long sides of the box the executor would regrasp each object by (`boxes`):
+/// under open the table's model carried along by the real motion; under
+/// observe and correct the model of the last image of the tray that showed
+/// it. (The real minimum box would not do: a shaker's is nearly square and
+/// its angle arbitrary.)
 validation::Report check_tray(const std::vector<vision::TruthObject>& stored, const std::vector<vision::Box>& boxes,
                               const TidyParams& p) {
   validation::LayoutInput in;
@@ -114,6 +122,44 @@ ExecutionErrors ExecutionErrors::level(const std::string& name) {
   if (name == "medium") return {1.0, 1.0, 0.5, 1.0, 1.0};
   if (name == "high") return {3.0, 3.0, 1.5, 3.0, 3.0};
   throw std::invalid_argument(fmt::format("unknown error level '{}': expected none, low, medium or high", name));
+}
+
+std::string_view name(TrayLoop loop) {
+  switch (loop) {
+    case TrayLoop::open: return "open";
+    case TrayLoop::observe: return "observe";
+    case TrayLoop::correct: return "correct";
+  }
+  return "?";
+}
+
+TrayLoop tray_loop_named(const std::string& n) {
+  for (const TrayLoop l : {TrayLoop::open, TrayLoop::observe, TrayLoop::correct})
+    if (n == name(l)) return l;
+  throw std::invalid_argument(fmt::format("unknown tray loop '{}': expected open, observe or correct", n));
+}
+
+Faults Faults::parse(const std::string& text) {
+  Faults f;
+  if (text == "none" || text.empty()) return f;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    const std::size_t colon = item.find(':');
+    const std::string key = item.substr(0, colon);
+    double* slot = key == "slip" ? &f.slip : key == "drop" ? &f.drop : key == "noise" ? &f.noise : nullptr;
+    if (!slot || colon == std::string::npos)
+      throw std::invalid_argument(fmt::format("faults '{}': expected slip:P, drop:P and noise:P, comma-separated", text));
+    const std::string value = item.substr(colon + 1);
+    char* end = nullptr;
+    const double v = std::strtod(value.c_str(), &end);
+    if (value.empty() || end != value.c_str() + value.size() || !(v >= 0 && v <= 1))
+      throw std::invalid_argument(fmt::format("faults '{}': {} must be a probability in [0, 1]", text, key));
+    *slot = v;
+    at = comma + 1;
+  }
+  return f;
 }
 
 double error_safety_mm(const ExecutionErrors& e, double k, double half_length_mm, double floor_mm) {
@@ -152,11 +198,25 @@ vision::Scene random_table(int n, std::uint64_t seed) {
 
 namespace {
 
+/// A burst of noise over a third of one camera image (fault injection).
+void noise_burst(cv::Mat& image, std::uint64_t seed) {
+  cv::RNG rng(seed);
+  const int w = image.cols / 2 + rng.uniform(0, image.cols / 4), h = image.rows / 2 + rng.uniform(0, image.rows / 4);
+  const cv::Rect r(rng.uniform(0, image.cols - w + 1), rng.uniform(0, image.rows - h + 1), w, h);
+  cv::Mat noise(h, w, CV_16SC3);
+  rng.fill(noise, cv::RNG::NORMAL, 0, 60);
+  cv::Mat roi;
+  image(r).convertTo(roi, CV_16SC3);
+  roi += noise;
+  roi.convertTo(image(r), image.type());
+}
+
 /// One tidy-up in named stages: perceive the table, pick the top object,
 /// deliver (find its place), plan the grasp, execute pick and place with the
 /// robot's errors, check the tray exactly, check every stored object for
-/// regrasping. The random draws happen in a fixed order, so a seed gives the
-/// same tidy-up everywhere.
+/// regrasping, and under observe and correct look at the tray and act on it.
+/// The random draws happen in a fixed order, so a seed gives the same
+/// tidy-up everywhere; faults draw from their own stream.
 class TidyRun {
  public:
   TidyRun(const vision::Scene& table, const TidyParams& p, std::uint64_t seed, bool keep_images)
@@ -165,6 +225,7 @@ class TidyRun {
         seed_(seed),
         keep_images_(keep_images),
         rng_(core::mix_seed(seed, 0xe8ec)),
+        faults_(core::mix_seed(seed, 0xfa17)),
         n_(table.objects.size()),
         on_table_(n_, true),
         given_up_(n_, false),
@@ -175,6 +236,10 @@ class TidyRun {
     const double h = std::max((p.tray_w_mm + 60) * 600 / 640, (p.tray_h_mm + 60) * 600 / 480);
     res_.tray_scene.camera = vision::Camera::looking_down(h, p.tray_w_mm / 2, p.tray_h_mm / 2);
     res_.tray_scene.render = table.render;
+    observe_.tray_w_mm = p.tray_w_mm;
+    observe_.tray_h_mm = p.tray_h_mm;
+    observe_.zone_depth_mm = p.gripper.jaw_thickness_mm + p.gripper.jaw_clearance_mm;
+    observe_.clearance_mm = p.observe_clearance_mm;
   }
 
   TidyResult run() {
@@ -194,7 +259,18 @@ class TidyRun {
     std::vector<vision::ObjectModel> models;
   };
 
+  /// The tray as its camera saw it after an action (observe and correct).
+  struct Look {
+    std::vector<vision::ObjectModel> models;
+    TrayObservation seen;
+    std::vector<std::optional<grasp::Grasp>> regrasp;  // per slot: the grasp planned on its model
+    std::vector<grasp::PlanStatus> plan_status;        // per slot: how planning it went
+    std::vector<TrayIssue> violations;
+  };
+
   using Clock = std::chrono::steady_clock;
+
+  [[nodiscard]] bool looking() const { return p_.loop != TrayLoop::open; }
 
   /// One step; false when nothing is left to try.
   bool take_step(int step) {
@@ -236,11 +312,23 @@ class TidyRun {
       failed(st, obj, plan.status);
       return true;
     }
-    if (!execute(st, *view, k, obj, model, plan.grasps.front(), *place)) return true;
+    const std::optional<Landing> landing =
+        carry(st, table_.objects[static_cast<std::size_t>(obj)], view->truth, k, model, plan.grasps.front(), *place);
+    if (!landing) {
+      failed(st, obj, st.outcome);
+      return true;
+    }
+    store(*landing, obj);
     packer_ = std::move(trial);
     on_table_[static_cast<std::size_t>(obj)] = false;
-    check(st, step);
-    res_.steps.push_back(st);
+    landed(st);
+    if (!looking()) {
+      if (p_.regrasp_check) st.regraspable = regraspable(vision::ground_truth(res_.tray_scene), step);
+      st.stored = static_cast<int>(res_.tray_scene.objects.size());
+      res_.steps.push_back(st);
+      return true;
+    }
+    close_loop(st, step);
     return true;
   }
 
@@ -287,25 +375,29 @@ class TidyRun {
     record_unmoved(st);
   }
 
-  /// Pick with the robot's errors (the exact check decides whether the grasp
-  /// holds), then place so the modelled box would land on the planned box.
-  /// False when the grasp failed (the step is recorded).
-  bool execute(Step& st, const View& v, int k, int obj, const vision::ObjectModel& model, const grasp::Grasp& planned,
-               const packing::Placement& place) {
+  /// Where an object landed: its pose, the modelled box carried along by the
+  /// real motion, and the box it was planned to land on.
+  struct Landing {
+    vision::SceneObject object;
+    vision::Box box, planned;
+  };
+
+  /// Pick `src` (truth object k of `truth`) with the robot's errors (the
+  /// exact check decides whether the grasp holds), then place it so the
+  /// modelled box would land on the planned box. nullopt when the grasp
+  /// failed; st.outcome says how it went.
+  std::optional<Landing> carry(Step& st, const vision::SceneObject& src, const std::vector<vision::TruthObject>& truth, int k,
+                               const vision::ObjectModel& model, const grasp::Grasp& planned, const packing::Placement& place) {
     grasp::Grasp actual = planned;
     const ExecutionErrors& e = p_.errors;
     actual.x_mm += e.position_mm * gauss(rng_);
     actual.y_mm += e.position_mm * gauss(rng_);
     actual.yaw += e.yaw_deg * CV_PI / 180 * gauss(rng_);
     actual.opening_mm += e.opening_mm * gauss(rng_);
-    const grasp::Evaluation ev = grasp::evaluate_grasp(actual, v.truth, k, p_.gripper);
-    if (ev.outcome != grasp::Outcome::success) {
-      failed(st, obj, ev.outcome);
-      return false;
-    }
-    st.outcome = grasp::Outcome::success;
+    const grasp::Evaluation ev = grasp::evaluate_grasp(actual, truth, k, p_.gripper);
+    st.outcome = ev.outcome;
+    if (ev.outcome != grasp::Outcome::success) return std::nullopt;
     // The object in the gripper: centred by the closing jaws, then slipping.
-    const vision::SceneObject& src = table_.objects[static_cast<std::size_t>(obj)];
     const Pose grip{actual.x_mm, actual.y_mm, actual.yaw};
     Pose object{src.x_mm, src.y_mm, src.theta};
     object.x += ev.centre_offset_mm * std::cos(actual.yaw);
@@ -327,24 +419,66 @@ class TidyRun {
     place_grip.x += e.position_mm * gauss(rng_);
     place_grip.y += e.position_mm * gauss(rng_);
     place_grip.a += e.yaw_deg * CV_PI / 180 * gauss(rng_);
-    const Pose final_pose = place_grip.compose(in_grip);
-    vision::SceneObject stored = src;
-    stored.x_mm = final_pose.x;
-    stored.y_mm = final_pose.y;
-    stored.theta = final_pose.a;
-    res_.tray_scene.objects.push_back(stored);
+    Pose final_pose = place_grip.compose(in_grip);
+    inject_landing_fault(st, final_pose);
+    Landing l;
+    l.object = src;
+    l.object.x_mm = final_pose.x;
+    l.object.y_mm = final_pose.y;
+    l.object.theta = final_pose.a;
     const Pose motion = final_pose.compose(Pose{src.x_mm, src.y_mm, src.theta}.inverse());
     const Pose box = motion.compose(Pose{model.box_mm.cx, model.box_mm.cy, model.box_mm.angle});
-    stored_boxes_.push_back(vision::Box{box.x, box.y, model.box_mm.w, model.box_mm.h, box.a});
+    l.box = vision::Box{box.x, box.y, model.box_mm.w, model.box_mm.h, box.a};
+    l.planned = vision::Box{planned_cx_, planned_cy_, model.box_mm.w, model.box_mm.h, target_angle};
     st.placed = true;
-    return true;
+    return l;
   }
 
-  /// Where the object really landed, whether it landed on another or outside
-  /// (exact check of the tray), and how many stored objects stay regraspable.
-  void check(Step& st, int step) {
-    const vision::Scene& tray = res_.tray_scene;
-    const auto tray_truth = vision::ground_truth(tray);
+  /// A drop on the way or a slide after release (Faults), turning the pose
+  /// the errors gave; drawn only when such faults are asked for.
+  void inject_landing_fault(Step& st, Pose& pose) {
+    const Faults& f = p_.faults;
+    if (f.drop <= 0 && f.slip <= 0) return;
+    const double u_drop = faults_.uniform(), u_slip = faults_.uniform(), dir = 2 * CV_PI * faults_.uniform();
+    const double size = faults_.uniform(), turn = 2 * faults_.uniform() - 1;
+    if (u_drop < f.drop) {
+      pose.x += 40 * size * std::cos(dir);
+      pose.y += 40 * size * std::sin(dir);
+      pose.a += CV_PI / 4 * turn;
+      add_fault(st, "drop");
+    } else if (u_slip < f.slip) {
+      pose.x += f.slip_mm * (0.5 + 0.5 * size) * std::cos(dir);
+      pose.y += f.slip_mm * (0.5 + 0.5 * size) * std::sin(dir);
+      pose.a += 5 * CV_PI / 180 * turn;
+      add_fault(st, "slip");
+    }
+  }
+
+  void add_fault(Step& st, const char* what) {
+    st.fault += st.fault.empty() ? what : std::string("+") + what;
+    ++res_.summary.faults;
+  }
+
+  /// The object is in the tray now, on top of everything there.
+  void store(const Landing& l, int obj) {
+    res_.tray_scene.objects.push_back(l.object);
+    stored_boxes_.push_back(l.box);
+    expected_.push_back(l.planned);
+    tray_object_.push_back(obj);
+  }
+
+  void unstore(std::size_t slot) {
+    const auto at = [slot](auto& v) { v.erase(v.begin() + static_cast<std::ptrdiff_t>(slot)); };
+    at(res_.tray_scene.objects);
+    at(stored_boxes_);
+    at(expected_);
+    at(tray_object_);
+  }
+
+  /// The newest object's real pose, how far it landed from its planned box,
+  /// and whether it landed on another or outside (exact check of the tray).
+  void landed(Step& st) {
+    const auto tray_truth = vision::ground_truth(res_.tray_scene);
     const vision::TruthObject& real = tray_truth.back();
     st.x_mm = real.box_cx;
     st.y_mm = real.box_cy;
@@ -363,8 +497,6 @@ class TidyRun {
         }
       st.collision = st.collision || ga == me || gb == me;
     }
-    if (p_.regrasp_check) st.regraspable = regraspable(tray_truth, step);
-    st.stored = static_cast<int>(tray.objects.size());
   }
 
   /// Every stored object, modelled from an image of the tray, grasped anew.
@@ -387,6 +519,162 @@ class TidyRun {
     return ok;
   }
 
+  // ---- Observe and correct ------------------------------------------------
+
+  std::vector<std::string> slot_names() const {
+    std::vector<std::string> names;
+    for (const int obj : tray_object_)
+      names.push_back(fmt::format("object {} ({})", obj, table_.objects[static_cast<std::size_t>(obj)].spec.name));
+    return names;
+  }
+
+  /// The tray's image after an action, modelled and matched to the stored
+  /// objects; a second and third image when the first does not add up (an
+  /// object unseen, a blob nobody explains: noise, most likely). Then the
+  /// regrasp of every seen object is planned on its model (the regrasp
+  /// check), and the row says what was seen wrong. The planner's tray becomes
+  /// the observed boxes.
+  Look look(Step& row, int step) {
+    Look lk;
+    const vision::Scene& tray = res_.tray_scene;
+    std::string retakes;
+    for (int take = 0;; ++take) {
+      vision::Scene shot = tray;
+      // The first look of a step is the regrasp check's image of the open loop.
+      shot.seed = row.round == 0 && take == 0
+                      ? core::mix_seed(seed_, 0x10000u + static_cast<std::uint64_t>(step))
+                      : core::mix_seed(seed_, 0x20000u + 256 * static_cast<std::uint64_t>(step) +
+                                                  8 * static_cast<std::uint64_t>(row.round) + static_cast<std::uint64_t>(take));
+      cv::Mat image = vision::render(shot);
+      if (p_.faults.noise > 0 && faults_.uniform() < p_.faults.noise) {
+        noise_burst(image, faults_.next());
+        add_fault(row, "noise");
+      }
+      lk.models = vision::model_objects(image, tray.camera);
+      const auto t0 = Clock::now();
+      lk.seen = observe_tray(lk.models, expected_, observe_);
+      row.observe_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+      const bool adds_up = lk.seen.unexplained_models == 0 &&
+                           std::find(lk.seen.model_of.begin(), lk.seen.model_of.end(), -1) == lk.seen.model_of.end();
+      if (adds_up || take == 2) break;
+      retakes += fmt::format("image {} shows {} objects for {}; ", take + 1, lk.models.size(), expected_.size());
+    }
+    const std::vector<vision::TruthObject> tray_truth = vision::ground_truth(tray);
+    lk.regrasp.assign(expected_.size(), std::nullopt);
+    lk.plan_status.assign(expected_.size(), grasp::PlanStatus::no_contour);
+    for (std::size_t j = 0; j < expected_.size(); ++j) {
+      const int m = lk.seen.model_of[j];
+      if (m < 0) continue;
+      const auto mm = static_cast<std::size_t>(m);
+      const auto rp = planner_->plan(lk.models[mm], grasp::obstacles_for(lk.models, mm, true), tray.camera, p_.gripper);
+      lk.plan_status[j] = rp.status;
+      if (rp.status == grasp::PlanStatus::ok) {
+        lk.regrasp[j] = rp.grasps.front();
+        // The metric, not the loop: does that grasp hold on the real object?
+        if (grasp::evaluate_grasp(rp.grasps.front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
+          ++row.regraspable;
+      } else {
+        lk.seen.issues.push_back({TrayIssue::Kind::no_regrasp, static_cast<int>(j), -1, 0});
+      }
+    }
+    std::string seen = retakes;
+    const auto names = slot_names();
+    for (const TrayIssue& i : lk.seen.issues) {
+      if (i.violation()) lk.violations.push_back(i);
+      seen += describe(i, names) + "; ";
+    }
+    if (seen.size() >= 2) seen.resize(seen.size() - 2);
+    row.seen = seen;
+    row.issues = static_cast<int>(lk.violations.size());
+    row.stored = static_cast<int>(tray.objects.size());
+    if (!row.fault.empty() && !row.seen.empty()) ++res_.summary.faults_seen;
+    // Expect each seen object where it was seen; plan around what was seen.
+    for (std::size_t j = 0; j < expected_.size(); ++j)
+      if (lk.seen.model_of[j] >= 0) expected_[j] = stored_boxes_[j] = lk.seen.boxes[j];
+    packer_.observe(lk.seen.tray_items);
+    return lk;
+  }
+
+  /// The newest object a violation involves: moving it undoes the last
+  /// action that broke the tray.
+  static int culprit(const Look& lk) {
+    int slot = -1;
+    for (const TrayIssue& i : lk.violations) slot = std::max({slot, i.slot, i.other});
+    return slot;
+  }
+
+  /// After a placement: look; under correct, move the culprit of what was
+  /// seen, look again, up to max_corrections times, then set it aside.
+  void close_loop(Step& st, int step) {
+    Look lk = look(st, step);
+    res_.steps.push_back(st);
+    if (p_.loop != TrayLoop::correct) return;
+    for (int round = 1; !lk.violations.empty(); ++round) {
+      const int slot = culprit(lk);
+      Step row;
+      row.step = step;
+      row.round = round;
+      row.object = tray_object_[static_cast<std::size_t>(slot)];
+      row.name = table_.objects[static_cast<std::size_t>(row.object)].spec.name;
+      // A set-aside whose grasps keep failing ends as a kept object too.
+      if (round > p_.max_corrections + p_.max_attempts ||
+          !correct(row, lk, static_cast<std::size_t>(slot), round > p_.max_corrections)) {
+        row.action = "keep";
+        row.issues = static_cast<int>(lk.violations.size());
+        row.seen = "planned around: " + describe(lk.violations.front(), slot_names());
+        record_unmoved(row);
+        return;
+      }
+      lk = look(row, step);
+      res_.steps.push_back(row);
+    }
+  }
+
+  /// Regrasp the object in `slot` from the tray and re-place it where the
+  /// planner finds room around the others as seen, or (`set_aside`, or no
+  /// room) take it out of the tray. False when nothing was done (no grasp
+  /// planned on it: it is kept and planned around).
+  bool correct(Step& row, const Look& lk, std::size_t slot, bool set_aside) {
+    const auto t0 = Clock::now();
+    const int m = lk.seen.model_of[slot];
+    if (m < 0 || !lk.regrasp[slot]) {
+      row.outcome = lk.plan_status[slot];
+      return false;
+    }
+    const vision::ObjectModel& model = lk.models[static_cast<std::size_t>(m)];
+    std::vector<packing::TrayItem> others = lk.seen.tray_items;
+    others.erase(others.begin() + static_cast<std::ptrdiff_t>(slot));
+    packing::OnlinePacker around(packing::from_mm(p_.tray_w_mm), packing::from_mm(p_.tray_h_mm), p_.packing);
+    around.observe(others);
+    const auto place = set_aside ? std::nullopt : around.place(packing::from_mm(model.box_mm.w), packing::from_mm(model.box_mm.h));
+    row.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+    const std::vector<vision::TruthObject> tray_truth = vision::ground_truth(res_.tray_scene);
+    const vision::SceneObject src = res_.tray_scene.objects[slot];
+    if (!place) {  // pick it up and put it beside the tray
+      row.action = "set_aside";
+      grasp::Grasp actual = *lk.regrasp[slot];
+      actual.x_mm += p_.errors.position_mm * gauss(rng_);
+      actual.y_mm += p_.errors.position_mm * gauss(rng_);
+      actual.yaw += p_.errors.yaw_deg * CV_PI / 180 * gauss(rng_);
+      actual.opening_mm += p_.errors.opening_mm * gauss(rng_);
+      row.outcome = grasp::evaluate_grasp(actual, tray_truth, static_cast<int>(slot), p_.gripper).outcome;
+      if (row.outcome == StepOutcome{grasp::Outcome::success}) {
+        given_up_[static_cast<std::size_t>(row.object)] = true;
+        unstore(slot);
+        ++res_.summary.set_aside;
+      }
+      return true;
+    }
+    row.action = "replace";
+    const std::optional<Landing> l = carry(row, src, tray_truth, static_cast<int>(slot), model, *lk.regrasp[slot], *place);
+    if (!l) return true;  // the grasp failed: the object stays where it is, and is seen again
+    unstore(slot);
+    store(*l, row.object);
+    landed(row);
+    ++res_.summary.corrections;
+    return true;
+  }
+
   void summarise() {
     TidySummary& s = res_.summary;
     s.objects = static_cast<int>(n_);
@@ -395,23 +683,33 @@ class TidyRun {
     s.steps = static_cast<int>(res_.steps.size());
     for (const Step& st : res_.steps) s.collisions += st.collision;
     s.regraspable = res_.steps.empty() ? 0 : res_.steps.back().regraspable;
+    for (auto it = res_.steps.rbegin(); it != res_.steps.rend(); ++it)
+      if (it->placed || it->action != "place") {  // the last action that looked at the tray
+        s.issues_left = it->issues;
+        break;
+      }
     const validation::Report final_rep = check_tray(vision::ground_truth(res_.tray_scene), stored_boxes_, p_);
     s.density = final_rep.density;
     s.tray_valid = final_rep.valid();
     if (!final_rep.valid()) s.first_violation = final_rep.violations.front().message;
+    s.invalid_unreported = !s.tray_valid && (!looking() || s.issues_left == 0);
   }
 
   const vision::Scene& table_;
   const TidyParams& p_;
   std::uint64_t seed_;
   bool keep_images_;
-  SplitMix64 rng_;
+  SplitMix64 rng_, faults_;
   std::size_t n_;
   std::vector<bool> on_table_, given_up_;
   std::vector<int> attempts_;
   packing::OnlinePacker packer_;
-  std::vector<vision::Box> stored_boxes_;  // the modelled boxes, moved as the objects really moved
+  // Per tray slot, in the order the objects went in (the top one last):
+  std::vector<vision::Box> stored_boxes_;  // the boxes it would be regrasped by (check_tray)
+  std::vector<vision::Box> expected_;      // where the executor expects them: planned, then last seen
+  std::vector<int> tray_object_;           // the table object
   std::unique_ptr<grasp::GraspPlanner> planner_;
+  ObserveParams observe_;
   double planned_cx_ = 0, planned_cy_ = 0;  // the planned box centre of the current step
   TidyResult res_;
 };

@@ -38,6 +38,7 @@ struct Job {
   std::string errors;
   std::string safety;  ///< the TidyOptions::safety level (empty: none given)
   double safety_mm = 0;
+  std::string loop;    ///< the TidyOptions::loops level (empty: none given)
   int objects = 0;
   executor::TidyResult result;
 };
@@ -70,6 +71,7 @@ struct StepRow {
   std::uint64_t seed = 0;
   std::string errors, safety;
   double safety_mm = 0;
+  std::string loop;
   executor::Step s;
 };
 struct TableRow {
@@ -77,15 +79,16 @@ struct TableRow {
   std::uint64_t seed = 0;
   std::string errors, safety;
   double safety_mm = 0;
+  std::string loop;
   executor::TidySummary m;
 };
 
 std::string mm3(double v) { return fmt::format("{:.3f}", v); }
 
 /// The columns both files start with: scene, seed, errors and, when safety
-/// margins are compared, safety and safety_mm.
+/// margins are compared, safety and safety_mm; when tray loops are, loop.
 template <typename Row>
-std::vector<Column<Row>> key_columns(bool by_safety) {
+std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop) {
   using C = io::CsvWriter;
   std::vector<Column<Row>> cols = {
       {"scene", [](const Row& r) { return C::cell(r.scene); }},
@@ -97,6 +100,7 @@ std::vector<Column<Row>> key_columns(bool by_safety) {
     cols.push_back({"safety_mm", [](const Row& r) { return mm3(r.safety_mm); },
                     [](Row& r, std::string_view v) { r.safety_mm = read_number(v); }});
   }
+  if (by_loop) cols.push_back({"loop", [](const Row& r) { return r.loop; }, [](Row& r, std::string_view v) { r.loop = v; }});
   return cols;
 }
 
@@ -142,17 +146,24 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   // One cell per table: error levels in the given order, seeds seed, seed+1, ...
   // With safety levels, each error level once per margin, on the same tables.
   std::vector<Job> jobs;
-  const bool by_safety = !o.safety.empty();
+  const bool by_safety = !o.safety.empty(), by_loop = !o.loops.empty();
+  const bool loop_columns = by_loop || !o.faults.empty();
+  const executor::Faults faults = executor::Faults::parse(o.faults);  // validates the form
   const std::vector<std::string> margins = by_safety ? o.safety : std::vector<std::string>{""};
+  const std::vector<std::string> loops = by_loop ? o.loops : std::vector<std::string>{""};
+  for (const std::string& loop : loops)
+    if (!loop.empty()) (void)executor::tray_loop_named(loop);
   for (const std::string& level : o.errors) {
     const executor::ExecutionErrors errors = executor::ExecutionErrors::level(level);  // validates the name
     for (const std::string& margin : margins)
+      for (const std::string& loop : loops)
       for (int k = 0; k < o.scenes; ++k) {
         Job j;
         j.scene = static_cast<int>(jobs.size());
         j.seed = o.seed + static_cast<std::uint64_t>(k);
         j.errors = level;
         j.safety = margin;
+        j.loop = loop;
         j.safety_mm = by_safety ? tidy_safety_mm(margin, errors) : executor::TidyParams{}.packing.margins.safety_mm;
         core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
         j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
@@ -163,7 +174,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   // Steps: one row each; summaries in their own file (one row per table),
   // which the summary reads back through its schema.
   using C = io::CsvWriter;
-  std::vector<Column<StepRow>> step_cols = key_columns<StepRow>(by_safety);
+  std::vector<Column<StepRow>> step_cols = key_columns<StepRow>(by_safety, by_loop);
   const std::vector<Column<StepRow>> step_rest = {
       {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
       {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
@@ -180,8 +191,19 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       {"plan_ms", [&](const StepRow& r) { return o.timing ? mm3(r.s.plan_ms) : ""; }},
   };
   step_cols.insert(step_cols.end(), step_rest.begin(), step_rest.end());
+  if (loop_columns) {
+    const std::vector<Column<StepRow>> step_loop = {
+        {"action", [](const StepRow& r) { return r.s.action; }},
+        {"round", [](const StepRow& r) { return C::cell(r.s.round); }},
+        {"fault", [](const StepRow& r) { return r.s.fault; }},
+        {"issues", [](const StepRow& r) { return C::cell(r.s.issues); }},
+        {"seen", [](const StepRow& r) { return no_commas(r.s.seen); }},
+        {"observe_ms", [&](const StepRow& r) { return o.timing ? mm3(r.s.observe_ms) : ""; }},
+    };
+    step_cols.insert(step_cols.end(), step_loop.begin(), step_loop.end());
+  }
   const Schema<StepRow> steps(std::move(step_cols));
-  std::vector<Column<TableRow>> table_cols = key_columns<TableRow>(by_safety);
+  std::vector<Column<TableRow>> table_cols = key_columns<TableRow>(by_safety, by_loop);
   const std::vector<Column<TableRow>> table_rest = {
       {"objects", [](const TableRow& r) { return C::cell(r.m.objects); },
        [](TableRow& r, std::string_view v) { r.m.objects = static_cast<int>(read_integer(v)); }},
@@ -204,6 +226,19 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       {"first_violation", [](const TableRow& r) { return no_commas(r.m.first_violation); }},
   };
   table_cols.insert(table_cols.end(), table_rest.begin(), table_rest.end());
+  if (loop_columns) {
+    const auto count = [](int executor::TidySummary::*field, const char* name) {
+      return Column<TableRow>{name, [field](const TableRow& r) { return C::cell(r.m.*field); },
+                              [field](TableRow& r, std::string_view v) { r.m.*field = static_cast<int>(read_integer(v)); }};
+    };
+    table_cols.push_back(count(&executor::TidySummary::corrections, "corrections"));
+    table_cols.push_back(count(&executor::TidySummary::set_aside, "set_aside"));
+    table_cols.push_back(count(&executor::TidySummary::faults, "faults"));
+    table_cols.push_back(count(&executor::TidySummary::faults_seen, "faults_seen"));
+    table_cols.push_back(count(&executor::TidySummary::issues_left, "issues_left"));
+    table_cols.push_back({"invalid_unreported", [](const TableRow& r) { return C::cell(r.m.invalid_unreported); },
+                          [](TableRow& r, std::string_view v) { r.m.invalid_unreported = v == "1"; }});
+  }
   const Schema<TableRow> tables(std::move(table_cols));
   const std::string h1 = steps.header(experiment), h2 = tables.header(experiment);
   CellPlan plan;
@@ -212,7 +247,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
                                     : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
                                                   o.errors_list, o.tray, o.regrasp, o.timing, gripper_key(o.gripper)) +
                                                   (o.planner == "hough" ? "" : ":" + o.planner) +
-                                                  (by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "");
+                                                  (by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "") +
+                                                  (by_loop ? ":loop=" + fmt::format("{}", fmt::join(o.loops, "|")) : "") +
+                                                  (o.faults.empty() ? "" : ":faults=" + o.faults);
   plan.outputs = {{"rows", o.out, h1}, {"summary", summary, h2, true}};
   plan.failed = [&, h2](std::size_t i) {  // no steps; the table's summary row says why
     const Job& j = jobs[i];
@@ -221,6 +258,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       keys.push_back(j.safety);
       keys.push_back(mm3(j.safety_mm));
     }
+    if (by_loop) keys.push_back(j.loop);
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
@@ -236,6 +274,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     p.packing.margins.clearance_mm = o.gripper.jaw_clearance_mm;
     p.packing.margins.safety_mm = j.safety_mm;
     p.regrasp_check = o.regrasp;
+    if (!j.loop.empty()) p.loop = executor::tray_loop_named(j.loop);
+    p.faults = faults;
     p.planner = o.planner;
     const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
     if (!o.scene.empty()) j.objects = static_cast<int>(table.objects.size());
@@ -250,8 +290,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     }
     io::CellLines lines(2);
     for (const auto& step : j.result.steps)
-      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, step}, experiment));
-    lines[1].push_back(tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.result.summary}, experiment));
+      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, step}, experiment));
+    lines[1].push_back(
+        tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.result.summary}, experiment));
     return lines;
   };
   RunControl ctl = control;
@@ -263,28 +304,40 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
 
   // Summary per error level, from the tables' rows (resumed tables included).
   const std::vector<TableRow> rows = tables.read(run.csv[1], summary);
-  out += fmt::format("{:<8}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}\n", "errors",
-                     by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "", "tables", "objects", "moved", "density", "collisions", "regrasp", "valid");
+  out += fmt::format("{:<8}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
+                     by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
+                     by_loop ? fmt::format("{:>9}", "loop") : "", "tables", "objects", "moved", "density", "collisions",
+                     "regrasp", "valid", loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", "corrections", "set_aside",
+                                                                    "faults", "unreported") : "");
   for (const std::string& level : o.errors) {
-    for (const std::string& margin : margins) {
-      long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0;
-      double dens = 0, mm = 0;
-      for (const TableRow& r : rows) {
-        if (r.errors != level || r.safety != margin) continue;
-        mm = r.safety_mm;
-        ++t;
-        objs += r.m.objects;
-        moved += r.m.moved;
-        coll += r.m.collisions;
-        regr += r.m.regraspable;
-        valid += r.m.tray_valid;
-        dens += r.m.density;
+    for (const std::string& margin : margins)
+      for (const std::string& loop : loops) {
+        long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0, corr = 0, aside = 0, flt = 0, flt_seen = 0, unrep = 0;
+        double dens = 0, mm = 0;
+        for (const TableRow& r : rows) {
+          if (r.errors != level || r.safety != margin || r.loop != loop) continue;
+          mm = r.safety_mm;
+          ++t;
+          objs += r.m.objects;
+          moved += r.m.moved;
+          coll += r.m.collisions;
+          regr += r.m.regraspable;
+          valid += r.m.tray_valid;
+          dens += r.m.density;
+          corr += r.m.corrections;
+          aside += r.m.set_aside;
+          flt += r.m.faults;
+          flt_seen += r.m.faults_seen;
+          unrep += r.m.invalid_unreported;
+        }
+        out += fmt::format("{:<8}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
+                           by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "",
+                           by_loop ? fmt::format("{:>9}", loop) : "", t, objs, 100.0 * moved / std::max(objs, 1L),
+                           100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L), valid, t,
+                           loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", corr, aside,
+                                                      fmt::format("{}/{}", flt_seen, flt), unrep)
+                                        : "");
       }
-      out += fmt::format("{:<8}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}\n", level,
-                         by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "", t, objs,
-                         100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll,
-                         100.0 * regr / std::max(moved, 1L), valid, t);
-    }
   }
   out += fmt::format("tables {}-{} of {} ({} resumed) in {:.1f} s -> {} and {}\n", run.first, run.end, run.total, run.resumed,
              run.seconds, o.out, summary);
@@ -298,7 +351,7 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   const toml::table& root = in.root;
   TidyOptions tidy;
   const toml::table& t = r.table(root, "tidy");
-  r.only_with_gripper(t, {"objects", "scenes", "errors", "safety", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
+  r.only_with_gripper(t, {"objects", "scenes", "errors", "safety", "loop", "faults", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
                       "[tidy]");
   tidy.gripper = r.gripper(t);
   if (t.get("scene")) {
@@ -317,6 +370,15 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
       if (tidy.safety.empty()) throw std::invalid_argument("'safety' lists no margin");
     });
   }
+  if (t.get("loop")) {
+    tidy.loops = parse_name_list(r.list(t, "loop"));
+    r.at(t, "loop", [&] {
+      for (const auto& l : tidy.loops) (void)executor::tray_loop_named(l);
+      if (tidy.loops.empty()) throw std::invalid_argument("'loop' lists no tray loop");
+    });
+  }
+  tidy.faults = r.str(t, "faults", "");
+  r.at(t, "faults", [&] { return executor::Faults::parse(tidy.faults); });
   tidy.tray = r.str(t, "tray", "380x280");
   r.at(t, "tray", [&] { return parse_tray(tidy.tray, "tray"); });
   tidy.regrasp = r.boolean(t, "regrasp", true);
@@ -324,7 +386,8 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   tidy.draw = r.str(t, "draw", "");  // a folder, relative to the working folder like 'output'
   tidy.timing = r.boolean(t, "timing", true);
   tidy.out = in.x.output;
-  in.check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size() * std::max<std::size_t>(1, tidy.safety.size()));
+  in.check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size() * std::max<std::size_t>(1, tidy.safety.size()) *
+                         std::max<std::size_t>(1, tidy.loops.size()));
   return tidy;
 }
 

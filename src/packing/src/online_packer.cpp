@@ -168,6 +168,19 @@ void OnlinePacker::move(std::size_t index, const TrayItem& real) {
   *this = std::move(fresh);
 }
 
+void OnlinePacker::observe(const std::vector<TrayItem>& seen) {
+  OnlinePacker fresh(tray_w_, tray_h_, params_);
+  for (TrayItem t : seen) {
+    const Length x0 = std::max<Length>(t.item.x, 0), y0 = std::max<Length>(t.item.y, 0);
+    const Length x1 = std::min(t.item.x1(), tray_w_), y1 = std::min(t.item.y1(), tray_h_);
+    if (x1 <= x0 || y1 <= y0) continue;
+    t.item = Rect{x0, y0, x1 - x0, y1 - y0};
+    fresh.take(t);
+    fresh.tray_.push_back(t);
+  }
+  *this = std::move(fresh);
+}
+
 bool OnlinePacker::has_free_regions() const noexcept { return params_.algorithm.info().keeps_free_regions; }
 
 std::size_t OnlinePacker::free_region_count() const noexcept {

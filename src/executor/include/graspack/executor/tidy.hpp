@@ -21,6 +21,7 @@
 //    object with no place in the tray.
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <variant>
 #include <vector>
 
@@ -56,6 +57,28 @@ struct ExecutionErrors {
 /// k = 2: none and low 4 mm (the floor), medium 6.5 mm, high 19.5 mm.
 double error_safety_mm(const ExecutionErrors& e, double k = 2.0, double half_length_mm = 50.0, double floor_mm = 4.0);
 
+/// What the executor does with the tray between placements (beyond the paper).
+enum class TrayLoop {
+  open,     ///< plan on where the objects were planned to go (the paper)
+  observe,  ///< model the tray after every placement; plan on the observed boxes
+  correct,  ///< observe, and regrasp and re-place an object seen breaking the tray's rules
+};
+std::string_view name(TrayLoop loop);
+/// "open", "observe" or "correct"; throws std::invalid_argument otherwise.
+TrayLoop tray_loop_named(const std::string& name);
+
+/// Seeded faults besides the Gaussian errors (beyond the paper), each drawn
+/// from its own stream so that adding one leaves the other draws alone.
+struct Faults {
+  double slip = 0;      ///< probability that an object slides after release ...
+  double slip_mm = 8;   ///< ... by 0.5-1 times this, in a random direction, turning up to 5 degrees
+  double drop = 0;      ///< probability that it drops on the way: lands up to 40 mm off and 45 degrees turned
+  double noise = 0;     ///< probability that an image of the tray comes with a burst of noise
+  [[nodiscard]] bool any() const noexcept { return slip > 0 || drop > 0 || noise > 0; }
+  /// "slip:P,drop:P,noise:P" (any subset; P in [0, 1]), or "none".
+  static Faults parse(const std::string& text);
+};
+
 struct TidyParams {
   double tray_w_mm = 380, tray_h_mm = 280;  ///< the tray beside the table
   /// bestfitDist with the gripper's jaw margins under the `shared` policy
@@ -76,6 +99,18 @@ struct TidyParams {
   ExecutionErrors errors;
   int max_attempts = 3;   ///< grasp attempts per object
   bool regrasp_check = true;
+  /// open: the paper's executor. observe and correct take a camera image of
+  /// the tray after every placement (the image the regrasp check models),
+  /// match it to the stored objects (executor/observe.hpp) and plan the next
+  /// placement on the observed boxes (OnlinePacker::observe). correct also
+  /// acts on what it sees: the newest object involved in a violation
+  /// (outside the walls, overlapping, in a jaw zone, not seen, no regrasp
+  /// planned) is regrasped from the tray and re-placed where the planner
+  /// finds room around the others as seen; with no room it is set aside.
+  TrayLoop loop = TrayLoop::open;
+  int max_corrections = 4;  ///< correct: re-placements per step before the object is set aside
+  double observe_clearance_mm = 1.0;  ///< ObserveParams::clearance_mm
+  Faults faults;
 };
 
 /// A step's object found no place in the tray.
@@ -100,6 +135,13 @@ struct Step {
   int regraspable = 0;           ///< stored objects that can be regrasped after this step
   int stored = 0;                ///< objects in the tray after this step
   double plan_ms = 0;            ///< model + delivery + grasp planning
+  // Under observe and correct:
+  std::string action = "place";  ///< place; replace (a correction), set_aside, keep (no grasp to correct it)
+  int round = 0;                 ///< 0 for the step's placement, 1, 2, ... for its corrections
+  std::string fault;             ///< the fault injected at this action (slip, drop, noise, noise+...); empty for none
+  std::string seen;              ///< what the tray's image showed wrong after this action ("; "-separated), empty if nothing
+  int issues = 0;                ///< violations seen after this action
+  double observe_ms = 0;         ///< matching the tray's models and checking them (the added cost)
 };
 
 struct TidySummary {
@@ -107,6 +149,15 @@ struct TidySummary {
   double density = 0;            ///< real footprint area in the tray / tray area (exact, rounded)
   bool tray_valid = true;        ///< the final tray passes the exact validator
   std::string first_violation;
+  // Under observe and correct:
+  int corrections = 0;           ///< re-placements
+  int set_aside = 0;             ///< objects taken out of the tray for want of a place to correct them to
+  int faults = 0;                ///< faults injected
+  int faults_seen = 0;           ///< of them, followed by something seen wrong in the tray's image
+  int issues_left = 0;           ///< violations the last image of the tray still showed
+  /// The final tray fails the exact check and the last image showed nothing
+  /// wrong: an invalid tray nobody reported (always so under open).
+  bool invalid_unreported = false;
 };
 
 struct TidyResult {

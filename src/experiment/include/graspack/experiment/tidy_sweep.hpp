@@ -27,6 +27,12 @@ struct TidyOptions {
   /// "errors" / "errors:K" (executor::error_safety_mm of the error level,
   /// k = 2 or K). Empty: the executor's fixed 4 mm, and no safety columns.
   std::vector<std::string> safety;
+  /// Tray loops to compare, each a sweep level: open, observe, correct
+  /// (executor::TrayLoop). Empty: open, and none of the loop's columns.
+  std::vector<std::string> loops;
+  /// Seeded faults, executor::Faults::parse's form ("slip:0.1,drop:0.05,noise:0.1");
+  /// empty: none. Loops or faults add the loop's columns.
+  std::string faults;
   bool regrasp = true;
   std::string planner = "hough";     ///< a registered grasp planner
   bool timing = true;

@@ -164,6 +164,12 @@ class OnlinePacker {
   /// tray_items()) really is, e.g. where the robot put it. The free regions
   /// are rebuilt from every tray item in order; throws like occupy().
   void move(std::size_t index, const TrayItem& real);
+  /// Replaces the tray's contents by what a camera saw there, in order.
+  /// Unlike occupy() and move(), the items may overlap each other (the robot
+  /// erred and nothing has corrected it yet) and reach past the walls: each
+  /// is clipped to the tray, and one wholly outside it is dropped. Throws
+  /// like occupy() for algorithms that keep no free rectangles.
+  void observe(const std::vector<TrayItem>& seen);
   /// Everything in the tray, occupied and placed, in that order.
   [[nodiscard]] const std::vector<TrayItem>& tray_items() const noexcept { return tray_; }
   /// The free rectangles in list order; empty for Skyline, which keeps none.
