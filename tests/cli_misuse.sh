@@ -121,6 +121,14 @@ expect_error "kb.toml:10: 'bound_nodes' must be an integer in 1..1000000" "$GP" 
 printf 'name = "ts"\nkind = "tidy"\noutput = "ts.csv"\n[tidy]\nsafety = ["4", "errors:x"]\n' > ts.toml
 expect_error "ts.toml:5: .*safety 'errors:x': a margin in mm, errors or errors:K" "$GP" run ts.toml
 expect_error "^graspack: error: --safety: safety 'errors:nan': k must be in" "$GP" tidy --safety errors:nan --out td.csv
+expect_error "^graspack: error: --loop: unknown tray loop 'closed': expected open, observe or correct" "$GP" tidy --loop open,closed --out td.csv
+expect_error "^graspack: error: --faults: faults 'slip:2': slip must be a probability in \[0, 1\]" "$GP" tidy --faults slip:2 --out td.csv
+expect_error "^graspack: error: --faults: faults 'drop': expected slip:P, drop:P and noise:P" "$GP" tidy --faults drop --out td.csv
+expect_error "^graspack: error: --faults: faults 'noise:nan'" "$GP" tidy --faults noise:nan --out td.csv
+printf 'name = "tl"\nkind = "tidy"\noutput = "tl.csv"\n[tidy]\nloop = ["open", "shut"]\n' > tl.toml
+expect_error "tl.toml:5: .*unknown tray loop 'shut'" "$GP" run tl.toml
+printf 'name = "tf"\nkind = "tidy"\noutput = "tf.csv"\n[tidy]\nfaults = "slip:0.1,wobble:1"\n' > tf.toml
+expect_error "tf.toml:5: .*faults 'slip:0.1,wobble:1'" "$GP" run tf.toml
 printf 'name = "g"\nkind = "grasp"\noutput = "g.csv"\n[grasp]\nobjects = "box"\nscene = "s.json"\n' > g.toml
 expect_error "g.toml:6: give 'objects' or 'scene', not both" "$GP" run g.toml
 # [instances] stream = a file of one's own (beside the experiment), with its tray.

@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include "graspack/executor/observe.hpp"
 #include "graspack/executor/tidy.hpp"
+
+#include <cmath>
 
 using namespace graspack;
 
@@ -75,4 +78,148 @@ TEST(Tidy, ErrorSizedSafetyMarginFollowsTheErrorModel) {
   EXPECT_NEAR(error_safety_mm(ExecutionErrors::level("medium")), 6.5, 0.05);
   EXPECT_NEAR(error_safety_mm(ExecutionErrors::level("high")), 19.5, 0.05);
   EXPECT_LT(error_safety_mm(ExecutionErrors::level("high"), 1.0), error_safety_mm(ExecutionErrors::level("high"), 2.0));
+}
+
+namespace {
+vision::ObjectModel seen_box(double cx, double cy, double w, double h, double angle = 0) {
+  vision::ObjectModel m;
+  m.box_mm = {cx, cy, w, h, angle};
+  return m;
+}
+using Kind = executor::TrayIssue::Kind;
+bool has(const executor::TrayObservation& o, Kind k, int slot, int other = -2) {
+  for (const auto& i : o.issues)
+    if (i.kind == k && i.slot == slot && (other == -2 || i.other == other)) return true;
+  return false;
+}
+}  // namespace
+
+TEST(ObserveTray, MatchesModelsToStoredObjectsWhateverTheirOrder) {
+  const std::vector<vision::Box> expected = {{60, 50, 80, 30, 0}, {250, 200, 60, 40, 0}};
+  // The modeller lists larger first; the second object landed 3 mm off.
+  const auto o = executor::observe_tray({seen_box(253, 200, 60, 40), seen_box(60, 50, 80, 30)}, expected, {});
+  EXPECT_EQ(o.model_of, (std::vector<int>{1, 0}));
+  EXPECT_TRUE(o.issues.empty()) << executor::describe(o.issues.front());
+  ASSERT_EQ(o.tray_items.size(), 2u);
+  // The planner keeps clear of the observed box, jaws across its short side.
+  EXPECT_EQ(o.tray_items[1].item.x, packing::from_mm(223));
+  EXPECT_EQ(o.tray_items[1].jaw_axis, packing::Axis::y);
+}
+
+TEST(ObserveTray, SeesOverlapsBlockedZonesWallsAndDrops) {
+  executor::ObserveParams p;  // 380 x 280 tray, 10 mm zones, 1 mm clearance
+  const std::vector<vision::Box> expected = {{60, 50, 80, 30, 0}, {60, 100, 80, 30, 0}, {300, 200, 40, 30, 0}};
+  // Object 1 came down 4 mm into object 0's upper jaw zone (y 65..75); object 2 dropped 30 mm off and past the wall.
+  const auto o = executor::observe_tray({seen_box(60, 86, 80, 30), seen_box(60, 50, 80, 30), seen_box(360, 210, 40, 30)}, expected, p);
+  EXPECT_TRUE(has(o, Kind::zone_blocked, 1, 0));
+  EXPECT_FALSE(has(o, Kind::overlap, 1, 0));
+  EXPECT_TRUE(has(o, Kind::outside, 2));
+  EXPECT_TRUE(has(o, Kind::off_target, 2));
+  EXPECT_TRUE(has(o, Kind::off_target, 1));  // 14 mm off
+  // Overlapping boxes, and one object nobody sees (the other lies on it).
+  const auto o2 = executor::observe_tray({seen_box(60, 50, 80, 30), seen_box(90, 60, 80, 30)},
+                                         {{60, 50, 80, 30, 0}, {90, 60, 80, 30, 0}, {95, 62, 30, 20, 0}}, p);
+  EXPECT_TRUE(has(o2, Kind::overlap, 1, 0));
+  EXPECT_TRUE(has(o2, Kind::unseen, 2, 1));
+  // A blob that is nobody, over object 0.
+  const auto o3 = executor::observe_tray({seen_box(60, 50, 80, 30), seen_box(70, 55, 20, 20)}, {{60, 50, 80, 30, 0}}, p);
+  EXPECT_EQ(o3.unexplained_models, 1);
+  EXPECT_TRUE(has(o3, Kind::unexplained, 0));
+  // Nothing wrong 2 mm apart; within the clearance it is a violation.
+  const auto ok = executor::observe_tray({seen_box(100, 100, 40, 30), seen_box(142, 100, 40, 30)},
+                                         {{100, 100, 40, 30, 0}, {142, 100, 40, 30, 0}}, p);
+  EXPECT_TRUE(ok.issues.empty());
+  const auto near = executor::observe_tray({seen_box(100, 100, 40, 30), seen_box(140.5, 100, 40, 30)},
+                                           {{100, 100, 40, 30, 0}, {140.5, 100, 40, 30, 0}}, p);
+  EXPECT_TRUE(has(near, Kind::overlap, 1, 0));
+}
+
+TEST(ObserveTray, ASquareBoxKeepsTheJawAxisItWasStoredWith) {
+  // A shaker stored with its jaws across y; the modeller happens to see its
+  // nearly square box turned by 90 degrees.
+  const auto o = executor::observe_tray({seen_box(100, 100, 40, 39, M_PI / 2)}, {{100, 100, 40, 39, 0}}, {});
+  EXPECT_NEAR(std::remainder(o.boxes[0].angle, M_PI), 0.0, 1e-9);
+  EXPECT_EQ(o.tray_items[0].jaw_axis, packing::Axis::y);
+  // A clearly oblong box is left as seen.
+  const auto o2 = executor::observe_tray({seen_box(100, 100, 60, 30, M_PI / 2)}, {{100, 100, 60, 30, 0}}, {});
+  EXPECT_EQ(o2.tray_items[0].jaw_axis, packing::Axis::x);
+}
+
+TEST(ObserveTray, BoxPenetration) {
+  EXPECT_NEAR(executor::box_penetration({0, 0, 10, 10, 0}, {8, 0, 10, 10, 0}), 2.0, 1e-9);
+  EXPECT_NEAR(executor::box_penetration({0, 0, 10, 10, 0}, {13, 0, 10, 10, 0}), -3.0, 1e-9);
+  // A diamond beside a square: apart although their bounding boxes overlap.
+  EXPECT_LT(executor::box_penetration({0, 0, 10, 10, 0}, {12.5, 0, 10, 10, M_PI / 4}), 0.0);
+}
+
+TEST(OnlinePackerObserve, TakesOverlappingObservedItemsAndPlansAroundThem) {
+  packing::PackParameters params;
+  packing::OnlinePacker packer(packing::from_mm(200), packing::from_mm(100), params);
+  // Two items the robot left overlapping, one reaching past the wall.
+  packer.observe({{{packing::from_mm(0), packing::from_mm(0), packing::from_mm(60), packing::from_mm(60)}, packing::Axis::y},
+                  {{packing::from_mm(50), packing::from_mm(20), packing::from_mm(60), packing::from_mm(90)}, packing::Axis::y}});
+  ASSERT_EQ(packer.tray_items().size(), 2u);
+  EXPECT_EQ(packer.tray_items()[1].item.y1(), packing::from_mm(100));  // clipped
+  const auto p = packer.place(packing::from_mm(80), packing::from_mm(90));
+  ASSERT_TRUE(p);
+  for (const auto& t : packer.tray_items())
+    if (!(t.item == p->item)) {
+      EXPECT_FALSE(t.item.overlaps(p->item));
+    }
+  EXPECT_FALSE(packer.place(packing::from_mm(100), packing::from_mm(50)));
+}
+
+TEST(TidyLoop, CorrectingKeepsTraysValidWhereTheOpenExecutorFails) {
+  // Medium errors with the fixed 4 mm margin on a family of tables: the open
+  // executor leaves invalid trays; looking and correcting must leave no more,
+  // and never one it did not report.
+  executor::TidyParams open;
+  open.errors = executor::ExecutionErrors::level("medium");
+  open.regrasp_check = false;
+  executor::TidyParams correct = open;
+  correct.loop = executor::TrayLoop::correct;
+  int valid_open = 0, valid_correct = 0, moved_open = 0, moved_correct = 0;
+  for (std::uint64_t seed = 1; seed <= 6; ++seed) {
+    const vision::Scene table = executor::random_table(12, seed);
+    const auto a = executor::tidy(table, open, seed), b = executor::tidy(table, correct, seed);
+    valid_open += a.summary.tray_valid;
+    valid_correct += b.summary.tray_valid;
+    moved_open += a.summary.moved;
+    moved_correct += b.summary.moved;
+    EXPECT_FALSE(b.summary.invalid_unreported) << "seed " << seed << ": " << b.summary.first_violation;
+    EXPECT_TRUE(a.summary.tray_valid || a.summary.invalid_unreported);  // the open executor never looks
+    for (const auto& s : b.steps)
+      if (s.action == "replace") {
+        EXPECT_GT(s.round, 0);
+        EXPECT_FALSE(s.seen.empty() && s.issues > 0);
+      }
+  }
+  EXPECT_GE(valid_correct, valid_open);
+  EXPECT_EQ(valid_correct, 6);
+  EXPECT_GE(moved_correct, moved_open * 9 / 10);
+}
+
+TEST(TidyLoop, InjectedFaultsAreSeen) {
+  executor::TidyParams p;
+  p.loop = executor::TrayLoop::correct;
+  p.regrasp_check = false;
+  p.faults = executor::Faults::parse("slip:1");
+  const auto r = executor::tidy(six_apart(), p, 1);
+  int slips = 0;
+  for (const auto& s : r.steps)
+    if (s.fault == "slip") {
+      ++slips;
+      EXPECT_NE(s.seen.find("off its place"), std::string::npos) << s.name << ": " << s.seen;
+    }
+  EXPECT_GE(slips, 6);
+  EXPECT_EQ(r.summary.faults, slips);
+  EXPECT_EQ(r.summary.faults_seen, slips);
+  EXPECT_FALSE(r.summary.invalid_unreported) << r.summary.first_violation;
+  // The same faults on the open executor go unseen.
+  p.loop = executor::TrayLoop::open;
+  const auto o = executor::tidy(six_apart(), p, 1);
+  EXPECT_EQ(o.summary.faults_seen, 0);
+  EXPECT_THROW(executor::Faults::parse("slip:2"), std::invalid_argument);
+  EXPECT_THROW(executor::Faults::parse("wobble:0.1"), std::invalid_argument);
+  EXPECT_THROW(executor::tray_loop_named("closed"), std::invalid_argument);
 }

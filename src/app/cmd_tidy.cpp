@@ -42,8 +42,8 @@ Runner add_tidy(CLI::App& app) {
                  "correct (observe, and regrasp and re-place an object seen breaking the tray's rules); adds the "
                  "columns loop, action, round, fault, issues, seen, observe_ms and the summary's loop columns");
   app.add_option("--faults", o->faults,
-                 "Seeded faults besides the errors: slip:P (an object slides 4-8 mm after release), drop:P (it drops "
-                 "on the way, up to 40 mm off and 45 deg turned), noise:P (a tray image with a burst of noise), "
+                 "Seeded faults besides the errors: slip:P (an object slides 6-12 mm after release), drop:P (it drops "
+                 "on the way: 10-40 mm off, turned up to 45 deg), noise:P (a tray image with a burst of noise), "
                  "comma-separated, P in [0, 1]; adds the loop's columns");
   app.add_option("--tray", o->tray, "Tray size LxW in mm")->capture_default_str();
   app.add_option("--planner", o->planner, "Grasp planner, for picking and the regrasp check: " + grasp::grasp_planner_names())

@@ -71,10 +71,19 @@ std::string describe(const TrayIssue& i, const std::vector<std::string>& names) 
   };
   using K = TrayIssue::Kind;
   switch (i.kind) {
-    case K::outside: return fmt::format("{} reaches {:.1f} mm past the wall", who(i.slot), i.mm);
-    case K::overlap: return fmt::format("{} overlaps {} by {:.1f} mm", who(i.slot), who(i.other), i.mm);
-    case K::zone_blocked: return fmt::format("{} lies {:.1f} mm in a jaw zone of {}", who(i.slot), i.mm, who(i.other));
-    case K::zone_outside: return fmt::format("a jaw zone of {} reaches {:.1f} mm past the wall", who(i.slot), i.mm);
+    // A negative depth: closer than the clearance, not yet touching.
+    case K::outside:
+      return i.mm >= 0 ? fmt::format("{} reaches {:.1f} mm past the wall", who(i.slot), i.mm)
+                       : fmt::format("{} is {:.1f} mm from the wall", who(i.slot), -i.mm);
+    case K::overlap:
+      return i.mm >= 0 ? fmt::format("{} overlaps {} by {:.1f} mm", who(i.slot), who(i.other), i.mm)
+                       : fmt::format("{} is {:.1f} mm from {}", who(i.slot), -i.mm, who(i.other));
+    case K::zone_blocked:
+      return i.mm >= 0 ? fmt::format("{} lies {:.1f} mm in a jaw zone of {}", who(i.slot), i.mm, who(i.other))
+                       : fmt::format("{} is {:.1f} mm from a jaw zone of {}", who(i.slot), -i.mm, who(i.other));
+    case K::zone_outside:
+      return i.mm >= 0 ? fmt::format("a jaw zone of {} reaches {:.1f} mm past the wall", who(i.slot), i.mm)
+                       : fmt::format("a jaw zone of {} is {:.1f} mm from the wall", who(i.slot), -i.mm);
     case K::unseen:
       return i.other >= 0 ? fmt::format("{} not seen (under {})", who(i.slot), who(i.other)) : fmt::format("{} not seen", who(i.slot));
     case K::unexplained: return fmt::format("an unexplained blob lies over {}", who(i.slot));
@@ -104,7 +113,21 @@ TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, con
       object_of[k] = static_cast<int>(j);
     }
   o.boxes.resize(n);
-  for (std::size_t j = 0; j < n; ++j) o.boxes[j] = o.model_of[j] >= 0 ? models[static_cast<std::size_t>(o.model_of[j])].box_mm : expected[j];
+  for (std::size_t j = 0; j < n; ++j) {
+    if (o.model_of[j] < 0) {
+      o.boxes[j] = expected[j];
+      continue;
+    }
+    vision::Box b = models[static_cast<std::size_t>(o.model_of[j])].box_mm;
+    // A nearly square box (a shaker) has no telling long side: its angle is
+    // the modeller's whim. Keep the jaw axis the object was stored with.
+    const auto turn = [](double a, double b2) { return std::abs(std::remainder(a - b2, M_PI)); };
+    if (b.h > p.square_ratio * b.w && turn(b.angle + M_PI / 2, expected[j].angle) < turn(b.angle, expected[j].angle)) {
+      std::swap(b.w, b.h);
+      b.angle = std::fmod(b.angle + M_PI / 2, M_PI);
+    }
+    o.boxes[j] = b;
+  }
   const double tol = -p.clearance_mm;  // a penetration beyond this is a violation
   using K = TrayIssue::Kind;
   const auto add = [&](K kind, std::size_t slot, int other, double mm) { o.issues.push_back({kind, static_cast<int>(slot), other, mm}); };

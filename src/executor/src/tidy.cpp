@@ -229,6 +229,7 @@ class TidyRun {
         n_(table.objects.size()),
         on_table_(n_, true),
         given_up_(n_, false),
+        kept_(n_, false),
         attempts_(n_, 0),
         packer_(packing::from_mm(p.tray_w_mm), packing::from_mm(p.tray_h_mm), p.packing),
         planner_(grasp::make_grasp_planner(p.planner)) {
@@ -442,8 +443,8 @@ class TidyRun {
     const double u_drop = faults_.uniform(), u_slip = faults_.uniform(), dir = 2 * CV_PI * faults_.uniform();
     const double size = faults_.uniform(), turn = 2 * faults_.uniform() - 1;
     if (u_drop < f.drop) {
-      pose.x += 40 * size * std::cos(dir);
-      pose.y += 40 * size * std::sin(dir);
+      pose.x += (10 + 30 * size) * std::cos(dir);
+      pose.y += (10 + 30 * size) * std::sin(dir);
       pose.a += CV_PI / 4 * turn;
       add_fault(st, "drop");
     } else if (u_slip < f.slip) {
@@ -538,6 +539,7 @@ class TidyRun {
     Look lk;
     const vision::Scene& tray = res_.tray_scene;
     std::string retakes;
+    cv::Mat shown;
     for (int take = 0;; ++take) {
       vision::Scene shot = tray;
       // The first look of a step is the regrasp check's image of the open loop.
@@ -551,6 +553,7 @@ class TidyRun {
         add_fault(row, "noise");
       }
       lk.models = vision::model_objects(image, tray.camera);
+      if (keep_images_) shown = image;
       const auto t0 = Clock::now();
       lk.seen = observe_tray(lk.models, expected_, observe_);
       row.observe_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -562,7 +565,9 @@ class TidyRun {
     const std::vector<vision::TruthObject> tray_truth = vision::ground_truth(tray);
     lk.regrasp.assign(expected_.size(), std::nullopt);
     lk.plan_status.assign(expected_.size(), grasp::PlanStatus::no_contour);
-    for (std::size_t j = 0; j < expected_.size(); ++j) {
+    // Correct needs the regrasps; observe plans them for the regrasp check only.
+    const bool plan_regrasps = p_.loop == TrayLoop::correct || p_.regrasp_check;
+    for (std::size_t j = 0; j < expected_.size() && plan_regrasps; ++j) {
       const int m = lk.seen.model_of[j];
       if (m < 0) continue;
       const auto mm = static_cast<std::size_t>(m);
@@ -571,7 +576,8 @@ class TidyRun {
       if (rp.status == grasp::PlanStatus::ok) {
         lk.regrasp[j] = rp.grasps.front();
         // The metric, not the loop: does that grasp hold on the real object?
-        if (grasp::evaluate_grasp(rp.grasps.front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
+        if (p_.regrasp_check &&
+            grasp::evaluate_grasp(rp.grasps.front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
           ++row.regraspable;
       } else {
         lk.seen.issues.push_back({TrayIssue::Kind::no_regrasp, static_cast<int>(j), -1, 0});
@@ -588,6 +594,7 @@ class TidyRun {
     row.issues = static_cast<int>(lk.violations.size());
     row.stored = static_cast<int>(tray.objects.size());
     if (!row.fault.empty() && !row.seen.empty()) ++res_.summary.faults_seen;
+    if (keep_images_) res_.tray_images.emplace_back(fmt::format("{:02}_{}", step, row.round), draw_look(shown.clone(), lk));
     // Expect each seen object where it was seen; plan around what was seen.
     for (std::size_t j = 0; j < expected_.size(); ++j)
       if (lk.seen.model_of[j] >= 0) expected_[j] = stored_boxes_[j] = lk.seen.boxes[j];
@@ -595,35 +602,93 @@ class TidyRun {
     return lk;
   }
 
-  /// The newest object a violation involves: moving it undoes the last
-  /// action that broke the tray.
-  static int culprit(const Look& lk) {
-    int slot = -1;
-    for (const TrayIssue& i : lk.violations) slot = std::max({slot, i.slot, i.other});
-    return slot;
+  /// The observed boxes and their jaw zones over the tray's image: red for
+  /// objects in a violation, green for the rest.
+  cv::Mat draw_look(cv::Mat image, const Look& lk) const {
+    const vision::Camera& cam = res_.tray_scene.camera;
+    const auto poly = [&](const vision::Box& b, const cv::Scalar& colour, int thickness) {
+      const double c = std::cos(b.angle), s = std::sin(b.angle);
+      std::vector<cv::Point> px;
+      for (const auto& [u, v] : {std::pair{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}) {
+        const Eigen::Vector2d p = cam.table_to_pixel(
+            {b.cx + c * u * b.w / 2 - s * v * b.h / 2, b.cy + s * u * b.w / 2 + c * v * b.h / 2});
+        px.emplace_back(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+      }
+      cv::polylines(image, px, true, colour, thickness, cv::LINE_AA);
+    };
+    const double depth = observe_.zone_depth_mm;
+    for (std::size_t j = 0; j < lk.seen.boxes.size(); ++j) {
+      bool bad = false;
+      for (const TrayIssue& i : lk.violations) bad = bad || i.slot == static_cast<int>(j) || i.other == static_cast<int>(j);
+      const cv::Scalar colour = bad ? cv::Scalar(0, 0, 230) : cv::Scalar(0, 170, 0);
+      const vision::Box& b = lk.seen.boxes[j];
+      poly(b, colour, 2);
+      const double off = b.h / 2 + depth / 2, nx = -std::sin(b.angle), ny = std::cos(b.angle);
+      for (const double side : {1.0, -1.0})
+        poly(vision::Box{b.cx + side * off * nx, b.cy + side * off * ny, b.w, depth, b.angle}, colour, 1);
+    }
+    const cv::Point tl = [&] {
+      const Eigen::Vector2d p = cam.table_to_pixel({0, 0});
+      return cv::Point(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+    }();
+    const cv::Point br = [&] {
+      const Eigen::Vector2d p = cam.table_to_pixel({p_.tray_w_mm, p_.tray_h_mm});
+      return cv::Point(static_cast<int>(std::lround(p.x())), static_cast<int>(std::lround(p.y())));
+    }();
+    cv::rectangle(image, tl, br, cv::Scalar(200, 120, 0), 1);
+    return image;
   }
 
-  /// After a placement: look; under correct, move the culprit of what was
-  /// seen, look again, up to max_corrections times, then set it aside.
+  /// Who to move: the objects the violations involve, newest first (moving
+  /// the newest undoes the last action that broke the tray), leaving out
+  /// those kept for good and those whose regrasp failed in this step (their
+  /// neighbour in the violation may be the one to move).
+  std::vector<std::size_t> suspects(const Look& lk, const std::vector<int>& failed) const {
+    std::vector<std::size_t> out;
+    for (const TrayIssue& i : lk.violations)
+      for (const int slot : {i.slot, i.other}) {
+        if (slot < 0) continue;
+        const int obj = tray_object_[static_cast<std::size_t>(slot)];
+        if (kept_[static_cast<std::size_t>(obj)] || std::find(failed.begin(), failed.end(), obj) != failed.end()) continue;
+        out.push_back(static_cast<std::size_t>(slot));
+      }
+    std::sort(out.begin(), out.end(), std::greater<>());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+    return out;
+  }
+
+  /// After a placement: look; under correct, move the newest suspect of
+  /// what was seen and look again; after max_corrections re-placements in a
+  /// step, set the suspect aside. An object no grasp is planned on is kept
+  /// and planned around for good (a `keep` row); a failed regrasp passes to
+  /// the next suspect, and the step ends when none is left.
   void close_loop(Step& st, int step) {
     Look lk = look(st, step);
     res_.steps.push_back(st);
     if (p_.loop != TrayLoop::correct) return;
+    std::vector<int> failed;
+    int replaced = 0;
     for (int round = 1; !lk.violations.empty(); ++round) {
-      const int slot = culprit(lk);
+      const std::vector<std::size_t> who = suspects(lk, failed);
+      if (who.empty()) return;
+      const std::size_t slot = who.front();
       Step row;
       row.step = step;
       row.round = round;
-      row.object = tray_object_[static_cast<std::size_t>(slot)];
+      row.object = tray_object_[slot];
       row.name = table_.objects[static_cast<std::size_t>(row.object)].spec.name;
-      // A set-aside whose grasps keep failing ends as a kept object too.
-      if (round > p_.max_corrections + p_.max_attempts ||
-          !correct(row, lk, static_cast<std::size_t>(slot), round > p_.max_corrections)) {
+      if (!correct(row, lk, slot, replaced >= p_.max_corrections)) {
         row.action = "keep";
         row.issues = static_cast<int>(lk.violations.size());
-        row.seen = "planned around: " + describe(lk.violations.front(), slot_names());
+        row.seen = "planned around: no regrasp planned";
+        kept_[static_cast<std::size_t>(row.object)] = true;
         record_unmoved(row);
-        return;
+        continue;
+      }
+      if (row.outcome == StepOutcome{grasp::Outcome::success}) {
+        ++replaced;
+      } else {
+        failed.push_back(row.object);
       }
       lk = look(row, step);
       res_.steps.push_back(row);
@@ -702,6 +767,7 @@ class TidyRun {
   SplitMix64 rng_, faults_;
   std::size_t n_;
   std::vector<bool> on_table_, given_up_;
+  std::vector<bool> kept_;  // correct: left where it is and planned around for good (no regrasp planned)
   std::vector<int> attempts_;
   packing::OnlinePacker packer_;
   // Per tray slot, in the order the objects went in (the top one last):

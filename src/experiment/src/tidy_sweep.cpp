@@ -60,7 +60,7 @@ void check_draw_folder(const std::string& dir, io::Overwrite overwrite) {
   if (!fs::is_directory(d, ec) || overwrite == io::Overwrite::replace) return;
   for (const auto& e : fs::directory_iterator(d, ec)) {
     const std::string n = e.path().filename().string();
-    if (n == "tray.png" || (n.rfind("step_", 0) == 0 && e.path().extension() == ".png"))
+    if (n == "tray.png" || ((n.rfind("step_", 0) == 0 || n.rfind("look_", 0) == 0) && e.path().extension() == ".png"))
       throw io::InputError(e.path().string(), 0, "--draw: pictures of an earlier run are here; pass --force to replace them");
   }
 }
@@ -285,6 +285,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       const auto& r = j.result;
       for (std::size_t k = 0; k < r.step_images.size(); ++k)
         write_png((std::filesystem::path(o.draw) / fmt::format("step_{:02}.png", k)).string(), r.step_images[k], control.overwrite);
+      for (const auto& [name, image] : r.tray_images)
+        write_png((std::filesystem::path(o.draw) / fmt::format("look_{}.png", name)).string(), image, control.overwrite);
       if (!r.tray_scene.objects.empty())
         write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(r.tray_scene), control.overwrite);
     }

@@ -18,7 +18,7 @@ namespace graspack::executor {
 
 struct ObserveParams {
   double tray_w_mm = 380, tray_h_mm = 280;
-  double zone_depth_mm = 10;  ///< jaw + clearance: how deep a jaw zone is, beside the box's long sides
+  double zone_depth_mm = 10;  ///< jaw + clearance: how deep a jaw zone is, beside the box's w sides (its long ones but see square_ratio)
   /// Objects seen closer than this to each other, to a jaw zone or to a wall
   /// count as a violation: the modeller's boxes are about half a pixel of
   /// the tray camera (0.7 mm per pixel) off, and a violation missed leaves an
@@ -27,6 +27,10 @@ struct ObserveParams {
   /// An object seen further than this from where it should be is reported
   /// (a slip, a drop), even when it breaks no rule.
   double off_mm = 5;
+  /// A box whose short side is over this fraction of its long side is taken
+  /// as square: its sides are turned to the jaw axis it was stored with
+  /// (then w < h, and the jaw zones lie beside the w sides still).
+  double square_ratio = 0.9;
 };
 
 /// What one stored object's observation breaks, or that it was not seen.

@@ -71,8 +71,8 @@ TrayLoop tray_loop_named(const std::string& name);
 /// from its own stream so that adding one leaves the other draws alone.
 struct Faults {
   double slip = 0;      ///< probability that an object slides after release ...
-  double slip_mm = 8;   ///< ... by 0.5-1 times this, in a random direction, turning up to 5 degrees
-  double drop = 0;      ///< probability that it drops on the way: lands up to 40 mm off and 45 degrees turned
+  double slip_mm = 12;  ///< ... by 0.5-1 times this, in a random direction, turning up to 5 degrees
+  double drop = 0;      ///< probability that it drops on the way: lands 10-40 mm off, turned up to 45 degrees
   double noise = 0;     ///< probability that an image of the tray comes with a burst of noise
   [[nodiscard]] bool any() const noexcept { return slip > 0 || drop > 0 || noise > 0; }
   /// "slip:P,drop:P,noise:P" (any subset; P in [0, 1]), or "none".
@@ -165,6 +165,10 @@ struct TidyResult {
   TidySummary summary;
   vision::Scene tray_scene;      ///< the final tray, for drawing (Figure 5d)
   std::vector<cv::Mat> step_images;  ///< camera image of each step (when asked for)
+  /// Under observe and correct (when asked for): each image of the tray the
+  /// loop looked at, the observed boxes drawn (green, red when in a
+  /// violation) with their jaw zones, named "SS_R" by step and round.
+  std::vector<std::pair<std::string, cv::Mat>> tray_images;
 };
 
 /// A table of `n` objects from the library at seeded poses (some touching or overlapping).
