@@ -28,7 +28,7 @@ Tray make_tray(int n) {
   t.params.loop = executor::TrayLoop::observe;
   t.params.regrasp_check = false;
   const executor::TidyResult r = executor::tidy(executor::random_table(n, 3), t.params, 3);
-  t.models = vision::model_objects(vision::render(r.tray_scene), r.tray_scene.camera);
+  t.models = vision::model_objects(vision::render(r.tray_scene), r.tray_scene.camera, t.params.tray_modeller);
   for (const auto& m : t.models) t.expected.push_back(m.box_mm);  // as last seen
   return t;
 }
@@ -48,7 +48,8 @@ void BM_ObserveTray(benchmark::State& state) {
   state.counters["stored"] = static_cast<double>(t.expected.size());
 }
 
-/// For scale: modelling the same tray image (done by the regrasp check anyway).
+/// For scale: modelling the same tray image with the loop's modeller (the
+/// open executor's regrasp check models it with the default one anyway).
 void BM_ModelTrayImage(benchmark::State& state) {
   cv::setNumThreads(1);
   executor::TidyParams p;
@@ -56,7 +57,7 @@ void BM_ModelTrayImage(benchmark::State& state) {
   p.regrasp_check = false;
   const executor::TidyResult r = executor::tidy(executor::random_table(static_cast<int>(state.range(0)), 3), p, 3);
   const cv::Mat image = vision::render(r.tray_scene);
-  for (auto _ : state) benchmark::DoNotOptimize(vision::model_objects(image, r.tray_scene.camera).size());
+  for (auto _ : state) benchmark::DoNotOptimize(vision::model_objects(image, r.tray_scene.camera, p.tray_modeller).size());
   state.counters["stored"] = static_cast<double>(r.tray_scene.objects.size());
 }
 

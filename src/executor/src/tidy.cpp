@@ -230,10 +230,14 @@ class TidyRun {
         on_table_(n_, true),
         given_up_(n_, false),
         kept_(n_, false),
+        regrasp_failures_(n_, 0),
         attempts_(n_, 0),
         packer_(packing::from_mm(p.tray_w_mm), packing::from_mm(p.tray_h_mm), p.packing),
         planner_(grasp::make_grasp_planner(p.planner)) {
-    // The tray's camera: straight above its centre, high enough to see it whole.
+    // The tray's camera: straight above its centre, high enough to see it
+    // whole. (Seeing 60 mm around it instead of 30 let the loop regrasp more
+    // objects that landed across a wall, but the coarser pixels cost more
+    // regrasps elsewhere: 97.5 % instead of 100 % at medium errors.)
     const double h = std::max((p.tray_w_mm + 60) * 600 / 640, (p.tray_h_mm + 60) * 600 / 480);
     res_.tray_scene.camera = vision::Camera::looking_down(h, p.tray_w_mm / 2, p.tray_h_mm / 2);
     res_.tray_scene.render = table.render;
@@ -264,7 +268,7 @@ class TidyRun {
   struct Look {
     std::vector<vision::ObjectModel> models;
     TrayObservation seen;
-    std::vector<std::optional<grasp::Grasp>> regrasp;  // per slot: the grasp planned on its model
+    std::vector<std::vector<grasp::Grasp>> regrasps;   // per slot: the grasps planned on its model, best first
     std::vector<grasp::PlanStatus> plan_status;        // per slot: how planning it went
     std::vector<TrayIssue> violations;
   };
@@ -383,19 +387,27 @@ class TidyRun {
     vision::Box box, planned;
   };
 
-  /// Pick `src` (truth object k of `truth`) with the robot's errors (the
-  /// exact check decides whether the grasp holds), then place it so the
-  /// modelled box would land on the planned box. nullopt when the grasp
-  /// failed; st.outcome says how it went.
-  std::optional<Landing> carry(Step& st, const vision::SceneObject& src, const std::vector<vision::TruthObject>& truth, int k,
-                               const vision::ObjectModel& model, const grasp::Grasp& planned, const packing::Placement& place) {
+  /// The gripper closes on truth object k with the robot's errors; the exact
+  /// check says whether the grasp holds.
+  std::pair<grasp::Grasp, grasp::Evaluation> grip(const grasp::Grasp& planned, const std::vector<vision::TruthObject>& truth,
+                                                  int k) {
     grasp::Grasp actual = planned;
     const ExecutionErrors& e = p_.errors;
     actual.x_mm += e.position_mm * gauss(rng_);
     actual.y_mm += e.position_mm * gauss(rng_);
     actual.yaw += e.yaw_deg * CV_PI / 180 * gauss(rng_);
     actual.opening_mm += e.opening_mm * gauss(rng_);
-    const grasp::Evaluation ev = grasp::evaluate_grasp(actual, truth, k, p_.gripper);
+    return {actual, grasp::evaluate_grasp(actual, truth, k, p_.gripper)};
+  }
+
+  /// Pick `src` (truth object k of `truth`) with the robot's errors (the
+  /// exact check decides whether the grasp holds), then place it so the
+  /// modelled box would land on the planned box. nullopt when the grasp
+  /// failed; st.outcome says how it went.
+  std::optional<Landing> carry(Step& st, const vision::SceneObject& src, const std::vector<vision::TruthObject>& truth, int k,
+                               const vision::ObjectModel& model, const grasp::Grasp& planned, const packing::Placement& place) {
+    const auto [actual, ev] = grip(planned, truth, k);
+    const ExecutionErrors& e = p_.errors;
     st.outcome = ev.outcome;
     if (ev.outcome != grasp::Outcome::success) return std::nullopt;
     // The object in the gripper: centred by the closing jaws, then slipping.
@@ -552,7 +564,7 @@ class TidyRun {
         noise_burst(image, faults_.next());
         add_fault(row, "noise");
       }
-      lk.models = vision::model_objects(image, tray.camera);
+      lk.models = vision::model_objects(image, tray.camera, p_.tray_modeller);
       if (keep_images_) shown = image;
       const auto t0 = Clock::now();
       lk.seen = observe_tray(lk.models, expected_, observe_);
@@ -563,7 +575,7 @@ class TidyRun {
       retakes += fmt::format("image {} shows {} objects for {}; ", take + 1, lk.models.size(), expected_.size());
     }
     const std::vector<vision::TruthObject> tray_truth = vision::ground_truth(tray);
-    lk.regrasp.assign(expected_.size(), std::nullopt);
+    lk.regrasps.assign(expected_.size(), {});
     lk.plan_status.assign(expected_.size(), grasp::PlanStatus::no_contour);
     // Correct needs the regrasps; observe plans them for the regrasp check only.
     const bool plan_regrasps = p_.loop == TrayLoop::correct || p_.regrasp_check;
@@ -574,7 +586,7 @@ class TidyRun {
       const auto rp = planner_->plan(lk.models[mm], grasp::obstacles_for(lk.models, mm, true), tray.camera, p_.gripper);
       lk.plan_status[j] = rp.status;
       if (rp.status == grasp::PlanStatus::ok) {
-        lk.regrasp[j] = rp.grasps.front();
+        lk.regrasps[j] = rp.grasps;
         // The metric, not the loop: does that grasp hold on the real object?
         if (p_.regrasp_check &&
             grasp::evaluate_grasp(rp.grasps.front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
@@ -702,11 +714,16 @@ class TidyRun {
   bool correct(Step& row, const Look& lk, std::size_t slot, bool set_aside) {
     const auto t0 = Clock::now();
     const int m = lk.seen.model_of[slot];
-    if (m < 0 || !lk.regrasp[slot]) {
+    if (m < 0 || lk.regrasps[slot].empty()) {
       row.outcome = lk.plan_status[slot];
       return false;
     }
     const vision::ObjectModel& model = lk.models[static_cast<std::size_t>(m)];
+    // A grasp that failed on this object will fail the same way on the next
+    // image: take the next one the planner ranked.
+    const std::vector<grasp::Grasp>& ranked = lk.regrasps[slot];
+    const grasp::Grasp& regrasp =
+        ranked[std::min(ranked.size() - 1, static_cast<std::size_t>(regrasp_failures_[static_cast<std::size_t>(row.object)]))];
     std::vector<packing::TrayItem> others = lk.seen.tray_items;
     others.erase(others.begin() + static_cast<std::ptrdiff_t>(slot));
     packing::OnlinePacker around(packing::from_mm(p_.tray_w_mm), packing::from_mm(p_.tray_h_mm), p_.packing);
@@ -717,22 +734,22 @@ class TidyRun {
     const vision::SceneObject src = res_.tray_scene.objects[slot];
     if (!place) {  // pick it up and put it beside the tray
       row.action = "set_aside";
-      grasp::Grasp actual = *lk.regrasp[slot];
-      actual.x_mm += p_.errors.position_mm * gauss(rng_);
-      actual.y_mm += p_.errors.position_mm * gauss(rng_);
-      actual.yaw += p_.errors.yaw_deg * CV_PI / 180 * gauss(rng_);
-      actual.opening_mm += p_.errors.opening_mm * gauss(rng_);
-      row.outcome = grasp::evaluate_grasp(actual, tray_truth, static_cast<int>(slot), p_.gripper).outcome;
+      row.outcome = grip(regrasp, tray_truth, static_cast<int>(slot)).second.outcome;
       if (row.outcome == StepOutcome{grasp::Outcome::success}) {
         given_up_[static_cast<std::size_t>(row.object)] = true;
         unstore(slot);
         ++res_.summary.set_aside;
+      } else {
+        ++regrasp_failures_[static_cast<std::size_t>(row.object)];
       }
       return true;
     }
     row.action = "replace";
-    const std::optional<Landing> l = carry(row, src, tray_truth, static_cast<int>(slot), model, *lk.regrasp[slot], *place);
-    if (!l) return true;  // the grasp failed: the object stays where it is, and is seen again
+    const std::optional<Landing> l = carry(row, src, tray_truth, static_cast<int>(slot), model, regrasp, *place);
+    if (!l) {  // the grasp failed: the object stays where it is, is seen again, and gets the next grasp
+      ++regrasp_failures_[static_cast<std::size_t>(row.object)];
+      return true;
+    }
     unstore(slot);
     store(*l, row.object);
     landed(row);
@@ -768,6 +785,7 @@ class TidyRun {
   std::size_t n_;
   std::vector<bool> on_table_, given_up_;
   std::vector<bool> kept_;  // correct: left where it is and planned around for good (no regrasp planned)
+  std::vector<int> regrasp_failures_;  // correct: regrasps from the tray that failed, per object
   std::vector<int> attempts_;
   packing::OnlinePacker packer_;
   // Per tray slot, in the order the objects went in (the top one last):

@@ -27,6 +27,7 @@
 
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/packing/online_packer.hpp"
+#include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::executor {
@@ -110,6 +111,13 @@ struct TidyParams {
   TrayLoop loop = TrayLoop::open;
   int max_corrections = 4;  ///< correct: re-placements per step before the object is set aside
   double observe_clearance_mm = 1.0;  ///< ObserveParams::clearance_mm
+  /// The modeller of the loop's tray images. Its detection grid is 4 pixels
+  /// (2.9 mm on the tray camera), not the table's 8: stored objects lie a
+  /// few millimetres apart, and the coarser grid merges two neighbours of
+  /// one colour into one blob, so one of them goes unseen and is taken for
+  /// not regraspable. The open executor's regrasp check keeps the default,
+  /// as before.
+  vision::ModellerParams tray_modeller{4};
   Faults faults;
 };
 
