@@ -19,6 +19,10 @@
 //  - a failed grasp leaves the object where it was; it is retried with a
 //    fresh image up to `max_attempts` times, then left on the table, as is an
 //    object with no place in the tray.
+// Beyond the paper, TidyParams::loop closes the loop: the tray is modelled
+// from its image after every placement, the next placement is planned on
+// what was seen, and (correct) an object seen breaking the tray's rules is
+// regrasped and re-placed (executor/observe.hpp; README, "The tray loop").
 #include <cstdint>
 #include <string>
 #include <string_view>
