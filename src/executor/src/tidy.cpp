@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <charconv>
 #include <chrono>
 #include <optional>
 #include <cmath>
@@ -152,9 +153,9 @@ Faults Faults::parse(const std::string& text) {
     if (!slot || colon == std::string::npos)
       throw std::invalid_argument(fmt::format("faults '{}': expected slip:P, drop:P and noise:P, comma-separated", text));
     const std::string value = item.substr(colon + 1);
-    char* end = nullptr;
-    const double v = std::strtod(value.c_str(), &end);
-    if (value.empty() || end != value.c_str() + value.size() || !(v >= 0 && v <= 1))
+    double v = -1;
+    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
+    if (value.empty() || ec != std::errc{} || end != value.data() + value.size() || !(v >= 0 && v <= 1))
       throw std::invalid_argument(fmt::format("faults '{}': {} must be a probability in [0, 1]", text, key));
     *slot = v;
     at = comma + 1;
@@ -198,7 +199,8 @@ vision::Scene random_table(int n, std::uint64_t seed) {
 
 namespace {
 
-/// A burst of noise over a third of one camera image (fault injection).
+/// A burst of noise over a random rectangle of one camera image, a half to
+/// three quarters of its width and height (fault injection).
 void noise_burst(cv::Mat& image, std::uint64_t seed) {
   cv::RNG rng(seed);
   const int w = image.cols / 2 + rng.uniform(0, image.cols / 4), h = image.rows / 2 + rng.uniform(0, image.rows / 4);
@@ -326,9 +328,9 @@ class TidyRun {
     store(*landing, obj);
     packer_ = std::move(trial);
     on_table_[static_cast<std::size_t>(obj)] = false;
-    landed(st);
+    const std::vector<vision::TruthObject> tray_truth = landed(st);
     if (!looking()) {
-      if (p_.regrasp_check) st.regraspable = regraspable(vision::ground_truth(res_.tray_scene), step);
+      if (p_.regrasp_check) st.regraspable = regraspable(tray_truth, step);
       st.stored = static_cast<int>(res_.tray_scene.objects.size());
       res_.steps.push_back(st);
       return true;
@@ -490,7 +492,8 @@ class TidyRun {
 
   /// The newest object's real pose, how far it landed from its planned box,
   /// and whether it landed on another or outside (exact check of the tray).
-  void landed(Step& st) {
+  /// Returns the tray's ground truth it checked.
+  std::vector<vision::TruthObject> landed(Step& st) {
     const auto tray_truth = vision::ground_truth(res_.tray_scene);
     const vision::TruthObject& real = tray_truth.back();
     st.x_mm = real.box_cx;
@@ -510,6 +513,7 @@ class TidyRun {
         }
       st.collision = st.collision || ga == me || gb == me;
     }
+    return tray_truth;
   }
 
   /// Every stored object, modelled from an image of the tray, grasped anew.
