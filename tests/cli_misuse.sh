@@ -125,6 +125,10 @@ expect_error "^graspack: error: --loop: unknown tray loop 'closed': expected ope
 expect_error "^graspack: error: --faults: faults 'slip:2': slip must be a probability in \[0, 1\]" "$GP" tidy --faults slip:2 --out td.csv
 expect_error "^graspack: error: --faults: faults 'drop': expected slip:P, drop:P and noise:P" "$GP" tidy --faults drop --out td.csv
 expect_error "^graspack: error: --faults: faults 'noise:nan'" "$GP" tidy --faults noise:nan --out td.csv
+expect_error "^graspack: error: --pile: range '0' in '0' is outside 1..12" "$GP" model --pile 0 --out pm.csv
+expect_error "^graspack: error: --pile: expected N or MIN-MAX" "$GP" model --pile 2,5 --out pm.csv
+printf 'name = "pl"\nkind = "model"\noutput = "pl.csv"\n[model]\npile = [6, 3]\n' > pl.toml
+expect_error "pl.toml:5: 'pile': expected \\[min, max\\]" "$GP" run pl.toml
 printf 'name = "tl"\nkind = "tidy"\noutput = "tl.csv"\n[tidy]\nloop = ["open", "shut"]\n' > tl.toml
 expect_error "tl.toml:5: .*unknown tray loop 'shut'" "$GP" run tl.toml
 printf 'name = "tf"\nkind = "tidy"\noutput = "tf.csv"\n[tidy]\nfaults = "slip:0.1,wobble:1"\n' > tf.toml

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <opencv2/core.hpp>
@@ -188,6 +189,51 @@ TEST(Modeller, SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlon
   EXPECT_GT(judged_seam, 75);
   EXPECT_GE(seam, solid);
   EXPECT_GT(seam, 0.85);
+}
+
+TEST(Modeller, ADarkObjectOnABrightPileIsModelledWhole) {
+  // The black shaker's contrast is far below the orange and brown objects'
+  // under it; a cut set by theirs alone would drop it into their outline.
+  const Scene s = parse_scene(R"({"seed": 4, "objects": [
+      {"shape": "ellipse", "x_mm": -15, "y_mm": 10, "theta": 0.3},
+      {"shape": "box", "x_mm": 20, "y_mm": -5, "theta": 1.1},
+      {"shape": "pepper_shaker", "x_mm": 5, "y_mm": 5, "theta": 0.5}]})");
+  const auto truth = ground_truth(s);
+  const auto models = model_objects(render(s), s.camera);
+  ASSERT_GE(models.size(), 3u);
+  EXPECT_FALSE(models[0].occluded);
+  EXPECT_EQ(shown_truth(models[0], truth, s.camera), 2);
+  EXPECT_LT(compare_box(models[0].box_mm, truth[2]).centre_mm, 1.0);
+}
+
+TEST(Scene, RandomPilesRepeatAndTheirLastObjectLiesOnTop) {
+  const std::vector<std::string> names = {"box", "ellipse", "remote_control", "rattle", "l_shape"};
+  const Scene a = random_pile(names, 5, 9), b = random_pile(names, 5, 9);
+  EXPECT_EQ(scene_truth_json(a), scene_truth_json(b));
+  EXPECT_NE(scene_truth_json(a), scene_truth_json(random_pile(names, 5, 10)));
+  const auto hidden = hidden_fraction(a);
+  ASSERT_EQ(hidden.size(), 5u);
+  EXPECT_EQ(hidden.back(), 0.0);
+  EXPECT_GT(*std::max_element(hidden.begin(), hidden.end() - 1), 0.1);  // the later ones lie on the pile
+  check_scene_in_view(a, "pile");
+}
+
+TEST(Modeller, TheFirstModelOfARandomPileShowsAnObjectNothingLiesOn) {
+  // Piles of 3 and 4 differently coloured table objects; the tidy-up grasps
+  // the first model. (experiments/piles.toml measures 3-6 at three noise levels.)
+  const std::vector<std::string> names = {"remote_control", "box", "pepper_shaker", "salt_shaker", "rattle",
+                                          "rectangle", "rounded_rectangle", "ellipse", "l_shape"};
+  int right = 0;
+  const int piles = 60;
+  for (int t = 0; t < piles; ++t) {
+    const Scene s = random_pile(names, 3 + t % 2, graspack::core::mix_seed(77, static_cast<std::uint64_t>(t)));
+    const auto models = model_objects(render(s), s.camera);
+    if (models.empty()) continue;
+    const int k = shown_truth(models.front(), ground_truth(s), s.camera);
+    right += k >= 0 && hidden_fraction(s)[static_cast<std::size_t>(k)] <= 0.01;
+  }
+  std::printf("first model on top in %d of %d piles\n", right, piles);
+  EXPECT_GE(right, 45);  // 75 %; the rule before piles were judged got about two in three
 }
 
 TEST(Shapes, EveryFamilyMemberIsASimpleOutlineOfTheAdvertisedSize) {

@@ -2,7 +2,9 @@
 // (graspack/experiment/model_sweep.hpp runs it).
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <memory>
+#include <stdexcept>
 
 #include "commands.hpp"
 #include "graspack/experiment/cells.hpp"
@@ -17,6 +19,7 @@ struct ModelFlags {
   std::string noise = "1,2,4";
   std::string out = "results/modeller.csv";
   bool no_timing = false;
+  std::string pile;
   RunControl control;
 };
 
@@ -28,12 +31,16 @@ Runner add_model(CLI::App& app) {
       "Measure the object modeller against exact ground truth: each trial renders one object of the library\n"
       "at a random pose (seeded), models it from the image alone and compares the minimum box (mm, degrees).\n"
       "Example:\n"
-      "  graspack model --trials 1200 --noise 1,2,4 --out results/modeller.csv --force");
+      "  graspack model --trials 1200 --noise 1,2,4 --out results/modeller.csv --force\n"
+      "  graspack model --pile 3-6 --trials 400 --noise 2 --out piles.csv");
   app.add_option("--trials", o->sweep.trials, "Number of scenes (objects and noise levels cycle)")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
   app.add_option("--noise", o->noise, "Comma list of sensor noise levels (grey levels, standard deviation)")->capture_default_str();
   app.add_option("--objects", o->sweep.objects, "all, paper, or one shape name")->capture_default_str();
+  app.add_option("--pile", o->pile,
+                 "Random piles instead of single objects: N or MIN-MAX objects per scene (1..12), shapes drawn from\n"
+                 "--objects; judges whether the first model (the one a tidy-up grasps) shows an object nothing lies on");
   app.add_option("--illumination", o->sweep.illumination, "Uneven lighting strength (0..0.6)")
       ->check(CLI::Range(0.0, 0.6))
       ->capture_default_str();
@@ -45,6 +52,13 @@ Runner add_model(CLI::App& app) {
   return [o](const Context& ctx) {
     o->sweep.noises = parse_number_list(o->noise, 0, 50, "--noise");
     o->sweep.timing = !o->no_timing;
+    if (!o->pile.empty()) {
+      const std::vector<int> sizes = parse_ranges(o->pile, 1, 12, "--pile");
+      o->sweep.pile_min = *std::min_element(sizes.begin(), sizes.end());
+      o->sweep.pile_max = *std::max_element(sizes.begin(), sizes.end());
+      if (o->sweep.pile_max - o->sweep.pile_min + 1 != static_cast<int>(sizes.size()))
+        throw std::invalid_argument("--pile: expected N or MIN-MAX, e.g. 3-6");
+    }
     o->control.overwrite = ctx.overwrite;
     const ExperimentRun run = run_sweep(o->sweep, RunTarget{"", o->out, "", o->control});
     fmt::print("{}", run.summary);

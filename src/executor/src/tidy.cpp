@@ -40,35 +40,6 @@ struct Pose {
   }
 };
 
-/// Distance (mm) of a point outside an object's footprint; <= 0 inside.
-double outside_by(const vision::TruthObject& t, double x, double y) {
-  double best = 1e18;
-  for (const auto& part : t.parts) {
-    std::vector<cv::Point2f> c;
-    for (const auto& v : part) c.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
-    best = std::min(best, -cv::pointPolygonTest(c, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), true));
-  }
-  return best;
-}
-
-/// The truth object a model shows: the one that holds most of its outline
-/// (within 2 mm), the topmost on ties. The box centre alone would miss
-/// L-shapes and the rattle, whose box centre may lie outside them.
-int match(const vision::ObjectModel& m, const std::vector<vision::TruthObject>& truth, const vision::Camera& cam) {
-  std::vector<int> votes(truth.size(), 0);
-  const std::size_t step = std::max<std::size_t>(1, m.contour.size() / 40);
-  for (std::size_t i = 0; i < m.contour.size(); i += step) {
-    const Eigen::Vector2d p = cam.pixel_to_table({m.contour[i].x, m.contour[i].y});
-    for (std::size_t k = 0; k < truth.size(); ++k)
-      if (outside_by(truth[k], p.x(), p.y()) <= 2.0) ++votes[k];
-  }
-  int best = -1;
-  for (int k = static_cast<int>(truth.size()) - 1; k >= 0; --k)
-    if (votes[static_cast<std::size_t>(k)] > 0 && (best < 0 || votes[static_cast<std::size_t>(k)] > votes[static_cast<std::size_t>(best)]))
-      best = k;
-  return best;
-}
-
 validation::Polygon to_polygon(const vision::Polygon2& p) {
   validation::Polygon out;
   for (const auto& v : p) out.push_back({v.x(), v.y()});
@@ -363,7 +334,7 @@ class TidyRun {
   std::optional<std::pair<grasp::Target, int>> pick(const View& v) const {
     int k = -1;
     const auto target = grasp::choose_target(v.models, grasp::TargetRule{true}, [&](std::size_t m) {
-      k = match(v.models[m], v.truth, v.scene.camera);
+      k = vision::shown_truth(v.models[m], v.truth, v.scene.camera);
       return k >= 0 && !given_up_[static_cast<std::size_t>(v.index[static_cast<std::size_t>(k)])];
     });
     if (!target) return std::nullopt;
@@ -526,7 +497,7 @@ class TidyRun {
     for (int j = 0; j < static_cast<int>(tray_truth.size()); ++j) {
       std::size_t mj = tray_models.size();
       for (std::size_t m = 0; m < tray_models.size() && mj == tray_models.size(); ++m)
-        if (match(tray_models[m], tray_truth, tray.camera) == j) mj = m;
+        if (vision::shown_truth(tray_models[m], tray_truth, tray.camera) == j) mj = m;
       if (mj == tray_models.size()) continue;
       const auto rp = planner_->plan(tray_models[mj], grasp::obstacles_for(tray_models, mj, true), tray.camera, p_.gripper);
       if (rp.status == grasp::PlanStatus::ok &&

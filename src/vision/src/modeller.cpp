@@ -170,36 +170,44 @@ double solidity(const std::vector<cv::Point>& c) {
   return h > 0 ? cv::contourArea(c) / h : 0;
 }
 
-/// Where parts a and b of one blob meet, the seam is the outline of the one on
-/// top, and most objects are convex there: the seam bulges into the part
-/// below. Returns by how much (px, mean sagitta of chords across a's longest
-/// run of outline pixels next to b): positive when a's outline is convex along
-/// the seam (a on top), about 0 for a straight seam, 0 without a seam.
-double seam_bulge(const std::vector<cv::Point>& a, const cv::Mat& b_near, cv::Point origin) {
+/// The seam of part a against part b: the longest cyclic run of a's outline
+/// pixels next to b (b_near: b dilated, in roi coordinates). Empty (len 0)
+/// when shorter than 16 pixels or when a lies wholly along b.
+struct Seam {
+  std::size_t start = 0, len = 0;
+};
+
+Seam seam_of(const std::vector<cv::Point>& a, const cv::Mat& b_near, cv::Point origin) {
   const std::size_t n = a.size();
-  if (n < 16) return 0;
+  if (n < 16) return {};
   std::vector<bool> near(n);
   for (std::size_t i = 0; i < n; ++i) {
     const cv::Point q = a[i] - origin;
     near[i] = q.x >= 0 && q.y >= 0 && q.x < b_near.cols && q.y < b_near.rows && b_near.at<std::uint8_t>(q) != 0;
   }
-  // Longest cyclic run of outline pixels next to b.
-  std::size_t best_len = 0, best_start = 0;
+  Seam best;
   const std::size_t first_far = static_cast<std::size_t>(std::find(near.begin(), near.end(), false) - near.begin());
-  if (first_far == n) return 0;  // a lies wholly along b: no seam to judge
+  if (first_far == n) return {};
   for (std::size_t k = 0, len = 0; k < n; ++k) {
     const std::size_t i = (first_far + 1 + k) % n;
     len = near[i] ? len + 1 : 0;
-    if (len > best_len) {
-      best_len = len;
-      best_start = (i + n + 1 - len) % n;
-    }
+    if (len > best.len) best = {(i + n + 1 - len) % n, len};
   }
-  if (best_len < 16) return 0;
+  return best.len >= 16 ? best : Seam{};
+}
+
+/// Where parts a and b of one blob meet, the seam is the outline of the one on
+/// top, and most objects are convex there: the seam bulges into the part
+/// below. Returns by how much (px, mean sagitta of chords across the seam):
+/// positive when a's outline is convex along the seam (a on top), about 0 for
+/// a straight seam, 0 without a seam.
+double seam_bulge(const std::vector<cv::Point>& a, const Seam& seam) {
+  if (seam.len == 0) return 0;
+  const std::size_t n = a.size();
   double sum = 0;
   int count = 0;
   for (double u : {0.05, 0.15, 0.25, 0.35}) {
-    const auto at = [&](double f) { return a[(best_start + static_cast<std::size_t>(f * static_cast<double>(best_len - 1))) % n]; };
+    const auto at = [&](double f) { return a[(seam.start + static_cast<std::size_t>(f * static_cast<double>(seam.len - 1))) % n]; };
     const cv::Point p0 = at(u), p1 = at(1 - u);
     const cv::Point2f mid((p0.x + p1.x) / 2.0f, (p0.y + p1.y) / 2.0f);
     sum += cv::pointPolygonTest(a, mid, true);  // > 0 inside a
@@ -208,15 +216,39 @@ double seam_bulge(const std::vector<cv::Point>& a, const cv::Mat& b_near, cv::Po
   return sum / count;
 }
 
+/// How sharply a's outline turns where its seam ends (radians, mean of both
+/// ends). The seam is the top object's own edge, which runs on past the seam
+/// into its outline against the table; the object below meets it at a
+/// T-junction and turns away along its own edge.
+double seam_end_turn(const std::vector<cv::Point>& a, const Seam& seam) {
+  constexpr std::size_t kIn = 10, kGap = 3, kOut = 12;
+  const std::size_t n = a.size();
+  if (seam.len < kIn + 4 || n < seam.len + kGap + kOut + 4) return 0;
+  const auto at = [&](std::size_t i) { return cv::Point2d(a[i % n].x, a[i % n].y); };
+  const auto angle = [](cv::Point2d u, cv::Point2d v) {
+    const double nu = std::hypot(u.x, u.y), nv = std::hypot(v.x, v.y);
+    if (nu == 0 || nv == 0) return 0.0;
+    return std::acos(std::clamp((u.x * v.x + u.y * v.y) / (nu * nv), -1.0, 1.0));
+  };
+  const std::size_t s = seam.start + n, e = seam.start + seam.len - 1 + n;
+  // Leaving the seam's far end forwards, and its near end backwards.
+  const double out_end = angle(at(e) - at(e - kIn), at(e + kGap + kOut) - at(e + kGap));
+  const double out_start = angle(at(s) - at(s + kIn), at(s - kGap - kOut) - at(s - kGap));
+  return 0.5 * (out_end + out_start);
+}
+
 /// Splits a blob by the colour of its pixels (d, relative to the table),
 /// recursively (up to four objects), appending each part's outline.
 struct Part {
   std::vector<cv::Point> contour;
-  bool fragmented = false;  ///< its colour shows in several pieces: something lies across it
+  int group = -1;  ///< parts of one colour in several pieces share a group (one object cut by another, or several)
 };
 
+constexpr int kMaxDepth = 3;
+constexpr std::size_t kMinSamples = 40;
+
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, int depth, bool fragmented, double min_area, std::vector<Part>& out) {
+                     const cv::Mat& mask, int depth, int group, double min_area, int& groups, std::vector<Part>& out) {
   auto dir_at = [&](int x, int y) {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
@@ -225,10 +257,11 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   auto keep_whole = [&] {
     // Blobs merged at the coarse level may still be apart at full resolution:
     // every sizeable outline is an object of its own.
-    for (auto& c : sizeable_contours(mask, roi.tl(), min_area))
-      out.push_back({std::move(c), fragmented});
+    auto contours = sizeable_contours(mask, roi.tl(), min_area);
+    if (contours.size() > 1 && group < 0) group = groups++;
+    for (auto& c : contours) out.push_back({std::move(c), group});
   };
-  if (depth >= 2) return keep_whole();
+  if (depth >= kMaxDepth) return keep_whole();
   // Colours d of every third pixel in each direction.
   std::vector<Eigen::Vector3f> D;
   for (int y = 1; y < mask.rows; y += 3)
@@ -237,16 +270,29 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
       D.push_back(dir_at(x, y));
     }
   if (D.size() < 40) return keep_whole();
-  Eigen::Vector3f c1 = Eigen::Vector3f::Zero();
-  for (const auto& v : D) c1 += v;
-  c1 /= static_cast<float>(D.size());
-  Eigen::Vector3f c2 = c1;
-  float far = -1;
+  // Start from the halves either side of the mean along the colours' main
+  // axis: between two colours that axis joins them, whatever a few mixed
+  // pixels on the seams do (a farthest-pixel start can seed on one of those
+  // and leave the second colour unsplit).
+  Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+  for (const auto& v : D) mean += v;
+  mean /= static_cast<float>(D.size());
+  Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
+  for (const auto& v : D) cov += (v - mean) * (v - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
+  const Eigen::Vector3f axis = eig.eigenvectors().col(2);
+  Eigen::Vector3f c1 = Eigen::Vector3f::Zero(), c2 = Eigen::Vector3f::Zero();
+  std::size_t below = 0;
   for (const auto& v : D)
-    if (const float dd = (v - c1).squaredNorm(); dd > far) {
-      far = dd;
-      c2 = v;
+    if (axis.dot(v - mean) < 0) {
+      c1 += v;
+      ++below;
+    } else {
+      c2 += v;
     }
+  if (below == 0 || below == D.size()) return keep_whole();
+  c1 /= static_cast<float>(below);
+  c2 /= static_cast<float>(D.size() - below);
   std::size_t n1 = 0;
   for (int it = 0; it < 10; ++it) {
     Eigen::Vector3f s1 = Eigen::Vector3f::Zero(), s2 = Eigen::Vector3f::Zero();
@@ -263,8 +309,8 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
     c1 = s1 / static_cast<float>(n1);
     c2 = s2 / static_cast<float>(D.size() - n1);
   }
-  const double frac = static_cast<double>(n1) / static_cast<double>(D.size());
-  if (!((c1 - c2).norm() > 0.35f && frac > 0.08 && frac < 0.92)) return keep_whole();
+  const std::size_t smaller = std::min(n1, D.size() - n1);
+  if (!((c1 - c2).norm() > 0.35f && smaller >= std::max<std::size_t>(kMinSamples, D.size() / 50))) return keep_whole();
   cv::Mat m1 = cv::Mat::zeros(mask.size(), CV_8U), m2 = m1.clone();
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x) {
@@ -276,19 +322,21 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   // then treat every sizeable component of each side on its own (one colour
   // may be two objects that the other one separates).
   const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  std::vector<std::pair<cv::Mat, bool>> pieces;
+  std::vector<std::pair<cv::Mat, int>> pieces;
   for (cv::Mat* m : {&m1, &m2}) {
     cv::morphologyEx(*m, *m, cv::MORPH_OPEN, k3);
     cv::Mat lab, st, cen;
     const int k = cv::connectedComponentsWithStats(*m, lab, st, cen, 8, CV_32S);
     std::size_t first = pieces.size();
     for (int i = 1; i < k; ++i)
-      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back({lab == i, false});
-    if (pieces.size() - first >= 2)
-      for (std::size_t i = first; i < pieces.size(); ++i) pieces[i].second = true;
+      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back({lab == i, group});
+    if (pieces.size() - first >= 2) {
+      const int g = groups++;
+      for (std::size_t i = first; i < pieces.size(); ++i) pieces[i].second = g;
+    }
   }
   if (pieces.size() < 2) return keep_whole();
-  for (const auto& [piece, frag] : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, frag, min_area, out);
+  for (const auto& [piece, g] : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, g, min_area, groups, out);
 }
 
 }  // namespace
@@ -340,7 +388,7 @@ Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresho
 /// filled. The outline is cut at half the object's contrast (scores are
 /// squared: a quarter).
 cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds& tf, const Blobs& blobs, int c, int f,
-                  cv::Rect& roi) {
+                  double min_area, cv::Rect& roi) {
   const int cols = blobs.labels.cols, rows = blobs.labels.rows;
   const int left = blobs.stats.at<int>(c, cv::CC_STAT_LEFT), top = blobs.stats.at<int>(c, cv::CC_STAT_TOP);
   const int cx0 = std::max(0, left - 1), cy0 = std::max(0, top - 1);
@@ -356,6 +404,10 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
   const float cut = std::max(1.f, *mid * 0.25f);
   roi = cv::Rect(cx0 * f, cy0 * f, (cx1 - cx0 + 1) * f, (cy1 - cy0 + 1) * f) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U);
+  // Pixels unlike the table but under the cut: the blob's soft rim, or an
+  // object of low contrast (a black shaker beside a bright box) lying in a
+  // pile whose cut the bright one set.
+  cv::Mat weak = cv::Mat::zeros(roi.size(), CV_8U);
   const auto score_at = [&](int xx, int yy, const float* inv) {  // roi coordinates
     return score2(bgr.ptr<std::uint8_t>(roi.y + yy) + 3 * (roi.x + xx), inv, tf);
   };
@@ -388,40 +440,69 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
       }
       for (int yy = block.y; yy < block.y + block.height; ++yy) {
         auto* out = mask.ptr<std::uint8_t>(yy);
-        for (int xx = block.x; xx < block.x + block.width; ++xx) out[xx] = score_at(xx, yy, inv) >= cut ? 255 : 0;
+        auto* low = weak.ptr<std::uint8_t>(yy);
+        for (int xx = block.x; xx < block.x + block.width; ++xx) {
+          const float sc = score_at(xx, yy, inv);
+          out[xx] = sc >= cut ? 255 : 0;
+          low[xx] = sc >= 1.f && sc < cut ? 255 : 0;
+        }
       }
     }
+  if (cut > 1.f) {
+    // The rim is a few pixels wide and opens away; what stays and is the size
+    // of an object is one, cut at the detection threshold (where its own
+    // half-contrast cut would be too).
+    cv::morphologyEx(weak, weak, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
+    cv::Mat lab, st, cen;
+    const int k = cv::connectedComponentsWithStats(weak, lab, st, cen, 8, CV_32S);
+    for (int i = 1; i < k; ++i)
+      if (st.at<int>(i, cv::CC_STAT_AREA) >= min_area) mask.setTo(255, lab == i);
+  }
   return mask;
 }
 
-/// Stage 5: of several objects in one blob, the one on top is whole: not cut
-/// into pieces by another; of those, the one whose outline bulges into its
-/// neighbours along their seams (by more than a pixel), then the most solid.
+/// Stage 5: of several objects in one blob, the one on top. For each pair of
+/// neighbouring parts the evidence that j lies on i adds up from:
+///  * the gap: i's colour shows in several pieces and j lies across the gap
+///    (it borders i and another piece of i's colour) -- an object cut in two;
+///    pieces of one colour that nothing lies between are separate objects;
+///  * the seam's ends: i turns away where their seam ends, j runs on
+///    (T-junctions; radians);
+///  * the seam's bulge: j's outline is convex along the seam (px / 2).
+/// The top part is the one with the least evidence that anything lies on it;
+/// ties go to the more solid part.
 std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, bool seam_rule) {
-  std::vector<double> bulge(parts.size(), 0.0);
-  if (parts.size() > 1 && seam_rule) {
-    std::vector<cv::Mat> near(parts.size());
-    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
-    for (std::size_t i = 0; i < parts.size(); ++i) {
-      near[i] = cv::Mat::zeros(roi.size(), CV_8U);
-      cv::drawContours(near[i], std::vector<std::vector<cv::Point>>{parts[i].contour}, 0, cv::Scalar(255), cv::FILLED,
-                       cv::LINE_8, cv::noArray(), INT_MAX, -roi.tl());
-      cv::dilate(near[i], near[i], disc);
-    }
-    for (std::size_t i = 0; i < parts.size(); ++i)
-      for (std::size_t j = 0; j < parts.size(); ++j)
-        if (i != j) {
-          const double v =
-              0.5 * (seam_bulge(parts[i].contour, near[j], roi.tl()) - seam_bulge(parts[j].contour, near[i], roi.tl()));
-          bulge[i] += std::clamp(v, -5.0, 5.0);
-        }
+  const std::size_t n = parts.size();
+  if (n < 2) return 0;
+  std::vector<cv::Mat> near(n);
+  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  for (std::size_t i = 0; i < n; ++i) {
+    near[i] = cv::Mat::zeros(roi.size(), CV_8U);
+    cv::drawContours(near[i], std::vector<std::vector<cv::Point>>{parts[i].contour}, 0, cv::Scalar(255), cv::FILLED,
+                     cv::LINE_8, cv::noArray(), INT_MAX, -roi.tl());
+    cv::dilate(near[i], near[i], disc);
   }
+  std::vector<std::vector<bool>> touch(n, std::vector<bool>(n, false));
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = i + 1; j < n; ++j) touch[i][j] = touch[j][i] = cv::countNonZero(near[i] & near[j]) >= 12;
+  std::vector<double> under(n, 0.0);  // the strongest evidence that something lies on i
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j || !touch[i][j]) continue;
+      double e = 0;
+      if (parts[i].group >= 0)
+        for (std::size_t k = 0; k < n; ++k)
+          if (k != i && k != j && parts[k].group == parts[i].group && touch[j][k]) e += 3;
+      if (seam_rule) {
+        const Seam sij = seam_of(parts[i].contour, near[j], roi.tl()), sji = seam_of(parts[j].contour, near[i], roi.tl());
+        e += seam_end_turn(parts[i].contour, sij) - seam_end_turn(parts[j].contour, sji);
+        e += 0.25 * std::clamp(seam_bulge(parts[j].contour, sji) - seam_bulge(parts[i].contour, sij), -5.0, 5.0);
+      }
+      under[i] = std::max(under[i], e);
+    }
   std::size_t uppermost = 0;
-  const auto rank = [&](std::size_t i) {
-    const double b = std::fabs(bulge[i]) >= 1.0 ? bulge[i] : 0.0;
-    return (parts[i].fragmented ? 0.0 : 100.0) + b + solidity(parts[i].contour);
-  };
-  for (std::size_t i = 1; i < parts.size(); ++i)
+  const auto rank = [&](std::size_t i) { return -under[i] + 0.1 * solidity(parts[i].contour); };
+  for (std::size_t i = 1; i < n; ++i)
     if (rank(i) > rank(uppermost)) uppermost = i;
   return uppermost;
 }
@@ -442,13 +523,14 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   for (int c = 1; c < blobs.count; ++c) {
     if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
     cv::Rect roi;
-    const cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, roi);
+    const cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi);
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {
-      split_by_colour(bgr, table, f, t, roi, mask, 0, false, p.min_area_px, parts);
+      int groups = 0;
+      split_by_colour(bgr, table, f, t, roi, mask, 0, -1, p.min_area_px, groups, parts);
     } else {
-      for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), false});
+      for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), -1});
     }
     const std::size_t uppermost = uppermost_part(parts, roi, p.seam_rule);
     for (std::size_t i = 0; i < parts.size(); ++i) {
@@ -484,6 +566,31 @@ BoxError compare_box(const Box& m, const TruthObject& t) {
   d = std::min(d, period - d);
   e.angle_deg = d * 180 / CV_PI;
   return e;
+}
+
+double outside_by(const TruthObject& t, double x, double y) {
+  double best = 1e18;
+  for (const auto& part : t.parts) {
+    std::vector<cv::Point2f> c;
+    for (const auto& v : part) c.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+    best = std::min(best, -cv::pointPolygonTest(c, cv::Point2f(static_cast<float>(x), static_cast<float>(y)), true));
+  }
+  return best;
+}
+
+int shown_truth(const ObjectModel& m, const std::vector<TruthObject>& truth, const Camera& cam) {
+  std::vector<int> votes(truth.size(), 0);
+  const std::size_t step = std::max<std::size_t>(1, m.contour.size() / 40);
+  for (std::size_t i = 0; i < m.contour.size(); i += step) {
+    const Eigen::Vector2d p = cam.pixel_to_table({m.contour[i].x, m.contour[i].y});
+    for (std::size_t k = 0; k < truth.size(); ++k)
+      if (outside_by(truth[k], p.x(), p.y()) <= 2.0) ++votes[k];
+  }
+  int best = -1;
+  for (int k = static_cast<int>(truth.size()) - 1; k >= 0; --k)
+    if (votes[static_cast<std::size_t>(k)] > 0 && (best < 0 || votes[static_cast<std::size_t>(k)] > votes[static_cast<std::size_t>(best)]))
+      best = k;
+  return best;
 }
 
 }  // namespace graspack::vision

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <stdexcept>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -117,6 +118,71 @@ std::vector<TruthObject> ground_truth(const Scene& scene) {
     for (const auto& p : s.holes) t.holes.push_back(place(p, o.x_mm, o.y_mm, o.theta));
     min_box(t.parts, t);
     out.push_back(std::move(t));
+  }
+  return out;
+}
+
+Scene random_pile(const std::vector<std::string>& names, int n, std::uint64_t seed) {
+  if (names.empty() || n < 1 || n > 12) throw std::invalid_argument("a pile holds 1..12 objects of at least one shape");
+  SplitMix64 rng(core::mix_seed(seed, 0x9113));
+  Scene scene;
+  scene.seed = seed;
+  std::vector<std::string> left;
+  for (int i = 0; i < n; ++i) {
+    if (left.empty()) left = names;
+    const std::size_t pick = rng.below(left.size());
+    SceneObject o;
+    o.spec.name = left[pick];
+    o.spec.seed = rng.below(1'000'000'000);  // within what a scene file accepts: the pile can be saved and re-read
+    left.erase(left.begin() + static_cast<std::ptrdiff_t>(pick));
+    // Redraw the offset until the object stays in view; the pile's first
+    // object near the centre leaves room for that on every side.
+    for (int attempt = 0; attempt < 40; ++attempt) {
+      if (i == 0) {
+        o.x_mm = -30 + 60 * rng.uniform();
+        o.y_mm = -20 + 40 * rng.uniform();
+      } else {
+        const SceneObject& base = scene.objects[rng.below(scene.objects.size())];
+        const double dir = 2 * CV_PI * rng.uniform(), dist = 15 + 25 * rng.uniform();
+        o.x_mm = base.x_mm + dist * std::cos(dir);
+        o.y_mm = base.y_mm + dist * std::sin(dir);
+      }
+      o.theta = 2 * CV_PI * rng.uniform();
+      Scene one;
+      one.objects = {o};
+      try {
+        check_scene_in_view(one, "");
+        break;
+      } catch (const std::exception&) {
+        o.x_mm = scene.objects.empty() ? 0 : scene.objects.front().x_mm;
+        o.y_mm = scene.objects.empty() ? 0 : scene.objects.front().y_mm;
+      }
+    }
+    scene.objects.push_back(o);
+  }
+  return scene;
+}
+
+std::vector<double> hidden_fraction(const Scene& scene) {
+  const std::vector<TruthObject> truth = ground_truth(scene);
+  const Intrinsics& k = scene.camera.intrinsics();
+  std::vector<cv::Mat> masks;
+  for (const TruthObject& t : truth) {
+    cv::Mat m = cv::Mat::zeros(k.height, k.width, CV_8U);
+    cv::Rect roi;
+    const cv::Mat c = coverage(scene.camera, t.parts, t.holes, roi);
+    if (!c.empty()) {
+      cv::Mat inside = c > 0.5f;
+      inside.copyTo(m(roi));
+    }
+    masks.push_back(std::move(m));
+  }
+  std::vector<double> out(truth.size(), 0.0);
+  cv::Mat above = cv::Mat::zeros(k.height, k.width, CV_8U);
+  for (std::size_t i = truth.size(); i-- > 0;) {
+    const int own = cv::countNonZero(masks[i]);
+    if (own > 0) out[i] = static_cast<double>(cv::countNonZero(masks[i] & above)) / own;
+    above |= masks[i];
   }
   return out;
 }

@@ -3,6 +3,11 @@
 // model": contour pixels and the minimum bounding box): each trial renders
 // one library object at a seeded pose and compares the modelled box with the
 // exact one. `graspack model` and experiment files of kind "model" run it.
+//
+// Piles (beyond the paper, which shows one overlap, Figure 5c): with
+// `pile_max` > 1 each trial renders a random pile of pile_min..pile_max
+// objects (vision::random_pile) and judges the model a tidy-up would grasp,
+// the first one: right when it shows an object nothing lies on.
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -23,6 +28,8 @@ struct ModelSweep {
   std::uint64_t seed = 1;              ///< trial t's scene seed mixes it with t
   int jobs = 0;                        ///< the definition's thread count; --jobs overrides
   bool timing = true;                  ///< false: model_ms empty (byte-identical CSV across runs)
+  int pile_min = 1, pile_max = 1;      ///< objects per scene; above 1 the scenes are random piles (sizes cycle)
+  [[nodiscard]] bool piles() const { return pile_max > 1; }
 };
 
 /// One cell per trial into target.out; the summary is the error table per object and noise.

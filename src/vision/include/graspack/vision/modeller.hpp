@@ -12,16 +12,23 @@
 // pixel belongs to an object when |e|, -m or m is larger than the table's own
 // variation allows. Detection runs on a 4x-reduced image; each object is then
 // cut out at full resolution in its region of interest with the threshold at
-// half the object's contrast, so the outline sits at 50 % coverage.
+// half the object's contrast, so the outline sits at 50 % coverage. In a pile
+// the brightest colours set that threshold; an object of low contrast in it
+// (a black shaker on a bright box) is kept where it is an object's size and
+// cut at the detection threshold, as it would be alone.
 //
 // Overlapping objects of different colours form one blob. It is split by
-// the colour d (2-means, recursively, up to four parts); the top object is
-// the part whose colour is not cut into pieces by another; of those, the one
-// whose outline bulges into its neighbours along their common seams (the
-// seam is the top object's own edge, and objects are mostly convex there),
-// then the one with the larger solidity (area over convex hull area). The
-// others are marked `occluded` and keep only their visible outline (paper,
-// Figure 5c).
+// the colour d (2-means started from the halves along the colours' main
+// axis, recursively, up to eight colours). Which part lies on top is judged
+// per pair of neighbouring parts (beyond the paper, which shows one overlap,
+// Figure 5c; measured on random piles of 3-6 objects by experiments/piles.toml):
+// j lies on i when j lies across the gap between two pieces of i's colour;
+// when i's outline turns away where their seam ends while j's runs on (the
+// seam is the top object's own edge: a T-junction); and when j's outline
+// bulges into i along the seam (objects are mostly convex there). The top
+// object is the part with the least evidence that anything lies on it, then
+// the most solid (area over convex hull area). The others are marked
+// `occluded` and keep only their visible outline (paper, Figure 5c).
 #include <opencv2/core/mat.hpp>
 #include <vector>
 
@@ -50,7 +57,7 @@ struct ModellerParams {
   double dark_threshold = 0.45;   ///< darker than -this is an object, not a shadow
   double bright_threshold = 0.25; ///< brighter than +this is an object (raised to 6 sigma)
   bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
-  bool seam_rule = true;          ///< judge the top part by the bulge of the seams (else solidity only)
+  bool seam_rule = true;          ///< judge the top part by its seams' ends and bulge (else the gap and solidity only)
 };
 
 /// All objects in the image: unoccluded ones first, larger first.
@@ -77,5 +84,13 @@ struct BoxError {
 /// squares (sides within 2 mm): angle_deg is NaN for the first and folded to
 /// [0, 45] for the second.
 BoxError compare_box(const Box& model_mm, const TruthObject& truth);
+
+/// Distance (mm) of a table point outside an object's footprint; <= 0 inside.
+double outside_by(const TruthObject& truth, double x_mm, double y_mm);
+
+/// The truth object a model shows: the one that holds most of its outline
+/// (within 2 mm), the topmost on ties; -1 when none. The box centre alone
+/// would miss L-shapes and the rattle, whose box centre may lie outside them.
+int shown_truth(const ObjectModel& model, const std::vector<TruthObject>& truth, const Camera& camera);
 
 }  // namespace graspack::vision

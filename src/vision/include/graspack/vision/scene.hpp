@@ -53,6 +53,18 @@ struct TruthObject {
 
 std::vector<TruthObject> ground_truth(const Scene& scene);
 
+/// A random pile of `n` objects (1..12) under the default camera: shapes drawn
+/// from `names` without repeats while the list allows (two objects of one
+/// colour merge into one blob, the modeller's known limit), the first near
+/// the image centre, each later one 15-40 mm from a random earlier one's
+/// centre at a random angle, so it lies on the pile. Later objects lie on
+/// top. Deterministic for a seed.
+Scene random_pile(const std::vector<std::string>& names, int n, std::uint64_t seed);
+
+/// Per object, the fraction of its image footprint (pixels more than half
+/// covered) that later objects cover: 0 for an object nothing lies on.
+std::vector<double> hidden_fraction(const Scene& scene);
+
 /// Renders the scene (8-bit BGR, the camera's size). Deterministic for a seed.
 cv::Mat render(const Scene& scene);
 
