@@ -31,15 +31,20 @@ int run_render(const RenderOptions& o, io::Overwrite overwrite) {
   cv::Mat img = vision::render(scene);
   if (o.model) {
     // Draw the object model like the paper's Figure 2: contour pixels and
-    // the minimum bounding box (light blue).
-    for (const auto& m : vision::model_objects(img, scene.camera)) {
+    // the minimum bounding box (light blue; green for the top object, the
+    // first model, which a tidy-up would grasp).
+    const auto models = vision::model_objects(img, scene.camera);
+    for (std::size_t k = models.size(); k-- > 0;) {  // the top object's box drawn last, over the others
+      const vision::ObjectModel& m = models[k];
+      const bool top = k == 0 && !m.occluded;
       for (const cv::Point& p : m.contour) img.at<cv::Vec3b>(p) = cv::Vec3b(0, 0, 255);
       const cv::RotatedRect r(cv::Point2f(static_cast<float>(m.box_px.cx), static_cast<float>(m.box_px.cy)),
                               cv::Size2f(static_cast<float>(m.box_px.w), static_cast<float>(m.box_px.h)),
                               static_cast<float>(m.box_px.angle * 180 / CV_PI));
       cv::Point2f v[4];
       r.points(v);
-      for (int i = 0; i < 4; ++i) cv::line(img, v[i], v[(i + 1) % 4], cv::Scalar(255, 200, 120), 1, cv::LINE_AA);
+      for (int i = 0; i < 4; ++i)
+        cv::line(img, v[i], v[(i + 1) % 4], top ? cv::Scalar(60, 220, 60) : cv::Scalar(255, 200, 120), top ? 2 : 1, cv::LINE_AA);
     }
   }
   // Both files or neither: each is complete in its temporary file before either is renamed.
@@ -74,7 +79,8 @@ Runner add_render(CLI::App& app) {
   app.add_option("--out", o->out, "PNG image to write")->capture_default_str();
   app.add_option("--truth", o->truth, "Ground-truth JSON to write (default: the image path with .json)");
   app.add_option("--seed", o->seed, "Seed when the spec has none")->capture_default_str();
-  app.add_flag("--model", o->model, "Draw the object modeller's contours (red) and minimum boxes (light blue) on the image");
+  app.add_flag("--model", o->model, "Draw the object modeller's contours (red) and minimum boxes on the image: light blue, the top\n"
+               "object's (the first model, which a tidy-up grasps) green");
   return [o](const Context& ctx) { return run_render(*o, ctx.overwrite); };
 }
 

@@ -241,14 +241,19 @@ double seam_end_turn(const std::vector<cv::Point>& a, const Seam& seam) {
 /// recursively (up to four objects), appending each part's outline.
 struct Part {
   std::vector<cv::Point> contour;
-  int group = -1;  ///< parts of one colour in several pieces share a group (one object cut by another, or several)
+  Eigen::Vector3f colour = Eigen::Vector3f::Zero();  ///< mean colour d of its pixels
+  bool coloured = false;                              ///< colour measured (the blob was split by colour)
 };
 
 constexpr int kMaxDepth = 3;
+/// Colours d (relative to the table) at least this far apart are two
+/// objects'; one object's stripes, speckle and noise spread its pixels by
+/// about 0.05.
+constexpr float kColourStep = 0.35f;
 constexpr std::size_t kMinSamples = 40;
 
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, int depth, int group, double min_area, int& groups, std::vector<Part>& out) {
+                     const cv::Mat& mask, int depth, double min_area, std::vector<Part>& out) {
   auto dir_at = [&](int x, int y) {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
@@ -257,9 +262,20 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   auto keep_whole = [&] {
     // Blobs merged at the coarse level may still be apart at full resolution:
     // every sizeable outline is an object of its own.
-    auto contours = sizeable_contours(mask, roi.tl(), min_area);
-    if (contours.size() > 1 && group < 0) group = groups++;
-    for (auto& c : contours) out.push_back({std::move(c), group});
+    for (auto& c : sizeable_contours(mask, roi.tl(), min_area)) {
+      cv::Mat own = cv::Mat::zeros(mask.size(), CV_8U);
+      cv::drawContours(own, std::vector<std::vector<cv::Point>>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
+                       INT_MAX, -roi.tl());
+      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+      int n = 0;
+      for (int y = 0; y < own.rows; y += 2)
+        for (int x = 0; x < own.cols; x += 2)
+          if (own.at<std::uint8_t>(y, x) && mask.at<std::uint8_t>(y, x)) {
+            sum += dir_at(x, y);
+            ++n;
+          }
+      out.push_back({std::move(c), n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, n > 0});
+    }
   };
   if (depth >= kMaxDepth) return keep_whole();
   // Colours d of every third pixel in each direction.
@@ -310,7 +326,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
     c2 = s2 / static_cast<float>(D.size() - n1);
   }
   const std::size_t smaller = std::min(n1, D.size() - n1);
-  if (!((c1 - c2).norm() > 0.35f && smaller >= std::max<std::size_t>(kMinSamples, D.size() / 50))) return keep_whole();
+  if (!((c1 - c2).norm() > kColourStep && smaller >= std::max<std::size_t>(kMinSamples, D.size() / 50))) return keep_whole();
   cv::Mat m1 = cv::Mat::zeros(mask.size(), CV_8U), m2 = m1.clone();
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x) {
@@ -322,21 +338,16 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   // then treat every sizeable component of each side on its own (one colour
   // may be two objects that the other one separates).
   const cv::Mat k3 = cv::getStructuringElement(cv::MORPH_RECT, cv::Size(3, 3));
-  std::vector<std::pair<cv::Mat, int>> pieces;
+  std::vector<cv::Mat> pieces;
   for (cv::Mat* m : {&m1, &m2}) {
     cv::morphologyEx(*m, *m, cv::MORPH_OPEN, k3);
     cv::Mat lab, st, cen;
     const int k = cv::connectedComponentsWithStats(*m, lab, st, cen, 8, CV_32S);
-    std::size_t first = pieces.size();
     for (int i = 1; i < k; ++i)
-      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back({lab == i, group});
-    if (pieces.size() - first >= 2) {
-      const int g = groups++;
-      for (std::size_t i = first; i < pieces.size(); ++i) pieces[i].second = g;
-    }
+      if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
   }
   if (pieces.size() < 2) return keep_whole();
-  for (const auto& [piece, g] : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, g, min_area, groups, out);
+  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, min_area, out);
 }
 
 }  // namespace
@@ -464,7 +475,7 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
 /// Stage 5: of several objects in one blob, the one on top. For each pair of
 /// neighbouring parts the evidence that j lies on i adds up from:
 ///  * the gap: i's colour shows in several pieces and j lies across the gap
-///    (it borders i and another piece of i's colour) -- an object cut in two;
+///    (it borders i and another part of i's colour) -- an object cut in two;
 ///    pieces of one colour that nothing lies between are separate objects;
 ///  * the seam's ends: i turns away where their seam ends, j runs on
 ///    (T-junctions; radians);
@@ -485,14 +496,16 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
   std::vector<std::vector<bool>> touch(n, std::vector<bool>(n, false));
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = i + 1; j < n; ++j) touch[i][j] = touch[j][i] = cv::countNonZero(near[i] & near[j]) >= 12;
+  const auto same_colour = [&](std::size_t a, std::size_t b) {
+    return parts[a].coloured && parts[b].coloured && (parts[a].colour - parts[b].colour).norm() <= kColourStep;
+  };
   std::vector<double> under(n, 0.0);  // the strongest evidence that something lies on i
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j || !touch[i][j]) continue;
       double e = 0;
-      if (parts[i].group >= 0)
-        for (std::size_t k = 0; k < n; ++k)
-          if (k != i && k != j && parts[k].group == parts[i].group && touch[j][k]) e += 3;
+      for (std::size_t k = 0; k < n; ++k)
+        if (k != i && k != j && same_colour(i, k) && touch[j][k]) e += 3;
       if (seam_rule) {
         const Seam sij = seam_of(parts[i].contour, near[j], roi.tl()), sji = seam_of(parts[j].contour, near[i], roi.tl());
         e += seam_end_turn(parts[i].contour, sij) - seam_end_turn(parts[j].contour, sji);
@@ -527,10 +540,9 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {
-      int groups = 0;
-      split_by_colour(bgr, table, f, t, roi, mask, 0, -1, p.min_area_px, groups, parts);
+      split_by_colour(bgr, table, f, t, roi, mask, 0, p.min_area_px, parts);
     } else {
-      for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), -1});
+      for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), Eigen::Vector3f::Zero(), false});
     }
     const std::size_t uppermost = uppermost_part(parts, roi, p.seam_rule);
     for (std::size_t i = 0; i < parts.size(); ++i) {
