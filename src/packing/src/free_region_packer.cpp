@@ -128,7 +128,6 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
       break;
     case Objective::bestfitVol:
     case Objective::bestfitDist:
-      if (tie_seed_ == 0) return find_best(w, h);
       for (std::size_t i = 0; i < n; ++i) {
         const Rect& f = rects[i];
         for (int rot = 0; rot < 2; ++rot) {
@@ -143,39 +142,6 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
   }
   if (best < 0) return std::nullopt;
   return Candidate{best_key, meta_[static_cast<std::size_t>(best)].corner_dist2, best, best_rot};
-}
-
-std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find_best(Length w, Length h) const {
-  // The scan above without seeded ties, branch-free: each fit_key packed into
-  // one integer that orders as the pair does (bestfitDist: leftovers below
-  // 2^31 um, the shorter one in the high half; bestfitVol: the area alone),
-  // a side that does not fit as the largest key. The first smallest wins, as
-  // in the scan; the packed key is exact, so the choice is the same.
-  static_assert(kMaxLength < (Length{1} << 31), "a leftover must fit in half the key");
-  constexpr std::uint64_t kNone = ~std::uint64_t{0};
-  const bool dist = objective_ == Objective::bestfitDist;
-  const std::size_t n = rects_.size();
-  const Rect* rects = rects_.data();
-  std::uint64_t best_key = kNone;
-  std::size_t best = 0;
-  bool best_rot = false;
-  const auto key_of = [&](const Rect& f, Length bw, Length bh) -> std::uint64_t {
-    const Length a = f.w - bw, b = f.h - bh;
-    if ((a | b) < 0) return kNone;
-    if (!dist) return static_cast<std::uint64_t>(f.area() - bw * bh);
-    const Length lo = std::min(a, b), hi = std::max(a, b);
-    return (static_cast<std::uint64_t>(lo) << 32) | static_cast<std::uint64_t>(hi);
-  };
-  for (std::size_t i = 0; i < n; ++i) {
-    const std::uint64_t k0 = key_of(rects[i], w, h), k1 = key_of(rects[i], h, w);
-    if (k0 < best_key) best_key = k0, best = i, best_rot = false;
-    if (k1 < best_key) best_key = k1, best = i, best_rot = true;
-  }
-  if (best_key == kNone) return std::nullopt;
-  const std::pair<Area, Area> key =
-      dist ? std::pair<Area, Area>{static_cast<Area>(best_key >> 32), static_cast<Area>(best_key & 0xffffffffu)}
-           : std::pair<Area, Area>{static_cast<Area>(best_key), 0};
-  return Candidate{key, meta_[best].corner_dist2, static_cast<int>(best), best_rot};
 }
 
 Fit FreeRegionPacker::insert_at(const Candidate& c, Length w, Length h) {

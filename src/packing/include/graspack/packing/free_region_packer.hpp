@@ -98,8 +98,6 @@ class FreeRegionPacker {
     Corner corner = Corner::bottom_left;
   };
   Meta make_meta(const Rect& r);
-  /// find() for bestfitVol and bestfitDist without seeded ties.
-  [[nodiscard]] std::optional<Candidate> find_best(Length w, Length h) const;
   /// Adds `pieces_` (new regions, in order of formation) to the sorted list
   /// in one merge: each goes after every region of equal distance.
   void add_pieces();
