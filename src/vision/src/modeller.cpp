@@ -251,9 +251,12 @@ constexpr int kMaxDepth = 3;
 /// about 0.05.
 constexpr float kColourStep = 0.35f;
 constexpr std::size_t kMinSamples = 40;
+/// The band along a blob's edge (px) where the optics' blur and the 50 %
+/// cut mix object and table colours.
+constexpr float kRimWidth = 2.0f;
 
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, int depth, double min_area, std::vector<Part>& out) {
+                     const cv::Mat& mask, const cv::Mat& table_dist, int depth, double min_area, std::vector<Part>& out) {
   auto dir_at = [&](int x, int y) {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
@@ -280,10 +283,12 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   if (depth >= kMaxDepth) return keep_whole();
   // Colours d of every third pixel in each direction.
   std::vector<Eigen::Vector3f> D;
+  std::vector<float> rim_dist;  // each sample's distance to the table (px)
   for (int y = 1; y < mask.rows; y += 3)
     for (int x = 1; x < mask.cols; x += 3) {
       if (!mask.at<std::uint8_t>(y, x)) continue;
       D.push_back(dir_at(x, y));
+      rim_dist.push_back(table_dist.at<float>(y, x));
     }
   if (D.size() < 40) return keep_whole();
   // Start from the halves either side of the mean along the colours' main
@@ -327,6 +332,21 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   }
   const std::size_t smaller = std::min(n1, D.size() - n1);
   if (!((c1 - c2).norm() > kColourStep && smaller >= std::max<std::size_t>(kMinSamples, D.size() / 50))) return keep_whole();
+  // The pixels at an object's edge mix its colour with the table's: a paler
+  // copy of it, as far from it as another object's colour may be (a brown
+  // box beside an orange ellipse). Only where they lie tells them apart: a
+  // colour found only along the blob's edge is the edge of the other.
+  {
+    const bool first_paler = c1.norm() < c2.norm();
+    std::vector<float> paler;
+    for (std::size_t i = 0; i < D.size(); ++i)
+      if (((D[i] - c1).squaredNorm() <= (D[i] - c2).squaredNorm()) == first_paler) paler.push_back(rim_dist[i]);
+    if (!paler.empty()) {
+      const auto mid = paler.begin() + static_cast<std::ptrdiff_t>(paler.size() / 2);
+      std::nth_element(paler.begin(), mid, paler.end());
+      if (*mid <= kRimWidth) return keep_whole();
+    }
+  }
   cv::Mat m1 = cv::Mat::zeros(mask.size(), CV_8U), m2 = m1.clone();
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x) {
@@ -347,7 +367,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
       if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
   }
   if (pieces.size() < 2) return keep_whole();
-  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, depth + 1, min_area, out);
+  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, table_dist, depth + 1, min_area, out);
 }
 
 }  // namespace
@@ -502,7 +522,7 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
   std::vector<double> under(n, 0.0);  // the strongest evidence that something lies on i
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
-      if (i == j || !touch[i][j]) continue;
+      if (i == j || !touch[i][j] || same_colour(i, j)) continue;  // one colour: a break, not a seam
       double e = 0;
       for (std::size_t k = 0; k < n; ++k)
         if (k != i && k != j && same_colour(i, k) && touch[j][k]) e += 3;
@@ -540,7 +560,9 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {
-      split_by_colour(bgr, table, f, t, roi, mask, 0, p.min_area_px, parts);
+      cv::Mat table_dist;  // each blob pixel's distance to the table
+      cv::distanceTransform(mask, table_dist, cv::DIST_L2, 3);
+      split_by_colour(bgr, table, f, t, roi, mask, table_dist, 0, p.min_area_px, parts);
     } else {
       for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), Eigen::Vector3f::Zero(), false});
     }
