@@ -19,7 +19,9 @@
 //
 // Overlapping objects of different colours form one blob. It is split by
 // the colour d (2-means started from the halves along the colours' main
-// axis, recursively, up to eight colours). Which part lies on top is judged
+// axis, recursively, up to eight colours); a paler colour found only along
+// the blob's edge is the other colour mixed with the table there (a thin
+// fork's tines), not an object. Which part lies on top is judged
 // per pair of neighbouring parts (beyond the paper, which shows one overlap,
 // Figure 5c; measured on random piles of 3-6 objects by experiments/piles.toml):
 // j lies on i when j lies across the gap between two pieces of i's colour;
