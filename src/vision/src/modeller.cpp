@@ -256,7 +256,8 @@ constexpr std::size_t kMinSamples = 40;
 constexpr float kRimWidth = 2.0f;
 
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, const cv::Mat& table_dist, int depth, double min_area, std::vector<Part>& out) {
+                     const cv::Mat& mask, const cv::Mat& blob, cv::Mat& table_dist, int depth, double min_area,
+                     std::vector<Part>& out) {
   auto dir_at = [&](int x, int y) {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
@@ -265,7 +266,14 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   auto keep_whole = [&] {
     // Blobs merged at the coarse level may still be apart at full resolution:
     // every sizeable outline is an object of its own.
-    for (auto& c : sizeable_contours(mask, roi.tl(), min_area)) {
+    auto contours = sizeable_contours(mask, roi.tl(), min_area);
+    // A blob that stays one part is never compared by colour: skip measuring it.
+    const bool measure = depth > 0 || contours.size() > 1;
+    for (auto& c : contours) {
+      if (!measure) {
+        out.push_back({std::move(c), Eigen::Vector3f::Zero(), false});
+        continue;
+      }
       cv::Mat own = cv::Mat::zeros(mask.size(), CV_8U);
       cv::drawContours(own, std::vector<std::vector<cv::Point>>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
                        INT_MAX, -roi.tl());
@@ -283,12 +291,12 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   if (depth >= kMaxDepth) return keep_whole();
   // Colours d of every third pixel in each direction.
   std::vector<Eigen::Vector3f> D;
-  std::vector<float> rim_dist;  // each sample's distance to the table (px)
+  std::vector<cv::Point> at;  // where each sample lies
   for (int y = 1; y < mask.rows; y += 3)
     for (int x = 1; x < mask.cols; x += 3) {
       if (!mask.at<std::uint8_t>(y, x)) continue;
       D.push_back(dir_at(x, y));
-      rim_dist.push_back(table_dist.at<float>(y, x));
+      at.emplace_back(x, y);
     }
   if (D.size() < 40) return keep_whole();
   // Start from the halves either side of the mean along the colours' main
@@ -337,10 +345,14 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   // box beside an orange ellipse). Only where they lie tells them apart: a
   // colour found only along the blob's edge is the edge of the other.
   {
+    // Each blob pixel's distance to the table, once per blob and only when a
+    // split is in question.
+    if (table_dist.empty()) cv::distanceTransform(blob, table_dist, cv::DIST_L2, 3);
     const bool first_paler = c1.norm() < c2.norm();
     std::vector<float> paler;
     for (std::size_t i = 0; i < D.size(); ++i)
-      if (((D[i] - c1).squaredNorm() <= (D[i] - c2).squaredNorm()) == first_paler) paler.push_back(rim_dist[i]);
+      if (((D[i] - c1).squaredNorm() <= (D[i] - c2).squaredNorm()) == first_paler)
+        paler.push_back(table_dist.at<float>(at[i]));
     if (!paler.empty()) {
       const auto mid = paler.begin() + static_cast<std::ptrdiff_t>(paler.size() / 2);
       std::nth_element(paler.begin(), mid, paler.end());
@@ -367,7 +379,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
       if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
   }
   if (pieces.size() < 2) return keep_whole();
-  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, table_dist, depth + 1, min_area, out);
+  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, blob, table_dist, depth + 1, min_area, out);
 }
 
 }  // namespace
@@ -483,11 +495,17 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
     // The rim is a few pixels wide and opens away; what stays and is the size
     // of an object is one, cut at the detection threshold (where its own
     // half-contrast cut would be too).
-    cv::morphologyEx(weak, weak, cv::MORPH_OPEN, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5)));
-    cv::Mat lab, st, cen;
-    const int k = cv::connectedComponentsWithStats(weak, lab, st, cen, 8, CV_32S);
-    for (int i = 1; i < k; ++i)
-      if (st.at<int>(i, cv::CC_STAT_AREA) >= min_area) mask.setTo(255, lab == i);
+    // (The opening's erosion alone: a lone object's rim leaves nothing, and
+    // the labelling is skipped.)
+    const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+    cv::erode(weak, weak, disc);
+    if (cv::countNonZero(weak) > 0) {
+      cv::dilate(weak, weak, disc);
+      cv::Mat lab, st, cen;
+      const int k = cv::connectedComponentsWithStats(weak, lab, st, cen, 8, CV_32S);
+      for (int i = 1; i < k; ++i)
+        if (st.at<int>(i, cv::CC_STAT_AREA) >= min_area) mask.setTo(255, lab == i);
+    }
   }
   return mask;
 }
@@ -560,9 +578,8 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {
-      cv::Mat table_dist;  // each blob pixel's distance to the table
-      cv::distanceTransform(mask, table_dist, cv::DIST_L2, 3);
-      split_by_colour(bgr, table, f, t, roi, mask, table_dist, 0, p.min_area_px, parts);
+      cv::Mat table_dist;  // filled when first needed
+      split_by_colour(bgr, table, f, t, roi, mask, mask, table_dist, 0, p.min_area_px, parts);
     } else {
       for (auto& contour : sizeable_contours(mask, roi.tl(), p.min_area_px)) parts.push_back({std::move(contour), Eigen::Vector3f::Zero(), false});
     }
