@@ -4,6 +4,7 @@
 #include "graspack/executor/tidy.hpp"
 
 #include <cmath>
+#include <opencv2/core.hpp>
 
 using namespace graspack;
 
@@ -30,6 +31,28 @@ TEST(Tidy, WithoutErrorsEveryObjectMovesAndTheTrayIsValid) {
   for (const auto& s : r.steps) {
     EXPECT_EQ(to_string(s.outcome), "success");
     EXPECT_LT(s.pos_err_mm, 1.0) << s.name;
+  }
+}
+
+TEST(Tidy, EachStepsPictureComesWithItsTableAsAScene) {
+  // A step can be looked at again: its scene file renders the image the
+  // step modelled (before the box and grasp were drawn on it).
+  const executor::TidyResult r = executor::tidy(executor::random_table(6, 4), executor::TidyParams{}, 4, true);
+  ASSERT_FALSE(r.step_images.empty());
+  int previous = -1;
+  for (const auto& shot : r.step_images) {
+    EXPECT_GT(shot.step, previous);
+    previous = shot.step;
+    const vision::Scene table = vision::parse_scene_json(shot.scene_json, "step");
+    EXPECT_EQ(table.objects.size(), 6u - static_cast<std::size_t>(r.steps[static_cast<std::size_t>(shot.step)].stored) +
+                                        (r.steps[static_cast<std::size_t>(shot.step)].placed ? 1u : 0u));
+    const cv::Mat again = vision::render(table);
+    ASSERT_EQ(again.size(), shot.image.size());
+    cv::Mat differ;
+    cv::compare(again, shot.image, differ, cv::CMP_NE);
+    const double drawn = cv::countNonZero(differ.reshape(1)) / static_cast<double>(differ.total() * 3);
+    EXPECT_LT(drawn, 0.05) << "step " << shot.step;  // only the drawn box and grasp differ
+    EXPECT_GT(drawn, 0.0);
   }
 }
 

@@ -206,6 +206,26 @@ TEST(Modeller, ADarkObjectOnABrightPileIsModelledWhole) {
   EXPECT_LT(compare_box(models[0].box_mm, truth[2]).centre_mm, 1.0);
 }
 
+TEST(Modeller, AStripWedgedBetweenTwoObjectsDoesNotOutweighTheGapItsObjectShowsIn) {
+  // Table seed 29 of the tidy-up at step 8 (graspack tidy --seed 29
+  // --objects 5-25 --draw writes it): an ellipse on a blue remote, two brown
+  // boxes on both. A strip of the remote shows between the boxes and bulges
+  // like a top object; the remote's pieces either side of the boxes say it
+  // lies below. The ellipse, under the boxes, was taken for a top object.
+  // (The scene keeps the tidy-up's own 64-bit shape seeds.)
+  const Scene s = parse_scene(GRASPACK_SOURCE_DIR "/instances/regression/scenes/table29_step08.json");
+  ASSERT_EQ(s.objects.size(), 20u);
+  EXPECT_EQ(s.objects[8].spec.seed, 18223946395051930863u);
+  const auto truth = ground_truth(s);
+  int ellipse_models = 0;
+  for (const auto& m : model_objects(render(s), s.camera)) {
+    if (shown_truth(m, truth, s.camera) != 8) continue;
+    ++ellipse_models;
+    EXPECT_TRUE(m.occluded) << "the ellipse under the boxes is taken for a top object";
+  }
+  EXPECT_EQ(ellipse_models, 1);
+}
+
 TEST(Scene, RandomPilesRepeatAndTheirLastObjectLiesOnTop) {
   const std::vector<std::string> names = {"box", "ellipse", "remote_control", "rattle", "l_shape"};
   const Scene a = random_pile(names, 5, 9), b = random_pile(names, 5, 9);

@@ -269,6 +269,10 @@ class TidyRun {
     st.object = obj;
     st.name = view->truth[static_cast<std::size_t>(k)].name;
     // Delivery first (the paper's order): a place for the modelled box.
+    if (keep_images_) {
+      res_.step_images.push_back({step, view->image.clone(), vision::scene_truth_json(view->scene)});
+      grasp::draw_box(res_.step_images.back().image, model.box_px);
+    }
     packing::OnlinePacker trial = packer_;
     const auto place = trial.place(packing::from_mm(model.box_mm.w), packing::from_mm(model.box_mm.h));
     if (!place) {
@@ -280,12 +284,7 @@ class TidyRun {
     }
     const grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, view->scene.camera, p_.gripper);
     st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    if (keep_images_) {
-      cv::Mat shown = view->image.clone();
-      grasp::draw_box(shown, model.box_px);
-      if (plan.status == grasp::PlanStatus::ok) grasp::draw_grasp(shown, plan.grasps.front());
-      res_.step_images.push_back(shown);
-    }
+    if (keep_images_ && plan.status == grasp::PlanStatus::ok) grasp::draw_grasp(res_.step_images.back().image, plan.grasps.front());
     if (plan.status != grasp::PlanStatus::ok) {
       failed(st, obj, plan.status);
       return true;

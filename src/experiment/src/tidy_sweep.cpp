@@ -15,6 +15,7 @@
 #include "sweep_reader.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/metadata.hpp"
+#include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/experiment/png.hpp"
 #include "graspack/experiment/schema.hpp"
@@ -283,8 +284,11 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     j.result = executor::tidy(table, p, j.seed, drawn);
     if (drawn) {
       const auto& r = j.result;
-      for (std::size_t k = 0; k < r.step_images.size(); ++k)
-        write_png((std::filesystem::path(o.draw) / fmt::format("step_{:02}.png", k)).string(), r.step_images[k], control.overwrite);
+      for (const auto& shot : r.step_images) {
+        const std::filesystem::path base = std::filesystem::path(o.draw) / fmt::format("step_{:02}", shot.step);
+        write_png(base.string() + ".png", shot.image, control.overwrite);
+        io::write_file_atomically(base.string() + ".json", shot.scene_json, control.overwrite);
+      }
       for (const auto& [name, image] : r.tray_images)
         write_png((std::filesystem::path(o.draw) / fmt::format("look_{}.png", name)).string(), image, control.overwrite);
       if (!r.tray_scene.objects.empty())

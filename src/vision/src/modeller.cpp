@@ -518,6 +518,11 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
 ///  * the seam's ends: i turns away where their seam ends, j runs on
 ///    (T-junctions; radians);
 ///  * the seam's bulge: j's outline is convex along the seam (px / 2).
+/// Each cue counts for one order of the pair and against the other, so the
+/// evidence that j lies on i is minus that i lies on j: a sliver of i wedged
+/// between j and a second object often bulges like a top object, and the gap
+/// that j bridges outweighs it (table seed 29 of the tidy-up: an ellipse
+/// under a brown box taken for the top).
 /// The top part is the one with the least evidence that anything lies on it;
 /// ties go to the more solid part.
 std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, bool seam_rule) {
@@ -542,8 +547,11 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j || !touch[i][j] || same_colour(i, j)) continue;  // one colour: a break, not a seam
       double e = 0;
-      for (std::size_t k = 0; k < n; ++k)
-        if (k != i && k != j && same_colour(i, k) && touch[j][k]) e += 3;
+      for (std::size_t k = 0; k < n; ++k) {
+        if (k == i || k == j) continue;
+        if (same_colour(i, k) && touch[j][k]) e += 3;
+        if (same_colour(j, k) && touch[i][k]) e -= 3;
+      }
       if (seam_rule) {
         const Seam sij = seam_of(parts[i].contour, near[j], roi.tl()), sji = seam_of(parts[j].contour, near[i], roi.tl());
         e += seam_end_turn(parts[i].contour, sij) - seam_end_turn(parts[j].contour, sji);

@@ -452,7 +452,11 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
     so.spec.radius_mm = number(o, "radius_mm", 0, 0, 1000, src, path);
     if (o.contains("width_mm") && so.spec.width_mm <= 0) bad(src, path + ".width_mm: must be positive");
     if (o.contains("height_mm") && so.spec.height_mm <= 0) bad(src, path + ".height_mm: must be positive");
-    so.spec.seed = static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
+    // Any 64-bit seed written as an integer (a tidy-up's tables use them all);
+    // a seed written as a float only where doubles hold integers exactly.
+    so.spec.seed = o.contains("seed") && o["seed"].is_number_unsigned()
+                       ? o["seed"].get<std::uint64_t>()
+                       : static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
     if (o.contains("colour")) {
       so.colour = colour(o["colour"], src, path + ".colour");
       so.has_colour = true;

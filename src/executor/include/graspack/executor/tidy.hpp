@@ -176,7 +176,16 @@ struct TidyResult {
   std::vector<Step> steps;
   TidySummary summary;
   vision::Scene tray_scene;      ///< the final tray, for drawing (Figure 5d)
-  std::vector<cv::Mat> step_images;  ///< camera image of each step (when asked for)
+  /// Per step that modelled an object (when asked for): the table camera's
+  /// image with the chosen model's box and the planned grasp drawn, and the
+  /// table as a scene file (vision::scene_truth_json), so the step's image can
+  /// be modelled again (`graspack model --scene FILE`).
+  struct StepImage {
+    int step = 0;
+    cv::Mat image;
+    std::string scene_json;
+  };
+  std::vector<StepImage> step_images;
   /// Under observe and correct (when asked for): each image of the tray the
   /// loop looked at, the observed boxes drawn (green, red when in a
   /// violation) with their jaw zones, named "SS_R" by step and round.
