@@ -226,6 +226,25 @@ TEST(Modeller, AStripWedgedBetweenTwoObjectsDoesNotOutweighTheGapItsObjectShowsI
   EXPECT_EQ(ellipse_models, 1);
 }
 
+TEST(Modeller, APieceTooSmallToBeAnObjectStillShowsItsObjectGoesOnUnderItsNeighbour) {
+  // Table seed 6 of the tidy-up at step 12: a rattle's disc under two black
+  // shakers, which merge into one outline whose notch the disc fills, so
+  // the disc bulges like a top object. A crescent of the disc shows between
+  // the shakers, under an object's size; as evidence it says the shakers
+  // lie across the rattle.
+  const Scene s = parse_scene(GRASPACK_SOURCE_DIR "/instances/regression/scenes/table6_step12.json");
+  ASSERT_EQ(s.objects[11].spec.name, "rattle");
+  const auto truth = ground_truth(s);
+  int rattle_models = 0;
+  for (const auto& m : model_objects(render(s), s.camera)) {
+    if (shown_truth(m, truth, s.camera) != 11) continue;
+    ++rattle_models;
+    EXPECT_TRUE(m.occluded) << "the rattle under the shakers is taken for a top object";
+    EXPECT_GE(m.area_px, 120);  // the crescent is no model of its own
+  }
+  EXPECT_EQ(rattle_models, 1);
+}
+
 TEST(Scene, RandomPilesRepeatAndTheirLastObjectLiesOnTop) {
   const std::vector<std::string> names = {"box", "ellipse", "remote_control", "rattle", "l_shape"};
   const Scene a = random_pile(names, 5, 9), b = random_pile(names, 5, 9);

@@ -243,7 +243,12 @@ struct Part {
   std::vector<cv::Point> contour;
   Eigen::Vector3f colour = Eigen::Vector3f::Zero();  ///< mean colour d of its pixels
   bool coloured = false;                              ///< colour measured (the blob was split by colour)
+  /// Too small to be an object (under min_area_px): never a model, but it
+  /// shows that the object of its colour goes on under its neighbours.
+  bool evidence_only = false;
 };
+/// A piece of a split blob at least this large (px) counts as evidence.
+constexpr double kEvidenceArea = 40;
 
 constexpr int kMaxDepth = 3;
 /// Colours d (relative to the table) at least this far apart are two
@@ -266,7 +271,9 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   auto keep_whole = [&] {
     // Blobs merged at the coarse level may still be apart at full resolution:
     // every sizeable outline is an object of its own.
-    auto contours = sizeable_contours(mask, roi.tl(), min_area);
+    // (Below an object's size, a piece of a colour split is kept as evidence:
+    // a crescent of a disc between two shakers lying on it.)
+    auto contours = sizeable_contours(mask, roi.tl(), depth > 0 ? std::min(kEvidenceArea, min_area) : min_area);
     // A blob that stays one part is never compared by colour: skip measuring it.
     const bool measure = depth > 0 || contours.size() > 1;
     for (auto& c : contours) {
@@ -274,6 +281,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
         out.push_back({std::move(c), Eigen::Vector3f::Zero(), false});
         continue;
       }
+      const bool evidence_only = cv::contourArea(c) < min_area;
       cv::Mat own = cv::Mat::zeros(mask.size(), CV_8U);
       cv::drawContours(own, std::vector<std::vector<cv::Point>>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
                        INT_MAX, -roi.tl());
@@ -285,7 +293,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
             sum += dir_at(x, y);
             ++n;
           }
-      out.push_back({std::move(c), n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, n > 0});
+      out.push_back({std::move(c), n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, n > 0, evidence_only});
     }
   };
   if (depth >= kMaxDepth) return keep_whole();
@@ -513,7 +521,9 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
 /// Stage 5: of several objects in one blob, the one on top. For each pair of
 /// neighbouring parts the evidence that j lies on i adds up from:
 ///  * the gap: i's colour shows in several pieces and j lies across the gap
-///    (it borders i and another part of i's colour) -- an object cut in two;
+///    (it borders i and another part of i's colour, also a piece too small
+///    to be an object: table seed 6, a crescent of a rattle's disc between
+///    two shakers) -- an object cut in two;
 ///    pieces of one colour that nothing lies between are separate objects;
 ///  * the seam's ends: i turns away where their seam ends, j runs on
 ///    (T-junctions; radians);
@@ -546,6 +556,7 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
       if (i == j || !touch[i][j] || same_colour(i, j)) continue;  // one colour: a break, not a seam
+      if (parts[i].evidence_only || parts[j].evidence_only) continue;
       double e = 0;
       for (std::size_t k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
@@ -559,10 +570,10 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
       }
       under[i] = std::max(under[i], e);
     }
-  std::size_t uppermost = 0;
+  std::size_t uppermost = n;
   const auto rank = [&](std::size_t i) { return -under[i] + 0.1 * solidity(parts[i].contour); };
-  for (std::size_t i = 1; i < n; ++i)
-    if (rank(i) > rank(uppermost)) uppermost = i;
+  for (std::size_t i = 0; i < n; ++i)
+    if (!parts[i].evidence_only && (uppermost == n || rank(i) > rank(uppermost))) uppermost = i;
   return uppermost;
 }
 
@@ -593,6 +604,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
     }
     const std::size_t uppermost = uppermost_part(parts, roi, p.seam_rule);
     for (std::size_t i = 0; i < parts.size(); ++i) {
+      if (parts[i].evidence_only) continue;
       models.push_back(make_model(std::move(parts[i].contour), cam, W, H));
       models.back().occluded = i != uppermost;
     }
