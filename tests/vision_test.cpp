@@ -245,6 +245,23 @@ TEST(Modeller, APieceTooSmallToBeAnObjectStillShowsItsObjectGoesOnUnderItsNeighb
   EXPECT_EQ(rattle_models, 1);
 }
 
+TEST(Modeller, TwoObjectsOfOneColourWithTableBetweenThemAreNoObjectCutInTwo) {
+  // Table seed 34 of the tidy-up at step 9: a brown box on a rattle's disc,
+  // a second brown box touching the disc's far side. The rattle touches
+  // both, which read as one box cut in two by the rattle, so the rattle was
+  // taken for the top object; most of what lies between the boxes is table.
+  const Scene s = parse_scene(GRASPACK_SOURCE_DIR "/instances/regression/scenes/table34_step09.json");
+  ASSERT_EQ(s.objects[0].spec.name, "rattle");
+  const auto truth = ground_truth(s);
+  int rattle_models = 0;
+  for (const auto& m : model_objects(render(s), s.camera)) {
+    if (shown_truth(m, truth, s.camera) != 0) continue;
+    ++rattle_models;
+    EXPECT_TRUE(m.occluded) << "the rattle under the box is taken for a top object";
+  }
+  EXPECT_EQ(rattle_models, 1);
+}
+
 TEST(Scene, RandomPilesRepeatAndTheirLastObjectLiesOnTop) {
   const std::vector<std::string> names = {"box", "ellipse", "remote_control", "rattle", "l_shape"};
   const Scene a = random_pile(names, 5, 9), b = random_pile(names, 5, 9);

@@ -524,7 +524,8 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
 ///    (it borders i and another part of i's colour, also a piece too small
 ///    to be an object: table seed 6, a crescent of a rattle's disc between
 ///    two shakers) -- an object cut in two;
-///    pieces of one colour that nothing lies between are separate objects;
+///    pieces of one colour that nothing lies between, or with the table
+///    showing in most of what lies between them, are separate objects;
 ///  * the seam's ends: i turns away where their seam ends, j runs on
 ///    (T-junctions; radians);
 ///  * the seam's bulge: j's outline is convex along the seam (px / 2).
@@ -552,6 +553,40 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
   const auto same_colour = [&](std::size_t a, std::size_t b) {
     return parts[a].coloured && parts[b].coloured && (parts[a].colour - parts[b].colour).norm() <= kColourStep;
   };
+  // Two pieces of one colour are one object cut in two only where what
+  // lies between them is covered: the table shows in at most half of their
+  // convex hull beyond the pieces themselves (two brown boxes either side of
+  // a rattle's disc, table seed 34 of the tidy-up, leave 68 % table there; a
+  // box cut by a shaker lying across it, none).
+  std::vector<cv::Mat> filled;  // each part's pixels, drawn when first asked
+  cv::Mat blob;
+  std::vector<std::vector<int>> cut_in_two(n, std::vector<int>(n, -1));  // -1: not yet asked
+  const auto one_object = [&](std::size_t a, std::size_t b) {
+    int& known = cut_in_two[std::min(a, b)][std::max(a, b)];
+    if (known < 0) {
+      if (filled.empty()) {
+        filled.resize(n);
+        blob = cv::Mat::zeros(roi.size(), CV_8U);
+        for (std::size_t i = 0; i < n; ++i) {
+          filled[i] = cv::Mat::zeros(roi.size(), CV_8U);
+          cv::drawContours(filled[i], std::vector<std::vector<cv::Point>>{parts[i].contour}, 0, cv::Scalar(255),
+                           cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -roi.tl());
+          blob |= filled[i];
+        }
+      }
+      std::vector<cv::Point> both = parts[a].contour, hull;
+      both.insert(both.end(), parts[b].contour.begin(), parts[b].contour.end());
+      cv::convexHull(both, hull);
+      cv::Mat between = cv::Mat::zeros(roi.size(), CV_8U);
+      for (cv::Point& q : hull) q -= roi.tl();
+      cv::fillConvexPoly(between, hull, cv::Scalar(255));
+      between &= ~(filled[a] | filled[b]);
+      const int all = cv::countNonZero(between);
+      const int table = cv::countNonZero(between & ~blob);
+      known = all == 0 || 2 * table <= all;
+    }
+    return known == 1;
+  };
   std::vector<double> under(n, 0.0);  // the strongest evidence that something lies on i
   for (std::size_t i = 0; i < n; ++i)
     for (std::size_t j = 0; j < n; ++j) {
@@ -560,8 +595,8 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
       double e = 0;
       for (std::size_t k = 0; k < n; ++k) {
         if (k == i || k == j) continue;
-        if (same_colour(i, k) && touch[j][k]) e += 3;
-        if (same_colour(j, k) && touch[i][k]) e -= 3;
+        if (same_colour(i, k) && touch[j][k] && one_object(i, k)) e += 3;
+        if (same_colour(j, k) && touch[i][k] && one_object(j, k)) e -= 3;
       }
       if (seam_rule) {
         const Seam sij = seam_of(parts[i].contour, near[j], roi.tl()), sji = seam_of(parts[j].contour, near[i], roi.tl());
