@@ -4,6 +4,7 @@
 #include "graspack/executor/tidy.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <opencv2/core.hpp>
 
 using namespace graspack;
@@ -101,6 +102,40 @@ TEST(Tidy, ErrorSizedSafetyMarginFollowsTheErrorModel) {
   EXPECT_NEAR(error_safety_mm(ExecutionErrors::level("medium")), 6.5, 0.05);
   EXPECT_NEAR(error_safety_mm(ExecutionErrors::level("high")), 19.5, 0.05);
   EXPECT_LT(error_safety_mm(ExecutionErrors::level("high"), 1.0), error_safety_mm(ExecutionErrors::level("high"), 2.0));
+}
+
+TEST(Tidy, ErrorSizedPickClearanceOpensWiderOnlyWhereTheJawsWouldHitTheObject) {
+  using graspack::executor::ExecutionErrors;
+  using graspack::executor::error_clearance_mm;
+  // Position only: k sigma; the opening error counts half per jaw.
+  ExecutionErrors e;
+  e.position_mm = 3;
+  EXPECT_NEAR(error_clearance_mm(e, 1.5, 20, 0), 4.5, 1e-12);
+  e.opening_mm = 8;
+  EXPECT_NEAR(error_clearance_mm(e, 1.0, 20, 0), 5.0, 1e-12);
+  // The floor is the gripper's own clearance: low and medium keep it at k = 1.5.
+  for (const char* level : {"none", "low", "medium"})
+    EXPECT_DOUBLE_EQ(error_clearance_mm(ExecutionErrors::level(level), 1.5, 20, 2), 2.0) << level;
+  EXPECT_NEAR(error_clearance_mm(ExecutionErrors::level("high"), 1.5, 20, 2), 4.7, 0.05);
+
+  // At high errors the jaws of a 2 mm clearance often come down on the
+  // object itself; opening wider where the planner finds room avoids that.
+  executor::TidyParams narrow;
+  narrow.errors = ExecutionErrors::level("high");
+  narrow.packing.margins.safety_mm = 14.6;
+  narrow.regrasp_check = false;
+  executor::TidyParams wide = narrow;
+  wide.pick_clearance_mm = error_clearance_mm(wide.errors, 1.5, wide.gripper.jaw_length_mm, wide.gripper.jaw_clearance_mm);
+  int hit[2] = {0, 0}, moved[2] = {0, 0};
+  for (std::uint64_t seed = 1; seed <= 4; ++seed)
+    for (int w = 0; w < 2; ++w) {
+      const auto r = executor::tidy(executor::random_table(12, seed), w ? wide : narrow, seed);
+      for (const auto& st : r.steps) hit[w] += st.outcome == executor::StepOutcome(grasp::Outcome::collision_on_descent);
+      moved[w] += r.summary.moved;
+    }
+  std::printf("collisions on descent %d narrow, %d wide; moved %d, %d\n", hit[0], hit[1], moved[0], moved[1]);
+  EXPECT_LT(hit[1], hit[0] / 2) << "collisions on descent: " << hit[0] << " narrow, " << hit[1] << " wide";
+  EXPECT_GT(moved[1], moved[0]);
 }
 
 namespace {

@@ -34,7 +34,9 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--safety", *safety,
                  "Comma list of safety margins to compare, each on the same tables: a margin in mm (4 is the "
                  "executor's fixed default) or errors / errors:K, sized from the error level as K sqrt(2) sigma of "
-                 "where an object lands (K = 2; floor 4 mm; README, graspack tidy); adds the columns safety, safety_mm");
+                 "where an object lands (K = 2; floor 4 mm), which also opens the jaws of every pick K sigma of the "
+                 "gripper's error wider than the object (floor: --clearance-mm; README, graspack tidy); adds the "
+                 "columns safety, safety_mm");
   auto loops = std::make_shared<std::string>();
   app.add_option("--loop", *loops,
                  "Comma list of tray loops to compare on the same tables: open (plan on where objects were planned "

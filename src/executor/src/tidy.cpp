@@ -141,6 +141,12 @@ double error_safety_mm(const ExecutionErrors& e, double k, double half_length_mm
   return std::max(floor_mm, k * std::sqrt(2.0) * sigma);
 }
 
+double error_clearance_mm(const ExecutionErrors& e, double k, double jaw_length_mm, double floor_mm) {
+  const double turn = jaw_length_mm / 2 * e.yaw_deg * CV_PI / 180;
+  const double sigma = std::sqrt(e.position_mm * e.position_mm + std::pow(e.opening_mm / 2, 2) + turn * turn);
+  return std::max(floor_mm, k * sigma);
+}
+
 vision::Scene random_table(int n, std::uint64_t seed) {
   if (n < 1 || n > 60) throw std::invalid_argument("a table holds 1..60 objects");
   SplitMix64 rng(core::mix_seed(seed, 0x7ab1e));
@@ -218,6 +224,7 @@ class TidyRun {
     observe_.tray_h_mm = p.tray_h_mm;
     observe_.zone_depth_mm = p.gripper.jaw_thickness_mm + p.gripper.jaw_clearance_mm;
     observe_.clearance_mm = p.observe_clearance_mm;
+    if (p.pick_clearance_mm > 0) pick_gripper_.jaw_clearance_mm = p.pick_clearance_mm;
   }
 
   TidyResult run() {
@@ -282,7 +289,9 @@ class TidyRun {
       record_unmoved(st);
       return true;
     }
-    const grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, view->scene.camera, p_.gripper);
+    grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, view->scene.camera, pick_gripper_);
+    if (plan.status != grasp::PlanStatus::ok && pick_gripper_.jaw_clearance_mm != p_.gripper.jaw_clearance_mm)
+      plan = planner_->plan(model, chosen.obstacles, view->scene.camera, p_.gripper);
     st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (keep_images_ && plan.status == grasp::PlanStatus::ok) grasp::draw_grasp(res_.step_images.back().image, plan.grasps.front());
     if (plan.status != grasp::PlanStatus::ok) {
@@ -695,7 +704,15 @@ class TidyRun {
     const vision::ObjectModel& model = lk.models[static_cast<std::size_t>(m)];
     // A grasp that failed on this object will fail the same way on the next
     // image: take the next one the planner ranked.
-    const std::vector<grasp::Grasp>& ranked = lk.regrasps[slot];
+    // Picking it up errs as a pick from the table does: the wider jaws
+    // where they find a grasp.
+    std::vector<grasp::Grasp> wide;
+    if (pick_gripper_.jaw_clearance_mm != p_.gripper.jaw_clearance_mm) {
+      const auto rp = planner_->plan(model, grasp::obstacles_for(lk.models, static_cast<std::size_t>(m), true),
+                                     res_.tray_scene.camera, pick_gripper_);
+      if (rp.status == grasp::PlanStatus::ok) wide = rp.grasps;
+    }
+    const std::vector<grasp::Grasp>& ranked = wide.empty() ? lk.regrasps[slot] : wide;
     const grasp::Grasp& regrasp =
         ranked[std::min(ranked.size() - 1, static_cast<std::size_t>(regrasp_failures_[static_cast<std::size_t>(row.object)]))];
     std::vector<packing::TrayItem> others = lk.seen.tray_items;
@@ -767,6 +784,7 @@ class TidyRun {
   std::vector<vision::Box> expected_;      // where the executor expects them: planned, then last seen
   std::vector<int> tray_object_;           // the table object
   std::unique_ptr<grasp::GraspPlanner> planner_;
+  packing::Gripper pick_gripper_ = p_.gripper;  // picks from the table: the clearance may be wider
   ObserveParams observe_;
   double planned_cx_ = 0, planned_cy_ = 0;  // the planned box centre of the current step
   TidyResult res_;

@@ -126,6 +126,12 @@ double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors&
   return mm;
 }
 
+double tidy_pick_clearance_mm(const std::string& level, const executor::ExecutionErrors& e, const packing::Gripper& g) {
+  if (level.rfind("errors", 0) != 0) return 0;  // a fixed margin: the gripper's own clearance
+  const double k = level == "errors" ? 2.0 : read_number(std::string_view(level).substr(7));
+  return executor::error_clearance_mm(e, k, g.jaw_length_mm, g.jaw_clearance_mm);
+}
+
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   TidyOptions o = sweep;
   o.out = target.out;
@@ -274,6 +280,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     p.packing.margins.jaw_mm = o.gripper.jaw_thickness_mm;
     p.packing.margins.clearance_mm = o.gripper.jaw_clearance_mm;
     p.packing.margins.safety_mm = j.safety_mm;
+    p.pick_clearance_mm = tidy_pick_clearance_mm(j.safety, p.errors, o.gripper);
     p.regrasp_check = o.regrasp;
     if (!j.loop.empty()) p.loop = executor::tray_loop_named(j.loop);
     p.faults = faults;

@@ -62,6 +62,18 @@ struct ExecutionErrors {
 /// k = 2: none and low 4 mm (the floor), medium 6.5 mm, high 19.5 mm.
 double error_safety_mm(const ExecutionErrors& e, double k = 2.0, double half_length_mm = 50.0, double floor_mm = 4.0);
 
+/// The jaws' clearance at a pick sized from the robot's errors (beyond the
+/// paper): each jaw comes down off its planned line by
+///     sigma = sqrt(position^2 + (opening / 2)^2 + (jaw_length / 2 * yaw)^2)
+/// (the gripper's position across the jaws, half the opening error, and the
+/// yaw turning the jaw's ends), so opening k sigma wider than the object on
+/// each side keeps the jaws off it:
+///     clearance = max(floor_mm, k * sigma).
+/// The gripper's own 2 mm is the floor; with k = 1.5 only the high error
+/// level opens wider (4.7 mm). The tray's jaw zones keep the gripper's own
+/// clearance: stored objects lie a safety margin beyond them.
+double error_clearance_mm(const ExecutionErrors& e, double k, double jaw_length_mm, double floor_mm);
+
 /// What the executor does with the tray between placements (beyond the paper).
 enum class TrayLoop {
   open,     ///< plan on where the objects were planned to go (the paper)
@@ -102,6 +114,10 @@ struct TidyParams {
   packing::Gripper gripper;
   std::string planner = "hough";  ///< a registered grasp planner (graspack/grasp/grasp_planner.hpp)
   ExecutionErrors errors;
+  /// The jaws' clearance at a pick from the table (mm; error_clearance_mm);
+  /// 0 or less: the gripper's own. Where the wider jaws find no grasp, the
+  /// planner tries again with the gripper's own clearance.
+  double pick_clearance_mm = 0;
   int max_attempts = 3;   ///< grasp attempts per object
   bool regrasp_check = true;
   /// open: the paper's executor. observe and correct take a camera image of

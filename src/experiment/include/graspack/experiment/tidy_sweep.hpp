@@ -47,6 +47,10 @@ struct TidyOptions {
 /// A TidyOptions::safety level's margin under errors `e` (mm); throws
 /// std::invalid_argument naming the level when it is none of the forms.
 double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors& e);
+/// With an error-sized margin (errors, errors:K) the picks' jaw clearance is
+/// sized from the errors too (executor::error_clearance_mm, same K); 0 (the
+/// gripper's own) with a fixed margin. `level` as tidy_safety_mm accepted it.
+double tidy_pick_clearance_mm(const std::string& level, const executor::ExecutionErrors& e, const packing::Gripper& g);
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target);
