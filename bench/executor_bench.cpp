@@ -48,8 +48,10 @@ void BM_ObserveTray(benchmark::State& state) {
   state.counters["stored"] = static_cast<double>(t.expected.size());
 }
 
-/// For scale: modelling the same tray image with the loop's modeller (the
-/// open executor's regrasp check models it with the default one anyway).
+/// For scale: modelling the same tray image with the default modeller
+/// (second argument 0: what the open executor's regrasp check does anyway)
+/// and with the loop's finer detection grid (1); the difference is what the
+/// loop adds by modelling it finer.
 void BM_ModelTrayImage(benchmark::State& state) {
   cv::setNumThreads(1);
   executor::TidyParams p;
@@ -57,12 +59,13 @@ void BM_ModelTrayImage(benchmark::State& state) {
   p.regrasp_check = false;
   const executor::TidyResult r = executor::tidy(executor::random_table(static_cast<int>(state.range(0)), 3), p, 3);
   const cv::Mat image = vision::render(r.tray_scene);
-  for (auto _ : state) benchmark::DoNotOptimize(vision::model_objects(image, r.tray_scene.camera, p.tray_modeller).size());
+  const vision::ModellerParams modeller = state.range(1) ? p.tray_modeller : vision::ModellerParams{};
+  for (auto _ : state) benchmark::DoNotOptimize(vision::model_objects(image, r.tray_scene.camera, modeller).size());
   state.counters["stored"] = static_cast<double>(r.tray_scene.objects.size());
 }
 
 }  // namespace
 
 BENCHMARK(BM_ObserveTray)->Arg(10)->Arg(25)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ModelTrayImage)->Arg(10)->Arg(25)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ModelTrayImage)->ArgsProduct({{10, 25}, {0, 1}})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -277,7 +277,7 @@ class TidyRun {
     st.name = view->truth[static_cast<std::size_t>(k)].name;
     // Delivery first (the paper's order): a place for the modelled box.
     if (keep_images_) {
-      res_.step_images.push_back({step, view->image.clone(), vision::scene_truth_json(view->scene)});
+      res_.step_images.push_back({step, view->image.clone(), vision::scene_spec_json(view->scene)});
       grasp::draw_box(res_.step_images.back().image, model.box_px);
     }
     packing::OnlinePacker trial = packer_;

@@ -498,35 +498,9 @@ nlohmann::ordered_json polygons_json(const std::vector<Polygon2>& ps) {
   for (const auto& p : ps) a.push_back(polygon_json(p));
   return a;
 }
-}  // namespace
-
-std::string scene_truth_json(const Scene& scene) {
-  nlohmann::ordered_json j;
-  j["seed"] = scene.seed;
+nlohmann::ordered_json spec_json(const Scene& scene) {
   const Intrinsics& k = scene.camera.intrinsics();
-  j["camera"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
-                 {"k1", k.k1}, {"k2", k.k2},
-                 {"centre_mm", {scene.camera.centre().x(), scene.camera.centre().y(), scene.camera.centre().z()}},
-                 {"mm_per_pixel", scene.camera.mm_per_pixel()}};
   const RenderParams& r = scene.render;
-  j["render"] = {{"noise", r.noise}, {"blur", r.blur}, {"illumination", r.illumination},
-                 {"table_texture", r.table_texture}, {"object_texture", r.object_texture}, {"shadow", r.shadow},
-                 {"shadow_strength", r.shadow_strength}, {"shadow_offset_mm", r.shadow_offset_mm},
-                 {"table_colour", r.table_colour}};
-  nlohmann::ordered_json objs = nlohmann::ordered_json::array();
-  for (const TruthObject& t : ground_truth(scene)) {
-    nlohmann::ordered_json o;
-    o["shape"] = t.name;
-    o["pose"] = {{"x_mm", t.x_mm}, {"y_mm", t.y_mm}, {"theta", t.theta}};
-    o["straight_sides"] = t.straight_sides;
-    o["min_box"] = {{"cx_mm", t.box_cx}, {"cy_mm", t.box_cy}, {"w_mm", t.box_w}, {"h_mm", t.box_h}, {"angle", t.box_angle}};
-    o["footprint_mm"] = polygons_json(t.parts);
-    if (!t.holes.empty()) o["holes_mm"] = polygons_json(t.holes);
-    objs.push_back(o);
-  }
-  j["objects"] = objs;
-  j["top_object"] = scene.objects.empty() ? -1 : static_cast<int>(scene.objects.size()) - 1;
-  // The spec the scene was made from, so the file reads back as a scene (--scene truth.json).
   nlohmann::ordered_json spec;
   spec["seed"] = scene.seed;
   const Eigen::Matrix3d& R = scene.camera.rotation();
@@ -536,7 +510,10 @@ std::string scene_truth_json(const Scene& scene) {
                     {"fx", k.fx},                             {"fy", k.fy},
                     {"cx", k.cx},                             {"cy", k.cy},
                     {"k1", k.k1},                             {"k2", k.k2}};
-  spec["render"] = j["render"];
+  spec["render"] = {{"noise", r.noise}, {"blur", r.blur}, {"illumination", r.illumination},
+                    {"table_texture", r.table_texture}, {"object_texture", r.object_texture}, {"shadow", r.shadow},
+                    {"shadow_strength", r.shadow_strength}, {"shadow_offset_mm", r.shadow_offset_mm},
+                    {"table_colour", r.table_colour}};
   nlohmann::ordered_json sobjs = nlohmann::ordered_json::array();
   for (const SceneObject& so : scene.objects) {
     nlohmann::ordered_json o;
@@ -557,8 +534,38 @@ std::string scene_truth_json(const Scene& scene) {
     sobjs.push_back(o);
   }
   spec["objects"] = sobjs;
+  return spec;
+}
+}  // namespace
+
+std::string scene_truth_json(const Scene& scene) {
+  nlohmann::ordered_json j;
+  j["seed"] = scene.seed;
+  const Intrinsics& k = scene.camera.intrinsics();
+  j["camera"] = {{"width", k.width}, {"height", k.height}, {"fx", k.fx}, {"fy", k.fy}, {"cx", k.cx}, {"cy", k.cy},
+                 {"k1", k.k1}, {"k2", k.k2},
+                 {"centre_mm", {scene.camera.centre().x(), scene.camera.centre().y(), scene.camera.centre().z()}},
+                 {"mm_per_pixel", scene.camera.mm_per_pixel()}};
+  const nlohmann::ordered_json spec = spec_json(scene);
+  j["render"] = spec["render"];
+  nlohmann::ordered_json objs = nlohmann::ordered_json::array();
+  for (const TruthObject& t : ground_truth(scene)) {
+    nlohmann::ordered_json o;
+    o["shape"] = t.name;
+    o["pose"] = {{"x_mm", t.x_mm}, {"y_mm", t.y_mm}, {"theta", t.theta}};
+    o["straight_sides"] = t.straight_sides;
+    o["min_box"] = {{"cx_mm", t.box_cx}, {"cy_mm", t.box_cy}, {"w_mm", t.box_w}, {"h_mm", t.box_h}, {"angle", t.box_angle}};
+    o["footprint_mm"] = polygons_json(t.parts);
+    if (!t.holes.empty()) o["holes_mm"] = polygons_json(t.holes);
+    objs.push_back(o);
+  }
+  j["objects"] = objs;
+  j["top_object"] = scene.objects.empty() ? -1 : static_cast<int>(scene.objects.size()) - 1;
+  // The spec the scene was made from, so the file reads back as a scene (--scene truth.json).
   j["scene"] = spec;
   return j.dump(1) + "\n";
 }
+
+std::string scene_spec_json(const Scene& scene) { return spec_json(scene).dump(1) + "\n"; }
 
 }  // namespace graspack::vision

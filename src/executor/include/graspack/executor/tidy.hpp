@@ -194,7 +194,7 @@ struct TidyResult {
   vision::Scene tray_scene;      ///< the final tray, for drawing (Figure 5d)
   /// Per step that modelled an object (when asked for): the table camera's
   /// image with the chosen model's box and the planned grasp drawn, and the
-  /// table as a scene file (vision::scene_truth_json), so the step's image can
+  /// table as a scene file (vision::scene_spec_json), so the step's image can
   /// be modelled again (`graspack model --scene FILE`).
   struct StepImage {
     int step = 0;

@@ -87,5 +87,8 @@ void check_scene_in_view(const Scene& scene, const std::string& source);
 
 /// The scene and its ground truth as JSON (objects, poses, footprints in mm, camera).
 std::string scene_truth_json(const Scene& scene);
+/// The scene alone, as a scene file (parse_scene reads it back to the same
+/// scene): the "scene" part of scene_truth_json, without the ground truth.
+std::string scene_spec_json(const Scene& scene);
 
 }  // namespace graspack::vision
