@@ -78,6 +78,8 @@ echo old > t.txt
 expect_error "--draw names a file" "$GP" tidy --objects 3 --draw t.txt --out td.csv
 mkdir pics && echo old > pics/step_00.png
 expect_error "pics/step_00.png: --draw: pictures of an earlier run" "$GP" tidy --objects 3 --draw pics --out td.csv
+mkdir scenes && echo '{}' > scenes/step_03.json
+expect_error "scenes/step_03.json: --draw: pictures of an earlier run" "$GP" tidy --objects 3 --draw scenes --out td.csv
 expect_error "p.csv: exists; pass --force" "$GP" pack --class BR1 --problems 1 --out p.csv
 # Experiment files: bad outputs and too many cells refused when read.
 cat > e1.toml <<'TOML'

@@ -133,6 +133,12 @@ TEST(SceneSpec, BadSpecsAreRejectedWithAClearError) {
   EXPECT_EQ(err(R"({"objects": [{"shape": "box"}], "lighting": 1})"), "--scene: scene: unknown key 'lighting'");
   EXPECT_EQ(err(R"({"render": {"noise": "loud"}, "objects": [{"shape": "box"}]})"),
             "--scene: scene.render.noise: expected a number");
+  // Shape seeds: any 64-bit integer; not negative, no float beyond what doubles hold exactly.
+  EXPECT_EQ(parse_scene(R"({"objects": [{"shape": "box", "seed": 18446744073709551615}]})").objects[0].spec.seed,
+            18446744073709551615u);
+  EXPECT_EQ(err(R"({"objects": [{"shape": "box", "seed": -1}]})"), "--scene: scene.objects[0].seed: -1 is outside 0..1000000000000000");
+  EXPECT_EQ(err(R"({"objects": [{"shape": "box", "seed": 2e16}]})"),
+            "--scene: scene.objects[0].seed: 2e+16 is outside 0..1000000000000000");
 }
 
 namespace {
@@ -206,6 +212,19 @@ TEST(Modeller, ADarkObjectOnABrightPileIsModelledWhole) {
   EXPECT_LT(compare_box(models[0].box_mm, truth[2]).centre_mm, 1.0);
 }
 
+namespace {
+/// A regression scene saved from a tidy-up step, and the models of its
+/// image that show truth object `k`.
+std::vector<ObjectModel> models_of_stored_scene(const std::string& name, int k, Scene& s) {
+  s = parse_scene(std::string(GRASPACK_SOURCE_DIR "/instances/regression/scenes/") + name);
+  const auto truth = ground_truth(s);
+  std::vector<ObjectModel> out;
+  for (const auto& m : model_objects(render(s), s.camera))
+    if (shown_truth(m, truth, s.camera) == k) out.push_back(m);
+  return out;
+}
+}  // namespace
+
 TEST(Modeller, AStripWedgedBetweenTwoObjectsDoesNotOutweighTheGapItsObjectShowsIn) {
   // Table seed 29 of the tidy-up at step 8 (graspack tidy --seed 29
   // --objects 5-25 --draw writes it): an ellipse on a blue remote, two brown
@@ -213,17 +232,12 @@ TEST(Modeller, AStripWedgedBetweenTwoObjectsDoesNotOutweighTheGapItsObjectShowsI
   // like a top object; the remote's pieces either side of the boxes say it
   // lies below. The ellipse, under the boxes, was taken for a top object.
   // (The scene keeps the tidy-up's own 64-bit shape seeds.)
-  const Scene s = parse_scene(GRASPACK_SOURCE_DIR "/instances/regression/scenes/table29_step08.json");
+  Scene s;
+  const auto ellipse = models_of_stored_scene("table29_step08.json", 8, s);
   ASSERT_EQ(s.objects.size(), 20u);
   EXPECT_EQ(s.objects[8].spec.seed, 18223946395051930863u);
-  const auto truth = ground_truth(s);
-  int ellipse_models = 0;
-  for (const auto& m : model_objects(render(s), s.camera)) {
-    if (shown_truth(m, truth, s.camera) != 8) continue;
-    ++ellipse_models;
-    EXPECT_TRUE(m.occluded) << "the ellipse under the boxes is taken for a top object";
-  }
-  EXPECT_EQ(ellipse_models, 1);
+  ASSERT_EQ(ellipse.size(), 1u);
+  EXPECT_TRUE(ellipse[0].occluded) << "the ellipse under the boxes is taken for a top object";
 }
 
 TEST(Modeller, APieceTooSmallToBeAnObjectStillShowsItsObjectGoesOnUnderItsNeighbour) {
@@ -232,17 +246,12 @@ TEST(Modeller, APieceTooSmallToBeAnObjectStillShowsItsObjectGoesOnUnderItsNeighb
   // the disc bulges like a top object. A crescent of the disc shows between
   // the shakers, under an object's size; as evidence it says the shakers
   // lie across the rattle.
-  const Scene s = parse_scene(GRASPACK_SOURCE_DIR "/instances/regression/scenes/table6_step12.json");
+  Scene s;
+  const auto rattle = models_of_stored_scene("table6_step12.json", 11, s);
   ASSERT_EQ(s.objects[11].spec.name, "rattle");
-  const auto truth = ground_truth(s);
-  int rattle_models = 0;
-  for (const auto& m : model_objects(render(s), s.camera)) {
-    if (shown_truth(m, truth, s.camera) != 11) continue;
-    ++rattle_models;
-    EXPECT_TRUE(m.occluded) << "the rattle under the shakers is taken for a top object";
-    EXPECT_GE(m.area_px, 120);  // the crescent is no model of its own
-  }
-  EXPECT_EQ(rattle_models, 1);
+  ASSERT_EQ(rattle.size(), 1u);  // the crescent is no model of its own
+  EXPECT_TRUE(rattle[0].occluded) << "the rattle under the shakers is taken for a top object";
+  EXPECT_GE(rattle[0].area_px, 120);
 }
 
 TEST(Modeller, TwoObjectsOfOneColourWithTableBetweenThemAreNoObjectCutInTwo) {
@@ -250,16 +259,11 @@ TEST(Modeller, TwoObjectsOfOneColourWithTableBetweenThemAreNoObjectCutInTwo) {
   // a second brown box touching the disc's far side. The rattle touches
   // both, which read as one box cut in two by the rattle, so the rattle was
   // taken for the top object; most of what lies between the boxes is table.
-  const Scene s = parse_scene(GRASPACK_SOURCE_DIR "/instances/regression/scenes/table34_step09.json");
+  Scene s;
+  const auto rattle = models_of_stored_scene("table34_step09.json", 0, s);
   ASSERT_EQ(s.objects[0].spec.name, "rattle");
-  const auto truth = ground_truth(s);
-  int rattle_models = 0;
-  for (const auto& m : model_objects(render(s), s.camera)) {
-    if (shown_truth(m, truth, s.camera) != 0) continue;
-    ++rattle_models;
-    EXPECT_TRUE(m.occluded) << "the rattle under the box is taken for a top object";
-  }
-  EXPECT_EQ(rattle_models, 1);
+  ASSERT_EQ(rattle.size(), 1u);
+  EXPECT_TRUE(rattle[0].occluded) << "the rattle under the box is taken for a top object";
 }
 
 TEST(Scene, RandomPilesRepeatAndTheirLastObjectLiesOnTop) {

@@ -59,7 +59,7 @@ Runner add_tidy(CLI::App& app) {
   add_gripper_options(app, o->gripper);
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
-  app.add_option("--draw", o->draw, "Folder for the first table's step images (step_NN.png, with the step's table as a scene file step_NN.json that graspack model --scene reads), the loop's tray images (look_NN_R.png) and its final tray (tray.png, like Figure 5d)");
+  app.add_option("--draw", o->draw, "Folder for the first table's step images (step_NN.png, with the step's table as a scene file step_NN.json that graspack render --scene reads), the loop's tray images (look_NN_R.png) and its final tray (tray.png, like Figure 5d)");
   return [o, control, safety, loops](const Context& ctx) {
     control->overwrite = ctx.overwrite;
     o->safety = parse_name_list(*safety);

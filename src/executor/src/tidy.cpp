@@ -256,6 +256,7 @@ class TidyRun {
   using Clock = std::chrono::steady_clock;
 
   [[nodiscard]] bool looking() const { return p_.loop != TrayLoop::open; }
+  [[nodiscard]] bool picks_open_wider() const { return pick_gripper_.jaw_clearance_mm != p_.gripper.jaw_clearance_mm; }
 
   /// One step; false when nothing is left to try.
   bool take_step(int step) {
@@ -290,7 +291,7 @@ class TidyRun {
       return true;
     }
     grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, view->scene.camera, pick_gripper_);
-    if (plan.status != grasp::PlanStatus::ok && pick_gripper_.jaw_clearance_mm != p_.gripper.jaw_clearance_mm)
+    if (plan.status != grasp::PlanStatus::ok && picks_open_wider())
       plan = planner_->plan(model, chosen.obstacles, view->scene.camera, p_.gripper);
     st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (keep_images_ && plan.status == grasp::PlanStatus::ok) grasp::draw_grasp(res_.step_images.back().image, plan.grasps.front());
@@ -707,7 +708,7 @@ class TidyRun {
     // Picking it up errs as a pick from the table does: the wider jaws
     // where they find a grasp.
     std::vector<grasp::Grasp> wide;
-    if (pick_gripper_.jaw_clearance_mm != p_.gripper.jaw_clearance_mm) {
+    if (picks_open_wider()) {
       const auto rp = planner_->plan(model, grasp::obstacles_for(lk.models, static_cast<std::size_t>(m), true),
                                      res_.tray_scene.camera, pick_gripper_);
       if (rp.status == grasp::PlanStatus::ok) wide = rp.grasps;

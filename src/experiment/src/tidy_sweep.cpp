@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <optional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -61,7 +62,9 @@ void check_draw_folder(const std::string& dir, io::Overwrite overwrite) {
   if (!fs::is_directory(d, ec) || overwrite == io::Overwrite::replace) return;
   for (const auto& e : fs::directory_iterator(d, ec)) {
     const std::string n = e.path().filename().string();
-    if (n == "tray.png" || ((n.rfind("step_", 0) == 0 || n.rfind("look_", 0) == 0) && e.path().extension() == ".png"))
+    const bool step = n.rfind("step_", 0) == 0, look = n.rfind("look_", 0) == 0;
+    const std::string ext = e.path().extension().string();
+    if (n == "tray.png" || ((step || look) && ext == ".png") || (step && ext == ".json"))
       throw io::InputError(e.path().string(), 0, "--draw: pictures of an earlier run are here; pass --force to replace them");
   }
 }
@@ -105,31 +108,36 @@ std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop) {
   return cols;
 }
 
+/// K of an error-sized level (errors: 2, errors:K); nullopt for a fixed margin.
+std::optional<double> error_level_k(const std::string& level) {
+  if (level == "errors") return 2.0;
+  if (level.rfind("errors:", 0) != 0) return std::nullopt;
+  double k = 0;
+  try {
+    k = read_number(std::string_view(level).substr(7));
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("safety '{}': a margin in mm, errors or errors:K", level));
+  }
+  if (!(k > 0 && k <= 10)) throw std::invalid_argument(fmt::format("safety '{}': k must be in (0, 10]", level));
+  return k;
+}
 }  // namespace
 
 double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors& e) {
-  const auto number = [&](std::string_view text) {
-    try {
-      return read_number(text);
-    } catch (const std::exception&) {
-      throw std::invalid_argument(fmt::format("safety '{}': a margin in mm, errors or errors:K", level));
-    }
-  };
-  if (level == "errors") return executor::error_safety_mm(e);
-  if (level.rfind("errors:", 0) == 0) {
-    const double k = number(std::string_view(level).substr(7));
-    if (!(k > 0 && k <= 10)) throw std::invalid_argument(fmt::format("safety '{}': k must be in (0, 10]", level));
-    return executor::error_safety_mm(e, k);
+  if (const auto k = error_level_k(level)) return executor::error_safety_mm(e, *k);
+  double mm = 0;
+  try {
+    mm = read_number(level);
+  } catch (const std::exception&) {
+    throw std::invalid_argument(fmt::format("safety '{}': a margin in mm, errors or errors:K", level));
   }
-  const double mm = number(level);
   if (!(mm >= 0 && mm <= 100)) throw std::invalid_argument(fmt::format("safety '{}': a margin in 0..100 mm", level));
   return mm;
 }
 
 double tidy_pick_clearance_mm(const std::string& level, const executor::ExecutionErrors& e, const packing::Gripper& g) {
-  if (level.rfind("errors", 0) != 0) return 0;  // a fixed margin: the gripper's own clearance
-  const double k = level == "errors" ? 2.0 : read_number(std::string_view(level).substr(7));
-  return executor::error_clearance_mm(e, k, g.jaw_length_mm, g.jaw_clearance_mm);
+  const auto k = error_level_k(level);
+  return k ? executor::error_clearance_mm(e, *k, g.jaw_length_mm, g.jaw_clearance_mm) : 0;  // fixed: the gripper's own
 }
 
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {

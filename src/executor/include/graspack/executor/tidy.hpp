@@ -195,7 +195,7 @@ struct TidyResult {
   /// Per step that modelled an object (when asked for): the table camera's
   /// image with the chosen model's box and the planned grasp drawn, and the
   /// table as a scene file (vision::scene_spec_json), so the step's image can
-  /// be modelled again (`graspack model --scene FILE`).
+  /// be modelled again (`graspack render --scene FILE --model`).
   struct StepImage {
     int step = 0;
     cv::Mat image;

@@ -49,7 +49,7 @@ struct TidyOptions {
 double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors& e);
 /// With an error-sized margin (errors, errors:K) the picks' jaw clearance is
 /// sized from the errors too (executor::error_clearance_mm, same K); 0 (the
-/// gripper's own) with a fixed margin. `level` as tidy_safety_mm accepted it.
+/// gripper's own) with a fixed margin; throws as tidy_safety_mm does.
 double tidy_pick_clearance_mm(const std::string& level, const executor::ExecutionErrors& e, const packing::Gripper& g);
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
