@@ -25,6 +25,16 @@ FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objec
   for (auto* v : {&meta_, &piece_meta_}) v->reserve(64);
   rects_.push_back(Rect{0, 0, tray_w, tray_h});
   meta_.push_back(make_meta(rects_.back()));
+  update_side_bounds();
+}
+
+void FreeRegionPacker::update_side_bounds() {
+  Length a = 0, b = 0;
+  for (const Rect& r : rects_) {
+    a = std::max(a, std::min(r.w, r.h));
+    b = std::max(b, std::max(r.w, r.h));
+  }
+  max_short_ = a, max_long_ = b;
 }
 
 FreeRegionPacker::Meta FreeRegionPacker::make_meta(const Rect& r) {
@@ -90,6 +100,7 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
 
 std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Length h) const {
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
+  if (!may_fit(w, h)) return std::nullopt;
   int best = -1;
   bool best_rot = false;
   std::pair<Area, Area> best_key{0, 0};
@@ -234,6 +245,7 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
     if (!pieces_[i].empty()) pieces_[out++] = pieces_[i];
   pieces_.resize(out);
   add_pieces();
+  update_side_bounds();
 }
 
 void FreeRegionPacker::split_guillotine(int index, const Rect& box) {
@@ -253,6 +265,7 @@ void FreeRegionPacker::split_guillotine(int index, const Rect& box) {
   for (const Rect& r : use_a ? std::array{a1, a2} : std::array{b1, b2})
     if (!r.empty()) pieces_.push_back(r);
   add_pieces();
+  update_side_bounds();
 }
 
 }  // namespace graspack::packing

@@ -49,6 +49,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     const Length side = other == JawsAcross::width ? width : length;
     if (side + 2 * clearance_ <= max_opening_) choices[static_cast<std::size_t>(n_choices++)] = other;
   }
+  // Most items late in a stream fit nowhere; the side bounds turn them away
+  // before any orientation is built.
+  if (!items_.may_fit(length, width)) return std::nullopt;
   orientations_.clear();
   for (int c = 0; c < n_choices; ++c)
     for (const bool rotated : {false, true}) {
@@ -121,7 +124,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // Beside a neighbour's zone only when the paper's rule finds no place: as
   // equal competitors these candidates, in the tighter map, win too often and
   // leave slivers (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
-  if (shared_ && !best && bare_fits) {
+  if (shared_ && !best && bare_fits && zones_.may_fit(length, width)) {
     const auto& rz = zones_.free_rects();
     for (std::size_t j = 0; j < rz.size(); ++j) {
       const Rect& r = rz[j];

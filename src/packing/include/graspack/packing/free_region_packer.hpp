@@ -77,6 +77,14 @@ class FreeRegionPacker {
   void occupy(const Rect& r);
   /// Whether `r` lies inside one free region, i.e. is free (maximal split rule).
   [[nodiscard]] bool holds(const Rect& r) const noexcept;
+  /// False when no free region can take a w x h box in either rotation,
+  /// judged from two numbers: the largest shorter side and the largest
+  /// longer side among the regions. Late in a stream most items fit nowhere
+  /// and are turned away here instead of by a scan of every region; true
+  /// promises nothing (find() decides).
+  [[nodiscard]] bool may_fit(Length w, Length h) const noexcept {
+    return (w < h ? w : h) <= max_short_ && (w < h ? h : w) <= max_long_;
+  }
   /// The free regions in list order.
   [[nodiscard]] std::vector<FreeRegion> regions() const;
   /// Their rectangles alone, in list order (what the scans read).
@@ -103,6 +111,7 @@ class FreeRegionPacker {
   void add_pieces();
   void split_maximal(const Rect& box);
   void split_guillotine(int index, const Rect& box);
+  void update_side_bounds();
 
   Length tray_w_, tray_h_;
   Objective objective_;
@@ -111,6 +120,8 @@ class FreeRegionPacker {
   std::uint64_t next_id_ = 0;
   std::vector<Rect> rects_;
   std::vector<Meta> meta_;
+  // Over the regions: the largest shorter side and the largest longer side (may_fit()).
+  Length max_short_ = 0, max_long_ = 0;
   // Scratch, kept to avoid allocation per insert.
   std::vector<Rect> pieces_;
   std::vector<Meta> piece_meta_;
