@@ -229,15 +229,10 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
       bool dropped = false;
       for (const std::uint32_t j : by_side_[side]) {
         const Rect& q = pieces_[j];
-        if (j != i && q.w > 0 && inside(q, p) && (j < i || !(q == p))) {
-          dropped = true;
-          break;
-        }
+        const bool same = (q.x == p.x) & (q.y == p.y) & (q.w == p.w) & (q.h == p.h);
+        dropped |= (j != i) & (q.w > 0) & inside(q, p) & ((j < i) | !same);
       }
-      for (const std::size_t t : touching_[side]) {
-        if (dropped) break;
-        dropped = inside(rects_[t], p);
-      }
+      for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], p);
       if (dropped) pieces_[i].w = 0;  // as in detail::prune_pieces: what it contained, its container contains
     }
   std::size_t out = 0;
