@@ -161,9 +161,33 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
     return;
   }
   items_.occupy(item);
-  zones_.occupy(item);
   Rect z[2];
-  for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) zones_.occupy(z[i]);
+  const int n = geometry_.guarded_zones(item, jaw_axis, z);
+  if (n < 2) {
+    zones_.occupy(item);
+    return;
+  }
+  // What zones_ loses is the union of the footprint and its two guarded
+  // zones, and the free rectangles that remain depend only on that union.
+  // The zones face each other across the footprint, so when the strip
+  // between them lies inside the footprint the union is the footprint plus
+  // the zones' bounding box: two splits instead of three, and one when that
+  // box spans the footprint's whole side (shared without a safety margin).
+  const Rect& a = z[0];
+  const Rect& b = z[1];
+  const Length x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  const Rect span{x0, y0, std::max(a.x1(), b.x1()) - x0, std::max(a.y1(), b.y1()) - y0};
+  const Rect between = jaw_axis == Axis::y ? Rect{span.x, a.y1(), span.w, b.y - a.y1()}
+                                           : Rect{a.x1(), span.y, b.x - a.x1(), span.h};
+  if (!(between.w > 0 && between.h > 0 && item.contains(between))) {
+    zones_.occupy(item);
+    zones_.occupy(a);
+    zones_.occupy(b);
+    return;
+  }
+  const bool spans_side = jaw_axis == Axis::y ? span.x == item.x && span.w == item.w : span.y == item.y && span.h == item.h;
+  if (!spans_side) zones_.occupy(item);
+  zones_.occupy(span);
 }
 
 }  // namespace graspack::packing::detail
