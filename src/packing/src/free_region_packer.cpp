@@ -189,6 +189,7 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   // without overlapping the box).
   pieces_.clear();
   for (auto& v : by_side_) v.clear();
+  for (auto& v : side_edges_) v.clear();
   for (auto& v : touching_) v.clear();
   std::size_t kept = 0;
   const std::size_t n = rects_.size();
@@ -197,14 +198,15 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
     const Rect f = rects_[i];
     const Length fx1 = f.x1(), fy1 = f.y1();
     if (f.x < bx1 && bx0 < fx1 && f.y < by1 && by0 < fy1) {
-      const auto piece = [&](const Rect& r, std::size_t side) {
+      const auto piece = [&](const Rect& r, std::size_t side, SideEdges e) {
         by_side_[side].push_back(static_cast<std::uint32_t>(pieces_.size()));
+        side_edges_[side].push_back(e);
         pieces_.push_back(r);
       };
-      if (bx0 > f.x) piece(Rect{f.x, f.y, bx0 - f.x, f.h}, 0);
-      if (bx1 < fx1) piece(Rect{bx1, f.y, fx1 - bx1, f.h}, 1);
-      if (by0 > f.y) piece(Rect{f.x, f.y, f.w, by0 - f.y}, 2);
-      if (by1 < fy1) piece(Rect{f.x, by1, f.w, fy1 - by1}, 3);
+      if (bx0 > f.x) piece(Rect{f.x, f.y, bx0 - f.x, f.h}, 0, {f.x, f.y, fy1});
+      if (bx1 < fx1) piece(Rect{bx1, f.y, fx1 - bx1, f.h}, 1, {-fx1, f.y, fy1});
+      if (by0 > f.y) piece(Rect{f.x, f.y, f.w, by0 - f.y}, 2, {f.y, f.x, fx1});
+      if (by1 < fy1) piece(Rect{f.x, by1, f.w, fy1 - by1}, 3, {-fy1, f.x, fx1});
       continue;
     }
     if (fx1 == bx0) touching_[0].push_back(kept);
@@ -220,21 +222,30 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   const auto inside = [](const Rect& o, const Rect& p) {
     return (o.x <= p.x) & (o.y <= p.y) & (p.x + p.w <= o.x + o.w) & (p.y + p.h <= o.y + o.h);
   };
-  // Side by side, each in formation order: the order detail::prune_pieces
-  // visits them in, restricted to the pieces that can contain each other.
+  // A piece goes when another piece of its side contains it (of two equal
+  // ones the later goes) or a survivor touching that side does. Pieces
+  // dropped earlier still count as containers: whatever one contains, its
+  // own container contains too, so the answer is the order-free one that
+  // detail::prune_pieces gives, and each side's test is a branch-free scan
+  // of three edges.
   const std::size_t k = pieces_.size();
-  for (std::size_t side = 0; side < 4; ++side)
-    for (const std::uint32_t i : by_side_[side]) {
-      const Rect p = pieces_[i];
+  for (std::size_t side = 0; side < 4; ++side) {
+    const std::vector<std::uint32_t>& ids = by_side_[side];
+    const SideEdges* e = side_edges_[side].data();
+    const std::size_t m = ids.size();
+    for (std::size_t i = 0; i < m; ++i) {
+      const SideEdges p = e[i];
       bool dropped = false;
-      for (const std::uint32_t j : by_side_[side]) {
-        const Rect& q = pieces_[j];
-        const bool same = (q.x == p.x) & (q.y == p.y) & (q.w == p.w) & (q.h == p.h);
-        dropped |= (j != i) & (q.w > 0) & inside(q, p) & ((j < i) | !same);
+      for (std::size_t j = 0; j < m; ++j) {
+        const bool contains = (e[j].reach <= p.reach) & (e[j].lo <= p.lo) & (e[j].hi >= p.hi);
+        const bool equal = (e[j].reach == p.reach) & (e[j].lo == p.lo) & (e[j].hi == p.hi);
+        dropped |= contains & (j != i) & ((j < i) | !equal);
       }
-      for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], p);
-      if (dropped) pieces_[i].w = 0;  // as in detail::prune_pieces: what it contained, its container contains
+      const Rect pr = pieces_[ids[i]];
+      for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], pr);
+      if (dropped) pieces_[ids[i]].w = 0;
     }
+  }
   std::size_t out = 0;
   for (std::size_t i = 0; i < k; ++i)
     if (!pieces_[i].empty()) pieces_[out++] = pieces_[i];

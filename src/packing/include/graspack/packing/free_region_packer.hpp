@@ -127,6 +127,13 @@ class FreeRegionPacker {
   std::vector<Meta> piece_meta_;
   std::array<std::vector<std::size_t>, 4> touching_;  // survivors ending on the box's edge line, per side
   std::array<std::vector<std::uint32_t>, 4> by_side_;  // piece indices left, right, below, above the box
+  // Per side, parallel to by_side_: a piece's three free edges (the fourth is
+  // the box's edge, shared by all), oriented so that containment is
+  // reach <= reach, lo <= lo, hi >= hi.
+  struct SideEdges {
+    Length reach, lo, hi;
+  };
+  std::array<std::vector<SideEdges>, 4> side_edges_;
 };
 
 /// The objectives' measure of a w x h box that fits `region`, smaller is
