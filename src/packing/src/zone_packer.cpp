@@ -14,10 +14,44 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       geometry_(m),
       shared_(m.policy != MarginPolicy::paper),
       items_(tray_w, tray_h, objective),
-      zones_(tray_w, tray_h, objective),
       clearance_(from_mm(m.clearance_mm)),
       max_opening_(from_mm(m.max_opening_mm)),
       tie_seed_(tie_seed) {}
+
+bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
+  bool hit = false;
+  for (const Rect& g : guards_) hit |= g.overlaps(item);
+  return !hit;
+}
+
+std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o) {
+  const Rect& r = items_.free_rects()[i];
+  near_.clear();
+  for (const Rect& g : guards_)
+    if (g.overlaps(r)) near_.push_back(g);
+  for (int k = 0; k < 4; ++k) {
+    const Corner c = static_cast<Corner>((static_cast<int>(items_.corner(i)) + k) % 4);
+    const bool from_left = c == Corner::bottom_left || c == Corner::top_left;
+    const bool from_below = c == Corner::bottom_left || c == Corner::bottom_right;
+    const Rect start = box_at_corner(r, c, o.w, o.h);
+    // Push along x, along y, or alternately: each step moves the footprint
+    // just past the first guard it lies on, away from the corner. A region
+    // holds few guards; 16 steps are more than any push needs.
+    for (int push = 0; push < 3; ++push) {
+      Rect p = start;
+      for (int step = 0; step < 16 && r.contains(p); ++step) {
+        const auto g = std::find_if(near_.begin(), near_.end(), [&](const Rect& z) { return z.overlaps(p); });
+        if (g == near_.end()) {
+          if (zones_free_of_items(p, o.jaw_axis)) return p;
+          break;
+        }
+        if (push == 0 || (push == 2 && step % 2 == 0)) p.x = from_left ? g->x1() : g->x - p.w;
+        else p.y = from_below ? g->y1() : g->y - p.h;
+      }
+    }
+  }
+  return std::nullopt;
+}
 
 bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
   // Inside the tray first: most candidates beside a wall fail here, without a scan.
@@ -94,8 +128,24 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     ew = std::min(ew, o.enlarged.w), eh = std::min(eh, o.enlarged.h);
     fw = std::min(fw, o.w), fh = std::min(fh, o.h);
   }
+  // What a placement needs free of items somewhere: the enlarged box (the
+  // paper's rule), or at least the footprint with the strip its two zones
+  // span (the fallback; when the zones are longer than the side, the
+  // footprint alone). The side bounds rule most items out here.
+  bool primary_possible = false, fallback_possible = false;
+  for (const Orientation& o : orientations_) {
+    primary_possible |= items_.may_fit(o.enlarged.w, o.enlarged.h);
+    if (!shared_) continue;
+    Rect need{0, 0, o.w, o.h}, z[2];
+    if (geometry_.guarded_zones(need, o.jaw_axis, z) == 2) {
+      const Length x0 = std::min(z[0].x, z[1].x), y0 = std::min(z[0].y, z[1].y);
+      const Rect span{x0, y0, std::max(z[0].x1(), z[1].x1()) - x0, std::max(z[0].y1(), z[1].y1()) - y0};
+      if (o.jaw_axis == Axis::y ? span.x >= 0 && span.x1() <= o.w : span.y >= 0 && span.y1() <= o.h) need = span;
+    }
+    fallback_possible |= items_.may_fit(need.w, need.h);
+  }
   const auto& ri = items_.free_rects();
-  for (std::size_t i = 0; i < ri.size(); ++i) {
+  for (std::size_t i = 0; primary_possible && i < ri.size(); ++i) {
     const Rect& r = ri[i];
     const Area d2 = items_.corner_dist2(i);
     if (stop_scan(d2)) break;
@@ -112,7 +162,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
       const std::uint64_t t = rank(item, o);
       if (best && !(key < best->key) && t >= best->tie) continue;  // a tie it does not win
-      if (shared_ && !zones_.holds(item)) continue;  // on a neighbour's jaw zone
+      if (shared_ && !clear_of_guards(item)) continue;  // on a neighbour's jaw zone
       best = Best{key, item, &o, static_cast<int>(i), d2, t};
     }
   }
@@ -121,25 +171,24 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
                            return std::any_of(orientations_.begin(), orientations_.end(),
                                               [&](const Orientation& o) { return o.w <= r.w && o.h <= r.h; });
                          });
-  // Beside a neighbour's zone only when the paper's rule finds no place: as
-  // equal competitors these candidates, in the tighter map, win too often and
-  // leave slivers (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
-  if (shared_ && !best && bare_fits && zones_.may_fit(length, width)) {
-    const auto& rz = zones_.free_rects();
-    for (std::size_t j = 0; j < rz.size(); ++j) {
-      const Rect& r = rz[j];
-      const Area d2 = zones_.corner_dist2(j);
+  // Off a neighbour's zone only when the paper's rule finds no place: as
+  // equal competitors such candidates win too often and leave slivers
+  // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
+  if (shared_ && !best && bare_fits && fallback_possible) {
+    for (std::size_t i = 0; i < ri.size(); ++i) {
+      const Rect& r = ri[i];
+      const Area d2 = items_.corner_dist2(i);
       if (stop_scan(d2)) break;
       if (r.w < fw || r.h < fh) continue;
       for (const Orientation& o : orientations_) {
         if (o.w > r.w || o.h > r.h) continue;
         const Key key = fit_key(objective_, r, o.w, o.h);
         if (!better(key, d2)) continue;
-        const Rect item = box_at_corner(r, zones_.corner(j), o.w, o.h);
-        const std::uint64_t t = rank(item, o);
+        const std::optional<Rect> item = off_the_guards(i, o);
+        if (!item) continue;
+        const std::uint64_t t = rank(*item, o);
         if (best && !(key < best->key) && t >= best->tie) continue;
-        if (!zones_free_of_items(item, o.jaw_axis)) continue;
-        best = Best{key, item, &o, static_cast<int>(ri.size() + j), d2, t};
+        best = Best{key, *item, &o, static_cast<int>(ri.size() + i), d2, t};
       }
     }
   }
@@ -162,32 +211,7 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
   }
   items_.occupy(item);
   Rect z[2];
-  const int n = geometry_.guarded_zones(item, jaw_axis, z);
-  if (n < 2) {
-    zones_.occupy(item);
-    return;
-  }
-  // What zones_ loses is the union of the footprint and its two guarded
-  // zones, and the free rectangles that remain depend only on that union.
-  // The zones face each other across the footprint, so when the strip
-  // between them lies inside the footprint the union is the footprint plus
-  // the zones' bounding box: two splits instead of three, and one when that
-  // box spans the footprint's whole side (shared without a safety margin).
-  const Rect& a = z[0];
-  const Rect& b = z[1];
-  const Length x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
-  const Rect span{x0, y0, std::max(a.x1(), b.x1()) - x0, std::max(a.y1(), b.y1()) - y0};
-  const Rect between = jaw_axis == Axis::y ? Rect{span.x, a.y1(), span.w, b.y - a.y1()}
-                                           : Rect{a.x1(), span.y, b.x - a.x1(), span.h};
-  if (!(between.w > 0 && between.h > 0 && item.contains(between))) {
-    zones_.occupy(item);
-    zones_.occupy(a);
-    zones_.occupy(b);
-    return;
-  }
-  const bool spans_side = jaw_axis == Axis::y ? span.x == item.x && span.w == item.w : span.y == item.y && span.h == item.h;
-  if (!spans_side) zones_.occupy(item);
-  zones_.occupy(span);
+  for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) guards_.push_back(z[i]);
 }
 
 }  // namespace graspack::packing::detail

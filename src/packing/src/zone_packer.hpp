@@ -1,25 +1,35 @@
 #pragma once
 // The regrasp-aware placement behind MarginPolicy::shared and ::jaws and the
 // free jaw axis (online_packer.hpp): the paper's objectives and corner rule
-// (Baumgartl & Henrich, section 3) over two maps of maximal free rectangles.
+// (Baumgartl & Henrich, section 3) over one map of maximal free rectangles
+// and a list of jaw zones.
 //
-//   items_  free of footprints (under `paper`: of enlarged boxes). A new
-//           item's safety zone and jaw zones must lie inside it.
-//   zones_  free of footprints and jaw zones. A new footprint must lie inside it.
+//   items_   maximal rectangles free of footprints (under `paper`: of
+//            enlarged boxes). A new item's safety zone and jaw zones must
+//            each lie inside one of them (a rectangle is free exactly when
+//            one maximal free rectangle contains it).
+//   guards_  every tray item's jaw zones grown by the safety margin. A new
+//            footprint must overlap none of them.
 //
-// A rectangle is free in a map exactly when one maximal rectangle of that map
-// contains it, so each question a placement asks is one scan of one list.
 // Candidates: the enlarged box at the nearest-to-a-tray-corner corner of an
 // items_ region (the paper's rule; the zones may reach a wall or lie on a
-// neighbour's zone strip), kept when its footprint is free in zones_; only
-// when no such candidate exists, the footprint at that corner of a zones_
-// region (snug against a neighbour's jaw zone), kept when its safety zone and
-// jaw zones are free in items_. Each is scored by the objective on the
-// leftover around the footprint in its region (under `paper` with a free jaw
-// axis: around the enlarged box, the item's own); ties keep list order, then
-// 0 before 90 degrees, then the default jaw axis before the other (with a tie
-// seed: equal scores in regions at the same corner distance are ranked by
-// tie_rank of the footprint and orientation). firstfit takes the first valid one.
+// neighbour's zone strip), kept when its footprint clears every guard. Only
+// when no such candidate exists: the footprint at a corner of an items_
+// region (the nearest first, then the others counter-clockwise), pushed off
+// the guards it lies on along x, along y, or alternately, until it clears
+// them or leaves the region; kept when its safety zone and jaw zones are free
+// of items. Each is scored by the objective on the leftover around the
+// footprint in its region (under `paper` with a free jaw axis: around the
+// enlarged box, the item's own); ties keep list order, then 0 before 90
+// degrees, then the default jaw axis before the other (with a tie seed:
+// equal scores in regions at the same corner distance are ranked by tie_rank
+// of the footprint and orientation). firstfit takes the first valid one.
+//
+// Departure from the hint (a second map free of items and zones):
+// keeping that map cut three rectangles per placement, half the policies'
+// time, for the fallback's few placements (2 % on BR7). The push finds them
+// as well (BR1-BR7, bestfitDist, free jaw axis: shared 74.0 % either way,
+// jaws 74.3 % against 74.2 %) at half the cost per item.
 #include <optional>
 #include <vector>
 
@@ -47,15 +57,20 @@ class ZonePacker {
     Rect enlarged;        ///< enlarge() of the footprint at the origin
   };
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
+  [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
+  /// The fallback: `o`'s footprint in items_ region `i`, off the guards, or nullopt.
+  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o);
 
   Objective objective_;
   bool free_jaw_axis_;
   ZoneGeometry geometry_;
   bool shared_;  // shared or jaws: zones may overlap zones
-  FreeRegionPacker items_, zones_;
+  FreeRegionPacker items_;
   Length clearance_, max_opening_;
   std::uint64_t tie_seed_;
   std::vector<Orientation> orientations_;  // scratch
+  std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
+  std::vector<Rect> near_;    // scratch: the guards reaching into one region
 };
 
 }  // namespace graspack::packing::detail
