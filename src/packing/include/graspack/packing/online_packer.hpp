@@ -15,9 +15,9 @@
 // asks less than disjoint enlarged boxes — every item inside the tray, items
 // disjoint, each item's jaw zones inside the tray and free of *other items*.
 // Only one object is grasped at a time, so neighbours' jaw zones may share a
-// strip. `shared` and `jaws` pack to that rule with two maximal-rectangle
-// maps (free of items; free of items and zones): a candidate is free exactly
-// when it lies inside one rectangle of the right map.
+// strip. `shared` and `jaws` pack to that rule with one map of maximal
+// rectangles free of items (a new item's zones must each lie inside one) and
+// the list of the tray items' zones (a new footprint must overlap none).
 #include <memory>
 #include <optional>
 #include <string>
@@ -122,8 +122,8 @@ struct Placement {
   Rect enlarged;          ///< footprint plus margins: enlarge() of the footprint
   bool rotated = false;   ///< item length along the tray's y axis
   Axis jaw_axis = Axis::y;
-  int region_index = 0;   ///< list position of the chosen free region (shared, jaws: beside a jaw zone, the
-                          ///< position in the list free of zones, counted after the list free of items)
+  int region_index = 0;   ///< list position of the chosen free region (shared, jaws: placed by the fallback,
+                          ///< pushed off a neighbour's jaw zone, that position plus the list's length)
   int free_regions = 0;   ///< free regions after the placement
 };
 
