@@ -26,9 +26,8 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
 
 std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o) {
   const Rect& r = items_.free_rects()[i];
-  near_.clear();
-  for (const Rect& g : guards_)
-    if (g.overlaps(r)) near_.push_back(g);
+  std::array<Rect, 12> tried;  // 4 corners x 3 pushes
+  std::size_t n_tried = 0;
   for (int k = 0; k < 4; ++k) {
     const Corner c = static_cast<Corner>((static_cast<int>(items_.corner(i)) + k) % 4);
     const bool from_left = c == Corner::bottom_left || c == Corner::top_left;
@@ -42,6 +41,9 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
       for (int step = 0; step < 16 && r.contains(p); ++step) {
         const auto g = std::find_if(near_.begin(), near_.end(), [&](const Rect& z) { return z.overlaps(p); });
         if (g == near_.end()) {
+          // Pushes often end where an earlier one did: judge each place once.
+          if (std::find(tried.begin(), tried.begin() + n_tried, p) != tried.begin() + n_tried) break;
+          tried[n_tried++] = p;
           if (zones_free_of_items(p, o.jaw_axis)) return p;
           break;
         }
@@ -180,10 +182,17 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       const Area d2 = items_.corner_dist2(i);
       if (stop_scan(d2)) break;
       if (r.w < fw || r.h < fh) continue;
+      bool near_known = false;
       for (const Orientation& o : orientations_) {
         if (o.w > r.w || o.h > r.h) continue;
         const Key key = fit_key(objective_, r, o.w, o.h);
         if (!better(key, d2)) continue;
+        if (!near_known) {  // the guards reaching into the region, once for its orientations
+          near_.clear();
+          for (const Rect& g : guards_)
+            if (g.overlaps(r)) near_.push_back(g);
+          near_known = true;
+        }
         const std::optional<Rect> item = off_the_guards(i, o);
         if (!item) continue;
         const std::uint64_t t = rank(*item, o);

@@ -58,7 +58,8 @@ class ZonePacker {
   };
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
-  /// The fallback: `o`'s footprint in items_ region `i`, off the guards, or nullopt.
+  /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
+  /// near_ (those reaching into the region), or nullopt.
   [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o);
 
   Objective objective_;
