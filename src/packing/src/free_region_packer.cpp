@@ -171,10 +171,6 @@ void FreeRegionPacker::occupy(const Rect& r) {
   if (!r.empty()) split_maximal(r);
 }
 
-bool FreeRegionPacker::holds(const Rect& r) const noexcept {
-  return std::any_of(rects_.begin(), rects_.end(), [&](const Rect& f) { return f.contains(r); });
-}
-
 void FreeRegionPacker::split_maximal(const Rect& box) {
   // Pieces left, right, below and above the box from every region it
   // overlaps, as in MaxRects; then each piece contained in another is dropped.

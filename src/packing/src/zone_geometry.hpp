@@ -8,6 +8,12 @@
 
 namespace graspack::packing::detail {
 
+/// The smallest rectangle holding both.
+constexpr Rect bounding_box(const Rect& a, const Rect& b) {
+  const Length x0 = std::min(a.x, b.x), y0 = std::min(a.y, b.y);
+  return Rect{x0, y0, std::max(a.x1(), b.x1()) - x0, std::max(a.y1(), b.y1()) - y0};
+}
+
 struct ZoneGeometry {
   Length depth = 0;     ///< jaw + clearance
   Length safety = 0;
@@ -57,10 +63,7 @@ struct ZoneGeometry {
       return Rect{r.x - mx, r.y - my, r.w + 2 * mx, r.h + 2 * my};
     }
     Rect box = safety_zone(r), z[2];
-    for (int i = 0, n = guarded_zones(r, jaw_axis, z); i < n; ++i) {
-      const Length x0 = std::min(box.x, z[i].x), y0 = std::min(box.y, z[i].y);
-      box = Rect{x0, y0, std::max(box.x1(), z[i].x1()) - x0, std::max(box.y1(), z[i].y1()) - y0};
-    }
+    for (int i = 0, n = guarded_zones(r, jaw_axis, z); i < n; ++i) box = bounding_box(box, z[i]);
     return box;
   }
 };

@@ -24,7 +24,7 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   return !hit;
 }
 
-std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o) {
+std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) const {
   const Rect& r = items_.free_rects()[i];
   std::array<Rect, 12> tried;  // 4 corners x 3 pushes
   std::size_t n_tried = 0;
@@ -39,8 +39,8 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
     for (int push = 0; push < 3; ++push) {
       Rect p = start;
       for (int step = 0; step < 16 && r.contains(p); ++step) {
-        const auto g = std::find_if(near_.begin(), near_.end(), [&](const Rect& z) { return z.overlaps(p); });
-        if (g == near_.end()) {
+        const auto g = std::find_if(near.begin(), near.end(), [&](const Rect& z) { return z.overlaps(p); });
+        if (g == near.end()) {
           // Pushes often end where an earlier one did: judge each place once.
           if (std::find(tried.begin(), tried.begin() + n_tried, p) != tried.begin() + n_tried) break;
           tried[n_tried++] = p;
@@ -140,8 +140,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     if (!shared_) continue;
     Rect need{0, 0, o.w, o.h}, z[2];
     if (geometry_.guarded_zones(need, o.jaw_axis, z) == 2) {
-      const Length x0 = std::min(z[0].x, z[1].x), y0 = std::min(z[0].y, z[1].y);
-      const Rect span{x0, y0, std::max(z[0].x1(), z[1].x1()) - x0, std::max(z[0].y1(), z[1].y1()) - y0};
+      const Rect span = bounding_box(z[0], z[1]);
       if (o.jaw_axis == Axis::y ? span.x >= 0 && span.x1() <= o.w : span.y >= 0 && span.y1() <= o.h) need = span;
     }
     fallback_possible |= items_.may_fit(need.w, need.h);
@@ -193,7 +192,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
             if (g.overlaps(r)) near_.push_back(g);
           near_known = true;
         }
-        const std::optional<Rect> item = off_the_guards(i, o);
+        const std::optional<Rect> item = off_the_guards(i, o, near_);
         if (!item) continue;
         const std::uint64_t t = rank(*item, o);
         if (best && !(key < best->key) && t >= best->tie) continue;

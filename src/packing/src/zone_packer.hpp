@@ -15,7 +15,7 @@
 // items_ region (the paper's rule; the zones may reach a wall or lie on a
 // neighbour's zone strip), kept when its footprint clears every guard. Only
 // when no such candidate exists: the footprint at a corner of an items_
-// region (the nearest first, then the others counter-clockwise), pushed off
+// region (the nearest first, then the others in the order of Corner), pushed off
 // the guards it lies on along x, along y, or alternately, until it clears
 // them or leaves the region; kept when its safety zone and jaw zones are free
 // of items. Each is scored by the objective on the leftover around the
@@ -59,8 +59,9 @@ class ZonePacker {
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
   /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
-  /// near_ (those reaching into the region), or nullopt.
-  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o);
+  /// `near` (those reaching into the region), or nullopt.
+  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o,
+                                                   const std::vector<Rect>& near) const;
 
   Objective objective_;
   bool free_jaw_axis_;

@@ -75,8 +75,6 @@ class FreeRegionPacker {
   /// Marks `r` as taken: every region it overlaps is split. Maximal split
   /// rule only (throws std::invalid_argument under guillotine).
   void occupy(const Rect& r);
-  /// Whether `r` lies inside one free region, i.e. is free (maximal split rule).
-  [[nodiscard]] bool holds(const Rect& r) const noexcept;
   /// False when no free region can take a w x h box in either rotation,
   /// judged from two numbers: the largest shorter side and the largest
   /// longer side among the regions. Late in a stream most items fit nowhere
