@@ -43,7 +43,9 @@ class EngineOf final : public Engine {
     }
   }
   [[nodiscard]] std::vector<Rect> free_regions() const override {
-    if constexpr (requires { p_.free_rects(); }) {
+    if constexpr (requires { p_.list_rects(); }) {
+      return p_.list_rects();  // stored in another order than the list's
+    } else if constexpr (requires { p_.free_rects(); }) {
       return p_.free_rects();
     } else if constexpr (requires { p_.regions(); }) {
       std::vector<Rect> out;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <stdexcept>
 
 
@@ -22,7 +23,7 @@ FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objec
     : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split), tie_seed_(tie_seed) {
   check_tray(tray_w, tray_h);
   for (auto* v : {&rects_, &pieces_}) v->reserve(64);
-  for (auto* v : {&meta_, &piece_meta_}) v->reserve(64);
+  meta_.reserve(64);
   rects_.push_back(Rect{0, 0, tray_w, tray_h});
   meta_.push_back(make_meta(rects_.back()));
   update_side_bounds();
@@ -53,42 +54,42 @@ FreeRegionPacker::Meta FreeRegionPacker::make_meta(const Rect& r) {
   return m;
 }
 
+std::vector<std::size_t> FreeRegionPacker::list_order() const {
+  std::vector<std::size_t> order(rects_.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  // Storage order is formation order, so a stable sort by distance is the list.
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return meta_[a].corner_dist2 < meta_[b].corner_dist2; });
+  return order;
+}
+
 std::vector<FreeRegion> FreeRegionPacker::regions() const {
   std::vector<FreeRegion> out;
   out.reserve(rects_.size());
-  for (std::size_t i = 0; i < rects_.size(); ++i)
+  for (const std::size_t i : list_order())
     out.push_back(FreeRegion{rects_[i], meta_[i].id, meta_[i].corner_dist2, meta_[i].corner});
   return out;
 }
 
+std::vector<Rect> FreeRegionPacker::list_rects() const {
+  std::vector<Rect> out;
+  out.reserve(rects_.size());
+  for (const std::size_t i : list_order()) out.push_back(rects_[i]);
+  return out;
+}
+
+std::size_t FreeRegionPacker::list_position(std::size_t i) const noexcept {
+  const Area d = meta_[i].corner_dist2;
+  std::size_t before = 0;
+  for (std::size_t j = 0; j < meta_.size(); ++j)
+    before += static_cast<std::size_t>((meta_[j].corner_dist2 < d) | ((meta_[j].corner_dist2 == d) & (j < i)));
+  return before;
+}
+
 void FreeRegionPacker::add_pieces() {
-  // Formation order is id order; a stable sort by distance keeps it among
-  // equals, and the merge puts old regions first on ties: the order that
-  // inserting the pieces one by one after their equals gives, in one pass.
-  piece_meta_.clear();
-  for (const Rect& p : pieces_) piece_meta_.push_back(make_meta(p));
-  const std::size_t k = pieces_.size();
-  if (k == 0) return;
-  for (std::size_t i = 1; i < k; ++i)  // insertion sort: a handful of pieces
-    for (std::size_t j = i; j > 0 && piece_meta_[j].corner_dist2 < piece_meta_[j - 1].corner_dist2; --j) {
-      std::swap(piece_meta_[j], piece_meta_[j - 1]);
-      std::swap(pieces_[j], pieces_[j - 1]);
-    }
-  // Merge from the back, in place: regions nearer than every piece stay put.
-  const std::size_t n = rects_.size();
-  rects_.resize(n + k);
-  meta_.resize(n + k);
-  std::size_t i = n, j = k, out = n + k;
-  while (j > 0) {
-    if (i > 0 && meta_[i - 1].corner_dist2 > piece_meta_[j - 1].corner_dist2) {
-      --i;
-      rects_[--out] = rects_[i];
-      meta_[out] = meta_[i];
-    } else {
-      --j;
-      rects_[--out] = pieces_[j];
-      meta_[out] = piece_meta_[j];
-    }
+  for (const Rect& p : pieces_) {
+    rects_.push_back(p);
+    meta_.push_back(make_meta(p));
   }
 }
 
@@ -101,68 +102,57 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
 std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Length h) const {
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
   if (!may_fit(w, h)) return std::nullopt;
+  using Key = std::pair<Area, Area>;
   int best = -1;
   bool best_rot = false;
-  std::pair<Area, Area> best_key{0, 0};
+  Key best_key{std::numeric_limits<Area>::max(), std::numeric_limits<Area>::max()};
+  Area best_d2 = 0;
+  std::uint64_t best_tie = 0;
   const std::size_t n = rects_.size();
   const Rect* rects = rects_.data();
-  std::uint64_t best_tie = 0;
-  // Seeded ties: the list is sorted by corner distance, so a later region of
-  // equal fit is a tie only at the same distance.
-  const auto wins_tie = [&](std::size_t i, int rot) {
-    if (meta_[i].corner_dist2 != meta_[static_cast<std::size_t>(best)].corner_dist2) return false;
-    const std::uint64_t t = tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot));
-    if (t >= best_tie) return false;
-    best_tie = t;
-    return true;
-  };
-  const auto take = [&](std::size_t i, int rot) {
-    best = static_cast<int>(i), best_rot = rot != 0;
+  const auto take = [&](std::size_t i, int rot, const Key& key) {
+    best = static_cast<int>(i), best_rot = rot != 0, best_key = key, best_d2 = meta_[i].corner_dist2;
     if (tie_seed_ != 0) best_tie = tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot));
   };
+  // An equal key: the list order decides (the nearer corner, then the earlier
+  // formation, which is the storage order scanned), or with a tie seed, among
+  // equal distances, the tie rank.
+  const auto on_tie = [&](std::size_t i, int rot, const Key& key) {
+    const Area d2 = meta_[i].corner_dist2;
+    if (d2 < best_d2) take(i, rot, key);
+    else if (tie_seed_ != 0 && d2 == best_d2 && tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot)) < best_tie)
+      take(i, rot, key);
+  };
+  const auto scan = [&](auto key_of) {
+    for (std::size_t i = 0; i < n; ++i) {
+      const Rect& f = rects[i];
+      for (int rot = 0; rot < 2; ++rot) {
+        const Length bw = rot ? h : w, bh = rot ? w : h;
+        if (bw > f.w || bh > f.h) continue;
+        const Key key = key_of(f, bw, bh);
+        if (key < best_key) take(i, rot, key);
+        else if (key == best_key) on_tie(i, rot, key);
+      }
+    }
+  };
   switch (objective_) {
-    case Objective::firstfit:
-      for (std::size_t i = 0; i < n && best < 0; ++i) {
-        const Rect& f = rects[i];
-        if (w <= f.w && h <= f.h) take(i, 0);
-        else if (h <= f.w && w <= f.h) take(i, 1);
-      }
-      if (tie_seed_ != 0 && best >= 0)
-        for (std::size_t i = static_cast<std::size_t>(best); i < n; ++i) {
-          const Rect& f = rects[i];
-          if (meta_[i].corner_dist2 != meta_[static_cast<std::size_t>(best)].corner_dist2) break;
-          for (int rot = 0; rot < 2; ++rot) {
-            const Length bw = rot ? h : w, bh = rot ? w : h;
-            if (bw <= f.w && bh <= f.h && wins_tie(i, rot)) best = static_cast<int>(i), best_rot = rot != 0;
-          }
-        }
-      break;
-    case Objective::bestfitVol:
-    case Objective::bestfitDist:
-      for (std::size_t i = 0; i < n; ++i) {
-        const Rect& f = rects[i];
-        for (int rot = 0; rot < 2; ++rot) {
-          const Length bw = rot ? h : w, bh = rot ? w : h;
-          if (bw > f.w || bh > f.h) continue;
-          const std::pair<Area, Area> key = fit_key(objective_, f, bw, bh);
-          if (best < 0 || key < best_key) best_key = key, take(i, rot);
-          else if (tie_seed_ != 0 && key == best_key && wins_tie(i, rot)) best = static_cast<int>(i), best_rot = rot != 0;
-        }
-      }
-      break;
+    case Objective::firstfit: scan([](const Rect&, Length, Length) { return Key{0, 0}; }); break;
+    case Objective::bestfitVol: scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitVol, f, bw, bh); }); break;
+    case Objective::bestfitDist: scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitDist, f, bw, bh); }); break;
   }
   if (best < 0) return std::nullopt;
-  return Candidate{best_key, meta_[static_cast<std::size_t>(best)].corner_dist2, best, best_rot};
+  return Candidate{best_key, best_d2, best, best_rot};
 }
 
 Fit FreeRegionPacker::insert_at(const Candidate& c, Length w, Length h) {
   const std::size_t chosen = static_cast<std::size_t>(c.index);
+  const int position = static_cast<int>(list_position(chosen));
   const Rect box = box_at_corner(rects_[chosen], meta_[chosen].corner, c.rotated ? h : w, c.rotated ? w : h);
   if (split_ == SplitRule::maximal)
     split_maximal(box);
   else
     split_guillotine(c.index, box);
-  return Fit{box, c.rotated, c.index};
+  return Fit{box, c.rotated, position};
 }
 
 void FreeRegionPacker::occupy(const Rect& r) {
@@ -184,31 +174,37 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   // that side (it spans rows the box spans, so it cannot reach past the edge
   // without overlapping the box).
   pieces_.clear();
+  piece_dist2_.clear();
   for (auto& v : by_side_) v.clear();
   for (auto& v : side_edges_) v.clear();
   for (auto& v : touching_) v.clear();
   std::size_t kept = 0;
+  Length short_side = 0, long_side = 0;  // over the survivors, then the pieces (may_fit())
   const std::size_t n = rects_.size();
   const Length bx0 = box.x, by0 = box.y, bx1 = box.x1(), by1 = box.y1();
   for (std::size_t i = 0; i < n; ++i) {
     const Rect f = rects_[i];
     const Length fx1 = f.x1(), fy1 = f.y1();
     if (f.x < bx1 && bx0 < fx1 && f.y < by1 && by0 < fy1) {
+      const Area d2 = meta_[i].corner_dist2;
       const auto piece = [&](const Rect& r, std::size_t side, SideEdges e) {
         by_side_[side].push_back(static_cast<std::uint32_t>(pieces_.size()));
         side_edges_[side].push_back(e);
         pieces_.push_back(r);
+        piece_dist2_.push_back(d2);
       };
-      if (bx0 > f.x) piece(Rect{f.x, f.y, bx0 - f.x, f.h}, 0, {f.x, f.y, fy1});
-      if (bx1 < fx1) piece(Rect{bx1, f.y, fx1 - bx1, f.h}, 1, {-fx1, f.y, fy1});
-      if (by0 > f.y) piece(Rect{f.x, f.y, f.w, by0 - f.y}, 2, {f.y, f.x, fx1});
-      if (by1 < fy1) piece(Rect{f.x, by1, f.w, fy1 - by1}, 3, {-fy1, f.x, fx1});
+      if (bx0 > f.x) piece(Rect{f.x, f.y, bx0 - f.x, f.h}, 0, {f.x, f.y, fy1, d2});
+      if (bx1 < fx1) piece(Rect{bx1, f.y, fx1 - bx1, f.h}, 1, {-fx1, f.y, fy1, d2});
+      if (by0 > f.y) piece(Rect{f.x, f.y, f.w, by0 - f.y}, 2, {f.y, f.x, fx1, d2});
+      if (by1 < fy1) piece(Rect{f.x, by1, f.w, fy1 - by1}, 3, {-fy1, f.x, fx1, d2});
       continue;
     }
     if (fx1 == bx0) touching_[0].push_back(kept);
     if (f.x == bx1) touching_[1].push_back(kept);
     if (fy1 == by0) touching_[2].push_back(kept);
     if (f.y == by1) touching_[3].push_back(kept);
+    short_side = std::max(short_side, std::min(f.w, f.h));
+    long_side = std::max(long_side, std::max(f.w, f.h));
     rects_[kept] = f;
     meta_[kept++] = meta_[i];
   }
@@ -235,7 +231,8 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
       for (std::size_t j = 0; j < m; ++j) {
         const bool contains = (e[j].reach <= p.reach) & (e[j].lo <= p.lo) & (e[j].hi >= p.hi);
         const bool equal = (e[j].reach == p.reach) & (e[j].lo == p.lo) & (e[j].hi == p.hi);
-        dropped |= contains & (j != i) & ((j < i) | !equal);
+        const bool formed_earlier = (e[j].parent_dist2 < p.parent_dist2) | ((e[j].parent_dist2 == p.parent_dist2) & (j < i));
+        dropped |= contains & (j != i) & (formed_earlier | !equal);
       }
       const Rect pr = pieces_[ids[i]];
       for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], pr);
@@ -243,11 +240,24 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
     }
   }
   std::size_t out = 0;
-  for (std::size_t i = 0; i < k; ++i)
-    if (!pieces_[i].empty()) pieces_[out++] = pieces_[i];
+  for (std::size_t i = 0; i < k; ++i) {
+    const Rect p = pieces_[i];
+    if (p.empty()) continue;
+    short_side = std::max(short_side, std::min(p.w, p.h));
+    long_side = std::max(long_side, std::max(p.w, p.h));
+    // Insertion into list order of the cut regions: a handful of pieces.
+    const Area d2 = piece_dist2_[i];
+    std::size_t at = out++;
+    for (; at > 0 && piece_dist2_[at - 1] > d2; --at) {
+      pieces_[at] = pieces_[at - 1];
+      piece_dist2_[at] = piece_dist2_[at - 1];
+    }
+    pieces_[at] = p;
+    piece_dist2_[at] = d2;
+  }
   pieces_.resize(out);
   add_pieces();
-  update_side_bounds();
+  max_short_ = short_side, max_long_ = long_side;
 }
 
 void FreeRegionPacker::split_guillotine(int index, const Rect& box) {

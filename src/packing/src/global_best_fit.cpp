@@ -85,7 +85,8 @@ Layout global_best_fit(Packer packer, Length tray_w, Length tray_h, const std::v
   for (const Size& s : sizes)
     for (std::size_t k = 0; k < s.left.size(); ++k) out.placements.emplace_back();  // rejected
   out.has_free_regions = true;
-  out.free_regions = packer.free_rects();
+  if constexpr (requires { packer.list_rects(); }) out.free_regions = packer.list_rects();
+  else out.free_regions = packer.free_rects();
   return out;
 }
 

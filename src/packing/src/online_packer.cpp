@@ -184,7 +184,7 @@ void OnlinePacker::observe(const std::vector<TrayItem>& seen) {
 bool OnlinePacker::has_free_regions() const noexcept { return params_.algorithm.info().keeps_free_regions; }
 
 std::size_t OnlinePacker::free_region_count() const noexcept {
-  return zones_ ? zones_->regions().size() : engine_->free_region_count();
+  return zones_ ? zones_->region_count() : engine_->free_region_count();
 }
 
 std::vector<Rect> OnlinePacker::free_regions() const {

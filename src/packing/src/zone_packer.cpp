@@ -44,7 +44,7 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
           // Pushes often end where an earlier one did: judge each place once.
           if (std::find(tried.begin(), tried.begin() + n_tried, p) != tried.begin() + n_tried) break;
           tried[n_tried++] = p;
-          if (zones_free_of_items(p, o.jaw_axis)) return p;
+          if (column_held(p, o) && zones_free_of_items(p, o.jaw_axis)) return p;
           break;
         }
         if (push == 0 || (push == 2 && step % 2 == 0)) p.x = from_left ? g->x1() : g->x - p.w;
@@ -53,6 +53,31 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
     }
   }
   return std::nullopt;
+}
+
+std::size_t ZonePacker::orientation_index(const Orientation& o) const noexcept {
+  return static_cast<std::size_t>(&o - orientations_.data());
+}
+
+bool ZonePacker::column_held(const Rect& item, const Orientation& o) const noexcept {
+  const Rect c{item.x + o.column.x, item.y + o.column.y, o.column.w, o.column.h};
+  bool held = false;
+  for (const Rect& h : holders_[orientation_index(o)]) held |= h.contains(c);
+  return held;
+}
+
+bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) const noexcept {
+  // A footprint in r whose column lies in holder h: the column's part over
+  // the footprint lies in both, so r and h share a rectangle that large.
+  const Rect& c = o.column;
+  const Length part_w = std::min(c.x1(), o.w) - std::max(c.x, Length{0});
+  const Length part_h = std::min(c.y1(), o.h) - std::max(c.y, Length{0});
+  for (const Rect& h : holders_[orientation_index(o)]) {
+    const Length w = std::min(h.x1(), r.x1()) - std::max(h.x, r.x);
+    const Length hh = std::min(h.y1(), r.y1()) - std::max(h.y, r.y);
+    if (w >= part_w && hh >= part_h) return true;
+  }
+  return false;
 }
 
 bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
@@ -105,23 +130,25 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     Key key;
     Rect item;
     const Orientation* o;
-    int index;
-    Area dist2;          // the region's corner distance (its list's sort key)
+    std::size_t region;  // storage position in items_
+    bool fallback;
+    Area dist2;          // the region's corner distance (the list's sort key)
     std::uint64_t tie;   // tie_rank, with a tie seed
   };
   std::optional<Best> best;
-  // Whether a candidate of score `key` in a region at `dist2` displaces the
-  // best: a better score, or with a tie seed an exact tie it ranks first.
-  const auto better = [&](const Key& key, Area dist2) {
+  // The regions are scanned in storage order (order of formation); the list
+  // order decides among equal scores: the nearer corner, then the earlier
+  // region. With a tie seed, equal scores at equal distances go by tie_rank.
+  // `may_win` is the test before the candidate is built, `wins` after.
+  const auto may_win = [&](const Key& key, Area dist2) {
     if (!best || key < best->key) return true;
-    return tie_seed_ != 0 && key == best->key && dist2 == best->dist2;
+    return key == best->key && (dist2 < best->dist2 || (tie_seed_ != 0 && dist2 == best->dist2));
+  };
+  const auto wins = [&](const Key& key, Area dist2, std::uint64_t tie) {
+    return !best || key < best->key || dist2 < best->dist2 || tie < best->tie;  // after may_win
   };
   const auto rank = [&](const Rect& item, const Orientation& o) {
     return tie_seed_ != 0 ? tie_rank(tie_seed_, item, static_cast<std::uint64_t>(&o - orientations_.data())) : 0;
-  };
-  // With a tie seed, firstfit goes on through the regions at the first valid one's distance.
-  const auto stop_scan = [&](Area next_dist2) {
-    return objective_ == Objective::firstfit && best && (tie_seed_ == 0 || next_dist2 != best->dist2);
   };
   // Quick rejects: no orientation's enlarged box (footprint) fits a region
   // narrower or lower than the smallest of them.
@@ -130,27 +157,36 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     ew = std::min(ew, o.enlarged.w), eh = std::min(eh, o.enlarged.h);
     fw = std::min(fw, o.w), fh = std::min(fh, o.h);
   }
-  // What a placement needs free of items somewhere: the enlarged box (the
-  // paper's rule), or at least the footprint with the strip its two zones
-  // span (the fallback; when the zones are longer than the side, the
-  // footprint alone). The side bounds rule most items out here.
+  // What a placement needs free of items, inside one region: the enlarged
+  // box (the paper's rule); for the fallback the column through the
+  // footprint that its two guarded zones and its safety zone cover together
+  // (one rectangle free of items lies inside one maximal free rectangle).
+  // The side bounds rule most items out here; the primary scan then tells
+  // exactly which orientations have a region that holds the column.
   bool primary_possible = false, fallback_possible = false;
-  for (const Orientation& o : orientations_) {
+  for (Orientation& o : orientations_) {
     primary_possible |= items_.may_fit(o.enlarged.w, o.enlarged.h);
     if (!shared_) continue;
-    Rect need{0, 0, o.w, o.h}, z[2];
-    if (geometry_.guarded_zones(need, o.jaw_axis, z) == 2) {
+    const Rect foot{0, 0, o.w, o.h};
+    Rect column = geometry_.safety_zone(foot), z[2];
+    if (geometry_.guarded_zones(foot, o.jaw_axis, z) == 2) {
       const Rect span = bounding_box(z[0], z[1]);
-      if (o.jaw_axis == Axis::y ? span.x >= 0 && span.x1() <= o.w : span.y >= 0 && span.y1() <= o.h) need = span;
+      if (o.jaw_axis == Axis::y) {
+        column.x = std::max(span.x, column.x), column.w = std::min(span.x1(), column.x1()) - column.x;
+        column.y = span.y, column.h = span.h;
+      } else {
+        column.y = std::max(span.y, column.y), column.h = std::min(span.y1(), column.y1()) - column.y;
+        column.x = span.x, column.w = span.w;
+      }
     }
-    fallback_possible |= items_.may_fit(need.w, need.h);
+    o.column = column;
+    fallback_possible |= items_.may_fit(column.w, column.h);
   }
   const auto& ri = items_.free_rects();
   for (std::size_t i = 0; primary_possible && i < ri.size(); ++i) {
     const Rect& r = ri[i];
-    const Area d2 = items_.corner_dist2(i);
-    if (stop_scan(d2)) break;
     if (r.w < ew || r.h < eh) continue;
+    const Area d2 = items_.corner_dist2(i);
     for (const Orientation& o : orientations_) {
       if (o.enlarged.w > r.w || o.enlarged.h > r.h) continue;
       // Under shared and jaws the zones are not the item's alone (they may
@@ -158,34 +194,39 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
       const Key key = shared_ ? fit_key(objective_, r, o.w, o.h) : fit_key(objective_, r, o.enlarged.w, o.enlarged.h);
-      if (!better(key, d2)) continue;
+      if (!may_win(key, d2)) continue;
       const Rect e = box_at_corner(r, items_.corner(i), o.enlarged.w, o.enlarged.h);
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
       const std::uint64_t t = rank(item, o);
-      if (best && !(key < best->key) && t >= best->tie) continue;  // a tie it does not win
+      if (!wins(key, d2, t)) continue;  // a tie it does not win
       if (shared_ && !clear_of_guards(item)) continue;  // on a neighbour's jaw zone
-      best = Best{key, item, &o, static_cast<int>(i), d2, t};
+      best = Best{key, item, &o, i, false, d2, t};
     }
   }
-  // The footprint fits no region free of items: nothing can fit.
-  const bool bare_fits = best || std::any_of(ri.begin(), ri.end(), [&](const Rect& r) {
-                           return std::any_of(orientations_.begin(), orientations_.end(),
-                                              [&](const Orientation& o) { return o.w <= r.w && o.h <= r.h; });
-                         });
   // Off a neighbour's zone only when the paper's rule finds no place: as
   // equal competitors such candidates win too often and leave slivers
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
-  if (shared_ && !best && bare_fits && fallback_possible) {
+  // Only orientations whose column some region holds can be placed so.
+  if (shared_ && !best && fallback_possible) {
+    fallback_possible = false;
+    for (std::size_t k = 0; k < orientations_.size(); ++k) {
+      const Rect& c = orientations_[k].column;
+      holders_[k].clear();
+      for (const Rect& r : ri)
+        if (c.w <= r.w && c.h <= r.h) holders_[k].push_back(r);
+      fallback_possible |= !holders_[k].empty();
+    }
+  }
+  if (shared_ && !best && fallback_possible) {
     for (std::size_t i = 0; i < ri.size(); ++i) {
       const Rect& r = ri[i];
-      const Area d2 = items_.corner_dist2(i);
-      if (stop_scan(d2)) break;
       if (r.w < fw || r.h < fh) continue;
+      const Area d2 = items_.corner_dist2(i);
       bool near_known = false;
       for (const Orientation& o : orientations_) {
-        if (o.w > r.w || o.h > r.h) continue;
+        if (o.w > r.w || o.h > r.h || !column_may_cross(r, o)) continue;
         const Key key = fit_key(objective_, r, o.w, o.h);
-        if (!better(key, d2)) continue;
+        if (!may_win(key, d2)) continue;
         if (!near_known) {  // the guards reaching into the region, once for its orientations
           near_.clear();
           for (const Rect& g : guards_)
@@ -195,8 +236,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         const std::optional<Rect> item = off_the_guards(i, o, near_);
         if (!item) continue;
         const std::uint64_t t = rank(*item, o);
-        if (best && !(key < best->key) && t >= best->tie) continue;
-        best = Best{key, *item, &o, static_cast<int>(ri.size() + i), d2, t};
+        if (!wins(key, d2, t)) continue;
+        best = Best{key, *item, &o, i, true, d2, t};
       }
     }
   }
@@ -206,9 +247,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   p.jaw_axis = best->o->jaw_axis;
   p.rotated = best->o->rotated;
   p.enlarged = geometry_.enlarge(p.item, p.jaw_axis);
-  p.region_index = best->index;
+  p.region_index = static_cast<int>(items_.list_position(best->region) + (best->fallback ? ri.size() : 0));
   occupy(p.item, p.jaw_axis);
-  p.free_regions = static_cast<int>(items_.free_rects().size());
+  p.free_regions = static_cast<int>(items_.free_region_count());
   return p;
 }
 

@@ -30,6 +30,7 @@
 // time, for the fallback's few placements (2 % on BR7). The push finds them
 // as well (BR1-BR7, bestfitDist, free jaw axis: shared 74.0 % either way,
 // jaws 74.3 % against 74.2 %) at half the cost per item.
+#include <array>
 #include <optional>
 #include <vector>
 
@@ -47,7 +48,9 @@ class ZonePacker {
   /// An object already in the tray: its footprint (and, with margins, its
   /// jaw zones along `jaw_axis`) are taken from both maps.
   void occupy(const Rect& item, Axis jaw_axis);
-  [[nodiscard]] const std::vector<Rect>& regions() const noexcept { return items_.free_rects(); }
+  /// The map's regions in list order.
+  [[nodiscard]] std::vector<Rect> regions() const { return items_.list_rects(); }
+  [[nodiscard]] std::size_t region_count() const noexcept { return items_.free_region_count(); }
 
  private:
   struct Orientation {
@@ -55,7 +58,16 @@ class ZonePacker {
     Axis jaw_axis = Axis::y;
     bool rotated = false;
     Rect enlarged;        ///< enlarge() of the footprint at the origin
+    /// What the fallback needs free of items in one region, relative to the
+    /// footprint's origin: the column through it that its guarded zones and
+    /// its safety zone cover together.
+    Rect column;
   };
+  [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
+  /// The column of `o`'s footprint at `item` lies in one of o's holders.
+  [[nodiscard]] bool column_held(const Rect& item, const Orientation& o) const noexcept;
+  /// Some footprint in region r could have its column in a holder.
+  [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o) const noexcept;
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
   /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
@@ -73,6 +85,7 @@ class ZonePacker {
   std::vector<Orientation> orientations_;  // scratch
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
+  std::array<std::vector<Rect>, 4> holders_;  // scratch, per orientation: the regions its column fits
 };
 
 }  // namespace graspack::packing::detail

@@ -8,6 +8,13 @@
 // region that is closest to a tray corner. Objectives: firstfit, bestfitVol,
 // bestfitDist (candidates visited in list order, 0 degrees before 90).
 //
+// The list order is kept implicitly: the regions are stored in order of
+// formation (free_rects()), and every choice the list order decides is made
+// by comparing (objective key, corner distance, then storage position), which
+// picks the region the sorted list would. The list is materialised only for
+// output (regions(), list_rects(), Fit::region_index). Keeping it sorted cost
+// a merge per box, 12 % of bestfitDist's time on BR7, for no other reader.
+//
 // Where graspack departs from the paper, and why:
 //  - SplitRule::maximal (default): the paper splits only the chosen region
 //    into the box and two maximal rectangles. With maximal rectangles the
@@ -42,7 +49,7 @@ struct FreeRegion {
 };
 
 /// Where a box went: its rectangle, whether it was turned by 90 degrees, and
-/// the list position of the region it was put into.
+/// the list position (not the storage position) of the region it was put into.
 struct Fit {
   Rect box;
   bool rotated = false;
@@ -66,7 +73,7 @@ class FreeRegionPacker {
   struct Candidate {
     std::pair<Area, Area> key;
     Area corner_dist2 = 0;
-    int index = -1;
+    int index = -1;  ///< storage position (free_rects())
     bool rotated = false;
   };
   [[nodiscard]] std::optional<Candidate> find(Length w, Length h) const;
@@ -85,12 +92,19 @@ class FreeRegionPacker {
   }
   /// The free regions in list order.
   [[nodiscard]] std::vector<FreeRegion> regions() const;
-  /// Their rectangles alone, in list order (what the scans read).
+  /// Their rectangles alone, in list order.
+  [[nodiscard]] std::vector<Rect> list_rects() const;
+  /// The rectangles in storage order (order of formation): what the scans
+  /// read; corner(i), corner_dist2(i) and list_position(i) take these positions.
   [[nodiscard]] const std::vector<Rect>& free_rects() const noexcept { return rects_; }
-  /// The corner of region `i` nearest a tray corner: where a box goes.
+  [[nodiscard]] std::size_t free_region_count() const noexcept { return rects_.size(); }
+  /// The corner of stored region `i` nearest a tray corner: where a box goes.
   [[nodiscard]] Corner corner(std::size_t i) const noexcept { return meta_[i].corner; }
   /// Squared distance of that corner to its tray corner: the list's sort key.
   [[nodiscard]] Area corner_dist2(std::size_t i) const noexcept { return meta_[i].corner_dist2; }
+  /// Where stored region `i` stands in the list: the regions nearer a tray
+  /// corner, and those as near but formed earlier, come before it.
+  [[nodiscard]] std::size_t list_position(std::size_t i) const noexcept;
   [[nodiscard]] Objective objective() const noexcept { return objective_; }
   [[nodiscard]] Length tray_w() const noexcept { return tray_w_; }
   [[nodiscard]] Length tray_h() const noexcept { return tray_h_; }
@@ -104,9 +118,10 @@ class FreeRegionPacker {
     Corner corner = Corner::bottom_left;
   };
   Meta make_meta(const Rect& r);
-  /// Adds `pieces_` (new regions, in order of formation) to the sorted list
-  /// in one merge: each goes after every region of equal distance.
+  /// Appends `pieces_` (new regions, in order of formation).
   void add_pieces();
+  /// Stored positions in list order.
+  [[nodiscard]] std::vector<std::size_t> list_order() const;
   void split_maximal(const Rect& box);
   void split_guillotine(int index, const Rect& box);
   void update_side_bounds();
@@ -122,7 +137,6 @@ class FreeRegionPacker {
   Length max_short_ = 0, max_long_ = 0;
   // Scratch, kept to avoid allocation per insert.
   std::vector<Rect> pieces_;
-  std::vector<Meta> piece_meta_;
   std::array<std::vector<std::size_t>, 4> touching_;  // survivors ending on the box's edge line, per side
   std::array<std::vector<std::uint32_t>, 4> by_side_;  // piece indices left, right, below, above the box
   // Per side, parallel to by_side_: a piece's three free edges (the fourth is
@@ -130,7 +144,13 @@ class FreeRegionPacker {
   // reach <= reach, lo <= lo, hi >= hi.
   struct SideEdges {
     Length reach, lo, hi;
+    Area parent_dist2;  // the cut region's corner distance: its place in the list
   };
+  // Per piece: its cut region's corner distance. Pieces are formed in the
+  // list order of the regions they are cut from (the paper's list, which is
+  // where the old regions stood), so the pieces of one box are ordered by it,
+  // stably, before they are numbered.
+  std::vector<Area> piece_dist2_;
   std::array<std::vector<SideEdges>, 4> side_edges_;
 };
 
