@@ -55,6 +55,22 @@ struct ZoneGeometry {
     for (int i = 0; i < n; ++i) out[i] = safety_zone(out[i]);
     return n;
   }
+  /// The column through `r` that its safety zone and its guarded zones cover
+  /// together: the zones' span along the jaw axis, across it as wide as both
+  /// the zones and the safety zone reach. Any place of `r` needs it free of
+  /// items, and one rectangle free of items lies inside one maximal free
+  /// rectangle; without zones, the safety zone.
+  [[nodiscard]] Rect column(const Rect& r, Axis jaw_axis) const {
+    Rect c = safety_zone(r), z[2];
+    if (guarded_zones(r, jaw_axis, z) != 2) return c;
+    const Rect span = bounding_box(z[0], z[1]);
+    if (jaw_axis == Axis::y) {
+      const Length x0 = std::max(span.x, c.x), x1 = std::min(span.x1(), c.x1());
+      return Rect{x0, span.y, x1 - x0, span.h};
+    }
+    const Length y0 = std::max(span.y, c.y), y1 = std::min(span.y1(), c.y1());
+    return Rect{span.x, y0, span.w, y1 - y0};
+  }
   /// The paper's margin on each side along `along`: safety, plus the zone when the jaws close along it.
   [[nodiscard]] Length margin_along(Axis along, Axis jaw_axis) const { return safety + (along == jaw_axis ? depth : 0); }
   [[nodiscard]] Rect enlarge(const Rect& r, Axis jaw_axis) const {

@@ -66,16 +66,31 @@ bool ZonePacker::column_held(const Rect& item, const Orientation& o) const noexc
   return held;
 }
 
-bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) const noexcept {
-  // A footprint in r whose column lies in holder h: the column's part over
-  // the footprint lies in both, so r and h share a rectangle that large.
+const std::vector<Rect>& ZonePacker::holders(const Orientation& o) {
+  const std::size_t k = orientation_index(o);
+  std::vector<Rect>& h = holders_[k];
+  if (holders_known_[k]) return h;
+  const std::vector<Rect>& ri = items_.free_rects();
+  h.resize(ri.size());
+  std::size_t m = 0;
+  for (const Rect& r : ri) {
+    h[m] = r;
+    m += static_cast<std::size_t>((o.column.w <= r.w) & (o.column.h <= r.h));
+  }
+  h.resize(m);
+  holders_known_[k] = true;
+  return h;
+}
+
+bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
+  // Is there a footprint inside r whose column lies inside holder h? Per
+  // axis, the footprint's start must lie in r's range and in the range that
+  // keeps the column in h.
   const Rect& c = o.column;
-  const Length part_w = std::min(c.x1(), o.w) - std::max(c.x, Length{0});
-  const Length part_h = std::min(c.y1(), o.h) - std::max(c.y, Length{0});
-  for (const Rect& h : holders_[orientation_index(o)]) {
-    const Length w = std::min(h.x1(), r.x1()) - std::max(h.x, r.x);
-    const Length hh = std::min(h.y1(), r.y1()) - std::max(h.y, r.y);
-    if (w >= part_w && hh >= part_h) return true;
+  for (const Rect& h : holders(o)) {
+    const bool x_ok = std::max(r.x, h.x - c.x) <= std::min(r.x1() - o.w, h.x1() - c.x1());
+    const bool y_ok = std::max(r.y, h.y - c.y) <= std::min(r.y1() - o.h, h.y1() - c.y1());
+    if (x_ok & y_ok) return true;
   }
   return false;
 }
@@ -114,6 +129,10 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // before any orientation is built.
   if (!items_.may_fit(length, width)) return std::nullopt;
   orientations_.clear();
+  holders_known_.fill(false);
+  // The zones are defined alike along both axes, so the turned footprint's
+  // boxes are the unturned one's, transposed.
+  const auto transposed = [](const Rect& r) { return Rect{r.y, r.x, r.h, r.w}; };
   for (int c = 0; c < n_choices; ++c)
     for (const bool rotated : {false, true}) {
       const JawsAcross choice = choices[static_cast<std::size_t>(c)];
@@ -122,7 +141,14 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       o.w = rotated ? width : length;
       o.h = rotated ? length : width;
       o.jaw_axis = ((choice == JawsAcross::width) != rotated) ? Axis::y : Axis::x;
-      o.enlarged = geometry_.enlarge(Rect{0, 0, o.w, o.h}, o.jaw_axis);
+      if (rotated) {
+        const Orientation& u = orientations_.back();
+        o.enlarged = transposed(u.enlarged);
+        o.column = transposed(u.column);
+      } else {
+        o.enlarged = geometry_.enlarge(Rect{0, 0, o.w, o.h}, o.jaw_axis);
+        if (shared_) o.column = geometry_.column(Rect{0, 0, o.w, o.h}, o.jaw_axis);
+      }
       orientations_.push_back(o);
     }
 
@@ -158,29 +184,12 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     fw = std::min(fw, o.w), fh = std::min(fh, o.h);
   }
   // What a placement needs free of items, inside one region: the enlarged
-  // box (the paper's rule); for the fallback the column through the
-  // footprint that its two guarded zones and its safety zone cover together
-  // (one rectangle free of items lies inside one maximal free rectangle).
-  // The side bounds rule most items out here; the primary scan then tells
-  // exactly which orientations have a region that holds the column.
+  // box (the paper's rule); for the fallback its column. The side bounds rule
+  // most items out here; after the primary scan the holders tell exactly.
   bool primary_possible = false, fallback_possible = false;
-  for (Orientation& o : orientations_) {
+  for (const Orientation& o : orientations_) {
     primary_possible |= items_.may_fit(o.enlarged.w, o.enlarged.h);
-    if (!shared_) continue;
-    const Rect foot{0, 0, o.w, o.h};
-    Rect column = geometry_.safety_zone(foot), z[2];
-    if (geometry_.guarded_zones(foot, o.jaw_axis, z) == 2) {
-      const Rect span = bounding_box(z[0], z[1]);
-      if (o.jaw_axis == Axis::y) {
-        column.x = std::max(span.x, column.x), column.w = std::min(span.x1(), column.x1()) - column.x;
-        column.y = span.y, column.h = span.h;
-      } else {
-        column.y = std::max(span.y, column.y), column.h = std::min(span.y1(), column.y1()) - column.y;
-        column.x = span.x, column.w = span.w;
-      }
-    }
-    o.column = column;
-    fallback_possible |= items_.may_fit(column.w, column.h);
+    fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
   }
   const auto& ri = items_.free_rects();
   for (std::size_t i = 0; primary_possible && i < ri.size(); ++i) {
@@ -206,17 +215,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // Off a neighbour's zone only when the paper's rule finds no place: as
   // equal competitors such candidates win too often and leave slivers
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
-  // Only orientations whose column some region holds can be placed so.
-  if (shared_ && !best && fallback_possible) {
-    fallback_possible = false;
-    for (std::size_t k = 0; k < orientations_.size(); ++k) {
-      const Rect& c = orientations_[k].column;
-      holders_[k].clear();
-      for (const Rect& r : ri)
-        if (c.w <= r.w && c.h <= r.h) holders_[k].push_back(r);
-      fallback_possible |= !holders_[k].empty();
-    }
-  }
+  // Only where the column lies in a region can the fallback place an item.
   if (shared_ && !best && fallback_possible) {
     for (std::size_t i = 0; i < ri.size(); ++i) {
       const Rect& r = ri[i];
@@ -224,9 +223,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       const Area d2 = items_.corner_dist2(i);
       bool near_known = false;
       for (const Orientation& o : orientations_) {
-        if (o.w > r.w || o.h > r.h || !column_may_cross(r, o)) continue;
+        if (o.w > r.w || o.h > r.h) continue;
         const Key key = fit_key(objective_, r, o.w, o.h);
-        if (!may_win(key, d2)) continue;
+        if (!may_win(key, d2) || !column_may_cross(r, o)) continue;
         if (!near_known) {  // the guards reaching into the region, once for its orientations
           near_.clear();
           for (const Rect& g : guards_)

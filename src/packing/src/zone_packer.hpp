@@ -64,10 +64,12 @@ class ZonePacker {
     Rect column;
   };
   [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
-  /// The column of `o`'s footprint at `item` lies in one of o's holders.
+  /// The regions that `o`'s column fits (its holders), found on first use in a place() call.
+  const std::vector<Rect>& holders(const Orientation& o);
+  /// Some footprint inside region r has its column inside a holder.
+  [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o);
+  /// The column of `o`'s footprint at `item` lies in a holder (after column_may_cross).
   [[nodiscard]] bool column_held(const Rect& item, const Orientation& o) const noexcept;
-  /// Some footprint in region r could have its column in a holder.
-  [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o) const noexcept;
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
   /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
@@ -86,6 +88,7 @@ class ZonePacker {
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
   std::array<std::vector<Rect>, 4> holders_;  // scratch, per orientation: the regions its column fits
+  std::array<bool, 4> holders_known_{};
 };
 
 }  // namespace graspack::packing::detail
