@@ -59,17 +59,28 @@ struct ZoneGeometry {
   /// together: the zones' span along the jaw axis, across it as wide as both
   /// the zones and the safety zone reach. Any place of `r` needs it free of
   /// items, and one rectangle free of items lies inside one maximal free
-  /// rectangle; without zones, the safety zone.
-  [[nodiscard]] Rect column(const Rect& r, Axis jaw_axis) const {
-    Rect c = safety_zone(r), z[2];
-    if (guarded_zones(r, jaw_axis, z) != 2) return c;
-    const Rect span = bounding_box(z[0], z[1]);
-    if (jaw_axis == Axis::y) {
-      const Length x0 = std::max(span.x, c.x), x1 = std::min(span.x1(), c.x1());
-      return Rect{x0, span.y, x1 - x0, span.h};
+  /// rectangle; without zones, the safety zone. Written with enlarge(r) (one
+  /// computation of the zones for both; the paper's policy has no column).
+  void boxes(const Rect& r, Axis jaw_axis, Rect& enlarged, Rect& column) const {
+    if (paper) {
+      enlarged = enlarge(r, jaw_axis), column = enlarged;
+      return;
     }
-    const Length y0 = std::max(span.y, c.y), y1 = std::min(span.y1(), c.y1());
-    return Rect{span.x, y0, span.w, y1 - y0};
+    const Rect safe = safety_zone(r);
+    Rect z[2];
+    if (guarded_zones(r, jaw_axis, z) != 2) {
+      enlarged = safe, column = safe;
+      return;
+    }
+    const Rect span = bounding_box(z[0], z[1]);
+    enlarged = bounding_box(safe, span);
+    if (jaw_axis == Axis::y) {
+      const Length x0 = std::max(span.x, safe.x), x1 = std::min(span.x1(), safe.x1());
+      column = Rect{x0, span.y, x1 - x0, span.h};
+    } else {
+      const Length y0 = std::max(span.y, safe.y), y1 = std::min(span.y1(), safe.y1());
+      column = Rect{span.x, y0, span.w, y1 - y0};
+    }
   }
   /// The paper's margin on each side along `along`: safety, plus the zone when the jaws close along it.
   [[nodiscard]] Length margin_along(Axis along, Axis jaw_axis) const { return safety + (along == jaw_axis ? depth : 0); }

@@ -146,8 +146,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         o.enlarged = transposed(u.enlarged);
         o.column = transposed(u.column);
       } else {
-        o.enlarged = geometry_.enlarge(Rect{0, 0, o.w, o.h}, o.jaw_axis);
-        if (shared_) o.column = geometry_.column(Rect{0, 0, o.w, o.h}, o.jaw_axis);
+        geometry_.boxes(Rect{0, 0, o.w, o.h}, o.jaw_axis, o.enlarged, o.column);
       }
       orientations_.push_back(o);
     }

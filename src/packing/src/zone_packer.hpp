@@ -84,7 +84,17 @@ class ZonePacker {
   FreeRegionPacker items_;
   Length clearance_, max_opening_;
   std::uint64_t tie_seed_;
-  std::vector<Orientation> orientations_;  // scratch
+  /// Scratch: an item's orientations (two jaw axes at most, each turned or not).
+  struct Orientations {
+    std::array<Orientation, 4> items;
+    std::size_t n = 0;
+    void clear() noexcept { n = 0; }
+    void push_back(const Orientation& o) noexcept { items[n++] = o; }
+    [[nodiscard]] const Orientation& back() const noexcept { return items[n - 1]; }
+    [[nodiscard]] const Orientation* data() const noexcept { return items.data(); }
+    [[nodiscard]] const Orientation* begin() const noexcept { return items.data(); }
+    [[nodiscard]] const Orientation* end() const noexcept { return items.data() + n; }
+  } orientations_;
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
   std::array<std::vector<Rect>, 4> holders_;  // scratch, per orientation: the regions its column fits
