@@ -136,19 +136,20 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   for (int c = 0; c < n_choices; ++c)
     for (const bool rotated : {false, true}) {
       const JawsAcross choice = choices[static_cast<std::size_t>(c)];
-      Orientation o;
+      // Built in place: a copy of a half-written Orientation stalls on its
+      // narrow stores (it cost a fifth of place()).
+      Orientation& o = orientations_.emplace_back();
       o.rotated = rotated;
       o.w = rotated ? width : length;
       o.h = rotated ? length : width;
       o.jaw_axis = ((choice == JawsAcross::width) != rotated) ? Axis::y : Axis::x;
       if (rotated) {
-        const Orientation& u = orientations_.back();
+        const Orientation& u = *(&o - 1);
         o.enlarged = transposed(u.enlarged);
         o.column = transposed(u.column);
       } else {
         geometry_.boxes(Rect{0, 0, o.w, o.h}, o.jaw_axis, o.enlarged, o.column);
       }
-      orientations_.push_back(o);
     }
 
   struct Best {

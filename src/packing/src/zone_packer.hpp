@@ -89,8 +89,7 @@ class ZonePacker {
     std::array<Orientation, 4> items;
     std::size_t n = 0;
     void clear() noexcept { n = 0; }
-    void push_back(const Orientation& o) noexcept { items[n++] = o; }
-    [[nodiscard]] const Orientation& back() const noexcept { return items[n - 1]; }
+    Orientation& emplace_back() noexcept { return items[n++]; }
     [[nodiscard]] const Orientation* data() const noexcept { return items.data(); }
     [[nodiscard]] const Orientation* begin() const noexcept { return items.data(); }
     [[nodiscard]] const Orientation* end() const noexcept { return items.data() + n; }
