@@ -19,9 +19,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       tie_seed_(tie_seed) {}
 
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
-  bool hit = false;
-  for (const Rect& g : guards_) hit |= g.overlaps(item);
-  return !hit;
+  return std::none_of(guards_.begin(), guards_.end(), [&](const Rect& g) { return g.overlaps(item); });
 }
 
 std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) const {
