@@ -136,7 +136,20 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
     }
   };
   switch (objective_) {
-    case Objective::firstfit: scan([](const Rect&, Length, Length) { return Key{0, 0}; }); break;
+    case Objective::firstfit:
+      if (tie_seed_ == 0) {  // the fitting region nearest a tray corner, the earliest of equals
+        Area nearest = std::numeric_limits<Area>::max();
+        for (std::size_t i = 0; i < n; ++i) {
+          const Rect& f = rects[i];
+          const bool fits0 = (w <= f.w) & (h <= f.h), fits1 = (h <= f.w) & (w <= f.h);
+          const Area d2 = meta_[i].corner_dist2;
+          if ((fits0 | fits1) & (d2 < nearest)) best = static_cast<int>(i), best_rot = !fits0, nearest = d2;
+        }
+        if (best >= 0) best_key = Key{0, 0}, best_d2 = nearest;
+        break;
+      }
+      scan([](const Rect&, Length, Length) { return Key{0, 0}; });
+      break;
     case Objective::bestfitVol: scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitVol, f, bw, bh); }); break;
     case Objective::bestfitDist: scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitDist, f, bw, bh); }); break;
   }
