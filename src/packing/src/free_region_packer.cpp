@@ -150,8 +150,38 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
       }
       scan([](const Rect&, Length, Length) { return Key{0, 0}; });
       break;
-    case Objective::bestfitVol: scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitVol, f, bw, bh); }); break;
-    case Objective::bestfitDist: scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitDist, f, bw, bh); }); break;
+    case Objective::bestfitVol:
+    case Objective::bestfitDist:
+      if (tie_seed_ == 0) {
+        // One integer per candidate: bestfitDist's sorted leftovers (each
+        // below 2^31 micrometres) packed high and low, so one compare orders
+        // them as the pair; a box that does not fit scores the maximum.
+        constexpr Area kNone = std::numeric_limits<Area>::max();
+        Area best_score = kNone;
+        const auto scan_scores = [&](auto score_of) {
+          for (std::size_t i = 0; i < n; ++i) {
+            const Rect& f = rects[i];
+            for (int rot = 0; rot < 2; ++rot) {
+              const Length bw = rot ? h : w, bh = rot ? w : h;
+              const Length a = f.w - bw, b = f.h - bh;
+              const Area s = ((a >= 0) & (b >= 0)) ? score_of(f, a, b, bw, bh) : kNone;
+              if (s < best_score || (s == best_score && s != kNone && meta_[i].corner_dist2 < best_d2))
+                best_score = s, best = static_cast<int>(i), best_rot = rot != 0, best_d2 = meta_[i].corner_dist2;
+            }
+          }
+        };
+        if (objective_ == Objective::bestfitDist)
+          scan_scores([](const Rect&, Length a, Length b, Length, Length) { return (std::min(a, b) << 31) + std::max(a, b); });
+        else
+          scan_scores([](const Rect& f, Length, Length, Length bw, Length bh) { return f.area() - bw * bh; });
+        if (best >= 0) best_key = fit_key(objective_, rects[static_cast<std::size_t>(best)], best_rot ? h : w, best_rot ? w : h);
+        break;
+      }
+      if (objective_ == Objective::bestfitVol)
+        scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitVol, f, bw, bh); });
+      else
+        scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitDist, f, bw, bh); });
+      break;
   }
   if (best < 0) return std::nullopt;
   return Candidate{best_key, best_d2, best, best_rot};
