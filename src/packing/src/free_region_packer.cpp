@@ -153,9 +153,8 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
     case Objective::bestfitVol:
     case Objective::bestfitDist:
       if (tie_seed_ == 0) {
-        // One integer per candidate: bestfitDist's sorted leftovers (each
-        // below 2^31 micrometres) packed high and low, so one compare orders
-        // them as the pair; a box that does not fit scores the maximum.
+        // One integer per candidate (fit_score), one compare; a box that does
+        // not fit scores the maximum.
         constexpr Area kNone = std::numeric_limits<Area>::max();
         Area best_score = kNone;
         const auto scan_scores = [&](auto score_of) {
@@ -171,9 +170,9 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
           }
         };
         if (objective_ == Objective::bestfitDist)
-          scan_scores([](const Rect&, Length a, Length b, Length, Length) { return (std::min(a, b) << 31) + std::max(a, b); });
+          scan_scores([](const Rect& f, Length, Length, Length bw, Length bh) { return fit_score(Objective::bestfitDist, f, bw, bh); });
         else
-          scan_scores([](const Rect& f, Length, Length, Length bw, Length bh) { return f.area() - bw * bh; });
+          scan_scores([](const Rect& f, Length, Length, Length bw, Length bh) { return fit_score(Objective::bestfitVol, f, bw, bh); });
         if (best >= 0) best_key = fit_key(objective_, rects[static_cast<std::size_t>(best)], best_rot ? h : w, best_rot ? w : h);
         break;
       }

@@ -6,7 +6,7 @@
 #include <utility>
 
 namespace graspack::packing::detail {
-using Key = std::pair<Area, Area>;
+using Key = Area;  // fit_score
 
 ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed)
     : objective_(objective),
@@ -164,11 +164,11 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // order decides among equal scores: the nearer corner, then the earlier
   // region. With a tie seed, equal scores at equal distances go by tie_rank.
   // `may_win` is the test before the candidate is built, `wins` after.
-  const auto may_win = [&](const Key& key, Area dist2) {
+  const auto may_win = [&](Key key, Area dist2) {
     if (!best || key < best->key) return true;
     return key == best->key && (dist2 < best->dist2 || (tie_seed_ != 0 && dist2 == best->dist2));
   };
-  const auto wins = [&](const Key& key, Area dist2, std::uint64_t tie) {
+  const auto wins = [&](Key key, Area dist2, std::uint64_t tie) {
     return !best || key < best->key || dist2 < best->dist2 || tie < best->tie;  // after may_win
   };
   const auto rank = [&](const Rect& item, const Orientation& o) {
@@ -200,7 +200,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       // lie on neighbours' zones), so the fit that counts is the
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
-      const Key key = shared_ ? fit_key(objective_, r, o.w, o.h) : fit_key(objective_, r, o.enlarged.w, o.enlarged.h);
+      const Key key = shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h);
       if (!may_win(key, d2)) continue;
       const Rect e = box_at_corner(r, items_.corner(i), o.enlarged.w, o.enlarged.h);
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
@@ -222,7 +222,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       bool near_known = false;
       for (const Orientation& o : orientations_) {
         if (o.w > r.w || o.h > r.h) continue;
-        const Key key = fit_key(objective_, r, o.w, o.h);
+        const Key key = fit_score(objective_, r, o.w, o.h);
         if (!may_win(key, d2) || !column_may_cross(r, o)) continue;
         if (!near_known) {  // the guards reaching into the region, once for its orientations
           near_.clear();

@@ -25,6 +25,7 @@
 //    chosen region becomes the box plus two rectangles, cut so that the larger
 //    of the two is as large as possible.
 //  - bestfitVol compares areas (the paper says "volume" of a 2D region).
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <optional>
@@ -167,6 +168,21 @@ inline std::pair<Area, Area> fit_key(Objective objective, const Rect& region, Le
     case Objective::firstfit: break;
   }
   return {0, 0};
+}
+
+/// fit_key as one integer, in the same order (for a box that fits, sides
+/// within kMaxLength < 2^30 micrometres): bestfitDist's smaller leftover
+/// packed above the larger. What the scans compare.
+inline Area fit_score(Objective objective, const Rect& region, Length w, Length h) {
+  switch (objective) {
+    case Objective::bestfitVol: return region.area() - w * h;
+    case Objective::bestfitDist: {
+      const Length a = region.w - w, b = region.h - h;
+      return (std::min(a, b) << 31) + std::max(a, b);
+    }
+    case Objective::firstfit: break;
+  }
+  return 0;
 }
 
 /// The rectangle of a w x h box put into `region` at `corner`.
