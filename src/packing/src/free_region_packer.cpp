@@ -229,7 +229,7 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
     const Length fx1 = f.x1(), fy1 = f.y1();
     if (f.x < bx1 && bx0 < fx1 && f.y < by1 && by0 < fy1) {
       const Area d2 = meta_[i].corner_dist2;
-      const auto piece = [&](const Rect& r, std::size_t side, SideEdges e) {
+      const auto piece = [&](const Rect& r, std::size_t side, SideEdges e) __attribute__((always_inline)) {
         by_side_[side].push_back(static_cast<std::uint32_t>(pieces_.size()));
         side_edges_[side].push_back(e);
         pieces_.push_back(r);
