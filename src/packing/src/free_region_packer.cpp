@@ -39,19 +39,15 @@ void FreeRegionPacker::update_side_bounds() {
 }
 
 FreeRegionPacker::Meta FreeRegionPacker::make_meta(const Rect& r) {
-  Meta m{next_id_++, 0, Corner::bottom_left};
-  const std::array<std::pair<Length, Length>, 4> corners = {
-      {{r.x, r.y}, {r.x1(), r.y}, {r.x, r.y1()}, {r.x1(), r.y1()}}};
-  for (std::size_t k = 0; k < 4; ++k) {
-    const Length dx = std::min(corners[k].first, tray_w_ - corners[k].first);
-    const Length dy = std::min(corners[k].second, tray_h_ - corners[k].second);
-    const Area d2 = dx * dx + dy * dy;
-    if (k == 0 || d2 < m.corner_dist2) {
-      m.corner_dist2 = d2;
-      m.corner = static_cast<Corner>(k);
-    }
-  }
-  return m;
+  // The squared distance separates by axis, so the nearest corner pairs the
+  // nearer vertical edge with the nearer horizontal one; on ties the bottom
+  // and then the left edge, the first in Corner's order among the nearest.
+  const Length dx0 = std::min(r.x, tray_w_ - r.x), dx1 = std::min(r.x1(), tray_w_ - r.x1());
+  const Length dy0 = std::min(r.y, tray_h_ - r.y), dy1 = std::min(r.y1(), tray_h_ - r.y1());
+  const bool left = dx0 <= dx1, bottom = dy0 <= dy1;
+  const Length dx = left ? dx0 : dx1, dy = bottom ? dy0 : dy1;
+  const Corner c = bottom ? (left ? Corner::bottom_left : Corner::bottom_right) : (left ? Corner::top_left : Corner::top_right);
+  return Meta{next_id_++, dx * dx + dy * dy, c};
 }
 
 std::vector<std::size_t> FreeRegionPacker::list_order() const {
