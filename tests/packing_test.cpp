@@ -84,6 +84,52 @@ TEST(FreeRegionPacker, RotatesOnlyWhenNeededAndPrefersZeroDegreesOnTies) {
   EXPECT_FALSE(q.insert(8, 8));
 }
 
+// The packer keeps the paper's sorted list only implicitly (regions stored in
+// order of formation). Against the list itself, read before each box and
+// searched as the paper says (list order, 0 degrees before 90): the same
+// region, the same rotation, the box at that region's corner, and a list
+// sorted by corner distance, then age.
+TEST(FreeRegionPacker, ChoosesWhatASearchOfTheSortedListChooses) {
+  graspack::core::SplitMix64 rng(20261218);
+  int boxes = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Length W = 10 + static_cast<Length>(rng.below(40)), H = 10 + static_cast<Length>(rng.below(40));
+    for (const Objective o : {Objective::firstfit, Objective::bestfitVol, Objective::bestfitDist})
+      for (const SplitRule split : {SplitRule::maximal, SplitRule::guillotine}) {
+        FreeRegionPacker p(W, H, o, split);
+        for (int k = 0; k < 40; ++k) {
+          const Length w = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2)));
+          const Length h = 1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)));
+          const std::vector<FreeRegion> list = p.regions();
+          for (std::size_t i = 1; i < list.size(); ++i)
+            ASSERT_TRUE(list[i - 1].corner_dist2 < list[i].corner_dist2 ||
+                        (list[i - 1].corner_dist2 == list[i].corner_dist2 && list[i - 1].id < list[i].id));
+          int want = -1;
+          bool want_rot = false;
+          std::pair<Area, Area> want_key;
+          for (std::size_t i = 0; i < list.size() && !(o == Objective::firstfit && want >= 0); ++i)
+            for (int rot = 0; rot < 2; ++rot) {
+              const Length bw = rot ? h : w, bh = rot ? w : h;
+              if (bw > list[i].rect.w || bh > list[i].rect.h) continue;
+              const auto key = fit_key(o, list[i].rect, bw, bh);
+              if (want < 0 || key < want_key) want = static_cast<int>(i), want_rot = rot != 0, want_key = key;
+              if (o == Objective::firstfit) break;
+            }
+          const std::optional<Fit> f = p.insert(w, h);
+          ASSERT_EQ(f.has_value(), want >= 0) << "trial " << trial << " box " << k;
+          if (!f) continue;
+          const FreeRegion& r = list[static_cast<std::size_t>(want)];
+          EXPECT_EQ(f->region_index, want) << "trial " << trial << " box " << k;
+          EXPECT_EQ(f->rotated, want_rot);
+          EXPECT_EQ(f->box, box_at_corner(r.rect, r.corner, want_rot ? h : w, want_rot ? w : h));
+          if (HasFailure()) return;
+          ++boxes;
+        }
+      }
+  }
+  EXPECT_GT(boxes, 10000);
+}
+
 TEST(FreeRegionPacker, GuillotineKeepsRegionsDisjointAndLargestPieceMaximal) {
   FreeRegionPacker p(10, 6, Objective::firstfit, SplitRule::guillotine);
   p.insert(4, 3);
