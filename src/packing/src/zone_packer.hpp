@@ -25,6 +25,13 @@
 // equal scores in regions at the same corner distance are ranked by tie_rank
 // of the footprint and orientation). firstfit takes the first valid one.
 //
+// The fallback's filter, which changes no choice: the item's column (the
+// rectangle its safety zone and its two guarded zones cover together) is
+// free of items wherever the item may go, so it lies in one region, a
+// holder. A region is tried only if some footprint inside it has its column
+// inside a holder, and a pushed place only if its column is; on BR7 under
+// `jaws` that turns 87 zone scans per place found into the one that finds it.
+//
 // Departure from the hint (a second map free of items and zones):
 // keeping that map cut three rectangles per placement, half the policies'
 // time, for the fallback's few placements (2 % on BR7). The push finds them
