@@ -78,7 +78,8 @@ std::size_t FreeRegionPacker::list_position(std::size_t i) const noexcept {
   const Area d = meta_[i].corner_dist2;
   std::size_t before = 0;
   for (std::size_t j = 0; j < meta_.size(); ++j)
-    before += static_cast<std::size_t>((meta_[j].corner_dist2 < d) | ((meta_[j].corner_dist2 == d) & (j < i)));
+    // Nearer, or as near and formed earlier: exclusive, so they add.
+    before += static_cast<std::size_t>(meta_[j].corner_dist2 < d) + static_cast<std::size_t>((meta_[j].corner_dist2 == d) & (j < i));
   return before;
 }
 
