@@ -16,13 +16,18 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       items_(tray_w, tray_h, objective),
       clearance_(from_mm(m.clearance_mm)),
       max_opening_(from_mm(m.max_opening_mm)),
-      tie_seed_(tie_seed) {}
+      tie_seed_(tie_seed) {
+  // Scratch sized for a full tray once, not grown per stream.
+  guards_.reserve(64);
+  near_.reserve(16);
+  for (auto& h : holders_) h.reserve(64);
+}
 
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   return std::none_of(guards_.begin(), guards_.end(), [&](const Rect& g) { return g.overlaps(item); });
 }
 
-std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) const {
+std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) {
   const Rect& r = items_.free_rects()[i];
   std::array<Rect, 12> tried;  // 4 corners x 3 pushes
   std::size_t n_tried = 0;
@@ -42,7 +47,7 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
           // Pushes often end where an earlier one did: judge each place once.
           if (std::find(tried.begin(), tried.begin() + n_tried, p) != tried.begin() + n_tried) break;
           tried[n_tried++] = p;
-          if (column_held(p, o) && zones_free_of_items(p, o.jaw_axis)) return p;
+          if (column_held(r, p, o) && zones_free_of_items(p, o.jaw_axis)) return p;
           break;
         }
         if (push == 0 || (push == 2 && step % 2 == 0)) p.x = from_left ? g->x1() : g->x - p.w;
@@ -57,40 +62,50 @@ std::size_t ZonePacker::orientation_index(const Orientation& o) const noexcept {
   return static_cast<std::size_t>(&o - orientations_.data());
 }
 
-bool ZonePacker::column_held(const Rect& item, const Orientation& o) const noexcept {
+bool ZonePacker::column_held(const Rect& r, const Rect& item, const Orientation& o) {
   const Rect c{item.x + o.column.x, item.y + o.column.y, o.column.w, o.column.h};
+  // The footprint's own region holds it most often; the holders are found only when it does not.
+  if (r.contains(c)) return true;
+  const std::vector<Rect>& ri = items_.free_rects();
   bool held = false;
-  for (const Rect& h : holders_[orientation_index(o)]) held |= h.contains(c);
+  for (const std::uint32_t j : holders(o)) held |= ri[j].contains(c);
   return held;
 }
 
-const std::vector<Rect>& ZonePacker::holders(const Orientation& o) {
+std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   const std::size_t k = orientation_index(o);
-  std::vector<Rect>& h = holders_[k];
-  if (holders_known_[k]) return h;
+  std::vector<std::uint32_t>& h = holders_[k];
+  if (holders_known_[k]) return {h.data(), holder_count_[k]};
   const std::vector<Rect>& ri = items_.free_rects();
-  h.resize(ri.size());
+  // Sized for every region once it grows; a resize per call value-initialised
+  // the tail again (a tenth of the fallback's time).
+  if (h.size() < ri.size()) h.resize(ri.size());
   std::size_t m = 0;
-  for (const Rect& r : ri) {
-    h[m] = r;
-    m += static_cast<std::size_t>((o.column.w <= r.w) & (o.column.h <= r.h));
+  const Rect* r = ri.data();
+  for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
+    h[m] = static_cast<std::uint32_t>(i);
+    m += static_cast<std::size_t>((o.column.w <= r[i].w) & (o.column.h <= r[i].h));
   }
-  h.resize(m);
+  holder_count_[k] = m;
   holders_known_[k] = true;
-  return h;
+  return {h.data(), m};
 }
 
 bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
   // Is there a footprint inside r whose column lies inside holder h? Per
   // axis, the footprint's start must lie in r's range and in the range that
-  // keeps the column in h.
+  // keeps the column in h (which also says that h can hold the column). r
+  // itself first: when it holds the column the holders need not be found.
   const Rect& c = o.column;
-  for (const Rect& h : holders(o)) {
+  const auto crosses = [&](const Rect& h) {
     const bool x_ok = std::max(r.x, h.x - c.x) <= std::min(r.x1() - o.w, h.x1() - c.x1());
     const bool y_ok = std::max(r.y, h.y - c.y) <= std::min(r.y1() - o.h, h.y1() - c.y1());
-    if (x_ok & y_ok) return true;
-  }
-  return false;
+    return x_ok & y_ok;
+  };
+  if (crosses(r)) return true;
+  const std::vector<Rect>& ri = items_.free_rects();
+  const std::span<const std::uint32_t> h = holders(o);
+  return std::any_of(h.begin(), h.end(), [&](std::uint32_t j) { return crosses(ri[j]); });
 }
 
 bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
@@ -190,7 +205,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
   }
   const auto& ri = items_.free_rects();
-  for (std::size_t i = 0; primary_possible && i < ri.size(); ++i) {
+  for (std::size_t i = 0, n = primary_possible ? ri.size() : 0; i < n; ++i) {
     const Rect& r = ri[i];
     if (r.w < ew || r.h < eh) continue;
     const Area d2 = items_.corner_dist2(i);
@@ -215,7 +230,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
   if (shared_ && !best && fallback_possible) {
-    for (std::size_t i = 0; i < ri.size(); ++i) {
+    for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
       const Rect& r = ri[i];
       if (r.w < fw || r.h < fh) continue;
       const Area d2 = items_.corner_dist2(i);

@@ -38,7 +38,9 @@
 // as well (BR1-BR7, bestfitDist, free jaw axis: shared 74.0 % either way,
 // jaws 74.3 % against 74.2 %) at half the cost per item.
 #include <array>
+#include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "graspack/packing/free_region_packer.hpp"
@@ -71,18 +73,18 @@ class ZonePacker {
     Rect column;
   };
   [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
-  /// The regions that `o`'s column fits (its holders), found on first use in a place() call.
-  const std::vector<Rect>& holders(const Orientation& o);
+  /// The regions that `o`'s column fits (its holders: storage positions), found on first use in a place() call.
+  std::span<const std::uint32_t> holders(const Orientation& o);
   /// Some footprint inside region r has its column inside a holder.
   [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o);
-  /// The column of `o`'s footprint at `item` lies in a holder (after column_may_cross).
-  [[nodiscard]] bool column_held(const Rect& item, const Orientation& o) const noexcept;
+  /// The column of `o`'s footprint at `item` (inside region r) lies in a holder.
+  [[nodiscard]] bool column_held(const Rect& r, const Rect& item, const Orientation& o);
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
   /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
   /// `near` (those reaching into the region), or nullopt.
   [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o,
-                                                   const std::vector<Rect>& near) const;
+                                                   const std::vector<Rect>& near);
 
   Objective objective_;
   bool free_jaw_axis_;
@@ -103,7 +105,9 @@ class ZonePacker {
   } orientations_;
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
-  std::array<std::vector<Rect>, 4> holders_;  // scratch, per orientation: the regions its column fits
+  // Scratch, per orientation: the storage positions of the regions its column fits (the first holder_count_).
+  std::array<std::vector<std::uint32_t>, 4> holders_;
+  std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
 };
 
