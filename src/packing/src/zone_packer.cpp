@@ -20,6 +20,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   // Scratch sized for a full tray once, not grown per stream.
   guards_.reserve(64);
   near_.reserve(16);
+  rejected_.reserve(32);
   for (auto& h : holders_) h.reserve(64);
 }
 
@@ -141,6 +142,11 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // Most items late in a stream fit nowhere; the side bounds turn them away
   // before any orientation is built.
   if (!items_.may_fit(length, width)) return std::nullopt;
+  // place() is a function of the tray and its arguments, and a rejection
+  // changes neither: an item like one turned away since the last placement
+  // is turned away again (BR7, jaws + free jaw axis: 69 % of the rejected).
+  const Rejected asked{length, width, jaws ? static_cast<int>(*jaws) : -1};
+  if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return std::nullopt;
   orientations_.clear();
   holders_known_.fill(false);
   // The zones are defined alike along both axes, so the turned footprint's
@@ -253,7 +259,10 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       }
     }
   }
-  if (!best) return std::nullopt;
+  if (!best) {
+    rejected_.push_back(asked);
+    return std::nullopt;
+  }
   Placement p;
   p.item = best->item;
   p.jaw_axis = best->o->jaw_axis;
@@ -266,6 +275,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
 }
 
 void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
+  rejected_.clear();
   if (!shared_) {
     items_.occupy(geometry_.enlarge(item, jaw_axis));
     return;

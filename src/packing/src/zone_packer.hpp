@@ -32,6 +32,11 @@
 // inside a holder, and a pushed place only if its column is; on BR7 under
 // `jaws` that turns 87 zone scans per place found into the one that finds it.
 //
+// An item like one place() turned away since the tray last changed is turned
+// away again at once: the answer depends on nothing else (BR7, jaws + free
+// jaw axis: 69 % of the rejected items, a fifth of the instructions). The
+// paper's map gains nothing from it (a rejection there is one scan).
+//
 // Departure from the hint (a second map free of items and zones):
 // keeping that map cut three rectangles per placement, half the policies'
 // time, for the fallback's few placements (2 % on BR7). The push finds them
@@ -103,6 +108,13 @@ class ZonePacker {
     [[nodiscard]] const Orientation* begin() const noexcept { return items.data(); }
     [[nodiscard]] const Orientation* end() const noexcept { return items.data() + n; }
   } orientations_;
+  /// An item place() turned away: its sides and the jaws it was asked for (-1: none asked).
+  struct Rejected {
+    Length length, width;
+    int jaws;
+    bool operator==(const Rejected&) const = default;
+  };
+  std::vector<Rejected> rejected_;  // since the tray last changed (occupy())
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
   // Scratch, per orientation: the storage positions of the regions its column fits (the first holder_count_).
