@@ -224,6 +224,23 @@ TEST(MarginPolicy, FreeJawAxisTurnsTheZonesWhereTheyFit) {
   EXPECT_FALSE(OnlinePacker(from_mm(70), from_mm(30), prm).place(from_mm(50), from_mm(30)));
 }
 
+TEST(MarginPolicy, AnItemTurnedAwayWithOneJawAxisIsStillJudgedWithTheOther) {
+  // The zone packer turns an item like one it turned away since the tray
+  // last changed away at once; the jaws asked for are part of the item. In a
+  // 70 x 30 mm tray a 50 x 30 mm item fits only with the jaws across its
+  // length (zones left and right: 10 + 50 + 10 mm).
+  PackParameters prm;
+  prm.margins = Margins::of(Gripper{});
+  prm.margins.policy = MarginPolicy::shared;
+  OnlinePacker p(from_mm(70), from_mm(30), prm);
+  EXPECT_FALSE(p.place(from_mm(50), from_mm(30), JawsAcross::width));
+  EXPECT_FALSE(p.place(from_mm(50), from_mm(30), JawsAcross::width));
+  const auto pl = p.place(from_mm(50), from_mm(30), JawsAcross::length);
+  ASSERT_TRUE(pl);
+  EXPECT_EQ(pl->jaw_axis, Axis::x);
+  EXPECT_EQ(pl->item, (Rect{from_mm(10), 0, from_mm(50), from_mm(30)}));
+}
+
 TEST(MarginPolicy, BaselinesAndTheGuillotineSplitRefuseTheNewPolicies) {
   PackParameters prm;
   prm.margins = Margins::of(Gripper{});
