@@ -17,7 +17,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       clearance_(from_mm(m.clearance_mm)),
       max_opening_(from_mm(m.max_opening_mm)),
       tie_seed_(tie_seed) {
-  // Scratch sized for a full tray once, not grown per stream.
+  // Sized for a full tray once, not grown in every stream.
   guards_.reserve(64);
   near_.reserve(16);
   rejected_.reserve(32);
@@ -79,7 +79,7 @@ std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   if (holders_known_[k]) return {h.data(), holder_count_[k]};
   const std::vector<Rect>& ri = items_.free_rects();
   // Sized for every region once it grows; a resize per call value-initialised
-  // the tail again (a tenth of the fallback's time).
+  // the tail again.
   if (h.size() < ri.size()) h.resize(ri.size());
   std::size_t m = 0;
   const Rect* r = ri.data();
