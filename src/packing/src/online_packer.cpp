@@ -64,6 +64,8 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
     : tray_w_(tray_w),
       tray_h_(tray_h),
       params_(params),
+      jaw_side_margin_(margin_along(Axis::x, Axis::x, params.margins)),
+      other_side_margin_(margin_along(Axis::x, Axis::y, params.margins)),
       engine_(detail::make_engine(params.algorithm, tray_w, tray_h, params.split, params.tie_seed)) {
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
@@ -85,6 +87,8 @@ OnlinePacker::OnlinePacker(const OnlinePacker& o)
     : tray_w_(o.tray_w_),
       tray_h_(o.tray_h_),
       params_(o.params_),
+      jaw_side_margin_(o.jaw_side_margin_),
+      other_side_margin_(o.other_side_margin_),
       tray_(o.tray_),
       engine_(o.engine_->clone()),
       zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr) {}
@@ -107,9 +111,10 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   // chosen side, so that side (x for length, y for width) gets the jaw margins.
   const JawsAcross jaws = jaws_across.value_or(width <= length ? JawsAcross::width : JawsAcross::length);
   const bool jaws_close_along_y = jaws == JawsAcross::width;  // width runs along y when unrotated
-  const Rect unrotated = enlarge(Rect{0, 0, length, width}, jaws_close_along_y ? Axis::y : Axis::x, params_.margins);
-  const Length ew = unrotated.w, eh = unrotated.h;
-  const std::optional<Fit> fit = engine_->insert(ew, eh);
+  // enlarge() of the unrotated item, from the margins converted once.
+  const Length mx = jaws_close_along_y ? other_side_margin_ : jaw_side_margin_;
+  const Length my = jaws_close_along_y ? jaw_side_margin_ : other_side_margin_;
+  const std::optional<Fit> fit = engine_->insert(length + 2 * mx, width + 2 * my);
   if (!fit) return std::nullopt;
   Placement p;
   p.enlarged = fit->box;
@@ -119,8 +124,9 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
   // Rotation turns the jaw axis with the item.
   p.jaw_axis = (jaws_close_along_y != p.rotated) ? Axis::y : Axis::x;
   const Length iw = p.rotated ? width : length, ih = p.rotated ? length : width;
-  p.item = Rect{p.enlarged.x + margin_along(Axis::x, p.jaw_axis, params_.margins),
-                p.enlarged.y + margin_along(Axis::y, p.jaw_axis, params_.margins), iw, ih};
+  const bool jaws_along_x = p.jaw_axis == Axis::x;
+  p.item = Rect{p.enlarged.x + (jaws_along_x ? jaw_side_margin_ : other_side_margin_),
+                p.enlarged.y + (jaws_along_x ? other_side_margin_ : jaw_side_margin_), iw, ih};
   tray_.push_back({p.item, p.jaw_axis});
   return p;
 }

@@ -185,6 +185,10 @@ class OnlinePacker {
 
   Length tray_w_, tray_h_;
   PackParameters params_;
+  // The paper's margins in micrometres, converted once: per item the
+  // conversion from millimetres was a fifth of the paper policy's placement.
+  Length jaw_side_margin_ = 0;    // safety + jaw + clearance, on the two jaw sides
+  Length other_side_margin_ = 0;  // safety, on the other two
   std::vector<TrayItem> tray_;
   std::unique_ptr<detail::Engine> engine_;     // the registered algorithm (registry.cpp)
   std::unique_ptr<detail::ZonePacker> zones_;  // shared, jaws, free jaw axis (zone_packer.hpp); engine_ unused then
