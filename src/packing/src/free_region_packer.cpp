@@ -22,8 +22,16 @@ FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objec
                                    std::uint64_t tie_seed)
     : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split), tie_seed_(tie_seed) {
   check_tray(tray_w, tray_h);
+  // Sized once for a full tray: grown in every stream, these vectors cost
+  // a malloc per doubling (BR7 under jaws: 50 per stream).
   for (auto* v : {&rects_, &pieces_}) v->reserve(64);
   meta_.reserve(64);
+  piece_dist2_.reserve(64);
+  for (std::size_t side = 0; side < 4; ++side) {
+    touching_[side].reserve(16);
+    by_side_[side].reserve(16);
+    side_edges_[side].reserve(16);
+  }
   rects_.push_back(Rect{0, 0, tray_w, tray_h});
   meta_.push_back(make_meta(rects_.back()));
   update_side_bounds();
