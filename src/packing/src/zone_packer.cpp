@@ -22,6 +22,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   near_.reserve(16);
   rejected_.reserve(32);
   for (auto& h : holders_) h.reserve(64);
+  candidates_.reserve(64);
 }
 
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
@@ -90,6 +91,21 @@ std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   holder_count_[k] = m;
   holders_known_[k] = true;
   return {h.data(), m};
+}
+
+std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h) {
+  // Branch-free: which regions pass is data the predictor cannot learn, and
+  // the policies' map holds many too narrow for any footprint (the strips
+  // between items), so a compare-and-skip per region mispredicted often.
+  const std::vector<Rect>& ri = items_.free_rects();
+  if (candidates_.size() < ri.size()) candidates_.resize(ri.size());
+  std::size_t m = 0;
+  const Rect* r = ri.data();
+  for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
+    candidates_[m] = static_cast<std::uint32_t>(i);
+    m += static_cast<std::size_t>((w <= r[i].w) & (h <= r[i].h));
+  }
+  return {candidates_.data(), m};
 }
 
 bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
@@ -211,9 +227,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
   }
   const auto& ri = items_.free_rects();
-  for (std::size_t i = 0, n = primary_possible ? ri.size() : 0; i < n; ++i) {
+  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh) : std::span<const std::uint32_t>{};
+  for (const std::uint32_t i : primary) {
     const Rect& r = ri[i];
-    if (r.w < ew || r.h < eh) continue;
     const Area d2 = items_.corner_dist2(i);
     for (const Orientation& o : orientations_) {
       if (o.enlarged.w > r.w || o.enlarged.h > r.h) continue;
@@ -236,9 +252,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
   if (shared_ && !best && fallback_possible) {
-    for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
+    for (const std::uint32_t i : regions_at_least(fw, fh)) {
       const Rect& r = ri[i];
-      if (r.w < fw || r.h < fh) continue;
       const Area d2 = items_.corner_dist2(i);
       bool near_known = false;
       for (const Orientation& o : orientations_) {

@@ -80,6 +80,9 @@ class ZonePacker {
   [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
   /// The regions that `o`'s column fits (its holders: storage positions), found on first use in a place() call.
   std::span<const std::uint32_t> holders(const Orientation& o);
+  /// The storage positions of the regions at least w x h, in storage order
+  /// (scratch: valid until the next call).
+  std::span<const std::uint32_t> regions_at_least(Length w, Length h);
   /// Some footprint inside region r has its column inside a holder.
   [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o);
   /// The column of `o`'s footprint at `item` (inside region r) lies in a holder.
@@ -121,6 +124,7 @@ class ZonePacker {
   std::array<std::vector<std::uint32_t>, 4> holders_;
   std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
+  std::vector<std::uint32_t> candidates_;  // scratch: regions_at_least()
 };
 
 }  // namespace graspack::packing::detail
