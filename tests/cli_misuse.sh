@@ -35,7 +35,7 @@ expect_error "--problems: range '0' in '0' is outside 1..100" "$GP" pack --class
 expect_error "--objects: range '61'" "$GP" tidy --objects 61
 expect_error "--friction: -1 is outside" "$GP" grasp --friction -1 --trials 1
 expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
-expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws$" "$GP" pack --class BR1 --policy foo
+expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws, jaws_outer$" "$GP" pack --class BR1 --policy foo
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
 expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
 expect_error "^graspack: error: --tie-seeds: bad range list 'abc'" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
@@ -50,7 +50,7 @@ expect_error "^graspack: error: overlap.csv:4: tray item 2 (.*) overlaps tray it
 "$GP" pack --class BR3 --problems 1-2 --trace two.csv --out two_rows.csv > /dev/null
 expect_error "^graspack: error: two.csv:[0-9]*: holds 2 layouts; a tray state is the trace of one$" "$GP" pack --class BR4 --tray-state two.csv
 sed '2s/,paper,/,loose,/' state.csv > badpolicy.csv
-expect_error "^graspack: error: badpolicy.csv:2: column 'policy': expected one of paper, shared, jaws, got 'loose'$" "$GP" pack --class BR4 --tray-state badpolicy.csv
+expect_error "^graspack: error: badpolicy.csv:2: column 'policy': expected one of paper, shared, jaws, jaws_outer, got 'loose'$" "$GP" pack --class BR4 --tray-state badpolicy.csv
 expect_error "^graspack: error: state.csv:2: skyline_bl cannot start from a partly filled tray" "$GP" pack --class BR4 --tray-state state.csv --algorithm skyline_bl
 expect_error "^graspack: error: state.csv:2: the tray state's tray is 587 x 233 mm, the stream's 300 x 200 mm" "$GP" pack --stream s.csv --tray 300x200 --tray-state state.csv
 expect_error "s.csv:2: .*does not fit the 100 x 50 mm tray" "$GP" pack --stream s.csv --tray 100x50

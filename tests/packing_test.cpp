@@ -193,16 +193,38 @@ TEST(MarginPolicy, JawsZonesAreAsLongAsTheJawPlusClearanceAndCentred) {
   Margins m = Margins::of(Gripper{});  // jaw 8, clearance 2, jaw length 20
   m.policy = MarginPolicy::jaws;
   const Rect item{from_mm(100), from_mm(50), from_mm(60), from_mm(15)};
-  const auto z = jaw_zones(item, Axis::y, m);
+  const Length W = from_mm(587), H = from_mm(233);
+  const auto z = jaw_zones(item, Axis::y, m, W, H);
   ASSERT_EQ(z.size(), 2u);
   EXPECT_EQ(z[0], (Rect{from_mm(118), from_mm(40), from_mm(24), from_mm(10)}));
   EXPECT_EQ(z[1], (Rect{from_mm(118), from_mm(65), from_mm(24), from_mm(10)}));
   // A side shorter than the jaw: the zone overhangs it equally on both ends.
-  const auto zx = jaw_zones(item, Axis::x, m);
+  const auto zx = jaw_zones(item, Axis::x, m, W, H);
   EXPECT_EQ(zx[0], (Rect{from_mm(90), from_mm(45.5), from_mm(10), from_mm(24)}));
   EXPECT_EQ(enlarge(item, Axis::x, m), (Rect{from_mm(90), from_mm(45.5), from_mm(80), from_mm(24)}));
   m.policy = MarginPolicy::shared;
-  EXPECT_EQ(jaw_zones(item, Axis::y, m)[1], (Rect{from_mm(100), from_mm(65), from_mm(60), from_mm(10)}));
+  EXPECT_EQ(jaw_zones(item, Axis::y, m, W, H)[1], (Rect{from_mm(100), from_mm(65), from_mm(60), from_mm(10)}));
+}
+
+TEST(MarginPolicy, JawsOuterZonesSitAtTheSidesEndNearerAWall) {
+  Margins m = Margins::of(Gripper{});  // zones 24 mm long, 10 mm deep
+  m.policy = MarginPolicy::jaws_outer;
+  const Length W = from_mm(300), H = from_mm(200);
+  // Centre left of the tray's centre line (x = 150): the zones at the left end.
+  const Rect left{from_mm(100), from_mm(50), from_mm(60), from_mm(15)};
+  EXPECT_EQ(jaw_zones(left, Axis::y, m, W, H)[0], (Rect{from_mm(100), from_mm(40), from_mm(24), from_mm(10)}));
+  // On or right of it: at the right end.
+  const Rect right{from_mm(120), from_mm(50), from_mm(60), from_mm(15)};
+  EXPECT_EQ(jaw_zones(right, Axis::y, m, W, H)[1], (Rect{from_mm(156), from_mm(65), from_mm(24), from_mm(10)}));
+  // Along y the same rule with the line y = 100; a 15 mm side keeps its zone centred.
+  const Rect upper{from_mm(10), from_mm(90), from_mm(15), from_mm(60)};
+  EXPECT_EQ(jaw_zones(upper, Axis::x, m, W, H)[0], (Rect{from_mm(0), from_mm(126), from_mm(10), from_mm(24)}));
+  EXPECT_EQ(jaw_zones(upper, Axis::y, m, W, H)[0], (Rect{from_mm(5.5), from_mm(80), from_mm(24), from_mm(10)}));
+  // Where on the side the zones sit does not change what the item reserves.
+  m.policy = MarginPolicy::jaws;
+  const Rect reserved = enlarge(right, Axis::y, m);
+  m.policy = MarginPolicy::jaws_outer;
+  EXPECT_EQ(enlarge(right, Axis::y, m), reserved);
 }
 
 TEST(MarginPolicy, FreeJawAxisTurnsTheZonesWhereTheyFit) {
@@ -383,13 +405,13 @@ TEST(PartlyFilledTray, PackingInTwoHalvesThroughASavedTraceEqualsOneGo) {
     const std::vector<ItemBox> items = random_items(rng, 40);
     const std::size_t half = 5 + rng.below(30);
     for (const char* a : {"bestfitDist", "firstfit", "maxrects_bssf", "maxrects_cp"})
-      for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws}) {
+      for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer}) {
         if (policy != MarginPolicy::paper && std::string_view(a).starts_with("maxrects")) continue;
         PackParameters prm;
         prm.algorithm = Algorithm::named(a);
         prm.margins = Margins::of(Gripper{});
         prm.margins.policy = policy;
-        prm.margins.free_jaw_axis = policy == MarginPolicy::jaws;
+        prm.margins.free_jaw_axis = policy == MarginPolicy::jaws || policy == MarginPolicy::jaws_outer;
         const Length W = from_mm(300), H = from_mm(200);
         const Layout whole = pack_stream(W, H, items, prm, false);
         const Layout first = pack_stream(W, H, {items.begin(), items.begin() + static_cast<long>(half)}, prm, false);

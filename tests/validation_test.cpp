@@ -297,7 +297,7 @@ TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {
               0.001 * static_cast<double>(rng.below(3))};
     m.jaw_length_mm = 0.001 * static_cast<double>(1 + rng.below(12));
     m.max_opening_mm = 0.001 * static_cast<double>(5 + rng.below(40));
-    for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws})
+    for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer})
       for (bool free_axis : {false, true})
         for (const char* a : {"firstfit", "bestfitVol", "bestfitDist"}) {
           PackParameters prm;
@@ -315,13 +315,13 @@ TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {
           std::vector<Rect> zones;
           for (const auto& p : l.placements)
             if (p)
-              for (const Rect& z : jaw_zones(p->item, p->jaw_axis, prm.margins)) {
+              for (const Rect& z : jaw_zones(p->item, p->jaw_axis, prm.margins, W, H)) {
                 shared_strips += std::any_of(zones.begin(), zones.end(), [&](const Rect& o) { return o.overlaps(z); });
                 zones.push_back(z);
               }
         }
   }
-  EXPECT_EQ(layouts, 1500 * 3 * 2 * 3);
+  EXPECT_EQ(layouts, 1500 * 4 * 2 * 3);
   EXPECT_GT(shared_strips, 1000);
 }
 

@@ -66,7 +66,7 @@ def pack(items_mm, tray=(587, 233), algorithm="bestfitDist", margins=None, polic
 
     items_mm: (N, 2) length, width in mm (or generate()'s dict); margins:
     None, "gripper", "J/C/S" in mm or a dict (jaw_mm, clearance_mm,
-    safety_mm, jaw_length_mm, max_opening_mm); policy: paper, shared, jaws;
+    safety_mm, jaw_length_mm, max_opening_mm); policy: paper, shared, jaws, jaws_outer;
     algorithm: any of `graspack pack --help` (bestfitDist, firstfit,
     bestfitVol, maxrects_bssf, ...). layout.placements is (N, 7): placed, x,
     y, w, h, rotated, jaw axis (0 x, 1 y).

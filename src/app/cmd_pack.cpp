@@ -205,8 +205,9 @@ Runner add_pack(CLI::App& app) {
   app.add_option("--policy", o->policies,
                  "Comma list of margin policies: paper (enlarged boxes disjoint, the reproduction), shared (items "
                  "the safety margin apart, jaw zones free of other items but free to overlap other zones), jaws "
-                 "(like shared, zones only jaw length + 2 x clearance long, centred on the side). shared and jaws "
-                 "need the paper's objectives with the maximal split")
+                 "(like shared, zones only jaw length + 2 x clearance long, centred on the side), jaws_outer (like "
+                 "jaws, each zone at its side's end nearer the tray wall the side runs toward: denser, the regrasp "
+                 "off the side's middle). All but paper need the paper's objectives with the maximal split")
       ->capture_default_str();
   app.add_option("--jaw-axis", o->jaw_axes,
                  "Comma list: fixed (the jaws close across the shorter side) and/or free (per placement, either pair "

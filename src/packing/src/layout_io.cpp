@@ -241,7 +241,7 @@ std::string layout_svg(const Layout& layout, const std::string& title) {
   }
   for (const auto& p : layout.placements)
     if (p)
-      for (const Rect& z : jaw_zones(p->item, p->jaw_axis, m)) rect(z, "fill=\"#ff7f00\" fill-opacity=\"0.35\"");
+      for (const Rect& z : jaw_zones(p->item, p->jaw_axis, m, layout.tray_w, layout.tray_h)) rect(z, "fill=\"#ff7f00\" fill-opacity=\"0.35\"");
   for (const auto& p : layout.placements) {
     if (!p) continue;
     fmt::format_to(std::back_inserter(s),

@@ -17,7 +17,7 @@ Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
 }
 
 namespace {
-constexpr MarginPolicy kPolicies[] = {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws};
+constexpr MarginPolicy kPolicies[] = {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer};
 Objective objective_of(Algorithm a) {
   if (a.name() == "firstfit") return Objective::firstfit;
   if (a.name() == "bestfitVol") return Objective::bestfitVol;
@@ -30,6 +30,7 @@ std::string_view name(MarginPolicy p) {
     case MarginPolicy::paper: return "paper";
     case MarginPolicy::shared: return "shared";
     case MarginPolicy::jaws: return "jaws";
+    case MarginPolicy::jaws_outer: return "jaws_outer";
   }
   return "paper";
 }
@@ -52,9 +53,9 @@ bool Margins::empty() const { return zone_depth() == 0 && from_mm(safety_mm) == 
 
 Rect safety_zone(const Rect& item, const Margins& m) { return detail::ZoneGeometry(m).safety_zone(item); }
 
-std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m) {
+std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m, Length tray_w, Length tray_h) {
   Rect z[2];
-  const int n = detail::ZoneGeometry(m).zones(item, jaw_axis, z);
+  const int n = detail::ZoneGeometry(m, tray_w, tray_h).zones(item, jaw_axis, z);
   return {z, z + n};
 }
 
@@ -70,8 +71,8 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
-  if (m.policy == MarginPolicy::jaws && from_mm(m.jaw_length_mm) <= 0)
-    throw std::invalid_argument("margin policy 'jaws' needs a positive jaw length");
+  if ((m.policy == MarginPolicy::jaws || m.policy == MarginPolicy::jaws_outer) && from_mm(m.jaw_length_mm) <= 0)
+    throw std::invalid_argument(fmt::format("margin policy '{}' needs a positive jaw length", name(m.policy)));
   if (m.free_jaw_axis && from_mm(m.max_opening_mm) <= 0)
     throw std::invalid_argument("a free jaw axis needs the gripper's positive maximum opening");
   if (m.policy != MarginPolicy::paper || m.free_jaw_axis) {

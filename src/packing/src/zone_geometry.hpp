@@ -17,14 +17,23 @@ constexpr Rect bounding_box(const Rect& a, const Rect& b) {
 struct ZoneGeometry {
   Length depth = 0;     ///< jaw + clearance
   Length safety = 0;
-  Length zone_len = 0;  ///< jaws policy: jaw length + 2 clearance; 0: the whole side
+  Length zone_len = 0;  ///< jaws, jaws_outer: jaw length + 2 clearance; 0: the whole side
   bool paper = true;
+  bool outer = false;   ///< jaws_outer: a zone at its side's end nearer a wall
+  Length tray_w = 0, tray_h = 0;  ///< where the walls are (jaws_outer's zones only)
 
-  explicit ZoneGeometry(const Margins& m)
+  /// The tray matters only to zones() under jaws_outer; enlarge(),
+  /// safety_zone() and margin_along() are alike everywhere in it.
+  explicit ZoneGeometry(const Margins& m, Length tray_width = 0, Length tray_height = 0)
       : depth(m.zone_depth()),
         safety(from_mm(m.safety_mm)),
-        zone_len(m.policy == MarginPolicy::jaws ? from_mm(m.jaw_length_mm) + 2 * from_mm(m.clearance_mm) : 0),
-        paper(m.policy == MarginPolicy::paper) {}
+        zone_len(m.policy == MarginPolicy::jaws || m.policy == MarginPolicy::jaws_outer
+                     ? from_mm(m.jaw_length_mm) + 2 * from_mm(m.clearance_mm)
+                     : 0),
+        paper(m.policy == MarginPolicy::paper),
+        outer(m.policy == MarginPolicy::jaws_outer),
+        tray_w(tray_width),
+        tray_h(tray_height) {}
 
   /// floor(a / 2), also for negative a (micrometres stay deterministic).
   static constexpr Length half_floor(Length a) { return a >= 0 ? a / 2 : -((1 - a) / 2); }
@@ -32,13 +41,25 @@ struct ZoneGeometry {
   [[nodiscard]] Rect safety_zone(const Rect& r) const {
     return Rect{r.x - safety, r.y - safety, r.w + 2 * safety, r.h + 2 * safety};
   }
+  /// Where along its side (from the side's start) a zone of `r` begins:
+  /// centred, or under jaws_outer at the end nearer the wall the side runs
+  /// toward (a side no longer than the zone keeps it centred); 0 for a zone
+  /// along the whole side.
+  [[nodiscard]] Length zone_start(const Rect& r, bool along_y) const {
+    if (zone_len <= 0) return 0;
+    const Length side = along_y ? r.w : r.h;
+    if (!outer || side <= zone_len) return half_floor(side - zone_len);
+    const Length twice_centre = along_y ? 2 * r.x + r.w : 2 * r.y + r.h;
+    return twice_centre < (along_y ? tray_w : tray_h) ? 0 : side - zone_len;
+  }
   /// Writes the two zones of `r` to out[0..1]; returns how many (0 without jaw + clearance).
-  int zones(const Rect& r, Axis jaw_axis, Rect* out) const {
+  int zones(const Rect& r, Axis jaw_axis, Rect* out) const { return zones_from(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), out); }
+  /// zones() with the zones beginning `from` along the side.
+  int zones_from(const Rect& r, Axis jaw_axis, Length from, Rect* out) const {
     if (depth <= 0) return 0;
     const bool along_y = jaw_axis == Axis::y;  // zones below and above the item
     const Length side = along_y ? r.w : r.h;
     const Length len = zone_len > 0 ? zone_len : side;
-    const Length from = zone_len > 0 ? half_floor(side - len) : 0;  // along the side, from its start
     if (along_y) {
       out[0] = Rect{r.x + from, r.y - depth, len, depth};
       out[1] = Rect{r.x + from, r.y1(), len, depth};
@@ -51,7 +72,10 @@ struct ZoneGeometry {
   /// The zones grown by the safety margin: under shared and jaws no other
   /// item comes closer than that to an item's jaws either.
   int guarded_zones(const Rect& r, Axis jaw_axis, Rect* out) const {
-    const int n = zones(r, jaw_axis, out);
+    return guarded_zones_from(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), out);
+  }
+  int guarded_zones_from(const Rect& r, Axis jaw_axis, Length from, Rect* out) const {
+    const int n = zones_from(r, jaw_axis, from, out);
     for (int i = 0; i < n; ++i) out[i] = safety_zone(out[i]);
     return n;
   }
@@ -61,26 +85,37 @@ struct ZoneGeometry {
   /// items, and one rectangle free of items lies inside one maximal free
   /// rectangle; without zones, the safety zone. Written with enlarge(r) (one
   /// computation of the zones for both; the paper's policy has no column).
-  void boxes(const Rect& r, Axis jaw_axis, Rect& enlarged, Rect& column) const {
+  /// Under jaws_outer the column depends on which end of the side the zones
+  /// take: `column` with them at the side's start, `column_at_end` at its
+  /// end (under the other policies the two are equal; the enlarged box is
+  /// the same for both).
+  void boxes(const Rect& r, Axis jaw_axis, Rect& enlarged, Rect& column, Rect& column_at_end) const {
     if (paper) {
-      enlarged = enlarge(r, jaw_axis), column = enlarged;
+      enlarged = enlarge(r, jaw_axis), column = enlarged, column_at_end = enlarged;
       return;
     }
+    const bool along_y = jaw_axis == Axis::y;
+    const Length side = along_y ? r.w : r.h;
+    const bool two_places = outer && side > zone_len;
     const Rect safe = safety_zone(r);
     Rect z[2];
-    if (guarded_zones(r, jaw_axis, z) != 2) {
-      enlarged = safe, column = safe;
+    if (guarded_zones_from(r, jaw_axis, two_places ? 0 : zone_start(r, along_y), z) != 2) {
+      enlarged = safe, column = safe, column_at_end = safe;
       return;
     }
     const Rect span = bounding_box(z[0], z[1]);
-    enlarged = bounding_box(safe, span);
-    if (jaw_axis == Axis::y) {
+    enlarged = bounding_box(safe, span);  // the same wherever on the side the zones sit
+    if (along_y) {
       const Length x0 = std::max(span.x, safe.x), x1 = std::min(span.x1(), safe.x1());
       column = Rect{x0, span.y, x1 - x0, span.h};
     } else {
       const Length y0 = std::max(span.y, safe.y), y1 = std::min(span.y1(), safe.y1());
       column = Rect{span.x, y0, span.w, y1 - y0};
     }
+    // At the side's end the zones, and with them the column, lie side -
+    // zone_len further along (both stay inside the safety zone's span).
+    column_at_end = column;
+    if (two_places) (along_y ? column_at_end.x : column_at_end.y) += side - zone_len;
   }
   /// The paper's margin on each side along `along`: safety, plus the zone when the jaws close along it.
   [[nodiscard]] Length margin_along(Axis along, Axis jaw_axis) const { return safety + (along == jaw_axis ? depth : 0); }
@@ -89,8 +124,12 @@ struct ZoneGeometry {
       const Length mx = margin_along(Axis::x, jaw_axis), my = margin_along(Axis::y, jaw_axis);
       return Rect{r.x - mx, r.y - my, r.w + 2 * mx, r.h + 2 * my};
     }
+    // The zones centred: where on its side a zone sits moves it within the
+    // side's span (a side shorter than the zone keeps it centred), so the
+    // bounding box is the same for every place and needs no tray.
     Rect box = safety_zone(r), z[2];
-    for (int i = 0, n = guarded_zones(r, jaw_axis, z); i < n; ++i) box = bounding_box(box, z[i]);
+    const Length centred = zone_len > 0 ? half_floor((jaw_axis == Axis::y ? r.w : r.h) - zone_len) : 0;
+    for (int i = 0, n = guarded_zones_from(r, jaw_axis, centred, z); i < n; ++i) box = bounding_box(box, z[i]);
     return box;
   }
 };

@@ -11,7 +11,7 @@ using Key = Area;  // fit_score
 ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed)
     : objective_(objective),
       free_jaw_axis_(m.free_jaw_axis),
-      geometry_(m),
+      geometry_(m, tray_w, tray_h),
       shared_(m.policy != MarginPolicy::paper),
       items_(tray_w, tray_h, objective),
       clearance_(from_mm(m.clearance_mm)),
@@ -65,7 +65,10 @@ std::size_t ZonePacker::orientation_index(const Orientation& o) const noexcept {
 }
 
 bool ZonePacker::column_held(const Rect& r, const Rect& item, const Orientation& o) {
-  const Rect c{item.x + o.column.x, item.y + o.column.y, o.column.w, o.column.h};
+  // Under jaws_outer the zones' end depends on where the footprint is.
+  const bool at_start = o.column_at_end == o.column || geometry_.zone_start(item, o.jaw_axis == Axis::y) == 0;
+  const Rect& rel = at_start ? o.column : o.column_at_end;
+  const Rect c{item.x + rel.x, item.y + rel.y, rel.w, rel.h};
   // The footprint's own region holds it most often; the holders are found only when it does not.
   if (r.contains(c)) return true;
   const std::vector<Rect>& ri = items_.free_rects();
@@ -113,11 +116,17 @@ bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
   // axis, the footprint's start must lie in r's range and in the range that
   // keeps the column in h (which also says that h can hold the column). r
   // itself first: when it holds the column the holders need not be found.
-  const Rect& c = o.column;
-  const auto crosses = [&](const Rect& h) {
+  // Under jaws_outer either end of the side may hold the zones (which one
+  // depends on the place); both are tried, so the answer stays a necessary
+  // condition. Both columns have one size, so they share the holders.
+  const auto crosses_with = [&](const Rect& h, const Rect& c) {
     const bool x_ok = std::max(r.x, h.x - c.x) <= std::min(r.x1() - o.w, h.x1() - c.x1());
     const bool y_ok = std::max(r.y, h.y - c.y) <= std::min(r.y1() - o.h, h.y1() - c.y1());
     return x_ok & y_ok;
+  };
+  const bool two_places = o.column_at_end != o.column;
+  const auto crosses = [&](const Rect& h) {
+    return crosses_with(h, o.column) || (two_places && crosses_with(h, o.column_at_end));
   };
   if (crosses(r)) return true;
   const std::vector<Rect>& ri = items_.free_rects();
@@ -182,8 +191,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         const Orientation& u = *(&o - 1);
         o.enlarged = transposed(u.enlarged);
         o.column = transposed(u.column);
+        o.column_at_end = transposed(u.column_at_end);
       } else {
-        geometry_.boxes(Rect{0, 0, o.w, o.h}, o.jaw_axis, o.enlarged, o.column);
+        geometry_.boxes(Rect{0, 0, o.w, o.h}, o.jaw_axis, o.enlarged, o.column, o.column_at_end);
       }
     }
 

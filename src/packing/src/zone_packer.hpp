@@ -74,8 +74,9 @@ class ZonePacker {
     Rect enlarged;        ///< enlarge() of the footprint at the origin
     /// What the fallback needs free of items in one region, relative to the
     /// footprint's origin: the column through it that its guarded zones and
-    /// its safety zone cover together.
-    Rect column;
+    /// its safety zone cover together (under jaws_outer with the zones at
+    /// the side's start; `column_at_end` with them at its end).
+    Rect column, column_at_end;
   };
   [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
   /// The regions that `o`'s column fits (its holders: storage positions), found on first use in a place() call.

@@ -15,7 +15,7 @@
 // asks less than disjoint enlarged boxes — every item inside the tray, items
 // disjoint, each item's jaw zones inside the tray and free of *other items*.
 // Only one object is grasped at a time, so neighbours' jaw zones may share a
-// strip. `shared` and `jaws` pack to that rule with one map of maximal
+// strip. `shared`, `jaws` and `jaws_outer` pack to that rule with one map of maximal
 // rectangles free of items (a new item's zones must each lie inside one) and
 // the list of the tray items' zones (a new footprint must overlap none).
 #include <memory>
@@ -49,10 +49,18 @@ enum class MarginPolicy {
   /// Like shared, but a jaw zone is only as long as the jaw plus a clearance
   /// at each end, centred on the side: the regrasp closes on the side's middle.
   jaws,
+  /// Like jaws, but each zone sits at the outer end of its side: the end
+  /// nearer the tray wall the side runs toward (the item's centre left of
+  /// the tray's centre line: the left end; at or right of it: the right
+  /// end; alike along y). Items gather in the tray's corners (the paper's
+  /// corner rule), so the inner ends stay free for the items that come
+  /// later. The regrasp closes off the side's middle, by (side - jaw length
+  /// - 2 x clearance) / 2; a side no longer than the zone keeps it centred.
+  jaws_outer,
 };
 std::string_view name(MarginPolicy p);
 std::optional<MarginPolicy> parse_policy(std::string_view s);
-/// "paper, shared, jaws" for help texts and errors.
+/// "paper, shared, jaws, jaws_outer" for help texts and errors.
 std::string policy_names(std::string_view separator = ", ");
 
 /// Margins added to an item's box, millimetres (rounded to micrometres).
@@ -61,7 +69,7 @@ struct Margins {
   double clearance_mm = 0.0;  ///< clearance, on each of the two jaw sides
   double safety_mm = 0.0;     ///< uniform, on all four sides
   MarginPolicy policy = MarginPolicy::paper;
-  double jaw_length_mm = 20.0;   ///< jaws policy: a zone is this + 2 x clearance long
+  double jaw_length_mm = 20.0;   ///< jaws, jaws_outer: a zone is this + 2 x clearance long
   /// Per placement, choose which pair of sides gets the jaw zones among the
   /// sides that fit the gripper (side + 2 x clearance <= max_opening_mm).
   bool free_jaw_axis = false;
@@ -105,13 +113,15 @@ constexpr Axis default_jaw_axis(Length length, Length width) noexcept { return w
 /// jaw + clearance when the jaws close along that axis.
 Length margin_along(Axis along, Axis jaw_axis, const Margins& m);
 /// The box an item reserves: under `paper` its footprint grown by
-/// margin_along() on every side; under `shared` and `jaws` the bounding box
-/// of its safety gap and its jaw zones (what must be free of other items).
+/// margin_along() on every side; under the other policies the bounding box
+/// of its safety gap and its jaw zones (what must be free of other items;
+/// where on its side a zone sits does not change it).
 Rect enlarge(const Rect& item, Axis jaw_axis, const Margins& m);
 /// The two jaw zones beside the sides along `jaw_axis` (empty without
 /// jaw + clearance): along the whole side, or under `jaws` as long as the jaw
-/// plus a clearance at each end, centred on the side.
-std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m);
+/// plus a clearance at each end, centred on the side (under `jaws_outer` at
+/// the side's end nearer a wall of the tray_w x tray_h tray).
+std::vector<Rect> jaw_zones(const Rect& item, Axis jaw_axis, const Margins& m, Length tray_w, Length tray_h);
 /// The footprint grown by the safety margin: no other item, no other item's
 /// jaw zone (under shared and jaws) and no wall may lie inside it (the
 /// footprint itself when there is no safety margin).
