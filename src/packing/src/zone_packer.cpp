@@ -13,6 +13,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       free_jaw_axis_(m.free_jaw_axis),
       geometry_(m, tray_w, tray_h),
       shared_(m.policy != MarginPolicy::paper),
+      short_zones_(m.policy == MarginPolicy::jaws || m.policy == MarginPolicy::jaws_outer),
       items_(tray_w, tray_h, objective),
       clearance_(from_mm(m.clearance_mm)),
       max_opening_(from_mm(m.max_opening_mm)),
@@ -58,6 +59,15 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
     }
   }
   return std::nullopt;
+}
+
+bool ZonePacker::at_wall_on_jaw_side(const Rect& r, Corner c, Axis jaw_axis) const noexcept {
+  if (jaw_axis == Axis::y) {
+    const bool below = c == Corner::bottom_left || c == Corner::bottom_right;
+    return below ? r.y == 0 : r.y1() == items_.tray_h();
+  }
+  const bool left = c == Corner::bottom_left || c == Corner::top_left;
+  return left ? r.x == 0 : r.x1() == items_.tray_w();
 }
 
 std::size_t ZonePacker::orientation_index(const Orientation& o) const noexcept {
@@ -134,7 +144,7 @@ bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
   return std::any_of(h.begin(), h.end(), [&](std::uint32_t j) { return crosses(ri[j]); });
 }
 
-bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
+bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect* known_free) const {
   // Inside the tray first: most candidates beside a wall fail here, without a scan.
   const Rect tray{0, 0, items_.tray_w(), items_.tray_h()};
   const Rect safe = geometry_.safety_zone(item);
@@ -143,8 +153,14 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis) const {
   if (!tray.contains(safe)) return false;
   for (int i = 0; i < n; ++i)
     if (!tray.contains(z[i])) return false;
-  // One pass for all three (a rejected item asks this of every region it fits).
+  // What lies in the region the caller knows is free needs no scan.
   bool found[3] = {false, n < 1, n < 2};
+  if (known_free) {
+    found[0] = known_free->contains(safe);
+    for (int i = 0; i < n; ++i) found[1 + i] = known_free->contains(z[i]);
+    if (found[0] && found[1] && found[2]) return true;
+  }
+  // One pass for all three (a rejected item asks this of every region it fits).
   for (const Rect& f : items_.free_rects()) {
     found[0] = found[0] || f.contains(safe);
     found[1] = found[1] || f.contains(z[0]);
@@ -253,6 +269,13 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
       const std::uint64_t t = rank(item, o);
       if (!wins(key, d2, t)) continue;  // a tie it does not win
+      if (short_zones_ && !at_wall_on_jaw_side(r, items_.corner(i), o.jaw_axis)) {
+        const Rect fc = box_at_corner(r, items_.corner(i), o.w, o.h);
+        if (fc != item && clear_of_guards(fc) && zones_free_of_items(fc, o.jaw_axis, &r)) {
+          best = Best{key, fc, &o, i, false, d2, t};
+          continue;
+        }
+      }
       if (shared_ && !clear_of_guards(item)) continue;  // on a neighbour's jaw zone
       best = Best{key, item, &o, i, false, d2, t};
     }

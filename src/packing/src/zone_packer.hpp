@@ -13,7 +13,13 @@
 //
 // Candidates: the enlarged box at the nearest-to-a-tray-corner corner of an
 // items_ region (the paper's rule; the zones may reach a wall or lie on a
-// neighbour's zone strip), kept when its footprint clears every guard. Only
+// neighbour's zone strip), kept when its footprint clears every guard. Under
+// jaws and jaws_outer the footprint itself takes that corner instead when
+// its zones find room beyond the region (a zone shorter than the side can
+// pass a neighbour the whole side would touch): BR1-BR7, bestfitDist, free
+// jaw axis, stream seeds 1-5, jaws_outer 75.01 -> 75.08 %, jaws 74.32 ->
+// 74.40 %, for 6 % more instructions per item (bestfitVol: -0.03 to -0.17).
+// Only
 // when no such candidate exists: the footprint at a corner of an items_
 // region (the nearest first, then the others in the order of Corner), pushed off
 // the guards it lies on along x, along y, or alternately, until it clears
@@ -79,6 +85,9 @@ class ZonePacker {
     Rect column, column_at_end;
   };
   [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
+  /// Region r's side at corner c across the jaw axis is a tray wall: a
+  /// footprint in that corner has no room for its zone there.
+  [[nodiscard]] bool at_wall_on_jaw_side(const Rect& r, Corner c, Axis jaw_axis) const noexcept;
   /// The regions that `o`'s column fits (its holders: storage positions), found on first use in a place() call.
   std::span<const std::uint32_t> holders(const Orientation& o);
   /// The storage positions of the regions at least w x h, in storage order
@@ -88,7 +97,9 @@ class ZonePacker {
   [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o);
   /// The column of `o`'s footprint at `item` (inside region r) lies in a holder.
   [[nodiscard]] bool column_held(const Rect& r, const Rect& item, const Orientation& o);
-  [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis) const;
+  /// The item's safety zone and guarded zones lie in the tray and each in a
+  /// region (free of items); `known_free`, if given, is a region known to be.
+  [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect* known_free = nullptr) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
   /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
   /// `near` (those reaching into the region), or nullopt.
@@ -99,6 +110,7 @@ class ZonePacker {
   bool free_jaw_axis_;
   ZoneGeometry geometry_;
   bool shared_;  // shared or jaws: zones may overlap zones
+  bool short_zones_;  // jaws, jaws_outer: zones shorter than the side
   FreeRegionPacker items_;
   Length clearance_, max_opening_;
   std::uint64_t tie_seed_;
