@@ -3,7 +3,7 @@
 (bestfitDist, per class) from the policies experiment, and one tray per
 policy with its jaw zones, from a trace:
    /usr/bin/python3 plots/plot_policies.py results/policies.csv results/policies_trays.csv plots/policies.png
-The trace is `graspack pack --class BR3 --problems 2 --margins gripper --policy paper,shared,jaws
+The trace is `graspack pack --class BR3 --problems 2 --margins gripper --policy paper,shared,jaws,jaws_outer
 --jaw-axis fixed,free --no-timing --out results/policies_trays_rows.csv --trace results/policies_trays.csv`.
 Zones are drawn from the trace's columns by the rule of graspack/packing/online_packer.hpp.
 Needs only matplotlib (Debian: python3-matplotlib); no network."""
@@ -38,9 +38,15 @@ def zones(r):
     along_y = r["jaw_axis"] == "y"
     side = w if along_y else h
     start, length = 0.0, side
-    if r["policy"] == "jaws":
+    if r["policy"] in ("jaws", "jaws_outer"):
         length = float(r["jaw_length_mm"]) + 2 * float(r["clearance_mm"])
         start = math.floor((side - length) * 1000 / 2) / 1000  # micrometres, rounded down as the packer does
+        if r["policy"] == "jaws_outer" and side > length:
+            # At the end nearer the wall the side runs toward (centre left of
+            # the tray's centre line: the left end; alike along y).
+            twice_centre = 2 * x + w if along_y else 2 * y + h
+            tray = float(r["tray_w_mm"] if along_y else r["tray_h_mm"])
+            start = 0.0 if twice_centre < tray else side - length
     if along_y:
         return [(x + start, y - d, length, d), (x + start, y + h, length, d)]
     return [(x - d, y + start, d, length), (x + w, y + start, d, length)]
