@@ -197,7 +197,7 @@ void scaling_args(benchmark::internal::Benchmark* b) {
 }  // namespace
 
 BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
-BENCHMARK(BM_PolicyBR7)->ArgsProduct({{0, 1, 2}, {0, 1}});
+BENCHMARK(BM_PolicyBR7)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
 BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {
