@@ -237,7 +237,7 @@ void check_policies(const PackSweep& sweep) {
   const bool maximal = std::find(sweep.splits.begin(), sweep.splits.end(), packing::SplitRule::maximal) != sweep.splits.end();
   if (!maximal || std::none_of(sweep.algorithms.begin(), sweep.algorithms.end(), packing::is_paper_objective))
     throw std::invalid_argument(
-        "the margin policies shared and jaws and a free jaw axis need one of the paper's objectives (firstfit, "
+        "the margin policies other than paper and a free jaw axis need one of the paper's objectives (firstfit, "
         "bestfitVol, bestfitDist) with the maximal split rule");
 }
 
