@@ -1,6 +1,7 @@
 #include "zone_packer.hpp"
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <stdexcept>
 #include <utility>
@@ -24,6 +25,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   rejected_.reserve(32);
   for (auto& h : holders_) h.reserve(64);
   candidates_.reserve(64);
+  candidates_of_.reserve(256);
 }
 
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
@@ -254,31 +256,66 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   }
   const auto& ri = items_.free_rects();
   const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh) : std::span<const std::uint32_t>{};
+  // The paper's rule: every (region, orientation) whose enlarged box fits is
+  // a candidate, written branch-free (which fit is data the predictor cannot
+  // learn); the best by (score, corner distance, tie rank, scan order) that
+  // is valid wins, so the best is found first and only it is checked,
+  // then the next if it is not valid: the choice of a scan that kept the
+  // best valid candidate so far.
+  const std::size_t n_orient = orientations_.n;
+  if (candidates_of_.size() < primary.size() * n_orient) candidates_of_.resize(primary.size() * n_orient);
+  Candidate* cand = candidates_of_.data();
+  std::size_t m = 0;
   for (const std::uint32_t i : primary) {
     const Rect& r = ri[i];
     const Area d2 = items_.corner_dist2(i);
-    for (const Orientation& o : orientations_) {
-      if (o.enlarged.w > r.w || o.enlarged.h > r.h) continue;
-      // Under shared and jaws the zones are not the item's alone (they may
+    for (std::size_t k = 0; k < n_orient; ++k) {
+      const Orientation& o = orientations_.items[k];
+      // Under all but paper the zones are not the item's alone (they may
       // lie on neighbours' zones), so the fit that counts is the
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
-      const Key key = shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h);
-      if (!may_win(key, d2)) continue;
-      const Rect e = box_at_corner(r, items_.corner(i), o.enlarged.w, o.enlarged.h);
-      const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
-      const std::uint64_t t = rank(item, o);
-      if (!wins(key, d2, t)) continue;  // a tie it does not win
-      if (short_zones_ && !at_wall_on_jaw_side(r, items_.corner(i), o.jaw_axis)) {
-        const Rect fc = box_at_corner(r, items_.corner(i), o.w, o.h);
-        if (fc != item && clear_of_guards(fc) && zones_free_of_items(fc, o.jaw_axis, &r)) {
-          best = Best{key, fc, &o, i, false, d2, t};
-          continue;
-        }
-      }
-      if (shared_ && !clear_of_guards(item)) continue;  // on a neighbour's jaw zone
-      best = Best{key, item, &o, i, false, d2, t};
+      cand[m] = Candidate{shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h),
+                          d2, 0, i, static_cast<std::uint32_t>(k)};
+      m += static_cast<std::size_t>((o.enlarged.w <= r.w) & (o.enlarged.h <= r.h));
     }
+  }
+  const auto item_of = [&](const Candidate& c) {
+    const Rect& r = ri[c.region];
+    const Orientation& o = orientations_.items[c.orientation];
+    const Rect e = box_at_corner(r, items_.corner(c.region), o.enlarged.w, o.enlarged.h);
+    return Rect{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
+  };
+  if (tie_seed_ != 0)
+    for (std::size_t j = 0; j < m; ++j) cand[j].tie = rank(item_of(cand[j]), orientations_.items[cand[j].orientation]);
+  constexpr Key kTaken = std::numeric_limits<Key>::max();  // no fit scores this
+  for (;;) {
+    std::size_t b = 0;
+    Key bk = kTaken;
+    Area bd = 0;
+    std::uint64_t bt = 0;
+    for (std::size_t j = 0; j < m; ++j) {
+      const Candidate& c = cand[j];
+      const bool better = (c.key < bk) | ((c.key == bk) & ((c.d2 < bd) | ((c.d2 == bd) & (c.tie < bt))));
+      b = better ? j : b, bk = better ? c.key : bk, bd = better ? c.d2 : bd, bt = better ? c.tie : bt;
+    }
+    if (bk == kTaken) break;
+    const Candidate& c = cand[b];
+    const Rect& r = ri[c.region];
+    const Orientation& o = orientations_.items[c.orientation];
+    const Rect item = item_of(c);
+    if (short_zones_ && !at_wall_on_jaw_side(r, items_.corner(c.region), o.jaw_axis)) {
+      const Rect fc = box_at_corner(r, items_.corner(c.region), o.w, o.h);
+      if (fc != item && clear_of_guards(fc) && zones_free_of_items(fc, o.jaw_axis, &r)) {
+        best = Best{c.key, fc, &o, c.region, false, c.d2, c.tie};
+        break;
+      }
+    }
+    if (!shared_ || clear_of_guards(item)) {
+      best = Best{c.key, item, &o, c.region, false, c.d2, c.tie};
+      break;
+    }
+    cand[b].key = kTaken;  // on a neighbour's jaw zone
   }
   // Off a neighbour's zone only when the paper's rule finds no place: as
   // equal competitors such candidates win too often and leave slivers

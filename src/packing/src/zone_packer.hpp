@@ -138,6 +138,13 @@ class ZonePacker {
   std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
   std::vector<std::uint32_t> candidates_;  // scratch: regions_at_least()
+  /// A primary candidate: an orientation's enlarged box at a region's corner.
+  struct Candidate {
+    Area key, d2;
+    std::uint64_t tie;
+    std::uint32_t region, orientation;  // storage position; index into orientations_
+  };
+  std::vector<Candidate> candidates_of_;  // scratch: the primary's candidates
 };
 
 }  // namespace graspack::packing::detail
