@@ -1,6 +1,6 @@
 #pragma once
-// The regrasp-aware placement behind MarginPolicy::shared and ::jaws and the
-// free jaw axis (online_packer.hpp): the paper's objectives and corner rule
+// The regrasp-aware placement behind MarginPolicy::shared, ::jaws and
+// ::jaws_outer and the free jaw axis (online_packer.hpp): the paper's objectives and corner rule
 // (Baumgartl & Henrich, section 3) over one map of maximal free rectangles
 // and a list of jaw zones.
 //
@@ -19,8 +19,10 @@
 // pass a neighbour the whole side would touch): BR1-BR7, bestfitDist, free
 // jaw axis, stream seeds 1-5, jaws_outer 75.01 -> 75.08 %, jaws 74.32 ->
 // 74.40 %, for 6 % more instructions per item (bestfitVol: -0.03 to -0.17).
-// Only
-// when no such candidate exists: the footprint at a corner of an items_
+// These candidates are all scored first, branch-free, and the best checked
+// against the guards, the next best only if it fails: the choice of a scan
+// that kept the best valid one so far. Only when no such candidate exists:
+// the footprint at a corner of an items_
 // region (the nearest first, then the others in the order of Corner), pushed off
 // the guards it lies on along x, along y, or alternately, until it clears
 // them or leaves the region; kept when its safety zone and jaw zones are free
