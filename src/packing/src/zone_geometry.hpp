@@ -46,11 +46,14 @@ struct ZoneGeometry {
   /// toward (a side no longer than the zone keeps it centred); 0 for a zone
   /// along the whole side.
   [[nodiscard]] Length zone_start(const Rect& r, bool along_y) const {
-    if (zone_len <= 0) return 0;
     const Length side = along_y ? r.w : r.h;
-    if (!outer || side <= zone_len) return half_floor(side - zone_len);
+    if (!outer || side <= zone_len) return centred_start(r, along_y);
     const Length twice_centre = along_y ? 2 * r.x + r.w : 2 * r.y + r.h;
     return twice_centre < (along_y ? tray_w : tray_h) ? 0 : side - zone_len;
+  }
+  /// zone_start() of a centred zone (every place but jaws_outer's long sides).
+  [[nodiscard]] Length centred_start(const Rect& r, bool along_y) const {
+    return zone_len > 0 ? half_floor((along_y ? r.w : r.h) - zone_len) : 0;
   }
   /// Writes the two zones of `r` to out[0..1]; returns how many (0 without jaw + clearance).
   int zones(const Rect& r, Axis jaw_axis, Rect* out) const { return zones_from(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), out); }
@@ -99,7 +102,7 @@ struct ZoneGeometry {
     const bool two_places = outer && side > zone_len;
     const Rect safe = safety_zone(r);
     Rect z[2];
-    if (guarded_zones_from(r, jaw_axis, two_places ? 0 : zone_start(r, along_y), z) != 2) {
+    if (guarded_zones_from(r, jaw_axis, two_places ? 0 : centred_start(r, along_y), z) != 2) {
       enlarged = safe, column = safe, column_at_end = safe;
       return;
     }
@@ -128,8 +131,7 @@ struct ZoneGeometry {
     // side's span (a side shorter than the zone keeps it centred), so the
     // bounding box is the same for every place and needs no tray.
     Rect box = safety_zone(r), z[2];
-    const Length centred = zone_len > 0 ? half_floor((jaw_axis == Axis::y ? r.w : r.h) - zone_len) : 0;
-    for (int i = 0, n = guarded_zones_from(r, jaw_axis, centred, z); i < n; ++i) box = bounding_box(box, z[i]);
+    for (int i = 0, n = guarded_zones_from(r, jaw_axis, centred_start(r, jaw_axis == Axis::y), z); i < n; ++i) box = bounding_box(box, z[i]);
     return box;
   }
 };

@@ -1,8 +1,8 @@
 #include "zone_packer.hpp"
 
 #include <algorithm>
-#include <limits>
 #include <array>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
@@ -14,7 +14,6 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       free_jaw_axis_(m.free_jaw_axis),
       geometry_(m, tray_w, tray_h),
       shared_(m.policy != MarginPolicy::paper),
-      short_zones_(m.policy == MarginPolicy::jaws || m.policy == MarginPolicy::jaws_outer),
       items_(tray_w, tray_h, objective),
       clearance_(from_mm(m.clearance_mm)),
       max_opening_(from_mm(m.max_opening_mm)),
@@ -24,8 +23,8 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   near_.reserve(16);
   rejected_.reserve(32);
   for (auto& h : holders_) h.reserve(64);
-  candidates_.reserve(64);
-  candidates_of_.reserve(256);
+  large_regions_.reserve(64);
+  candidates_.reserve(256);
 }
 
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
@@ -91,36 +90,28 @@ bool ZonePacker::column_held(const Rect& r, const Rect& item, const Orientation&
 
 std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   const std::size_t k = orientation_index(o);
-  std::vector<std::uint32_t>& h = holders_[k];
-  if (holders_known_[k]) return {h.data(), holder_count_[k]};
-  const std::vector<Rect>& ri = items_.free_rects();
-  // Sized for every region once it grows; a resize per call value-initialised
-  // the tail again.
-  if (h.size() < ri.size()) h.resize(ri.size());
-  std::size_t m = 0;
-  const Rect* r = ri.data();
-  for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
-    h[m] = static_cast<std::uint32_t>(i);
-    m += static_cast<std::size_t>((o.column.w <= r[i].w) & (o.column.h <= r[i].h));
+  if (!holders_known_[k]) {
+    holder_count_[k] = regions_at_least(o.column.w, o.column.h, holders_[k]).size();
+    holders_known_[k] = true;
   }
-  holder_count_[k] = m;
-  holders_known_[k] = true;
-  return {h.data(), m};
+  return {holders_[k].data(), holder_count_[k]};
 }
 
-std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h) {
+std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, std::vector<std::uint32_t>& out) const {
   // Branch-free: which regions pass is data the predictor cannot learn, and
   // the policies' map holds many too narrow for any footprint (the strips
   // between items), so a compare-and-skip per region mispredicted often.
+  // `out` is sized for every region once it grows; a resize per call
+  // value-initialised the tail again.
   const std::vector<Rect>& ri = items_.free_rects();
-  if (candidates_.size() < ri.size()) candidates_.resize(ri.size());
+  if (out.size() < ri.size()) out.resize(ri.size());
   std::size_t m = 0;
   const Rect* r = ri.data();
   for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
-    candidates_[m] = static_cast<std::uint32_t>(i);
+    out[m] = static_cast<std::uint32_t>(i);
     m += static_cast<std::size_t>((w <= r[i].w) & (h <= r[i].h));
   }
-  return {candidates_.data(), m};
+  return {out.data(), m};
 }
 
 bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
@@ -255,7 +246,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
   }
   const auto& ri = items_.free_rects();
-  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh) : std::span<const std::uint32_t>{};
+  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh, large_regions_) : std::span<const std::uint32_t>{};
   // The paper's rule: every (region, orientation) whose enlarged box fits is
   // a candidate, written branch-free (which fit is data the predictor cannot
   // learn); the best by (score, corner distance, tie rank, scan order) that
@@ -263,8 +254,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // then the next if it is not valid: the choice of a scan that kept the
   // best valid candidate so far.
   const std::size_t n_orient = orientations_.n;
-  if (candidates_of_.size() < primary.size() * n_orient) candidates_of_.resize(primary.size() * n_orient);
-  Candidate* cand = candidates_of_.data();
+  if (candidates_.size() < primary.size() * n_orient) candidates_.resize(primary.size() * n_orient);
+  Candidate* cand = candidates_.data();
   std::size_t m = 0;
   for (const std::uint32_t i : primary) {
     const Rect& r = ri[i];
@@ -304,7 +295,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     const Rect& r = ri[c.region];
     const Orientation& o = orientations_.items[c.orientation];
     const Rect item = item_of(c);
-    if (short_zones_ && !at_wall_on_jaw_side(r, items_.corner(c.region), o.jaw_axis)) {
+    if (geometry_.zone_len > 0 && !at_wall_on_jaw_side(r, items_.corner(c.region), o.jaw_axis)) {
       const Rect fc = box_at_corner(r, items_.corner(c.region), o.w, o.h);
       if (fc != item && clear_of_guards(fc) && zones_free_of_items(fc, o.jaw_axis, &r)) {
         best = Best{c.key, fc, &o, c.region, false, c.d2, c.tie};
@@ -322,7 +313,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
   if (shared_ && !best && fallback_possible) {
-    for (const std::uint32_t i : regions_at_least(fw, fh)) {
+    for (const std::uint32_t i : regions_at_least(fw, fh, large_regions_)) {
       const Rect& r = ri[i];
       const Area d2 = items_.corner_dist2(i);
       bool near_known = false;

@@ -92,9 +92,9 @@ class ZonePacker {
   [[nodiscard]] bool at_wall_on_jaw_side(const Rect& r, Corner c, Axis jaw_axis) const noexcept;
   /// The regions that `o`'s column fits (its holders: storage positions), found on first use in a place() call.
   std::span<const std::uint32_t> holders(const Orientation& o);
-  /// The storage positions of the regions at least w x h, in storage order
-  /// (scratch: valid until the next call).
-  std::span<const std::uint32_t> regions_at_least(Length w, Length h);
+  /// The storage positions of the regions at least w x h, in storage order,
+  /// written to `out` (valid until it is written again).
+  std::span<const std::uint32_t> regions_at_least(Length w, Length h, std::vector<std::uint32_t>& out) const;
   /// Some footprint inside region r has its column inside a holder.
   [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o);
   /// The column of `o`'s footprint at `item` (inside region r) lies in a holder.
@@ -112,7 +112,6 @@ class ZonePacker {
   bool free_jaw_axis_;
   ZoneGeometry geometry_;
   bool shared_;  // shared or jaws: zones may overlap zones
-  bool short_zones_;  // jaws, jaws_outer: zones shorter than the side
   FreeRegionPacker items_;
   Length clearance_, max_opening_;
   std::uint64_t tie_seed_;
@@ -139,14 +138,14 @@ class ZonePacker {
   std::array<std::vector<std::uint32_t>, 4> holders_;
   std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
-  std::vector<std::uint32_t> candidates_;  // scratch: regions_at_least()
+  std::vector<std::uint32_t> large_regions_;  // scratch: regions_at_least() for the scans
   /// A primary candidate: an orientation's enlarged box at a region's corner.
   struct Candidate {
     Area key, d2;
     std::uint64_t tie;
     std::uint32_t region, orientation;  // storage position; index into orientations_
   };
-  std::vector<Candidate> candidates_of_;  // scratch: the primary's candidates
+  std::vector<Candidate> candidates_;  // scratch: the primary's candidates
 };
 
 }  // namespace graspack::packing::detail
