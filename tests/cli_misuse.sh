@@ -124,6 +124,9 @@ printf 'name = "ts"\nkind = "tidy"\noutput = "ts.csv"\n[tidy]\nsafety = ["4", "e
 expect_error "ts.toml:5: .*safety 'errors:x': a margin in mm, errors or errors:K" "$GP" run ts.toml
 expect_error "^graspack: error: --safety: safety 'errors:nan': k must be in" "$GP" tidy --safety errors:nan --out td.csv
 expect_error "^graspack: error: --loop: unknown tray loop 'closed': expected open, observe or correct" "$GP" tidy --loop open,closed --out td.csv
+expect_error "^graspack: error: --policy: policy 'tight': expected paper, shared, jaws or jaws_outer" "$GP" tidy --policy shared,tight --out td.csv
+printf 'name = "tp"\nkind = "tidy"\noutput = "tp.csv"\n[tidy]\npolicy = ["jaws", "jawz"]\n' > tp.toml
+expect_error "tp.toml:5: .*policy 'jawz': expected paper, shared, jaws or jaws_outer" "$GP" run tp.toml
 expect_error "^graspack: error: --faults: faults 'slip:2': slip must be a probability in \[0, 1\]" "$GP" tidy --faults slip:2 --out td.csv
 expect_error "^graspack: error: --faults: faults 'drop': expected slip:P, drop:P and noise:P" "$GP" tidy --faults drop --out td.csv
 expect_error "^graspack: error: --faults: faults 'noise:nan'" "$GP" tidy --faults noise:nan --out td.csv

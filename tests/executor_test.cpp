@@ -35,6 +35,32 @@ TEST(Tidy, WithoutErrorsEveryObjectMovesAndTheTrayIsValid) {
   }
 }
 
+TEST(Tidy, UnderShortJawZonesTheTrayIsCheckedAndRegraspedWhereTheZonesAre) {
+  // Boxes and boxy objects hold a grasp anywhere on their long sides, so
+  // under jaws and jaws_outer every one moves, the tray passes the exact
+  // check with the short zones and every regrasp, closing there, holds.
+  for (const auto policy : {packing::MarginPolicy::jaws, packing::MarginPolicy::jaws_outer}) {
+    executor::TidyParams p;
+    p.packing.margins.policy = policy;
+    const executor::TidyResult r = executor::tidy(vision::parse_scene(R"({"seed": 3, "objects": [
+        {"shape": "box", "x_mm": -150, "y_mm": 100, "theta": 0.3},
+        {"shape": "remote_control", "x_mm": 60, "y_mm": 120, "theta": -0.2},
+        {"shape": "music_player", "x_mm": 120, "y_mm": -90, "theta": 1.1},
+        {"shape": "rectangle", "x_mm": 0, "y_mm": 10, "theta": 2.0}]})"), p, 1);
+    EXPECT_EQ(r.summary.moved, 4) << packing::name(policy);
+    EXPECT_TRUE(r.summary.tray_valid) << r.summary.first_violation;
+    EXPECT_EQ(r.summary.regraspable, 4) << packing::name(policy);
+  }
+  // A rattle's box middle is its thin handle: a regrasp closing there slips
+  // (the tidy-up keeps `shared` for objects like it; README, "Margin
+  // policies in the tidy-up").
+  executor::TidyParams jaws;
+  jaws.packing.margins.policy = packing::MarginPolicy::jaws;
+  const auto rattle = vision::parse_scene(R"({"seed": 3, "objects": [{"shape": "rattle", "x_mm": 0, "y_mm": 0, "theta": 0.4}]})");
+  EXPECT_EQ(executor::tidy(rattle, jaws, 1).summary.regraspable, 0);
+  EXPECT_EQ(executor::tidy(rattle, executor::TidyParams{}, 1).summary.regraspable, 1);
+}
+
 TEST(Tidy, EachStepsPictureComesWithItsTableAsAScene) {
   // A step can be looked at again: its scene file renders the image the
   // step modelled (before the box and grasp were drawn on it).
@@ -201,6 +227,27 @@ TEST(ObserveTray, ASquareBoxKeepsTheJawAxisItWasStoredWith) {
   // A clearly oblong box is left as seen.
   const auto o2 = executor::observe_tray({seen_box(100, 100, 60, 30, M_PI / 2)}, {{100, 100, 60, 30, 0}}, {});
   EXPECT_EQ(o2.tray_items[0].jaw_axis, packing::Axis::x);
+}
+
+TEST(ObserveTray, ShortJawZonesBlockOnlyWhereThePlannerReservedThem) {
+  executor::ObserveParams p;  // 10 mm deep zones, 1 mm clearance
+  // Object 0 (80 x 30) has a 24 mm zone centred 28 mm right of its middle
+  // (jaws_outer's zone at its right end); object 1 sits above its left half.
+  const std::vector<vision::Box> expected = {{100, 100, 80, 30, 0}, {75, 127, 30, 20, 0}};
+  const std::vector<vision::ObjectModel> seen = {seen_box(100, 100, 80, 30), seen_box(75, 127, 30, 20)};
+  EXPECT_TRUE(has(executor::observe_tray(seen, expected, p), Kind::zone_blocked, 1, 0));  // whole-side zones
+  const std::vector<executor::ZonePlace> at_right_end = {{0, 28, 24}, {0, 0, 0}};
+  EXPECT_FALSE(has(executor::observe_tray(seen, expected, p, at_right_end), Kind::zone_blocked, 1, 0));
+  // The same object seen half a turn round: its zone stays at the object's right end.
+  const std::vector<vision::ObjectModel> turned = {seen_box(100, 100, 80, 30, M_PI), seen_box(75, 127, 30, 20)};
+  EXPECT_FALSE(has(executor::observe_tray(turned, expected, p, at_right_end), Kind::zone_blocked, 1, 0));
+  const auto z = executor::jaw_zone_boxes({100, 100, 80, 30, M_PI}, 10, at_right_end[0]);
+  EXPECT_NEAR(z[0].cx, 128, 1e-9);
+  EXPECT_NEAR(z[0].w, 24, 1e-9);
+  // Moved over the zone, object 1 blocks it.
+  const std::vector<vision::ObjectModel> over = {seen_box(100, 100, 80, 30), seen_box(125, 127, 30, 20)};
+  EXPECT_TRUE(has(executor::observe_tray(over, {{100, 100, 80, 30, 0}, {125, 127, 30, 20, 0}}, p, at_right_end),
+                  Kind::zone_blocked, 1, 0));
 }
 
 TEST(ObserveTray, BoxPenetration) {

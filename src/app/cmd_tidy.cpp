@@ -43,6 +43,13 @@ Runner add_tidy(CLI::App& app) {
                  "to go, the paper), observe (model the tray after every placement, plan on the observed boxes), "
                  "correct (observe, and regrasp and re-place an object seen breaking the tray's rules); adds the "
                  "columns loop, action, round, fault, issues, seen, observe_ms and the summary's loop columns");
+  auto policies = std::make_shared<std::string>();
+  app.add_option("--policy", *policies,
+                 "Comma list of the delivery planner's margin policies to compare on the same tables: paper, shared "
+                 "(the default: jaw zones along the whole jaw sides), jaws (zones as long as the jaws plus clearance, "
+                 "mid-side), jaws_outer (such zones at the side's end nearer a wall); the tray check and the regrasps "
+                 "use the zones the policy reserved (with short zones the regrasp closes there, the jaws opened to "
+                 "the modelled box's width); adds the column policy");
   app.add_option("--faults", o->faults,
                  "Seeded faults besides the errors: slip:P (an object slides 6-12 mm after release), drop:P (it drops "
                  "on the way: 10-40 mm off, turned up to 45 deg), noise:P (a tray image with a burst of noise), "
@@ -60,7 +67,7 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images (step_NN.png, with the step's table as a scene file step_NN.json that graspack render --scene reads), the loop's tray images (look_NN_R.png) and its final tray (tray.png, like Figure 5d)");
-  return [o, control, safety, loops](const Context& ctx) {
+  return [o, control, safety, loops, policies](const Context& ctx) {
     control->overwrite = ctx.overwrite;
     o->safety = parse_name_list(*safety);
     for (const auto& m : o->safety) {
@@ -76,6 +83,14 @@ Runner add_tidy(CLI::App& app) {
         (void)executor::tray_loop_named(l);
       } catch (const std::invalid_argument& e) {
         throw std::invalid_argument(std::string("--loop: ") + e.what());
+      }
+    }
+    o->policies = parse_name_list(*policies);
+    for (const auto& name : o->policies) {
+      try {
+        (void)tidy_policy(name);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(std::string("--policy: ") + e.what());
       }
     }
     try {

@@ -26,14 +26,6 @@ double outside_by(const vision::Box& b, double w, double h) {
   return out;
 }
 
-/// The two jaw zones beside the box's long sides (w runs along the angle).
-std::array<vision::Box, 2> zones(const vision::Box& b, double depth) {
-  const double off = b.h / 2 + depth / 2;
-  const double nx = -std::sin(b.angle), ny = std::cos(b.angle);
-  return {vision::Box{b.cx + off * nx, b.cy + off * ny, b.w, depth, b.angle},
-          vision::Box{b.cx - off * nx, b.cy - off * ny, b.w, depth, b.angle}};
-}
-
 packing::TrayItem tray_item(const vision::Box& b) {
   const double c = std::abs(std::cos(b.angle)), s = std::abs(std::sin(b.angle));
   const double ex = c * b.w / 2 + s * b.h / 2, ey = s * b.w / 2 + c * b.h / 2;
@@ -45,6 +37,20 @@ packing::TrayItem tray_item(const vision::Box& b) {
 }
 
 }  // namespace
+
+double zone_offset(const vision::Box& b, const ZonePlace& place) {
+  return std::cos(b.angle - place.angle) >= 0 ? place.u_mm : -place.u_mm;
+}
+
+std::array<vision::Box, 2> jaw_zone_boxes(const vision::Box& b, double depth, const ZonePlace& place) {
+  const double off = b.h / 2 + depth / 2;
+  const double ux = std::cos(b.angle), uy = std::sin(b.angle);
+  const double len = place.length_mm > 0 ? place.length_mm : b.w;
+  const double u = place.length_mm > 0 ? zone_offset(b, place) : 0;
+  const double cx = b.cx + u * ux, cy = b.cy + u * uy;
+  return {vision::Box{cx - off * uy, cy + off * ux, len, depth, b.angle},
+          vision::Box{cx + off * uy, cy - off * ux, len, depth, b.angle}};
+}
 
 double box_penetration(const vision::Box& a, const vision::Box& b) {
   const Corners ca = corners(a), cb = corners(b);
@@ -94,7 +100,7 @@ std::string describe(const TrayIssue& i, const std::vector<std::string>& names) 
 }
 
 TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, const std::vector<vision::Box>& expected,
-                             const ObserveParams& p) {
+                             const ObserveParams& p, const std::vector<ZonePlace>& zone_places) {
   const std::size_t n = expected.size(), m = models.size();
   TrayObservation o;
   o.model_of.assign(n, -1);
@@ -128,6 +134,7 @@ TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, con
     }
     o.boxes[j] = b;
   }
+  const auto place_of = [&](std::size_t j) { return j < zone_places.size() ? zone_places[j] : ZonePlace{}; };
   const double tol = -p.clearance_mm;  // a penetration beyond this is a violation
   using K = TrayIssue::Kind;
   const auto add = [&](K kind, std::size_t slot, int other, double mm) { o.issues.push_back({kind, static_cast<int>(slot), other, mm}); };
@@ -153,7 +160,7 @@ TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, con
       continue;
     }
     if (const double out = outside_by(o.boxes[j], p.tray_w_mm, p.tray_h_mm); out > tol) add(K::outside, j, -1, out);
-    for (const auto& z : zones(o.boxes[j], p.zone_depth_mm))
+    for (const auto& z : jaw_zone_boxes(o.boxes[j], p.zone_depth_mm, place_of(j)))
       if (const double out = outside_by(z, p.tray_w_mm, p.tray_h_mm); out > tol) {
         add(K::zone_outside, j, -1, out);
         break;
@@ -169,7 +176,7 @@ TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, con
       }
       // Object j in a jaw zone of object i: blocks i's regrasp.
       double worst = -1e18;
-      for (const auto& z : zones(o.boxes[i], p.zone_depth_mm)) worst = std::max(worst, box_penetration(z, o.boxes[j]));
+      for (const auto& z : jaw_zone_boxes(o.boxes[i], p.zone_depth_mm, place_of(i))) worst = std::max(worst, box_penetration(z, o.boxes[j]));
       if (worst > tol) add(K::zone_blocked, j, static_cast<int>(i), worst);
     }
   o.tray_items.reserve(n);

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <tuple>
 
 #include "graspack/core/prng.hpp"
 #include "graspack/grasp/draw.hpp"
@@ -46,14 +47,69 @@ validation::Polygon to_polygon(const vision::Polygon2& p) {
   return out;
 }
 
-/// Jaw zones of a stored object: beside the long sides of a box.
-std::vector<validation::Polygon> jaw_zones(const vision::Box& b, double depth) {
+/// Jaw zones of a stored object: beside the long sides of a box, along the
+/// whole side or where `place` puts them (observe.hpp).
+std::vector<validation::Polygon> jaw_zones(const vision::Box& b, double depth, const ZonePlace& place) {
   if (depth <= 0) return {};
   const double c = std::cos(b.angle), s = std::sin(b.angle);
   const auto corner = [&](double u, double v) { return validation::Point{b.cx + c * u - s * v, b.cy + s * u + c * v}; };
   const double hw = b.w / 2, hh = b.h / 2;
-  return {{corner(-hw, hh), corner(hw, hh), corner(hw, hh + depth), corner(-hw, hh + depth)},
-          {corner(-hw, -hh - depth), corner(hw, -hh - depth), corner(hw, -hh), corner(-hw, -hh)}};
+  double u0 = -hw, u1 = hw;
+  if (place.length_mm > 0) {
+    const double u = zone_offset(b, place);
+    u0 = u - place.length_mm / 2, u1 = u + place.length_mm / 2;
+  }
+  return {{corner(u0, hh), corner(u1, hh), corner(u1, hh + depth), corner(u0, hh + depth)},
+          {corner(u0, -hh - depth), corner(u1, -hh - depth), corner(u1, -hh), corner(u0, -hh)}};
+}
+
+/// Where the delivery planner reserved the jaw zones of `place`'s item,
+/// in the frame of its planned box (angle `planned_angle`, centred on the
+/// item): along the whole side, or (jaws, jaws_outer) the zone's centre and
+/// length along it.
+ZonePlace zone_place(const packing::Placement& place, const TidyParams& p, double planned_angle) {
+  const packing::Margins& m = p.packing.margins;
+  if (m.policy != packing::MarginPolicy::jaws && m.policy != packing::MarginPolicy::jaws_outer) return {planned_angle, 0, 0};
+  const std::vector<packing::Rect> z =
+      packing::jaw_zones(place.item, place.jaw_axis, m, packing::from_mm(p.tray_w_mm), packing::from_mm(p.tray_h_mm));
+  if (z.empty()) return {planned_angle, 0, 0};
+  const packing::Rect& r = place.item;
+  // Twice the centres, so the offset is exact in micrometres.
+  const double dx = packing::to_mm((2 * z[0].x + z[0].w) - (2 * r.x + r.w)) / 2;
+  const double dy = packing::to_mm((2 * z[0].y + z[0].h) - (2 * r.y + r.h)) / 2;
+  const bool along_x = place.jaw_axis == packing::Axis::y;  // the zones lie below and above the item
+  return {planned_angle, along_x ? dx * std::cos(planned_angle) : dy * std::sin(planned_angle),
+          packing::to_mm(along_x ? z[0].w : z[0].h)};
+}
+
+/// The regrasp of a stored object whose jaw zones lie at one place (jaws,
+/// jaws_outer) is the one grasp the tray keeps room for: across the zoned sides at the zones' centre, the jaws
+/// opened to the modelled box's width plus the gripper's clearance (so each
+/// jaw comes down inside its zone), closing on whatever the object is there.
+/// (The planner's own grasp slid there kept its opening, made for the
+/// object's width where the planner found it: a rattle's jaws then came
+/// down on its head.) A nearly square box turns to the sides the zones were
+/// planned on, as the tray's observation does.
+grasp::Grasp grasp_at_zones(vision::Box box, const ZonePlace& place, const packing::Gripper& gripper, double square_ratio) {
+  if (box.h > square_ratio * box.w && std::abs(std::cos(box.angle - place.angle)) < std::abs(std::sin(box.angle - place.angle))) {
+    std::swap(box.w, box.h);
+    box.angle += CV_PI / 2;
+  }
+  const double ux = std::cos(box.angle), uy = std::sin(box.angle);
+  const double u = zone_offset(box, place), hl = gripper.jaw_length_mm / 2, hh = box.h / 2;
+  grasp::Grasp g;
+  g.x_mm = box.cx + u * ux;
+  g.y_mm = box.cy + u * uy;
+  g.yaw = box.angle + CV_PI / 2;
+  g.width_mm = box.h;
+  g.opening_mm = box.h + 2 * gripper.jaw_clearance_mm;
+  g.contact_mm = gripper.jaw_length_mm;
+  for (int side = 0; side < 2; ++side) {
+    const double v = side == 0 ? hh : -hh;
+    g.regions_mm[static_cast<std::size_t>(side)] = {g.x_mm - hl * ux - v * uy, g.y_mm - hl * uy + v * ux,
+                                                    g.x_mm + hl * ux - v * uy, g.y_mm + hl * uy + v * ux};
+  }
+  return g;
 }
 
 /// The exact check of the tray: real footprints, and jaw zones beside the
@@ -63,7 +119,7 @@ std::vector<validation::Polygon> jaw_zones(const vision::Box& b, double depth) {
 /// it. (The real minimum box would not do: a shaker's is nearly square and
 /// its angle arbitrary.)
 validation::Report check_tray(const std::vector<vision::TruthObject>& stored, const std::vector<vision::Box>& boxes,
-                              const TidyParams& p) {
+                              const std::vector<ZonePlace>& places, const TidyParams& p) {
   validation::LayoutInput in;
   in.tray_w = p.tray_w_mm;
   in.tray_h = p.tray_h_mm;
@@ -72,7 +128,7 @@ validation::Report check_tray(const std::vector<vision::TruthObject>& stored, co
     for (std::size_t k = 0; k < stored[i].parts.size(); ++k) {
       validation::ItemInput it;
       it.footprint = to_polygon(stored[i].parts[k]);
-      if (k == 0) it.jaw_zones = jaw_zones(boxes[i], depth);
+      if (k == 0) it.jaw_zones = jaw_zones(boxes[i], depth, places[i]);
       it.name = fmt::format("object {} ({})", i, stored[i].name);
       it.group = static_cast<int>(i);
       in.items.push_back(std::move(it));
@@ -367,6 +423,7 @@ class TidyRun {
   struct Landing {
     vision::SceneObject object;
     vision::Box box, planned;
+    ZonePlace zones;  // where the planner reserved its jaw zones
   };
 
   /// The gripper closes on truth object k with the robot's errors; the exact
@@ -425,6 +482,7 @@ class TidyRun {
     const Pose box = motion.compose(Pose{model.box_mm.cx, model.box_mm.cy, model.box_mm.angle});
     l.box = vision::Box{box.x, box.y, model.box_mm.w, model.box_mm.h, box.a};
     l.planned = vision::Box{planned_cx_, planned_cy_, model.box_mm.w, model.box_mm.h, target_angle};
+    l.zones = zone_place(place, p_, target_angle);
     st.placed = true;
     return l;
   }
@@ -458,6 +516,7 @@ class TidyRun {
   void store(const Landing& l, int obj) {
     res_.tray_scene.objects.push_back(l.object);
     stored_boxes_.push_back(l.box);
+    zone_places_.push_back(l.zones);
     expected_.push_back(l.planned);
     tray_object_.push_back(obj);
   }
@@ -466,6 +525,7 @@ class TidyRun {
     const auto at = [slot](auto& v) { v.erase(v.begin() + static_cast<std::ptrdiff_t>(slot)); };
     at(res_.tray_scene.objects);
     at(stored_boxes_);
+    at(zone_places_);
     at(expected_);
     at(tray_object_);
   }
@@ -480,7 +540,7 @@ class TidyRun {
     st.y_mm = real.box_cy;
     st.yaw_deg = real.box_angle * 180 / CV_PI;
     st.pos_err_mm = std::hypot(real.box_cx - planned_cx_, real.box_cy - planned_cy_);
-    const validation::Report rep = check_tray(tray_truth, stored_boxes_, p_);
+    const validation::Report rep = check_tray(tray_truth, stored_boxes_, zone_places_, p_);
     const int me = static_cast<int>(tray_truth.size()) - 1;
     for (const auto& v : rep.violations) {
       if (v.check != validation::Check::items_overlap && v.check != validation::Check::item_outside_tray) continue;
@@ -496,6 +556,18 @@ class TidyRun {
     return tray_truth;
   }
 
+  /// The regrasps of the object in `slot`, seen as models[m] in an image of
+  /// the tray, best first: the planner's on the model, the others' models
+  /// its obstacles; with its jaw zones at one place, the grasp there
+  /// (grasp_at_zones, no planning).
+  std::pair<grasp::PlanStatus, std::vector<grasp::Grasp>> plan_regrasps(const std::vector<vision::ObjectModel>& models,
+                                                                       std::size_t m, std::size_t slot) const {
+    if (zone_places_[slot].length_mm > 0)
+      return {grasp::PlanStatus::ok, {grasp_at_zones(models[m].box_mm, zone_places_[slot], p_.gripper, observe_.square_ratio)}};
+    grasp::PlanResult rp = planner_->plan(models[m], grasp::obstacles_for(models, m, true), res_.tray_scene.camera, p_.gripper);
+    return {rp.status, std::move(rp.grasps)};
+  }
+
   /// Every stored object, modelled from an image of the tray, grasped anew.
   int regraspable(const std::vector<vision::TruthObject>& tray_truth, int step) const {
     const vision::Scene& tray = res_.tray_scene;
@@ -508,9 +580,9 @@ class TidyRun {
       for (std::size_t m = 0; m < tray_models.size() && mj == tray_models.size(); ++m)
         if (vision::shown_truth(tray_models[m], tray_truth, tray.camera) == j) mj = m;
       if (mj == tray_models.size()) continue;
-      const auto rp = planner_->plan(tray_models[mj], grasp::obstacles_for(tray_models, mj, true), tray.camera, p_.gripper);
-      if (rp.status == grasp::PlanStatus::ok &&
-          grasp::evaluate_grasp(rp.grasps.front(), tray_truth, j, p_.gripper).outcome == grasp::Outcome::success)
+      const auto [status, at_zones] = plan_regrasps(tray_models, mj, static_cast<std::size_t>(j));
+      if (!at_zones.empty() &&
+          grasp::evaluate_grasp(at_zones.front(), tray_truth, j, p_.gripper).outcome == grasp::Outcome::success)
         ++ok;
     }
     return ok;
@@ -551,7 +623,7 @@ class TidyRun {
       lk.models = vision::model_objects(image, tray.camera, p_.tray_modeller);
       if (keep_images_) shown = image;
       const auto t0 = Clock::now();
-      lk.seen = observe_tray(lk.models, expected_, observe_);
+      lk.seen = observe_tray(lk.models, expected_, observe_, zone_places_);
       row.observe_ms += std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
       const bool adds_up = lk.seen.unexplained_models == 0 &&
                            std::find(lk.seen.model_of.begin(), lk.seen.model_of.end(), -1) == lk.seen.model_of.end();
@@ -562,18 +634,16 @@ class TidyRun {
     lk.regrasps.assign(expected_.size(), {});
     lk.plan_status.assign(expected_.size(), grasp::PlanStatus::no_contour);
     // Correct needs the regrasps; observe plans them for the regrasp check only.
-    const bool plan_regrasps = p_.loop == TrayLoop::correct || p_.regrasp_check;
-    for (std::size_t j = 0; j < expected_.size() && plan_regrasps; ++j) {
+    const bool want_regrasps = p_.loop == TrayLoop::correct || p_.regrasp_check;
+    for (std::size_t j = 0; j < expected_.size() && want_regrasps; ++j) {
       const int m = lk.seen.model_of[j];
       if (m < 0) continue;
       const auto mm = static_cast<std::size_t>(m);
-      const auto rp = planner_->plan(lk.models[mm], grasp::obstacles_for(lk.models, mm, true), tray.camera, p_.gripper);
-      lk.plan_status[j] = rp.status;
-      if (rp.status == grasp::PlanStatus::ok) {
-        lk.regrasps[j] = rp.grasps;
+      std::tie(lk.plan_status[j], lk.regrasps[j]) = plan_regrasps(lk.models, mm, j);
+      if (!lk.regrasps[j].empty()) {
         // The metric, not the loop: does that grasp hold on the real object?
         if (p_.regrasp_check &&
-            grasp::evaluate_grasp(rp.grasps.front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
+            grasp::evaluate_grasp(lk.regrasps[j].front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
           ++row.regraspable;
       } else {
         lk.seen.issues.push_back({TrayIssue::Kind::no_regrasp, static_cast<int>(j), -1, 0});
@@ -619,9 +689,7 @@ class TidyRun {
       const cv::Scalar colour = bad ? cv::Scalar(0, 0, 230) : cv::Scalar(0, 170, 0);
       const vision::Box& b = lk.seen.boxes[j];
       poly(b, colour, 2);
-      const double off = b.h / 2 + depth / 2, nx = -std::sin(b.angle), ny = std::cos(b.angle);
-      for (const double side : {1.0, -1.0})
-        poly(vision::Box{b.cx + side * off * nx, b.cy + side * off * ny, b.w, depth, b.angle}, colour, 1);
+      for (const vision::Box& z : jaw_zone_boxes(b, depth, zone_places_[j])) poly(z, colour, 1);
     }
     const cv::Point tl = [&] {
       const Eigen::Vector2d p = cam.table_to_pixel({0, 0});
@@ -708,7 +776,8 @@ class TidyRun {
     // Picking it up errs as a pick from the table does: the wider jaws
     // where they find a grasp.
     std::vector<grasp::Grasp> wide;
-    if (picks_open_wider()) {
+    // (Not from zones at one place: the tray keeps room there for the gripper's own clearance only.)
+    if (picks_open_wider() && zone_places_[slot].length_mm <= 0) {
       const auto rp = planner_->plan(model, grasp::obstacles_for(lk.models, static_cast<std::size_t>(m), true),
                                      res_.tray_scene.camera, pick_gripper_);
       if (rp.status == grasp::PlanStatus::ok) wide = rp.grasps;
@@ -762,7 +831,7 @@ class TidyRun {
         s.issues_left = it->issues;
         break;
       }
-    const validation::Report final_rep = check_tray(vision::ground_truth(res_.tray_scene), stored_boxes_, p_);
+    const validation::Report final_rep = check_tray(vision::ground_truth(res_.tray_scene), stored_boxes_, zone_places_, p_);
     s.density = final_rep.density;
     s.tray_valid = final_rep.valid();
     if (!final_rep.valid()) s.first_violation = final_rep.violations.front().message;
@@ -782,6 +851,7 @@ class TidyRun {
   packing::OnlinePacker packer_;
   // Per tray slot, in the order the objects went in (the top one last):
   std::vector<vision::Box> stored_boxes_;  // the boxes it would be regrasped by (check_tray)
+  std::vector<ZonePlace> zone_places_;     // where its jaw zones lie on them
   std::vector<vision::Box> expected_;      // where the executor expects them: planned, then last seen
   std::vector<int> tray_object_;           // the table object
   std::unique_ptr<grasp::GraspPlanner> planner_;

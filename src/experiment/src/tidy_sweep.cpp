@@ -41,6 +41,7 @@ struct Job {
   std::string safety;  ///< the TidyOptions::safety level (empty: none given)
   double safety_mm = 0;
   std::string loop;    ///< the TidyOptions::loops level (empty: none given)
+  std::string policy;  ///< the TidyOptions::policies level (empty: none given)
   int objects = 0;
   executor::TidyResult result;
 };
@@ -75,7 +76,7 @@ struct StepRow {
   std::uint64_t seed = 0;
   std::string errors, safety;
   double safety_mm = 0;
-  std::string loop;
+  std::string loop, policy;
   executor::Step s;
 };
 struct TableRow {
@@ -83,16 +84,17 @@ struct TableRow {
   std::uint64_t seed = 0;
   std::string errors, safety;
   double safety_mm = 0;
-  std::string loop;
+  std::string loop, policy;
   executor::TidySummary m;
 };
 
 std::string mm3(double v) { return fmt::format("{:.3f}", v); }
 
 /// The columns both files start with: scene, seed, errors and, when safety
-/// margins are compared, safety and safety_mm; when tray loops are, loop.
+/// margins are compared, safety and safety_mm; when tray loops are, loop;
+/// when margin policies are, policy.
 template <typename Row>
-std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop) {
+std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop, bool by_policy) {
   using C = io::CsvWriter;
   std::vector<Column<Row>> cols = {
       {"scene", [](const Row& r) { return C::cell(r.scene); }},
@@ -105,6 +107,8 @@ std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop) {
                     [](Row& r, std::string_view v) { r.safety_mm = read_number(v); }});
   }
   if (by_loop) cols.push_back({"loop", [](const Row& r) { return r.loop; }, [](Row& r, std::string_view v) { r.loop = v; }});
+  if (by_policy)
+    cols.push_back({"policy", [](const Row& r) { return r.policy; }, [](Row& r, std::string_view v) { r.policy = v; }});
   return cols;
 }
 
@@ -135,6 +139,11 @@ double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors&
   return mm;
 }
 
+packing::MarginPolicy tidy_policy(const std::string& name) {
+  if (const auto p = packing::parse_policy(name)) return *p;
+  throw std::invalid_argument(fmt::format("policy '{}': expected paper, shared, jaws or jaws_outer", name));
+}
+
 double tidy_pick_clearance_mm(const std::string& level, const executor::ExecutionErrors& e, const packing::Gripper& g) {
   const auto k = error_level_k(level);
   return k ? executor::error_clearance_mm(e, *k, g.jaw_length_mm, g.jaw_clearance_mm) : 0;  // fixed: the gripper's own
@@ -161,17 +170,21 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   // One cell per table: error levels in the given order, seeds seed, seed+1, ...
   // With safety levels, each error level once per margin, on the same tables.
   std::vector<Job> jobs;
-  const bool by_safety = !o.safety.empty(), by_loop = !o.loops.empty();
+  const bool by_safety = !o.safety.empty(), by_loop = !o.loops.empty(), by_policy = !o.policies.empty();
   const bool loop_columns = by_loop || !o.faults.empty();
   const executor::Faults faults = executor::Faults::parse(o.faults);  // validates the form
   const std::vector<std::string> margins = by_safety ? o.safety : std::vector<std::string>{""};
   const std::vector<std::string> loops = by_loop ? o.loops : std::vector<std::string>{""};
   for (const std::string& loop : loops)
     if (!loop.empty()) (void)executor::tray_loop_named(loop);
+  const std::vector<std::string> policies = by_policy ? o.policies : std::vector<std::string>{""};
+  for (const std::string& policy : policies)
+    if (!policy.empty()) (void)tidy_policy(policy);
   for (const std::string& level : o.errors) {
     const executor::ExecutionErrors errors = executor::ExecutionErrors::level(level);  // validates the name
     for (const std::string& margin : margins)
       for (const std::string& loop : loops)
+      for (const std::string& policy : policies)
       for (int k = 0; k < o.scenes; ++k) {
         Job j;
         j.scene = static_cast<int>(jobs.size());
@@ -179,6 +192,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
         j.errors = level;
         j.safety = margin;
         j.loop = loop;
+        j.policy = policy;
         j.safety_mm = by_safety ? tidy_safety_mm(margin, errors) : executor::TidyParams{}.packing.margins.safety_mm;
         core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
         j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
@@ -189,7 +203,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   // Steps: one row each; summaries in their own file (one row per table),
   // which the summary reads back through its schema.
   using C = io::CsvWriter;
-  std::vector<Column<StepRow>> step_cols = key_columns<StepRow>(by_safety, by_loop);
+  std::vector<Column<StepRow>> step_cols = key_columns<StepRow>(by_safety, by_loop, by_policy);
   const std::vector<Column<StepRow>> step_rest = {
       {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
       {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
@@ -218,7 +232,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     step_cols.insert(step_cols.end(), step_loop.begin(), step_loop.end());
   }
   const Schema<StepRow> steps(std::move(step_cols));
-  std::vector<Column<TableRow>> table_cols = key_columns<TableRow>(by_safety, by_loop);
+  std::vector<Column<TableRow>> table_cols = key_columns<TableRow>(by_safety, by_loop, by_policy);
   const std::vector<Column<TableRow>> table_rest = {
       {"objects", [](const TableRow& r) { return C::cell(r.m.objects); },
        [](TableRow& r, std::string_view v) { r.m.objects = static_cast<int>(read_integer(v)); }},
@@ -264,6 +278,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
                                                   (o.planner == "hough" ? "" : ":" + o.planner) +
                                                   (by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "") +
                                                   (by_loop ? ":loop=" + fmt::format("{}", fmt::join(o.loops, "|")) : "") +
+                                                  (by_policy ? ":policy=" + fmt::format("{}", fmt::join(o.policies, "|")) : "") +
                                                   (o.faults.empty() ? "" : ":faults=" + o.faults);
   plan.outputs = {{"rows", o.out, h1}, {"summary", summary, h2, true}};
   plan.failed = [&, h2](std::size_t i) {  // no steps; the table's summary row says why
@@ -274,6 +289,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       keys.push_back(mm3(j.safety_mm));
     }
     if (by_loop) keys.push_back(j.loop);
+    if (by_policy) keys.push_back(j.policy);
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
@@ -291,6 +307,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     p.pick_clearance_mm = tidy_pick_clearance_mm(j.safety, p.errors, o.gripper);
     p.regrasp_check = o.regrasp;
     if (!j.loop.empty()) p.loop = executor::tray_loop_named(j.loop);
+    if (!j.policy.empty()) p.packing.margins.policy = tidy_policy(j.policy);
+    p.packing.margins.jaw_length_mm = o.gripper.jaw_length_mm;  // the zones' length under jaws and jaws_outer
     p.faults = faults;
     p.planner = o.planner;
     const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
@@ -311,9 +329,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     }
     io::CellLines lines(2);
     for (const auto& step : j.result.steps)
-      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, step}, experiment));
+      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, step}, experiment));
     lines[1].push_back(
-        tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.result.summary}, experiment));
+        tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, j.result.summary}, experiment));
     return lines;
   };
   RunControl ctl = control;
@@ -325,18 +343,19 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
 
   // Summary per error level, from the tables' rows (resumed tables included).
   const std::vector<TableRow> rows = tables.read(run.csv[1], summary);
-  out += fmt::format("{:<8}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
+  out += fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
                      by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
-                     by_loop ? fmt::format("{:>9}", "loop") : "", "tables", "objects", "moved", "density", "collisions",
+                     by_loop ? fmt::format("{:>9}", "loop") : "", by_policy ? fmt::format("{:>11}", "policy") : "", "tables", "objects", "moved", "density", "collisions",
                      "regrasp", "valid", loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", "corrections", "set_aside",
                                                                     "faults", "unreported") : "");
   for (const std::string& level : o.errors) {
     for (const std::string& margin : margins)
-      for (const std::string& loop : loops) {
+      for (const std::string& loop : loops)
+      for (const std::string& policy : policies) {
         long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0, corr = 0, aside = 0, flt = 0, flt_seen = 0, unrep = 0;
         double dens = 0, mm = 0;
         for (const TableRow& r : rows) {
-          if (r.errors != level || r.safety != margin || r.loop != loop) continue;
+          if (r.errors != level || r.safety != margin || r.loop != loop || r.policy != policy) continue;
           mm = r.safety_mm;
           ++t;
           objs += r.m.objects;
@@ -351,9 +370,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
           flt_seen += r.m.faults_seen;
           unrep += r.m.invalid_unreported;
         }
-        out += fmt::format("{:<8}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
+        out += fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
                            by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "",
-                           by_loop ? fmt::format("{:>9}", loop) : "", t, objs, 100.0 * moved / std::max(objs, 1L),
+                           by_loop ? fmt::format("{:>9}", loop) : "", by_policy ? fmt::format("{:>11}", policy) : "", t, objs, 100.0 * moved / std::max(objs, 1L),
                            100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L), valid, t,
                            loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", corr, aside,
                                                       fmt::format("{}/{}", flt_seen, flt), unrep)
@@ -372,7 +391,7 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   const toml::table& root = in.root;
   TidyOptions tidy;
   const toml::table& t = r.table(root, "tidy");
-  r.only_with_gripper(t, {"objects", "scenes", "errors", "safety", "loop", "faults", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
+  r.only_with_gripper(t, {"objects", "scenes", "errors", "safety", "loop", "policy", "faults", "seed", "tray", "regrasp", "timing", "jobs", "scene", "planner", "draw"},
                       "[tidy]");
   tidy.gripper = r.gripper(t);
   if (t.get("scene")) {
@@ -398,6 +417,13 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
       if (tidy.loops.empty()) throw std::invalid_argument("'loop' lists no tray loop");
     });
   }
+  if (t.get("policy")) {
+    tidy.policies = parse_name_list(r.list(t, "policy"));
+    r.at(t, "policy", [&] {
+      for (const auto& name : tidy.policies) (void)tidy_policy(name);
+      if (tidy.policies.empty()) throw std::invalid_argument("'policy' lists no margin policy");
+    });
+  }
   tidy.faults = r.str(t, "faults", "");
   r.at(t, "faults", [&] { return executor::Faults::parse(tidy.faults); });
   tidy.tray = r.str(t, "tray", "380x280");
@@ -408,7 +434,7 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   tidy.timing = r.boolean(t, "timing", true);
   tidy.out = in.x.output;
   in.check_cells(&t, static_cast<std::size_t>(tidy.scenes) * tidy.errors.size() * std::max<std::size_t>(1, tidy.safety.size()) *
-                         std::max<std::size_t>(1, tidy.loops.size()));
+                         std::max<std::size_t>(1, tidy.loops.size()) * std::max<std::size_t>(1, tidy.policies.size()));
   return tidy;
 }
 

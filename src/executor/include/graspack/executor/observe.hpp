@@ -8,6 +8,7 @@
 // Everything here works on what the camera shows (the modeller's minimum
 // boxes), never on the ground truth: the exact validator judges the tray
 // afterwards, and the two can disagree by the modeller's error.
+#include <array>
 #include <string>
 #include <vector>
 
@@ -58,6 +59,24 @@ struct TrayObservation {
   std::vector<packing::TrayItem> tray_items;
 };
 
+/// Where a stored object's jaw zones lie along its jaw sides (the box's w
+/// sides), as the delivery planner's margin policy reserved them: along the
+/// whole side (`shared`, `length_mm` 0), or `length_mm` long and centred
+/// `u_mm` from the box's centre (`jaws`: 0, the side's middle; `jaws_outer`:
+/// toward the side's end nearer a wall). u_mm runs along the direction
+/// `angle` points: the planned box's, so a box seen or carried half a turn
+/// round keeps its zone at the same end of the object.
+struct ZonePlace {
+  double angle = 0;      ///< rad: the direction u_mm is measured along
+  double u_mm = 0;       ///< the zone's centre along the side, from the box's centre
+  double length_mm = 0;  ///< 0: the whole side
+};
+/// The place's centre along b's w sides in b's own frame (u_mm, its sign
+/// turned when b points the other way).
+double zone_offset(const vision::Box& b, const ZonePlace& place);
+/// The two jaw zones, `depth` deep, beside b's w sides, where `place` puts them.
+std::array<vision::Box, 2> jaw_zone_boxes(const vision::Box& b, double depth, const ZonePlace& place = {});
+
 /// Matches `models` (of a tray image, in tray millimetres) to the stored
 /// objects, which should lie at `expected` (their planned boxes, or where
 /// they were last seen): nearest box centre first, within half the larger
@@ -66,9 +85,10 @@ struct TrayObservation {
 /// an object unseen or a model unexplained. Then checks what was seen: every
 /// box inside the walls, boxes disjoint, every jaw zone inside the walls and
 /// free of other boxes (all beyond the tolerance), and each object near its
-/// expected place.
+/// expected place. `zone_places` (per stored object; empty: every zone
+/// along its whole side) say where each object's jaw zones lie.
 TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, const std::vector<vision::Box>& expected,
-                             const ObserveParams& params);
+                             const ObserveParams& params, const std::vector<ZonePlace>& zone_places = {});
 
 /// Penetration depth of two oriented boxes: their overlap (mm) along the
 /// axis of least overlap among the four box axes; <= 0 when they are apart.

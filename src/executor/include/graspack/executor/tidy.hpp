@@ -105,8 +105,11 @@ struct TidyParams {
   /// walls (the paper's rule with 2 mm kept 4 mm between objects and 2 from
   /// the walls; in the tidy experiment this moves more objects with fewer
   /// collisions at every error level). The zones run along the whole jaw
-  /// sides, which is what the tray check asks (`jaws` would need the regrasp
-  /// to close on the sides' middles); the jaw axis stays fixed.
+  /// sides; the jaw axis stays fixed. Under `jaws` and `jaws_outer` the tray
+  /// check, the observation and the regrasps use their short zones, the
+  /// regrasp closing there; with the table's rattles and ellipses that
+  /// regrasps 9-22 points fewer objects for no significant gain in objects
+  /// moved (experiments/tidy_policies.toml), so `shared` is the default.
   packing::PackParameters packing{packing::Algorithm::named("bestfitDist"), packing::SplitRule::maximal,
                                   packing::Margins{packing::Gripper{}.jaw_thickness_mm, packing::Gripper{}.jaw_clearance_mm,
                                                    4.0, packing::MarginPolicy::shared},

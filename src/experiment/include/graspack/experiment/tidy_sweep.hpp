@@ -30,6 +30,11 @@ struct TidyOptions {
   /// Tray loops to compare, each a sweep level: open, observe, correct
   /// (executor::TrayLoop). Empty: open, and none of the loop's columns.
   std::vector<std::string> loops;
+  /// Delivery planners' margin policies to compare, each a sweep level:
+  /// paper, shared, jaws, jaws_outer (packing::MarginPolicy; the jaw zones
+  /// the tray check and the regrasps use follow it). Empty: the executor's
+  /// default (shared), and no policy column.
+  std::vector<std::string> policies;
   /// Seeded faults, executor::Faults::parse's form ("slip:0.1,drop:0.05,noise:0.1");
   /// empty: none. Loops or faults add the loop's columns.
   std::string faults;
@@ -51,6 +56,9 @@ double tidy_safety_mm(const std::string& level, const executor::ExecutionErrors&
 /// sized from the errors too (executor::error_clearance_mm, same K); 0 (the
 /// gripper's own) with a fixed margin; throws as tidy_safety_mm does.
 double tidy_pick_clearance_mm(const std::string& level, const executor::ExecutionErrors& e, const packing::Gripper& g);
+/// A TidyOptions::policies level: paper, shared, jaws or jaws_outer;
+/// throws std::invalid_argument naming the choices otherwise.
+packing::MarginPolicy tidy_policy(const std::string& name);
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
 ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target);
