@@ -43,9 +43,10 @@ if(GRASPACK_FUZZ)
     message(FATAL_ERROR "GRASPACK_FUZZ needs clang (libFuzzer): use the fuzz preset")
   endif()
   # Every library the readers live in gets coverage feedback and the sanitizers;
-  # the fuzz targets link libFuzzer's main.
+  # the fuzz targets link libFuzzer's main. -g1 as in the sanitizer build:
+  # line tables are all a finding's stack trace needs.
   add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
-                      -fno-omit-frame-pointer -g)
+                      -fno-omit-frame-pointer -g1)
   add_link_options(-fsanitize=address,undefined)
   set(GRASPACK_BUILD_TESTS OFF)
   set(GRASPACK_BUILD_BENCH OFF)

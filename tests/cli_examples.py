@@ -9,7 +9,9 @@ built; `scripts/test` (this very suite) is left out. A SLURM array script runs
 once per array task with the variables SLURM sets. `graspack paper` runs with
 100 grasp trials per object (`--trials 100`): every part, the summary and the
 plots as in the full run, without the full run's 6,000 timing images, which
-take five minutes on one core.
+take five minutes on one core. Likewise any `--trials N` above 100 runs with
+100 (the same code, a twelfth of the modeller example's time), and a block
+whose commands are the first commands of another block runs only inside it.
 
     cli_examples.py GRASPACK_BINARY SOURCE_DIR
 """
@@ -70,6 +72,7 @@ def run(name, script, gp, src, bindir):
     script = "\n".join(l for l in script.split("\n") if not re.match(r"^\s*scripts/(test|fuzz)\b", l))
     script = re.sub(r"(^|\s)scripts/graspack ", r"\1graspack ", script, flags=re.M)
     script = re.sub(r"^(\s*graspack paper\b)(?![^\n]*--trials)", r"\1 --trials 100", script, flags=re.M)
+    script = re.sub(r"--trials (\d+)", lambda m: f"--trials {min(int(m.group(1)), 100)}", script)
     work = tempfile.mkdtemp(prefix="example_")
     try:
         for d in DATA:
@@ -112,7 +115,11 @@ def main():
         if key in seen:
             continue
         seen.add(key)
-        unique.append((name, script))
+        unique.append((name, script, key))
+    # A block whose commands start another block runs there (in that block's
+    # folder, before the rest of its commands).
+    unique = [(name, script) for name, script, key in unique
+              if not any(other != key and other.startswith(key + "\n") for _, _, other in unique)]
     # Two at a time (each in its own folder): the quick start, which reproduces
     # the paper and is the longest by far, comes first, and the others run
     # beside its single-threaded timing phase instead of after it.
