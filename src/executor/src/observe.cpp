@@ -38,6 +38,17 @@ packing::TrayItem tray_item(const vision::Box& b) {
 
 }  // namespace
 
+vision::Box square_to(vision::Box b, double angle, double square_ratio) {
+  // A nearly square box (a shaker) has no telling long side: its angle is
+  // the modeller's whim.
+  const auto turn = [](double a, double b2) { return std::abs(std::remainder(a - b2, M_PI)); };
+  if (b.h > square_ratio * b.w && turn(b.angle + M_PI / 2, angle) < turn(b.angle, angle)) {
+    std::swap(b.w, b.h);
+    b.angle = std::fmod(b.angle + M_PI / 2, M_PI);
+  }
+  return b;
+}
+
 double zone_offset(const vision::Box& b, const ZonePlace& place) {
   return std::cos(b.angle - place.angle) >= 0 ? place.u_mm : -place.u_mm;
 }
@@ -124,15 +135,7 @@ TrayObservation observe_tray(const std::vector<vision::ObjectModel>& models, con
       o.boxes[j] = expected[j];
       continue;
     }
-    vision::Box b = models[static_cast<std::size_t>(o.model_of[j])].box_mm;
-    // A nearly square box (a shaker) has no telling long side: its angle is
-    // the modeller's whim. Keep the jaw axis the object was stored with.
-    const auto turn = [](double a, double b2) { return std::abs(std::remainder(a - b2, M_PI)); };
-    if (b.h > p.square_ratio * b.w && turn(b.angle + M_PI / 2, expected[j].angle) < turn(b.angle, expected[j].angle)) {
-      std::swap(b.w, b.h);
-      b.angle = std::fmod(b.angle + M_PI / 2, M_PI);
-    }
-    o.boxes[j] = b;
+    o.boxes[j] = square_to(models[static_cast<std::size_t>(o.model_of[j])].box_mm, expected[j].angle, p.square_ratio);
   }
   const auto place_of = [&](std::size_t j) { return j < zone_places.size() ? zone_places[j] : ZonePlace{}; };
   const double tol = -p.clearance_mm;  // a penetration beyond this is a violation

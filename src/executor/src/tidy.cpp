@@ -91,10 +91,7 @@ ZonePlace zone_place(const packing::Placement& place, const TidyParams& p, doubl
 /// down on its head.) A nearly square box turns to the sides the zones were
 /// planned on, as the tray's observation does.
 grasp::Grasp grasp_at_zones(vision::Box box, const ZonePlace& place, const packing::Gripper& gripper, double square_ratio) {
-  if (box.h > square_ratio * box.w && std::abs(std::cos(box.angle - place.angle)) < std::abs(std::sin(box.angle - place.angle))) {
-    std::swap(box.w, box.h);
-    box.angle += CV_PI / 2;
-  }
+  box = square_to(box, place.angle, square_ratio);
   const double ux = std::cos(box.angle), uy = std::sin(box.angle);
   const double u = zone_offset(box, place), hl = gripper.jaw_length_mm / 2, hh = box.h / 2;
   grasp::Grasp g;

@@ -71,6 +71,11 @@ struct ZonePlace {
   double u_mm = 0;       ///< the zone's centre along the side, from the box's centre
   double length_mm = 0;  ///< 0: the whole side
 };
+/// `b` turned a quarter turn (w and h swapped) when it is nearly square
+/// (h over `square_ratio` of w) and the turn brings its w sides nearer
+/// `angle`, the direction they had when the object was stored: such a box
+/// has no telling long side, so it keeps the jaw axis it was stored with.
+vision::Box square_to(vision::Box b, double angle, double square_ratio);
 /// The place's centre along b's w sides in b's own frame (u_mm, its sign
 /// turned when b points the other way).
 double zone_offset(const vision::Box& b, const ZonePlace& place);
