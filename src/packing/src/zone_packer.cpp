@@ -20,6 +20,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       tie_seed_(tie_seed) {
   // Sized for a full tray once, not grown in every stream.
   guards_.reserve(64);
+  for (auto* v : {&guard_x0_, &guard_y0_, &guard_x1_, &guard_y1_}) v->reserve(64);
   near_.reserve(16);
   rejected_.reserve(32);
   for (auto& h : holders_) h.reserve(64);
@@ -27,8 +28,28 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   candidates_.reserve(256);
 }
 
+namespace {
+// The guards' edges are kept in 32 bits: lengths are at most kMaxLength (1e9
+// um), and a guard's edge beyond +-2e9 (a huge safety margin) says the same
+// about overlapping an item in the tray as the clamped value does.
+std::int32_t narrow(Length v) noexcept {
+  return static_cast<std::int32_t>(std::clamp<Length>(v, -2'000'000'000, 2'000'000'000));
+}
+}  // namespace
+
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
-  return std::none_of(guards_.begin(), guards_.end(), [&](const Rect& g) { return g.overlaps(item); });
+  // Branch-free over all guards, in four arrays of 32-bit edges so that the
+  // compiler vectorises it: which guard a candidate lies on is data the
+  // predictor cannot learn, and an early exit mispredicted on most calls.
+  const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
+  const std::int32_t* gx0 = guard_x0_.data();
+  const std::int32_t* gy0 = guard_y0_.data();
+  const std::int32_t* gx1 = guard_x1_.data();
+  const std::int32_t* gy1 = guard_y1_.data();
+  std::int32_t hit = 0;
+  for (std::size_t j = 0, n = guard_x0_.size(); j < n; ++j)
+    hit |= static_cast<std::int32_t>((gx0[j] < x1) & (x0 < gx1[j]) & (gy0[j] < y1) & (y0 < gy1[j]));
+  return hit == 0;
 }
 
 std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) {
@@ -358,7 +379,11 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
   }
   items_.occupy(item);
   Rect z[2];
-  for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) guards_.push_back(z[i]);
+  for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) {
+    guards_.push_back(z[i]);
+    guard_x0_.push_back(narrow(z[i].x)), guard_y0_.push_back(narrow(z[i].y));
+    guard_x1_.push_back(narrow(z[i].x1())), guard_y1_.push_back(narrow(z[i].y1()));
+  }
 }
 
 }  // namespace graspack::packing::detail

@@ -133,6 +133,7 @@ class ZonePacker {
   };
   std::vector<Rejected> rejected_;  // since the tray last changed (occupy())
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
+  std::vector<std::int32_t> guard_x0_, guard_y0_, guard_x1_, guard_y1_;  // their edges, for clear_of_guards()
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
   // Scratch, per orientation: the storage positions of the regions its column fits (the first holder_count_).
   std::array<std::vector<std::uint32_t>, 4> holders_;
