@@ -160,6 +160,9 @@ expect_error "cmp.csv:3: a second row for algorithm = a with the same key column
 expect_error "cmp.csv:2: column 'algorithm': expected a number, got 'a'" "$GP" compare cmp.csv --factor problem --metric algorithm
 expect_error "s.csv: exists; pass --force" "$GP" compare cmp.csv --factor algorithm --out s.csv
 expect_error "adir: is a folder" "$GP" compare cmp.csv --factor algorithm --out adir
+# Levels measured on different problems: nothing pairs, an error (and no --out file).
+printf 'problem,stream_seed,algorithm,density\n1,1,a,0.5\n1,2,a,0.6\n2,1,b,0.7\n2,2,b,0.8\n' > cmp2.csv
+expect_error "cmp2.csv: no observation has a value under two levels of algorithm with the same key columns (problem,stream_seed)" "$GP" compare cmp2.csv --factor algorithm --out c2.csv
 echo "refused: $cases cases"
 
 # Outputs that are not regular files are written in place, never replaced.

@@ -167,6 +167,53 @@ TEST(Compare, AveragingAwayAKeyPairsTheRemainingObservations) {
   EXPECT_EQ(r.rows.front().wins, 3);
 }
 
+// The tidy-up's safety sweep: the level "errors" sets safety_mm from the
+// error level, the level "4" to 4 mm. safety_mm describes the level, so it
+// pairs nothing as a key and is left out of the default keys; the tables
+// (seed) pair.
+TEST(Compare, ASettingThatGoesWithTheLevelIsNoKey) {
+  std::string text = "scene,seed,errors,safety,safety_mm,collisions\n";
+  for (const char* errors : {"none", "high"})
+    for (int k = 0; k < 3; ++k) {
+      const std::string keys = std::to_string(k) + "," + std::to_string(k + 1) + "," + errors + ",";
+      text += keys + "4,4," + std::to_string(k) + "\n";
+      text += keys + "errors," + (std::string(errors) == "none" ? "0" : "6") + "," + std::to_string(k + 1) + "\n";
+    }
+  const Csv csv(text);
+  CompareOptions o;
+  o.factor = "safety";
+  o.baseline = "4";
+  o.metric = "collisions";
+  o.by = {"errors"};
+  const CompareResult r = compare_csv(csv.path.string(), o);
+  EXPECT_EQ(r.keys, (std::vector<std::string>{"scene", "seed"}));
+  EXPECT_EQ(r.level_columns, (std::vector<std::string>{"safety_mm"}));
+  ASSERT_EQ(r.rows.size(), 2u);
+  for (const Comparison& c : r.rows) {
+    EXPECT_EQ(c.pairs, 3u);
+    EXPECT_DOUBLE_EQ(c.difference.mean, 1);
+  }
+  EXPECT_NE(comparison_table(o, r).find("paired on scene,seed (safety_mm goes with safety)"), std::string::npos);
+}
+
+// Levels run on different problems: the problem names the observation, so it
+// stays a key even though each level has one, and nothing pairs, which is an
+// error naming the keys rather than a table of empty comparisons.
+TEST(Compare, LevelsMeasuredOnDifferentObservationsAreAnError) {
+  const Csv csv("problem,stream_seed,algorithm,density\n1,1,a,0.5\n1,2,a,0.6\n2,1,b,0.7\n2,2,b,0.8\n");
+  CompareOptions o;
+  o.factor = "algorithm";
+  try {
+    (void)compare_csv(csv.path.string(), o);
+    FAIL() << "a comparison without pairs accepted";
+  } catch (const graspack::io::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("same key columns (problem,stream_seed)"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--keys"), std::string::npos) << e.what();
+  }
+  o.keys = {"stream_seed"};  // the user says the arrival order is the observation
+  EXPECT_EQ(compare_csv(csv.path.string(), o).rows.front().pairs, 2u);
+}
+
 TEST(Compare, DuplicateObservationsNameTheirLines) {
   const Csv csv("problem,algorithm,density\n1,a,0.5\n1,a,0.6\n1,b,0.7\n");
   CompareOptions o;

@@ -144,6 +144,13 @@ const std::vector<std::string>& parameter_columns() {
   return k;
 }
 
+/// The parameter columns that name an observation rather than a setting.
+bool identifies_observation(const std::string& c) {
+  static const std::set<std::string> k = {"experiment", "class", "problem", "stream_seed", "tie_seed",
+                                          "object",     "trial", "seed",    "scene"};
+  return k.count(c) > 0;
+}
+
 /// One observation's values under one level: their sum and count (more than
 /// one only with --average), and the line of the first for error messages.
 struct Measured {
@@ -178,9 +185,41 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     for (const auto& k : o.keys)
       if (!excluded(k)) res.keys.push_back(k);
   } else {
+    // A setting column that takes one value per level, different between
+    // levels, describes the level (safety_mm beside safety, jaw_mm beside
+    // margins), not the observation: as a key it would pair nothing. The
+    // columns that name an observation (problem, seed, scene, ...) are never
+    // dropped: a level run on other problems must stay unpaired.
+    // Judged within each group of --by (safety_mm of the level "errors"
+    // follows the error level), and only when every level has at least two
+    // rows there, so that a level measured once cannot look like an attribute.
+    const auto describes_level = [&](const std::string& c) {
+      using GroupLevel = std::pair<std::vector<std::string>, std::string>;
+      std::map<GroupLevel, std::set<std::string>> values;  // values of c, two at most
+      std::map<GroupLevel, int> rows;
+      for (std::size_t r = 0; r < t.size(); ++r) {
+        if (cell_failed(t, r)) continue;
+        GroupLevel at;
+        for (const auto& b : o.by) at.first.emplace_back(t.text(r, b));
+        at.second = t.text(r, o.factor);
+        ++rows[at];
+        auto& v = values[at];
+        if (v.size() < 2) v.emplace(t.text(r, c));
+      }
+      std::map<std::vector<std::string>, std::set<std::string>> seen;  // per group: the levels' values
+      for (const auto& [at, v] : values) {
+        if (v.size() != 1 || rows[at] < 2) return false;
+        seen[at.first].insert(*v.begin());
+      }
+      return std::any_of(seen.begin(), seen.end(), [](const auto& g) { return g.second.size() > 1; });
+    };
     for (const auto& c : t.header())
-      if (!excluded(c) && std::find(parameter_columns().begin(), parameter_columns().end(), c) != parameter_columns().end())
-        res.keys.push_back(c);
+      if (!excluded(c) && std::find(parameter_columns().begin(), parameter_columns().end(), c) != parameter_columns().end()) {
+        if (!identifies_observation(c) && describes_level(c))
+          res.level_columns.push_back(c);
+        else
+          res.keys.push_back(c);
+      }
   }
   // Observations by group and key; each level at most once unless averaged.
   std::map<std::vector<std::string>, Observations> obs;
@@ -258,6 +297,13 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     const std::vector<double> adjusted = holm_adjust(p);
     for (std::size_t j = 0; j < tested.size(); ++j) res.rows[tested[j]].p_holm = adjusted[j];
   }
+  // Nothing paired at all: the key columns tell every observation apart
+  // between levels, so no comparison is a test; say which keys were used.
+  if (!res.rows.empty() && std::none_of(res.rows.begin(), res.rows.end(), [](const Comparison& c) { return c.pairs > 0; }))
+    throw io::InputError(t.file(), 0,
+                         fmt::format("no observation has a value under two levels of {} with the same key columns ({}); "
+                                     "name the columns that identify an observation with --keys",
+                                     o.factor, res.keys.empty() ? std::string("none") : fmt::format("{}", fmt::join(res.keys, ","))));
   return res;
 }
 
@@ -291,9 +337,12 @@ std::string comparison_csv(const CompareOptions& o, const CompareResult& res) {
 }
 
 std::string comparison_table(const CompareOptions& o, const CompareResult& res) {
-  std::string out = fmt::format("{} by {}, paired on {}{} (difference = level - baseline; 95 % t interval; Wilcoxon "
+  std::string out = fmt::format("{} by {}, paired on {}{}{} (difference = level - baseline; 95 % t interval; Wilcoxon "
                                 "signed-rank, Holm-adjusted per group)\n",
                                 o.metric, o.factor, res.keys.empty() ? std::string("nothing") : fmt::format("{}", fmt::join(res.keys, ",")),
+                                res.level_columns.empty() ? std::string()
+                                                          : fmt::format(" ({} {} with {})", fmt::join(res.level_columns, ","),
+                                                                        res.level_columns.size() == 1 ? "goes" : "go", o.factor),
                                 o.average.empty() ? std::string() : fmt::format(", averaged over {}", fmt::join(o.average, ",")));
   std::string by_head;
   for (const auto& b : o.by) by_head += fmt::format("{:<10} ", b);

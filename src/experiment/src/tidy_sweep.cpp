@@ -187,7 +187,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       for (const std::string& policy : policies)
       for (int k = 0; k < o.scenes; ++k) {
         Job j;
-        j.scene = static_cast<int>(jobs.size());
+        // The table's number, the same under every level, so that a
+        // comparison across levels pairs the rows of one table by default.
+        j.scene = k;
         j.seed = o.seed + static_cast<std::uint64_t>(k);
         j.errors = level;
         j.safety = margin;

@@ -70,13 +70,17 @@ struct Comparison {
 
 struct CompareResult {
   std::vector<std::string> keys;    ///< the key columns used (the factor and `by` excluded)
+  /// Default key columns left out because they take one value per level
+  /// (e.g. safety_mm beside the factor safety): they describe the level.
+  std::vector<std::string> level_columns;
   std::vector<Comparison> rows;
 };
 
 /// Reads `path` (a CSV with a header) and compares. Throws io::InputError for
 /// a missing column, a non-numeric metric cell or two rows with the same keys
-/// and level (naming file and line); rows of failed cells (cell_status
-/// failed) are left out.
+/// and level (naming file and line), and when no comparison has a single
+/// pair (the keys tell every observation apart between levels); rows of
+/// failed cells (cell_status failed) are left out.
 CompareResult compare_csv(const std::string& path, const CompareOptions& options);
 
 /// Tidy CSV of the comparisons: one row per pair of levels and group.
