@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <numeric>
 #include <set>
 #include <unordered_map>
@@ -193,33 +194,53 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     // Judged within each group of --by (safety_mm of the level "errors"
     // follows the error level), and only when every level has at least two
     // rows there, so that a level measured once cannot look like an attribute.
+    std::vector<std::string> candidates;  // default keys, in header order
+    for (const auto& c : t.header())
+      if (!excluded(c) && std::find(parameter_columns().begin(), parameter_columns().end(), c) != parameter_columns().end())
+        candidates.push_back(c);
+    // One pass for all setting columns: each (group, level) gets a number,
+    // and a column is out as soon as one of them shows two values.
+    using GroupLevel = std::pair<std::vector<std::string>, std::string>;
+    std::map<GroupLevel, std::size_t> number_of;
+    std::vector<int> rows;  // per (group, level)
+    struct Setting {
+      std::string column;
+      std::vector<std::optional<std::string>> value;  // per (group, level)
+      bool varies = false;                           // two values under one level
+    };
+    std::vector<Setting> settings;
+    for (const auto& c : candidates)
+      if (!identifies_observation(c)) settings.push_back(Setting{c, {}, false});
+    for (std::size_t r = 0; r < t.size() && !settings.empty(); ++r) {
+      if (cell_failed(t, r)) continue;
+      GroupLevel at;
+      for (const auto& b : o.by) at.first.emplace_back(t.text(r, b));
+      at.second = t.text(r, o.factor);
+      const std::size_t k = number_of.emplace(std::move(at), number_of.size()).first->second;
+      if (k == rows.size()) rows.push_back(0);
+      ++rows[k];
+      for (Setting& st : settings) {
+        if (st.varies) continue;
+        if (st.value.size() <= k) st.value.resize(k + 1);
+        const std::string_view v = t.text(r, st.column);
+        if (!st.value[k]) st.value[k] = std::string(v);
+        else st.varies = *st.value[k] != v;
+      }
+    }
     const auto describes_level = [&](const std::string& c) {
-      using GroupLevel = std::pair<std::vector<std::string>, std::string>;
-      std::map<GroupLevel, std::set<std::string>> values;  // values of c, two at most
-      std::map<GroupLevel, int> rows;
-      for (std::size_t r = 0; r < t.size(); ++r) {
-        if (cell_failed(t, r)) continue;
-        GroupLevel at;
-        for (const auto& b : o.by) at.first.emplace_back(t.text(r, b));
-        at.second = t.text(r, o.factor);
-        ++rows[at];
-        auto& v = values[at];
-        if (v.size() < 2) v.emplace(t.text(r, c));
-      }
+      const auto st = std::find_if(settings.begin(), settings.end(), [&](const Setting& x) { return x.column == c; });
+      if (st == settings.end() || st->varies) return false;
+      if (std::any_of(rows.begin(), rows.end(), [](int n) { return n < 2; })) return false;
       std::map<std::vector<std::string>, std::set<std::string>> seen;  // per group: the levels' values
-      for (const auto& [at, v] : values) {
-        if (v.size() != 1 || rows[at] < 2) return false;
-        seen[at.first].insert(*v.begin());
-      }
+      for (const auto& [at, k] : number_of) seen[at.first].insert(*st->value[k]);
       return std::any_of(seen.begin(), seen.end(), [](const auto& g) { return g.second.size() > 1; });
     };
-    for (const auto& c : t.header())
-      if (!excluded(c) && std::find(parameter_columns().begin(), parameter_columns().end(), c) != parameter_columns().end()) {
-        if (!identifies_observation(c) && describes_level(c))
-          res.level_columns.push_back(c);
-        else
-          res.keys.push_back(c);
-      }
+    for (const auto& c : candidates) {
+      if (describes_level(c))
+        res.level_columns.push_back(c);
+      else
+        res.keys.push_back(c);
+    }
   }
   // Observations by group and key; each level at most once unless averaged.
   std::map<std::vector<std::string>, Observations> obs;
