@@ -69,30 +69,21 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--draw", o->draw, "Folder for the first table's step images (step_NN.png, with the step's table as a scene file step_NN.json that graspack render --scene reads), the loop's tray images (look_NN_R.png) and its final tray (tray.png, like Figure 5d)");
   return [o, control, safety, loops, policies](const Context& ctx) {
     control->overwrite = ctx.overwrite;
-    o->safety = parse_name_list(*safety);
-    for (const auto& m : o->safety) {
-      try {
-        (void)tidy_safety_mm(m, {});
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("--safety: ") + e.what());
+    // Each name of a comma list checked by `check`, its error prefixed with the flag.
+    const auto checked_names = [](const std::string& list, const char* flag, const auto& check) {
+      std::vector<std::string> names = parse_name_list(list);
+      for (const auto& name : names) {
+        try {
+          (void)check(name);
+        } catch (const std::invalid_argument& e) {
+          throw std::invalid_argument(std::string(flag) + ": " + e.what());
+        }
       }
-    }
-    o->loops = parse_name_list(*loops);
-    for (const auto& l : o->loops) {
-      try {
-        (void)executor::tray_loop_named(l);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("--loop: ") + e.what());
-      }
-    }
-    o->policies = parse_name_list(*policies);
-    for (const auto& name : o->policies) {
-      try {
-        (void)tidy_policy(name);
-      } catch (const std::invalid_argument& e) {
-        throw std::invalid_argument(std::string("--policy: ") + e.what());
-      }
-    }
+      return names;
+    };
+    o->safety = checked_names(*safety, "--safety", [](const std::string& m) { return tidy_safety_mm(m, {}); });
+    o->loops = checked_names(*loops, "--loop", [](const std::string& l) { return executor::tray_loop_named(l); });
+    o->policies = checked_names(*policies, "--policy", [](const std::string& name) { return tidy_policy(name); });
     try {
       (void)executor::Faults::parse(o->faults);
     } catch (const std::invalid_argument& e) {

@@ -577,9 +577,9 @@ class TidyRun {
       for (std::size_t m = 0; m < tray_models.size() && mj == tray_models.size(); ++m)
         if (vision::shown_truth(tray_models[m], tray_truth, tray.camera) == j) mj = m;
       if (mj == tray_models.size()) continue;
-      const auto [status, at_zones] = plan_regrasps(tray_models, mj, static_cast<std::size_t>(j));
-      if (!at_zones.empty() &&
-          grasp::evaluate_grasp(at_zones.front(), tray_truth, j, p_.gripper).outcome == grasp::Outcome::success)
+      const auto [status, grasps] = plan_regrasps(tray_models, mj, static_cast<std::size_t>(j));
+      if (status == grasp::PlanStatus::ok &&
+          grasp::evaluate_grasp(grasps.front(), tray_truth, j, p_.gripper).outcome == grasp::Outcome::success)
         ++ok;
     }
     return ok;
@@ -637,7 +637,7 @@ class TidyRun {
       if (m < 0) continue;
       const auto mm = static_cast<std::size_t>(m);
       std::tie(lk.plan_status[j], lk.regrasps[j]) = plan_regrasps(lk.models, mm, j);
-      if (!lk.regrasps[j].empty()) {
+      if (lk.plan_status[j] == grasp::PlanStatus::ok) {
         // The metric, not the loop: does that grasp hold on the real object?
         if (p_.regrasp_check &&
             grasp::evaluate_grasp(lk.regrasps[j].front(), tray_truth, static_cast<int>(j), p_.gripper).outcome == grasp::Outcome::success)
