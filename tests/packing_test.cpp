@@ -7,6 +7,8 @@
 #include "graspack/packing/free_region_packer.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "graspack/packing/online_packer.hpp"
+// White-box: the zone packer's boxes, written in scalars for speed, against their definition.
+#include "../src/packing/src/zone_geometry.hpp"
 
 using namespace graspack::packing;
 
@@ -225,6 +227,52 @@ TEST(MarginPolicy, JawsOuterZonesSitAtTheSidesEndNearerAWall) {
   const Rect reserved = enlarge(right, Axis::y, m);
   m.policy = MarginPolicy::jaws_outer;
   EXPECT_EQ(enlarge(right, Axis::y, m), reserved);
+}
+
+TEST(MarginPolicy, ThePackersBoxesAreTheZonesBoundingBoxesWhereverTheItemIs) {
+  // What the zone packer reserves (the enlarged box) and needs free in one
+  // region (the column) follow from the public zones: the enlarged box
+  // bounds the safety zone and the guarded zones, and the column is their
+  // span across the jaw side, as wide as both the zones and the safety zone
+  // reach along it. Sides shorter and longer than the jaw, zones at either
+  // end (jaws_outer), with and without a safety margin.
+  graspack::core::SplitMix64 rng(20261222);
+  const Length W = from_mm(587), H = from_mm(233);
+  const auto bbox = [](const Rect& a, const Rect& b) { return graspack::packing::detail::bounding_box(a, b); };
+  int checked = 0;
+  for (const MarginPolicy policy : {MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer})
+    for (const double safety : {0.0, 3.0})
+      for (int k = 0; k < 400; ++k) {
+        Margins m = Margins::of(Gripper{});
+        m.policy = policy, m.safety_mm = safety;
+        const graspack::packing::detail::ZoneGeometry g(m, W, H);
+        const Length w = from_mm(1 + static_cast<double>(rng.below(120))), h = from_mm(1 + static_cast<double>(rng.below(120)));
+        const Rect item{from_mm(static_cast<double>(rng.below(450))), from_mm(static_cast<double>(rng.below(100))), w, h};
+        for (const Axis axis : {Axis::x, Axis::y}) {
+          Rect enlarged, column, column_at_end;
+          g.boxes(Rect{0, 0, w, h}, axis, enlarged, column, column_at_end);
+          const auto zones = jaw_zones(item, axis, m, W, H);
+          ASSERT_EQ(zones.size(), 2u);
+          const Rect safe = safety_zone(item, m);
+          const Rect g0 = safety_zone(zones[0], m), g1 = safety_zone(zones[1], m);
+          const Rect span = bbox(g0, g1);
+          Rect want_column = span;
+          if (axis == Axis::y) {
+            want_column.x = std::max(span.x, safe.x);
+            want_column.w = std::min(span.x1(), safe.x1()) - want_column.x;
+          } else {
+            want_column.y = std::max(span.y, safe.y);
+            want_column.h = std::min(span.y1(), safe.y1()) - want_column.y;
+          }
+          const auto at_item = [&](const Rect& rel) { return Rect{item.x + rel.x, item.y + rel.y, rel.w, rel.h}; };
+          EXPECT_EQ(at_item(enlarged), bbox(safe, span));
+          EXPECT_EQ(at_item(enlarged), enlarge(item, axis, m));
+          const bool at_start = g.zone_start(item, axis == Axis::y) == 0 || column == column_at_end;
+          EXPECT_EQ(at_item(at_start ? column : column_at_end), want_column);
+          ++checked;
+        }
+      }
+  EXPECT_EQ(checked, 2 * 3 * 2 * 400);
 }
 
 TEST(MarginPolicy, FreeJawAxisTurnsTheZonesWhereTheyFit) {

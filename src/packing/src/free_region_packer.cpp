@@ -8,16 +8,6 @@
 
 namespace graspack::packing {
 
-Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h) {
-  switch (corner) {
-    case Corner::bottom_left: return {region.x, region.y, w, h};
-    case Corner::bottom_right: return {region.x1() - w, region.y, w, h};
-    case Corner::top_left: return {region.x, region.y1() - h, w, h};
-    case Corner::top_right: return {region.x1() - w, region.y1() - h, w, h};
-  }
-  return {region.x, region.y, w, h};
-}
-
 FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split,
                                    std::uint64_t tie_seed)
     : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split), tie_seed_(tie_seed) {

@@ -104,9 +104,13 @@ OnlinePacker::~OnlinePacker() = default;
 std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
   if (length <= 0 || width <= 0) throw std::invalid_argument("item sides must be positive");
   if (zones_) {
-    std::optional<Placement> p = zones_->place(length, width, jaws_across);
-    if (p) tray_.push_back({p->item, p->jaw_axis});
-    return p;
+    // One object from the zone packer's return to the caller's (a lambda
+    // with one return: p is elided into the result, not copied).
+    return [&] {
+      std::optional<Placement> p = zones_->place(length, width, jaws_across);
+      if (p) tray_.push_back({p->item, p->jaw_axis});
+      return p;
+    }();
   }
   // Unrotated: the item's length runs along x. The jaws close across the
   // chosen side, so that side (x for length, y for width) gets the jaw margins.

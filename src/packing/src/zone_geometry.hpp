@@ -56,31 +56,26 @@ struct ZoneGeometry {
     return zone_len > 0 ? half_floor((along_y ? r.w : r.h) - zone_len) : 0;
   }
   /// Writes the two zones of `r` to out[0..1]; returns how many (0 without jaw + clearance).
-  int zones(const Rect& r, Axis jaw_axis, Rect* out) const { return zones_from(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), out); }
-  /// zones() with the zones beginning `from` along the side.
-  int zones_from(const Rect& r, Axis jaw_axis, Length from, Rect* out) const {
-    if (depth <= 0) return 0;
-    const bool along_y = jaw_axis == Axis::y;  // zones below and above the item
-    const Length side = along_y ? r.w : r.h;
-    const Length len = zone_len > 0 ? zone_len : side;
-    if (along_y) {
-      out[0] = Rect{r.x + from, r.y - depth, len, depth};
-      out[1] = Rect{r.x + from, r.y1(), len, depth};
-    } else {
-      out[0] = Rect{r.x - depth, r.y + from, depth, len};
-      out[1] = Rect{r.x1(), r.y + from, depth, len};
-    }
-    return 2;
-  }
+  int zones(const Rect& r, Axis jaw_axis, Rect* out) const { return zones_grown(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), 0, out); }
   /// The zones grown by the safety margin: under shared and jaws no other
   /// item comes closer than that to an item's jaws either.
   int guarded_zones(const Rect& r, Axis jaw_axis, Rect* out) const {
-    return guarded_zones_from(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), out);
+    return zones_grown(r, jaw_axis, zone_start(r, jaw_axis == Axis::y), safety, out);
   }
-  int guarded_zones_from(const Rect& r, Axis jaw_axis, Length from, Rect* out) const {
-    const int n = zones_from(r, jaw_axis, from, out);
-    for (int i = 0; i < n; ++i) out[i] = safety_zone(out[i]);
-    return n;
+  /// The zones beginning `from` along the side, grown by `g` on every side
+  /// (from scalars: zones built, then grown, stalled on store forwarding).
+  int zones_grown(const Rect& r, Axis jaw_axis, Length from, Length g, Rect* out) const {
+    if (depth <= 0) return 0;
+    const bool along_y = jaw_axis == Axis::y;  // zones below and above the item
+    const Length len = (zone_len > 0 ? zone_len : (along_y ? r.w : r.h)) + 2 * g, thick = depth + 2 * g;
+    if (along_y) {
+      out[0] = Rect{r.x + from - g, r.y - depth - g, len, thick};
+      out[1] = Rect{r.x + from - g, r.y1() - g, len, thick};
+    } else {
+      out[0] = Rect{r.x - depth - g, r.y + from - g, thick, len};
+      out[1] = Rect{r.x1() - g, r.y + from - g, thick, len};
+    }
+    return 2;
   }
   /// The column through `r` that its safety zone and its guarded zones cover
   /// together: the zones' span along the jaw axis, across it as wide as both
@@ -97,28 +92,38 @@ struct ZoneGeometry {
       enlarged = enlarge(r, jaw_axis), column = enlarged, column_at_end = enlarged;
       return;
     }
-    const bool along_y = jaw_axis == Axis::y;
-    const Length side = along_y ? r.w : r.h;
-    const bool two_places = outer && side > zone_len;
-    const Rect safe = safety_zone(r);
-    Rect z[2];
-    if (guarded_zones_from(r, jaw_axis, two_places ? 0 : centred_start(r, along_y), z) != 2) {
-      enlarged = safe, column = safe, column_at_end = safe;
+    if (depth <= 0) {
+      enlarged = column = column_at_end = safety_zone(r);
       return;
     }
-    const Rect span = bounding_box(z[0], z[1]);
-    enlarged = bounding_box(safe, span);  // the same wherever on the side the zones sit
+    // In scalars, along the jaw side (u) and across it (v): the safety zone
+    // spans u - s .. u + side + s, the guarded zones u + from - s .. u +
+    // from + len + s, and both zones reach depth + s beyond the item across
+    // the side. Built as rectangles and bounded (bounding_box()), these
+    // stalled on store forwarding: a fifth of place(), which builds them for
+    // every item it is offered. MarginPolicy.ThePackersBoxesAreTheZones...
+    // holds them to the zones' definition.
+    const bool along_y = jaw_axis == Axis::y;
+    const Length u = along_y ? r.x : r.y, v = along_y ? r.y : r.x;
+    const Length side = along_y ? r.w : r.h, across = along_y ? r.h : r.w;
+    const bool two_places = outer && side > zone_len;
+    const Length from = two_places ? 0 : centred_start(r, along_y);
+    const Length len = zone_len > 0 ? zone_len : side;
+    const Length s = safety;
+    const Length safe_end = u + side + s, zone_end = u + from + len + s;
+    const Length eu0 = u - s + std::min<Length>(from, 0), eu1 = std::max(safe_end, zone_end);
+    const Length cu0 = u - s + std::max<Length>(from, 0), cu1 = std::min(safe_end, zone_end);
+    const Length v0 = v - depth - s, dv = across + 2 * (depth + s);
+    const Length shift = two_places ? side - zone_len : 0;  // the zones at the side's end
     if (along_y) {
-      const Length x0 = std::max(span.x, safe.x), x1 = std::min(span.x1(), safe.x1());
-      column = Rect{x0, span.y, x1 - x0, span.h};
+      enlarged = Rect{eu0, v0, eu1 - eu0, dv};
+      column = Rect{cu0, v0, cu1 - cu0, dv};
+      column_at_end = Rect{cu0 + shift, v0, cu1 - cu0, dv};
     } else {
-      const Length y0 = std::max(span.y, safe.y), y1 = std::min(span.y1(), safe.y1());
-      column = Rect{span.x, y0, span.w, y1 - y0};
+      enlarged = Rect{v0, eu0, dv, eu1 - eu0};
+      column = Rect{v0, cu0, dv, cu1 - cu0};
+      column_at_end = Rect{v0, cu0 + shift, dv, cu1 - cu0};
     }
-    // At the side's end the zones, and with them the column, lie side -
-    // zone_len further along (both stay inside the safety zone's span).
-    column_at_end = column;
-    if (two_places) (along_y ? column_at_end.x : column_at_end.y) += side - zone_len;
   }
   /// The paper's margin on each side along `along`: safety, plus the zone when the jaws close along it.
   [[nodiscard]] Length margin_along(Axis along, Axis jaw_axis) const { return safety + (along == jaw_axis ? depth : 0); }
@@ -131,7 +136,7 @@ struct ZoneGeometry {
     // side's span (a side shorter than the zone keeps it centred), so the
     // bounding box is the same for every place and needs no tray.
     Rect box = safety_zone(r), z[2];
-    for (int i = 0, n = guarded_zones_from(r, jaw_axis, centred_start(r, jaw_axis == Axis::y), z); i < n; ++i) box = bounding_box(box, z[i]);
+    for (int i = 0, n = zones_grown(r, jaw_axis, centred_start(r, jaw_axis == Axis::y), safety, z); i < n; ++i) box = bounding_box(box, z[i]);
     return box;
   }
 };

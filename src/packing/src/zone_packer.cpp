@@ -185,6 +185,10 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
 }
 
 std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
+  // Every path returns `result`, so it is built where the caller receives
+  // it: a copy of a Placement just written field by field stalls on store
+  // forwarding (about 3 % of the policies' time).
+  std::optional<Placement> result;
   // Unrotated the item's length runs along x; jaws across the width close along y.
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
   std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
@@ -196,12 +200,12 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   }
   // Most items late in a stream fit nowhere; the side bounds turn them away
   // before any orientation is built.
-  if (!items_.may_fit(length, width)) return std::nullopt;
+  if (!items_.may_fit(length, width)) return result;
   // place() is a function of the tray and its arguments, and a rejection
   // changes neither: an item like one turned away since the last placement
   // is turned away again (BR7, jaws + free jaw axis: 69 % of the rejected).
   const Rejected asked{length, width, jaws ? static_cast<int>(*jaws) : -1};
-  if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return std::nullopt;
+  if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return result;
   orientations_.clear();
   holders_known_.fill(false);
   // The zones are defined alike along both axes, so the turned footprint's
@@ -227,6 +231,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       }
     }
 
+  // Not a std::optional: GCC zeroes its 88 bytes with `rep stos` on every
+  // call, a startup cost that was 2 % of the policies' time. None yet: o null.
   struct Best {
     Key key;
     Rect item;
@@ -236,17 +242,18 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     Area dist2;          // the region's corner distance (the list's sort key)
     std::uint64_t tie;   // tie_rank, with a tie seed
   };
-  std::optional<Best> best;
+  Best best;
+  best.o = nullptr, best.key = 0, best.dist2 = 0, best.tie = 0;
   // The regions are scanned in storage order (order of formation); the list
   // order decides among equal scores: the nearer corner, then the earlier
   // region. With a tie seed, equal scores at equal distances go by tie_rank.
   // `may_win` is the test before the candidate is built, `wins` after.
   const auto may_win = [&](Key key, Area dist2) {
-    if (!best || key < best->key) return true;
-    return key == best->key && (dist2 < best->dist2 || (tie_seed_ != 0 && dist2 == best->dist2));
+    if (!best.o || key < best.key) return true;
+    return key == best.key && (dist2 < best.dist2 || (tie_seed_ != 0 && dist2 == best.dist2));
   };
   const auto wins = [&](Key key, Area dist2, std::uint64_t tie) {
-    return !best || key < best->key || dist2 < best->dist2 || tie < best->tie;  // after may_win
+    return !best.o || key < best.key || dist2 < best.dist2 || tie < best.tie;  // after may_win
   };
   const auto rank = [&](const Rect& item, const Orientation& o) {
     return tie_seed_ != 0 ? tie_rank(tie_seed_, item, static_cast<std::uint64_t>(&o - orientations_.data())) : 0;
@@ -333,7 +340,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // equal competitors such candidates win too often and leave slivers
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
-  if (shared_ && !best && fallback_possible) {
+  if (shared_ && !best.o && fallback_possible) {
     for (const std::uint32_t i : regions_at_least(fw, fh, large_regions_)) {
       const Rect& r = ri[i];
       const Area d2 = items_.corner_dist2(i);
@@ -356,19 +363,19 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       }
     }
   }
-  if (!best) {
+  if (!best.o) {
     rejected_.push_back(asked);
-    return std::nullopt;
+    return result;
   }
-  Placement p;
-  p.item = best->item;
-  p.jaw_axis = best->o->jaw_axis;
-  p.rotated = best->o->rotated;
+  Placement& p = result.emplace();
+  p.item = best.item;
+  p.jaw_axis = best.o->jaw_axis;
+  p.rotated = best.o->rotated;
   p.enlarged = geometry_.enlarge(p.item, p.jaw_axis);
-  p.region_index = static_cast<int>(items_.list_position(best->region) + (best->fallback ? ri.size() : 0));
+  p.region_index = static_cast<int>(items_.list_position(best.region) + (best.fallback ? ri.size() : 0));
   occupy(p.item, p.jaw_axis);
   p.free_regions = static_cast<int>(items_.free_region_count());
-  return p;
+  return result;
 }
 
 void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {

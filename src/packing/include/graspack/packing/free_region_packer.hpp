@@ -185,7 +185,14 @@ inline Area fit_score(Objective objective, const Rect& region, Length w, Length 
   return 0;
 }
 
-/// The rectangle of a w x h box put into `region` at `corner`.
-Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h);
+/// The rectangle of a w x h box put into `region` at `corner`. Inline: a
+/// rectangle returned through memory from another translation unit and read
+/// back at once stalls on store forwarding (the zone packer asks for it per
+/// candidate).
+inline Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h) {
+  const bool right = corner == Corner::bottom_right || corner == Corner::top_right;
+  const bool top = corner == Corner::top_left || corner == Corner::top_right;
+  return Rect{right ? region.x1() - w : region.x, top ? region.y1() - h : region.y, w, h};
+}
 
 }  // namespace graspack::packing
