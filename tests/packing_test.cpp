@@ -269,6 +269,9 @@ TEST(MarginPolicy, ThePackersBoxesAreTheZonesBoundingBoxesWhereverTheItemIs) {
           EXPECT_EQ(at_item(enlarged), enlarge(item, axis, m));
           const bool at_start = g.zone_start(item, axis == Axis::y) == 0 || column == column_at_end;
           EXPECT_EQ(at_item(at_start ? column : column_at_end), want_column);
+          const auto size = g.column_size(w, h, axis);
+          EXPECT_EQ(size[0], want_column.w);
+          EXPECT_EQ(size[1], want_column.h);
           ++checked;
         }
       }

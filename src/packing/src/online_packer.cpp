@@ -66,8 +66,7 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
       tray_h_(tray_h),
       params_(params),
       jaw_side_margin_(margin_along(Axis::x, Axis::x, params.margins)),
-      other_side_margin_(margin_along(Axis::x, Axis::y, params.margins)),
-      engine_(detail::make_engine(params.algorithm, tray_w, tray_h, params.split, params.tie_seed)) {
+      other_side_margin_(margin_along(Axis::x, Axis::y, params.margins)) {
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
@@ -81,6 +80,10 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
           "margin policy '{}'{} needs one of the paper's objectives with the maximal split rule (not {}, {})",
           name(m.policy), m.free_jaw_axis ? " with a free jaw axis" : "", params.algorithm.name(), name(params.split)));
     zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, objective_of(params.algorithm), m, params.tie_seed);
+  } else {
+    // One or the other: an engine built beside the zone packer and never
+    // used cost 17 allocations per tray (BR7: 3 % of the policies' time).
+    engine_ = detail::make_engine(params.algorithm, tray_w, tray_h, params.split, params.tie_seed);
   }
 }
 
@@ -91,7 +94,7 @@ OnlinePacker::OnlinePacker(const OnlinePacker& o)
       jaw_side_margin_(o.jaw_side_margin_),
       other_side_margin_(o.other_side_margin_),
       tray_(o.tray_),
-      engine_(o.engine_->clone()),
+      engine_(o.engine_ ? o.engine_->clone() : nullptr),
       zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr) {}
 OnlinePacker& OnlinePacker::operator=(const OnlinePacker& o) {
   if (this != &o) *this = OnlinePacker(o);

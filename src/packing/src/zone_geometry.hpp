@@ -3,6 +3,7 @@
 // converted once: the public enlarge(), jaw_zones() and safety_zone() and the
 // zone packer's inner loops share this one definition.
 #include <algorithm>
+#include <array>
 
 #include "graspack/packing/online_packer.hpp"
 
@@ -124,6 +125,20 @@ struct ZoneGeometry {
       column = Rect{v0, cu0, dv, cu1 - cu0};
       column_at_end = Rect{v0, cu0 + shift, dv, cu1 - cu0};
     }
+  }
+  /// The size (x, y) of boxes()' column for a w x h footprint, without
+  /// building it: the zones' span across the jaw side by the shorter of the
+  /// side and the zone along it, both grown by the safety margin (under the
+  /// paper's policy, the enlarged box). The column lies inside the enlarged
+  /// box, so every placement needs a free region at least this large.
+  [[nodiscard]] std::array<Length, 2> column_size(Length w, Length h, Axis jaw_axis) const {
+    if (paper) return {w + 2 * margin_along(Axis::x, jaw_axis), h + 2 * margin_along(Axis::y, jaw_axis)};
+    const bool along_y = jaw_axis == Axis::y;
+    const Length side = along_y ? w : h, across = along_y ? h : w;
+    const Length along = (depth > 0 && zone_len > 0 ? std::min(side, zone_len) : side) + 2 * safety;
+    const Length thick = across + 2 * (std::max<Length>(depth, 0) + safety);
+    if (along_y) return {along, thick};
+    return {thick, along};
   }
   /// The paper's margin on each side along `along`: safety, plus the zone when the jaws close along it.
   [[nodiscard]] Length margin_along(Axis along, Axis jaw_axis) const { return safety + (along == jaw_axis ? depth : 0); }

@@ -185,10 +185,6 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
 }
 
 std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
-  // Every path returns `result`, so it is built where the caller receives
-  // it: a copy of a Placement just written field by field stalls on store
-  // forwarding (about 3 % of the policies' time).
-  std::optional<Placement> result;
   // Unrotated the item's length runs along x; jaws across the width close along y.
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
   std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
@@ -199,13 +195,21 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     if (side + 2 * clearance_ <= max_opening_) choices[static_cast<std::size_t>(n_choices++)] = other;
   }
   // Most items late in a stream fit nowhere; the side bounds turn them away
-  // before any orientation is built.
-  if (!items_.may_fit(length, width)) return result;
+  // before any orientation is built. Every placement needs the item's
+  // footprint and its column each inside a region (the paper's rule
+  // reserves the enlarged box around both; the fallback asks for them
+  // apart), and neither size needs an orientation.
+  bool room = false;
+  for (int c = 0; c < n_choices; ++c) {
+    const auto [cw, ch] = geometry_.column_size(length, width, choices[static_cast<std::size_t>(c)] == JawsAcross::width ? Axis::y : Axis::x);
+    room |= items_.may_fit(cw, ch);
+  }
+  if (!room || !items_.may_fit(length, width)) return std::nullopt;
   // place() is a function of the tray and its arguments, and a rejection
   // changes neither: an item like one turned away since the last placement
   // is turned away again (BR7, jaws + free jaw axis: 69 % of the rejected).
   const Rejected asked{length, width, jaws ? static_cast<int>(*jaws) : -1};
-  if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return result;
+  if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return std::nullopt;
   orientations_.clear();
   holders_known_.fill(false);
   // The zones are defined alike along both axes, so the turned footprint's
@@ -365,17 +369,21 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   }
   if (!best.o) {
     rejected_.push_back(asked);
-    return result;
+    return std::nullopt;
   }
-  Placement& p = result.emplace();
-  p.item = best.item;
-  p.jaw_axis = best.o->jaw_axis;
-  p.rotated = best.o->rotated;
-  p.enlarged = geometry_.enlarge(p.item, p.jaw_axis);
-  p.region_index = static_cast<int>(items_.list_position(best.region) + (best.fallback ? ri.size() : 0));
-  occupy(p.item, p.jaw_axis);
-  p.free_regions = static_cast<int>(items_.free_region_count());
-  return result;
+  // Built at the return from values at hand: a Placement written field by
+  // field and then read (by occupy(), by the copy out) stalled on store
+  // forwarding (3 % of the policies' time); a std::optional named and
+  // returned on every path is zeroed with rep stos on every call.
+  const Axis jaw_axis = best.o->jaw_axis;
+  const int region_index = static_cast<int>(items_.list_position(best.region) + (best.fallback ? ri.size() : 0));
+  occupy(best.item, jaw_axis);
+  return Placement{.item = best.item,
+                   .enlarged = geometry_.enlarge(best.item, jaw_axis),
+                   .rotated = best.o->rotated,
+                   .jaw_axis = jaw_axis,
+                   .region_index = region_index,
+                   .free_regions = static_cast<int>(items_.free_region_count())};
 }
 
 void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {

@@ -201,7 +201,7 @@ class OnlinePacker {
   Length other_side_margin_ = 0;  // safety, on the other two
   std::vector<TrayItem> tray_;
   std::unique_ptr<detail::Engine> engine_;     // the registered algorithm (registry.cpp)
-  std::unique_ptr<detail::ZonePacker> zones_;  // shared, jaws, free jaw axis (zone_packer.hpp); engine_ unused then
+  std::unique_ptr<detail::ZonePacker> zones_;  // shared, jaws, free jaw axis (zone_packer.hpp); engine_ null then
 };
 
 /// One item of a stream, as the planner sees it.
