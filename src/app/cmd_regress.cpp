@@ -43,8 +43,9 @@ Runner add_regress(CLI::App& app) {
   auto o = std::make_shared<RegressOptions>();
   app.description(
       "Re-run the stored regression instances (21 Bischoff-Ratcliff streams x every algorithm x two margin\n"
-      "settings; the camera scenes in scenes/) and compare placements, exact densities and grasp outcomes with the\n"
-      "expected file. Exit 1 on any difference; --update rewrites the file and prints what changed.");
+      "settings, and the paper's objectives under every margin policy with a fixed and a free jaw axis; the camera\n"
+      "scenes in scenes/) and compare placements, exact densities and grasp outcomes with the expected file.\n"
+      "Exit 1 on any difference; --update rewrites the file and prints what changed.");
   app.add_option("--dir", o->dir, "Folder with streams.csv and scenes/*.json")->capture_default_str();
   app.add_option("--expected", o->expected, "Expected results CSV (kind,case,variant,quantity,value)")->capture_default_str();
   app.add_flag("--update", o->update, "Write the current results as the new expectation");

@@ -32,29 +32,54 @@ using Key = RegressionKey;
   return Key{std::string(kind), id, variant, std::string(quantity)};
 }
 
+// One value per layout: its placements in order (with `jaw_axis`, the axis
+// each item's jaws close along, which a free jaw axis chooses).
+std::string layout_hash(const packing::Layout& l, bool jaw_axis) {
+  std::uint64_t h = 0xcbf29ce484222325ull;
+  for (const auto& pl : l.placements) {
+    std::string cell = pl ? fmt::format("{},{},{},{},{}", pl->item.x, pl->item.y, pl->item.w, pl->item.h, pl->rotated) : "-";
+    if (pl && jaw_axis) cell += pl->jaw_axis == packing::Axis::x ? ",x" : ",y";
+    h = core::mix_seed(h, core::fnv1a64(cell + ";"));
+  }
+  return fmt::format("{:016x}", h);
+}
+
 void packing_cases(const std::string& dir, RegressionValues& out) {
   const auto streams = instances::read_stream_csv_file((fs::path(dir) / "streams.csv").string(), 587, 233);
   for (const auto& s : streams) {
     const std::string id = fmt::format("{}-{}-{}", s.label, s.problem, s.stream_seed);
     const auto boxes = item_boxes(s);
+    const auto record = [&](const packing::PackParameters& p, const std::string& variant, bool jaw_axis) {
+      const packing::Layout l = packing::pack_stream(packing::from_mm(587), packing::from_mm(233), boxes, p, false);
+      const validation::Report r = validation::validate(validation::from_layout(l));
+      out[key("pack", id, variant, "placed")] = fmt::format("{}", l.placed());
+      out[key("pack", id, variant, "exact_density")] = r.density_exact;
+      out[key("pack", id, variant, "valid")] = std::string(r.valid() ? "1" : "0");
+      out[key("pack", id, variant, "layout_hash")] = layout_hash(l, jaw_axis);
+    };
     for (const auto& [mname, m] : {std::pair{"none", packing::Margins::none()}, std::pair{"gripper", packing::Margins::of(packing::Gripper{})}})
       for (packing::Algorithm a : packing::all_algorithms()) {
         packing::PackParameters p;
         p.algorithm = a;
         p.margins = m;
-        const packing::Layout l = packing::pack_stream(packing::from_mm(587), packing::from_mm(233), boxes, p, false);
-        const validation::Report r = validation::validate(validation::from_layout(l));
-        std::uint64_t h = 0xcbf29ce484222325ull;
-        for (const auto& pl : l.placements) {
-          const std::string cell = pl ? fmt::format("{},{},{},{},{};", pl->item.x, pl->item.y, pl->item.w, pl->item.h, pl->rotated) : "-;";
-          h = core::mix_seed(h, core::fnv1a64(cell));
-        }
-        const std::string variant = fmt::format("{}/{}", packing::name(a), mname);
-        out[key("pack", id, variant, "placed")] = fmt::format("{}", l.placed());
-        out[key("pack", id, variant, "exact_density")] = r.density_exact;
-        out[key("pack", id, variant, "valid")] = std::string(r.valid() ? "1" : "0");
-        out[key("pack", id, variant, "layout_hash")] = fmt::format("{:016x}", h);
+        record(p, fmt::format("{}/{}", packing::name(a), mname), false);
       }
+    // The margin policies and the free jaw axis, on the paper's objectives
+    // (the only ones that take them), with the gripper's margins.
+    for (packing::Algorithm a : packing::all_algorithms()) {
+      if (!packing::is_paper_objective(a)) continue;
+      for (const auto policy : {packing::MarginPolicy::paper, packing::MarginPolicy::shared, packing::MarginPolicy::jaws,
+                                packing::MarginPolicy::jaws_outer})
+        for (const bool free_axis : {false, true}) {
+          if (policy == packing::MarginPolicy::paper && !free_axis) continue;  // the gripper row above
+          packing::PackParameters p;
+          p.algorithm = a;
+          p.margins = packing::Margins::of(packing::Gripper{});
+          p.margins.policy = policy;
+          p.margins.free_jaw_axis = free_axis;
+          record(p, fmt::format("{}/gripper/{}{}", packing::name(a), packing::name(policy), free_axis ? "+free_jaw_axis" : ""), true);
+        }
+    }
   }
 }
 

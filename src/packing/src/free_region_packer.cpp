@@ -73,11 +73,12 @@ std::vector<Rect> FreeRegionPacker::list_rects() const {
 }
 
 std::size_t FreeRegionPacker::list_position(std::size_t i) const noexcept {
+  // Before it: the regions formed earlier (stored before it) as near or
+  // nearer, and those formed later that are nearer.
   const Area d = meta_[i].corner_dist2;
   std::size_t before = 0;
-  for (std::size_t j = 0; j < meta_.size(); ++j)
-    // Nearer, or as near and formed earlier: exclusive, so they add.
-    before += static_cast<std::size_t>(meta_[j].corner_dist2 < d) + static_cast<std::size_t>((meta_[j].corner_dist2 == d) & (j < i));
+  for (std::size_t j = 0; j < i; ++j) before += static_cast<std::size_t>(meta_[j].corner_dist2 <= d);
+  for (std::size_t j = i + 1; j < meta_.size(); ++j) before += static_cast<std::size_t>(meta_[j].corner_dist2 < d);
   return before;
 }
 

@@ -2,9 +2,15 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace graspack::packing::detail {
 using Key = Area;  // fit_score
@@ -118,21 +124,69 @@ std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   return {holders_[k].data(), holder_count_[k]};
 }
 
+#if defined(__SSE2__)
+namespace {
+// regions_at_least() reads a region's w and h as its last 16 bytes.
+static_assert(std::is_standard_layout_v<Rect> && sizeof(Rect) == 4 * sizeof(Length) &&
+              offsetof(Rect, w) == 2 * sizeof(Length) && offsetof(Rect, h) == 3 * sizeof(Length));
+// For 4 regions' pass bits (region k passes: bit k), their offsets in the
+// group, packed to the front, and how many pass.
+struct Packed {
+  std::array<std::array<std::uint32_t, 4>, 16> offsets;
+  std::array<std::uint8_t, 16> count;
+};
+constexpr Packed kPacked = [] {
+  Packed t{};
+  for (std::uint32_t bits = 0; bits < 16; ++bits) {
+    std::uint8_t n = 0;
+    for (std::uint32_t k = 0; k < 4; ++k)
+      if (bits & (1u << k)) t.offsets[bits][n++] = k;
+    t.count[bits] = n;
+  }
+  return t;
+}();
+}  // namespace
+#endif
+
 std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, std::vector<std::uint32_t>& out) const {
   // Branch-free: which regions pass is data the predictor cannot learn, and
   // the policies' map holds many too narrow for any footprint (the strips
   // between items), so a compare-and-skip per region mispredicted often.
-  // `out` is sized for every region once it grows; a resize per call
-  // value-initialised the tail again.
+  // `out` is sized for every region (and a group's full store) once it
+  // grows; a resize per call value-initialised the tail again.
   const std::vector<Rect>& ri = items_.free_rects();
-  if (out.size() < ri.size()) out.resize(ri.size());
-  std::size_t m = 0;
+  const std::size_t n = ri.size();
+  if (out.size() < n + 4) out.resize(n + 4);
+  std::uint32_t* dst = out.data();
+  std::size_t m = 0, i = 0;
   const Rect* r = ri.data();
-  for (std::size_t i = 0, n = ri.size(); i < n; ++i) {
-    out[m] = static_cast<std::uint32_t>(i);
+#if defined(__SSE2__)
+  // Four regions per step. A region's sides are below kMaxLength < 2^31 um,
+  // so the low 32 bits of each compare exactly as signed integers; a query
+  // beyond that is clamped and still fits no region. side >= q is side > q - 1.
+  const auto low = [](Length v) { return static_cast<std::int32_t>(std::clamp<Length>(v, 1, std::numeric_limits<std::int32_t>::max()) - 1); };
+  const __m128i qw = _mm_set1_epi32(low(w)), qh = _mm_set1_epi32(low(h));
+  // The last 16 bytes of a region, as floats only to be shuffled: dwords 0
+  // and 2 are the low halves of w and h.
+  const auto tail = [&](std::size_t k) { return _mm_loadu_ps(reinterpret_cast<const float*>(&r[k].w)); };
+  for (; i + 4 <= n; i += 4) {
+    const __m128 ab = _mm_shuffle_ps(tail(i), tail(i + 1), _MM_SHUFFLE(2, 0, 2, 0));      // w0 h0 w1 h1
+    const __m128 cd = _mm_shuffle_ps(tail(i + 2), tail(i + 3), _MM_SHUFFLE(2, 0, 2, 0));  // w2 h2 w3 h3
+    const __m128i ws = _mm_castps_si128(_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(2, 0, 2, 0)));  // w0 w1 w2 w3
+    const __m128i hs = _mm_castps_si128(_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(3, 1, 3, 1)));  // h0 h1 h2 h3
+    const __m128i pass = _mm_and_si128(_mm_cmpgt_epi32(ws, qw), _mm_cmpgt_epi32(hs, qh));
+    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(pass)));
+    const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
+    // The group's first index plus the packed offsets: the passing indices first.
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(i))));
+    m += kPacked.count[bits];
+  }
+#endif
+  for (; i < n; ++i) {
+    dst[m] = static_cast<std::uint32_t>(i);
     m += static_cast<std::size_t>((w <= r[i].w) & (h <= r[i].h));
   }
-  return {out.data(), m};
+  return {dst, m};
 }
 
 bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
