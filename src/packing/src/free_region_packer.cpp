@@ -44,7 +44,8 @@ FreeRegionPacker::Meta FreeRegionPacker::make_meta(const Rect& r) {
   const Length dy0 = std::min(r.y, tray_h_ - r.y), dy1 = std::min(r.y1(), tray_h_ - r.y1());
   const bool left = dx0 <= dx1, bottom = dy0 <= dy1;
   const Length dx = left ? dx0 : dx1, dy = bottom ? dy0 : dy1;
-  const Corner c = bottom ? (left ? Corner::bottom_left : Corner::bottom_right) : (left ? Corner::top_left : Corner::top_right);
+  // Corner's order: bit 0 right, bit 1 top (arithmetic: which corner is data).
+  const auto c = static_cast<Corner>(static_cast<int>(!left) | (static_cast<int>(!bottom) << 1));
   return Meta{next_id_++, dx * dx + dy * dy, c};
 }
 
@@ -223,7 +224,9 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   for (std::size_t i = 0; i < n; ++i) {
     const Rect f = rects_[i];
     const Length fx1 = f.x1(), fy1 = f.y1();
-    if (f.x < bx1 && bx0 < fx1 && f.y < by1 && by0 < fy1) {
+    // One branch, not four: whether the box overlaps a region is mostly
+    // no, but each of the four compares alone is data the predictor cannot learn.
+    if ((f.x < bx1) & (bx0 < fx1) & (f.y < by1) & (by0 < fy1)) {
       const Area d2 = meta_[i].corner_dist2;
       const auto piece = [&](const Rect& r, std::size_t side, SideEdges e) __attribute__((always_inline)) {
         by_side_[side].push_back(static_cast<std::uint32_t>(pieces_.size()));
@@ -274,7 +277,8 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
       }
       const Rect pr = pieces_[ids[i]];
       for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], pr);
-      if (dropped) pieces_[ids[i]].w = 0;
+      Rect& piece = pieces_[ids[i]];
+      piece.w = dropped ? 0 : piece.w;  // a store either way: which pieces go is data
     }
   }
   std::size_t out = 0;

@@ -253,12 +253,13 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // footprint and its column each inside a region (the paper's rule
   // reserves the enlarged box around both; the fallback asks for them
   // apart), and neither size needs an orientation.
+  if (!items_.may_fit(length, width)) return std::nullopt;
   bool room = false;
   for (int c = 0; c < n_choices; ++c) {
     const auto [cw, ch] = geometry_.column_size(length, width, choices[static_cast<std::size_t>(c)] == JawsAcross::width ? Axis::y : Axis::x);
     room |= items_.may_fit(cw, ch);
   }
-  if (!room || !items_.may_fit(length, width)) return std::nullopt;
+  if (!room) return std::nullopt;
   // place() is a function of the tray and its arguments, and a rejection
   // changes neither: an item like one turned away since the last placement
   // is turned away again (BR7, jaws + free jaw axis: 69 % of the rejected).
