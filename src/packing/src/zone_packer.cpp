@@ -230,10 +230,10 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
   }
   // One pass for all three (a rejected item asks this of every region it fits).
   for (const Rect& f : items_.free_rects()) {
-    found[0] = found[0] || f.contains(safe);
-    found[1] = found[1] || f.contains(z[0]);
-    found[2] = found[2] || f.contains(z[1]);
-    if (found[0] && found[1] && found[2]) return true;
+    found[0] |= f.contains(safe);
+    found[1] |= f.contains(z[0]);
+    found[2] |= f.contains(z[1]);
+    if (found[0] & found[1] & found[2]) return true;
   }
   return false;
 }

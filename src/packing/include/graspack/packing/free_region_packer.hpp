@@ -89,7 +89,7 @@ class FreeRegionPacker {
   /// and are turned away here instead of by a scan of every region; true
   /// promises nothing (find() decides).
   [[nodiscard]] bool may_fit(Length w, Length h) const noexcept {
-    return (w < h ? w : h) <= max_short_ && (w < h ? h : w) <= max_long_;
+    return ((w < h ? w : h) <= max_short_) & ((w < h ? h : w) <= max_long_);
   }
   /// The free regions in list order.
   [[nodiscard]] std::vector<FreeRegion> regions() const;
