@@ -277,19 +277,26 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
       }
       const Rect pr = pieces_[ids[i]];
       for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], pr);
-      Rect& piece = pieces_[ids[i]];
-      piece.w = dropped ? 0 : piece.w;  // a store either way: which pieces go is data
+      pieces_[ids[i]].w &= -static_cast<Length>(!dropped);  // zeroed without a branch: which pieces go is data
     }
   }
+  // The survivors moved up without a branch (which pieces went is data),
+  // then put into list order of the regions they were cut from (insertion:
+  // a handful of pieces).
   std::size_t out = 0;
   for (std::size_t i = 0; i < k; ++i) {
     const Rect p = pieces_[i];
-    if (p.empty()) continue;
-    short_side = std::max(short_side, std::min(p.w, p.h));
-    long_side = std::max(long_side, std::max(p.w, p.h));
-    // Insertion into list order of the cut regions: a handful of pieces.
+    const Length keep = -static_cast<Length>(!p.empty());  // all ones or zero
+    short_side = std::max(short_side, std::min(p.w, p.h) & keep);
+    long_side = std::max(long_side, std::max(p.w, p.h) & keep);
+    pieces_[out] = p;
+    piece_dist2_[out] = piece_dist2_[i];
+    out += static_cast<std::size_t>(keep & 1);
+  }
+  for (std::size_t i = 1; i < out; ++i) {
+    const Rect p = pieces_[i];
     const Area d2 = piece_dist2_[i];
-    std::size_t at = out++;
+    std::size_t at = i;
     for (; at > 0 && piece_dist2_[at - 1] > d2; --at) {
       pieces_[at] = pieces_[at - 1];
       piece_dist2_[at] = piece_dist2_[at - 1];
