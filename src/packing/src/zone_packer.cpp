@@ -26,11 +26,12 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       tie_seed_(tie_seed) {
   // Sized for a full tray once, not grown in every stream.
   guards_.reserve(64);
-  for (auto* v : {&guard_x0_, &guard_y0_, &guard_x1_, &guard_y1_}) v->reserve(64);
+  guard_capacity_ = 64;
+  guard_edges_.resize(4 * guard_capacity_);
   near_.reserve(16);
   rejected_.reserve(32);
-  for (auto& h : holders_) h.reserve(64);
-  large_regions_.reserve(64);
+  index_stride_ = 68;
+  index_scratch_.resize(5 * index_stride_);
   candidates_.reserve(256);
 }
 
@@ -48,12 +49,12 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   // compiler vectorises it: which guard a candidate lies on is data the
   // predictor cannot learn, and an early exit mispredicted on most calls.
   const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
-  const std::int32_t* gx0 = guard_x0_.data();
-  const std::int32_t* gy0 = guard_y0_.data();
-  const std::int32_t* gx1 = guard_x1_.data();
-  const std::int32_t* gy1 = guard_y1_.data();
+  const std::int32_t* gx0 = guard_edges_.data();
+  const std::int32_t* gy0 = gx0 + guard_capacity_;
+  const std::int32_t* gx1 = gy0 + guard_capacity_;
+  const std::int32_t* gy1 = gx1 + guard_capacity_;
   std::int32_t hit = 0;
-  for (std::size_t j = 0, n = guard_x0_.size(); j < n; ++j)
+  for (std::size_t j = 0, n = guards_.size(); j < n; ++j)
     hit |= static_cast<std::int32_t>((gx0[j] < x1) & (x0 < gx1[j]) & (gy0[j] < y1) & (y0 < gy1[j]));
   return hit == 0;
 }
@@ -118,10 +119,10 @@ bool ZonePacker::column_held(const Rect& r, const Rect& item, const Orientation&
 std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   const std::size_t k = orientation_index(o);
   if (!holders_known_[k]) {
-    holder_count_[k] = regions_at_least(o.column.w, o.column.h, holders_[k]).size();
+    holder_count_[k] = regions_at_least(o.column.w, o.column.h, index_list(k)).size();
     holders_known_[k] = true;
   }
-  return {holders_[k].data(), holder_count_[k]};
+  return {index_list(k), holder_count_[k]};
 }
 
 #if defined(__SSE2__)
@@ -148,16 +149,14 @@ constexpr Packed kPacked = [] {
 }  // namespace
 #endif
 
-std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, std::vector<std::uint32_t>& out) const {
+std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, std::uint32_t* out) const {
   // Branch-free: which regions pass is data the predictor cannot learn, and
   // the policies' map holds many too narrow for any footprint (the strips
   // between items), so a compare-and-skip per region mispredicted often.
-  // `out` is sized for every region (and a group's full store) once it
-  // grows; a resize per call value-initialised the tail again.
+  // place() makes room in `out` for every region and a group's full store.
   const std::vector<Rect>& ri = items_.free_rects();
   const std::size_t n = ri.size();
-  if (out.size() < n + 4) out.resize(n + 4);
-  std::uint32_t* dst = out.data();
+  std::uint32_t* dst = out;
   std::size_t m = 0, i = 0;
   const Rect* r = ri.data();
 #if defined(__SSE2__)
@@ -267,6 +266,10 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return std::nullopt;
   orientations_.clear();
   holders_known_.fill(false);
+  if (const std::size_t need = items_.free_region_count() + 4; index_stride_ < need) {
+    index_stride_ = 2 * need;  // grown rarely, for every list at once
+    index_scratch_.resize(5 * index_stride_);
+  }
   // The zones are defined alike along both axes, so the turned footprint's
   // boxes are the unturned one's, transposed.
   const auto transposed = [](const Rect& r) { return Rect{r.y, r.x, r.h, r.w}; };
@@ -333,7 +336,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
   }
   const auto& ri = items_.free_rects();
-  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh, large_regions_) : std::span<const std::uint32_t>{};
+  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh, index_list(4)) : std::span<const std::uint32_t>{};
   // The paper's rule: every (region, orientation) whose enlarged box fits is
   // a candidate, written branch-free (which fit is data the predictor cannot
   // learn); the best by (score, corner distance, tie rank, scan order) that
@@ -400,7 +403,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
   if (shared_ && !best.o && fallback_possible) {
-    for (const std::uint32_t i : regions_at_least(fw, fh, large_regions_)) {
+    for (const std::uint32_t i : regions_at_least(fw, fh, index_list(4))) {
       const Rect& r = ri[i];
       const Area d2 = items_.corner_dist2(i);
       bool near_known = false;
@@ -451,8 +454,18 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
   Rect z[2];
   for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) {
     guards_.push_back(z[i]);
-    guard_x0_.push_back(narrow(z[i].x)), guard_y0_.push_back(narrow(z[i].y));
-    guard_x1_.push_back(narrow(z[i].x1())), guard_y1_.push_back(narrow(z[i].y1()));
+    const std::size_t at = guards_.size() - 1;
+    if (at == guard_capacity_) {  // each block moves to twice the room
+      std::vector<std::int32_t> grown(8 * guard_capacity_);
+      for (std::size_t b = 0; b < 4; ++b)
+        std::copy_n(guard_edges_.begin() + static_cast<std::ptrdiff_t>(b * guard_capacity_), guard_capacity_,
+                    grown.begin() + static_cast<std::ptrdiff_t>(2 * b * guard_capacity_));
+      guard_edges_.swap(grown);
+      guard_capacity_ *= 2;
+    }
+    std::int32_t* e = guard_edges_.data();
+    e[at] = narrow(z[i].x), e[guard_capacity_ + at] = narrow(z[i].y);
+    e[2 * guard_capacity_ + at] = narrow(z[i].x1()), e[3 * guard_capacity_ + at] = narrow(z[i].y1());
   }
 }
 

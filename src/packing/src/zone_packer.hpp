@@ -93,8 +93,9 @@ class ZonePacker {
   /// The regions that `o`'s column fits (its holders: storage positions), found on first use in a place() call.
   std::span<const std::uint32_t> holders(const Orientation& o);
   /// The storage positions of the regions at least w x h, in storage order,
-  /// written to `out` (valid until it is written again).
-  std::span<const std::uint32_t> regions_at_least(Length w, Length h, std::vector<std::uint32_t>& out) const;
+  /// written to `out` (room for the regions and 4 more; valid until it is
+  /// written again).
+  std::span<const std::uint32_t> regions_at_least(Length w, Length h, std::uint32_t* out) const;
   /// Some footprint inside region r has its column inside a holder.
   [[nodiscard]] bool column_may_cross(const Rect& r, const Orientation& o);
   /// The column of `o`'s footprint at `item` (inside region r) lies in a holder.
@@ -133,13 +134,19 @@ class ZonePacker {
   };
   std::vector<Rejected> rejected_;  // since the tray last changed (occupy())
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
-  std::vector<std::int32_t> guard_x0_, guard_y0_, guard_x1_, guard_y1_;  // their edges, for clear_of_guards()
+  // Their edges, for clear_of_guards(): four blocks (x0, y0, x1, y1) of
+  // guard_capacity_ each in one allocation (a tray's scratch costs few).
+  std::vector<std::int32_t> guard_edges_;
+  std::size_t guard_capacity_ = 0;
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
-  // Scratch, per orientation: the storage positions of the regions its column fits (the first holder_count_).
-  std::array<std::vector<std::uint32_t>, 4> holders_;
+  // Scratch lists of storage positions, five of index_stride_ each in one
+  // allocation: per orientation the regions its column fits (its holders,
+  // the first holder_count_), then regions_at_least() for the scans.
+  std::vector<std::uint32_t> index_scratch_;
+  std::size_t index_stride_ = 0;
   std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
-  std::vector<std::uint32_t> large_regions_;  // scratch: regions_at_least() for the scans
+  [[nodiscard]] std::uint32_t* index_list(std::size_t k) noexcept { return index_scratch_.data() + k * index_stride_; }
   /// A primary candidate: an orientation's enlarged box at a region's corner.
   struct Candidate {
     Area key, d2;
