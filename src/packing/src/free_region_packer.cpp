@@ -286,7 +286,7 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   std::size_t out = 0;
   for (std::size_t i = 0; i < k; ++i) {
     const Rect p = pieces_[i];
-    const Length keep = -static_cast<Length>(!p.empty());  // all ones or zero
+    const Length keep = -static_cast<Length>((p.w > 0) & (p.h > 0));  // all ones or zero: not empty()
     short_side = std::max(short_side, std::min(p.w, p.h) & keep);
     long_side = std::max(long_side, std::max(p.w, p.h) & keep);
     pieces_[out] = p;

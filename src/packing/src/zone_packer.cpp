@@ -73,8 +73,8 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
     // holds few guards; 16 steps are more than any push needs.
     for (int push = 0; push < 3; ++push) {
       Rect p = start;
-      for (int step = 0; step < 16 && r.contains(p); ++step) {
-        const auto g = std::find_if(near.begin(), near.end(), [&](const Rect& z) { return z.overlaps(p); });
+      for (int step = 0; step < 16 && contains_flat(r, p); ++step) {
+        const auto g = std::find_if(near.begin(), near.end(), [&](const Rect& z) { return overlaps_flat(z, p); });
         if (g == near.end()) {
           // Pushes often end where an earlier one did: judge each place once.
           if (std::find(tried.begin(), tried.begin() + n_tried, p) != tried.begin() + n_tried) break;
@@ -109,10 +109,10 @@ bool ZonePacker::column_held(const Rect& r, const Rect& item, const Orientation&
   const Rect& rel = at_start ? o.column : o.column_at_end;
   const Rect c{item.x + rel.x, item.y + rel.y, rel.w, rel.h};
   // The footprint's own region holds it most often; the holders are found only when it does not.
-  if (r.contains(c)) return true;
+  if (contains_flat(r, c)) return true;
   const std::vector<Rect>& ri = items_.free_rects();
   bool held = false;
-  for (const std::uint32_t j : holders(o)) held |= ri[j].contains(c);
+  for (const std::uint32_t j : holders(o)) held |= contains_flat(ri[j], c);
   return held;
 }
 
@@ -217,21 +217,21 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
   const Rect safe = geometry_.safety_zone(item);
   Rect z[2];
   const int n = geometry_.guarded_zones(item, jaw_axis, z);
-  if (!tray.contains(safe)) return false;
+  if (!contains_flat(tray, safe)) return false;
   for (int i = 0; i < n; ++i)
-    if (!tray.contains(z[i])) return false;
+    if (!contains_flat(tray, z[i])) return false;
   // What lies in the region the caller knows is free needs no scan.
   bool found[3] = {false, n < 1, n < 2};
   if (known_free) {
-    found[0] = known_free->contains(safe);
-    for (int i = 0; i < n; ++i) found[1 + i] = known_free->contains(z[i]);
+    found[0] = contains_flat(*known_free, safe);
+    for (int i = 0; i < n; ++i) found[1 + i] = contains_flat(*known_free, z[i]);
     if (found[0] && found[1] && found[2]) return true;
   }
   // One pass for all three (a rejected item asks this of every region it fits).
   for (const Rect& f : items_.free_rects()) {
-    found[0] |= f.contains(safe);
-    found[1] |= f.contains(z[0]);
-    found[2] |= f.contains(z[1]);
+    found[0] |= contains_flat(f, safe);
+    found[1] |= contains_flat(f, z[0]);
+    found[2] |= contains_flat(f, z[1]);
     if (found[0] & found[1] & found[2]) return true;
   }
   return false;
@@ -414,7 +414,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         if (!near_known) {  // the guards reaching into the region, once for its orientations
           near_.clear();
           for (const Rect& g : guards_)
-            if (g.overlaps(r)) near_.push_back(g);
+            if (overlaps_flat(g, r)) near_.push_back(g);
           near_known = true;
         }
         const std::optional<Rect> item = off_the_guards(i, o, near_);

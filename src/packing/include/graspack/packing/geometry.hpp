@@ -33,25 +33,18 @@ inline void check_tray(Length w, Length h) {
 }
 
 /// Axis-aligned rectangle [x, x + w] x [y, y + h], w, h >= 0.
-///
-/// The tests combine their compares with & and |, not && and ||: the
-/// packers ask them of every region and candidate, where each compare alone
-/// is data the branch predictor cannot learn, and one branch on the whole
-/// answer (or none) mispredicts far less often than four.
 struct Rect {
   Length x = 0, y = 0, w = 0, h = 0;
   [[nodiscard]] constexpr Length x1() const noexcept { return x + w; }
   [[nodiscard]] constexpr Length y1() const noexcept { return y + h; }
   [[nodiscard]] constexpr Area area() const noexcept { return w * h; }
-  [[nodiscard]] constexpr bool empty() const noexcept { return (w <= 0) | (h <= 0); }
+  [[nodiscard]] constexpr bool empty() const noexcept { return w <= 0 || h <= 0; }
   /// Interiors intersect (touching edges do not count).
   [[nodiscard]] constexpr bool overlaps(const Rect& o) const noexcept {
-    const Length ox1 = o.x + o.w, oy1 = o.y + o.h, sx1 = x + w, sy1 = y + h;
-    return (x < ox1) & (o.x < sx1) & (y < oy1) & (o.y < sy1);
+    return x < o.x1() && o.x < x1() && y < o.y1() && o.y < y1();
   }
   [[nodiscard]] constexpr bool contains(const Rect& o) const noexcept {
-    const Length ox1 = o.x + o.w, oy1 = o.y + o.h, sx1 = x + w, sy1 = y + h;
-    return (x <= o.x) & (y <= o.y) & (ox1 <= sx1) & (oy1 <= sy1);
+    return x <= o.x && y <= o.y && o.x1() <= x1() && o.y1() <= y1();
   }
   friend constexpr bool operator==(const Rect&, const Rect&) = default;
 };
