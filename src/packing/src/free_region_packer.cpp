@@ -1,5 +1,7 @@
 #include "graspack/packing/free_region_packer.hpp"
 
+#include "flat_tests.hpp"
+
 #include <algorithm>
 #include <array>
 #include <limits>
@@ -251,10 +253,6 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   }
   rects_.resize(kept);
   meta_.resize(kept);
-  // Branch-free: these run for every pair of candidates.
-  const auto inside = [](const Rect& o, const Rect& p) {
-    return (o.x <= p.x) & (o.y <= p.y) & (p.x + p.w <= o.x + o.w) & (p.y + p.h <= o.y + o.h);
-  };
   // A piece goes when another piece of its side contains it (of two equal
   // ones the later goes) or a survivor touching that side does. Pieces
   // dropped earlier still count as containers: whatever one contains, its
@@ -276,7 +274,7 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
         dropped |= contains & (j != i) & (formed_earlier | !equal);
       }
       const Rect pr = pieces_[ids[i]];
-      for (const std::size_t t : touching_[side]) dropped |= inside(rects_[t], pr);
+      for (const std::size_t t : touching_[side]) dropped |= detail::contains_flat(rects_[t], pr);
       pieces_[ids[i]].w &= -static_cast<Length>(!dropped);  // zeroed without a branch: which pieces go is data
     }
   }

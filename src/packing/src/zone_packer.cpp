@@ -30,8 +30,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   guard_edges_.resize(4 * guard_capacity_);
   near_.reserve(16);
   rejected_.reserve(32);
-  index_stride_ = 68;
-  index_scratch_.resize(5 * index_stride_);
+  make_index_room(64);
   candidates_.reserve(256);
 }
 
@@ -266,10 +265,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return std::nullopt;
   orientations_.clear();
   holders_known_.fill(false);
-  if (const std::size_t need = items_.free_region_count() + 4; index_stride_ < need) {
-    index_stride_ = 2 * need;  // grown rarely, for every list at once
-    index_scratch_.resize(5 * index_stride_);
-  }
+  make_index_room(items_.free_region_count());
   // The zones are defined alike along both axes, so the turned footprint's
   // boxes are the unturned one's, transposed.
   const auto transposed = [](const Rect& r) { return Rect{r.y, r.x, r.h, r.w}; };
@@ -336,7 +332,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
     fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
   }
   const auto& ri = items_.free_rects();
-  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh, index_list(4)) : std::span<const std::uint32_t>{};
+  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh, index_list(kScanList)) : std::span<const std::uint32_t>{};
   // The paper's rule: every (region, orientation) whose enlarged box fits is
   // a candidate, written branch-free (which fit is data the predictor cannot
   // learn); the best by (score, corner distance, tie rank, scan order) that
@@ -403,7 +399,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
   if (shared_ && !best.o && fallback_possible) {
-    for (const std::uint32_t i : regions_at_least(fw, fh, index_list(4))) {
+    for (const std::uint32_t i : regions_at_least(fw, fh, index_list(kScanList))) {
       const Rect& r = ri[i];
       const Area d2 = items_.corner_dist2(i);
       bool near_known = false;

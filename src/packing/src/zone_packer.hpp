@@ -146,7 +146,16 @@ class ZonePacker {
   std::size_t index_stride_ = 0;
   std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
+  static constexpr std::size_t kScanList = 4;  // index_list(): after the four orientations' holders
   [[nodiscard]] std::uint32_t* index_list(std::size_t k) noexcept { return index_scratch_.data() + k * index_stride_; }
+  /// Sizes the lists for `regions` regions and a group's full store
+  /// (regions_at_least()); place() calls it before any list is written.
+  void make_index_room(std::size_t regions) {
+    if (const std::size_t need = regions + 4; index_stride_ < need) {
+      index_stride_ = 2 * need;  // grown rarely, for every list at once
+      index_scratch_.resize((kScanList + 1) * index_stride_);
+    }
+  }
   /// A primary candidate: an orientation's enlarged box at a region's corner.
   struct Candidate {
     Area key, d2;
