@@ -126,9 +126,10 @@ std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
 
 #if defined(__SSE2__)
 namespace {
-// regions_at_least() reads a region's w and h as its last 16 bytes.
-static_assert(std::is_standard_layout_v<Rect> && sizeof(Rect) == 4 * sizeof(Length) &&
-              offsetof(Rect, w) == 2 * sizeof(Length) && offsetof(Rect, h) == 3 * sizeof(Length));
+// The SSE2 scans read a region's x, y and w, h as 16 bytes each.
+static_assert(std::is_standard_layout_v<Rect> && sizeof(Rect) == 4 * sizeof(Length) && offsetof(Rect, x) == 0 &&
+              offsetof(Rect, y) == sizeof(Length) && offsetof(Rect, w) == 2 * sizeof(Length) &&
+              offsetof(Rect, h) == 3 * sizeof(Length));
 // For 4 regions' pass bits (region k passes: bit k), their offsets in the
 // group, packed to the front, and how many pass.
 struct Packed {
@@ -145,6 +146,22 @@ constexpr Packed kPacked = [] {
   }
   return t;
 }();
+// The low 32 bits of one pair of fields (x, y at offset 0; w, h at 16) of
+// regions r[0..3], as lanes: a0 a1 a2 a3 and b0 b1 b2 b3. Loaded as floats
+// only to be shuffled (dwords 0 and 2 of each 16 bytes are the low halves).
+// A region lies in the tray, whose sides are at most kMaxLength < 2^31 um,
+// so its edges x, y, x + w, y + h compare exactly as signed 32-bit integers.
+struct Lanes {
+  __m128i a, b;
+};
+template <std::size_t Offset>
+Lanes low_halves4(const Rect* r) {
+  const auto at = [&](std::size_t k) { return _mm_loadu_ps(reinterpret_cast<const float*>(reinterpret_cast<const char*>(r + k) + Offset)); };
+  const __m128 p01 = _mm_shuffle_ps(at(0), at(1), _MM_SHUFFLE(2, 0, 2, 0));  // a0 b0 a1 b1
+  const __m128 p23 = _mm_shuffle_ps(at(2), at(3), _MM_SHUFFLE(2, 0, 2, 0));  // a2 b2 a3 b3
+  return {_mm_castps_si128(_mm_shuffle_ps(p01, p23, _MM_SHUFFLE(2, 0, 2, 0))),
+          _mm_castps_si128(_mm_shuffle_ps(p01, p23, _MM_SHUFFLE(3, 1, 3, 1)))};
+}
 }  // namespace
 #endif
 
@@ -164,14 +181,8 @@ std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, 
   // beyond that is clamped and still fits no region. side >= q is side > q - 1.
   const auto low = [](Length v) { return static_cast<std::int32_t>(std::clamp<Length>(v, 1, std::numeric_limits<std::int32_t>::max()) - 1); };
   const __m128i qw = _mm_set1_epi32(low(w)), qh = _mm_set1_epi32(low(h));
-  // The last 16 bytes of a region, as floats only to be shuffled: dwords 0
-  // and 2 are the low halves of w and h.
-  const auto tail = [&](std::size_t k) { return _mm_loadu_ps(reinterpret_cast<const float*>(&r[k].w)); };
   for (; i + 4 <= n; i += 4) {
-    const __m128 ab = _mm_shuffle_ps(tail(i), tail(i + 1), _MM_SHUFFLE(2, 0, 2, 0));      // w0 h0 w1 h1
-    const __m128 cd = _mm_shuffle_ps(tail(i + 2), tail(i + 3), _MM_SHUFFLE(2, 0, 2, 0));  // w2 h2 w3 h3
-    const __m128i ws = _mm_castps_si128(_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(2, 0, 2, 0)));  // w0 w1 w2 w3
-    const __m128i hs = _mm_castps_si128(_mm_shuffle_ps(ab, cd, _MM_SHUFFLE(3, 1, 3, 1)));  // h0 h1 h2 h3
+    const auto [ws, hs] = low_halves4<offsetof(Rect, w)>(r + i);
     const __m128i pass = _mm_and_si128(_mm_cmpgt_epi32(ws, qw), _mm_cmpgt_epi32(hs, qh));
     const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(pass)));
     const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
@@ -226,17 +237,45 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
     for (int i = 0; i < n; ++i) found[1 + i] = contains_flat(*known_free, z[i]);
     if (found[0] && found[1] && found[2]) return true;
   }
-  // One pass for all three (a rejected item asks this of every region it fits).
-  for (const Rect& f : items_.free_rects()) {
-    found[0] |= contains_flat(f, safe);
-    found[1] |= contains_flat(f, z[0]);
-    found[2] |= contains_flat(f, z[1]);
+  // One pass for all three (a rejected item asks this of every region it
+  // fits), four regions per step where SSE2 is: the three rectangles lie in
+  // the tray (checked above), so their edges compare exactly in 32 bits too.
+  const std::vector<Rect>& ri = items_.free_rects();
+  const Rect* r = ri.data();
+  const std::size_t count = ri.size();
+  std::size_t i = 0;
+#if defined(__SSE2__)
+  {
+    const Rect q[3] = {safe, n > 0 ? z[0] : safe, n > 1 ? z[1] : safe};
+    __m128i qx0[3], qy0[3], qx1[3], qy1[3];
+    for (int k = 0; k < 3; ++k) {
+      qx0[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].x)), qy0[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].y));
+      qx1[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].x1())), qy1[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].y1()));
+    }
+    for (; i + 4 <= count; i += 4) {
+      const auto [xs, ys] = low_halves4<offsetof(Rect, x)>(r + i);
+      const auto [ws, hs] = low_halves4<offsetof(Rect, w)>(r + i);
+      const __m128i x1s = _mm_add_epi32(xs, ws), y1s = _mm_add_epi32(ys, hs);
+      for (int k = 0; k < 3; ++k) {
+        // Lanes whose region does not hold q[k]; fewer than four: one does.
+        const __m128i out = _mm_or_si128(_mm_or_si128(_mm_cmpgt_epi32(xs, qx0[k]), _mm_cmpgt_epi32(ys, qy0[k])),
+                                         _mm_or_si128(_mm_cmpgt_epi32(qx1[k], x1s), _mm_cmpgt_epi32(qy1[k], y1s)));
+        found[k] |= _mm_movemask_ps(_mm_castsi128_ps(out)) != 15;
+      }
+      if (found[0] & found[1] & found[2]) return true;
+    }
+  }
+#endif
+  for (; i < count; ++i) {
+    found[0] |= contains_flat(r[i], safe);
+    found[1] |= n > 0 && contains_flat(r[i], z[0]);
+    found[2] |= n > 1 && contains_flat(r[i], z[1]);
     if (found[0] & found[1] & found[2]) return true;
   }
   return false;
 }
 
-std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
+std::optional<Placement> ZonePacker::place_fitting(Length length, Length width, std::optional<JawsAcross> jaws) {
   // Unrotated the item's length runs along x; jaws across the width close along y.
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
   std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
@@ -248,10 +287,9 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   }
   // Most items late in a stream fit nowhere; the side bounds turn them away
   // before any orientation is built. Every placement needs the item's
-  // footprint and its column each inside a region (the paper's rule
-  // reserves the enlarged box around both; the fallback asks for them
-  // apart), and neither size needs an orientation.
-  if (!items_.may_fit(length, width)) return std::nullopt;
+  // footprint (place() asked) and its column each inside a region (the
+  // paper's rule reserves the enlarged box around both; the fallback asks
+  // for them apart), and neither size needs an orientation.
   bool room = false;
   for (int c = 0; c < n_choices; ++c) {
     const auto [cw, ch] = geometry_.column_size(length, width, choices[static_cast<std::size_t>(c)] == JawsAcross::width ? Axis::y : Axis::x);
@@ -343,6 +381,13 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   if (candidates_.size() < primary.size() * n_orient) candidates_.resize(primary.size() * n_orient);
   Candidate* cand = candidates_.data();
   std::size_t m = 0;
+  // The best candidate, tracked while they are written (without a tie seed
+  // the order is (score, corner distance, scan order), all known here): the
+  // first choice needs no second pass. Each later choice rescans.
+  constexpr Key kTaken = std::numeric_limits<Key>::max();  // no fit scores this
+  std::size_t b = 0;
+  Key bk = kTaken;
+  Area bd = 0;
   for (const std::uint32_t i : primary) {
     const Rect& r = ri[i];
     const Area d2 = items_.corner_dist2(i);
@@ -352,9 +397,12 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       // lie on neighbours' zones), so the fit that counts is the
       // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
       // against 73.4 % scoring the enlarged box.
-      cand[m] = Candidate{shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h),
-                          d2, 0, i, static_cast<std::uint32_t>(k)};
-      m += static_cast<std::size_t>((o.enlarged.w <= r.w) & (o.enlarged.h <= r.h));
+      const Key key = shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h);
+      const bool fits = (o.enlarged.w <= r.w) & (o.enlarged.h <= r.h);
+      const bool better = fits & ((key < bk) | ((key == bk) & (d2 < bd)));
+      b = better ? m : b, bk = better ? key : bk, bd = better ? d2 : bd;
+      cand[m] = Candidate{key, d2, 0, i, static_cast<std::uint32_t>(k)};
+      m += static_cast<std::size_t>(fits);
     }
   }
   const auto item_of = [&](const Candidate& c) {
@@ -365,16 +413,15 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   };
   if (tie_seed_ != 0)
     for (std::size_t j = 0; j < m; ++j) cand[j].tie = rank(item_of(cand[j]), orientations_.items[cand[j].orientation]);
-  constexpr Key kTaken = std::numeric_limits<Key>::max();  // no fit scores this
-  for (;;) {
-    std::size_t b = 0;
-    Key bk = kTaken;
-    Area bd = 0;
-    std::uint64_t bt = 0;
-    for (std::size_t j = 0; j < m; ++j) {
-      const Candidate& c = cand[j];
-      const bool better = (c.key < bk) | ((c.key == bk) & ((c.d2 < bd) | ((c.d2 == bd) & (c.tie < bt))));
-      b = better ? j : b, bk = better ? c.key : bk, bd = better ? c.d2 : bd, bt = better ? c.tie : bt;
+  for (bool chosen = tie_seed_ == 0;; chosen = false) {
+    if (!chosen) {
+      b = 0, bk = kTaken, bd = 0;
+      std::uint64_t bt = 0;
+      for (std::size_t j = 0; j < m; ++j) {
+        const Candidate& c = cand[j];
+        const bool better = (c.key < bk) | ((c.key == bk) & ((c.d2 < bd) | ((c.d2 == bd) & (c.tie < bt))));
+        b = better ? j : b, bk = better ? c.key : bk, bd = better ? c.d2 : bd, bt = better ? c.tie : bt;
+      }
     }
     if (bk == kTaken) break;
     const Candidate& c = cand[b];
