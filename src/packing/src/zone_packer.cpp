@@ -27,7 +27,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   // Sized for a full tray once, not grown in every stream.
   guards_.reserve(64);
   guard_capacity_ = 64;
-  guard_edges_.resize(4 * guard_capacity_);
+  guard_edges_ = no_guards(guard_capacity_);
   near_.reserve(16);
   rejected_.reserve(32);
   make_index_room(64);
@@ -43,19 +43,44 @@ std::int32_t narrow(Length v) noexcept {
 }
 }  // namespace
 
+std::vector<std::int32_t> ZonePacker::no_guards(std::size_t capacity) {
+  // Empty: its x0 and y0 beyond every edge, its x1 and y1 below every edge
+  // (narrow() keeps edges within +-2e9), so it overlaps no rectangle.
+  std::vector<std::int32_t> edges(4 * capacity);
+  const auto block = [&](std::size_t b) { return edges.begin() + static_cast<std::ptrdiff_t>(b * capacity); };
+  std::fill(block(0), block(2), std::numeric_limits<std::int32_t>::max());
+  std::fill(block(2), block(4), std::numeric_limits<std::int32_t>::min());
+  return edges;
+}
+
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
-  // Branch-free over all guards, in four arrays of 32-bit edges so that the
-  // compiler vectorises it: which guard a candidate lies on is data the
-  // predictor cannot learn, and an early exit mispredicted on most calls.
+  // Branch-free over all guards, in four arrays of 32-bit edges: which guard
+  // a candidate lies on is data the predictor cannot learn, and an early
+  // exit mispredicted on most calls. The arrays are padded to a multiple of
+  // four with guards that overlap nothing (kNoGuard), so one SSE2 loop of
+  // four guards a step needs no scalar tail (whose trip count mispredicted).
   const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
   const std::int32_t* gx0 = guard_edges_.data();
   const std::int32_t* gy0 = gx0 + guard_capacity_;
   const std::int32_t* gx1 = gy0 + guard_capacity_;
   const std::int32_t* gy1 = gx1 + guard_capacity_;
+  const std::size_t n = guards_.size();
+#if defined(__SSE2__)
+  const __m128i vx0 = _mm_set1_epi32(x0), vy0 = _mm_set1_epi32(y0), vx1 = _mm_set1_epi32(x1), vy1 = _mm_set1_epi32(y1);
+  const auto at = [](const std::int32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
+  __m128i hit = _mm_setzero_si128();
+  for (std::size_t j = 0; j < n; j += 4) {
+    const __m128i in_x = _mm_and_si128(_mm_cmplt_epi32(at(gx0 + j), vx1), _mm_cmplt_epi32(vx0, at(gx1 + j)));
+    const __m128i in_y = _mm_and_si128(_mm_cmplt_epi32(at(gy0 + j), vy1), _mm_cmplt_epi32(vy0, at(gy1 + j)));
+    hit = _mm_or_si128(hit, _mm_and_si128(in_x, in_y));
+  }
+  return _mm_movemask_epi8(hit) == 0;
+#else
   std::int32_t hit = 0;
-  for (std::size_t j = 0, n = guards_.size(); j < n; ++j)
+  for (std::size_t j = 0; j < n; ++j)
     hit |= static_cast<std::int32_t>((gx0[j] < x1) & (x0 < gx1[j]) & (gy0[j] < y1) & (y0 < gy1[j]));
   return hit == 0;
+#endif
 }
 
 std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) {
@@ -181,15 +206,21 @@ std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, 
   // beyond that is clamped and still fits no region. side >= q is side > q - 1.
   const auto low = [](Length v) { return static_cast<std::int32_t>(std::clamp<Length>(v, 1, std::numeric_limits<std::int32_t>::max()) - 1); };
   const __m128i qw = _mm_set1_epi32(low(w)), qh = _mm_set1_epi32(low(h));
-  for (; i + 4 <= n; i += 4) {
-    const auto [ws, hs] = low_halves4<offsetof(Rect, w)>(r + i);
+  // The group at `first`, its lanes below `from` (those an earlier group
+  // listed) masked off.
+  const auto group = [&](std::size_t first, unsigned from) {
+    const auto [ws, hs] = low_halves4<offsetof(Rect, w)>(r + first);
     const __m128i pass = _mm_and_si128(_mm_cmpgt_epi32(ws, qw), _mm_cmpgt_epi32(hs, qh));
-    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(pass)));
+    const unsigned bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(pass))) & (0xFu << from) & 0xFu;
     const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
     // The group's first index plus the packed offsets: the passing indices first.
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(i))));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(first))));
     m += kPacked.count[bits];
-  }
+  };
+  for (; i + 4 <= n; i += 4) group(i, 0);
+  // The rest as the last four regions, overlapping the groups done (all
+  // masked when none is left): a tail loop of 0-3 trips mispredicted.
+  if (n >= 4) group(n - 4, static_cast<unsigned>(i - (n - 4))), i = n;
 #endif
   for (; i < n; ++i) {
     dst[m] = static_cast<std::uint32_t>(i);
@@ -300,7 +331,11 @@ std::optional<Placement> ZonePacker::place_fitting(Length length, Length width, 
   // changes neither: an item like one turned away since the last placement
   // is turned away again (BR7, jaws + free jaw axis: 69 % of the rejected).
   const Rejected asked{length, width, jaws ? static_cast<int>(*jaws) : -1};
-  if (std::find(rejected_.begin(), rejected_.end(), asked) != rejected_.end()) return std::nullopt;
+  // Without an early exit: which entry matches, if any, is data (std::find's
+  // unrolled search mispredicted on most calls).
+  bool seen = false;
+  for (const Rejected& r : rejected_) seen |= (r.length == asked.length) & (r.width == asked.width) & (r.jaws == asked.jaws);
+  if (seen) return std::nullopt;
   orientations_.clear();
   holders_known_.fill(false);
   make_index_room(items_.free_region_count());
@@ -388,23 +423,34 @@ std::optional<Placement> ZonePacker::place_fitting(Length length, Length width, 
   std::size_t b = 0;
   Key bk = kTaken;
   Area bd = 0;
-  for (const std::uint32_t i : primary) {
-    const Rect& r = ri[i];
-    const Area d2 = items_.corner_dist2(i);
-    for (std::size_t k = 0; k < n_orient; ++k) {
-      const Orientation& o = orientations_.items[k];
-      // Under all but paper the zones are not the item's alone (they may
-      // lie on neighbours' zones), so the fit that counts is the
-      // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
-      // against 73.4 % scoring the enlarged box.
-      const Key key = shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h);
-      const bool fits = (o.enlarged.w <= r.w) & (o.enlarged.h <= r.h);
-      const bool better = fits & ((key < bk) | ((key == bk) & (d2 < bd)));
-      b = better ? m : b, bk = better ? key : bk, bd = better ? d2 : bd;
-      cand[m] = Candidate{key, d2, 0, i, static_cast<std::uint32_t>(k)};
-      m += static_cast<std::size_t>(fits);
+  // With the orientations' count (2 or 4) a constant the inner loop
+  // unrolls: its exit, at a count known only at run time, mispredicted.
+  const auto write_candidates = [&]<std::size_t N>() {
+    for (const std::uint32_t i : primary) {
+      const Rect& r = ri[i];
+      const Area d2 = items_.corner_dist2(i);
+      for (std::size_t k = 0; k < N; ++k) {
+        const Orientation& o = orientations_.items[k];
+        // Under all but paper the zones are not the item's alone (they may
+        // lie on neighbours' zones), so the fit that counts is the
+        // footprint's: BR1-BR7, jaws + free jaw axis, bestfitDist 74.2 %
+        // against 73.4 % scoring the enlarged box.
+        const Key key = shared_ ? fit_score(objective_, r, o.w, o.h) : fit_score(objective_, r, o.enlarged.w, o.enlarged.h);
+        const bool fits = (o.enlarged.w <= r.w) & (o.enlarged.h <= r.h);
+        const bool better = fits & ((key < bk) | ((key == bk) & (d2 < bd)));
+        // Taken by masks: GCC made a branch of the conditional moves, and
+        // which candidate is better is data.
+        const std::uint64_t take = std::uint64_t{0} - static_cast<std::uint64_t>(better);
+        b = (m & take) | (b & ~take);
+        bk = static_cast<Key>((static_cast<std::uint64_t>(key) & take) | (static_cast<std::uint64_t>(bk) & ~take));
+        bd = static_cast<Area>((static_cast<std::uint64_t>(d2) & take) | (static_cast<std::uint64_t>(bd) & ~take));
+        cand[m] = Candidate{key, d2, 0, i, static_cast<std::uint32_t>(k)};
+        m += static_cast<std::size_t>(fits);
+      }
     }
-  }
+  };
+  if (n_orient == 4) write_candidates.template operator()<4>();
+  else write_candidates.template operator()<2>();  // one jaw axis: the item turned or not
   const auto item_of = [&](const Candidate& c) {
     const Rect& r = ri[c.region];
     const Orientation& o = orientations_.items[c.orientation];
@@ -499,7 +545,7 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
     guards_.push_back(z[i]);
     const std::size_t at = guards_.size() - 1;
     if (at == guard_capacity_) {  // each block moves to twice the room
-      std::vector<std::int32_t> grown(8 * guard_capacity_);
+      std::vector<std::int32_t> grown = no_guards(2 * guard_capacity_);
       for (std::size_t b = 0; b < 4; ++b)
         std::copy_n(guard_edges_.begin() + static_cast<std::ptrdiff_t>(b * guard_capacity_), guard_capacity_,
                     grown.begin() + static_cast<std::ptrdiff_t>(2 * b * guard_capacity_));

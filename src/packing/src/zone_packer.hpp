@@ -142,9 +142,13 @@ class ZonePacker {
   std::vector<Rejected> rejected_;  // since the tray last changed (occupy())
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
   // Their edges, for clear_of_guards(): four blocks (x0, y0, x1, y1) of
-  // guard_capacity_ each in one allocation (a tray's scratch costs few).
+  // guard_capacity_ (a multiple of 4) each in one allocation (a tray's
+  // scratch costs few); past guards_.size() each holds a guard that
+  // overlaps nothing.
   std::vector<std::int32_t> guard_edges_;
   std::size_t guard_capacity_ = 0;
+  /// Edges for `capacity` guards, each overlapping nothing.
+  static std::vector<std::int32_t> no_guards(std::size_t capacity);
   std::vector<Rect> near_;    // scratch: the guards reaching into one region
   // Scratch lists of storage positions, five of index_stride_ each in one
   // allocation: per orientation the regions its column fits (its holders,

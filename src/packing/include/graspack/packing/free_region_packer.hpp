@@ -190,9 +190,11 @@ inline Area fit_score(Objective objective, const Rect& region, Length w, Length 
 /// back at once stalls on store forwarding (the zone packer asks for it per
 /// candidate).
 inline Rect box_at_corner(const Rect& region, Corner corner, Length w, Length h) {
-  const bool right = corner == Corner::bottom_right || corner == Corner::top_right;
-  const bool top = corner == Corner::top_left || corner == Corner::top_right;
-  return Rect{right ? region.x1() - w : region.x, top ? region.y1() - h : region.y, w, h};
+  // Arithmetic, not a choice: which corner is data (Corner's order: bit 0
+  // right, bit 1 top), and the zone packer asks for several corners a call.
+  const auto c = static_cast<Length>(corner);
+  const Length right = -(c & 1), top = -((c >> 1) & 1);  // all ones or zero
+  return Rect{region.x + ((region.w - w) & right), region.y + ((region.h - h) & top), w, h};
 }
 
 }  // namespace graspack::packing
