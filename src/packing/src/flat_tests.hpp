@@ -5,7 +5,7 @@
 
 namespace graspack::packing::detail {
 
-/// Rect::contains and Rect::overlaps with their compares combined by &, not
+/// Rect::contains, Rect::overlaps and == with their compares combined by &, not
 /// &&: the split and the zone packer ask them of every region, piece and
 /// guard, where each compare alone is data the branch predictor cannot
 /// learn (callgrind, BR7 under jaws: 150 k mispredicted branches against
@@ -14,6 +14,9 @@ namespace graspack::packing::detail {
 constexpr bool contains_flat(const Rect& outer, const Rect& r) {
   const Length ox1 = outer.x + outer.w, oy1 = outer.y + outer.h, rx1 = r.x + r.w, ry1 = r.y + r.h;
   return (outer.x <= r.x) & (outer.y <= r.y) & (rx1 <= ox1) & (ry1 <= oy1);
+}
+constexpr bool equal_flat(const Rect& a, const Rect& b) {
+  return (a.x == b.x) & (a.y == b.y) & (a.w == b.w) & (a.h == b.h);
 }
 constexpr bool overlaps_flat(const Rect& a, const Rect& b) {
   const Length ax1 = a.x + a.w, ay1 = a.y + a.h, bx1 = b.x + b.w, by1 = b.y + b.h;

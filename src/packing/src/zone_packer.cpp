@@ -28,7 +28,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   guards_.reserve(64);
   guard_capacity_ = 64;
   guard_edges_ = no_guards(guard_capacity_);
-  near_.reserve(16);
+  near_.resize(64);
   rejected_.reserve(32);
   make_index_room(64);
   candidates_.reserve(256);
@@ -83,7 +83,7 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
 #endif
 }
 
-std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, const std::vector<Rect>& near) {
+std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, std::span<const Rect> near) {
   const Rect& r = items_.free_rects()[i];
   std::array<Rect, 12> tried;  // 4 corners x 3 pushes
   std::size_t n_tried = 0;
@@ -98,16 +98,26 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
     for (int push = 0; push < 3; ++push) {
       Rect p = start;
       for (int step = 0; step < 16 && contains_flat(r, p); ++step) {
-        const auto g = std::find_if(near.begin(), near.end(), [&](const Rect& z) { return overlaps_flat(z, p); });
-        if (g == near.end()) {
+        // The first guard p lies on, without an early exit (a search that
+        // stopped at it mispredicted: which guard is data): from the last
+        // to the first, each one p lies on taken by a mask.
+        std::size_t first = near.size();
+        for (std::size_t j = near.size(); j-- > 0;) {
+          const std::size_t on = std::size_t{0} - static_cast<std::size_t>(overlaps_flat(near[j], p));
+          first = (j & on) | (first & ~on);
+        }
+        if (first == near.size()) {
           // Pushes often end where an earlier one did: judge each place once.
-          if (std::find(tried.begin(), tried.begin() + n_tried, p) != tried.begin() + n_tried) break;
+          bool seen = false;
+          for (std::size_t t = 0; t < n_tried; ++t) seen |= equal_flat(tried[t], p);
+          if (seen) break;
           tried[n_tried++] = p;
           if (column_held(r, p, o) && zones_free_of_items(p, o.jaw_axis)) return p;
           break;
         }
-        if (push == 0 || (push == 2 && step % 2 == 0)) p.x = from_left ? g->x1() : g->x - p.w;
-        else p.y = from_below ? g->y1() : g->y - p.h;
+        const Rect& g = near[first];
+        if (push == 0 || (push == 2 && step % 2 == 0)) p.x = from_left ? g.x1() : g.x - p.w;
+        else p.y = from_below ? g.y1() : g.y - p.h;
       }
     }
   }
@@ -496,17 +506,19 @@ std::optional<Placement> ZonePacker::place_fitting(Length length, Length width, 
       const Rect& r = ri[i];
       const Area d2 = items_.corner_dist2(i);
       bool near_known = false;
+      std::size_t n_near = 0;
       for (const Orientation& o : orientations_) {
-        if (o.w > r.w || o.h > r.h) continue;
+        if ((o.w > r.w) | (o.h > r.h)) continue;
         const Key key = fit_score(objective_, r, o.w, o.h);
         if (!may_win(key, d2) || !column_may_cross(r, o)) continue;
         if (!near_known) {  // the guards reaching into the region, once for its orientations
-          near_.clear();
-          for (const Rect& g : guards_)
-            if (overlaps_flat(g, r)) near_.push_back(g);
+          // Each guard written, the count advanced only for those that reach in (which do is data).
+          if (near_.size() < guards_.size()) near_.resize(2 * guards_.size());
+          n_near = 0;
+          for (const Rect& g : guards_) near_[n_near] = g, n_near += static_cast<std::size_t>(overlaps_flat(g, r));
           near_known = true;
         }
-        const std::optional<Rect> item = off_the_guards(i, o, near_);
+        const std::optional<Rect> item = off_the_guards(i, o, std::span<const Rect>(near_.data(), n_near));
         if (!item) continue;
         const std::uint64_t t = rank(*item, o);
         if (!wins(key, d2, t)) continue;

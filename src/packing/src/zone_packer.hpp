@@ -113,8 +113,7 @@ class ZonePacker {
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
   /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
   /// `near` (those reaching into the region), or nullopt.
-  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o,
-                                                   const std::vector<Rect>& near);
+  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o, std::span<const Rect> near);
 
   Objective objective_;
   bool free_jaw_axis_;
@@ -149,7 +148,7 @@ class ZonePacker {
   std::size_t guard_capacity_ = 0;
   /// Edges for `capacity` guards, each overlapping nothing.
   static std::vector<std::int32_t> no_guards(std::size_t capacity);
-  std::vector<Rect> near_;    // scratch: the guards reaching into one region
+  std::vector<Rect> near_;    // scratch: the guards reaching into one region (at least as many slots as guards)
   // Scratch lists of storage positions, five of index_stride_ each in one
   // allocation: per orientation the regions its column fits (its holders,
   // the first holder_count_), then regions_at_least() for the scans.

@@ -177,8 +177,11 @@ inline Area fit_score(Objective objective, const Rect& region, Length w, Length 
   switch (objective) {
     case Objective::bestfitVol: return region.area() - w * h;
     case Objective::bestfitDist: {
+      // min and max by arithmetic: GCC branches on std::min here, and which
+      // leftover is shorter is data (the scans score every region).
       const Length a = region.w - w, b = region.h - h;
-      return (std::min(a, b) << 31) + std::max(a, b);
+      const Length d = (a - b) & ((a - b) >> 63);  // a - b if a < b, else 0
+      return ((b + d) << 31) + (a - d);
     }
     case Objective::firstfit: break;
   }
