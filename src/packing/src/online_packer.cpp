@@ -106,15 +106,23 @@ OnlinePacker::~OnlinePacker() = default;
 
 std::optional<Placement> OnlinePacker::place(Length length, Length width, std::optional<JawsAcross> jaws_across) {
   if (length <= 0 || width <= 0) throw std::invalid_argument("item sides must be positive");
-  if (zones_) {
-    // One object from the zone packer's return to the caller's (a lambda
-    // with one return: p is elided into the result, not copied).
-    return [&] {
-      std::optional<Placement> p = zones_->place(length, width, jaws_across);
-      if (p) tray_.push_back({p->item, p->jaw_axis});
-      return p;
-    }();
-  }
+  // Each path a call of its own, made last, so that this function needs no
+  // frame: the zone packer turns most items away by its side bounds, here,
+  // and a frame built for the paths below had cost each of them a dozen
+  // stack moves.
+  if (!zones_) return place_by_engine(length, width, jaws_across);
+  if (!zones_->may_fit(length, width)) return std::nullopt;
+  return place_in_zones(length, width, jaws_across);
+}
+
+std::optional<Placement> OnlinePacker::place_in_zones(Length length, Length width, std::optional<JawsAcross> jaws_across) {
+  // One object from the zone packer's return to the caller's (p is elided into the result, not copied).
+  std::optional<Placement> p = zones_->place(length, width, jaws_across);
+  if (p) tray_.push_back({p->item, p->jaw_axis});
+  return p;
+}
+
+std::optional<Placement> OnlinePacker::place_by_engine(Length length, Length width, std::optional<JawsAcross> jaws_across) {
   // Unrotated: the item's length runs along x. The jaws close across the
   // chosen side, so that side (x for length, y for width) gets the jaw margins.
   const JawsAcross jaws = jaws_across.value_or(width <= length ? JawsAcross::width : JawsAcross::length);

@@ -316,7 +316,7 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
   return false;
 }
 
-std::optional<Placement> ZonePacker::place_fitting(Length length, Length width, std::optional<JawsAcross> jaws) {
+std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
   // Unrotated the item's length runs along x; jaws across the width close along y.
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
   std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
@@ -328,9 +328,11 @@ std::optional<Placement> ZonePacker::place_fitting(Length length, Length width, 
   }
   // Most items late in a stream fit nowhere; the side bounds turn them away
   // before any orientation is built. Every placement needs the item's
-  // footprint (place() asked) and its column each inside a region (the
-  // paper's rule reserves the enlarged box around both; the fallback asks
-  // for them apart), and neither size needs an orientation.
+  // footprint and its column each inside a region (the paper's rule
+  // reserves the enlarged box around both; the fallback asks for them
+  // apart), and neither size needs an orientation. The footprint's bound
+  // (may_fit()) the caller usually asked already; asking again is cheap.
+  if (!items_.may_fit(length, width)) return std::nullopt;
   bool room = false;
   for (int c = 0; c < n_choices; ++c) {
     const auto [cw, ch] = geometry_.column_size(length, width, choices[static_cast<std::size_t>(c)] == JawsAcross::width ? Axis::y : Axis::x);

@@ -66,12 +66,11 @@ class ZonePacker {
  public:
   /// `tie_seed` as in PackParameters: 0 keeps list order on exact ties.
   ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed = 0);
-  std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws) {
-    // Most items late in a stream fit no region (BR7: 60 %), turned away
-    // here, inline, before place_fitting() saves registers for its frame.
-    if (!items_.may_fit(length, width)) return std::nullopt;
-    return place_fitting(length, width, jaws);
-  }
+  std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws);
+  /// False: place() turns the item away (no region is as long and as wide as
+  /// its footprint). Most items late in a stream (BR7: 60 %) end here, which
+  /// the caller asks inline, before place() builds its frame.
+  [[nodiscard]] bool may_fit(Length length, Length width) const noexcept { return items_.may_fit(length, width); }
   /// An object already in the tray: its footprint (and, with margins, its
   /// jaw zones along `jaw_axis`) are taken from both maps.
   void occupy(const Rect& item, Axis jaw_axis);
@@ -91,8 +90,6 @@ class ZonePacker {
     /// the side's start; `column_at_end` with them at its end).
     Rect column, column_at_end;
   };
-  /// place() for an item whose footprint passes items_.may_fit().
-  std::optional<Placement> place_fitting(Length length, Length width, std::optional<JawsAcross> jaws);
   [[nodiscard]] std::size_t orientation_index(const Orientation& o) const noexcept;
   /// Region r's side at corner c across the jaw axis is a tray wall: a
   /// footprint in that corner has no room for its zone there.

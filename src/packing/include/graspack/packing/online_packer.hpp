@@ -190,6 +190,8 @@ class OnlinePacker {
   [[nodiscard]] const PackParameters& params() const noexcept { return params_; }
 
  private:
+  std::optional<Placement> place_in_zones(Length length, Length width, std::optional<JawsAcross> jaws_across);
+  std::optional<Placement> place_by_engine(Length length, Length width, std::optional<JawsAcross> jaws_across);
   void take(const TrayItem& t);
   void check_free(const TrayItem& t, std::size_t ignore) const;
 
