@@ -57,7 +57,7 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   // Branch-free over all guards, in four arrays of 32-bit edges: which guard
   // a candidate lies on is data the predictor cannot learn, and an early
   // exit mispredicted on most calls. The arrays are padded to a multiple of
-  // four with guards that overlap nothing (kNoGuard), so one SSE2 loop of
+  // four with guards that overlap nothing (no_guards()), so one SSE2 loop of
   // four guards a step needs no scalar tail (whose trip count mispredicted).
   const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
   const std::int32_t* gx0 = guard_edges_.data();
@@ -237,6 +237,39 @@ std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, 
     m += static_cast<std::size_t>((w <= r[i].w) & (h <= r[i].h));
   }
   return {dst, m};
+}
+
+std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
+  // The guards' 32-bit edges four at a time (the padding overlaps nothing),
+  // the indices of those that overlap r packed to the front as in
+  // regions_at_least(): which guards reach in is data. A region lies in the
+  // tray, so its edges are exact in 32 bits; a clamped guard edge lies
+  // beyond the tray either way.
+  if (near_.size() < guards_.size()) near_.resize(2 * guards_.size());
+  if (near_index_.size() < guard_capacity_) near_index_.resize(guard_capacity_);
+  const std::size_t n = guards_.size();
+  std::size_t m = 0;
+#if defined(__SSE2__)
+  const std::int32_t* gx0 = guard_edges_.data();
+  const std::int32_t* gy0 = gx0 + guard_capacity_;
+  const std::int32_t* gx1 = gy0 + guard_capacity_;
+  const std::int32_t* gy1 = gx1 + guard_capacity_;
+  const __m128i vx0 = _mm_set1_epi32(narrow(r.x)), vy0 = _mm_set1_epi32(narrow(r.y));
+  const __m128i vx1 = _mm_set1_epi32(narrow(r.x1())), vy1 = _mm_set1_epi32(narrow(r.y1()));
+  const auto at = [](const std::int32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
+  for (std::size_t j = 0; j < n; j += 4) {
+    const __m128i in_x = _mm_and_si128(_mm_cmplt_epi32(at(gx0 + j), vx1), _mm_cmplt_epi32(vx0, at(gx1 + j)));
+    const __m128i in_y = _mm_and_si128(_mm_cmplt_epi32(at(gy0 + j), vy1), _mm_cmplt_epi32(vy0, at(gy1 + j)));
+    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(in_x, in_y))));
+    const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(near_index_.data() + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(j))));
+    m += kPacked.count[bits];
+  }
+#else
+  for (std::size_t j = 0; j < n; ++j) near_index_[m] = static_cast<std::uint32_t>(j), m += static_cast<std::size_t>(overlaps_flat(guards_[j], r));
+#endif
+  for (std::size_t k = 0; k < m; ++k) near_[k] = guards_[near_index_[k]];
+  return m;
 }
 
 bool ZonePacker::column_may_cross(const Rect& r, const Orientation& o) {
@@ -515,9 +548,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         if (!may_win(key, d2) || !column_may_cross(r, o)) continue;
         if (!near_known) {  // the guards reaching into the region, once for its orientations
           // Each guard written, the count advanced only for those that reach in (which do is data).
-          if (near_.size() < guards_.size()) near_.resize(2 * guards_.size());
-          n_near = 0;
-          for (const Rect& g : guards_) near_[n_near] = g, n_near += static_cast<std::size_t>(overlaps_flat(g, r));
+          n_near = guards_reaching_into(r);
           near_known = true;
         }
         const std::optional<Rect> item = off_the_guards(i, o, std::span<const Rect>(near_.data(), n_near));

@@ -146,6 +146,9 @@ class ZonePacker {
   /// Edges for `capacity` guards, each overlapping nothing.
   static std::vector<std::int32_t> no_guards(std::size_t capacity);
   std::vector<Rect> near_;    // scratch: the guards reaching into one region (at least as many slots as guards)
+  std::vector<std::uint32_t> near_index_;  // scratch: their indices (guard_capacity_ slots)
+  /// Writes to near_ the guards overlapping region r, in order; returns how many.
+  std::size_t guards_reaching_into(const Rect& r);
   // Scratch lists of storage positions, five of index_stride_ each in one
   // allocation: per orientation the regions its column fits (its holders,
   // the first holder_count_), then regions_at_least() for the scans.
