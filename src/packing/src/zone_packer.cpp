@@ -28,7 +28,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   guards_.reserve(64);
   guard_capacity_ = 64;
   guard_edges_ = no_guards(guard_capacity_);
-  near_.resize(64);
+  near_.resize(guard_capacity_), near_index_.resize(guard_capacity_);
   rejected_.reserve(32);
   make_index_room(64);
   candidates_.reserve(256);
@@ -41,6 +41,29 @@ namespace {
 std::int32_t narrow(Length v) noexcept {
   return static_cast<std::int32_t>(std::clamp<Length>(v, -2'000'000'000, 2'000'000'000));
 }
+
+#if defined(__SSE2__)
+// A rectangle's narrowed edges, each in all four lanes.
+struct Edges4 {
+  __m128i x0, y0, x1, y1;
+  explicit Edges4(const Rect& r)
+      : x0(_mm_set1_epi32(narrow(r.x))), y0(_mm_set1_epi32(narrow(r.y))),
+        x1(_mm_set1_epi32(narrow(r.x1()))), y1(_mm_set1_epi32(narrow(r.y1()))) {}
+};
+// The guards' edges: four blocks (x0, y0, x1, y1) of `capacity` each from `edges`.
+struct GuardBlocks {
+  const std::int32_t *x0, *y0, *x1, *y1;
+  GuardBlocks(const std::int32_t* edges, std::size_t capacity)
+      : x0(edges), y0(edges + capacity), x1(edges + 2 * capacity), y1(edges + 3 * capacity) {}
+};
+// All ones in the lanes of guards j..j+3 that overlap `r`.
+__m128i guards_overlapping4(const GuardBlocks& g, std::size_t j, const Edges4& r) {
+  const auto at = [&](const std::int32_t* block) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(block + j)); };
+  const __m128i in_x = _mm_and_si128(_mm_cmplt_epi32(at(g.x0), r.x1), _mm_cmplt_epi32(r.x0, at(g.x1)));
+  const __m128i in_y = _mm_and_si128(_mm_cmplt_epi32(at(g.y0), r.y1), _mm_cmplt_epi32(r.y0, at(g.y1)));
+  return _mm_and_si128(in_x, in_y);
+}
+#endif
 }  // namespace
 
 std::vector<std::int32_t> ZonePacker::no_guards(std::size_t capacity) {
@@ -59,23 +82,19 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   // exit mispredicted on most calls. The arrays are padded to a multiple of
   // four with guards that overlap nothing (no_guards()), so one SSE2 loop of
   // four guards a step needs no scalar tail (whose trip count mispredicted).
+  const std::size_t n = guards_.size();
+#if defined(__SSE2__)
+  const GuardBlocks g(guard_edges_.data(), guard_capacity_);
+  const Edges4 e(item);
+  __m128i hit = _mm_setzero_si128();
+  for (std::size_t j = 0; j < n; j += 4) hit = _mm_or_si128(hit, guards_overlapping4(g, j, e));
+  return _mm_movemask_epi8(hit) == 0;
+#else
   const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
   const std::int32_t* gx0 = guard_edges_.data();
   const std::int32_t* gy0 = gx0 + guard_capacity_;
   const std::int32_t* gx1 = gy0 + guard_capacity_;
   const std::int32_t* gy1 = gx1 + guard_capacity_;
-  const std::size_t n = guards_.size();
-#if defined(__SSE2__)
-  const __m128i vx0 = _mm_set1_epi32(x0), vy0 = _mm_set1_epi32(y0), vx1 = _mm_set1_epi32(x1), vy1 = _mm_set1_epi32(y1);
-  const auto at = [](const std::int32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
-  __m128i hit = _mm_setzero_si128();
-  for (std::size_t j = 0; j < n; j += 4) {
-    const __m128i in_x = _mm_and_si128(_mm_cmplt_epi32(at(gx0 + j), vx1), _mm_cmplt_epi32(vx0, at(gx1 + j)));
-    const __m128i in_y = _mm_and_si128(_mm_cmplt_epi32(at(gy0 + j), vy1), _mm_cmplt_epi32(vy0, at(gy1 + j)));
-    hit = _mm_or_si128(hit, _mm_and_si128(in_x, in_y));
-  }
-  return _mm_movemask_epi8(hit) == 0;
-#else
   std::int32_t hit = 0;
   for (std::size_t j = 0; j < n; ++j)
     hit |= static_cast<std::int32_t>((gx0[j] < x1) & (x0 < gx1[j]) & (gy0[j] < y1) & (y0 < gy1[j]));
@@ -245,24 +264,17 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
   // regions_at_least(): which guards reach in is data. A region lies in the
   // tray, so its edges are exact in 32 bits; a clamped guard edge lies
   // beyond the tray either way.
-  if (near_.size() < guards_.size()) near_.resize(2 * guards_.size());
-  if (near_index_.size() < guard_capacity_) near_index_.resize(guard_capacity_);
   const std::size_t n = guards_.size();
   std::size_t m = 0;
 #if defined(__SSE2__)
-  const std::int32_t* gx0 = guard_edges_.data();
-  const std::int32_t* gy0 = gx0 + guard_capacity_;
-  const std::int32_t* gx1 = gy0 + guard_capacity_;
-  const std::int32_t* gy1 = gx1 + guard_capacity_;
-  const __m128i vx0 = _mm_set1_epi32(narrow(r.x)), vy0 = _mm_set1_epi32(narrow(r.y));
-  const __m128i vx1 = _mm_set1_epi32(narrow(r.x1())), vy1 = _mm_set1_epi32(narrow(r.y1()));
-  const auto at = [](const std::int32_t* p) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p)); };
+  const GuardBlocks g(guard_edges_.data(), guard_capacity_);
+  const Edges4 e(r);
+  std::uint32_t* out = near_index_.data();
   for (std::size_t j = 0; j < n; j += 4) {
-    const __m128i in_x = _mm_and_si128(_mm_cmplt_epi32(at(gx0 + j), vx1), _mm_cmplt_epi32(vx0, at(gx1 + j)));
-    const __m128i in_y = _mm_and_si128(_mm_cmplt_epi32(at(gy0 + j), vy1), _mm_cmplt_epi32(vy0, at(gy1 + j)));
-    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(_mm_and_si128(in_x, in_y))));
+    const __m128i on = guards_overlapping4(g, j, e);
+    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(on)));
     const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(near_index_.data() + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(j))));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(j))));
     m += kPacked.count[bits];
   }
 #else
@@ -379,7 +391,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // Without an early exit: which entry matches, if any, is data (std::find's
   // unrolled search mispredicted on most calls).
   bool seen = false;
-  for (const Rejected& r : rejected_) seen |= (r.length == asked.length) & (r.width == asked.width) & (r.jaws == asked.jaws);
+  for (const Rejected& r : rejected_) seen |= r == asked;
   if (seen) return std::nullopt;
   orientations_.clear();
   holders_known_.fill(false);
@@ -596,6 +608,7 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
                     grown.begin() + static_cast<std::ptrdiff_t>(2 * b * guard_capacity_));
       guard_edges_.swap(grown);
       guard_capacity_ *= 2;
+      near_.resize(guard_capacity_), near_index_.resize(guard_capacity_);
     }
     std::int32_t* e = guard_edges_.data();
     e[at] = narrow(z[i].x), e[guard_capacity_ + at] = narrow(z[i].y);

@@ -133,7 +133,8 @@ class ZonePacker {
   struct Rejected {
     Length length, width;
     int jaws;
-    bool operator==(const Rejected&) const = default;
+    // Its compares combined by &: place() matches every entry, and which one is data.
+    bool operator==(const Rejected& o) const { return (length == o.length) & (width == o.width) & (jaws == o.jaws); }
   };
   std::vector<Rejected> rejected_;  // since the tray last changed (occupy())
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
@@ -145,8 +146,10 @@ class ZonePacker {
   std::size_t guard_capacity_ = 0;
   /// Edges for `capacity` guards, each overlapping nothing.
   static std::vector<std::int32_t> no_guards(std::size_t capacity);
-  std::vector<Rect> near_;    // scratch: the guards reaching into one region (at least as many slots as guards)
-  std::vector<std::uint32_t> near_index_;  // scratch: their indices (guard_capacity_ slots)
+  // Scratch, guard_capacity_ slots each (sized with the guards' edges): the
+  // guards reaching into one region, and their indices.
+  std::vector<Rect> near_;
+  std::vector<std::uint32_t> near_index_;
   /// Writes to near_ the guards overlapping region r, in order; returns how many.
   std::size_t guards_reaching_into(const Rect& r);
   // Scratch lists of storage positions, five of index_stride_ each in one
