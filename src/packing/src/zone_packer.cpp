@@ -28,7 +28,7 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   guards_.reserve(64);
   guard_capacity_ = 64;
   guard_edges_ = no_guards(guard_capacity_);
-  near_.resize(guard_capacity_), near_index_.resize(guard_capacity_);
+  near_.resize(guard_capacity_), near_index_.resize(guard_capacity_), near_edges_.resize(4 * guard_capacity_);
   rejected_.reserve(32);
   make_index_room(64);
   candidates_.reserve(256);
@@ -102,41 +102,88 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
 #endif
 }
 
-std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, std::span<const Rect> near) {
+std::size_t ZonePacker::first_guard_under(const Rect& p, std::size_t n_near) const noexcept {
+  // Without an early exit (which guard p lies on is data the predictor
+  // cannot learn): four near guards a step from the last group to the first,
+  // the lowest index of each group that p lies on taken by a mask. The
+  // padding past n_near overlaps nothing; p lies in a region, so its edges
+  // are exact in 32 bits.
+  std::size_t first = n_near;
+#if defined(__SSE2__)
+  const GuardBlocks g(near_edges_.data(), guard_capacity_);
+  const Edges4 e(p);
+  for (std::size_t j = (n_near + 3) & ~std::size_t{3}; j > 0;) {
+    j -= 4;
+    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(guards_overlapping4(g, j, e))));
+    const std::size_t on = std::size_t{0} - static_cast<std::size_t>(bits != 0);
+    first = ((j + static_cast<std::size_t>(__builtin_ctz(bits | 16u))) & on) | (first & ~on);
+  }
+#else
+  for (std::size_t j = n_near; j-- > 0;) {
+    const std::size_t on = std::size_t{0} - static_cast<std::size_t>(overlaps_flat(near_[j], p));
+    first = (j & on) | (first & ~on);
+  }
+#endif
+  return first;
+}
+
+std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, std::size_t n_near) {
   const Rect& r = items_.free_rects()[i];
   std::array<Rect, 12> tried;  // 4 corners x 3 pushes
   std::size_t n_tried = 0;
+  // Pushes often end where an earlier one did: each place is judged once.
+  const auto judge = [&](const Rect& p) {
+    bool seen = false;
+    for (std::size_t t = 0; t < n_tried; ++t) seen |= equal_flat(tried[t], p);
+    if (seen) return false;
+    tried[n_tried++] = p;
+    return column_held(r, p, o) && zones_free_of_items(p, o.jaw_axis);
+  };
   for (int k = 0; k < 4; ++k) {
     const Corner c = static_cast<Corner>((static_cast<int>(items_.corner(i)) + k) % 4);
     const bool from_left = c == Corner::bottom_left || c == Corner::top_left;
     const bool from_below = c == Corner::bottom_left || c == Corner::bottom_right;
+    // Each step moves the footprint just past the first guard it lies on,
+    // away from the corner.
+    const auto past_along_x = [&](Rect p, const Rect& g) { p.x = from_left ? g.x1() : g.x - p.w; return p; };
+    const auto past_along_y = [&](Rect p, const Rect& g) { p.y = from_below ? g.y1() : g.y - p.h; return p; };
     const Rect start = box_at_corner(r, c, o.w, o.h);
-    // Push along x, along y, or alternately: each step moves the footprint
-    // just past the first guard it lies on, away from the corner. A region
-    // holds few guards; 16 steps are more than any push needs.
+    const std::size_t on_start = first_guard_under(start, n_near);
+    // Off every guard at the corner: each push would end here at once.
+    if (on_start == n_near) {
+      if (judge(start)) return start;
+      continue;
+    }
+    // Push along x, along y, or alternately, until the footprint clears the
+    // guards or leaves the region (a region holds few guards; 16 steps are
+    // more than any push needs). The alternate push's first step is the push
+    // along x's, and so is what it finds there: worked out once.
+    const Rect x1 = past_along_x(start, near_[on_start]);
+    const bool x1_inside = contains_flat(r, x1);
+    const std::size_t on_x1 = x1_inside ? first_guard_under(x1, n_near) : n_near;
     for (int push = 0; push < 3; ++push) {
-      Rect p = start;
-      for (int step = 0; step < 16 && contains_flat(r, p); ++step) {
-        // The first guard p lies on, without an early exit (a search that
-        // stopped at it mispredicted: which guard is data): from the last
-        // to the first, each one p lies on taken by a mask.
-        std::size_t first = near.size();
-        for (std::size_t j = near.size(); j-- > 0;) {
-          const std::size_t on = std::size_t{0} - static_cast<std::size_t>(overlaps_flat(near[j], p));
-          first = (j & on) | (first & ~on);
-        }
-        if (first == near.size()) {
-          // Pushes often end where an earlier one did: judge each place once.
-          bool seen = false;
-          for (std::size_t t = 0; t < n_tried; ++t) seen |= equal_flat(tried[t], p);
-          if (seen) break;
-          tried[n_tried++] = p;
-          if (column_held(r, p, o) && zones_free_of_items(p, o.jaw_axis)) return p;
+      // After step 0 (1 for the alternate push, whose step 1 goes along y).
+      Rect p;
+      int step = 1;
+      if (push == 0) {
+        p = x1;
+      } else if (push == 1) {
+        p = past_along_y(start, near_[on_start]);
+      } else {
+        // Where the push along x cleared the guards at x1 it judged that
+        // place already; outside the region both pushes end.
+        if (!x1_inside || on_x1 == n_near) continue;
+        p = past_along_y(x1, near_[on_x1]);
+        step = 2;
+      }
+      for (; step < 16 && contains_flat(r, p); ++step) {
+        const std::size_t first = (push == 0 && step == 1) ? on_x1 : first_guard_under(p, n_near);
+        if (first == n_near) {
+          if (judge(p)) return p;
           break;
         }
-        const Rect& g = near[first];
-        if (push == 0 || (push == 2 && step % 2 == 0)) p.x = from_left ? g.x1() : g.x - p.w;
-        else p.y = from_below ? g.y1() : g.y - p.h;
+        const Rect& g = near_[first];
+        p = (push == 0 || (push == 2 && step % 2 == 0)) ? past_along_x(p, g) : past_along_y(p, g);
       }
     }
   }
@@ -280,7 +327,19 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
 #else
   for (std::size_t j = 0; j < n; ++j) near_index_[m] = static_cast<std::uint32_t>(j), m += static_cast<std::size_t>(overlaps_flat(guards_[j], r));
 #endif
-  for (std::size_t k = 0; k < m; ++k) near_[k] = guards_[near_index_[k]];
+  // Their edges too, for first_guard_under(), padded to a group of four
+  // with guards that overlap nothing.
+  const std::size_t cap = guard_capacity_;
+  std::int32_t* ne = near_edges_.data();
+  for (std::size_t k = 0; k < m; ++k) {
+    const std::size_t j = near_index_[k];
+    near_[k] = guards_[j];
+    for (std::size_t b = 0; b < 4; ++b) ne[b * cap + k] = guard_edges_[b * cap + j];
+  }
+  for (std::size_t k = m; k % 4 != 0; ++k) {
+    ne[k] = ne[cap + k] = std::numeric_limits<std::int32_t>::max();
+    ne[2 * cap + k] = ne[3 * cap + k] = std::numeric_limits<std::int32_t>::min();
+  }
   return m;
 }
 
@@ -563,7 +622,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
           n_near = guards_reaching_into(r);
           near_known = true;
         }
-        const std::optional<Rect> item = off_the_guards(i, o, std::span<const Rect>(near_.data(), n_near));
+        const std::optional<Rect> item = off_the_guards(i, o, n_near);
         if (!item) continue;
         const std::uint64_t t = rank(*item, o);
         if (!wins(key, d2, t)) continue;
@@ -608,7 +667,7 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
                     grown.begin() + static_cast<std::ptrdiff_t>(2 * b * guard_capacity_));
       guard_edges_.swap(grown);
       guard_capacity_ *= 2;
-      near_.resize(guard_capacity_), near_index_.resize(guard_capacity_);
+      near_.resize(guard_capacity_), near_index_.resize(guard_capacity_), near_edges_.resize(4 * guard_capacity_);
     }
     std::int32_t* e = guard_edges_.data();
     e[at] = narrow(z[i].x), e[guard_capacity_ + at] = narrow(z[i].y);

@@ -108,9 +108,11 @@ class ZonePacker {
   /// region (free of items); `known_free`, if given, is a region known to be.
   [[nodiscard]] bool zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect* known_free = nullptr) const;
   [[nodiscard]] bool clear_of_guards(const Rect& item) const noexcept;
-  /// The fallback: `o`'s footprint in items_ region `i`, off the guards in
-  /// `near` (those reaching into the region), or nullopt.
-  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o, std::span<const Rect> near);
+  /// The fallback: `o`'s footprint (which fits the region) in items_ region
+  /// `i`, off the `n_near` guards guards_reaching_into() found for it, or nullopt.
+  [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o, std::size_t n_near);
+  /// The lowest index of the `n_near` near guards that `p` (inside the tray) lies on; n_near if none.
+  [[nodiscard]] std::size_t first_guard_under(const Rect& p, std::size_t n_near) const noexcept;
 
   Objective objective_;
   bool free_jaw_axis_;
@@ -147,10 +149,12 @@ class ZonePacker {
   /// Edges for `capacity` guards, each overlapping nothing.
   static std::vector<std::int32_t> no_guards(std::size_t capacity);
   // Scratch, guard_capacity_ slots each (sized with the guards' edges): the
-  // guards reaching into one region, and their indices.
+  // guards reaching into one region, their indices and their edges (four
+  // blocks as in guard_edges_, padded to a multiple of 4 past the last).
   std::vector<Rect> near_;
   std::vector<std::uint32_t> near_index_;
-  /// Writes to near_ the guards overlapping region r, in order; returns how many.
+  std::vector<std::int32_t> near_edges_;
+  /// Writes to near_ (and near_edges_) the guards overlapping region r, in order; returns how many.
   std::size_t guards_reaching_into(const Rect& r);
   // Scratch lists of storage positions, five of index_stride_ each in one
   // allocation: per orientation the regions its column fits (its holders,
