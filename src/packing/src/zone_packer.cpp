@@ -26,11 +26,8 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
       tie_seed_(tie_seed) {
   // Sized for a full tray once, not grown in every stream.
   guards_.reserve(64);
-  guard_capacity_ = 64;
-  guard_edges_ = no_guards(guard_capacity_);
-  near_.resize(guard_capacity_), near_index_.resize(guard_capacity_), near_edges_.resize(4 * guard_capacity_);
+  lay_out(64, 2 * (64 + 4));
   rejected_.reserve(32);
-  make_index_room(64);
   candidates_.reserve(256);
 }
 
@@ -66,32 +63,42 @@ __m128i guards_overlapping4(const GuardBlocks& g, std::size_t j, const Edges4& r
 #endif
 }  // namespace
 
-std::vector<std::int32_t> ZonePacker::no_guards(std::size_t capacity) {
-  // Empty: its x0 and y0 beyond every edge, its x1 and y1 below every edge
-  // (narrow() keeps edges within +-2e9), so it overlaps no rectangle.
-  std::vector<std::int32_t> edges(4 * capacity);
-  const auto block = [&](std::size_t b) { return edges.begin() + static_cast<std::ptrdiff_t>(b * capacity); };
+void ZonePacker::lay_out(std::size_t guard_capacity, std::size_t index_stride) {
+  if (guard_capacity == guard_capacity_) {  // only the lists grow: the guards' blocks stay where they are
+    words_.resize(kGuardBlocks * guard_capacity + (kScanList + 1) * index_stride);
+    index_stride_ = index_stride;
+    return;
+  }
+  decltype(words_) words(kGuardBlocks * guard_capacity + (kScanList + 1) * index_stride);
+  // No guard: its x0 and y0 beyond every edge, its x1 and y1 below every
+  // edge (narrow() keeps edges within +-2e9), so it overlaps no rectangle.
+  const auto block = [&](std::size_t b) { return words.begin() + static_cast<std::ptrdiff_t>(b * guard_capacity); };
   std::fill(block(0), block(2), std::numeric_limits<std::int32_t>::max());
   std::fill(block(2), block(4), std::numeric_limits<std::int32_t>::min());
-  return edges;
+  // The guards already written (occupy() grows the blocks for one it has just listed).
+  const std::size_t kept = std::min(guards_.size(), guard_capacity_);
+  for (std::size_t b = 0; b < 4; ++b)
+    std::copy_n(words_.begin() + static_cast<std::ptrdiff_t>(b * guard_capacity_), kept, block(b));
+  words_.swap(words);
+  guard_capacity_ = guard_capacity, index_stride_ = index_stride;
 }
 
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   // Branch-free over all guards, in four arrays of 32-bit edges: which guard
   // a candidate lies on is data the predictor cannot learn, and an early
   // exit mispredicted on most calls. The arrays are padded to a multiple of
-  // four with guards that overlap nothing (no_guards()), so one SSE2 loop of
+  // four with guards that overlap nothing (lay_out()), so one SSE2 loop of
   // four guards a step needs no scalar tail (whose trip count mispredicted).
   const std::size_t n = guards_.size();
 #if defined(__SSE2__)
-  const GuardBlocks g(guard_edges_.data(), guard_capacity_);
+  const GuardBlocks g(guard_edges(), guard_capacity_);
   const Edges4 e(item);
   __m128i hit = _mm_setzero_si128();
   for (std::size_t j = 0; j < n; j += 4) hit = _mm_or_si128(hit, guards_overlapping4(g, j, e));
   return _mm_movemask_epi8(hit) == 0;
 #else
   const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
-  const std::int32_t* gx0 = guard_edges_.data();
+  const std::int32_t* gx0 = guard_edges();
   const std::int32_t* gy0 = gx0 + guard_capacity_;
   const std::int32_t* gx1 = gy0 + guard_capacity_;
   const std::int32_t* gy1 = gx1 + guard_capacity_;
@@ -110,7 +117,7 @@ std::size_t ZonePacker::first_guard_under(const Rect& p, std::size_t n_near) con
   // are exact in 32 bits.
   std::size_t first = n_near;
 #if defined(__SSE2__)
-  const GuardBlocks g(near_edges_.data(), guard_capacity_);
+  const GuardBlocks g(near_edges(), guard_capacity_);
   const Edges4 e(p);
   for (std::size_t j = (n_near + 3) & ~std::size_t{3}; j > 0;) {
     j -= 4;
@@ -120,7 +127,7 @@ std::size_t ZonePacker::first_guard_under(const Rect& p, std::size_t n_near) con
   }
 #else
   for (std::size_t j = n_near; j-- > 0;) {
-    const std::size_t on = std::size_t{0} - static_cast<std::size_t>(overlaps_flat(near_[j], p));
+    const std::size_t on = std::size_t{0} - static_cast<std::size_t>(overlaps_flat(guards_[near_index()[j]], p));
     first = (j & on) | (first & ~on);
   }
 #endif
@@ -129,6 +136,7 @@ std::size_t ZonePacker::first_guard_under(const Rect& p, std::size_t n_near) con
 
 std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation& o, std::size_t n_near) {
   const Rect& r = items_.free_rects()[i];
+  const auto near = [&](std::size_t k) -> const Rect& { return guards_[near_index()[k]]; };
   std::array<Rect, 12> tried;  // 4 corners x 3 pushes
   std::size_t n_tried = 0;
   // Pushes often end where an earlier one did: each place is judged once.
@@ -158,7 +166,7 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
     // guards or leaves the region (a region holds few guards; 16 steps are
     // more than any push needs). The alternate push's first step is the push
     // along x's, and so is what it finds there: worked out once.
-    const Rect x1 = past_along_x(start, near_[on_start]);
+    const Rect x1 = past_along_x(start, near(on_start));
     const bool x1_inside = contains_flat(r, x1);
     const std::size_t on_x1 = x1_inside ? first_guard_under(x1, n_near) : n_near;
     for (int push = 0; push < 3; ++push) {
@@ -168,12 +176,12 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
       if (push == 0) {
         p = x1;
       } else if (push == 1) {
-        p = past_along_y(start, near_[on_start]);
+        p = past_along_y(start, near(on_start));
       } else {
         // Where the push along x cleared the guards at x1 it judged that
         // place already; outside the region both pushes end.
         if (!x1_inside || on_x1 == n_near) continue;
-        p = past_along_y(x1, near_[on_x1]);
+        p = past_along_y(x1, near(on_x1));
         step = 2;
       }
       for (; step < 16 && contains_flat(r, p); ++step) {
@@ -182,7 +190,7 @@ std::optional<Rect> ZonePacker::off_the_guards(std::size_t i, const Orientation&
           if (judge(p)) return p;
           break;
         }
-        const Rect& g = near_[first];
+        const Rect& g = near(first);
         p = (push == 0 || (push == 2 && step % 2 == 0)) ? past_along_x(p, g) : past_along_y(p, g);
       }
     }
@@ -314,9 +322,9 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
   const std::size_t n = guards_.size();
   std::size_t m = 0;
 #if defined(__SSE2__)
-  const GuardBlocks g(guard_edges_.data(), guard_capacity_);
+  const GuardBlocks g(guard_edges(), guard_capacity_);
   const Edges4 e(r);
-  std::uint32_t* out = near_index_.data();
+  std::uint32_t* out = near_index();
   for (std::size_t j = 0; j < n; j += 4) {
     const __m128i on = guards_overlapping4(g, j, e);
     const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(on)));
@@ -325,16 +333,17 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
     m += kPacked.count[bits];
   }
 #else
-  for (std::size_t j = 0; j < n; ++j) near_index_[m] = static_cast<std::uint32_t>(j), m += static_cast<std::size_t>(overlaps_flat(guards_[j], r));
+  std::uint32_t* out = near_index();
+  for (std::size_t j = 0; j < n; ++j) out[m] = static_cast<std::uint32_t>(j), m += static_cast<std::size_t>(overlaps_flat(guards_[j], r));
 #endif
   // Their edges too, for first_guard_under(), padded to a group of four
   // with guards that overlap nothing.
   const std::size_t cap = guard_capacity_;
-  std::int32_t* ne = near_edges_.data();
+  std::int32_t* ne = near_edges();
+  const std::int32_t* ge = guard_edges();
   for (std::size_t k = 0; k < m; ++k) {
-    const std::size_t j = near_index_[k];
-    near_[k] = guards_[j];
-    for (std::size_t b = 0; b < 4; ++b) ne[b * cap + k] = guard_edges_[b * cap + j];
+    const std::size_t j = out[k];
+    for (std::size_t b = 0; b < 4; ++b) ne[b * cap + k] = ge[b * cap + j];
   }
   for (std::size_t k = m; k % 4 != 0; ++k) {
     ne[k] = ne[cap + k] = std::numeric_limits<std::int32_t>::max();
@@ -660,16 +669,8 @@ void ZonePacker::occupy(const Rect& item, Axis jaw_axis) {
   for (int i = 0, n = geometry_.guarded_zones(item, jaw_axis, z); i < n; ++i) {
     guards_.push_back(z[i]);
     const std::size_t at = guards_.size() - 1;
-    if (at == guard_capacity_) {  // each block moves to twice the room
-      std::vector<std::int32_t> grown = no_guards(2 * guard_capacity_);
-      for (std::size_t b = 0; b < 4; ++b)
-        std::copy_n(guard_edges_.begin() + static_cast<std::ptrdiff_t>(b * guard_capacity_), guard_capacity_,
-                    grown.begin() + static_cast<std::ptrdiff_t>(2 * b * guard_capacity_));
-      guard_edges_.swap(grown);
-      guard_capacity_ *= 2;
-      near_.resize(guard_capacity_), near_index_.resize(guard_capacity_), near_edges_.resize(4 * guard_capacity_);
-    }
-    std::int32_t* e = guard_edges_.data();
+    if (at == guard_capacity_) lay_out(2 * guard_capacity_, index_stride_);  // each block moves to twice the room
+    std::int32_t* e = words_.data();
     e[at] = narrow(z[i].x), e[guard_capacity_ + at] = narrow(z[i].y);
     e[2 * guard_capacity_ + at] = narrow(z[i].x1()), e[3 * guard_capacity_ + at] = narrow(z[i].y1());
   }

@@ -53,7 +53,9 @@
 #include <array>
 #include <cstdint>
 #include <optional>
+#include <memory>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "graspack/packing/free_region_packer.hpp"
@@ -61,6 +63,28 @@
 #include "zone_geometry.hpp"
 
 namespace graspack::packing::detail {
+
+/// An allocator whose vectors leave new elements uninitialised (resize()
+/// zeroes nothing): scratch written before it is read.
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  using value_type = T;
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  UninitialisedAllocator() = default;
+  template <typename U>
+  explicit UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
 
 class ZonePacker {
  public:
@@ -111,7 +135,7 @@ class ZonePacker {
   /// The fallback: `o`'s footprint (which fits the region) in items_ region
   /// `i`, off the `n_near` guards guards_reaching_into() found for it, or nullopt.
   [[nodiscard]] std::optional<Rect> off_the_guards(std::size_t i, const Orientation& o, std::size_t n_near);
-  /// The lowest index of the `n_near` near guards that `p` (inside the tray) lies on; n_near if none.
+  /// The lowest index among the `n_near` near guards of one that `p` (inside the tray) lies on; n_near if none.
   [[nodiscard]] std::size_t first_guard_under(const Rect& p, std::size_t n_near) const noexcept;
 
   Objective objective_;
@@ -140,38 +164,41 @@ class ZonePacker {
   };
   std::vector<Rejected> rejected_;  // since the tray last changed (occupy())
   std::vector<Rect> guards_;  // every tray item's jaw zones grown by the safety margin
-  // Their edges, for clear_of_guards(): four blocks (x0, y0, x1, y1) of
-  // guard_capacity_ (a multiple of 4) each in one allocation (a tray's
-  // scratch costs few); past guards_.size() each holds a guard that
-  // overlaps nothing.
-  std::vector<std::int32_t> guard_edges_;
-  std::size_t guard_capacity_ = 0;
-  /// Edges for `capacity` guards, each overlapping nothing.
-  static std::vector<std::int32_t> no_guards(std::size_t capacity);
-  // Scratch, guard_capacity_ slots each (sized with the guards' edges): the
-  // guards reaching into one region, their indices and their edges (four
-  // blocks as in guard_edges_, padded to a multiple of 4 past the last).
-  std::vector<Rect> near_;
-  std::vector<std::uint32_t> near_index_;
-  std::vector<std::int32_t> near_edges_;
-  /// Writes to near_ (and near_edges_) the guards overlapping region r, in order; returns how many.
+  // One allocation (a tray's scratch costs few: BR7 streams are short, and
+  // buffers past the allocator's small sizes cost it most) holds, in blocks
+  // of guard_capacity_ (a multiple of 4) 32-bit words:
+  //   0-3  the guards' edges x0, y0, x1, y1, for clear_of_guards(); past
+  //        guards_.size() each holds a guard that overlaps nothing;
+  //   4-7  the same for the guards reaching into one region (scratch of
+  //        guards_reaching_into(), padded to a multiple of 4 likewise);
+  //   8    their indices into guards_;
+  // then five lists of storage positions, index_stride_ each: per
+  // orientation the regions its column fits (its holders, the first
+  // holder_count_), then regions_at_least() for the scans. Only the
+  // guards' edges outlive a place() call.
+  std::vector<std::int32_t, UninitialisedAllocator<std::int32_t>> words_;
+  std::size_t guard_capacity_ = 0, index_stride_ = 0;
+  [[nodiscard]] const std::int32_t* guard_edges() const noexcept { return words_.data(); }
+  [[nodiscard]] std::int32_t* near_edges() noexcept { return words_.data() + 4 * guard_capacity_; }
+  [[nodiscard]] const std::int32_t* near_edges() const noexcept { return words_.data() + 4 * guard_capacity_; }
+  // Unsigned views of the same words (a signed and an unsigned integer type may alias).
+  [[nodiscard]] std::uint32_t* near_index() noexcept { return reinterpret_cast<std::uint32_t*>(words_.data() + 8 * guard_capacity_); }
+  [[nodiscard]] const std::uint32_t* near_index() const noexcept { return reinterpret_cast<const std::uint32_t*>(words_.data() + 8 * guard_capacity_); }
+  static constexpr std::size_t kGuardBlocks = 9;
+  /// Lays the words out for `guard_capacity` guards and lists of `index_stride`, keeping the guards' edges.
+  void lay_out(std::size_t guard_capacity, std::size_t index_stride);
+  /// Writes to the near blocks the guards overlapping region r, in order; returns how many.
   std::size_t guards_reaching_into(const Rect& r);
-  // Scratch lists of storage positions, five of index_stride_ each in one
-  // allocation: per orientation the regions its column fits (its holders,
-  // the first holder_count_), then regions_at_least() for the scans.
-  std::vector<std::uint32_t> index_scratch_;
-  std::size_t index_stride_ = 0;
   std::array<std::size_t, 4> holder_count_{};
   std::array<bool, 4> holders_known_{};
   static constexpr std::size_t kScanList = 4;  // index_list(): after the four orientations' holders
-  [[nodiscard]] std::uint32_t* index_list(std::size_t k) noexcept { return index_scratch_.data() + k * index_stride_; }
+  [[nodiscard]] std::uint32_t* index_list(std::size_t k) noexcept {
+    return reinterpret_cast<std::uint32_t*>(words_.data() + kGuardBlocks * guard_capacity_) + k * index_stride_;
+  }
   /// Sizes the lists for `regions` regions and a group's full store
   /// (regions_at_least()); place() calls it before any list is written.
   void make_index_room(std::size_t regions) {
-    if (const std::size_t need = regions + 4; index_stride_ < need) {
-      index_stride_ = 2 * need;  // grown rarely, for every list at once
-      index_scratch_.resize((kScanList + 1) * index_stride_);
-    }
+    if (const std::size_t need = regions + 4; index_stride_ < need) lay_out(guard_capacity_, 2 * need);  // rarely, for every list at once
   }
   /// A primary candidate: an orientation's enlarged box at a region's corner.
   struct Candidate {
