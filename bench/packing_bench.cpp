@@ -53,19 +53,28 @@ const std::vector<std::vector<packing::ItemBox>>& br7_streams() {
 
 const packing::Length kTrayW = packing::from_mm(587), kTrayH = packing::from_mm(233);
 
-/// Packs the BR7 streams in turn, one per iteration; us_per_item per offered item.
+/// Packs the BR7 streams in turn, one per iteration; us_per_item per offered
+/// item, us_per_placed per item placed (a policy that packs more items does
+/// more work per stream).
 void pack_br7(benchmark::State& state, const packing::PackParameters& prm, std::string label) {
   const auto& streams = br7_streams();
-  std::size_t k = 0, items = 0;
+  std::size_t k = 0, items = 0, placed = 0;
   for (auto _ : state) {
     const auto& s = streams[k++ % streams.size()];
     packing::OnlinePacker p(kTrayW, kTrayH, prm);
-    for (const auto& it : s) benchmark::DoNotOptimize(p.place(it.length, it.width));
+    for (const auto& it : s) {
+      const auto r = p.place(it.length, it.width);
+      placed += static_cast<std::size_t>(r.has_value());
+      benchmark::DoNotOptimize(r);
+    }
     items += s.size();
   }
   state.SetLabel(label);
-  state.counters["us_per_item"] = benchmark::Counter(static_cast<double>(items) * 1e-6,
-                                                     benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const auto per = [](std::size_t n) {
+    return benchmark::Counter(static_cast<double>(n) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  };
+  state.counters["us_per_item"] = per(items);
+  state.counters["us_per_placed"] = per(placed);
 }
 
 void BM_PackBR7(benchmark::State& state) {
