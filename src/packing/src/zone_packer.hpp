@@ -52,8 +52,8 @@
 // jaws 74.3 % against 74.2 %) at half the cost per item.
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <utility>
 #include <vector>
