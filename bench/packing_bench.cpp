@@ -53,9 +53,15 @@ const std::vector<std::vector<packing::ItemBox>>& br7_streams() {
 
 const packing::Length kTrayW = packing::from_mm(587), kTrayH = packing::from_mm(233);
 
+/// Microseconds per one of `n` things: `n` summed over all iterations
+/// (kIsRate) or counted in each (kIsIterationInvariantRate).
+benchmark::Counter us_per(std::size_t n, benchmark::Counter::Flags rate) {
+  return benchmark::Counter(static_cast<double>(std::max<std::size_t>(n, 1)) * 1e-6, rate | benchmark::Counter::kInvert);
+}
+
 /// Packs the BR7 streams in turn, one per iteration; us_per_item per offered
-/// item, us_per_placed per item placed (a policy that packs more items does
-/// more work per stream).
+/// item, us_per_placement per item placed (a policy that packs more items
+/// does more work per stream).
 void pack_br7(benchmark::State& state, const packing::PackParameters& prm, std::string label) {
   const auto& streams = br7_streams();
   std::size_t k = 0, items = 0, placed = 0;
@@ -70,11 +76,8 @@ void pack_br7(benchmark::State& state, const packing::PackParameters& prm, std::
     items += s.size();
   }
   state.SetLabel(label);
-  const auto per = [](std::size_t n) {
-    return benchmark::Counter(static_cast<double>(n) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
-  };
-  state.counters["us_per_item"] = per(items);
-  state.counters["us_per_placed"] = per(placed);
+  state.counters["us_per_item"] = us_per(items, benchmark::Counter::kIsRate);
+  state.counters["us_per_placement"] = us_per(placed, benchmark::Counter::kIsRate);
 }
 
 void BM_PackBR7(benchmark::State& state) {
@@ -139,13 +142,9 @@ void pack_items(benchmark::State& state, const packing::PackParameters& prm, con
       regions = std::max(regions, p.free_region_count());
     }
   }
-  const auto per = [](std::size_t n) {
-    return benchmark::Counter(static_cast<double>(std::max<std::size_t>(n, 1)) * 1e-6,
-                              benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  };
   state.SetLabel(std::string(packing::name(prm.algorithm)));
-  state.counters["us_per_item"] = per(items.size());
-  state.counters["us_per_placement"] = per(placed);
+  state.counters["us_per_item"] = us_per(items.size(), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["us_per_placement"] = us_per(placed, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["free_regions_max"] = static_cast<double>(regions);
   state.counters["placed"] = static_cast<double>(placed);
 }

@@ -61,6 +61,12 @@ __m128i guards_overlapping4(const GuardBlocks& g, std::size_t j, const Edges4& r
   return _mm_and_si128(in_x, in_y);
 }
 #endif
+
+// A guard that overlaps nothing: its x0 and y0 beyond every edge, its x1 and
+// y1 below every edge (narrow() keeps edges within +-2e9). It pads the
+// guards' blocks to a multiple of four.
+constexpr std::int32_t kNoGuardStart = std::numeric_limits<std::int32_t>::max();
+constexpr std::int32_t kNoGuardEnd = std::numeric_limits<std::int32_t>::min();
 }  // namespace
 
 void ZonePacker::lay_out(std::size_t guard_capacity, std::size_t index_stride) {
@@ -70,11 +76,9 @@ void ZonePacker::lay_out(std::size_t guard_capacity, std::size_t index_stride) {
     return;
   }
   decltype(words_) words(kGuardBlocks * guard_capacity + (kScanList + 1) * index_stride);
-  // No guard: its x0 and y0 beyond every edge, its x1 and y1 below every
-  // edge (narrow() keeps edges within +-2e9), so it overlaps no rectangle.
   const auto block = [&](std::size_t b) { return words.begin() + static_cast<std::ptrdiff_t>(b * guard_capacity); };
-  std::fill(block(0), block(2), std::numeric_limits<std::int32_t>::max());
-  std::fill(block(2), block(4), std::numeric_limits<std::int32_t>::min());
+  std::fill(block(0), block(2), kNoGuardStart);
+  std::fill(block(2), block(4), kNoGuardEnd);
   // The guards already written (occupy() grows the blocks for one it has just listed).
   const std::size_t kept = std::min(guards_.size(), guard_capacity_);
   for (std::size_t b = 0; b < 4; ++b)
@@ -321,10 +325,10 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
   // beyond the tray either way.
   const std::size_t n = guards_.size();
   std::size_t m = 0;
+  std::uint32_t* out = near_index();
 #if defined(__SSE2__)
   const GuardBlocks g(guard_edges(), guard_capacity_);
   const Edges4 e(r);
-  std::uint32_t* out = near_index();
   for (std::size_t j = 0; j < n; j += 4) {
     const __m128i on = guards_overlapping4(g, j, e);
     const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(on)));
@@ -333,11 +337,10 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
     m += kPacked.count[bits];
   }
 #else
-  std::uint32_t* out = near_index();
   for (std::size_t j = 0; j < n; ++j) out[m] = static_cast<std::uint32_t>(j), m += static_cast<std::size_t>(overlaps_flat(guards_[j], r));
 #endif
   // Their edges too, for first_guard_under(), padded to a group of four
-  // with guards that overlap nothing.
+  // as the guards' blocks are.
   const std::size_t cap = guard_capacity_;
   std::int32_t* ne = near_edges();
   const std::int32_t* ge = guard_edges();
@@ -346,8 +349,8 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
     for (std::size_t b = 0; b < 4; ++b) ne[b * cap + k] = ge[b * cap + j];
   }
   for (std::size_t k = m; k % 4 != 0; ++k) {
-    ne[k] = ne[cap + k] = std::numeric_limits<std::int32_t>::max();
-    ne[2 * cap + k] = ne[3 * cap + k] = std::numeric_limits<std::int32_t>::min();
+    ne[k] = ne[cap + k] = kNoGuardStart;
+    ne[2 * cap + k] = ne[3 * cap + k] = kNoGuardEnd;
   }
   return m;
 }
