@@ -25,6 +25,7 @@
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/grasp/target.hpp"
 #include "graspack/instances/br_generator.hpp"
+#include "graspack/instances/problem.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
@@ -33,6 +34,7 @@
 #include "graspack/packing/online_packer.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/validation/validator.hpp"
+#include "graspack/vision/image_io.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 
@@ -62,7 +64,9 @@ std::pair<Length, Length> tray_of(const std::pair<double, double>& tray) {
 /// first two columns; a generate() result's length_mm/width_mm also works
 /// through the Python wrapper).
 std::vector<packing::ItemBox> items_of(const Array& a) {
-  if (a.ndim() != 2 || a.shape(1) < 2) throw std::invalid_argument("items: want an (N, 2) array of length, width in mm");
+  if (a.ndim() != 2 || a.shape(1) != 2) throw std::invalid_argument("items: want an (N, 2) array of length, width in mm");
+  if (a.shape(0) > instances::Limits::kMaxItems)  // the CLI's limit per stream
+    throw std::invalid_argument("items: stream has more than " + std::to_string(instances::Limits::kMaxItems) + " items");
   std::vector<packing::ItemBox> out;
   out.reserve(static_cast<std::size_t>(a.shape(0)));
   const auto r = a.unchecked<2>();
@@ -174,15 +178,24 @@ struct Truth {
 /// The camera: None (the simulated wrist camera), a Truth from render()
 /// (its scene's camera) or a JSON camera spec (graspack render --help).
 vision::Camera camera_of(const py::object& camera, int width, int height) {
-  if (camera.is_none()) return vision::Camera::looking_down();
-  if (py::isinstance<Truth>(camera)) return camera.cast<const Truth&>().scene.camera;
-  if (py::isinstance<py::str>(camera))
-    return vision::parse_camera(camera.cast<std::string>(), width > 0 ? width : 640, height > 0 ? height : 480);
-  throw std::invalid_argument("camera: None, a Truth from render() or a JSON camera spec");
+  const vision::Camera cam = [&] {
+    if (camera.is_none()) return vision::Camera::looking_down();
+    if (py::isinstance<Truth>(camera)) return camera.cast<const Truth&>().scene.camera;
+    if (py::isinstance<py::str>(camera))
+      return vision::parse_camera(camera.cast<std::string>(), width > 0 ? width : 640, height > 0 ? height : 480);
+    throw py::type_error("camera: None, a Truth from render() or a JSON camera spec");
+  }();
+  const vision::Intrinsics& k = cam.intrinsics();
+  if (width > 0 && (k.width != width || k.height != height))  // as graspack grasp --image --camera
+    throw std::invalid_argument("camera: the camera is " + std::to_string(k.width) + " x " + std::to_string(k.height) +
+                                " pixels, the image " + std::to_string(width) + " x " + std::to_string(height));
+  return cam;
 }
 
 cv::Mat image_of(const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& a) {
   if (a.ndim() != 3 || a.shape(2) != 3) throw std::invalid_argument("image: want an (H, W, 3) uint8 BGR array");
+  vision::check_image_size(static_cast<int>(std::min<py::ssize_t>(a.shape(1), 1 << 30)),
+                           static_cast<int>(std::min<py::ssize_t>(a.shape(0), 1 << 30)), "image");
   cv::Mat m(static_cast<int>(a.shape(0)), static_cast<int>(a.shape(1)), CV_8UC3);
   std::memcpy(m.data, a.data(), static_cast<std::size_t>(a.size()));
   return m;
@@ -191,6 +204,7 @@ cv::Mat image_of(const py::array_t<std::uint8_t, py::array::c_style | py::array:
 core::Gripper gripper_of(const py::object& g) {
   core::Gripper out;
   if (g.is_none()) return out;
+  if (!py::isinstance<py::dict>(g)) throw py::type_error("gripper: None or a dict of the gripper's values");
   for (const auto& [k, v] : g.cast<py::dict>()) {
     const std::string key = k.cast<std::string>();
     const double x = v.cast<double>();
@@ -203,6 +217,7 @@ core::Gripper gripper_of(const py::object& g) {
     else throw std::invalid_argument("gripper: unknown key '" + key +
                                      "' (jaw_thickness_mm, jaw_clearance_mm, jaw_length_mm, max_opening_mm, friction)");
   }
+  experiment::check_gripper(out, "gripper: ");  // the CLI's ranges
   return out;
 }
 
@@ -511,6 +526,7 @@ PYBIND11_MODULE(_graspack, m) {
   m.def(
       "_run",
       [](const std::string& file, const std::string& out, int jobs, const std::string& shard, bool force, bool resume) {
+        if (jobs < 0 || jobs > 1024) throw std::invalid_argument("jobs: " + std::to_string(jobs) + " is outside 0..1024");
         experiment::RunControl c;
         c.jobs = jobs;
         c.resume = resume;

@@ -27,7 +27,7 @@ install(TARGETS graspack_core EXPORT graspackTargets)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 graspack_module(io
-  SOURCES io/src/error.cpp io/src/text.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp io/src/units.cpp
+  SOURCES io/src/error.cpp io/src/text.cpp io/src/read.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp io/src/units.cpp
   DEPS fmt::fmt
   PRIVATE_DEPS CSV::csv)
 graspack_module(instances
@@ -42,7 +42,7 @@ graspack_module(packing
   PRIVATE_DEPS glpk::glpk)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp
-          vision/src/outline_io.cpp
+          vision/src/outline_io.cpp vision/src/image_io.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp

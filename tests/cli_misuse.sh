@@ -37,12 +37,11 @@ expect_error "--friction: -1 is outside" "$GP" grasp --friction -1 --trials 1
 expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
 expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws, jaws_outer$" "$GP" pack --class BR1 --policy foo
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
-expect_error "need one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
+expect_error "policy 'shared' runs in no cell: .*one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
 expect_error "^graspack: error: --tie-seeds: bad range list 'abc'" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
 expect_error "^graspack: error: --safety: safety '4x': a margin in mm, errors or errors:K" "$GP" tidy --safety 4x --out td.csv
 expect_error "^graspack: error: --safety: safety 'errors:0': k must be in" "$GP" tidy --safety errors:0 --out td.csv
 expect_error "^graspack: error: --bound-nodes: Value 0 not in range" "$GP" pack --class BR1 --knapsack-bound --bound-nodes 0 --out kb.csv
-expect_error "^graspack: error: --bound-seconds: nan is not a number of seconds" "$GP" pack --class BR1 --knapsack-bound --bound-seconds nan --out kb.csv
 expect_error "^graspack: error: --tie-seeds: a trace, regions or drawing holds the layouts of one tie seed" "$GP" pack --class BR1 --tie-seeds 0-2 --trace t.csv --out ties.csv
 "$GP" pack --class BR3 --problems 1 --trace state.csv --out state_rows.csv > /dev/null
 { head -n 3 state.csv; sed -n 2p state.csv | awk -F, -v OFS=, '{$15 = 2; print}'; } > overlap.csv
@@ -163,6 +162,125 @@ expect_error "adir: is a folder" "$GP" compare cmp.csv --factor algorithm --out 
 # Levels measured on different problems: nothing pairs, an error (and no --out file).
 printf 'problem,stream_seed,algorithm,density\n1,1,a,0.5\n1,2,a,0.6\n2,1,b,0.7\n2,2,b,0.8\n' > cmp2.csv
 expect_error "cmp2.csv: no observation has a value under two levels of algorithm with the same key columns (problem,stream_seed)" "$GP" compare cmp2.csv --factor algorithm --out c2.csv
+# ---- Hostile input: each class of the adversarial suite (issue 40) ----
+PY=python3; [ -x /usr/bin/python3 ] && PY=/usr/bin/python3
+# Images: tiny, truncated, claiming a huge size, not an image, too large.
+"$PY" - <<'PYEOF'
+import struct, zlib
+def png(w, h, fill=128):
+    raw = b"".join(b"\x00" + bytes([fill]) * (w * 3) for _ in range(h))
+    def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
+    return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
+for w, h in [(1, 1), (7, 7), (640, 1), (5, 480), (8193, 40)]:
+    open(f"tiny_{w}x{h}.png", "wb").write(png(w, h))
+whole = png(64, 64)
+open("truncated.png", "wb").write(whole[: len(whole) // 2])
+head = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + struct.pack(">IIBBBBB", 20000, 20000, 8, 2, 0, 0, 0)
+open("claims_huge.png", "wb").write(head + b"\x00" * 64)
+open("notimage.png", "wb").write(b"hello, I am text\n")
+PYEOF
+for wh in 1x1 7x7 640x1 5x480; do
+  expect_error "^graspack: error: tiny_$wh.png: the PNG image is ${wh/x/ x } px; images must be 32..8192 px on each side$" "$GP" grasp --image "tiny_$wh.png" --out img.csv
+done
+expect_error "^graspack: error: tiny_8193x40.png: the PNG image is 8193 x 40 px" "$GP" grasp --image tiny_8193x40.png --out img.csv
+expect_error "^graspack: error: truncated.png: a damaged or truncated PNG image" "$GP" grasp --image truncated.png --out img.csv
+expect_error "^graspack: error: claims_huge.png: the PNG image is 20000 x 20000 px" "$GP" grasp --image claims_huge.png --out img.csv
+expect_error "^graspack: error: notimage.png: not a PNG, JPEG, BMP or TIFF image$" "$GP" grasp --image notimage.png --out img.csv
+mkdir -p masks && cp truncated.png masks/m.png
+expect_error "^graspack: error: masks/m.png: a damaged or truncated PNG image" "$GP" grasp --objects masks --trials 1 --out img.csv
+# Readers never block: a FIFO without a writer is refused after GRASPACK_INPUT_TIMEOUT seconds.
+mkfifo silent
+export GRASPACK_INPUT_TIMEOUT=1
+t0=$(date +%s)
+expect_error "^graspack: error: silent: no data for 1 s (a FIFO or pipe without a writer?)" "$GP" pack --stream silent
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" generate --from silent
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" validate --trace silent
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" run silent
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" render --scene silent --out r.png
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" grasp --image silent --out img.csv
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" compare silent --factor algorithm
+expect_error "^graspack: error: silent: no data for 1 s" "$GP" pack --class BR1 --tray-state silent
+[ $(( $(date +%s) - t0 )) -lt 30 ] || fail "the silent FIFO readers took more than 30 s"
+GRASPACK_INPUT_TIMEOUT=0 expect_error "^graspack: error: GRASPACK_INPUT_TIMEOUT: '0' is not a number of seconds in 1..86400$" "$GP" pack --stream silent
+unset GRASPACK_INPUT_TIMEOUT
+# All or nothing: one output that cannot be written leaves no other behind.
+if [ -w /dev/full ]; then
+  expect_error "^graspack: error: /dev/full: write failed" "$GP" pack --class BR1 --problems 1 --out aon.csv --trace /dev/full
+  expect_error "^graspack: error: /dev/full: write failed" "$GP" pack --class BR1 --problems 1 --out aon.csv --svg /dev/full
+  expect_error "^graspack: error: /dev/full: write failed" "$GP" render --scene box --out aon.png --truth /dev/full
+  # An experiment keeps its journal for --resume, and says so; nothing else is written.
+  set +e; "$GP" tidy --objects 3 --scenes 1 --no-timing --out aon_t.csv --summary /dev/full > /dev/null 2> "$L/err"; rc=$?; set -e
+  [ $rc -eq 2 ] && [ "$(wc -l < "$L/err")" -eq 1 ] || fail "tidy --summary /dev/full: exit $rc: $(cat "$L/err")"
+  grep -q "nothing was written, the finished cells stay in aon_t.csv.journal: run again with --resume" "$L/err" || fail "tidy --summary /dev/full: $(cat "$L/err")"
+  [ ! -e aon_t.csv ] && [ ! -e aon_t.meta.json ] && [ -f aon_t.csv.journal ] || fail "tidy --summary /dev/full left outputs: $(ls aon_t*)"
+  "$GP" tidy --objects 3 --scenes 1 --no-timing --out aon_t.csv --resume > /dev/null 2>&1
+  [ -f aon_t.csv ] && [ -f aon_t_summary.csv ] && [ ! -e aon_t.csv.journal ] || fail "tidy --resume after a failed write: $(ls aon_t*)"
+  rm -f aon_t*
+  for what in --help --version; do
+    set +e; "$GP" $what > /dev/full 2> "$L/err"; rc=$?; set -e
+    [ $rc -eq 2 ] && grep -q "standard output: write failed" "$L/err" || fail "graspack $what > /dev/full: exit $rc"
+  done
+  cases=$((cases + 4))
+fi
+# regress --update replaces an expected file only with --force (checked before any work).
+echo "kind,case,variant,quantity,value" > expected.csv
+expect_error "^graspack: error: expected.csv: exists; pass --force to overwrite it$" "$GP" regress --update --expected expected.csv --dir /nonexistent
+# Bad values: seeds that would wrap, switches that are not 0/1, NaN, empty lists.
+expect_error "^graspack: error: --stream-seed: '-1' is not a seed" "$GP" pack --class BR1 --stream-seed -1
+expect_error "^graspack: error: --seed: '18446744073709551616' is not a seed" "$GP" grasp --seed 18446744073709551616 --trials 1 --out g.csv
+expect_error "^graspack: error: --shadow: '2': expected 1 (on) or 0 (off)" "$GP" grasp --shadow 2 --trials 1 --out g.csv
+expect_error "^graspack: error: --regrasp: '2': expected 1 (on) or 0 (off)" "$GP" tidy --regrasp 2 --out t.csv
+expect_error "^graspack: error: --policy: give at least one name$" "$GP" tidy --policy "" --out t.csv
+expect_error "^graspack: error: --illumination: 'nan' is not a finite number" "$GP" model --illumination nan --out m.csv
+expect_error "^graspack: error: --bound-seconds: 'nan' is not a finite number" "$GP" pack --class BR1 --knapsack-bound --bound-seconds nan --out kb.csv
+expect_error "^graspack: error: --average: 'algorithm' is the factor" "$GP" compare cmp.csv --factor algorithm --average algorithm
+expect_error "^graspack: error: --by: 'density' is the metric" "$GP" compare cmp.csv --factor algorithm --by density
+printf 'problem,algorithm,density\n1,a,1e308\n1,b,-1e308\n' > huge_metric.csv
+expect_error "^graspack: error: huge_metric.csv:2: column 'density': .*out of range" "$GP" compare huge_metric.csv --factor algorithm
+mkdir -p holes && printf '0,0\n40,0\n40,40\n0,40\n\n50,10\n60,10\n60,20\n' > holes/plate.csv
+expect_error "^graspack: error: holes/plate.csv: object 'plate': hole 1: does not lie inside the outline" "$GP" grasp --objects holes --trials 1 --out g.csv
+mkdir -p e400 && printf '1e400,0\n40,0\n40,30\n' > e400/p.csv
+expect_error "^graspack: error: e400/p.csv:1: expected x_mm,y_mm, got '1e400,0'" "$GP" grasp --objects e400 --trials 1 --out g.csv
+mkdir -p vast && printf '0,0\n900,0\n900,20\n0,20\n' > vast/beam.csv
+expect_error "^graspack: error: vast/beam.csv: object 'beam' does not fit the camera's view when turned" "$GP" grasp --objects vast --trials 1 --out g.csv
+printf '2\n1 5\n100 100 100\n1\n1 10 1 10 1 10 1 2\n1 7\n100 100 100\n1\n1 20 1 20 1 20 1 3\n' > dup.thpack
+expect_error "^graspack: error: dup.thpack:6: problem number 1 again (first on line 2)" "$GP" generate --from dup.thpack --out dup.csv
+# Contradicting flags are refused, not a header-only CSV.
+expect_error "^graspack: error: policy 'shared' runs in no cell" "$GP" pack --class BR1 --policy shared --split guillotine --out c.csv
+expect_error "^graspack: error: jaw axis 'free' runs in no cell" "$GP" pack --class BR1 --jaw-axis free --algorithm maxrects_bssf --out c.csv
+# Every refused value names its flag; a user's string never splits the line.
+expect_error "^graspack: error: --jaw-mm: margin nan mm" "$GP" pack --class BR1 --jaw-mm nan
+expect_error "^graspack: error: --clearance-mm: margin -3 mm" "$GP" pack --class BR1 --clearance-mm -3
+expect_error "^graspack: error: --safety-mm: margin 2000 mm" "$GP" pack --class BR1 --safety-mm 2000
+expect_error "^graspack: error: --margins: margin setting '8/x/1'" "$GP" pack --class BR1 --margins 8/x/1
+expect_error "^graspack: error: --algorithm: unknown algorithm 'nosuch'" "$GP" pack --class BR1 --algorithm nosuch
+expect_error "^graspack: error: --split: unknown split rule 'diagonal'" "$GP" pack --class BR1 --split diagonal
+expect_error "^graspack: error: --objects: Directory does not exist: nosuchdir" "$GP" grasp --objects nosuchdir --out g.csv
+expect_error "^graspack: error: --errors: unknown error level 'huge'" "$GP" tidy --errors huge --out t.csv
+expect_error "^graspack: error: label 'a\\\\nb' may hold only" "$GP" generate --class BR1 --label "$(printf 'a\nb')" --out l.csv
+# A damaged shard sidecar is blamed on itself.
+printf 'name = "sh"\nkind = "pack"\noutput = "sh.csv"\n[instances]\nclasses = "BR1"\nproblems = "1-4"\n[pack]\nalgorithms = "bestfitDist"\n' > sh.toml
+"$GP" run sh.toml --shard 1/2 > /dev/null && "$GP" run sh.toml --shard 2/2 > /dev/null
+sed -i 's/"first_cell": [0-9]*/"first_cell": -5/' sh.part-2-of-2.meta.json
+expect_error "^graspack: error: sh.part-2-of-2.meta.json: shard.first_cell: expected an integer in 0..4, got -5$" "$GP" merge sh.part-1-of-2.csv sh.part-2-of-2.csv --out sh.csv
+# Temporary files are created exclusively: links planted at the old predictable names are never followed.
+echo keep > victim.txt
+pid=$(sh -c 'echo $$')
+for k in $(seq $((pid + 1)) $((pid + 200))); do ln -s victim.txt "planted.csv.tmp.$k.0"; done
+"$GP" pack --class BR1 --problems 1 --no-timing --out planted.csv > /dev/null
+[ "$(cat victim.txt)" = keep ] || fail "a planted link's target was overwritten"
+[ -f planted.csv ] && [ ! -L planted.csv ] || fail "the output is not a regular file"
+rm -f planted.csv.tmp.*
+(umask 077 && "$GP" pack --class BR1 --problems 1 --no-timing --out private.csv > /dev/null)
+[ "$(stat -c %a private.csv)" = 600 ] || fail "an output ignores the umask: $(stat -c %a private.csv)"
+[ "$(stat -c %a planted.csv)" = "$(printf '%o' $(( 0666 & ~0$(umask) )))" ] || fail "an output's mode is not 0666 less the umask"
+ls -a | grep -q '\.tmp$' && fail "a temporary file was left: $(ls -a | grep '\.tmp$')"
+# Every CSV has its own sidecar.
+"$GP" pack --class BR1 --problems 1 --out sc.csv --trace sc_t.csv --regions sc_r.csv > /dev/null
+for f in sc sc_t sc_r; do [ -f $f.meta.json ] || fail "$f.csv has no sidecar"; done
+"$GP" compare cmp2.csv --factor stream_seed --out sc_c.csv > /dev/null
+[ -f sc_c.meta.json ] || fail "compare --out has no sidecar"
+cases=$((cases + 4))
 echo "refused: $cases cases"
 
 # Outputs that are not regular files are written in place, never replaced.

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <cerrno>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -99,15 +100,63 @@ TEST(AtomicFile, NothingAppearsUntilCommitAndAbandonedWritesVanish) {
   {
     AtomicFile f(path, Overwrite::refuse);
     f.stream() << "partial";
-    EXPECT_FALSE(fs::exists(path));
+    EXPECT_FALSE(fs::exists(dir));  // not even the folder: a refused run changes nothing
   }  // destroyed without commit, as when an exception unwinds
-  EXPECT_FALSE(fs::exists(path));
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "sub"), fs::directory_iterator{}), 0);
+  EXPECT_FALSE(fs::exists(dir));
   write_file_atomically(path, "whole\n", Overwrite::refuse);
   std::ifstream in(path);
   std::string s;
   std::getline(in, s);
   EXPECT_EQ(s, "whole");
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir / "sub"), fs::directory_iterator{}), 1);  // no temporary left
+  fs::remove_all(dir);
+}
+
+TEST(AtomicFile, ATemporaryNameIsNeverWrittenThroughALink) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "graspack_link_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string victim = (dir / "victim.txt").string();
+  std::ofstream(victim) << "keep\n";
+  const std::string planted = (dir / ".out.csv.1234.tmp").string();
+  fs::create_symlink(victim, planted);
+  errno = 0;
+  EXPECT_LT(create_exclusive(planted), 0);
+  EXPECT_EQ(errno, EEXIST);
+  const fs::path dangling = dir / ".out.csv.5678.tmp";
+  fs::create_symlink(dir / "nothing_yet", dangling);
+  EXPECT_LT(create_exclusive(dangling.string()), 0);  // not even creating the link's target
+  EXPECT_FALSE(fs::exists(dir / "nothing_yet"));
+  // Two outputs of one process get unrelated names, so none can be planted ahead.
+  write_file_atomically((dir / "out.csv").string(), "a\n", Overwrite::refuse);
+  EXPECT_TRUE(fs::is_regular_file(fs::symlink_status(dir / "out.csv")));
+  std::ifstream in(victim);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "keep");
+  fs::remove_all(dir);
+}
+
+TEST(OutputSet, AFailingOutputLeavesEveryOtherAsItWas) {
+  namespace fs = std::filesystem;
+  if (!fs::exists("/dev/full")) GTEST_SKIP() << "no /dev/full";
+  const fs::path dir = fs::temp_directory_path() / "graspack_outputset_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string kept = (dir / "kept.csv").string();
+  std::ofstream(kept) << "old\n";
+  OutputSet set(Overwrite::replace);
+  set.add(kept, "new\n");
+  set.add((dir / "fresh" / "made.csv").string(), "x\n");
+  set.add("/dev/full", "lost\n");
+  EXPECT_THROW(set.commit(), InputError);
+  std::ifstream in(kept);
+  std::string s;
+  std::getline(in, s);
+  EXPECT_EQ(s, "old");
+  EXPECT_FALSE(fs::exists(dir / "fresh"));
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator{}), 1);
   fs::remove_all(dir);
 }
 

@@ -45,19 +45,32 @@ def generate(cls="BR3", problem=None, stream=True, seed=1):
     """
     if problem is None:
         problems = list(range(1, 101))
-    elif isinstance(problem, (int, _np.integer)):
+    elif isinstance(problem, (int, _np.integer)) and not isinstance(problem, bool):
         problems = [int(problem)]
+    elif isinstance(problem, (list, tuple, range, _np.ndarray)):
+        problems = [_integer(p, "problem") for p in problem]
     else:
-        problems = [int(p) for p in problem]
+        raise TypeError(f"problem: an int, a list of ints or None, not {type(problem).__name__}")
     return _graspack._generate(str(cls), problems, bool(stream), int(seed))
+
+
+def _integer(value, what):
+    if isinstance(value, bool) or not isinstance(value, (int, _np.integer)):
+        raise TypeError(f"{what}: an int, not {type(value).__name__}")
+    return int(value)
 
 
 def items(table):
     """An (N, 2) array of length, width (mm) from generate()'s dict, a pandas
-    DataFrame with length_mm and width_mm, or anything array-like."""
+    DataFrame with length_mm and width_mm, or an (N, 2) array-like."""
+    if table is None or isinstance(table, (str, bytes)):
+        raise TypeError(f"items: generate()'s dict, a DataFrame or an (N, 2) array, not {type(table).__name__}")
     if isinstance(table, dict) or hasattr(table, "columns"):
         return _np.column_stack([_np.asarray(table["length_mm"], float), _np.asarray(table["width_mm"], float)])
-    return _np.asarray(table, float)
+    a = _np.asarray(table, float)
+    if a.ndim != 2 or a.shape[1] != 2:
+        raise ValueError(f"items: want an (N, 2) array of length, width in mm, got shape {a.shape}")
+    return a
 
 
 def pack(items_mm, tray=(587, 233), algorithm="bestfitDist", margins=None, policy="paper", free_jaw_axis=False,
@@ -104,6 +117,8 @@ def to_dataframe(result):
     results CSV, or plan_grasp()'s dict (one row per grasp)."""
     import pandas as pd
 
+    if result is None:
+        raise TypeError("to_dataframe: a graspack result (dict, Layout, plan_grasp() dict) or a CSV path, not None")
     if isinstance(result, str):
         return pd.read_csv(result)
     if isinstance(result, Layout):

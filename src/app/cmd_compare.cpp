@@ -1,9 +1,11 @@
 // graspack compare: paired statistics of one factor's levels in a results CSV.
 #include <fmt/format.h>
 
+#include <chrono>
 #include <memory>
 
 #include "graspack/experiment/compare.hpp"
+#include "graspack/experiment/metadata.hpp"
 #include "graspack/experiment/options.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "commands.hpp"
@@ -48,11 +50,17 @@ Runner add_compare(CLI::App& app) {
     o->compare.by = parse_name_list(o->by);
     o->compare.keys = parse_name_list(o->keys);
     o->compare.average = parse_name_list(o->average);
-    if (!o->out.empty()) io::check_outputs({{"--out", o->out}}, ctx.overwrite);
+    if (!o->out.empty()) io::check_outputs({{"--out", o->out}, {"--out's sidecar", sidecar_for(o->out)}}, ctx.overwrite);
+    const auto t0 = std::chrono::steady_clock::now();
     const CompareResult res = compare_csv(o->file, o->compare);
     if (res.rows.empty())
       throw std::invalid_argument(fmt::format("{}: fewer than two levels of {} to compare", o->file, o->compare.factor));
-    if (!o->out.empty()) io::write_file_atomically(o->out, comparison_csv(o->compare, res), ctx.overwrite);
+    io::OutputSet outputs(ctx.overwrite);
+    if (!o->out.empty()) {
+      outputs.add(o->out, comparison_csv(o->compare, res));
+      add_sidecar(outputs, o->out, "compare", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    outputs.commit();
     fmt::print("{}", comparison_table(o->compare, res));
     return 0;
   };

@@ -83,8 +83,10 @@ int run_generate(const GenerateOptions& o, io::Overwrite overwrite) {
   } else {
     write_instance_csv(out.stream(), label, problems);
   }
-  out.commit();
-  write_sidecar(o.out, "generate", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
+  io::OutputSet outputs(overwrite);
+  out.commit_with(outputs);
+  add_sidecar(outputs, o.out, "generate", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  outputs.commit();
   return 0;
 }
 
@@ -113,7 +115,7 @@ Runner add_generate(CLI::App& app) {
   app.add_flag("--stream", o->stream,
                "Write the online 2D item stream: one row per box in arrival order, footprint = the allowed "
                "resting orientation with the largest area (mm)");
-  app.add_option("--stream-seed", o->stream_seed, "Seed of the arrival-order shuffle (default 1)")->capture_default_str();
+  app.add_option("--stream-seed", o->stream_seed, "Seed of the arrival-order shuffle (default 1)")->check(seed_check())->capture_default_str();
   app.add_option("--order", o->order, "Arrival order: shuffled (seeded Fisher-Yates) or file (box type order)")
       ->check(CLI::IsMember({"shuffled", "file"}))
       ->capture_default_str();

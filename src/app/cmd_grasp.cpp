@@ -50,10 +50,11 @@ Runner add_grasp(CLI::App& app) {
                              "A folder of your own objects instead of --object: polygon files (.csv x_mm,y_mm per line, "
                              ".json {\"points_mm\": [[x, y], ...]}) and silhouette images (PNG, ...), one object per file, "
                              "each a row per trial named by the file's stem")
+      ->check(CLI::ExistingDirectory)
       ->excludes(object)
       ->excludes(scene);
   app.add_option("--mask-length-mm", o->mask_length_mm, "Silhouette images are scaled so their box's longer side is this (mm)")
-      ->check(CLI::Range(0.001, 1000.0))
+      ->check(finite_in(0.001, 1000.0))
       ->capture_default_str();
   auto* planner = app.add_option("--planner", o->planner,
                  "Grasp planners, a comma list (each meets the same scenes; with --image the default is antipodal): " + grasp::grasp_planner_names())
@@ -77,10 +78,10 @@ Runner add_grasp(CLI::App& app) {
   app.add_option("--noise", o->noise_list, "Sensor noise levels, comma list (grey levels, standard deviation)")
       ->capture_default_str();
   app.add_option("--illumination", o->illumination, "Uneven lighting strength (0..0.6)")
-      ->check(CLI::Range(0.0, 0.6))
+      ->check(finite_in(0.0, 0.6))
       ->capture_default_str();
-  app.add_option("--shadow", o->shadow, "Soft shadows on (1) or off (0)")->capture_default_str();
-  app.add_option("--seed", o->seed, "Base seed")->capture_default_str();
+  app.add_option("--shadow", o->shadow, "Soft shadows on (1) or off (0)")->check(zero_or_one())->capture_default_str();
+  app.add_option("--seed", o->seed, "Base seed")->check(seed_check())->capture_default_str();
   auto control = std::make_shared<RunControl>();
   add_run_control(app, *control);
   add_gripper_options(app, o->gripper);

@@ -42,10 +42,12 @@ Runner add_model(CLI::App& app) {
                  "Random piles instead of single objects: N or MIN-MAX objects per scene (1..12), shapes drawn from\n"
                  "--objects; judges whether the first model (the one a tidy-up grasps) shows an object nothing lies on");
   app.add_option("--illumination", o->sweep.illumination, "Uneven lighting strength (0..0.6)")
-      ->check(CLI::Range(0.0, 0.6))
+      ->check(finite_in(0.0, 0.6))
       ->capture_default_str();
-  app.add_option("--shadow", o->sweep.shadow, "Soft shadows on (1) or off (0)")->capture_default_str();
-  app.add_option("--seed", o->sweep.seed, "Base seed; trial t uses a seed mixed from it and t")->capture_default_str();
+  app.add_option("--shadow", o->sweep.shadow, "Soft shadows on (1) or off (0)")->check(zero_or_one())->capture_default_str();
+  app.add_option("--seed", o->sweep.seed, "Base seed; trial t uses a seed mixed from it and t")
+      ->check(seed_check())
+      ->capture_default_str();
   add_run_control(app, o->control);
   app.add_option("--out", o->out, "CSV output")->capture_default_str();
   app.add_flag("--no-timing", o->no_timing, "Leave model_ms empty (byte-identical CSV across runs)");

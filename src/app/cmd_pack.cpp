@@ -54,7 +54,9 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   io::check_outputs({{"--out", o.out},
                      {"--out's sidecar", sidecar_for(o.out)},
                      {"--trace", o.trace},
+                     {"--trace's sidecar", sidecar_for(o.trace)},
                      {"--regions", o.regions},
+                     {"--regions' sidecar", sidecar_for(o.regions)},
                      {"--svg", o.svg}}, overwrite);
   PackSweep sweep;
   if (!o.stream_file.empty()) {
@@ -72,10 +74,16 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
     sweep.streams = br_streams(parse_classes(o.classes, "--class"), parse_ranges(o.problems.empty() ? "1-100" : o.problems, 1, 100, "--problems"),
                                o.order == "file" ? StreamOrder::file : StreamOrder::shuffled, o.stream_seed);
   }
-  sweep.algorithms = parse_algorithms(o.algorithms);
-  sweep.splits = parse_splits(o.splits);
-  sweep.margins = o.margins.empty() ? std::vector{parse_margin_values(o.jaw_mm, o.clearance_mm, o.safety_mm)}
-                                    : parse_margins(o.margins);
+  sweep.algorithms = naming("--algorithm", [&] { return parse_algorithms(o.algorithms); });
+  sweep.splits = naming("--split", [&] { return parse_splits(o.splits); });
+  if (o.margins.empty()) {
+    naming("--jaw-mm", [&] { return parse_margin_values(o.jaw_mm, 0, 0); });
+    naming("--clearance-mm", [&] { return parse_margin_values(0, o.clearance_mm, 0); });
+    naming("--safety-mm", [&] { return parse_margin_values(0, 0, o.safety_mm); });
+    sweep.margins = {parse_margin_values(o.jaw_mm, o.clearance_mm, o.safety_mm)};
+  } else {
+    sweep.margins = naming("--margins", [&] { return parse_margins(o.margins); });
+  }
   const auto flag = [](const char* name, auto parse) {
     try {
       return parse();
@@ -101,8 +109,6 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   sweep.reference = o.reference;
   sweep.knapsack_bound = o.knapsack_bound;
   sweep.bound.node_limit = o.bound_nodes;
-  if (!(o.bound_seconds >= 0.001 && o.bound_seconds <= 86'400))  // CLI::Range lets NaN through
-    throw std::invalid_argument(fmt::format("--bound-seconds: {} is not a number of seconds in 0.001..86400", o.bound_seconds));
   sweep.bound.time_limit_s = o.bound_seconds;
   sweep.stop_at_first_reject = o.stop_at_first_reject;
   sweep.timing = !o.no_timing;
@@ -117,9 +123,8 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
   const std::vector<PackRow> rows = run_pack_sweep(sweep);
 
   // Every output is complete in memory before any file is replaced.
-  const std::string csv = pack_csv(sweep, rows);
-  io::AtomicFile out(o.out, overwrite);
-  out.stream() << csv;
+  io::OutputSet outputs(overwrite);
+  outputs.add(o.out, pack_csv(sweep, rows));
   std::string trace = packing::trace_header(), regions = packing::regions_header();
   const PackRow* first_layout = nullptr;
   for (const PackRow& r : rows) {
@@ -130,26 +135,19 @@ int run_pack(const PackOptions& o, io::Overwrite overwrite) {
     if (!o.trace.empty()) packing::append_trace(trace, key, *r.layout);
     if (!o.regions.empty() && r.layout->has_free_regions) packing::append_regions(regions, key, *r.layout);
   }
-  std::unique_ptr<io::AtomicFile> trace_file, regions_file, svg_file;
-  if (!o.trace.empty()) {
-    trace_file = std::make_unique<io::AtomicFile>(o.trace, overwrite);
-    trace_file->stream() << trace;
-  }
-  if (!o.regions.empty()) {
-    regions_file = std::make_unique<io::AtomicFile>(o.regions, overwrite);
-    regions_file->stream() << regions;
-  }
+  outputs.add(o.trace, std::move(trace));
+  outputs.add(o.regions, std::move(regions));
   if (!o.svg.empty() && first_layout) {
     const auto& s = sweep.streams[first_layout->stream];
-    svg_file = std::make_unique<io::AtomicFile>(o.svg, overwrite);
-    svg_file->stream() << packing::layout_svg(
-        *first_layout->layout, fmt::format("{} problem {} · {} ({}) · density {:.1f}%", s.label, s.problem,
-                                           first_layout->algorithm, first_layout->split, 100 * first_layout->density));
+    outputs.add(o.svg, packing::layout_svg(*first_layout->layout,
+                                           fmt::format("{} problem {} · {} ({}) · density {:.1f}%", s.label, s.problem,
+                                                       first_layout->algorithm, first_layout->split,
+                                                       100 * first_layout->density)));
   }
-  out.commit();
-  for (auto* f : {trace_file.get(), regions_file.get(), svg_file.get()})
-    if (f) f->commit();
-  write_sidecar(o.out, "pack", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), overwrite);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  for (const std::string* csv : {&o.out, &o.trace, &o.regions})
+    if (!csv->empty()) add_sidecar(outputs, *csv, "pack", wall);
+  outputs.commit();
   if (o.out != "-") std::cout << density_table(rows) << ratio_table(rows) << bound_table(rows) << tie_table(rows);
   if (o.validate) return report_validation(rows, std::cerr) ? 0 : 1;
   return 0;
@@ -175,7 +173,7 @@ Runner add_pack(CLI::App& app) {
   cls->excludes(stream);
   stream->excludes(cls);
   app.add_option("--problems", o->problems, "Problems to pack, as a range list like 1-100 or 1-5,7 (default: all)");
-  auto* seed = app.add_option("--stream-seed", o->stream_seed, "Arrival-order seed for --class streams")->capture_default_str();
+  auto* seed = app.add_option("--stream-seed", o->stream_seed, "Arrival-order seed for --class streams")->check(seed_check())->capture_default_str();
   auto* order = app.add_option("--order", o->order, "Arrival order for --class streams: shuffled or file")
                     ->check(CLI::IsMember({"shuffled", "file"}))
                     ->capture_default_str();
@@ -237,7 +235,7 @@ Runner add_pack(CLI::App& app) {
       ->capture_default_str();
   app.add_option("--bound-seconds", o->bound_seconds,
                  "Wall-clock safety limit per knapsack bound, seconds (a hit makes the row depend on the machine)")
-      ->check(CLI::Range(0.001, 86'400.0))
+      ->check(finite_in(0.001, 86'400.0))
       ->capture_default_str();
   app.add_flag("--stop-at-first-reject", o->stop_at_first_reject,
                "End each stream at the first item that fits nowhere (default: reject it and go on)");

@@ -89,17 +89,20 @@ int run_paper(PaperFlags& f, io::Overwrite overwrite) {
                     ran < static_cast<int>(parts.size())
                         ? fmt::format(" (resumed: {} of {} parts run, each part's own time is in its .meta.json)", ran, parts.size())
                         : std::string());
-  io::write_file_atomically((dir / "SUMMARY.md").string(), md, report);
-  io::write_file_atomically((dir / "paper.meta.json").string(),
-                            metadata_json("paper", o.experiments_dir, tbb::this_task_arena::max_concurrency(), secs), report);
+  io::OutputSet summary(report);
+  summary.add((dir / "SUMMARY.md").string(), md);
+  summary.add((dir / "paper.meta.json").string(),
+              metadata_json("paper", o.experiments_dir, tbb::this_task_arena::max_concurrency(), secs));
+  summary.commit();
   std::cout << md;
   // Plots, when matplotlib is there: Debian's python3-matplotlib is installed
   // for Debian's interpreter, not for a pyenv python3 first on PATH.
   const std::string py = fs::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string script = (fs::path(o.plots_dir) / "plot_paper.py").string();
+  // Absolute paths: a folder named like an option (-c...) stays a path.
+  const std::string script = fs::absolute(fs::path(o.plots_dir) / "plot_paper.py").string();
   if (!o.only.empty()) return 0;  // the plots need every part
   if (fs::exists(script) && run_program({py, "-c", "import matplotlib"}, true) == 0) {
-    if (const int rc = run_program({py, script, o.results_dir, o.plots_dir}); rc != 0) {
+    if (const int rc = run_program({py, script, fs::absolute(o.results_dir).string(), fs::absolute(o.plots_dir).string()}); rc != 0) {
       std::cerr << fmt::format("graspack: error: {} failed (exit {}); the results are written, the plots are not\n",
                                script, rc);
       return 1;

@@ -47,12 +47,11 @@ int run_render(const RenderOptions& o, io::Overwrite overwrite) {
         cv::line(img, v[i], v[(i + 1) % 4], top ? cv::Scalar(60, 220, 60) : cv::Scalar(255, 200, 120), top ? 2 : 1, cv::LINE_AA);
     }
   }
-  // Both files or neither: each is complete in its temporary file before either is renamed.
-  io::AtomicFile png(o.out, overwrite), json(truth, overwrite);
-  png.stream() << encode_png(img);
-  json.stream() << vision::scene_truth_json(scene);
-  png.commit();
-  json.commit();
+  // Both files or neither.
+  io::OutputSet outputs(overwrite);
+  outputs.add(o.out, encode_png(img));
+  outputs.add(truth, vision::scene_truth_json(scene));
+  outputs.commit();
   fmt::print("{} ({}x{}) and {}\n", o.out, img.cols, img.rows, truth);
   return 0;
 }
@@ -68,7 +67,7 @@ Runner add_render(CLI::App& app) {
       "  {\"seed\": 3, \"render\": {\"noise\": 2, \"shadow\": true},\n"
       "   \"objects\": [{\"shape\": \"remote_control\", \"x_mm\": 10, \"y_mm\": -5, \"theta\": 0.4}]}\n"
       "Shapes: rattle, salt_shaker, pepper_shaker, remote_control, music_player, box, rectangle,\n"
-      "rounded_rectangle, ellipse, l_shape (sizes width_mm, height_mm, radius_mm; 0 = default); seeded\n"
+      "rounded_rectangle, ellipse, l_shape (sizes width_mm, height_mm, radius_mm in (0, 1000] mm; left out: the default); seeded\n"
       "families (seed picks the member): convex_polygon, nonconvex_polygon (width_mm, height_mm), star,\n"
       "crown, comb, fork, fourier, ring, wrench, bone (width_mm: the longer side); your own: {\"shape\": \"polygon\", \"points_mm\":\n"
       "[[x, y], ...], \"holes_mm\": [...]} or \"file\": \"cup.csv\" (x_mm,y_mm per line) or {\"shape\":\n"
@@ -78,7 +77,7 @@ Runner add_render(CLI::App& app) {
   app.add_option("--scene", o->scene, "Scene spec: shape name, inline JSON or JSON file")->required();
   app.add_option("--out", o->out, "PNG image to write")->capture_default_str();
   app.add_option("--truth", o->truth, "Ground-truth JSON to write (default: the image path with .json)");
-  app.add_option("--seed", o->seed, "Seed when the spec has none")->capture_default_str();
+  app.add_option("--seed", o->seed, "Seed when the spec has none")->check(seed_check())->capture_default_str();
   app.add_flag("--model", o->model, "Draw the object modeller's contours (red) and minimum boxes on the image: light blue, the top\n"
                "object's (the first model, which a tidy-up grasps) green");
   return [o](const Context& ctx) { return run_render(*o, ctx.overwrite); };

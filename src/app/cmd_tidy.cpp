@@ -25,7 +25,7 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--scenes", o->scenes, "Random tables per error level (seeds --seed, --seed+1, ...)")
       ->check(CLI::Range(1, 100000))
       ->capture_default_str();
-  app.add_option("--seed", o->seed, "First table's seed")->capture_default_str();
+  app.add_option("--seed", o->seed, "First table's seed")->check(seed_check())->capture_default_str();
   app.add_option("--errors", o->errors_list,
                  "Comma list of error levels: none, low (0.5 mm, 0.5 deg, 0.3 mm opening, 0.5 mm slip), medium (1, 1, "
                  "0.5, 1), high (3, 3, 1.5, 3); standard deviations")
@@ -59,6 +59,7 @@ Runner add_tidy(CLI::App& app) {
       ->check(grasp_planner_check())
       ->capture_default_str();
   app.add_option("--regrasp", o->regrasp, "Check every stored object for regrasping after each placement (1/0)")
+      ->check(zero_or_one())
       ->capture_default_str();
   app.add_flag("--no-timing", o->no_timing, "Leave plan_ms empty (byte-identical CSV across runs)");
   auto control = std::make_shared<RunControl>();
@@ -67,11 +68,12 @@ Runner add_tidy(CLI::App& app) {
   app.add_option("--out", o->out, "Step CSV")->capture_default_str();
   app.add_option("--summary", o->summary, "Summary CSV (default: OUT with _summary.csv)");
   app.add_option("--draw", o->draw, "Folder for the first table's step images (step_NN.png, with the step's table as a scene file step_NN.json that graspack render --scene reads), the loop's tray images (look_NN_R.png) and its final tray (tray.png, like Figure 5d)");
-  return [o, control, safety, loops, policies](const Context& ctx) {
+  return [o, control, safety, loops, policies, &app](const Context& ctx) {
     control->overwrite = ctx.overwrite;
     // Each name of a comma list checked by `check`, its error prefixed with the flag.
-    const auto checked_names = [](const std::string& list, const char* flag, const auto& check) {
+    const auto checked_names = [&app](const std::string& list, const char* flag, const auto& check) {
       std::vector<std::string> names = parse_name_list(list);
+      if (names.empty() && app.count(flag) > 0) throw std::invalid_argument(std::string(flag) + ": give at least one name");
       for (const auto& name : names) {
         try {
           (void)check(name);
@@ -89,7 +91,7 @@ Runner add_tidy(CLI::App& app) {
     } catch (const std::invalid_argument& e) {
       throw std::invalid_argument(std::string("--faults: ") + e.what());
     }
-    o->errors = parse_name_list(o->errors_list);
+    o->errors = checked_names(o->errors_list, "--errors", [](const std::string& e) { return executor::ExecutionErrors::level(e); });
     if (o->errors.empty()) throw std::invalid_argument("--errors: give at least one level");
     o->timing = !o->no_timing;
     const ExperimentRun run = run_sweep(*o, RunTarget{"", o->out, "", *control});

@@ -43,6 +43,17 @@ void add_gripper_options(CLI::App& app, packing::Gripper& g);
 /// --planner's check: a registered grasp planner.
 CLI::Validator grasp_planner_check();
 
+/// A message as one line: line breaks and other control characters escaped,
+/// so a user's string (a label with a newline) cannot split the error line.
+std::string one_line(std::string_view text);
+
+/// A number flag in [lo, hi]; unlike CLI::Range it refuses NaN.
+CLI::Validator finite_in(double lo, double hi);
+/// A seed flag: 0..2^64-1, refusing what would wrap (-1, 2^64).
+CLI::Validator seed_check();
+/// A switch flag: 1 or 0 (true or false).
+CLI::Validator zero_or_one();
+
 /// --jobs and --resume, shared by the commands that run experiments.
 void add_run_control(CLI::App& app, RunControl& control);
 

@@ -56,21 +56,27 @@ int main(int argc, char** argv) {
   bool force = false;
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; }))
     sub->add_flag("--force", force, "Overwrite existing output files (default: refuse and leave them intact)");
+  // Help and version must arrive too: `graspack --help > /dev/full` fails.
+  const auto printed = [](int rc) {
+    if (io::flush_stdout()) return rc;
+    std::cerr << "graspack: error: standard output: write failed (disk full or closed pipe?)\n";
+    return 2;
+  };
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return printed(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return printed(app.exit(e));
   } catch (const CLI::CallForVersion& e) {
-    return app.exit(e);
+    return printed(app.exit(e));
   } catch (const CLI::ParseError& e) {
-    std::cerr << "graspack: error: " << e.what() << " (see --help)\n";
+    std::cerr << "graspack: error: " << app::one_line(e.what()) << " (see --help)\n";
     return 2;
   }
   if (app.get_subcommands().empty()) {
     std::cout << app.help();
-    return 0;
+    return printed(0);
   }
   app::set_command_line(std::vector<std::string>(argv, argv + argc));
   try {
@@ -82,13 +88,13 @@ int main(int argc, char** argv) {
     }
     return rc;
   } catch (const io::InputError& e) {
-    std::cerr << "graspack: error: " << e.what() << "\n";
+    std::cerr << "graspack: error: " << app::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "graspack: error: " << e.what() << "\n";
+    std::cerr << "graspack: error: " << app::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "graspack: internal error: " << e.what() << "\n";
+    std::cerr << "graspack: internal error: " << app::one_line(e.what()) << "\n";
     return 1;
   }
 }

@@ -108,6 +108,26 @@ std::string resolve_ref(const std::string& sidecar, const std::string& ref) {
   return r.is_absolute() ? ref : (fs::path(sidecar).parent_path() / r).string();
 }
 
+// Each further output (a summary, a trace) gets a sidecar of its own that
+// says what it is and which run's main output it belongs to.
+std::vector<std::string> role_sidecars(const CellPlan& plan) {
+  std::vector<std::string> out;
+  for (std::size_t o = 1; o < plan.outputs.size(); ++o) out.push_back(sidecar_for(plan.outputs[o].path));
+  return out;
+}
+
+void add_role_sidecars(io::OutputSet& files, const CellPlan& plan, const std::string& meta, const nlohmann::ordered_json& m) {
+  const std::vector<std::string> paths = role_sidecars(plan);
+  for (std::size_t o = 1; o < plan.outputs.size(); ++o) {
+    if (paths[o - 1].empty()) continue;
+    nlohmann::ordered_json r = m;
+    r.erase("shard");
+    r["role"] = plan.outputs[o].role;
+    r["main_sidecar"] = sidecar_ref(paths[o - 1], meta);
+    files.add(paths[o - 1], r.dump(2) + "\n");
+  }
+}
+
 }  // namespace
 
 CellRun run_cells(const CellPlan& plan, const RunControl& control) {
@@ -126,6 +146,9 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
     std::vector<io::OutputSpec> specs;
     for (const auto& o : plan.outputs) specs.push_back({"output '" + o.role + "'", o.path});
     specs.push_back({"the sidecar", meta});
+    const std::vector<std::string> sidecars = role_sidecars(plan);
+    for (std::size_t o = 1; o < plan.outputs.size(); ++o)
+      specs.push_back({"the sidecar of output '" + plan.outputs[o].role + "'", sidecars[o - 1]});
     specs.push_back({"the journal", jpath});
     // The journal may exist (resume); it only must not be one of the outputs.
     const bool journal_exists = fs::exists(jpath);
@@ -235,14 +258,18 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   m["shard"] = {{"k", control.shard.k},          {"n", control.shard.n},   {"cells_total", plan.cells},
                 {"first_cell", result.first},    {"end_cell", result.end}, {"identity", plan.identity},
                 {"resumed_cells", result.resumed}, {"outputs", outs}};
-  std::vector<std::unique_ptr<io::AtomicFile>> files;
-  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
-    files.push_back(std::make_unique<io::AtomicFile>(plan.outputs[o].path, control.overwrite));
-    files.back()->stream() << result.csv[o];
+  io::OutputSet files(control.overwrite);
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) files.add(plan.outputs[o].path, result.csv[o]);
+  files.add(meta, m.dump(2) + "\n");
+  add_role_sidecars(files, plan, meta, m);
+  if (plan.files) files.take(*plan.files);
+  try {
+    files.commit();
+  } catch (const io::InputError& e) {
+    throw io::InputError(e.file(), e.line(),
+                         fmt::format("{}; nothing was written, the finished cells stay in {}: run again with --resume",
+                                     e.message(), jpath));
   }
-  files.push_back(std::make_unique<io::AtomicFile>(meta, control.overwrite));
-  files.back()->stream() << m.dump(2) << "\n";
-  for (auto& f : files) f->commit();
   journal->finish();
   return result;
 }
@@ -270,17 +297,25 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
     try {
       p.json = nlohmann::ordered_json::parse(text);
       const auto& s = p.json.at("shard");
-      p.k = s.at("k").get<int>();
-      const int pn = s.at("n").get<int>();
-      p.first = s.at("first_cell").get<std::size_t>();
-      p.end = s.at("end_cell").get<std::size_t>();
-      const auto pt = s.at("cells_total").get<std::size_t>();
+      // Counts as written by a shard: a negative or wrapped one is this sidecar's damage.
+      const auto count = [&](const nlohmann::ordered_json& v, const char* key, std::size_t hi) {
+        if (!v.is_number_integer() || v.get<long long>() < 0 || static_cast<std::size_t>(v.get<long long>()) > hi)
+          throw io::InputError(p.meta, 0, fmt::format("shard.{}: expected an integer in 0..{}, got {}", key, hi, v.dump()));
+        return static_cast<std::size_t>(v.get<long long>());
+      };
+      const int pn = static_cast<int>(count(s.at("n"), "n", 100000));
+      p.k = static_cast<int>(count(s.at("k"), "k", static_cast<std::size_t>(pn)));
+      if (pn < 1 || p.k < 1) throw io::InputError(p.meta, 0, "shard.k and shard.n count from 1");
+      const auto pt = count(s.at("cells_total"), "cells_total", kMaxCells);
+      p.first = count(s.at("first_cell"), "first_cell", pt);
+      p.end = count(s.at("end_cell"), "end_cell", pt);
+      if (p.first > p.end) throw io::InputError(p.meta, 0, "shard.first_cell is after shard.end_cell");
       const auto id = s.at("identity").get<std::string>();
       std::vector<std::string> r;
       for (const auto& o : s.at("outputs")) {
         r.push_back(o.at("role").get<std::string>());
         p.paths.push_back(resolve_ref(p.meta, o.at("path").get<std::string>()));
-        p.rows.push_back(o.at("rows").get<std::size_t>());
+        p.rows.push_back(count(o.at("rows"), "outputs.rows", std::size_t{1} << 40));
       }
       if (parts.empty()) {
         n = pn, total = pt, identity = id, roles = r;
@@ -322,6 +357,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
     std::vector<io::OutputSpec> specs = {{"--out", out}};
     for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"merged " + roles[r], targets[r]});
     specs.push_back({"the merged sidecar", metadata_path(out)});
+    for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"the sidecar of merged " + roles[r], metadata_path(targets[r])});
     io::check_outputs(specs, overwrite);
     for (const auto& s : specs)
       for (const Part& p : parts) {
@@ -330,7 +366,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
           throw io::InputError(s.path, 0, fmt::format("{} is the shard {}/{} being merged", s.flag, p.k, n));
       }
   }
-  std::vector<std::unique_ptr<io::AtomicFile>> outs;
+  io::OutputSet outs(overwrite);
   double wall = 0;
   for (std::size_t r = 0; r < roles.size(); ++r) {
     std::string merged, header;
@@ -358,8 +394,7 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
       merged.append(text, nl + 1, std::string::npos);
       if (!merged.empty() && merged.back() != '\n') merged += '\n';
     }
-    outs.push_back(std::make_unique<io::AtomicFile>(targets[r], overwrite));
-    outs.back()->stream() << merged;
+    outs.add(targets[r], std::move(merged));
   }
   nlohmann::ordered_json m = parts.front().json;
   m.erase("shard");
@@ -370,9 +405,14 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
   }
   m["wall_seconds"] = wall;
   m["merged_from"] = from;
-  outs.push_back(std::make_unique<io::AtomicFile>(metadata_path(out), overwrite));
-  outs.back()->stream() << m.dump(2) << "\n";
-  for (auto& f : outs) f->commit();
+  outs.add(metadata_path(out), m.dump(2) + "\n");
+  for (std::size_t r = 1; r < roles.size(); ++r) {
+    nlohmann::ordered_json mr = m;
+    mr["role"] = roles[r];
+    mr["main_sidecar"] = sidecar_ref(metadata_path(targets[r]), metadata_path(out));
+    outs.add(metadata_path(targets[r]), mr.dump(2) + "\n");
+  }
+  outs.commit();
 }
 
 }  // namespace graspack::experiment

@@ -152,6 +152,9 @@ bool identifies_observation(const std::string& c) {
   return k.count(c) > 0;
 }
 
+/// Metrics beyond this would overflow the sums of squares to infinity.
+constexpr double kMaxMetric = 1e150;
+
 /// One observation's values under one level: their sum and count (more than
 /// one only with --average), and the line of the first for error messages.
 struct Measured {
@@ -172,6 +175,16 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     metric_value = metric.substr(metric.find('=') + 1);
     metric = metric.substr(0, metric.find('='));
   }
+  const auto names = [&](const std::vector<std::string>& list, const char* flag) {
+    for (const std::string& c : list)
+      if (c == o.factor || c == metric)
+        throw std::invalid_argument(fmt::format("{}: '{}' is the {}, not a column to {}", flag, c,
+                                                c == o.factor ? "factor" : "metric",
+                                                std::string_view(flag) == "--average" ? "average away" : "group or key by"));
+  };
+  names(o.average, "--average");
+  names(o.by, "--by");
+  names(o.keys, "--keys");
   std::vector<std::string> required = {o.factor, metric};
   required.insert(required.end(), o.by.begin(), o.by.end());
   required.insert(required.end(), o.keys.begin(), o.keys.end());
@@ -255,7 +268,7 @@ CompareResult compare_csv(const std::string& path, const CompareOptions& o) {
     levels_of_group[group].insert(level);
     if (!indicator && cell.empty()) continue;  // not measured in this row: the observation is unpaired
     const double v = indicator ? (cell == metric_value ? 1.0 : 0.0)
-                               : t.number(r, metric, -std::numeric_limits<double>::max(), std::numeric_limits<double>::max());
+                               : t.number(r, metric, -kMaxMetric, kMaxMetric);
     Measured& m = obs[group][id][level];
     if (m.count > 0 && o.average.empty())
       throw io::InputError(t.file(), t.line_of(r),

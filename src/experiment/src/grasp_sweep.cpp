@@ -78,6 +78,26 @@ int make_scene(const std::string& object, const vision::ShapeSpec* custom, std::
   return 0;
 }
 
+// A trial turns the object any way under the camera: refuse, when read, an
+// object that does not fit the view centred and turned (instead of a run of
+// no_contour rows).
+void check_fits_view(const vision::ShapeSpec& spec, const std::string& file) {
+  vision::Scene scene;
+  vision::SceneObject o;
+  o.spec = spec;
+  scene.objects = {o};
+  for (int k = 0; k < 24; ++k) {
+    scene.objects[0].theta = k * CV_PI / 12;
+    try {
+      vision::check_scene_in_view(scene, file);
+    } catch (const io::InputError&) {
+      throw io::InputError(file, 0, fmt::format("object '{}' does not fit the camera's view when turned ({} x {} px at {:.2f} "
+                                                "mm/px); scale it down", spec.label, scene.camera.intrinsics().width,
+                                                scene.camera.intrinsics().height, scene.camera.mm_per_pixel()));
+    }
+  }
+}
+
 struct Row {
   std::string planner;
   std::string object;
@@ -189,11 +209,11 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   return r;
 }
 
-void draw(const Row& r, const std::string& path, io::Overwrite overwrite) {
+void draw(const Row& r, const std::string& path, io::OutputSet& files) {
   cv::Mat img = r.image.clone();
   for (const auto& m : r.models) grasp::draw_box(img, m.box_px);
   if (r.planned) grasp::draw_grasp(img, r.g);
-  write_png(path, img, overwrite);
+  files.add(path, encode_png(img));
 }
 
 std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }
@@ -221,6 +241,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
       if (!instances::is_valid_label(spec.label))
         throw io::InputError(f, 0, "the file's name must be a label (letters, digits, '_', '-', '.') to name its rows");
       if (own.count(spec.label)) throw io::InputError(f, 0, fmt::format("a second object named '{}' in the folder", spec.label));
+      check_fits_view(spec, f);
       objects.push_back(spec.label);
       own.emplace(spec.label, std::move(spec));
     }
@@ -306,12 +327,14 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
     return io::CellLines{{failed_row(header, std::move(keys))}};
   };
   plan.cells = planners.size() * per_planner;
+  io::OutputSet drawings(control.overwrite);
+  plan.files = &drawings;
   plan.run = [&](std::size_t i) {
     const std::size_t p = i / per_planner, j = i % per_planner, k = j % per_noise;
     const bool drawn = !o.draw.empty() && i == 0;
     const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, own, objects[k / static_cast<std::size_t>(o.trials)],
                             o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
-    if (drawn) draw(r, o.draw, control.overwrite);
+    if (drawn) draw(r, o.draw, drawings);
     return io::CellLines{{schema.line(r, experiment)}};
   };
   RunControl ctl = control;

@@ -43,9 +43,8 @@ std::string sidecar_for(const std::string& csv_path) {
   return metadata_path(csv_path);
 }
 
-void write_sidecar(const std::string& csv_path, const std::string& what, double wall_seconds, io::Overwrite overwrite) {
-  const std::string meta = sidecar_for(csv_path);
-  if (!meta.empty()) io::write_file_atomically(meta, metadata_json(what, "command line", 1, wall_seconds), overwrite);
+void add_sidecar(io::OutputSet& outputs, const std::string& csv_path, const std::string& what, double wall_seconds) {
+  outputs.add(sidecar_for(csv_path), metadata_json(what, "command line", 1, wall_seconds));
 }
 
 void set_command_line(std::vector<std::string> argv) { command_line_store() = std::move(argv); }

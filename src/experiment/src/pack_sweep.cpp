@@ -228,17 +228,49 @@ void check_tie_seeds(const PackSweep& sweep) {
     throw std::invalid_argument("a tie seed is listed twice");
 }
 
+// Whether (margins, policy, jaw axis, algorithm, split) is a cell: the
+// policies beyond the paper's need margins, the paper's objectives and the
+// maximal split (enumerate_cells' rule).
+bool runs(const packing::Margins& m, packing::MarginPolicy policy, bool free_axis, Algorithm a, packing::SplitRule split) {
+  const bool plain = policy == packing::MarginPolicy::paper && !free_axis;
+  if (plain) return true;
+  return !m.empty() && packing::is_paper_objective(a) && (!a.info().takes_split_rule || split == packing::SplitRule::maximal);
+}
+
+// Every level a sweep asks for must run in some cell: a level that runs in
+// none is a contradiction (`--policy shared --split guillotine`), refused
+// instead of giving fewer rows than asked for.
 void check_policies(const PackSweep& sweep) {
-  const bool any_margins = std::any_of(sweep.margins.begin(), sweep.margins.end(), [](const auto& m) { return !m.empty(); });
-  const bool extended = std::any_of(sweep.policies.begin(), sweep.policies.end(),
-                                    [](auto p) { return p != packing::MarginPolicy::paper; }) ||
-                        std::find(sweep.free_jaw_axis.begin(), sweep.free_jaw_axis.end(), true) != sweep.free_jaw_axis.end();
-  if (!any_margins || !extended) return;
-  const bool maximal = std::find(sweep.splits.begin(), sweep.splits.end(), packing::SplitRule::maximal) != sweep.splits.end();
-  if (!maximal || std::none_of(sweep.algorithms.begin(), sweep.algorithms.end(), packing::is_paper_objective))
-    throw std::invalid_argument(
-        "the margin policies other than paper and a free jaw axis need one of the paper's objectives (firstfit, "
-        "bestfitVol, bestfitDist) with the maximal split rule");
+  const auto any = [&](auto pred) {
+    for (const auto& m : sweep.margins)
+      for (const auto p : sweep.policies)
+        for (const bool axis : sweep.free_jaw_axis)
+          for (const Algorithm a : sweep.algorithms)
+            for (const auto split : sweep.splits)
+              if (pred(m, p, axis, a, split) && runs(m, p, axis, a, split)) return true;
+    return false;
+  };
+  constexpr const char* why =
+      "the margin policies other than paper and a free jaw axis need margins, one of the paper's objectives (firstfit, "
+      "bestfitVol, bestfitDist) and the maximal split rule";
+  // Levels beyond the defaults first: they are what the user asked for.
+  for (const bool defaults : {false, true}) {
+    for (const auto p : sweep.policies)
+      if ((p == packing::MarginPolicy::paper) == defaults && !any([&](const auto&, auto q, bool, Algorithm, auto) { return q == p; }))
+        throw std::invalid_argument(fmt::format("policy '{}' runs in no cell: {}", packing::name(p), why));
+    for (const bool axis : sweep.free_jaw_axis)
+      if (axis != defaults && !any([&](const auto&, auto, bool b, Algorithm, auto) { return b == axis; }))
+        throw std::invalid_argument(fmt::format("jaw axis '{}' runs in no cell: {}", axis ? "free" : "fixed", why));
+  }
+  for (const Algorithm a : sweep.algorithms)
+    if (!any([&](const auto&, auto, bool, Algorithm b, auto) { return b == a; }))
+      throw std::invalid_argument(fmt::format("algorithm '{}' runs in no cell: {}; add policy paper with a fixed jaw axis",
+                                              a.name(), why));
+  const bool splits_matter = std::any_of(sweep.algorithms.begin(), sweep.algorithms.end(),
+                                         [](Algorithm a) { return a.info().takes_split_rule; });
+  for (const auto split : sweep.splits)
+    if (splits_matter && !any([&](const auto&, auto, bool, Algorithm a, auto t) { return t == split && a.info().takes_split_rule; }))
+      throw std::invalid_argument(fmt::format("split '{}' runs in no cell: {}", packing::name(split), why));
 }
 
 /// Every online cell starts from the same tray state: try it once per

@@ -2,11 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <opencv2/imgcodecs.hpp>
 #include <sstream>
 
+#include "graspack/experiment/metadata.hpp"
 #include "graspack/experiment/options.hpp"
 #include "graspack/experiment/png.hpp"
 #include "graspack/grasp/draw.hpp"
@@ -14,19 +15,20 @@
 #include "graspack/grasp/target.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/vision/image_io.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::experiment {
 
 PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
-  io::check_outputs({{"--out", o.out}, {"--draw", o.draw}}, overwrite);
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, overwrite);
+  const auto t0 = std::chrono::steady_clock::now();
   const std::vector<std::string> planners = parse_name_list(o.planner);
   std::vector<std::unique_ptr<grasp::GraspPlanner>> made;
   for (const auto& p : planners) made.push_back(grasp::make_grasp_planner(p));
-  if (!std::filesystem::is_regular_file(o.image)) throw io::InputError(o.image, 0, "no such image file");
-  const cv::Mat img = cv::imread(o.image, cv::IMREAD_COLOR);
-  if (img.empty()) throw io::InputError(o.image, 0, "not an image OpenCV can read");
+  if (!std::filesystem::exists(o.image)) throw io::InputError(o.image, 0, "no such image file");
+  const cv::Mat img = vision::read_image(o.image, vision::ImageMode::colour);
   const vision::Camera cam = o.camera.empty() ? vision::Camera::looking_down(500, 0, 0, 0, [&] {
     vision::Intrinsics k;
     k.width = img.cols;
@@ -79,8 +81,11 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
                      num(a.y1), num(b.x0), num(b.y0), num(b.x1), num(b.y1)});
       }
     }
-  if (!o.draw.empty()) write_png(o.draw, drawing, overwrite);
-  io::write_file_atomically(o.out, csv.str(), overwrite);
+  io::OutputSet outputs(overwrite);
+  outputs.add(o.out, csv.str());
+  if (!o.draw.empty()) outputs.add(o.draw, encode_png(drawing));
+  add_sidecar(outputs, o.out, "grasp --image", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  outputs.commit();
   res.summary = fmt::format("{}: {} objects modelled, {} with a grasp ({}) -> {}{}\n", o.image, res.objects, res.planned, planners.front(),
                             o.out, o.draw.empty() ? "" : ", " + o.draw);
   return res;

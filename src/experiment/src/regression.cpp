@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 
 #include "graspack/core/prng.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
@@ -130,11 +131,11 @@ RegressionValues read_regression(const std::string& path) {
   return m;
 }
 
-void write_regression(const std::string& path, const RegressionValues& values, io::Overwrite overwrite) {
-  io::AtomicFile f(path, overwrite);
-  io::CsvWriter w(f.stream(), {"kind", "case", "variant", "quantity", "value"});
+std::string regression_csv(const RegressionValues& values) {
+  std::ostringstream out;
+  io::CsvWriter w(out, {"kind", "case", "variant", "quantity", "value"});
   for (const auto& [k, v] : values) w.row(std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k), v);
-  f.commit();
+  return out.str();
 }
 
 std::vector<std::string> regression_differences(const RegressionValues& expected, const RegressionValues& now) {

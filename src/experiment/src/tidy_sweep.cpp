@@ -296,6 +296,8 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
   plan.cells = jobs.size();
+  io::OutputSet drawings(control.overwrite);
+  plan.files = &drawings;
   plan.run = [&](std::size_t i) {
     Job j = jobs[i];
     executor::TidyParams p;
@@ -321,13 +323,13 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
       const auto& r = j.result;
       for (const auto& shot : r.step_images) {
         const std::filesystem::path base = std::filesystem::path(o.draw) / fmt::format("step_{:02}", shot.step);
-        write_png(base.string() + ".png", shot.image, control.overwrite);
-        io::write_file_atomically(base.string() + ".json", shot.scene_json, control.overwrite);
+        drawings.add(base.string() + ".png", encode_png(shot.image));
+        drawings.add(base.string() + ".json", shot.scene_json);
       }
       for (const auto& [name, image] : r.tray_images)
-        write_png((std::filesystem::path(o.draw) / fmt::format("look_{}.png", name)).string(), image, control.overwrite);
+        drawings.add((std::filesystem::path(o.draw) / fmt::format("look_{}.png", name)).string(), encode_png(image));
       if (!r.tray_scene.objects.empty())
-        write_png((std::filesystem::path(o.draw) / "tray.png").string(), vision::render(r.tray_scene), control.overwrite);
+        drawings.add((std::filesystem::path(o.draw) / "tray.png").string(), encode_png(vision::render(r.tray_scene)));
     }
     io::CellLines lines(2);
     for (const auto& step : j.result.steps)

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <map>
 #include <stdexcept>
 
 #include "graspack/io/error.hpp"
@@ -22,7 +23,15 @@ class Reader {
     const auto count = static_cast<int>(integer(head, 0, 1, Limits::kMaxProblems, "number of problems P"));
     std::vector<Problem> problems;
     problems.reserve(static_cast<std::size_t>(count));
-    for (int k = 1; k <= count; ++k) problems.push_back(problem(k, count));
+    std::map<int, long> line_of;  // problem number -> its header line
+    for (int k = 1; k <= count; ++k) {
+      const long line = next_ < lines_.size() ? lines_[next_].number : f_.end_line();
+      problems.push_back(problem(k, count));
+      const auto [it, fresh] = line_of.emplace(problems.back().number(), line);
+      if (!fresh)
+        throw InputError(f_.name(), line, fmt::format("problem number {} again (first on line {}); each problem needs its own",
+                                                      it->first, it->second));
+    }
     if (next_ < lines_.size())
       throw InputError(f_.name(), lines_[next_].number,
                        fmt::format("unexpected data after the last of the P = {} problems", count));

@@ -7,10 +7,9 @@
 #include <charconv>
 #include <cstring>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 
 #include "graspack/io/error.hpp"
+#include "graspack/io/read.hpp"
 
 namespace graspack::io {
 namespace {
@@ -25,11 +24,7 @@ bool parse_size(std::string_view s, std::size_t& v) {
 }  // namespace
 
 JournalContents read_journal(const std::string& path, std::size_t channels) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot read the journal");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = read_input(path, ReadLimits{std::size_t{4} << 30, true});
   JournalContents j;
   std::size_t pos = 0;
   long line_no = 0;
@@ -86,7 +81,7 @@ JournalWriter JournalWriter::create(const std::string& path, const std::string& 
   std::error_code ec;
   const std::filesystem::path p(path);
   if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path(), ec);
-  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd < 0) throw InputError(path, 0, std::string("cannot create the journal: ") + std::strerror(errno));
   JournalWriter w(path, fd);
   w.write_all(std::string(kMagic) + identity + "\n");
@@ -97,7 +92,7 @@ JournalWriter JournalWriter::resume(const std::string& path, std::uint64_t valid
   std::error_code ec;
   std::filesystem::resize_file(path, valid_bytes, ec);
   if (ec) throw InputError(path, 0, "cannot cut the journal back to its last whole record: " + ec.message());
-  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
   if (fd < 0) throw InputError(path, 0, std::string("cannot open the journal: ") + std::strerror(errno));
   return JournalWriter(path, fd);
 }

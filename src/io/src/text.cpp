@@ -4,20 +4,9 @@
 
 #include <charconv>
 #include <cmath>
-#include <cstdio>
-#include <fstream>
-#include <iostream>
-#include <iterator>
-#include <sstream>
-
-#include <fcntl.h>
-#include <sys/stat.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
 
 #include "graspack/io/error.hpp"
+#include "graspack/io/read.hpp"
 
 namespace graspack::io {
 namespace {
@@ -88,45 +77,8 @@ TextFile::TextFile(std::string name, std::string text)
 }
 
 TextFile TextFile::read(const std::string& path, std::size_t max_bytes) {
-  // Read in chunks with the limit and the binary check applied as the bytes
-  // arrive: a device or FIFO that never ends (/dev/zero, /dev/urandom) is
-  // refused after one chunk instead of filling memory.
-  const bool is_stdin = path == "-";
-  const std::string name = is_stdin ? std::string("<stdin>") : path;
-  int fd = STDIN_FILENO;
-  if (!is_stdin) {
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) throw InputError(path, 0, fmt::format("cannot open file for reading: {}", std::strerror(errno)));
-    if (S_ISDIR(st.st_mode)) throw InputError(path, 0, "is a folder, not a file");
-    if (S_ISREG(st.st_mode) && static_cast<std::uint64_t>(st.st_size) > max_bytes)
-      throw InputError(path, 0, fmt::format("file is {} bytes, more than the limit of {} bytes",
-                                            static_cast<long long>(st.st_size), max_bytes));
-    fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
-    if (fd < 0) throw InputError(path, 0, fmt::format("cannot open file for reading: {}", std::strerror(errno)));
-  }
-  struct Closer {
-    int fd;
-    bool own;
-    ~Closer() {
-      if (own) ::close(fd);
-    }
-  } closer{fd, !is_stdin};
-  std::string text;
-  char buf[1 << 16];
-  while (true) {
-    const ssize_t n = ::read(fd, buf, sizeof buf);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      throw InputError(name, 0, fmt::format("read error: {}", std::strerror(errno)));
-    }
-    if (n == 0) break;
-    if (std::memchr(buf, '\0', static_cast<std::size_t>(n)) != nullptr)
-      throw InputError(name, 0, "file contains NUL bytes (binary file?)");
-    if (text.size() + static_cast<std::size_t>(n) > max_bytes)
-      throw InputError(name, 0, fmt::format("input is more than the limit of {} bytes", max_bytes));
-    text.append(buf, static_cast<std::size_t>(n));
-  }
-  return TextFile(name, std::move(text));
+  std::string text = read_input(path, ReadLimits{max_bytes, true});
+  return TextFile(path == "-" ? std::string("<stdin>") : path, std::move(text));
 }
 
 TextFile TextFile::from_string(std::string name, std::string text) { return TextFile(std::move(name), std::move(text)); }

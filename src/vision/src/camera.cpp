@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <stdexcept>
+#include <string>
 
 namespace graspack::vision {
 
@@ -17,8 +18,9 @@ Camera Camera::looking_down(double height_mm, double x_mm, double y_mm, double y
 }
 
 Camera::Camera(const Intrinsics& k, const Eigen::Matrix3d& R, const Eigen::Vector3d& C) : k_(k), R_(R), C_(C) {
-  if (k.width <= 0 || k.height <= 0 || k.width > 8192 || k.height > 8192)
-    throw std::invalid_argument("image size must be 1..8192 pixels per side");
+  if (k.width < kMinImageSide || k.height < kMinImageSide || k.width > kMaxImageSide || k.height > kMaxImageSide)
+    throw std::invalid_argument("camera image size must be " + std::to_string(kMinImageSide) + ".." +
+                                std::to_string(kMaxImageSide) + " pixels per side");
   if (!(k.fx > 0) || !(k.fy > 0) || !std::isfinite(k.cx) || !std::isfinite(k.cy) || !std::isfinite(k.k1) ||
       !std::isfinite(k.k2))
     throw std::invalid_argument("camera intrinsics must be finite with positive focal lengths");

@@ -1,11 +1,15 @@
 #include "graspack/vision/modeller.hpp"
 
 #include <Eigen/Dense>
+#include <fmt/format.h>
 #include <algorithm>
 #include <climits>
 #include <cmath>
 #include <cstring>
 #include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+#include "graspack/vision/image_io.hpp"
 
 namespace graspack::vision {
 namespace {
@@ -615,8 +619,11 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
 }  // namespace
 
 std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, const ModellerParams& p) {
-  CV_Assert(bgr.type() == CV_8UC3);
+  if (bgr.type() != CV_8UC3) throw std::invalid_argument("image: the modeller takes 8-bit BGR images (3 channels)");
+  check_image_size(bgr.cols, bgr.rows, "the image");
   const int W = bgr.cols, H = bgr.rows, f = std::max(1, p.coarse_factor);
+  if (W / f < 4 || H / f < 4)  // the table's field is fitted to the border ring of the detection cells
+    throw std::invalid_argument(fmt::format("the image is {} x {} px, too small for detection cells of {} px", W, H, f));
   const cv::Mat coarse = coarse_samples(bgr, f);
   const TableModel table = fit_table(coarse, f, W, H);
   const double te = std::max(p.chroma_threshold, 6 * table.sigma_e_coarse),

@@ -6,11 +6,11 @@
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
+#include "graspack/vision/image_io.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "outline_json.hpp"
 
@@ -50,6 +50,9 @@ void check_outline(const ShapeSpec& spec, const std::string& source, const std::
       throw io::InputError(source, 0, fmt::format("{}: outline{}: {}", what, spec.outline.size() > 1 ? fmt::format(" {}", i + 1) : "", e));
   for (std::size_t i = 0; i < spec.outline_holes.size(); ++i)
     if (const std::string e = polygon_problem(spec.outline_holes[i]); !e.empty())
+      throw io::InputError(source, 0, fmt::format("{}: hole {}: {}", what, i + 1, e));
+  for (std::size_t i = 0; i < spec.outline_holes.size(); ++i)
+    if (const std::string e = hole_problem(spec.outline, spec.outline_holes[i]); !e.empty())
       throw io::InputError(source, 0, fmt::format("{}: hole {}: {}", what, i + 1, e));
   for (const auto* set : {&spec.outline, &spec.outline_holes})
     for (const auto& p : *set)
@@ -119,7 +122,11 @@ ShapeSpec polygon_from_file(const std::string& path) {
         x = std::stod(l.substr(0, comma), &used);
         y = std::stod(l.substr(comma + 1), &used2);
       } catch (const std::exception&) {
-        if (line == 1) continue;  // a header
+        // A header is a first line that does not start like a number
+        // ("x_mm,y_mm"); "1e400,0" is a bad point, not a header.
+        const auto first = l.find_first_not_of(" \t");
+        const bool numeric = first != std::string::npos && std::string_view("0123456789+-.").find(l[first]) != std::string_view::npos;
+        if (line == 1 && !numeric) continue;
         throw io::InputError(path, line, fmt::format("expected x_mm,y_mm, got '{}'", l.substr(0, 60)));
       }
       if (used != comma || used2 != l.size() - comma - 1 || !std::isfinite(x) || !std::isfinite(y))
@@ -138,9 +145,8 @@ ShapeSpec polygon_from_file(const std::string& path) {
 ShapeSpec polygon_from_mask(const std::string& path, double length_mm) {
   if (!(std::isfinite(length_mm) && length_mm > 0 && length_mm <= 1000))
     throw io::InputError(path, 0, fmt::format("length_mm must be in (0, 1000], got {}", length_mm));
-  if (!std::filesystem::is_regular_file(path)) throw io::InputError(path, 0, "no such file");
-  const cv::Mat img = cv::imread(path, cv::IMREAD_UNCHANGED);
-  if (img.empty()) throw io::InputError(path, 0, "not an image OpenCV can read");
+  if (!std::filesystem::exists(path)) throw io::InputError(path, 0, "no such file");
+  const cv::Mat img = read_image(path, ImageMode::unchanged);
   cv::Mat mask;
   if (img.channels() == 4) {
     std::vector<cv::Mat> ch;
@@ -193,7 +199,7 @@ ShapeSpec polygon_from_mask(const std::string& path, double length_mm) {
   for (int h = tree[static_cast<std::size_t>(best)][2]; h >= 0; h = tree[static_cast<std::size_t>(h)][0])
     if (cv::contourArea(contours[static_cast<std::size_t>(h)]) >= 4) {
       Polygon2 hole = to_mm(contours[static_cast<std::size_t>(h)]);
-      if (polygon_problem(hole).empty()) s.outline_holes.push_back(std::move(hole));
+      if (polygon_problem(hole).empty() && hole_problem(s.outline, hole).empty()) s.outline_holes.push_back(std::move(hole));
     }
   check_outline(s, path, "object '" + s.label + "'");
   return s;

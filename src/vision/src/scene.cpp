@@ -305,8 +305,8 @@ Camera camera_from_json(const json& c, const std::string& src, const std::string
   if (!c.is_object()) bad(src, path + ": expected an object");
   only(c, {"height_mm", "x_mm", "y_mm", "yaw", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, path);
   Intrinsics k;
-  k.width = static_cast<int>(number(c, "width", width, 16, 8192, src, path));
-  k.height = static_cast<int>(number(c, "height", height, 16, 8192, src, path));
+  k.width = static_cast<int>(number(c, "width", width, kMinImageSide, kMaxImageSide, src, path));
+  k.height = static_cast<int>(number(c, "height", height, kMinImageSide, kMaxImageSide, src, path));
   k.fx = number(c, "fx", 600, 1, 1e5, src, path);
   k.fy = number(c, "fy", k.fx, 1, 1e5, src, path);
   k.cx = number(c, "cx", (k.width - 1) / 2.0, -1e4, 1e4, src, path);
@@ -452,6 +452,7 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
     so.spec.radius_mm = number(o, "radius_mm", 0, 0, 1000, src, path);
     if (o.contains("width_mm") && so.spec.width_mm <= 0) bad(src, path + ".width_mm: must be positive");
     if (o.contains("height_mm") && so.spec.height_mm <= 0) bad(src, path + ".height_mm: must be positive");
+    if (o.contains("radius_mm") && so.spec.radius_mm <= 0) bad(src, path + ".radius_mm: must be positive");
     // Any 64-bit seed written as an integer (a tidy-up's tables use them all);
     // a seed written as a float only where doubles hold integers exactly.
     so.spec.seed = o.contains("seed") && o["seed"].is_number_unsigned()

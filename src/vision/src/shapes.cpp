@@ -263,6 +263,42 @@ std::string polygon_problem(const Polygon2& in) {
   return {};
 }
 
+namespace {
+bool strictly_inside(const Polygon2& poly, const Eigen::Vector2d& q) {
+  bool in = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const auto &a = poly[i], &b = poly[j];
+    if ((a.y() > q.y()) != (b.y() > q.y()) && q.x() < (b.x() - a.x()) * (q.y() - a.y()) / (b.y() - a.y()) + a.x()) in = !in;
+  }
+  return in;
+}
+
+bool segments_meet(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c, const Eigen::Vector2d& d) {
+  const auto orient = [](const Eigen::Vector2d& p, const Eigen::Vector2d& q, const Eigen::Vector2d& r) {
+    const double v = (q.x() - p.x()) * (r.y() - p.y()) - (q.y() - p.y()) * (r.x() - p.x());
+    return (v > 0) - (v < 0);
+  };
+  const int o1 = orient(a, b, c), o2 = orient(a, b, d), o3 = orient(c, d, a), o4 = orient(c, d, b);
+  return o1 * o2 <= 0 && o3 * o4 <= 0 && !(o1 == 0 && o2 == 0 && o3 == 0 && o4 == 0 &&
+                                           (std::max(a.x(), b.x()) < std::min(c.x(), d.x()) ||
+                                            std::max(c.x(), d.x()) < std::min(a.x(), b.x()) ||
+                                            std::max(a.y(), b.y()) < std::min(c.y(), d.y()) ||
+                                            std::max(c.y(), d.y()) < std::min(a.y(), b.y())));
+}
+}  // namespace
+
+std::string hole_problem(const std::vector<Polygon2>& outline, const Polygon2& hole) {
+  for (const Polygon2& part : outline) {
+    if (!std::all_of(hole.begin(), hole.end(), [&](const auto& v) { return strictly_inside(part, v); })) continue;
+    bool touches = false;
+    for (std::size_t i = 0; i < hole.size() && !touches; ++i)
+      for (std::size_t j = 0; j < part.size() && !touches; ++j)
+        touches = segments_meet(hole[i], hole[(i + 1) % hole.size()], part[j], part[(j + 1) % part.size()]);
+    if (!touches) return {};
+  }
+  return "does not lie inside the outline (a hole must be strictly inside one outline polygon)";
+}
+
 Polygon2 place(const Polygon2& p, double x, double y, double theta) {
   const double c = std::cos(theta), s = std::sin(theta);
   Polygon2 out;

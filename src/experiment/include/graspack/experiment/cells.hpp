@@ -58,6 +58,9 @@ struct CellPlan {
   /// like OMPL's benchmark records a crashed run: the run goes on, the
   /// per-cell output says cell_status failed and the error_message.
   std::function<io::CellLines(std::size_t cell)> failed;
+  /// Files the cells make besides their lines (drawings), queued here from
+  /// any thread and written with the outputs: all of them or none.
+  io::OutputSet* files = nullptr;
 };
 
 /// A failed cell's row: its key cells, then empty cells up to the header's

@@ -15,8 +15,9 @@ std::string metadata_path(const std::string& csv_path);
 /// The sidecar of a command's CSV output: metadata_path(csv), or "" when the
 /// CSV goes to standard output or a device (nothing to sit beside).
 std::string sidecar_for(const std::string& csv_path);
-/// Writes sidecar_for(csv_path) (if any) for a one-shot command.
-void write_sidecar(const std::string& csv_path, const std::string& what, double wall_seconds, io::Overwrite overwrite);
+/// Queues sidecar_for(csv_path) (if any) of a one-shot command's CSV with the
+/// command's other outputs.
+void add_sidecar(io::OutputSet& outputs, const std::string& csv_path, const std::string& what, double wall_seconds);
 /// The command line recorded in every sidecar (set once by main).
 void set_command_line(std::vector<std::string> argv);
 [[nodiscard]] const std::vector<std::string>& command_line();

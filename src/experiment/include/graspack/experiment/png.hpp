@@ -1,15 +1,12 @@
 #pragma once
-// PNG output for the pictures the commands draw, written atomically.
+// PNG bytes of the pictures the commands draw, queued with a command's other
+// outputs (io::OutputSet) so that they are written together.
 #include <opencv2/core/mat.hpp>
 #include <string>
 
-#include "graspack/io/atomic_file.hpp"
-
 namespace graspack::experiment {
 
-/// Encodes `img` (8-bit BGR or grey) as PNG and writes it atomically; throws on failure.
-void write_png(const std::string& path, const cv::Mat& img, io::Overwrite overwrite);
-/// The PNG bytes of `img`, for outputs that are committed together with others.
+/// The PNG bytes of `img` (8-bit BGR or grey); throws on failure.
 std::string encode_png(const cv::Mat& img);
 
 }  // namespace graspack::experiment

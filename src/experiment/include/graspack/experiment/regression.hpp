@@ -19,7 +19,8 @@ using RegressionValues = std::map<RegressionKey, std::string>;
 RegressionValues compute_regression(const std::string& dir);
 /// The expected values (kind,case,variant,quantity,value CSV); throws io::InputError.
 RegressionValues read_regression(const std::string& path);
-void write_regression(const std::string& path, const RegressionValues& values, io::Overwrite overwrite);
+/// The expected file's text for `values`.
+std::string regression_csv(const RegressionValues& values);
 /// One line per new, changed or missing value.
 std::vector<std::string> regression_differences(const RegressionValues& expected, const RegressionValues& now);
 

@@ -1,17 +1,23 @@
 #pragma once
-// Output files appear whole or not at all: everything is written to a
-// temporary file beside the target, synced, and renamed over it on commit(),
-// so a crash, an exception, SIGKILL or Ctrl-C never leaves a half-written
-// result. An existing file is only replaced when the caller says so
-// (Overwrite::replace, the CLI's --force), so a good result is never lost to a
-// mistyped path. The policy travels with each call, never as process state.
+// A command's outputs appear whole and together, or not at all. Each output is
+// held in memory until commit, then written to a fresh temporary file beside
+// its target (a random name created exclusively, never through a symbolic
+// link), synced, and renamed over the target only when every output of the
+// command has been written: a full disk, /dev/full, a crash, SIGKILL or
+// Ctrl-C never leaves a half-written result, nor one output of a run whose
+// other output failed. An existing file is only replaced when the caller says
+// so (Overwrite::replace, the CLI's --force), so a good result is never lost
+// to a mistyped path. The policy travels with each call, never as process
+// state.
+//
 // Only regular files are ever replaced: a character device or a pipe
-// (/dev/null, /dev/stdout, a FIFO) is written in place, a folder or block
-// device is refused, and a symbolic link is followed (its target is replaced,
-// the link stays).
-#include <fstream>
-#include <memory>
+// (/dev/null, /dev/stdout, a FIFO) is written in place, after every regular
+// output is safely written and before any is renamed; a folder or block
+// device is refused; a symbolic link is followed (its target is replaced, the
+// link stays).
+#include <mutex>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,28 +27,47 @@ namespace graspack::io {
 enum class Overwrite { refuse, replace };
 [[nodiscard]] inline Overwrite overwrite_if(bool force) noexcept { return force ? Overwrite::replace : Overwrite::refuse; }
 
+/// The outputs of one command, committed together.
+class OutputSet {
+ public:
+  explicit OutputSet(Overwrite overwrite) : overwrite_(overwrite) {}
+  OutputSet(const OutputSet&) = delete;
+  OutputSet& operator=(const OutputSet&) = delete;
+  /// Queues `content` for `path` ("-": standard output). An empty path is
+  /// skipped (an output that was not asked for). Safe from several threads.
+  void add(std::string path, std::string content);
+  /// Moves `other`'s queued outputs into this set.
+  void take(OutputSet& other);
+  /// Writes every queued output. Throws InputError, leaving every regular
+  /// target as it was, when any cannot be written.
+  void commit();
+
+ private:
+  struct Pending {
+    std::string path, content;
+  };
+  Overwrite overwrite_;
+  std::mutex mutex_;
+  std::vector<Pending> pending_;
+};
+
+/// One output written through a stream: OutputSet of one.
 class AtomicFile {
  public:
-  /// `path` "-" writes to standard output (not atomic, flushed on commit).
-  /// Missing parent folders are created. Throws InputError when `path`
+  /// `path` "-" writes to standard output. Throws InputError when `path`
   /// exists and `overwrite` is refuse.
   AtomicFile(std::string path, Overwrite overwrite);
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-  /// Removes the temporary file unless commit() succeeded.
-  ~AtomicFile();
-
-  [[nodiscard]] std::ostream& stream() noexcept { return *out_; }
-  /// Flushes, closes and renames into place. Throws InputError on I/O failure.
+  [[nodiscard]] std::ostream& stream() noexcept { return buffer_; }
+  /// Writes the file (OutputSet::commit). Without it nothing is written.
   void commit();
+  /// Hands the content to `set` instead, to be committed with other outputs.
+  void commit_with(OutputSet& set);
   [[nodiscard]] const std::string& path() const noexcept { return path_; }
 
  private:
   std::string path_;
-  std::string target_;  // where the rename lands: path_ with symbolic links resolved
-  std::string tmp_path_;
-  std::unique_ptr<std::ofstream> file_;
-  std::ostream* out_ = nullptr;
+  Overwrite overwrite_;
+  std::ostringstream buffer_;
   bool committed_ = false;
 };
 
@@ -68,5 +93,10 @@ void check_outputs(const std::vector<OutputSpec>& outputs, Overwrite overwrite);
 
 /// Writes `content` to `path` atomically.
 void write_file_atomically(const std::string& path, const std::string& content, Overwrite overwrite);
+
+/// A new, empty file at `path`, created exclusively (O_EXCL, O_NOFOLLOW, mode
+/// 0600): an open descriptor, or -1 with errno set (EEXIST when anything,
+/// a symbolic link included, is already there).
+[[nodiscard]] int create_exclusive(const std::string& path) noexcept;
 
 }  // namespace graspack::io

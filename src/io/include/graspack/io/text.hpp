@@ -20,9 +20,9 @@ struct Line {
 /// A whole file held in memory with its non-blank lines split into fields.
 class TextFile {
  public:
-  /// Reads `path` ("-" is standard input). Throws InputError when unreadable,
-  /// a folder, binary (NUL bytes) or larger than `max_bytes`; the limit is
-  /// checked while reading, so endless devices and pipes are refused too.
+  /// Reads `path` ("-" is standard input) with read_input() (read.hpp): an
+  /// InputError when unreadable, a folder, binary (NUL bytes), larger than
+  /// `max_bytes` or a FIFO that stays silent.
   static TextFile read(const std::string& path, std::size_t max_bytes = kDefaultMaxBytes);
   /// 256 MiB: fifty times the largest file graspack writes for the paper.
   static constexpr std::size_t kDefaultMaxBytes = std::size_t{256} << 20;

@@ -6,6 +6,12 @@
 
 namespace graspack::vision {
 
+/// Sides of camera images, in pixels: below the minimum the modeller cannot
+/// fit the table's colour field (4 x 4 detection cells); above the maximum a
+/// photo costs more than 200 MB.
+inline constexpr int kMinImageSide = 32;
+inline constexpr int kMaxImageSide = 8192;
+
 struct Intrinsics {
   int width = 640, height = 480;  ///< pixels
   double fx = 600, fy = 600;      ///< focal lengths, pixels (about 56 deg horizontal field of view)

@@ -54,6 +54,10 @@ Shape make_shape(const std::string& name);
 /// edges that cross or touch (not simple). O(n^2) in the vertex count.
 std::string polygon_problem(const Polygon2& p);
 
+/// What is wrong with `hole` as a hole of `outline`, or empty when it lies
+/// strictly inside one of the outline's polygons.
+std::string hole_problem(const std::vector<Polygon2>& outline, const Polygon2& hole);
+
 /// Transforms object-frame points by the pose (x, y, theta).
 Polygon2 place(const Polygon2& p, double x, double y, double theta);
 
