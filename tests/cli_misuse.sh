@@ -313,6 +313,15 @@ set -e
 [ $rc -eq 1 ] || fail "a failing plot script gave exit $rc (want 1)"
 grep -q "plot_paper.py failed (exit 3)" paper.err || fail "paper did not report the failing plot script: $(cat paper.err)"
 cases=$((cases + 7))
+# Child processes take paths, never options: a --plots folder named like python's -c stays a folder.
+evil='-cimport pathlib;pathlib.Path("PWNED").touch()#'
+mkdir -- "$evil" && printf 'import sys, pathlib\npathlib.Path(sys.argv[2], "ran").write_text("ok")\n' > "$evil/plot_paper.py"
+if "$PY" -c "import matplotlib" 2> /dev/null; then
+  "$GP" paper --experiments "$SRC/experiments/paper" --results r2 --instances inst2 "--plots=$evil" --trials 1 --tables 1 --problems 1 > /dev/null 2>&1
+  [ ! -e PWNED ] || fail "a --plots folder named like an option was run as python code"
+  [ -f "$evil/ran" ] || fail "the plot script in a folder named like an option did not run"
+  cases=$((cases + 1))
+fi
 # The ground truth render writes reads back as its scene: the same image, byte for byte.
 "$GP" render --scene '{"seed": 3, "objects": [{"shape": "box", "x_mm": 20, "theta": 0.4}, {"shape": "rattle", "x_mm": -80, "colour": [10, 200, 30]}]}' --out rt1.png > /dev/null
 "$GP" render --scene rt1.json --out rt2.png > /dev/null

@@ -117,6 +117,37 @@ def test_bad_input_raises_value_error_with_the_cli_message(call, message):
         call()
 
 
+_IMAGE, _TRUTH = graspack.render("box", seed=2)
+
+
+@pytest.mark.parametrize("call,message", [
+    (lambda: graspack.pack(np.ones((5, 3)) * 10), r"want an \(N, 2\) array"),
+    (lambda: graspack.pack(np.ones((100_001, 2)) * 10), "more than 100000 items"),
+    (lambda: graspack.knapsack_bound(np.ones((200_001, 2)) * 10), "more than 100000 items"),
+    (lambda: graspack.model(_IMAGE, '{"width": 100, "height": 100}'), "the camera is 100 x 100 pixels, the image 640 x 480"),
+    (lambda: graspack.plan_grasp(_IMAGE, _TRUTH, gripper={"friction": 1e308}), "friction"),
+    (lambda: graspack.plan_grasp(_IMAGE, _TRUTH, gripper={"jaw_length_mm": 0}), "jaw-length-mm: 0 is outside"),
+    (lambda: graspack.run("x.toml", jobs=-1), "jobs: -1 is outside 0..1024"),
+] + [(lambda s=shape: graspack.model(np.zeros(s, np.uint8)), "images must be 32..8192 px")
+     for shape in [(0, 0, 3), (1, 1, 3), (2, 2, 3), (1, 640, 3), (480, 5, 3)]]
+  + [(lambda s=shape: graspack.plan_grasp(np.zeros(s, np.uint8)), "images must be 32..8192 px")
+     for shape in [(0, 0, 3), (1, 1, 3), (2, 2, 3), (1, 640, 3)]])
+def test_python_refuses_what_the_cli_refuses(call, message):
+    with pytest.raises(ValueError, match=message):
+        call()
+
+
+@pytest.mark.parametrize("call", [
+    lambda: graspack.generate("BR1", problem="12"),
+    lambda: graspack.items(None),
+    lambda: graspack.to_dataframe(None),
+    lambda: graspack.generate("BR1", problem=[1.5]),
+])
+def test_wrong_types_raise_type_error(call):
+    with pytest.raises(TypeError):
+        call()
+
+
 def test_malformed_experiment_files_raise_input_error_naming_file_and_line(tmp_path):
     bad = tmp_path / "bad.toml"
     bad.write_text('name = "x"\nkind = "pack"\noutput = "o.csv"\n[instances]\nclasses = "BR1"\n[pack]\nalgorithms = 3\n')

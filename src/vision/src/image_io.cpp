@@ -150,7 +150,10 @@ void check_image_size(int width, int height, const std::string& what) {
 
 cv::Mat read_image(const std::string& path, ImageMode mode) {
   // A 8192 x 8192 photo is at most this large even uncompressed (4 channels of 16 bits).
-  const std::string bytes = io::read_input(path, io::ReadLimits{std::size_t{512} << 20, false});
+  return decode_image(io::read_input(path, io::ReadLimits{std::size_t{512} << 20, false}), path, mode);
+}
+
+cv::Mat decode_image(std::string_view bytes, const std::string& path, ImageMode mode) {
   const auto header = image_header(bytes);
   if (!header) throw io::InputError(path, 0, "not a PNG, JPEG, BMP or TIFF image");
   try {

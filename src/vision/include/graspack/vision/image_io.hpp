@@ -33,5 +33,7 @@ enum class ImageMode { colour, unchanged };
 /// image of a known format, declares a size outside the limits, or is
 /// damaged or truncated.
 [[nodiscard]] cv::Mat read_image(const std::string& path, ImageMode mode);
+/// The same for an image's bytes already in memory; `name` is used in errors.
+[[nodiscard]] cv::Mat decode_image(std::string_view bytes, const std::string& name, ImageMode mode);
 
 }  // namespace graspack::vision
