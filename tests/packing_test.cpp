@@ -455,11 +455,12 @@ TEST(PartlyFilledTray, PackingInTwoHalvesThroughASavedTraceEqualsOneGo) {
   for (int trial = 0; trial < 30; ++trial) {
     const std::vector<ItemBox> items = random_items(rng, 40);
     const std::size_t half = 5 + rng.below(30);
-    for (const char* a : {"bestfitDist", "firstfit", "maxrects_bssf", "maxrects_cp"})
+    for (const Algorithm alg : builtin_algorithms())  // every one that says it can start from a partly filled tray
       for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer}) {
-        if (policy != MarginPolicy::paper && std::string_view(a).starts_with("maxrects")) continue;
+        if (!alg.info().can_occupy || (policy != MarginPolicy::paper && !alg.info().takes_policies)) continue;
+        const std::string a(alg.name());
         PackParameters prm;
-        prm.algorithm = Algorithm::named(a);
+        prm.algorithm = alg;
         prm.margins = Margins::of(Gripper{});
         prm.margins.policy = policy;
         prm.margins.free_jaw_axis = policy == MarginPolicy::jaws || policy == MarginPolicy::jaws_outer;
@@ -535,10 +536,15 @@ TEST(PartlyFilledTray, MovingAnItemWhereItLandedFreesWhereItWasPlanned) {
 // order always takes the older one; a tie seed takes either, the same one for
 // the same seed.
 TEST(TieSeed, ExactTiesFollowTheSeedNotTheList) {
-  for (const char* a : {"firstfit", "bestfitVol", "bestfitDist", "maxrects_bssf", "maxrects_baf", "maxrects_cp"}) {
+  int varied = 0;
+  for (const Algorithm alg : builtin_algorithms()) {
+    // Two equal boxes in an empty square tray: a tie for the rules that keep
+    // free rectangles (Skyline and Guillotine rank them otherwise).
+    if (!alg.info().breaks_ties || !alg.info().can_occupy) continue;
+    const std::string a(alg.name());
     const auto second_box = [&](std::uint64_t seed) {
       PackParameters p;
-      p.algorithm = Algorithm::named(a);
+      p.algorithm = alg;
       p.tie_seed = seed;
       OnlinePacker packer(100, 100, p);
       EXPECT_TRUE(packer.place(10, 10).has_value());
@@ -553,9 +559,16 @@ TEST(TieSeed, ExactTiesFollowTheSeedNotTheList) {
       EXPECT_EQ(r, second_box(seed)) << a << " seed " << seed;
       if (std::find(seen.begin(), seen.end(), r) == seen.end()) seen.push_back(r);
     }
-    EXPECT_GE(seen.size(), 2u) << a << ": the seeds never left list order";
+    // The paper's corner rule ties the second box's two corners exactly;
+    // MaxRects' bottom-left rule has no tie here (Validator's random streams
+    // hold every tie-breaking algorithm to its seeds).
+    if (alg.info().takes_policies) {
+      EXPECT_GE(seen.size(), 2u) << a << ": the seeds never left list order";
+    }
+    if (seen.size() > 1) ++varied;
     EXPECT_NE(std::find(seen.begin(), seen.end(), list_order), seen.end()) << a;
   }
+  EXPECT_GE(varied, 5);
 }
 
 // Shelf first fit ranks every candidate (lowest shelf, then orientation): no tie.

@@ -54,14 +54,32 @@ TEST(PackingRegistry, EveryAlgorithmPacksTwoItemsSideBySideAndReportsWhatItKeeps
 std::string as_is(std::string_view s) { return std::string(s); }
 std::string before_slash(std::string_view s) { return std::string(s.substr(0, s.find('/'))); }
 
-TEST(PackingRegistry, EveryAlgorithmIsInTheCommittedDensityResultsAndTheRegressionSet) {
+TEST(PackingRegistry, EveryBuiltInAlgorithmIsInTheCommittedDensityResultsAndTheRegressionSet) {
   const auto density = column_values("results/density.csv", "algorithm", as_is);
   const auto regress = column_values("results/regression/expected.csv", "variant", before_slash);
-  for (packing::Algorithm a : packing::all_algorithms()) {
+  for (packing::Algorithm a : packing::builtin_algorithms()) {
     EXPECT_TRUE(density.count(std::string(a.name())))
         << a.name() << " is missing from results/density.csv: graspack run experiments/density.toml --force";
     EXPECT_TRUE(regress.count(std::string(a.name())))
-        << a.name() << " is missing from the regression set: graspack regress --update";
+        << a.name() << " is missing from the regression set: graspack regress --update --force";
+  }
+}
+
+// What the registry says an algorithm can do, it does: start from a partly
+// filled tray, pack under the margin policies beyond the paper's.
+TEST(PackingRegistry, CapabilitiesAreWhatTheAlgorithmsDo) {
+  for (packing::Algorithm a : packing::all_algorithms()) {
+    packing::PackParameters p;
+    p.algorithm = a;
+    packing::OnlinePacker packer(packing::from_mm(100), packing::from_mm(50), p);
+    const packing::TrayItem t{{0, 0, packing::from_mm(10), packing::from_mm(10)}, packing::Axis::y};
+    if (a.info().can_occupy) EXPECT_NO_THROW(packer.occupy(t)) << a.name();
+    else EXPECT_THROW(packer.occupy(t), std::invalid_argument) << a.name();
+    p.margins = packing::Margins::of(packing::Gripper{});
+    p.margins.policy = packing::MarginPolicy::jaws;
+    if (a.info().takes_policies) EXPECT_NO_THROW(packing::OnlinePacker(packing::from_mm(100), packing::from_mm(50), p)) << a.name();
+    else EXPECT_THROW(packing::OnlinePacker(packing::from_mm(100), packing::from_mm(50), p), std::invalid_argument) << a.name();
+    EXPECT_TRUE(a.info().builtin) << a.name() << ": graspack's own tests see the built-ins only";
   }
 }
 
@@ -77,7 +95,7 @@ TEST(GraspPlannerRegistry, EveryPlannerIsMadeByNameAndIsInTheRegressionSet) {
     EXPECT_NE(grasp::make_grasp_planner(p.name), nullptr);
     EXPECT_FALSE(p.summary.empty()) << p.name;
     EXPECT_TRUE(in_regression.count(std::string(p.name)))
-        << p.name << " is missing from the regression set: graspack regress --update";
+        << p.name << " is missing from the regression set: graspack regress --update --force";
   }
   EXPECT_THROW(grasp::make_grasp_planner("no_such_planner"), std::invalid_argument);
 }

@@ -255,7 +255,7 @@ TEST(Validator, SeededTieOrdersLeaveEveryLayoutValid) {
         PackParameters prm;
         prm.algorithm = a;
         if (margins) {
-          if (!is_paper_objective(a)) continue;
+          if (!a.info().takes_policies) continue;
           prm.margins = Margins{0.001, 0.001, 0.0};
           prm.margins.policy = static_cast<MarginPolicy>(trial % 3);
           prm.margins.jaw_length_mm = 0.003;
@@ -277,8 +277,8 @@ TEST(Validator, SeededTieOrdersLeaveEveryLayoutValid) {
         }
       }
   }
-  for (const Algorithm& a : all_algorithms()) {
-    if (a.name() == "shelf_ff") EXPECT_EQ(changed[std::string(a.name())], 0);
+  for (const Algorithm& a : all_algorithms()) {  // what each algorithm declares
+    if (!a.info().breaks_ties) EXPECT_EQ(changed[std::string(a.name())], 0) << a.name();
     else EXPECT_GT(changed[std::string(a.name())], 20) << a.name();
   }
 }
@@ -299,9 +299,11 @@ TEST(Validator, EveryMarginPolicyLayoutOnRandomStreamsIsValid) {
     m.max_opening_mm = 0.001 * static_cast<double>(5 + rng.below(40));
     for (MarginPolicy policy : {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer})
       for (bool free_axis : {false, true})
-        for (const char* a : {"firstfit", "bestfitVol", "bestfitDist"}) {
+        for (const Algorithm alg : all_algorithms()) {
+          if (!alg.info().takes_policies) continue;
+          const std::string a(alg.name());
           PackParameters prm;
-          prm.algorithm = Algorithm::named(a);
+          prm.algorithm = alg;
           prm.margins = m;
           prm.margins.policy = policy;
           prm.margins.free_jaw_axis = free_axis;

@@ -135,8 +135,9 @@ std::vector<packing::Algorithm> parse_algorithms(const std::string& text) {
   };
   for (const std::string& name : split_list(text)) {
     if (name == "all" || name == "paper" || name == "baselines") {
+      // all: every registered algorithm; paper and baselines: graspack's own.
       for (auto a : packing::all_algorithms())
-        if (name == "all" || (name == "paper") == packing::is_paper_objective(a)) add(a);
+        if (name == "all" || (a.info().builtin && (name == "paper") == packing::is_paper_objective(a))) add(a);
     } else if (auto a = packing::parse_algorithm(name)) {
       add(*a);
     } else {

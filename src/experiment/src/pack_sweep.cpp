@@ -195,7 +195,7 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
           const bool plain = policy == packing::MarginPolicy::paper && !free_axis;
           if (!plain && margins.empty()) continue;  // without margins every policy packs the same
           for (Algorithm a : sweep.algorithms) {
-            if (!plain && !packing::is_paper_objective(a)) continue;  // the policies need the paper's objectives
+            if (!plain && !a.info().takes_policies) continue;  // the policies need the paper's objectives
             for (const std::uint64_t tie : sweep.tie_seeds) {
               if (a.info().takes_split_rule) {
                 for (auto split : sweep.splits)
@@ -234,7 +234,7 @@ void check_tie_seeds(const PackSweep& sweep) {
 bool runs(const packing::Margins& m, packing::MarginPolicy policy, bool free_axis, Algorithm a, packing::SplitRule split) {
   const bool plain = policy == packing::MarginPolicy::paper && !free_axis;
   if (plain) return true;
-  return !m.empty() && packing::is_paper_objective(a) && (!a.info().takes_split_rule || split == packing::SplitRule::maximal);
+  return !m.empty() && a.info().takes_policies && (!a.info().takes_split_rule || split == packing::SplitRule::maximal);
 }
 
 // Every level a sweep asks for must run in some cell: a level that runs in

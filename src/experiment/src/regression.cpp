@@ -59,7 +59,7 @@ void packing_cases(const std::string& dir, RegressionValues& out) {
       out[key("pack", id, variant, "layout_hash")] = layout_hash(l, jaw_axis);
     };
     for (const auto& [mname, m] : {std::pair{"none", packing::Margins::none()}, std::pair{"gripper", packing::Margins::of(packing::Gripper{})}})
-      for (packing::Algorithm a : packing::all_algorithms()) {
+      for (packing::Algorithm a : packing::builtin_algorithms()) {
         packing::PackParameters p;
         p.algorithm = a;
         p.margins = m;
@@ -67,8 +67,8 @@ void packing_cases(const std::string& dir, RegressionValues& out) {
       }
     // The margin policies and the free jaw axis, on the paper's objectives
     // (the only ones that take them), with the gripper's margins.
-    for (packing::Algorithm a : packing::all_algorithms()) {
-      if (!packing::is_paper_objective(a)) continue;
+    for (packing::Algorithm a : packing::builtin_algorithms()) {
+      if (!a.info().takes_policies) continue;
       for (const auto policy : {packing::MarginPolicy::paper, packing::MarginPolicy::shared, packing::MarginPolicy::jaws,
                                 packing::MarginPolicy::jaws_outer})
         for (const bool free_axis : {false, true}) {

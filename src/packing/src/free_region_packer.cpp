@@ -1,6 +1,7 @@
 #include "graspack/packing/free_region_packer.hpp"
 
 #include "flat_tests.hpp"
+#include "graspack/packing/objective.hpp"
 
 #include <algorithm>
 #include <array>
@@ -98,9 +99,42 @@ std::optional<Fit> FreeRegionPacker::insert(Length w, Length h) {
   return insert_at(*c, w, h);
 }
 
+void FreeRegionPacker::set_objective(std::shared_ptr<const ObjectiveFunction> objective, std::string name) {
+  custom_ = std::move(objective);
+  custom_name_ = std::move(name);
+}
+
+std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find_by_objective(Length w, Length h) const {
+  // Every fit, 0 degrees before 90, in storage order; the lowest score wins,
+  // then the nearer corner, then (with a tie seed) the tie rank, then the
+  // earlier region: the order the built-in objectives keep.
+  TrayView view = context_ && context_->tray ? *context_->tray : TrayView{tray_w_, tray_h_, {}, {}, nullptr};
+  view.free_regions = rects_;
+  int best = -1;
+  bool best_rot = false;
+  Score best_score;
+  Area best_d2 = 0;
+  std::uint64_t best_tie = 0;
+  for (std::size_t i = 0; i < rects_.size(); ++i)
+    for (int rot = 0; rot < 2; ++rot) {
+      const Length bw = rot ? h : w, bh = rot ? w : h;
+      if (bw > rects_[i].w || bh > rects_[i].h) continue;
+      const PlacementCandidate c = candidate_at(rects_[i], meta_[i].corner, meta_[i].corner_dist2, bw, bh, rot != 0, context_, view);
+      const Score s = checked_score(*custom_, custom_name_, c);
+      const Area d2 = meta_[i].corner_dist2;
+      const std::uint64_t tie = tie_seed_ != 0 ? tie_rank(tie_seed_, rects_[i], static_cast<std::uint64_t>(rot)) : 0;
+      if (best < 0 || s < best_score || (s == best_score && (d2 < best_d2 || (d2 == best_d2 && tie < best_tie)))) {
+        best = static_cast<int>(i), best_rot = rot != 0, best_score = s, best_d2 = d2, best_tie = tie;
+      }
+    }
+  if (best < 0) return std::nullopt;
+  return Candidate{{0, 0}, best_d2, best, best_rot};
+}
+
 std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Length h) const {
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
   if (!may_fit(w, h)) return std::nullopt;
+  if (custom_) return find_by_objective(w, h);
   using Key = std::pair<Area, Area>;
   int best = -1;
   bool best_rot = false;

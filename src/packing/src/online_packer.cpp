@@ -1,6 +1,7 @@
 #include "graspack/packing/online_packer.hpp"
 
-#include "engine.hpp"
+#include "graspack/packing/engine.hpp"
+#include "graspack/packing/objective.hpp"
 #include "zone_geometry.hpp"
 #include "zone_packer.hpp"
 
@@ -18,7 +19,9 @@ Length margin_along(Axis along, Axis jaw_axis, const Margins& m) {
 
 namespace {
 constexpr MarginPolicy kPolicies[] = {MarginPolicy::paper, MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer};
-Objective objective_of(Algorithm a) {
+// The specialised path of a built-in objective (the zone packer's scans);
+// an objective of one's own is scored the generic way instead.
+Objective builtin_of(Algorithm a) {
   if (a.name() == "firstfit") return Objective::firstfit;
   if (a.name() == "bestfitVol") return Objective::bestfitVol;
   return Objective::bestfitDist;
@@ -66,7 +69,8 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
       tray_h_(tray_h),
       params_(params),
       jaw_side_margin_(margin_along(Axis::x, Axis::x, params.margins)),
-      other_side_margin_(margin_along(Axis::x, Axis::y, params.margins)) {
+      other_side_margin_(margin_along(Axis::x, Axis::y, params.margins)),
+      custom_objective_(is_paper_objective(params.algorithm) && !params.algorithm.info().builtin) {
   const Margins& m = params.margins;
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
@@ -75,17 +79,26 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
   if (m.free_jaw_axis && from_mm(m.max_opening_mm) <= 0)
     throw std::invalid_argument("a free jaw axis needs the gripper's positive maximum opening");
   if (m.policy != MarginPolicy::paper || m.free_jaw_axis) {
-    if (!is_paper_objective(params.algorithm) || params.split != SplitRule::maximal)
+    if (!params.algorithm.info().takes_policies || params.split != SplitRule::maximal)
       throw std::invalid_argument(fmt::format(
           "margin policy '{}'{} needs one of the paper's objectives with the maximal split rule (not {}, {})",
           name(m.policy), m.free_jaw_axis ? " with a free jaw axis" : "", params.algorithm.name(), name(params.split)));
-    zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, objective_of(params.algorithm), m, params.tie_seed);
+    zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, builtin_of(params.algorithm), m, params.tie_seed);
+    if (custom_objective_) zones_->set_objective(objective_of(params.algorithm), std::string(params.algorithm.name()));
   } else {
     // One or the other: an engine built beside the zone packer and never
     // used cost 17 allocations per tray (BR7: 3 % of the policies' time).
-    engine_ = detail::make_engine(params.algorithm, tray_w, tray_h, params.split, params.tie_seed);
+    engine_ = make_engine(params.algorithm, tray_w, tray_h, params.split, params.tie_seed);
   }
 }
+
+FreeRegionPacker* OnlinePacker::custom_planner() const noexcept {
+  if (!custom_objective_ || !engine_) return nullptr;
+  auto* e = dynamic_cast<EngineOf<FreeRegionPacker>*>(engine_.get());
+  return e ? &e->packer() : nullptr;
+}
+
+TrayView OnlinePacker::tray_view() const { return TrayView{tray_w_, tray_h_, tray_, {}, &params_.margins}; }
 
 OnlinePacker::OnlinePacker(const OnlinePacker& o)
     : tray_w_(o.tray_w_),
@@ -95,7 +108,8 @@ OnlinePacker::OnlinePacker(const OnlinePacker& o)
       other_side_margin_(o.other_side_margin_),
       tray_(o.tray_),
       engine_(o.engine_ ? o.engine_->clone() : nullptr),
-      zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr) {}
+      zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr),
+      custom_objective_(o.custom_objective_) {}
 OnlinePacker& OnlinePacker::operator=(const OnlinePacker& o) {
   if (this != &o) *this = OnlinePacker(o);
   return *this;
@@ -116,7 +130,21 @@ std::optional<Placement> OnlinePacker::place(Length length, Length width, std::o
 }
 
 std::optional<Placement> OnlinePacker::place_in_zones(Length length, Length width, std::optional<JawsAcross> jaws_across) {
+  if (custom_objective_) return place_in_zones_by_objective(length, width, jaws_across);
   // One object from the zone packer's return to the caller's (p is elided into the result, not copied).
+  std::optional<Placement> p = zones_->place(length, width, jaws_across);
+  if (p) tray_.push_back({p->item, p->jaw_axis});
+  return p;
+}
+
+std::optional<Placement> OnlinePacker::place_in_zones_by_objective(Length length, Length width,
+                                                                  std::optional<JawsAcross> jaws_across) {
+  const TrayView view = tray_view();
+  struct Set {
+    detail::ZonePacker* zones;
+    ~Set() { zones->set_view(nullptr); }  // also when the objective throws
+  } set{zones_.get()};
+  zones_->set_view(&view);
   std::optional<Placement> p = zones_->place(length, width, jaws_across);
   if (p) tray_.push_back({p->item, p->jaw_axis});
   return p;
@@ -130,7 +158,25 @@ std::optional<Placement> OnlinePacker::place_by_engine(Length length, Length wid
   // enlarge() of the unrotated item, from the margins converted once.
   const Length mx = jaws_close_along_y ? other_side_margin_ : jaw_side_margin_;
   const Length my = jaws_close_along_y ? jaw_side_margin_ : other_side_margin_;
-  const std::optional<Fit> fit = engine_->insert(length + 2 * mx, width + 2 * my);
+  if (custom_objective_) return place_by_objective(length, width, mx, my, jaws_close_along_y);
+  return finish_engine_placement(engine_->insert(length + 2 * mx, width + 2 * my), length, width, jaws_close_along_y);
+}
+
+std::optional<Placement> OnlinePacker::place_by_objective(Length length, Length width, Length mx, Length my,
+                                                          bool jaws_close_along_y) {
+  // The objective reads the tray as it is now and the item's own margins.
+  const TrayView view = tray_view();
+  const PlacementContext context{&view, mx, my, jaws_close_along_y ? Axis::y : Axis::x};
+  struct Set {
+    FreeRegionPacker* planner;
+    ~Set() { planner->set_context(nullptr); }  // also when the objective throws
+  } set{custom_planner()};
+  set.planner->set_context(&context);
+  return finish_engine_placement(engine_->insert(length + 2 * mx, width + 2 * my), length, width, jaws_close_along_y);
+}
+
+std::optional<Placement> OnlinePacker::finish_engine_placement(const std::optional<Fit>& fit, Length length, Length width,
+                                                               bool jaws_close_along_y) {
   if (!fit) return std::nullopt;
   Placement p;
   p.enlarged = fit->box;
@@ -298,7 +344,7 @@ Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<It
                    [](const ItemBox& a, const ItemBox& b) { return a.length * a.width > b.length * b.width; });
   Layout best;
   bool first = true;
-  for (Algorithm a : all_algorithms()) {
+  for (Algorithm a : builtin_algorithms()) {
     if (a.info().family != "maxrects") continue;
     PackParameters p;
     p.algorithm = a;

@@ -29,6 +29,42 @@ ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const 
   lay_out(64, 2 * (64 + 4));
   rejected_.reserve(32);
   candidates_.reserve(256);
+  current_view_.width = tray_w, current_view_.height = tray_h;
+}
+
+void ZonePacker::set_objective(std::shared_ptr<const ObjectiveFunction> objective, std::string name) {
+  custom_ = std::move(objective);
+  custom_name_ = std::move(name);
+}
+
+PlacementCandidate ZonePacker::candidate(std::size_t i, const Rect& item, const Orientation& o) const {
+  PlacementCandidate c;
+  c.region = items_.free_rects()[i];
+  c.box = geometry_.enlarge(item, o.jaw_axis);
+  c.footprint = item;
+  c.rotated = o.rotated;
+  c.jaw_axis = o.jaw_axis;
+  c.corner = items_.corner(i);
+  c.corner_dist2 = items_.corner_dist2(i);
+  c.tray = &current_view_;
+  return c;
+}
+
+void ZonePacker::rank_by_objective(Candidate* cand, std::size_t n) {
+  scored_.clear();
+  for (std::size_t j = 0; j < n; ++j) {
+    const Rect& r = items_.free_rects()[cand[j].region];
+    const Orientation& o = orientations_.items[cand[j].orientation];
+    const Rect e = box_at_corner(r, items_.corner(cand[j].region), o.enlarged.w, o.enlarged.h);
+    const Rect item{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
+    scored_.emplace_back(checked_score(*custom_, custom_name_, candidate(cand[j].region, item, o)), static_cast<std::uint32_t>(j));
+  }
+  std::sort(scored_.begin(), scored_.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+  Key rank = 0;
+  for (std::size_t k = 0; k < scored_.size(); ++k) {
+    if (k > 0 && !(scored_[k].first == scored_[k - 1].first)) ++rank;
+    cand[scored_[k].second].key = rank;
+  }
 }
 
 namespace {
@@ -587,7 +623,12 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   };
   if (tie_seed_ != 0)
     for (std::size_t j = 0; j < m; ++j) cand[j].tie = rank(item_of(cand[j]), orientations_.items[cand[j].orientation]);
-  for (bool chosen = tie_seed_ == 0;; chosen = false) {
+  if (custom_) {  // the objective of one's own ranks the candidates the scans scored
+    current_view_ = view_ ? *view_ : TrayView{current_view_.width, current_view_.height, {}, {}, nullptr};
+    current_view_.free_regions = ri;
+    rank_by_objective(cand, m);
+  }
+  for (bool chosen = tie_seed_ == 0 && !custom_;; chosen = false) {
     if (!chosen) {
       b = 0, bk = kTaken, bd = 0;
       std::uint64_t bt = 0;
@@ -619,6 +660,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // equal competitors such candidates win too often and leave slivers
   // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
   // Only where the column lies in a region can the fallback place an item.
+  Score custom_best;
+  bool custom_view_ready = false;
   if (shared_ && !best.o && fallback_possible) {
     for (const std::uint32_t i : regions_at_least(fw, fh, index_list(kScanList))) {
       const Rect& r = ri[i];
@@ -627,8 +670,8 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       std::size_t n_near = 0;
       for (const Orientation& o : orientations_) {
         if ((o.w > r.w) | (o.h > r.h)) continue;
-        const Key key = fit_score(objective_, r, o.w, o.h);
-        if (!may_win(key, d2) || !column_may_cross(r, o)) continue;
+        const Key key = custom_ ? 0 : fit_score(objective_, r, o.w, o.h);
+        if ((!custom_ && !may_win(key, d2)) || !column_may_cross(r, o)) continue;
         if (!near_known) {  // the guards reaching into the region, once for its orientations
           // Each guard written, the count advanced only for those that reach in (which do is data).
           n_near = guards_reaching_into(r);
@@ -637,6 +680,18 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         const std::optional<Rect> item = off_the_guards(i, o, n_near);
         if (!item) continue;
         const std::uint64_t t = rank(*item, o);
+        if (custom_) {  // scored where the push put it: the place the objective judges is the real one
+          if (!custom_view_ready) {
+            current_view_ = view_ ? *view_ : TrayView{current_view_.width, current_view_.height, {}, {}, nullptr};
+            current_view_.free_regions = ri;
+            custom_view_ready = true;
+          }
+          const Score s = checked_score(*custom_, custom_name_, candidate(i, *item, o));
+          if (best.o && !(s < custom_best || (s == custom_best && (d2 < best.dist2 || (d2 == best.dist2 && t < best.tie))))) continue;
+          custom_best = s;
+          best = Best{0, *item, &o, i, true, d2, t};
+          continue;
+        }
         if (!wins(key, d2, t)) continue;
         best = Best{key, *item, &o, i, true, d2, t};
       }

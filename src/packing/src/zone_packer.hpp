@@ -55,10 +55,12 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "graspack/packing/free_region_packer.hpp"
+#include "graspack/packing/objective.hpp"
 #include "graspack/packing/online_packer.hpp"
 #include "zone_geometry.hpp"
 
@@ -91,6 +93,12 @@ class ZonePacker {
   /// `tie_seed` as in PackParameters: 0 keeps list order on exact ties.
   ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed = 0);
   std::optional<Placement> place(Length length, Length width, std::optional<JawsAcross> jaws);
+  /// Scores the candidates with an objective of one's own (objective.hpp)
+  /// instead of the built-in objective's scans.
+  void set_objective(std::shared_ptr<const ObjectiveFunction> objective, std::string name);
+  /// The tray the objective reads (the online packer's items; the free
+  /// regions are this packer's map); set before each place().
+  void set_view(const TrayView* view) noexcept { view_ = view; }
   /// False: place() turns the item away (no region is as long and as wide as
   /// its footprint). Most items late in a stream (BR7: 60 %) end here, which
   /// the caller asks inline, before place() builds its frame.
@@ -139,6 +147,10 @@ class ZonePacker {
   [[nodiscard]] std::size_t first_guard_under(const Rect& p, std::size_t n_near) const noexcept;
 
   Objective objective_;
+  std::shared_ptr<const ObjectiveFunction> custom_;  // an objective of one's own, or null
+  std::string custom_name_;
+  const TrayView* view_ = nullptr;
+  TrayView current_view_;  // what the objective reads during one place()
   bool free_jaw_axis_;
   ZoneGeometry geometry_;
   bool shared_;  // shared or jaws: zones may overlap zones
@@ -207,6 +219,12 @@ class ZonePacker {
     std::uint32_t region, orientation;  // storage position; index into orientations_
   };
   std::vector<Candidate> candidates_;  // scratch: the primary's candidates
+  /// Gives each of the `n` primary candidates, as key, its rank under the
+  /// objective of one's own (equal scores, equal ranks).
+  void rank_by_objective(Candidate* cand, std::size_t n);
+  /// The objective's candidate of footprint `item` in region `i` under `o`.
+  [[nodiscard]] PlacementCandidate candidate(std::size_t i, const Rect& item, const Orientation& o) const;
+  std::vector<std::pair<Score, std::uint32_t>> scored_;  // scratch of rank_by_objective
 };
 
 }  // namespace graspack::packing::detail

@@ -28,13 +28,18 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "graspack/packing/geometry.hpp"
 
 namespace graspack::packing {
+
+class ObjectiveFunction;
+struct PlacementContext;
 
 enum class Objective { firstfit, bestfitVol, bestfitDist };
 enum class SplitRule { maximal, guillotine };
@@ -67,6 +72,12 @@ class FreeRegionPacker {
 
   /// Places a w x h box (0 degrees) or h x w (90 degrees); nullopt when it fits nowhere.
   std::optional<Fit> insert(Length w, Length h);
+  /// Scores candidates with an objective of one's own (objective.hpp; `name`
+  /// in its errors) instead of the built-in objective, the generic way.
+  void set_objective(std::shared_ptr<const ObjectiveFunction> objective, std::string name);
+  /// What that objective sees besides the region and the box: the tray and
+  /// the item's margins (objective.hpp); set before each insert, or null.
+  void set_context(const PlacementContext* context) noexcept { context_ = context; }
   /// Where insert() would put it, without putting it: the objective's key
   /// (fit_key; smaller is better, then the region's corner distance), the
   /// region and the rotation. The offline global best fit compares these
@@ -123,6 +134,7 @@ class FreeRegionPacker {
   void add_pieces();
   /// Stored positions in list order.
   [[nodiscard]] std::vector<std::size_t> list_order() const;
+  [[nodiscard]] std::optional<Candidate> find_by_objective(Length w, Length h) const;
   void split_maximal(const Rect& box);
   void split_guillotine(int index, const Rect& box);
   void update_side_bounds();
@@ -131,6 +143,9 @@ class FreeRegionPacker {
   Objective objective_;
   SplitRule split_;
   std::uint64_t tie_seed_;
+  std::shared_ptr<const ObjectiveFunction> custom_;  // an objective of one's own, or null
+  std::string custom_name_;
+  const PlacementContext* context_ = nullptr;
   std::uint64_t next_id_ = 0;
   std::vector<Rect> rects_;
   std::vector<Meta> meta_;

@@ -145,8 +145,9 @@ struct TrayItem {
   friend bool operator==(const TrayItem&, const TrayItem&) = default;
 };
 
+class PackingEngine;
+struct TrayView;
 namespace detail {
-class Engine;
 class ZonePacker;
 }
 
@@ -192,6 +193,13 @@ class OnlinePacker {
  private:
   std::optional<Placement> place_in_zones(Length length, Length width, std::optional<JawsAcross> jaws_across);
   std::optional<Placement> place_by_engine(Length length, Length width, std::optional<JawsAcross> jaws_across);
+  std::optional<Placement> place_in_zones_by_objective(Length length, Length width, std::optional<JawsAcross> jaws_across);
+  std::optional<Placement> place_by_objective(Length length, Length width, Length mx, Length my, bool jaws_close_along_y);
+  std::optional<Placement> finish_engine_placement(const std::optional<Fit>& fit, Length length, Length width,
+                                                   bool jaws_close_along_y);
+  /// The planner under an objective of one's own (objective.hpp), or null.
+  [[nodiscard]] FreeRegionPacker* custom_planner() const noexcept;
+  [[nodiscard]] TrayView tray_view() const;
   void take(const TrayItem& t);
   void check_free(const TrayItem& t, std::size_t ignore) const;
 
@@ -202,8 +210,9 @@ class OnlinePacker {
   Length jaw_side_margin_ = 0;    // safety + jaw + clearance, on the two jaw sides
   Length other_side_margin_ = 0;  // safety, on the other two
   std::vector<TrayItem> tray_;
-  std::unique_ptr<detail::Engine> engine_;     // the registered algorithm (registry.cpp)
+  std::unique_ptr<PackingEngine> engine_;      // the registered algorithm (registry.cpp)
   std::unique_ptr<detail::ZonePacker> zones_;  // shared, jaws, free jaw axis (zone_packer.hpp); engine_ null then
+  bool custom_objective_ = false;              // the algorithm's objective is not a built-in one
 };
 
 /// One item of a stream, as the planner sees it.

@@ -1,23 +1,27 @@
 #pragma once
-// The interface every packing algorithm offers the online packer (private to
-// the packing module): insert a box, report the free space. A new algorithm
-// needs only `insert(w, h) -> optional<Fit>`; to start from a partly filled
-// tray, `occupy(rect)`; if it keeps maximal free rectangles, `free_rects()`; if it keeps something else worth counting
-// (shelves, skyline segments), `free_region_count()`. EngineOf adapts it.
+// The interface every packing algorithm offers the online packer: insert a
+// box, report the free space. An algorithm needs only `insert(w, h) ->
+// optional<Fit>`; to start from a partly filled tray, `occupy(rect)`; if it
+// keeps maximal free rectangles, `free_rects()`; if it keeps something else
+// worth counting (shelves, skyline segments), `free_region_count()`.
+// EngineOf adapts such a class; a class of one's own may also derive from
+// PackingEngine directly. Registered with register_algorithm()
+// (algorithm.hpp), it runs in every experiment by name.
 #include <memory>
 #include <optional>
 #include <vector>
 
-#include "graspack/packing/algorithm.hpp"
 #include "graspack/packing/free_region_packer.hpp"
 #include "graspack/packing/geometry.hpp"
 
-namespace graspack::packing::detail {
+namespace graspack::packing {
 
-class Engine {
+class PackingEngine {
  public:
-  virtual ~Engine() = default;
-  [[nodiscard]] virtual std::unique_ptr<Engine> clone() const = 0;
+  virtual ~PackingEngine() = default;
+  [[nodiscard]] virtual std::unique_ptr<PackingEngine> clone() const = 0;
+  /// Puts a w x h box (the item with its margins; it may be turned, said in
+  /// Fit::rotated) into the tray; nullopt when it fits nowhere.
   virtual std::optional<Fit> insert(Length w, Length h) = 0;
   /// Takes `r` as if a box had been inserted there; false when the algorithm
   /// cannot (its free space is not a set of rectangles any box may cut).
@@ -28,11 +32,12 @@ class Engine {
   [[nodiscard]] virtual std::size_t free_region_count() const = 0;
 };
 
+/// PackingEngine over a packer class with insert(w, h) and any of the optional members above.
 template <class Packer>
-class EngineOf final : public Engine {
+class EngineOf final : public PackingEngine {
  public:
   explicit EngineOf(Packer p) : p_(std::move(p)) {}
-  [[nodiscard]] std::unique_ptr<Engine> clone() const override { return std::make_unique<EngineOf>(*this); }
+  [[nodiscard]] std::unique_ptr<PackingEngine> clone() const override { return std::make_unique<EngineOf>(*this); }
   std::optional<Fit> insert(Length w, Length h) override { return p_.insert(w, h); }
   bool occupy(const Rect& r) override {
     if constexpr (requires { p_.occupy(r); }) {
@@ -62,12 +67,15 @@ class EngineOf final : public Engine {
     else if constexpr (requires { p_.skyline(); }) return p_.skyline().size();
     else return 0;
   }
+  [[nodiscard]] Packer& packer() noexcept { return p_; }
 
  private:
   Packer p_;
 };
 
-/// The registered algorithm's engine for a w x h tray.
-std::unique_ptr<Engine> make_engine(Algorithm a, Length w, Length h, SplitRule split, std::uint64_t tie_seed);
+template <class Packer>
+std::unique_ptr<PackingEngine> engine_of(Packer p) {
+  return std::make_unique<EngineOf<Packer>>(std::move(p));
+}
 
-}  // namespace graspack::packing::detail
+}  // namespace graspack::packing
