@@ -10,6 +10,8 @@ function(graspack_module name)
   target_include_directories(graspack_${name} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${name}/include>
                              $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(graspack_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} $<BUILD_INTERFACE:graspack_warnings>)
+  # The headers are C++20: consumers get it with the target.
+  target_compile_features(graspack_${name} PUBLIC cxx_std_20)
   install(TARGETS graspack_${name} EXPORT graspackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
           LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
@@ -21,6 +23,7 @@ include(GNUInstallDirs)
 add_library(graspack_core INTERFACE)
 add_library(graspack::core ALIAS graspack_core)
 set_target_properties(graspack_core PROPERTIES EXPORT_NAME core)
+target_compile_features(graspack_core INTERFACE cxx_std_20)
 target_include_directories(graspack_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 install(TARGETS graspack_core EXPORT graspackTargets)
@@ -87,13 +90,31 @@ graspack_module(experiment
   SOURCES experiment/src/definition.cpp experiment/src/options.cpp experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
           experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp experiment/src/model_sweep.cpp
           experiment/src/run.cpp experiment/src/paper.cpp experiment/src/regression.cpp experiment/src/png.cpp experiment/src/process.cpp experiment/src/photo.cpp
-          experiment/src/compare.cpp
+          experiment/src/compare.cpp experiment/src/plugins.cpp experiment/src/listing.cpp
   DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
        graspack::io
   PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen
                Boost::headers)
 target_include_directories(graspack_experiment PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(graspack_experiment graspack_buildinfo)
+# plugin: what a plugin of one's own includes (graspack/plugin/plugin.hpp:
+# the host's registries and the ABI stamp, which loading checks: a plugin
+# built against another graspack or compiler is refused). Headers only.
+string(REGEX MATCH "^[0-9]+" GRASPACK_COMPILER_MAJOR "${CMAKE_CXX_COMPILER_VERSION}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/plugin_abi.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp @ONLY)
+add_library(graspack_plugin INTERFACE)
+add_library(graspack::plugin ALIAS graspack_plugin)
+set_target_properties(graspack_plugin PROPERTIES EXPORT_NAME plugin)
+target_include_directories(graspack_plugin INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugin/include>
+                           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated_public> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(graspack_plugin INTERFACE graspack::packing)
+install(TARGETS graspack_plugin EXPORT graspackTargets)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plugin/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspack/plugin)
+target_link_libraries(graspack_experiment PRIVATE graspack::plugin)
+target_link_libraries(graspack_experiment PRIVATE ${CMAKE_DL_LIBS})
 
 # find_package(graspack): the exported modules and the dependencies they carry.
 include(CMakePackageConfigHelpers)

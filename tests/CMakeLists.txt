@@ -53,7 +53,14 @@ add_test(NAME cli.resume_after_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli
 add_test(NAME cli.install_and_consume
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${GRASPACK_SANITIZE})
 # Bad input and misuse: exit 2, one line naming flag or file, nothing written.
-add_test(NAME cli.misuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_misuse.sh ${GP})
+# Test plugins (tests/plugins/): a good one, one that throws in a cell, and
+# the broken kinds the loader must refuse. Headers only, like a small plugin.
+foreach(p left_first throws taken_name other_abi no_entry)
+  add_library(test_plugin_${p} MODULE plugins/${p}.cpp)
+  target_link_libraries(test_plugin_${p} PRIVATE graspack::plugin)
+  set_target_properties(test_plugin_${p} PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/plugins PREFIX "")
+endforeach()
+add_test(NAME cli.misuse COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_misuse.sh ${GP} ${CMAKE_CURRENT_BINARY_DIR}/plugins)
 if(NOT GRASPACK_SANITIZE)
   # Long: every README and --help example as written (minutes: it reproduces
   # the paper once), and one exactly validated layout of 100,000 placements.

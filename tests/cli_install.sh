@@ -23,4 +23,19 @@ echo "$out"
 [[ "$out" == *", valid" ]] || { echo "FAIL: consumer output: $out"; exit 1; }
 # The consumer's code sees no CGAL flags: -frounding-math stays inside graspack::validation.
 grep -q -- "-frounding-math" "$D/consumer/build.ninja" && { echo "FAIL: CGAL's flags leak to consumers"; exit 1; }
+# The installed command, and a plugin of one's own built against the
+# installed tree (examples/plugin): it runs in an experiment and a paired
+# comparison with the installed command, as the README shows.
+[ -x "$D/prefix/bin/graspack" ] || { echo "FAIL: the graspack command is not installed"; exit 1; }
+cmake -S "$src/examples/plugin" -B "$D/plugin" -G Ninja -DCMAKE_PREFIX_PATH="$D/prefix" "${flags[@]}" > "$D/plugin.log" ||
+  { cat "$D/plugin.log"; exit 1; }
+cmake --build "$D/plugin" >> "$D/plugin.log" || { cat "$D/plugin.log"; exit 1; }
+mkdir "$D/run"
+(cd "$D/run" && "$D/prefix/bin/graspack" --plugin "$D/plugin/libcontact.so" run "$src/examples/plugin/contact.toml" > run.out) ||
+  { cat "$D/run/run.out"; exit 1; }
+grep -q "validated 5600 layouts .*: 0 failed" "$D/run/run.out" || { echo "FAIL: plugin experiment: $(tail -3 "$D/run/run.out")"; exit 1; }
+table=$(cd "$D/run" && "$D/prefix/bin/graspack" compare contact.csv --factor algorithm --baseline bestfitDist --by jaw_mm --average stream_seed)
+echo "$table"
+[ "$(echo "$table" | grep -c ' contact  *bestfitDist  *140 ')" = 2 ] || { echo "FAIL: the comparison lacks the plugin's rows"; exit 1; }
+grep -q '"name": "contact"' "$D/run/contact.meta.json" || { echo "FAIL: the sidecar does not record the plugin"; exit 1; }
 echo "install test passed"

@@ -4,6 +4,7 @@
 # changes no file. Prints the number of cases checked.
 set -euo pipefail
 GP=$1
+PL=${2:-}  # the test plugins (tests/plugins/), built beside the tests
 SRC=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 D=$(mktemp -d) L=$(mktemp -d)
 trap 'rm -rf "$D" "$L"' EXIT
@@ -281,6 +282,25 @@ for f in sc sc_t sc_r; do [ -f $f.meta.json ] || fail "$f.csv has no sidecar"; d
 "$GP" compare cmp2.csv --factor stream_seed --out sc_c.csv > /dev/null
 [ -f sc_c.meta.json ] || fail "compare --out has no sidecar"
 cases=$((cases + 4))
+# Plugins: what the loader refuses names the plugin; nothing is written.
+expect_error "^graspack: error: nosuch.so: cannot read the plugin: No such file or directory$" "$GP" --plugin nosuch.so list algorithms
+expect_error "^graspack: error: s.csv: not a shared library graspack can load (.*)$" "$GP" --plugin s.csv list algorithms
+expect_error "^graspack: error: adir: a plugin must be a shared library file$" "$GP" --plugin adir list algorithms
+expect_error "^graspack: error: silent: a plugin must be a shared library file$" "$GP" --plugin=silent list algorithms
+if [ -n "$PL" ]; then
+  expect_error "test_plugin_no_entry.so: no graspack entry point (define one with GRASPACK_PLUGIN" "$GP" --plugin "$PL/test_plugin_no_entry.so" list algorithms
+  expect_error "test_plugin_other_abi.so: built against 'graspack 0.0.1 GNU 9 c++20', this is 'graspack " "$GP" --plugin "$PL/test_plugin_other_abi.so" list algorithms
+  expect_error "test_plugin_taken_name.so: the plugin's registration failed: algorithm 'bestfitDist' is already registered (built in)$" "$GP" --plugin "$PL/test_plugin_taken_name.so" list algorithms
+  expect_error "copy.so: the plugin's registration failed: algorithm 'left_first' is already registered (by another plugin or program)$" "$GP" --plugin "$PL/test_plugin_left_first.so" --plugin "$(cp "$PL/test_plugin_left_first.so" "$L/copy.so" && echo "$L/copy.so")" list algorithms
+fi
+printf 'name = "pg"\nkind = "pack"\noutput = "pg.csv"\nplugins = ["nosuch.so"]\n[instances]\nclasses = "BR1"\n[pack]\nalgorithms = "bestfitDist"\n' > pg.toml
+expect_error "^graspack: error: pg.toml:4: 'plugins': nosuch.so: cannot read the plugin" "$GP" run pg.toml
+sed 's|^plugins = .*|plugins = "x.so"|' pg.toml > pg2.toml
+expect_error "^graspack: error: pg2.toml:4: 'plugins' must be an array of shared library paths$" "$GP" run pg2.toml
+sed 's|^algorithms = .*|algorithms = "left_first"|; s|^plugins = .*||' pg.toml > pg3.toml
+expect_error "^graspack: error: pg3.toml:8: .*unknown algorithm 'left_first'" "$GP" run pg3.toml
+expect_error "^graspack: error: what: nope not in {algorithms,objectives,planners,kinds}" "$GP" list nope
+expect_error "^graspack: error: --format: xml not in {text,csv,json}" "$GP" list algorithms --format xml
 echo "refused: $cases cases"
 
 # Outputs that are not regular files are written in place, never replaced.
@@ -320,6 +340,19 @@ if "$PY" -c "import matplotlib" 2> /dev/null; then
   "$GP" paper --experiments "$SRC/experiments/paper" --results r2 --instances inst2 "--plots=$evil" --trials 1 --tables 1 --problems 1 > /dev/null 2>&1
   [ ! -e PWNED ] || fail "a --plots folder named like an option was run as python code"
   [ -f "$evil/ran" ] || fail "the plot script in a folder named like an option did not run"
+  cases=$((cases + 1))
+fi
+# A plugin that throws (or scores NaN) inside a cell: failed rows that say why, the others written, exit 1.
+if [ -n "$PL" ]; then
+  printf 'name = "pt"\nkind = "pack"\noutput = "pt.csv"\nplugins = ["%s"]\n[instances]\nclasses = "BR1"\nproblems = "1-2"\n[pack]\nalgorithms = ["bestfitDist", "throws_on_wide", "nan_score", "left_first"]\nplugins_note = 1\n' "$PL/test_plugin_throws.so" > pt.toml
+  sed -i 's|^plugins = \["\(.*\)"\]|plugins = ["\1", "'"$PL"'/test_plugin_left_first.so"]|; /^plugins_note/d' pt.toml
+  set +e; "$GP" run pt.toml > pt.out 2> pt.err; rc=$?; set -e
+  [ $rc -eq 1 ] || fail "a run with a throwing plugin gave exit $rc (want 1): $(cat pt.err)"
+  [ "$(grep -c ',bestfitDist,.*,ok,$' pt.csv)" = 2 ] || fail "the built-in's rows of a run with a throwing plugin: $(cat pt.csv)"
+  [ "$(grep -c ',left_first,.*,ok,$' pt.csv)" = 2 ] || fail "the good plugin's rows: $(cat pt.csv)"
+  grep -q ',throws_on_wide,.*,failed,this objective does not take boxes wider than 100 mm$' pt.csv || fail "no failed row naming the plugin's error: $(cat pt.csv)"
+  grep -q ",nan_score,.*,failed,\"objective 'nan_score' gave nan for the box (" pt.csv || fail "no failed row for the NaN score: $(cat pt.csv)"
+  grep -q '"origin": ".*test_plugin_left_first.so"' pt.meta.json || fail "the sidecar does not name the plugin: $(cat pt.meta.json)"
   cases=$((cases + 1))
 fi
 # The ground truth render writes reads back as its scene: the same image, byte for byte.

@@ -90,7 +90,7 @@ TEST(GraspPlannerRegistry, EveryPlannerIsMadeByNameAndIsInTheRegressionSet) {
   for (std::size_t r = 0; r < t.size(); ++r)
     if (t.text(r, "kind") == "grasp") in_regression.insert(std::string(t.text(r, "variant")));
   std::set<std::string> seen;
-  for (const grasp::PlannerInfo& p : grasp::grasp_planners()) {
+  for (const grasp::PlannerInfo& p : grasp::builtin_grasp_planners()) {
     EXPECT_TRUE(seen.insert(std::string(p.name)).second) << p.name;
     EXPECT_NE(grasp::make_grasp_planner(p.name), nullptr);
     EXPECT_FALSE(p.summary.empty()) << p.name;

@@ -36,6 +36,7 @@ Runner add_tidy(CLI::App& app);
 Runner add_regress(CLI::App& app);
 Runner add_merge(CLI::App& app);
 Runner add_compare(CLI::App& app);
+Runner add_list(CLI::App& app);
 
 /// --jaw-length-mm, --jaw-mm, --clearance-mm, --max-opening-mm, --friction (grasp and tidy).
 void add_gripper_options(CLI::App& app, packing::Gripper& g);

@@ -17,6 +17,7 @@
 #include "graspack/io/text.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/options.hpp"
+#include "graspack/experiment/plugins.hpp"
 #include "sweep_reader.hpp"
 
 namespace graspack::experiment {
@@ -45,13 +46,22 @@ void read_kind(const std::string& kind, const SweepReader& in, Sweep& out) {
 
 }  // namespace
 
+std::vector<std::string> experiment_kinds() {
+  return []<std::size_t... K>(std::index_sequence<K...>) {
+    return std::vector<std::string>{std::string(std::variant_alternative_t<K, Sweep>::kind)...};
+  }(std::make_index_sequence<std::variant_size_v<Sweep>>{});
+}
+
 ExperimentRun run_experiment_file(const std::string& file, const std::string& out, RunControl control, std::string* path) {
   const std::string text = io::TextFile::read(file, std::size_t{1} << 20).text();
   const Experiment x = parse_experiment(text, file);
   control.config = file;
   // What is computed is the definition itself; the output, the threads and the shard do not change a row.
   *path = shard_path(out.empty() ? x.output : out, control.shard);
-  return run_experiment(x, *path, control, fmt::format("{}:{:016x}", x.name, core::fnv1a64(text)));
+  // Code from outside graspack computes too: its names and versions are part of what is computed.
+  std::string what = text;
+  for (const External& e : registered_externals()) what += fmt::format("\n{}:{}:{}", e.kind, e.name, e.version);
+  return run_experiment(x, *path, control, fmt::format("{}:{:016x}", x.name, core::fnv1a64(what)));
 }
 
 Experiment read_experiment(const std::string& path) {
@@ -68,7 +78,7 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   const TomlReader r(path);
   Experiment x;
   x.file = path;
-  std::set<std::string> keys = {"name", "description", "kind", "output", "instances"};
+  std::set<std::string> keys = {"name", "description", "kind", "output", "instances", "plugins"};
   std::apply([&](auto... kinds) { (keys.insert(std::string(kinds)), ...); },
              []<std::size_t... K>(std::index_sequence<K...>) {
                return std::tuple{std::variant_alternative_t<K, Sweep>::kind...};
@@ -83,6 +93,22 @@ Experiment parse_experiment(const std::string& text, const std::string& path, bo
   if (x.output.empty() || x.output.back() == '/' || std::filesystem::path(x.output).filename() == "." ||
       std::filesystem::path(x.output).filename() == "..")
     r.fail(root.get("output"), fmt::format("'output' must name a CSV file, got '{}'", x.output));
+  // Plugins first: the sweep may name what they bring.
+  if (const toml::node* n = root.get("plugins")) {
+    if (!n->is_array()) r.fail(n, "'plugins' must be an array of shared library paths");
+    for (const auto& e : *n->as_array()) {
+      if (!e.is_string() || e.as_string()->get().empty()) r.fail(&e, "'plugins' must be an array of shared library paths");
+      const std::filesystem::path lib(e.as_string()->get());
+      x.plugins.push_back(lib.is_absolute() ? lib.string() : (std::filesystem::path(path).parent_path() / lib).string());
+      if (make_streams) {
+        try {
+          load_plugin(x.plugins.back());
+        } catch (const io::InputError& err) {
+          r.fail(&e, fmt::format("'plugins': {}", err.what()));
+        }
+      }
+    }
+  }
   read_kind(x.kind, SweepReader{r, root, x, make_streams}, x.sweep);
   return x;
 }

@@ -10,6 +10,7 @@
 #include "graspack/experiment/buildinfo.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/experiment/metadata.hpp"
+#include "graspack/experiment/plugins.hpp"
 
 namespace graspack::experiment {
 
@@ -72,6 +73,12 @@ std::string metadata_json(const std::string& experiment, const std::string& conf
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   j["date_utc"] = date;
   j["wall_seconds"] = wall_seconds;
+  // What came from outside graspack, so a result names the code that made it.
+  if (const auto ext = registered_externals(); !ext.empty()) {
+    nlohmann::ordered_json list = nlohmann::ordered_json::array();
+    for (const External& e : ext) list.push_back({{"kind", e.kind}, {"name", e.name}, {"version", e.version}, {"origin", e.origin}});
+    j["external"] = list;
+  }
   return j.dump(2) + "\n";
 }
 

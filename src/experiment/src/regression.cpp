@@ -97,7 +97,7 @@ void grasp_cases(const std::string& dir, RegressionValues& out) {
     const auto target = grasp::choose_target(models);
     if (!target) continue;
     const auto truth = vision::ground_truth(s);
-    for (const grasp::PlannerInfo& info : grasp::grasp_planners()) {  // every registered planner
+    for (const grasp::PlannerInfo& info : grasp::builtin_grasp_planners()) {  // every built-in planner
       const std::string v(info.name);
       const auto plan = grasp::make_grasp_planner(info.name)->plan(models[target->model], target->obstacles, s.camera, {});
       out[key("grasp", id, v, "status")] = std::string(grasp::name(plan.status));

@@ -17,6 +17,9 @@ namespace graspack::experiment {
 /// for its section and a run_sweep() (README, "Extending graspack").
 using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions, ModelSweep>;
 
+/// The kinds' names, in the variant's order ("pack", "grasp", "tidy", "model").
+std::vector<std::string> experiment_kinds();
+
 struct Experiment {
   std::string file;
   std::string name;
@@ -25,6 +28,7 @@ struct Experiment {
   std::string output;  ///< CSV path, relative to the working folder
   Sweep sweep;         ///< what the experiment sweeps
   std::vector<std::string> classes;  ///< labels, for the summary
+  std::vector<std::string> plugins;  ///< shared libraries it loads first (`plugins`, relative to the file)
 };
 
 /// Runs the experiment into `out` (a shard's path when sharded) and returns
@@ -42,7 +46,8 @@ ExperimentRun run_experiment_file(const std::string& file, const std::string& ou
 /// line and key on malformed input or unknown keys.
 Experiment read_experiment(const std::string& path);
 /// The same from text in memory; `path` names it in errors. Without
-/// `make_streams` the item streams are checked but not generated (fuzzing).
+/// `make_streams` the item streams are checked but not generated and no
+/// plugin is loaded (fuzzing).
 Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams = true);
 
 }  // namespace graspack::experiment

@@ -1,0 +1,2 @@
+// A shared library that is no graspack plugin.
+extern "C" int some_function() { return 42; }
