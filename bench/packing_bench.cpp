@@ -15,6 +15,10 @@
 // BM_StreamLength: streams of 10 to 10,000 items of 8-32 mm into a square tray
 //   whose area equals the items' (so every length fills it alike); the cost
 //   per placement as streams grow.
+// BM_ObjectiveBR7: bestfitDist on the same streams by its specialised scans
+//   (0) and as an objective of one's own (1: builtin_objective, the generic
+//   path a user's objective takes), without margins (0), with the gripper's
+//   under the paper's policy (1) and under jaws_outer with a free jaw axis (2).
 // BM_KnapsackBound: packing::knapsack_bound (GLPK) on problems 1-5 of a class,
 //   one per iteration, without margins (0) and with the gripper's (1); the
 //   cost of one bound row of experiments/bounds.toml.
@@ -31,6 +35,7 @@
 #include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
+#include "graspack/packing/objective.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace {
@@ -92,6 +97,15 @@ void BM_PolicyBR7(benchmark::State& state) {
   prm.margins.policy = static_cast<packing::MarginPolicy>(state.range(0));
   prm.margins.free_jaw_axis = state.range(1) != 0;
   pack_br7(state, prm, std::string(packing::name(prm.margins.policy)) + (prm.margins.free_jaw_axis ? "+free_jaw_axis" : ""));
+}
+
+void BM_ObjectiveBR7(benchmark::State& state) {
+  packing::PackParameters prm;
+  if (state.range(0) == 1) prm.objective = packing::builtin_objective(packing::Objective::bestfitDist);
+  if (state.range(1) > 0) prm.margins = packing::Margins::of(packing::Gripper{});
+  if (state.range(1) == 2) prm.margins.policy = packing::MarginPolicy::jaws_outer, prm.margins.free_jaw_axis = true;
+  pack_br7(state, prm, std::string(state.range(0) ? "generic" : "specialised") +
+                           (state.range(1) == 0 ? " no margins" : state.range(1) == 1 ? " paper" : " jaws_outer+free"));
 }
 
 void BM_ItemLatency(benchmark::State& state) {
@@ -206,6 +220,7 @@ void scaling_args(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
 BENCHMARK(BM_PolicyBR7)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
+BENCHMARK(BM_ObjectiveBR7)->ArgsProduct({{0, 1}, {0, 1, 2}});
 BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {

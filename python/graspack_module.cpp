@@ -17,6 +17,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "extensions.hpp"
 #include "graspack/core/gripper.hpp"
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/definition.hpp"
@@ -115,8 +116,14 @@ packing::Margins margins_of(const py::object& m, const std::string& policy, bool
 }
 
 packing::PackParameters params_of(const std::string& algorithm, const py::object& margins, const std::string& policy,
-                                  bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed) {
+                                  bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed,
+                                  const py::object& objective) {
   packing::PackParameters p;
+  if (!objective.is_none()) {
+    if (!PyCallable_Check(objective.ptr())) throw py::type_error("objective: a function of a Candidate, or None");
+    p.objective_name = py::hasattr(objective, "__name__") ? py::str(objective.attr("__name__")).cast<std::string>() : "objective";
+    p.objective = python_objective(objective.cast<py::function>(), p.objective_name);
+  }
   const auto algs = experiment::parse_algorithms(algorithm);
   if (algs.size() != 1) throw std::invalid_argument("algorithm: one name, not a list");
   p.algorithm = algs.front();
@@ -125,6 +132,10 @@ packing::PackParameters params_of(const std::string& algorithm, const py::object
   p.split = splits.front();
   p.margins = margins_of(margins, policy, free_jaw_axis);
   p.tie_seed = tie_seed;
+  if (p.objective && !p.algorithm.info().takes_policies)
+    throw std::invalid_argument("objective: a function replaces the objective of the paper's planner; algorithm must be "
+                                "firstfit, bestfitVol or bestfitDist (its split rule and margin policy apply), not " +
+                                algorithm);
   return p;
 }
 
@@ -224,6 +235,7 @@ core::Gripper gripper_of(const py::object& g) {
 }  // namespace
 
 PYBIND11_MODULE(_graspack, m) {
+  bind_extensions(m);
   m.doc() = "graspack: grasp and delivery planning for unknown objects (Baumgartl & Henrich), from Python";
   // Malformed files and values name their source and line, as on the CLI.
   static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
@@ -304,10 +316,11 @@ PYBIND11_MODULE(_graspack, m) {
   m.def(
       "pack",
       [](const Array& items, std::pair<double, double> tray, const std::string& algorithm, const py::object& margins,
-         const std::string& policy, bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed) {
+         const std::string& policy, bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed,
+         const py::object& objective) {
         const auto [tw, th] = tray_of(tray);
         const auto boxes = items_of(items);
-        const packing::PackParameters p = params_of(algorithm, margins, policy, free_jaw_axis, split, tie_seed);
+        const packing::PackParameters p = params_of(algorithm, margins, policy, free_jaw_axis, split, tie_seed, objective);
         for (std::size_t i = 0; i < boxes.size(); ++i) {
           const auto& b = boxes[i];
           if (!((b.length <= tw && b.width <= th) || (b.width <= tw && b.length <= th)))
@@ -319,18 +332,19 @@ PYBIND11_MODULE(_graspack, m) {
       },
       py::arg("items"), py::arg("tray") = std::pair<double, double>{587, 233}, py::arg("algorithm") = "bestfitDist",
       py::arg("margins") = py::none(), py::arg("policy") = "paper", py::arg("free_jaw_axis") = false,
-      py::arg("split") = "maximal", py::arg("tie_seed") = 0,
+      py::arg("split") = "maximal", py::arg("tie_seed") = 0, py::arg("objective") = py::none(),
       "Packs items ((N, 2) length, width in mm) in order into the tray; returns a Layout");
 
   py::class_<packing::OnlinePacker>(m, "Packer", "The online delivery planner, one item at a time")
       .def(py::init([](std::pair<double, double> tray, const std::string& algorithm, const py::object& margins,
-                       const std::string& policy, bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed) {
+                       const std::string& policy, bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed,
+                       const py::object& objective) {
              const auto [tw, th] = tray_of(tray);
-             return packing::OnlinePacker(tw, th, params_of(algorithm, margins, policy, free_jaw_axis, split, tie_seed));
+             return packing::OnlinePacker(tw, th, params_of(algorithm, margins, policy, free_jaw_axis, split, tie_seed, objective));
            }),
            py::arg("tray") = std::pair<double, double>{587, 233}, py::arg("algorithm") = "bestfitDist",
            py::arg("margins") = py::none(), py::arg("policy") = "paper", py::arg("free_jaw_axis") = false,
-           py::arg("split") = "maximal", py::arg("tie_seed") = 0)
+           py::arg("split") = "maximal", py::arg("tie_seed") = 0, py::arg("objective") = py::none())
       .def(
           "place",
           [](packing::OnlinePacker& p, double length, double width) -> py::object {

@@ -15,6 +15,8 @@ import json as _json
 import numpy as _np
 
 from ._graspack import (  # noqa: F401  (the public names)
+    Camera,
+    Candidate,
     Grasp,
     InputError,
     Layout,
@@ -31,7 +33,8 @@ from ._graspack import (  # noqa: F401  (the public names)
 from . import _graspack
 
 __all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "render", "model", "plan_grasp",
-           "evaluate", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict"]
+           "evaluate", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict",
+           "register_objective", "register_planner", "registered", "compare", "Comparison", "Candidate", "Camera"]
 
 
 def generate(cls="BR3", problem=None, stream=True, seed=1):
@@ -74,7 +77,7 @@ def items(table):
 
 
 def pack(items_mm, tray=(587, 233), algorithm="bestfitDist", margins=None, policy="paper", free_jaw_axis=False,
-         split="maximal", tie_seed=0):
+         split="maximal", tie_seed=0, objective=None):
     """Packs the items in order into the tray; returns a Layout.
 
     items_mm: (N, 2) length, width in mm (or generate()'s dict); margins:
@@ -83,8 +86,71 @@ def pack(items_mm, tray=(587, 233), algorithm="bestfitDist", margins=None, polic
     algorithm: any of `graspack pack --help` (bestfitDist, firstfit,
     bestfitVol, maxrects_bssf, ...). layout.placements is (N, 7): placed, x,
     y, w, h, rotated, jaw axis (0 x, 1 y).
+
+    objective: a function of a Candidate (its region, box, footprint,
+    rotated, jaw_axis, corner, corner_distance_mm, tray, items,
+    free_regions, zones(k)) returning a number or a tuple of up to four,
+    lowest best; it replaces the paper's objective in the same planner (its
+    split rule and margin policy apply; ties go by the paper's list order).
     """
-    return _pack(items(items_mm), tuple(tray), algorithm, margins, policy, free_jaw_axis, split, tie_seed)
+    return _pack(items(items_mm), tuple(tray), algorithm, margins, policy, free_jaw_axis, split, tie_seed, objective)
+
+
+def register_objective(name, fn, summary="", version=""):
+    """Makes the objective `fn` (as pack()'s objective) a packing algorithm
+    named `name`: pack(algorithm=name), experiment files run() reads and
+    `graspack compare` on their CSVs take it like firstfit. The callback
+    holds the GIL: with jobs > 1 the cells run in parallel but the calls
+    to `fn` one at a time. Sidecars record it as external (origin python)."""
+    if not callable(fn):
+        raise TypeError("register_objective: fn must be a function of a Candidate")
+    _graspack._register_objective(str(name), fn, str(summary or name), str(version))
+
+
+def register_planner(name, fn, summary="", version=""):
+    """Makes `fn(model, obstacles, camera, gripper)` a grasp planner named
+    `name` for plan_grasp(planner=name) and grasp experiments: model is an
+    ObjectModel, obstacles a list of (N, 2) pixel outlines, camera a Camera,
+    gripper a dict (jaw_mm, clearance_mm, jaw_length_mm, max_opening_mm,
+    friction); it returns grasps best first, each a Grasp or a dict with
+    x_mm, y_mm, yaw, width_mm (and opening_mm, contact_mm, score)."""
+    if not callable(fn):
+        raise TypeError("register_planner: fn must be a function (model, obstacles, camera, gripper)")
+    _graspack._register_planner(str(name), fn, str(summary or name), str(version))
+
+
+class Comparison:
+    """What compare() returns: the paired table as text (`table`, as
+    `graspack compare` prints it) and as a DataFrame-ready CSV (`csv`)."""
+
+    def __init__(self, table, csv):
+        self.table, self.csv = table, csv
+
+    def __str__(self):
+        return self.table
+
+    def to_dataframe(self):
+        import io
+
+        import pandas as pd
+
+        return pd.read_csv(io.StringIO(self.csv))
+
+
+def compare(results_csv, factor, metric="density", baseline="", by=(), keys=(), average=()):
+    """`graspack compare` on a results CSV: paired differences of the factor's
+    levels (95 % t interval, Wilcoxon signed-rank with Holm, wins/ties/losses)."""
+    for what, v in (("by", by), ("keys", keys), ("average", average)):
+        if isinstance(v, str):
+            raise TypeError(f"{what}: a list of column names, not a string")
+    return Comparison(*_graspack._compare(str(results_csv), str(factor), str(metric), str(baseline), list(by), list(keys),
+                                          list(average)))
+
+
+def registered(what="algorithms"):
+    """What is registered, as `graspack list WHAT`: algorithms, objectives, planners or kinds (a list of dicts)."""
+    header, rows = _graspack._registered(str(what))
+    return [dict(zip(header, r)) for r in rows]
 
 
 def render(scene, seed=1, noise=None):

@@ -5,6 +5,9 @@ GRASPACK_BIN the built command.
 """
 import csv
 import io
+import json
+import math
+import re
 import os
 import subprocess
 import sys
@@ -244,3 +247,76 @@ def test_the_example_script_runs(tmp_path):
     out = subprocess.run([sys.executable, script, "--class", "BR2", "--problems", "5", "--out", str(tmp_path / "f.png")],
                          check=True, capture_output=True, text=True, env=env).stdout
     assert "bestfitDist" in out and (tmp_path / "f.png").stat().st_size > 1000
+
+
+def test_a_python_objective_goes_through_the_papers_planner():
+    items = graspack.items(graspack.generate("BR3", problem=2))
+    for margins, policy in ((None, "paper"), ("gripper", "paper"), ("gripper", "jaws")):
+        # Every fit alike: the paper's list order decides, as firstfit's.
+        mine = graspack.pack(items, objective=lambda c: 0, margins=margins, policy=policy)
+        first = graspack.pack(items, algorithm="firstfit", margins=margins, policy=policy)
+        np.testing.assert_array_equal(mine.placements, first.placements)
+        assert graspack.validate(mine)["valid"]
+    packer = graspack.Packer(objective=lambda c: c.corner_distance_mm)
+    assert packer.place(50, 30) is not None
+
+
+@pytest.mark.parametrize("fn,message", [
+    (lambda c: float("nan"), "objective '<lambda>' gave nan for the box"),
+    (lambda c: "low", "objective '<lambda>' returned a str for the box"),
+    (lambda c: (1, 2, 3, 4, 5), "returned a tuple of 5"),
+    (lambda c: 1 / 0, "raised ZeroDivisionError: division by zero for the box"),
+])
+def test_a_bad_python_objective_names_itself_and_the_candidate(fn, message):
+    with pytest.raises(ValueError, match=message):
+        graspack.pack([[50, 30]], objective=fn)
+
+
+def test_a_candidate_kept_after_the_call_refuses_to_be_read():
+    kept = []
+    graspack.pack([[50, 30]], objective=lambda c: kept.append(c) or 0)
+    with pytest.raises(RuntimeError, match="valid only during the objective's call"):
+        kept[0].region
+
+
+def test_registered_python_objectives_and_planners_run_in_experiments(tmp_path):
+    graspack.register_objective("py_left", lambda c: (c.box[0], c.box[1]), "leftmost, then lowest", "0.1")
+    assert any(r["name"] == "py_left" and r["origin"] == "python" for r in graspack.registered("objectives"))
+    with pytest.raises(ValueError, match="already registered"):
+        graspack.register_objective("py_left", lambda c: 0)
+    exp = tmp_path / "e.toml"
+    exp.write_text('name = "e"\nkind = "pack"\noutput = "e.csv"\n[instances]\nclasses = "BR1"\nproblems = "1-4"\n'
+                   '[pack]\nalgorithms = ["bestfitDist", "py_left"]\nvalidate = true\n')
+    old = os.getcwd()
+    os.chdir(tmp_path)
+    try:
+        csv = graspack.run(str(exp), jobs=2)
+        table = str(graspack.compare(csv, factor="algorithm", baseline="bestfitDist"))
+    finally:
+        os.chdir(old)
+    assert "py_left" in table and " 4 " in table
+    meta = json.loads((tmp_path / "e.meta.json").read_text())
+    assert {"kind": "objective", "name": "py_left", "version": "0.1", "origin": "python"} in meta["external"]
+
+    def centre(model, obstacles, camera, gripper):
+        cx, cy, w, h, angle = model.box_mm
+        return [{"x_mm": cx, "y_mm": cy, "yaw": angle + math.pi / 2, "width_mm": h,
+                 "opening_mm": h + 2 * gripper["clearance_mm"], "contact_mm": w}]
+
+    graspack.register_planner("py_centre", centre, "across the box at its centre", "0.1")
+    image, truth = graspack.render("box", seed=4)
+    plan = graspack.plan_grasp(image, truth, planner="py_centre")
+    assert plan["status"] == "ok" and graspack.evaluate(plan["grasps"][0], truth)["success"]
+    graspack.register_planner("py_broken", lambda *a: 3, "returns a number")
+    with pytest.raises(ValueError, match="planner 'py_broken' returned a int: expected a list of grasps"):
+        graspack.plan_grasp(image, truth, planner="py_broken")
+
+
+@pytest.mark.parametrize("script,args,expect", [
+    ("python_objective.py", ["--problems", "2"], r"\n8 +contact_py +bestfitDist +14 "),
+    ("python_planner.py", ["--trials", "3"], r"\nstar +narrowest_py +antipodal +3 "),
+])
+def test_the_bring_your_own_examples_run(tmp_path, script, args, expect):
+    out = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", script), "--out", str(tmp_path / "r.csv")] + args,
+                         check=True, capture_output=True, text=True, cwd=tmp_path).stdout
+    assert re.search(expect, out), out

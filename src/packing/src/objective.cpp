@@ -109,14 +109,14 @@ class Lexicographic final : public ObjectiveFunction {
   std::size_t keys_ = 0;
 };
 
+}  // namespace
+
 std::string describe(const PlacementCandidate& c) {
   const auto mm = [](const Rect& r) {
     return fmt::format("({}, {}, {} x {} mm)", to_mm(r.x), to_mm(r.y), to_mm(r.w), to_mm(r.h));
   };
   return fmt::format("the box {} in the region {}{}", mm(c.box), mm(c.region), c.rotated ? ", turned" : "");
 }
-
-}  // namespace
 
 ObjectivePtr make_objective(std::function<Score(const PlacementCandidate&)> score, std::size_t keys) {
   if (!score) throw std::invalid_argument("make_objective: no function");

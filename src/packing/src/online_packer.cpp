@@ -70,8 +70,13 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
       params_(params),
       jaw_side_margin_(margin_along(Axis::x, Axis::x, params.margins)),
       other_side_margin_(margin_along(Axis::x, Axis::y, params.margins)),
-      custom_objective_(is_paper_objective(params.algorithm) && !params.algorithm.info().builtin) {
+      custom_objective_(params.objective || (is_paper_objective(params.algorithm) && !params.algorithm.info().builtin)) {
   const Margins& m = params.margins;
+  if (params.objective && !params.algorithm.info().takes_policies)
+    throw std::invalid_argument(fmt::format("an objective of one's own needs an algorithm of the paper's family (firstfit, "
+                                            "bestfitVol, bestfitDist), not {}", params.algorithm.name()));
+  const ObjectivePtr objective = params.objective ? params.objective : objective_of(params.algorithm);
+  const std::string objective_name = params.objective ? params.objective_name : std::string(params.algorithm.name());
   if (from_mm(m.jaw_mm) < 0 || from_mm(m.clearance_mm) < 0 || from_mm(m.safety_mm) < 0)
     throw std::invalid_argument("margins must not be negative");
   if ((m.policy == MarginPolicy::jaws || m.policy == MarginPolicy::jaws_outer) && from_mm(m.jaw_length_mm) <= 0)
@@ -84,7 +89,11 @@ OnlinePacker::OnlinePacker(Length tray_w, Length tray_h, const PackParameters& p
           "margin policy '{}'{} needs one of the paper's objectives with the maximal split rule (not {}, {})",
           name(m.policy), m.free_jaw_axis ? " with a free jaw axis" : "", params.algorithm.name(), name(params.split)));
     zones_ = std::make_unique<detail::ZonePacker>(tray_w, tray_h, builtin_of(params.algorithm), m, params.tie_seed);
-    if (custom_objective_) zones_->set_objective(objective_of(params.algorithm), std::string(params.algorithm.name()));
+    if (custom_objective_) zones_->set_objective(objective, objective_name);
+  } else if (custom_objective_) {
+    FreeRegionPacker planner(tray_w, tray_h, Objective::firstfit, params.split, params.tie_seed);
+    planner.set_objective(objective, objective_name);
+    engine_ = engine_of(std::move(planner));
   } else {
     // One or the other: an engine built beside the zone packer and never
     // used cost 17 allocations per tray (BR7: 3 % of the policies' time).

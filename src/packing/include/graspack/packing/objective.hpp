@@ -104,6 +104,9 @@ ObjectivePtr weighted_sum(std::vector<std::pair<double, ObjectivePtr>> terms);
 /// (at most Score::kMaxKeys numbers in all).
 ObjectivePtr lexicographic(std::vector<ObjectivePtr> parts);
 
+/// "the box (x, y, w x h mm) in the region (...)": a candidate in messages.
+std::string describe(const PlacementCandidate& c);
+
 /// `objective`'s score of `c`, checked: std::invalid_argument naming the
 /// objective `name` and the candidate when it is not finite or has another
 /// number of keys than it declares.

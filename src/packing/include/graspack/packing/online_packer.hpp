@@ -98,6 +98,11 @@ struct PackParameters {
   /// ties. Which differences between algorithms exceed this noise is what
   /// experiments/ties.toml measures.
   std::uint64_t tie_seed = 0;
+  /// An objective of one's own for this packer alone (objective.hpp), in
+  /// place of the algorithm's, which must be of the paper's family (its split
+  /// rule and margin policies apply); `objective_name` names it in errors.
+  std::shared_ptr<const ObjectiveFunction> objective = nullptr;
+  std::string objective_name = "objective";
 };
 
 /// Which side of the item the jaws close across.
@@ -146,6 +151,7 @@ struct TrayItem {
 };
 
 class PackingEngine;
+class ObjectiveFunction;
 struct TrayView;
 namespace detail {
 class ZonePacker;
