@@ -38,4 +38,8 @@ table=$(cd "$D/run" && "$D/prefix/bin/graspack" compare contact.csv --factor alg
 echo "$table"
 [ "$(echo "$table" | grep -c ' contact  *bestfitDist  *140 ')" = 2 ] || { echo "FAIL: the comparison lacks the plugin's rows"; exit 1; }
 grep -q '"name": "contact"' "$D/run/contact.meta.json" || { echo "FAIL: the sidecar does not record the plugin"; exit 1; }
+# The same objective registered by a program of one's own that runs graspack's command line: the same rows.
+(cd "$D/run" && "$D/plugin/my_graspack" run "$src/examples/plugin/contact.toml" --out by_program.csv > /dev/null)
+cmp <(cut -d, -f1-18 "$D/run/contact.csv") <(cut -d, -f1-18 "$D/run/by_program.csv") ||
+  { echo "FAIL: the program's rows differ from the plugin's"; exit 1; }
 echo "install test passed"
