@@ -90,7 +90,7 @@ graspack_module(experiment
   SOURCES experiment/src/definition.cpp experiment/src/options.cpp experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
           experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp experiment/src/model_sweep.cpp
           experiment/src/run.cpp experiment/src/paper.cpp experiment/src/regression.cpp experiment/src/png.cpp experiment/src/process.cpp experiment/src/photo.cpp
-          experiment/src/compare.cpp experiment/src/plugins.cpp experiment/src/listing.cpp
+          experiment/src/compare.cpp experiment/src/plugins.cpp experiment/src/listing.cpp experiment/src/keys.cpp
   DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
        graspack::io
   PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen

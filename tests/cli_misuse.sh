@@ -28,21 +28,21 @@ mkdir adir
 
 # Conflicting and out-of-range flags name the flag.
 expect_error "--class excludes --tray" "$GP" pack --class BR3 --tray 300x200
-expect_error "--tray '300x': expected LxW" "$GP" pack --stream s.csv --tray 300x
-expect_error "--tray '0x0': length: 0 mm is outside" "$GP" pack --stream s.csv --tray 0x0
-expect_error "--jaw-mm excludes --margins" "$GP" pack --class BR1 --margins gripper --jaw-mm 3
+expect_error "^graspack: error: --tray: tray '300x': expected LxW" "$GP" pack --stream s.csv --tray 300x
+expect_error "^graspack: error: --tray: tray '0x0': length: 0 mm is outside" "$GP" pack --stream s.csv --tray 0x0
+expect_error "--margins excludes --jaw-mm" "$GP" pack --class BR1 --margins gripper --jaw-mm 3
 expect_error "--stream excludes --stream-seed" "$GP" pack --stream s.csv --stream-seed 3
 expect_error "--problems: range '0' in '0' is outside 1..100" "$GP" pack --class BR1 --problems 0
 expect_error "--objects: range '61'" "$GP" tidy --objects 61
-expect_error "--friction: -1 is outside" "$GP" grasp --friction -1 --trials 1
-expect_error "--max-opening-mm: 0 is outside" "$GP" tidy --max-opening-mm 0
+expect_error "^graspack: error: --friction must be a number in 0..2$" "$GP" grasp --friction -1 --trials 1
+expect_error "^graspack: error: --max-opening-mm must be a number in 0.001..10000$" "$GP" tidy --max-opening-mm 0
 expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws, jaws_outer$" "$GP" pack --class BR1 --policy foo
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
 expect_error "policy 'shared' runs in no cell: .*one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
-expect_error "^graspack: error: --tie-seeds: bad range list 'abc'" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
+expect_error "^graspack: error: --tie-seeds: 'abc' is not an integer$" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
 expect_error "^graspack: error: --safety: safety '4x': a margin in mm, errors or errors:K" "$GP" tidy --safety 4x --out td.csv
 expect_error "^graspack: error: --safety: safety 'errors:0': k must be in" "$GP" tidy --safety errors:0 --out td.csv
-expect_error "^graspack: error: --bound-nodes: Value 0 not in range" "$GP" pack --class BR1 --knapsack-bound --bound-nodes 0 --out kb.csv
+expect_error "^graspack: error: --bound-nodes must be an integer in 1..1000000$" "$GP" pack --class BR1 --knapsack-bound --bound-nodes 0 --out kb.csv
 expect_error "^graspack: error: --tie-seeds: a trace, regions or drawing holds the layouts of one tie seed" "$GP" pack --class BR1 --tie-seeds 0-2 --trace t.csv --out ties.csv
 "$GP" pack --class BR3 --problems 1 --trace state.csv --out state_rows.csv > /dev/null
 { head -n 3 state.csv; sed -n 2p state.csv | awk -F, -v OFS=, '{$15 = 2; print}'; } > overlap.csv
@@ -227,8 +227,8 @@ fi
 echo "kind,case,variant,quantity,value" > expected.csv
 expect_error "^graspack: error: expected.csv: exists; pass --force to overwrite it$" "$GP" regress --update --expected expected.csv --dir /nonexistent
 # Bad values: seeds that would wrap, switches that are not 0/1, NaN, empty lists.
-expect_error "^graspack: error: --stream-seed: '-1' is not a seed" "$GP" pack --class BR1 --stream-seed -1
-expect_error "^graspack: error: --seed: '18446744073709551616' is not a seed" "$GP" grasp --seed 18446744073709551616 --trials 1 --out g.csv
+expect_error "^graspack: error: --stream-seed must hold non-negative integers$" "$GP" pack --class BR1 --stream-seed -1
+expect_error "^graspack: error: --seed: '18446744073709551616' is not an integer$" "$GP" grasp --seed 18446744073709551616 --trials 1 --out g.csv
 expect_error "^graspack: error: --shadow: '2': expected 1 (on) or 0 (off)" "$GP" grasp --shadow 2 --trials 1 --out g.csv
 expect_error "^graspack: error: --regrasp: '2': expected 1 (on) or 0 (off)" "$GP" tidy --regrasp 2 --out t.csv
 expect_error "^graspack: error: --policy: give at least one name$" "$GP" tidy --policy "" --out t.csv
@@ -250,13 +250,13 @@ expect_error "^graspack: error: dup.thpack:6: problem number 1 again (first on l
 expect_error "^graspack: error: policy 'shared' runs in no cell" "$GP" pack --class BR1 --policy shared --split guillotine --out c.csv
 expect_error "^graspack: error: jaw axis 'free' runs in no cell" "$GP" pack --class BR1 --jaw-axis free --algorithm maxrects_bssf --out c.csv
 # Every refused value names its flag; a user's string never splits the line.
-expect_error "^graspack: error: --jaw-mm: margin nan mm" "$GP" pack --class BR1 --jaw-mm nan
-expect_error "^graspack: error: --clearance-mm: margin -3 mm" "$GP" pack --class BR1 --clearance-mm -3
-expect_error "^graspack: error: --safety-mm: margin 2000 mm" "$GP" pack --class BR1 --safety-mm 2000
+expect_error "^graspack: error: --jaw-mm: 'nan' is not a finite number$" "$GP" pack --class BR1 --jaw-mm nan
+expect_error "^graspack: error: --clearance-mm must be a number in 0..1000$" "$GP" pack --class BR1 --clearance-mm -3
+expect_error "^graspack: error: --safety-mm must be a number in 0..1000$" "$GP" pack --class BR1 --safety-mm 2000
 expect_error "^graspack: error: --margins: margin setting '8/x/1'" "$GP" pack --class BR1 --margins 8/x/1
 expect_error "^graspack: error: --algorithm: unknown algorithm 'nosuch'" "$GP" pack --class BR1 --algorithm nosuch
 expect_error "^graspack: error: --split: unknown split rule 'diagonal'" "$GP" pack --class BR1 --split diagonal
-expect_error "^graspack: error: --objects: Directory does not exist: nosuchdir" "$GP" grasp --objects nosuchdir --out g.csv
+expect_error "^graspack: error: --objects: no folder 'nosuchdir'$" "$GP" grasp --objects nosuchdir --out g.csv
 expect_error "^graspack: error: --errors: unknown error level 'huge'" "$GP" tidy --errors huge --out t.csv
 expect_error "^graspack: error: label 'a\\\\nb' may hold only" "$GP" generate --class BR1 --label "$(printf 'a\nb')" --out l.csv
 # A damaged shard sidecar is blamed on itself.
@@ -299,7 +299,7 @@ sed 's|^plugins = .*|plugins = "x.so"|' pg.toml > pg2.toml
 expect_error "^graspack: error: pg2.toml:4: 'plugins' must be an array of shared library paths$" "$GP" run pg2.toml
 sed 's|^algorithms = .*|algorithms = "left_first"|; s|^plugins = .*||' pg.toml > pg3.toml
 expect_error "^graspack: error: pg3.toml:8: .*unknown algorithm 'left_first'" "$GP" run pg3.toml
-expect_error "^graspack: error: what: nope not in {algorithms,objectives,planners,kinds}" "$GP" list nope
+expect_error "^graspack: error: what: nope not in {algorithms,objectives,planners,kinds,keys}" "$GP" list nope
 expect_error "^graspack: error: --format: xml not in {text,csv,json}" "$GP" list algorithms --format xml
 echo "refused: $cases cases"
 

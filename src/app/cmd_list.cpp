@@ -20,9 +20,9 @@ Runner add_list(CLI::App& app) {
       "Examples:\n"
       "  graspack list algorithms\n"
       "  graspack list planners --format csv");
-  app.add_option("what", o->what, "algorithms, objectives, planners or kinds")
+  app.add_option("what", o->what, "algorithms, objectives, planners, kinds, or keys (of every kind: its files' keys and its flags)")
       ->required()
-      ->check(CLI::IsMember({"algorithms", "objectives", "planners", "kinds"}));
+      ->check(CLI::IsMember({"algorithms", "objectives", "planners", "kinds", "keys"}));
   app.add_option("--format", o->format, "text, csv or json")->check(CLI::IsMember({"text", "csv", "json"}))->capture_default_str();
   return [o](const Context&) {
     std::cout << experiment::format_listing(experiment::list_registered(o->what), o->format);

@@ -31,10 +31,20 @@ int run_run(RunOptions& o, io::Overwrite overwrite) {
 
 }  // namespace
 
-void add_run_control(CLI::App& app, RunControl& c) {
-  app.add_option("--jobs", c.jobs, "Threads (0: all cores); results do not depend on it")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
+int run_kind(const std::string& kind, const FlagValues& given, RunControl control, const Context& ctx) {
+  const Experiment x = experiment_from_flags(kind, given);
+  control.overwrite = ctx.overwrite;
+  // A one-shot command: no experiment column, the run's identity from the sweep itself.
+  const ExperimentRun run = std::visit([&](const auto& sweep) { return run_sweep(sweep, RunTarget{"", x.output, "", control}); }, x.sweep);
+  fmt::print("{}", run.summary);
+  return run.ok ? 0 : 1;
+}
+
+void add_run_control(CLI::App& app, RunControl& c, bool with_jobs) {
+  if (with_jobs)
+    app.add_option("--jobs", c.jobs, "Threads (0: all cores); results do not depend on it")
+        ->check(CLI::Range(0, 1024))
+        ->capture_default_str();
   app.add_flag("--resume", c.resume,
                "Continue an interrupted run from its journal (OUT.journal): finished cells are not redone and "
                "the final CSV equals an uninterrupted run's");

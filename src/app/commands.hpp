@@ -4,7 +4,9 @@
 #include <CLI/CLI.hpp>
 
 #include <functional>
+#include <memory>
 
+#include "graspack/experiment/keys.hpp"
 #include "graspack/io/atomic_file.hpp"
 
 #include "graspack/packing/online_packer.hpp"
@@ -38,11 +40,6 @@ Runner add_merge(CLI::App& app);
 Runner add_compare(CLI::App& app);
 Runner add_list(CLI::App& app);
 
-/// --jaw-length-mm, --jaw-mm, --clearance-mm, --max-opening-mm, --friction (grasp and tidy).
-void add_gripper_options(CLI::App& app, packing::Gripper& g);
-
-/// --planner's check: a registered grasp planner.
-CLI::Validator grasp_planner_check();
 
 /// A message as one line: line breaks and other control characters escaped,
 /// so a user's string (a label with a newline) cannot split the error line.
@@ -55,7 +52,14 @@ CLI::Validator seed_check();
 /// A switch flag: 1 or 0 (true or false).
 CLI::Validator zero_or_one();
 
-/// --jobs and --resume, shared by the commands that run experiments.
-void add_run_control(CLI::App& app, RunControl& control);
+/// Every key of a kind that has a flag, as an option of `app`; the values
+/// given land in `values` by key name (experiment_from_flags reads them).
+void add_key_options(CLI::App& app, const std::vector<Key>& keys, const std::shared_ptr<FlagValues>& values);
+
+/// --resume (and --jobs, unless the command's keys give it), shared by the commands that run experiments.
+void add_run_control(CLI::App& app, RunControl& control, bool with_jobs = true);
+/// Runs the experiment of kind `kind` that the flags `given` describe (the
+/// definition an experiment file would hold), as a one-shot command: prints its summary.
+int run_kind(const std::string& kind, const FlagValues& given, RunControl control, const Context& ctx);
 
 }  // namespace graspack::app

@@ -262,7 +262,7 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   for (std::size_t o = 0; o < plan.outputs.size(); ++o) files.add(plan.outputs[o].path, result.csv[o]);
   files.add(meta, m.dump(2) + "\n");
   add_role_sidecars(files, plan, meta, m);
-  if (plan.files) files.take(*plan.files);
+  files.take(*plan.files);
   try {
     files.commit();
   } catch (const io::InputError& e) {

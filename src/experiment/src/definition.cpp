@@ -46,10 +46,41 @@ void read_kind(const std::string& kind, const SweepReader& in, Sweep& out) {
 
 }  // namespace
 
-std::vector<std::string> experiment_kinds() {
-  return []<std::size_t... K>(std::index_sequence<K...>) {
-    return std::vector<std::string>{std::string(std::variant_alternative_t<K, Sweep>::kind)...};
+const std::vector<KindInfo>& experiment_kind_infos() {
+  static const std::vector<KindInfo> kinds = []<std::size_t... K>(std::index_sequence<K...>) {
+    return std::vector<KindInfo>{KindInfo{std::variant_alternative_t<K, Sweep>::kind, std::variant_alternative_t<K, Sweep>::about,
+                                          []() -> const std::vector<Key>& {
+                                            return sweep_keys(std::type_identity<std::variant_alternative_t<K, Sweep>>{});
+                                          }}...};
   }(std::make_index_sequence<std::variant_size_v<Sweep>>{});
+  return kinds;
+}
+
+std::vector<std::string> experiment_kinds() {
+  std::vector<std::string> out;
+  for (const KindInfo& k : experiment_kind_infos()) out.emplace_back(k.name);
+  return out;
+}
+
+const std::vector<Key>& common_keys() {
+  using T = KeyType;
+  static const std::vector<Key> keys = {
+      {"", "name", "", T::text, "", "", "The experiment's name: letters, digits, '_', '-', '.'; the CSV's first column"},
+      {"", "description", "", T::text, "", "", "One line on what it measures"},
+      {"", "kind", "", T::text, "", "", "pack, grasp, tidy or model: which section it reads and how it runs"},
+      {"", "output", "--out", T::path, "", "", "The CSV it writes (relative to the working folder); NAME.meta.json goes beside it"},
+      {"", "plugins", "--plugin", T::list, "", "", "Shared libraries of one's own algorithms it loads first (relative to the file)"},
+  };
+  return keys;
+}
+
+Experiment experiment_from_flags(const std::string& kind, const FlagValues& given) {
+  const auto& kinds = experiment_kind_infos();
+  const auto it = std::find_if(kinds.begin(), kinds.end(), [&](const KindInfo& k) { return k.name == kind; });
+  if (it == kinds.end()) throw std::logic_error("experiment_from_flags: no kind " + kind);
+  std::map<long, FlagOfLine> flags;
+  const std::string text = definition_from_flags(kind, it->keys(), given, &flags);
+  return parse_experiment(text, "", true, &flags);
 }
 
 ExperimentRun run_experiment_file(const std::string& file, const std::string& out, RunControl control, std::string* path) {
@@ -68,14 +99,15 @@ Experiment read_experiment(const std::string& path) {
   return parse_experiment(io::TextFile::read(path, std::size_t{1} << 20).text(), path);
 }
 
-Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams) {
+Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams,
+                            const std::map<long, FlagOfLine>* flags) {
   toml::table root;
   try {
     root = toml::parse(text, path);
   } catch (const toml::parse_error& e) {
     throw io::InputError(path, static_cast<long>(e.source().begin.line), std::string(e.description()));
   }
-  const TomlReader r(path);
+  const TomlReader r(path, flags);
   Experiment x;
   x.file = path;
   std::set<std::string> keys = {"name", "description", "kind", "output", "instances", "plugins"};

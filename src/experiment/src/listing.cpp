@@ -50,8 +50,23 @@ Listing planners() {
 
 Listing kinds() {
   Listing l;
-  l.header = {"name", "section"};
-  for (const std::string& k : experiment_kinds()) l.rows.push_back({k, "[" + k + "]"});
+  l.header = {"name", "section", "keys", "summary"};
+  for (const KindInfo& k : experiment_kind_infos())
+    l.rows.push_back({std::string(k.name), fmt::format("[{}]", k.name), std::to_string(k.keys().size()), std::string(k.summary)});
+  return l;
+}
+
+Listing keys() {
+  Listing l;
+  l.header = {"kind", "section", "key", "flag", "type", "unit", "default", "command_default", "doc"};
+  const auto add = [&](std::string_view kind, const Key& k) {
+    l.rows.push_back({std::string(kind), std::string(k.section), std::string(k.name), std::string(k.flag), std::string(name(k.type)),
+                      std::string(k.unit), std::string(k.fallback), std::string(k.flag_fallback), std::string(k.doc)});
+  };
+  for (const Key& k : common_keys()) add("all", k);
+  for (const KindInfo& kind : experiment_kind_infos())
+    for (const Key& k : kind.keys())
+      if (!k.section.empty() || k.name != "output" || !k.flag_fallback.empty()) add(kind.name, k);
   return l;
 }
 
@@ -62,7 +77,8 @@ Listing list_registered(const std::string& what) {
   if (what == "objectives") return algorithms(true);
   if (what == "planners") return planners();
   if (what == "kinds") return kinds();
-  throw std::invalid_argument(fmt::format("unknown list '{}': expected algorithms, objectives, planners or kinds", what));
+  if (what == "keys") return keys();
+  throw std::invalid_argument(fmt::format("unknown list '{}': expected algorithms, objectives, planners, kinds or keys", what));
 }
 
 std::string format_listing(const Listing& l, const std::string& format) {

@@ -26,11 +26,11 @@ namespace graspack::experiment {
 namespace {
 
 namespace fs = std::filesystem;
-using Key = RegressionKey;
+
 
 // Out of line: inlined into the loops below, GCC 12 at -O3 raises a false -Wrestrict.
-[[gnu::noinline]] Key key(std::string_view kind, const std::string& id, const std::string& variant, std::string_view quantity) {
-  return Key{std::string(kind), id, variant, std::string(quantity)};
+[[gnu::noinline]] RegressionKey key(std::string_view kind, const std::string& id, const std::string& variant, std::string_view quantity) {
+  return RegressionKey{std::string(kind), id, variant, std::string(quantity)};
 }
 
 // One value per layout: its placements in order (with `jaw_axis`, the axis
@@ -140,7 +140,7 @@ std::string regression_csv(const RegressionValues& values) {
 
 std::vector<std::string> regression_differences(const RegressionValues& expected, const RegressionValues& now) {
   std::vector<std::string> diffs;
-  const auto name = [](const Key& k) { return fmt::format("{} {} {} {}", std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k)); };
+  const auto name = [](const RegressionKey& k) { return fmt::format("{} {} {} {}", std::get<0>(k), std::get<1>(k), std::get<2>(k), std::get<3>(k)); };
   for (const auto& [k, v] : now) {
     const auto it = expected.find(k);
     if (it == expected.end()) diffs.push_back(fmt::format("new      {} = {}", name(k), v));

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <filesystem>
+#include <map>
 #include <optional>
 #include <set>
 #include <string>
@@ -14,6 +15,7 @@
 
 #include "graspack/experiment/cells.hpp"
 #include "graspack/experiment/definition.hpp"
+#include "graspack/experiment/keys.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/error.hpp"
@@ -26,14 +28,33 @@ inline constexpr std::size_t kMaxStreamSeeds = 100;
 class TomlReader {
  public:
   explicit TomlReader(std::string file) : file_(std::move(file)) {}
+  /// A definition made from a command's flags (definition_from_flags): errors
+  /// name the flag a line came from instead of the line.
+  TomlReader(std::string file, const std::map<long, FlagOfLine>* flags) : file_(std::move(file)), flags_(flags) {}
 
   [[noreturn]] void fail(const toml::node* n, const std::string& msg) const {
-    throw io::InputError(file_, n ? static_cast<long>(n->source().begin.line) : 0, msg);
+    const long line = n ? static_cast<long>(n->source().begin.line) : 0;
+    if (!flags_) throw io::InputError(file_, line, msg);
+    const auto it = flags_->find(line);
+    if (it == flags_->end()) throw io::InputError("", 0, msg);
+    // "'bound_nodes' must be ..." reads "--bound-nodes must be ...".
+    const std::string key = "'" + it->second.key + "'";
+    const auto at = msg.find(key);
+    if (at == 0 && msg.compare(key.size(), 2, ": ") == 0) throw io::InputError("", 0, it->second.flag + msg.substr(key.size()));
+    if (at != std::string::npos) throw io::InputError("", 0, msg.substr(0, at) + it->second.flag + msg.substr(at + key.size()));
+    throw io::InputError("", 0, it->second.flag + ": " + msg);
   }
   void only(const toml::table& t, const std::set<std::string>& allowed, const std::string& where) const {
     for (const auto& [k, v] : t)
       if (!allowed.count(std::string(k.str())))
         fail(&v, fmt::format("unknown key '{}' in {}", k.str(), where));
+  }
+  /// Refuses keys of `t` that `keys` does not give `section`.
+  void only_keys(const toml::table& t, const std::vector<Key>& keys, std::string_view section) const {
+    std::set<std::string> allowed;
+    for (const Key& k : keys)
+      if (k.section == section) allowed.insert(std::string(k.name));
+    only(t, allowed, section.empty() ? "the experiment" : "[" + std::string(section) + "]");
   }
   const toml::table& table(const toml::table& t, const char* key) const {
     const toml::node* n = t.get(key);
@@ -119,11 +140,6 @@ class TomlReader {
     }
     return out;
   }
-  /// Refuses keys of `t` outside `allowed` and the gripper keys (gripper()).
-  void only_with_gripper(const toml::table& t, std::set<std::string> allowed, const std::string& where) const {
-    allowed.insert({"jaw_length_mm", "jaw_mm", "clearance_mm", "max_opening_mm", "friction"});
-    only(t, allowed, where);
-  }
   /// A string, or an array of strings joined by commas.
   std::string list(const toml::table& t, const char* key, std::optional<std::string> fallback = {}) const {
     const toml::node* n = t.get(key);
@@ -169,6 +185,7 @@ class TomlReader {
 
  private:
   std::string file_;
+  const std::map<long, FlagOfLine>* flags_ = nullptr;
 };
 
 // A file an experiment names lies beside the experiment file unless the

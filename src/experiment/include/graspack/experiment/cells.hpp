@@ -7,6 +7,7 @@
 // count, the shard split or interruptions.
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -60,7 +61,7 @@ struct CellPlan {
   std::function<io::CellLines(std::size_t cell)> failed;
   /// Files the cells make besides their lines (drawings), queued here from
   /// any thread and written with the outputs: all of them or none.
-  io::OutputSet* files = nullptr;
+  std::shared_ptr<io::OutputSet> files = std::make_shared<io::OutputSet>(io::Overwrite::refuse);
 };
 
 /// A failed cell's row: its key cells, then empty cells up to the header's

@@ -3,10 +3,12 @@
 // goes; `graspack run FILE` executes it. A new experiment is a new file.
 #include <string>
 #include <string_view>
+#include <map>
 #include <variant>
 #include <vector>
 
 #include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/experiment/keys.hpp"
 #include "graspack/experiment/model_sweep.hpp"
 #include "graspack/experiment/tidy_sweep.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
@@ -17,8 +19,19 @@ namespace graspack::experiment {
 /// for its section and a run_sweep() (README, "Extending graspack").
 using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions, ModelSweep>;
 
+/// A kind of experiment: its name (the file's `kind` and section), what it
+/// measures, and its keys (its reader reads them, its command takes them as flags).
+struct KindInfo {
+  std::string_view name;
+  std::string_view summary;
+  const std::vector<Key>& (*keys)();
+};
+/// Every kind, in the variant's order.
+const std::vector<KindInfo>& experiment_kind_infos();
 /// The kinds' names, in the variant's order ("pack", "grasp", "tidy", "model").
 std::vector<std::string> experiment_kinds();
+/// The keys every experiment file has (name, description, kind, output, plugins).
+const std::vector<Key>& common_keys();
 
 struct Experiment {
   std::string file;
@@ -48,6 +61,11 @@ Experiment read_experiment(const std::string& path);
 /// The same from text in memory; `path` names it in errors. Without
 /// `make_streams` the item streams are checked but not generated and no
 /// plugin is loaded (fuzzing).
-Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams = true);
+Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams = true,
+                            const std::map<long, FlagOfLine>* flags = nullptr);
+/// The experiment a command's flags describe (`graspack pack|grasp|tidy|model`):
+/// the definition an experiment file of that kind would hold, read by the
+/// same reader; errors name the flag. Paths are relative to the working folder.
+Experiment experiment_from_flags(const std::string& kind, const FlagValues& given);
 
 }  // namespace graspack::experiment

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/keys.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::experiment {
@@ -15,6 +16,7 @@ namespace graspack::experiment {
 
 struct GraspOptions {
   static constexpr std::string_view kind = "grasp";  ///< the experiment file's kind and section
+  static constexpr std::string_view about = "Plan grasps on rendered scenes (or a photo) and judge them on the exact footprints";
   std::string objects = "paper";  ///< paper, all, families, or a comma list of shape names and overlapping
   /// A scene of the user's (file or inline JSON) instead of `objects`: every
   /// trial renders it with the trial's seed and noise and grasps its top
@@ -44,6 +46,9 @@ struct GraspOptions {
   packing::Gripper gripper;       ///< the paper's defaults unless set
   std::string out = "results/grasp.csv";
   std::string draw;
+  /// A real photo instead of rendered trials (graspack grasp --image): it is
+  /// modelled and every whole object planned; `camera` is its JSON (optional).
+  std::string image, camera;
 };
 
 /// Runs the trials into target.out (one cell per trial); the summary is the
@@ -52,5 +57,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target);
 struct SweepReader;
 /// Reads the [grasp] section of an experiment file.
 GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in);
+/// Its keys: the files' [grasp], graspack grasp's flags.
+const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>);
 
 }  // namespace graspack::experiment

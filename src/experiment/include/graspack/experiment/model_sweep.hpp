@@ -15,11 +15,13 @@
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/keys.hpp"
 
 namespace graspack::experiment {
 
 struct ModelSweep {
   static constexpr std::string_view kind = "model";  ///< the experiment file's kind and section
+  static constexpr std::string_view about = "Measure the object modeller's box against exact ground truth (single objects or piles)";
   int trials = 1200;                   ///< scenes; objects and noise levels cycle
   std::vector<double> noises = {1, 2, 4};  ///< sensor noise, grey levels (standard deviation)
   std::string objects = "all";         ///< all, paper, or one shape name
@@ -37,5 +39,7 @@ ExperimentRun run_sweep(const ModelSweep& sweep, const RunTarget& target);
 struct SweepReader;
 /// Reads the [model] section of an experiment file.
 ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in);
+/// Its keys: the files' [model], graspack model's flags.
+const std::vector<Key>& sweep_keys(std::type_identity<ModelSweep>);
 
 }  // namespace graspack::experiment

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/keys.hpp"
 #include "graspack/experiment/schema.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/csv.hpp"
@@ -20,6 +21,7 @@ namespace graspack::experiment {
 
 struct PackSweep {
   static constexpr std::string_view kind = "pack";  ///< the experiment file's kind and section
+  static constexpr std::string_view about = "Pack item streams online into the tray: density, the offline references and bounds";
   std::vector<instances::ItemStream> streams;
   std::vector<packing::Algorithm> algorithms;
   std::vector<packing::SplitRule> splits = {packing::SplitRule::maximal};
@@ -38,6 +40,7 @@ struct PackSweep {
   std::vector<packing::TrayItem> tray_state;
   std::string tray_state_file;  ///< where they came from, for messages
   std::vector<long> tray_state_lines;
+  std::pair<packing::Length, packing::Length> tray_state_size{0, 0};  ///< the tray the state was packed in
   bool reference = false;  ///< add offline_maxrects, offline_global, area_bound and lp_bound rows
   /// Add a knapsack_bound row per stream and margin setting under the paper's
   /// policy (packing::knapsack_bound: GLPK, seconds per stream on the large
@@ -49,6 +52,11 @@ struct PackSweep {
   bool keep_layouts = false;  ///< for --trace, --regions, --svg
   bool validate = false;      ///< check every layout exactly (CGAL) and report it
   bool trace = false;         ///< as cells: also OUT_trace.csv (placements) and OUT_regions.csv (final free regions)
+  std::string trace_path, regions_path, svg_path;  ///< or these: the placements, the final free regions, the first layout drawn
+  /// The layouts are kept past their rows (a trace, regions or drawing asked for).
+  [[nodiscard]] bool layouts_wanted() const noexcept {
+    return keep_layouts || trace || !trace_path.empty() || !regions_path.empty() || !svg_path.empty();
+  }
   int jobs = 0;               ///< 0: all cores
 };
 
@@ -110,6 +118,10 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target);
 struct SweepReader;
 /// Reads the [instances] and [pack] sections of an experiment file.
 PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in);
+/// The first layout drawn as SVG (graspack pack --svg).
+std::string svg_of(const PackSweep& sweep, const PackRow& row);
+/// Its keys: the files' [instances] and [pack], graspack pack's flags.
+const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>);
 
 /// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment = {});

@@ -9,6 +9,7 @@
 
 #include "graspack/executor/tidy.hpp"
 #include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/keys.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::experiment {
@@ -16,6 +17,7 @@ namespace graspack::experiment {
 
 struct TidyOptions {
   static constexpr std::string_view kind = "tidy";  ///< the experiment file's kind and section
+  static constexpr std::string_view about = "Tidy tables into a tray end to end with the mock executor, under seeded robot errors";
   std::string scene;                 ///< a scene spec, or empty for random tables
   std::string objects = "10";        ///< objects per random table: N or a range like 5-25
   int scenes = 1;                    ///< tables per error level (seeds seed, seed+1, ...)
@@ -65,5 +67,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target);
 struct SweepReader;
 /// Reads the [tidy] section of an experiment file.
 TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in);
+/// Its keys: the files' [tidy], graspack tidy's flags.
+const std::vector<Key>& sweep_keys(std::type_identity<TidyOptions>);
 
 }  // namespace graspack::experiment
