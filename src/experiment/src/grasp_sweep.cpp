@@ -427,6 +427,12 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
 }
 
 // The [grasp] section of an experiment file.
+std::vector<io::OutputSpec> sweep_outputs(const GraspOptions& s, const std::string& out) {
+  std::vector<io::OutputSpec> o = {{"rows", out}};
+  if (!s.draw.empty()) o.push_back({"drawing", s.draw});
+  return o;
+}
+
 const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
   using T = KeyType;
   static const std::vector<Key> keys = {

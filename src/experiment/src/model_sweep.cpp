@@ -256,6 +256,8 @@ ExperimentRun run_sweep(const ModelSweep& o, const RunTarget& target) {
   return result;
 }
 
+std::vector<io::OutputSpec> sweep_outputs(const ModelSweep&, const std::string& out) { return {{"rows", out}}; }
+
 const std::vector<Key>& sweep_keys(std::type_identity<ModelSweep>) {
   using T = KeyType;
   static const std::vector<Key> keys = {

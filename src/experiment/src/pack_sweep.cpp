@@ -825,6 +825,14 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
 }
 
 // The [pack] section of an experiment file.
+std::vector<io::OutputSpec> sweep_outputs(const PackSweep& s, const std::string& out) {
+  std::vector<io::OutputSpec> o = {{"rows", out}};
+  if (s.trace || !s.trace_path.empty()) o.push_back({"trace", s.trace_path.empty() ? role_path(out, "trace") : s.trace_path});
+  if (s.trace || !s.regions_path.empty()) o.push_back({"regions", s.regions_path.empty() ? role_path(out, "regions") : s.regions_path});
+  if (!s.svg_path.empty()) o.push_back({"drawing", s.svg_path});
+  return o;
+}
+
 const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>) {
   using T = KeyType;
   static const std::vector<Key> keys = {

@@ -10,9 +10,13 @@
 #include <numeric>
 #include <ostream>
 #include <set>
+#include <sstream>
+#include <toml++/toml.h>
+#include <variant>
 
 #include "graspack/core/prng.hpp"
 #include "graspack/experiment/compare.hpp"
+#include "graspack/experiment/definition.hpp"
 #include "graspack/experiment/metadata.hpp"
 #include "graspack/experiment/options.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
@@ -24,6 +28,52 @@
 namespace graspack::experiment {
 namespace fs = std::filesystem;
 
+namespace {
+
+// The quick-look overrides (--trials, --tables, --problems) and the plots
+// folder, as keys: each applies to every part whose kind has that key.
+struct Override {
+  std::string key, literal, tag;  // tag: in the part's identity
+};
+
+std::vector<Override> overrides_of(const PaperOptions& o, const std::string& draw_dir) {
+  std::vector<Override> out;
+  if (o.trials) out.push_back({"trials", std::to_string(*o.trials), fmt::format("trials={}", *o.trials)});
+  if (o.tables) out.push_back({"scenes", std::to_string(*o.tables), fmt::format("tables={}", *o.tables)});
+  if (o.problems) {
+    (void)parse_ranges(*o.problems, 1, 100000, "--problems");
+    out.push_back({"problems", fmt::format("\"{}\"", *o.problems), "problems=" + *o.problems});
+  }
+  out.push_back({"draw", draw_dir, ""});  // pictures go to the plots folder under the part's file name for them
+  return out;
+}
+
+// The part's definition with the overrides its kind takes; `identity` gets their tags.
+std::string overridden(const std::string& text, const std::string& file, const Experiment& x, const std::vector<Override>& overrides,
+                       std::string& identity) {
+  toml::table root = toml::parse(text, file);
+  const auto& kinds = experiment_kind_infos();
+  const auto kind = std::find_if(kinds.begin(), kinds.end(), [&](const KindInfo& k) { return k.name == x.kind; });
+  for (const Override& ov : overrides)
+    for (const Key& k : kind->keys()) {
+      if (k.name != ov.key || k.section.empty()) continue;
+      toml::table* section = root[k.section].as_table();
+      if (!section) continue;
+      if (ov.key == "draw") {
+        if (const auto d = (*section)[k.name].value<std::string>(); d && !d->empty())
+          section->insert_or_assign(k.name, (fs::path(ov.literal) / fs::path(*d).filename()).string());
+        continue;
+      }
+      section->insert_or_assign(k.name, *toml::parse("v = " + ov.literal).get("v"));
+      if (!ov.tag.empty()) identity += ":" + ov.tag;
+    }
+  std::ostringstream out;
+  out << root;
+  return out.str();
+}
+
+}  // namespace
+
 std::vector<PaperPart> paper_parts(const PaperOptions& o) {
   std::vector<fs::path> files;
   std::error_code ec;
@@ -33,37 +83,19 @@ std::vector<PaperPart> paper_parts(const PaperOptions& o) {
   std::sort(files.begin(), files.end());
   if (files.empty()) throw io::InputError(o.experiments_dir, 0, "holds no experiment files (*.toml)");
   std::set<std::string> wanted(o.only.begin(), o.only.end());
+  const std::vector<Override> overrides = overrides_of(o, o.plots_dir);
   std::vector<PaperPart> parts;
   for (const fs::path& f : files) {
     const std::string text = io::TextFile::read(f.string(), std::size_t{1} << 20).text();
     PaperPart p;
     p.file = f.string();
-    p.experiment = parse_experiment(text, p.file);
-    Experiment& x = p.experiment;
+    const Experiment as_written = parse_experiment(text, p.file);
     const std::string stem = f.stem().string();
-    if (!wanted.empty() && !wanted.erase(x.name) && !wanted.erase(stem)) continue;
+    if (!wanted.empty() && !wanted.erase(as_written.name) && !wanted.erase(stem)) continue;
     // What is computed: the definition and the overrides (not where it goes).
-    p.identity = fmt::format("{}:{:016x}", x.name, core::fnv1a64(text));
-    if (auto* g = std::get_if<GraspOptions>(&x.sweep); g && o.trials) {
-      g->trials = *o.trials;
-      p.identity += fmt::format(":trials={}", *o.trials);
-    }
-    if (auto* t = std::get_if<TidyOptions>(&x.sweep); t && o.tables) {
-      t->scenes = *o.tables;
-      p.identity += fmt::format(":tables={}", *o.tables);
-    }
-    if (auto* s = std::get_if<PackSweep>(&x.sweep); s && o.problems) {
-      const std::vector<int> keep = parse_ranges(*o.problems, 1, 100000, "--problems");
-      std::erase_if(s->streams, [&](const auto& st) { return !std::binary_search(keep.begin(), keep.end(), st.problem); });
-      p.identity += ":problems=" + *o.problems;
-    }
-    // Pictures go to the plots folder, under the file name the part gives them.
-    const auto to_plots = [&](std::string& draw) {
-      if (!draw.empty()) draw = (fs::path(o.plots_dir) / fs::path(draw).filename()).string();
-    };
-    if (auto* g = std::get_if<GraspOptions>(&x.sweep)) to_plots(g->draw);
-    if (auto* t = std::get_if<TidyOptions>(&x.sweep)) to_plots(t->draw);
-    p.out = (fs::path(o.results_dir) / fs::path(x.output).filename()).string();
+    p.identity = fmt::format("{}:{:016x}", as_written.name, core::fnv1a64(text));
+    p.experiment = parse_experiment(overridden(text, p.file, as_written, overrides, p.identity), p.file);
+    p.out = (fs::path(o.results_dir) / fs::path(p.experiment.output).filename()).string();
     parts.push_back(std::move(p));
   }
   if (!wanted.empty())
@@ -72,15 +104,11 @@ std::vector<PaperPart> paper_parts(const PaperOptions& o) {
 }
 
 std::vector<io::OutputSpec> part_outputs(const PaperPart& p) {
-  std::vector<io::OutputSpec> out = {{p.experiment.name, p.out}, {p.experiment.name + "'s sidecar", metadata_path(p.out)}};
-  if (const auto* s = std::get_if<PackSweep>(&p.experiment.sweep); s && s->trace) {
-    out.push_back({p.experiment.name + "'s trace", role_path(p.out, "trace")});
-    out.push_back({p.experiment.name + "'s regions", role_path(p.out, "regions")});
+  std::vector<io::OutputSpec> out = {{p.experiment.name + "'s sidecar", metadata_path(p.out)}};
+  for (io::OutputSpec o : std::visit([&](const auto& sweep) { return sweep_outputs(sweep, p.out); }, p.experiment.sweep)) {
+    o.flag = p.experiment.name + (o.flag == "rows" ? "" : "'s " + o.flag);
+    out.push_back(std::move(o));
   }
-  if (std::holds_alternative<TidyOptions>(p.experiment.sweep))
-    out.push_back({p.experiment.name + "'s summary", role_path(p.out, "summary")});
-  if (const auto* g = std::get_if<GraspOptions>(&p.experiment.sweep); g && !g->draw.empty())
-    out.push_back({p.experiment.name + "'s drawing", g->draw});
   return out;
 }
 

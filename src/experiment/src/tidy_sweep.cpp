@@ -389,6 +389,10 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
 }
 
 // The [tidy] section of an experiment file.
+std::vector<io::OutputSpec> sweep_outputs(const TidyOptions& s, const std::string& out) {
+  return {{"rows", out}, {"summary", s.summary.empty() ? role_path(out, "summary") : s.summary}};
+}
+
 const std::vector<Key>& sweep_keys(std::type_identity<TidyOptions>) {
   using T = KeyType;
   static const std::vector<Key> keys = {

@@ -122,6 +122,8 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in);
 std::string svg_of(const PackSweep& sweep, const PackRow& row);
 /// Its keys: the files' [instances] and [pack], graspack pack's flags.
 const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>);
+/// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
+std::vector<io::OutputSpec> sweep_outputs(const PackSweep& sweep, const std::string& out);
 
 /// The `graspack pack` CSV; with `experiment` non-empty an experiment column leads.
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment = {});
