@@ -8,9 +8,6 @@
 #include <type_traits>
 #include <utility>
 
-#if defined(__SSE2__)
-#include <emmintrin.h>
-#endif
 
 namespace graspack::packing::detail {
 using Key = Area;  // fit_score
@@ -75,28 +72,6 @@ std::int32_t narrow(Length v) noexcept {
   return static_cast<std::int32_t>(std::clamp<Length>(v, -2'000'000'000, 2'000'000'000));
 }
 
-#if defined(__SSE2__)
-// A rectangle's narrowed edges, each in all four lanes.
-struct Edges4 {
-  __m128i x0, y0, x1, y1;
-  explicit Edges4(const Rect& r)
-      : x0(_mm_set1_epi32(narrow(r.x))), y0(_mm_set1_epi32(narrow(r.y))),
-        x1(_mm_set1_epi32(narrow(r.x1()))), y1(_mm_set1_epi32(narrow(r.y1()))) {}
-};
-// The guards' edges: four blocks (x0, y0, x1, y1) of `capacity` each from `edges`.
-struct GuardBlocks {
-  const std::int32_t *x0, *y0, *x1, *y1;
-  GuardBlocks(const std::int32_t* edges, std::size_t capacity)
-      : x0(edges), y0(edges + capacity), x1(edges + 2 * capacity), y1(edges + 3 * capacity) {}
-};
-// All ones in the lanes of guards j..j+3 that overlap `r`.
-__m128i guards_overlapping4(const GuardBlocks& g, std::size_t j, const Edges4& r) {
-  const auto at = [&](const std::int32_t* block) { return _mm_loadu_si128(reinterpret_cast<const __m128i*>(block + j)); };
-  const __m128i in_x = _mm_and_si128(_mm_cmplt_epi32(at(g.x0), r.x1), _mm_cmplt_epi32(r.x0, at(g.x1)));
-  const __m128i in_y = _mm_and_si128(_mm_cmplt_epi32(at(g.y0), r.y1), _mm_cmplt_epi32(r.y0, at(g.y1)));
-  return _mm_and_si128(in_x, in_y);
-}
-#endif
 
 // A guard that overlaps nothing: its x0 and y0 beyond every edge, its x1 and
 // y1 below every edge (narrow() keeps edges within +-2e9). It pads the
@@ -126,17 +101,8 @@ void ZonePacker::lay_out(std::size_t guard_capacity, std::size_t index_stride) {
 bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   // Branch-free over all guards, in four arrays of 32-bit edges: which guard
   // a candidate lies on is data the predictor cannot learn, and an early
-  // exit mispredicted on most calls. The arrays are padded to a multiple of
-  // four with guards that overlap nothing (lay_out()), so one SSE2 loop of
-  // four guards a step needs no scalar tail (whose trip count mispredicted).
+  // exit mispredicted on most calls.
   const std::size_t n = guards_.size();
-#if defined(__SSE2__)
-  const GuardBlocks g(guard_edges(), guard_capacity_);
-  const Edges4 e(item);
-  __m128i hit = _mm_setzero_si128();
-  for (std::size_t j = 0; j < n; j += 4) hit = _mm_or_si128(hit, guards_overlapping4(g, j, e));
-  return _mm_movemask_epi8(hit) == 0;
-#else
   const std::int32_t x0 = narrow(item.x), y0 = narrow(item.y), x1 = narrow(item.x1()), y1 = narrow(item.y1());
   const std::int32_t* gx0 = guard_edges();
   const std::int32_t* gy0 = gx0 + guard_capacity_;
@@ -146,7 +112,6 @@ bool ZonePacker::clear_of_guards(const Rect& item) const noexcept {
   for (std::size_t j = 0; j < n; ++j)
     hit |= static_cast<std::int32_t>((gx0[j] < x1) & (x0 < gx1[j]) & (gy0[j] < y1) & (y0 < gy1[j]));
   return hit == 0;
-#endif
 }
 
 std::size_t ZonePacker::first_guard_under(const Rect& p, std::size_t n_near) const noexcept {
@@ -156,21 +121,10 @@ std::size_t ZonePacker::first_guard_under(const Rect& p, std::size_t n_near) con
   // padding past n_near overlaps nothing; p lies in a region, so its edges
   // are exact in 32 bits.
   std::size_t first = n_near;
-#if defined(__SSE2__)
-  const GuardBlocks g(near_edges(), guard_capacity_);
-  const Edges4 e(p);
-  for (std::size_t j = (n_near + 3) & ~std::size_t{3}; j > 0;) {
-    j -= 4;
-    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(guards_overlapping4(g, j, e))));
-    const std::size_t on = std::size_t{0} - static_cast<std::size_t>(bits != 0);
-    first = ((j + static_cast<std::size_t>(__builtin_ctz(bits | 16u))) & on) | (first & ~on);
-  }
-#else
   for (std::size_t j = n_near; j-- > 0;) {
     const std::size_t on = std::size_t{0} - static_cast<std::size_t>(overlaps_flat(guards_[near_index()[j]], p));
     first = (j & on) | (first & ~on);
   }
-#endif
   return first;
 }
 
@@ -273,46 +227,6 @@ std::span<const std::uint32_t> ZonePacker::holders(const Orientation& o) {
   return {index_list(k), holder_count_[k]};
 }
 
-#if defined(__SSE2__)
-namespace {
-// The SSE2 scans read a region's x, y and w, h as 16 bytes each.
-static_assert(std::is_standard_layout_v<Rect> && sizeof(Rect) == 4 * sizeof(Length) && offsetof(Rect, x) == 0 &&
-              offsetof(Rect, y) == sizeof(Length) && offsetof(Rect, w) == 2 * sizeof(Length) &&
-              offsetof(Rect, h) == 3 * sizeof(Length));
-// For 4 regions' pass bits (region k passes: bit k), their offsets in the
-// group, packed to the front, and how many pass.
-struct Packed {
-  std::array<std::array<std::uint32_t, 4>, 16> offsets;
-  std::array<std::uint8_t, 16> count;
-};
-constexpr Packed kPacked = [] {
-  Packed t{};
-  for (std::uint32_t bits = 0; bits < 16; ++bits) {
-    std::uint8_t n = 0;
-    for (std::uint32_t k = 0; k < 4; ++k)
-      if (bits & (1u << k)) t.offsets[bits][n++] = k;
-    t.count[bits] = n;
-  }
-  return t;
-}();
-// The low 32 bits of one pair of fields (x, y at offset 0; w, h at 16) of
-// regions r[0..3], as lanes: a0 a1 a2 a3 and b0 b1 b2 b3. Loaded as floats
-// only to be shuffled (dwords 0 and 2 of each 16 bytes are the low halves).
-// A region lies in the tray, whose sides are at most kMaxLength < 2^31 um,
-// so its edges x, y, x + w, y + h compare exactly as signed 32-bit integers.
-struct Lanes {
-  __m128i a, b;
-};
-template <std::size_t Offset>
-Lanes low_halves4(const Rect* r) {
-  const auto at = [&](std::size_t k) { return _mm_loadu_ps(reinterpret_cast<const float*>(reinterpret_cast<const char*>(r + k) + Offset)); };
-  const __m128 p01 = _mm_shuffle_ps(at(0), at(1), _MM_SHUFFLE(2, 0, 2, 0));  // a0 b0 a1 b1
-  const __m128 p23 = _mm_shuffle_ps(at(2), at(3), _MM_SHUFFLE(2, 0, 2, 0));  // a2 b2 a3 b3
-  return {_mm_castps_si128(_mm_shuffle_ps(p01, p23, _MM_SHUFFLE(2, 0, 2, 0))),
-          _mm_castps_si128(_mm_shuffle_ps(p01, p23, _MM_SHUFFLE(3, 1, 3, 1)))};
-}
-}  // namespace
-#endif
 
 std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, std::uint32_t* out) const {
   // Branch-free: which regions pass is data the predictor cannot learn, and
@@ -324,28 +238,6 @@ std::span<const std::uint32_t> ZonePacker::regions_at_least(Length w, Length h, 
   std::uint32_t* dst = out;
   std::size_t m = 0, i = 0;
   const Rect* r = ri.data();
-#if defined(__SSE2__)
-  // Four regions per step. A region's sides are below kMaxLength < 2^31 um,
-  // so the low 32 bits of each compare exactly as signed integers; a query
-  // beyond that is clamped and still fits no region. side >= q is side > q - 1.
-  const auto low = [](Length v) { return static_cast<std::int32_t>(std::clamp<Length>(v, 1, std::numeric_limits<std::int32_t>::max()) - 1); };
-  const __m128i qw = _mm_set1_epi32(low(w)), qh = _mm_set1_epi32(low(h));
-  // The group at `first`, its lanes below `from` (those an earlier group
-  // listed) masked off.
-  const auto group = [&](std::size_t first, unsigned from) {
-    const auto [ws, hs] = low_halves4<offsetof(Rect, w)>(r + first);
-    const __m128i pass = _mm_and_si128(_mm_cmpgt_epi32(ws, qw), _mm_cmpgt_epi32(hs, qh));
-    const unsigned bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(pass))) & (0xFu << from) & 0xFu;
-    const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
-    // The group's first index plus the packed offsets: the passing indices first.
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(dst + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(first))));
-    m += kPacked.count[bits];
-  };
-  for (; i + 4 <= n; i += 4) group(i, 0);
-  // The rest as the last four regions, overlapping the groups done (all
-  // masked when none is left): a tail loop of 0-3 trips mispredicted.
-  if (n >= 4) group(n - 4, static_cast<unsigned>(i - (n - 4))), i = n;
-#endif
   for (; i < n; ++i) {
     dst[m] = static_cast<std::uint32_t>(i);
     m += static_cast<std::size_t>((w <= r[i].w) & (h <= r[i].h));
@@ -362,19 +254,7 @@ std::size_t ZonePacker::guards_reaching_into(const Rect& r) {
   const std::size_t n = guards_.size();
   std::size_t m = 0;
   std::uint32_t* out = near_index();
-#if defined(__SSE2__)
-  const GuardBlocks g(guard_edges(), guard_capacity_);
-  const Edges4 e(r);
-  for (std::size_t j = 0; j < n; j += 4) {
-    const __m128i on = guards_overlapping4(g, j, e);
-    const auto bits = static_cast<unsigned>(_mm_movemask_ps(_mm_castsi128_ps(on)));
-    const __m128i offsets = _mm_loadu_si128(reinterpret_cast<const __m128i*>(kPacked.offsets[bits].data()));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out + m), _mm_add_epi32(offsets, _mm_set1_epi32(static_cast<std::int32_t>(j))));
-    m += kPacked.count[bits];
-  }
-#else
   for (std::size_t j = 0; j < n; ++j) out[m] = static_cast<std::uint32_t>(j), m += static_cast<std::size_t>(overlaps_flat(guards_[j], r));
-#endif
   // Their edges too, for first_guard_under(), padded to a group of four
   // as the guards' blocks are.
   const std::size_t cap = guard_capacity_;
@@ -430,35 +310,11 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
     for (int i = 0; i < n; ++i) found[1 + i] = contains_flat(*known_free, z[i]);
     if (found[0] && found[1] && found[2]) return true;
   }
-  // One pass for all three (a rejected item asks this of every region it
-  // fits), four regions per step where SSE2 is: the three rectangles lie in
-  // the tray (checked above), so their edges compare exactly in 32 bits too.
+  // One pass for all three (a rejected item asks this of every region it fits).
   const std::vector<Rect>& ri = items_.free_rects();
   const Rect* r = ri.data();
   const std::size_t count = ri.size();
   std::size_t i = 0;
-#if defined(__SSE2__)
-  {
-    const Rect q[3] = {safe, n > 0 ? z[0] : safe, n > 1 ? z[1] : safe};
-    __m128i qx0[3], qy0[3], qx1[3], qy1[3];
-    for (int k = 0; k < 3; ++k) {
-      qx0[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].x)), qy0[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].y));
-      qx1[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].x1())), qy1[k] = _mm_set1_epi32(static_cast<std::int32_t>(q[k].y1()));
-    }
-    for (; i + 4 <= count; i += 4) {
-      const auto [xs, ys] = low_halves4<offsetof(Rect, x)>(r + i);
-      const auto [ws, hs] = low_halves4<offsetof(Rect, w)>(r + i);
-      const __m128i x1s = _mm_add_epi32(xs, ws), y1s = _mm_add_epi32(ys, hs);
-      for (int k = 0; k < 3; ++k) {
-        // Lanes whose region does not hold q[k]; fewer than four: one does.
-        const __m128i out = _mm_or_si128(_mm_or_si128(_mm_cmpgt_epi32(xs, qx0[k]), _mm_cmpgt_epi32(ys, qy0[k])),
-                                         _mm_or_si128(_mm_cmpgt_epi32(qx1[k], x1s), _mm_cmpgt_epi32(qy1[k], y1s)));
-        found[k] |= _mm_movemask_ps(_mm_castsi128_ps(out)) != 15;
-      }
-      if (found[0] & found[1] & found[2]) return true;
-    }
-  }
-#endif
   for (; i < count; ++i) {
     found[0] |= contains_flat(r[i], safe);
     found[1] |= n > 0 && contains_flat(r[i], z[0]);

@@ -66,28 +66,6 @@
 
 namespace graspack::packing::detail {
 
-/// An allocator whose vectors leave new elements uninitialised (resize()
-/// zeroes nothing): scratch written before it is read.
-template <typename T>
-struct UninitialisedAllocator : std::allocator<T> {
-  using value_type = T;
-  template <typename U>
-  struct rebind {
-    using other = UninitialisedAllocator<U>;
-  };
-  UninitialisedAllocator() = default;
-  template <typename U>
-  explicit UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
-  template <typename U>
-  void construct(U* p) noexcept {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <typename U, typename... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-
 class ZonePacker {
  public:
   /// `tie_seed` as in PackParameters: 0 keeps list order on exact ties.
@@ -188,7 +166,7 @@ class ZonePacker {
   // orientation the regions its column fits (its holders, the first
   // holder_count_), then regions_at_least() for the scans. Only the
   // guards' edges outlive a place() call.
-  std::vector<std::int32_t, UninitialisedAllocator<std::int32_t>> words_;
+  std::vector<std::int32_t> words_;
   std::size_t guard_capacity_ = 0, index_stride_ = 0;
   [[nodiscard]] const std::int32_t* guard_edges() const noexcept { return words_.data(); }
   [[nodiscard]] std::int32_t* near_edges() noexcept { return words_.data() + 4 * guard_capacity_; }
