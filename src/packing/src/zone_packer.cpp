@@ -10,7 +10,6 @@
 
 
 namespace graspack::packing::detail {
-using Key = Area;  // fit_score
 
 ZonePacker::ZonePacker(Length tray_w, Length tray_h, Objective objective, const Margins& m, std::uint64_t tie_seed)
     : objective_(objective),
@@ -324,7 +323,7 @@ bool ZonePacker::zones_free_of_items(const Rect& item, Axis jaw_axis, const Rect
   return false;
 }
 
-std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
+bool ZonePacker::admit(Length length, Length width, std::optional<JawsAcross> jaws, const Rejected& asked) {
   // Unrotated the item's length runs along x; jaws across the width close along y.
   const JawsAcross by_default = width <= length ? JawsAcross::width : JawsAcross::length;
   std::array<JawsAcross, 2> choices{jaws.value_or(by_default), by_default};
@@ -340,22 +339,25 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
   // reserves the enlarged box around both; the fallback asks for them
   // apart), and neither size needs an orientation. The footprint's bound
   // (may_fit()) the caller usually asked already; asking again is cheap.
-  if (!items_.may_fit(length, width)) return std::nullopt;
+  if (!items_.may_fit(length, width)) return false;
   bool room = false;
   for (int c = 0; c < n_choices; ++c) {
     const auto [cw, ch] = geometry_.column_size(length, width, choices[static_cast<std::size_t>(c)] == JawsAcross::width ? Axis::y : Axis::x);
     room |= items_.may_fit(cw, ch);
   }
-  if (!room) return std::nullopt;
+  if (!room) return false;
   // place() is a function of the tray and its arguments, and a rejection
   // changes neither: an item like one turned away since the last placement
-  // is turned away again (BR7, jaws + free jaw axis: 69 % of the rejected).
-  const Rejected asked{length, width, jaws ? static_cast<int>(*jaws) : -1};
-  // Without an early exit: which entry matches, if any, is data (std::find's
-  // unrolled search mispredicted on most calls).
+  // is turned away again. Without an early exit: which entry matches, if
+  // any, is data (std::find's unrolled search mispredicted on most calls).
   bool seen = false;
   for (const Rejected& r : rejected_) seen |= r == asked;
-  if (seen) return std::nullopt;
+  if (seen) return false;
+  build_orientations(length, width, choices, n_choices);
+  return true;
+}
+
+void ZonePacker::build_orientations(Length length, Length width, const std::array<JawsAcross, 2>& choices, int n_choices) {
   orientations_.clear();
   holders_known_.fill(false);
   make_index_room(items_.free_region_count());
@@ -381,71 +383,40 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         geometry_.boxes(Rect{0, 0, o.w, o.h}, o.jaw_axis, o.enlarged, o.column, o.column_at_end);
       }
     }
+}
 
-  // Not a std::optional: GCC zeroes its 88 bytes with `rep stos` on every
-  // call, a startup cost that was 2 % of the policies' time. None yet: o null.
-  struct Best {
-    Key key;
-    Rect item;
-    const Orientation* o;
-    std::size_t region;  // storage position in items_
-    bool fallback;
-    Area dist2;          // the region's corner distance (the list's sort key)
-    std::uint64_t tie;   // tie_rank, with a tie seed
-  };
-  Best best;
-  best.o = nullptr, best.key = 0, best.dist2 = 0, best.tie = 0;
-  // The regions are scanned in storage order (order of formation); the list
-  // order decides among equal scores: the nearer corner, then the earlier
-  // region. With a tie seed, equal scores at equal distances go by tie_rank.
-  // `may_win` is the test before the candidate is built, `wins` after.
-  const auto may_win = [&](Key key, Area dist2) {
-    if (!best.o || key < best.key) return true;
-    return key == best.key && (dist2 < best.dist2 || (tie_seed_ != 0 && dist2 == best.dist2));
-  };
-  const auto wins = [&](Key key, Area dist2, std::uint64_t tie) {
-    return !best.o || key < best.key || dist2 < best.dist2 || tie < best.tie;  // after may_win
-  };
-  const auto rank = [&](const Rect& item, const Orientation& o) {
-    return tie_seed_ != 0 ? tie_rank(tie_seed_, item, static_cast<std::uint64_t>(&o - orientations_.data())) : 0;
-  };
-  // Quick rejects: no orientation's enlarged box (footprint) fits a region
-  // narrower or lower than the smallest of them.
-  Length ew = kMaxLength, eh = kMaxLength, fw = kMaxLength, fh = kMaxLength;
-  for (const Orientation& o : orientations_) {
-    ew = std::min(ew, o.enlarged.w), eh = std::min(eh, o.enlarged.h);
-    fw = std::min(fw, o.w), fh = std::min(fh, o.h);
-  }
-  // What a placement needs free of items, inside one region: the enlarged
-  // box (the paper's rule); for the fallback its column. The side bounds rule
-  // most items out here; after the primary scan the holders tell exactly.
-  bool primary_possible = false, fallback_possible = false;
-  for (const Orientation& o : orientations_) {
-    primary_possible |= items_.may_fit(o.enlarged.w, o.enlarged.h);
-    fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
-  }
-  const auto& ri = items_.free_rects();
-  const std::span<const std::uint32_t> primary = primary_possible ? regions_at_least(ew, eh, index_list(kScanList)) : std::span<const std::uint32_t>{};
-  // The paper's rule: every (region, orientation) whose enlarged box fits is
-  // a candidate, written branch-free (which fit is data the predictor cannot
-  // learn); the best by (score, corner distance, tie rank, scan order) that
-  // is valid wins, so the best is found first and only it is checked,
-  // then the next if it is not valid: the choice of a scan that kept the
-  // best valid candidate so far.
+std::uint64_t ZonePacker::rank(const Rect& item, const Orientation& o) const noexcept {
+  return tie_seed_ != 0 ? tie_rank(tie_seed_, item, static_cast<std::uint64_t>(&o - orientations_.data())) : 0;
+}
+
+Rect ZonePacker::item_of(const Candidate& c) const noexcept {
+  const Rect& r = items_.free_rects()[c.region];
+  const Orientation& o = orientations_.items[c.orientation];
+  const Rect e = box_at_corner(r, items_.corner(c.region), o.enlarged.w, o.enlarged.h);
+  return Rect{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
+}
+
+void ZonePacker::refresh_view() {
+  current_view_ = view_ ? *view_ : TrayView{current_view_.width, current_view_.height, {}, {}, nullptr};
+  current_view_.free_regions = items_.free_rects();
+}
+
+std::size_t ZonePacker::write_candidates(std::span<const std::uint32_t> primary, std::size_t& b) {
+  // Every (region, orientation) whose enlarged box fits is a candidate,
+  // written branch-free (which fit is data the predictor cannot learn). The
+  // best is tracked while they are written (without a tie seed the order is
+  // (score, corner distance, scan order), all known here): the first choice
+  // needs no second pass. With the orientations' count (2 or 4) a constant
+  // the inner loop unrolls: its exit, at a count known only at run time,
+  // mispredicted.
   const std::size_t n_orient = orientations_.n;
   if (candidates_.size() < primary.size() * n_orient) candidates_.resize(primary.size() * n_orient);
   Candidate* cand = candidates_.data();
+  const auto& ri = items_.free_rects();
   std::size_t m = 0;
-  // The best candidate, tracked while they are written (without a tie seed
-  // the order is (score, corner distance, scan order), all known here): the
-  // first choice needs no second pass. Each later choice rescans.
-  constexpr Key kTaken = std::numeric_limits<Key>::max();  // no fit scores this
-  std::size_t b = 0;
   Key bk = kTaken;
   Area bd = 0;
-  // With the orientations' count (2 or 4) a constant the inner loop
-  // unrolls: its exit, at a count known only at run time, mispredicted.
-  const auto write_candidates = [&]<std::size_t N>() {
+  const auto write = [&]<std::size_t N>() {
     for (const std::uint32_t i : primary) {
       const Rect& r = ri[i];
       const Area d2 = items_.corner_dist2(i);
@@ -469,24 +440,31 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       }
     }
   };
-  if (n_orient == 4) write_candidates.template operator()<4>();
-  else write_candidates.template operator()<2>();  // one jaw axis: the item turned or not
-  const auto item_of = [&](const Candidate& c) {
-    const Rect& r = ri[c.region];
-    const Orientation& o = orientations_.items[c.orientation];
-    const Rect e = box_at_corner(r, items_.corner(c.region), o.enlarged.w, o.enlarged.h);
-    return Rect{e.x - o.enlarged.x, e.y - o.enlarged.y, o.w, o.h};
-  };
+  if (n_orient == 4) write.template operator()<4>();
+  else write.template operator()<2>();  // one jaw axis: the item turned or not
+  return m;
+}
+
+void ZonePacker::place_primary(std::span<const std::uint32_t> primary, Best& best) {
+  // The paper's rule: the best candidate by (score, corner distance, tie
+  // rank, scan order) that is valid wins, so the best is found first and
+  // only it is checked, then the next if it is not valid: the choice of a
+  // scan that kept the best valid candidate so far.
+  std::size_t b = 0;
+  const std::size_t m = write_candidates(primary, b);
+  Candidate* cand = candidates_.data();
+  const auto& ri = items_.free_rects();
   if (tie_seed_ != 0)
     for (std::size_t j = 0; j < m; ++j) cand[j].tie = rank(item_of(cand[j]), orientations_.items[cand[j].orientation]);
   if (custom_) {  // the objective of one's own ranks the candidates the scans scored
-    current_view_ = view_ ? *view_ : TrayView{current_view_.width, current_view_.height, {}, {}, nullptr};
-    current_view_.free_regions = ri;
+    refresh_view();
     rank_by_objective(cand, m);
   }
+  Key bk = m > 0 ? cand[b].key : kTaken;
   for (bool chosen = tie_seed_ == 0 && !custom_;; chosen = false) {
     if (!chosen) {
-      b = 0, bk = kTaken, bd = 0;
+      b = 0, bk = kTaken;
+      Area bd = 0;
       std::uint64_t bt = 0;
       for (std::size_t j = 0; j < m; ++j) {
         const Candidate& c = cand[j];
@@ -494,7 +472,7 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
         b = better ? j : b, bk = better ? c.key : bk, bd = better ? c.d2 : bd, bt = better ? c.tie : bt;
       }
     }
-    if (bk == kTaken) break;
+    if (bk == kTaken) return;
     const Candidate& c = cand[b];
     const Rect& r = ri[c.region];
     const Orientation& o = orientations_.items[c.orientation];
@@ -503,66 +481,93 @@ std::optional<Placement> ZonePacker::place(Length length, Length width, std::opt
       const Rect fc = box_at_corner(r, items_.corner(c.region), o.w, o.h);
       if (fc != item && clear_of_guards(fc) && zones_free_of_items(fc, o.jaw_axis, &r)) {
         best = Best{c.key, fc, &o, c.region, false, c.d2, c.tie};
-        break;
+        return;
       }
     }
     if (!shared_ || clear_of_guards(item)) {
       best = Best{c.key, item, &o, c.region, false, c.d2, c.tie};
-      break;
+      return;
     }
     cand[b].key = kTaken;  // on a neighbour's jaw zone
   }
-  // Off a neighbour's zone only when the paper's rule finds no place: as
-  // equal competitors such candidates win too often and leave slivers
-  // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
-  // Only where the column lies in a region can the fallback place an item.
+}
+
+void ZonePacker::place_fallback(Length fw, Length fh, Best& best) {
+  // The regions are scanned in storage order (order of formation); the list
+  // order decides among equal scores: the nearer corner, then the earlier
+  // region. With a tie seed, equal scores at equal distances go by tie_rank.
+  // `may_win` is the test before the candidate is built, `wins` after.
+  const auto may_win = [&](Key key, Area dist2) {
+    if (!best.o || key < best.key) return true;
+    return key == best.key && (dist2 < best.dist2 || (tie_seed_ != 0 && dist2 == best.dist2));
+  };
+  const auto wins = [&](Key key, Area dist2, std::uint64_t tie) {
+    return !best.o || key < best.key || dist2 < best.dist2 || tie < best.tie;  // after may_win
+  };
   Score custom_best;
-  bool custom_view_ready = false;
-  if (shared_ && !best.o && fallback_possible) {
-    for (const std::uint32_t i : regions_at_least(fw, fh, index_list(kScanList))) {
-      const Rect& r = ri[i];
-      const Area d2 = items_.corner_dist2(i);
-      bool near_known = false;
-      std::size_t n_near = 0;
-      for (const Orientation& o : orientations_) {
-        if ((o.w > r.w) | (o.h > r.h)) continue;
-        const Key key = custom_ ? 0 : fit_score(objective_, r, o.w, o.h);
-        if ((!custom_ && !may_win(key, d2)) || !column_may_cross(r, o)) continue;
-        if (!near_known) {  // the guards reaching into the region, once for its orientations
-          // Each guard written, the count advanced only for those that reach in (which do is data).
-          n_near = guards_reaching_into(r);
-          near_known = true;
-        }
-        const std::optional<Rect> item = off_the_guards(i, o, n_near);
-        if (!item) continue;
-        const std::uint64_t t = rank(*item, o);
-        if (custom_) {  // scored where the push put it: the place the objective judges is the real one
-          if (!custom_view_ready) {
-            current_view_ = view_ ? *view_ : TrayView{current_view_.width, current_view_.height, {}, {}, nullptr};
-            current_view_.free_regions = ri;
-            custom_view_ready = true;
-          }
-          const Score s = checked_score(*custom_, custom_name_, candidate(i, *item, o));
-          if (best.o && !(s < custom_best || (s == custom_best && (d2 < best.dist2 || (d2 == best.dist2 && t < best.tie))))) continue;
-          custom_best = s;
-          best = Best{0, *item, &o, i, true, d2, t};
-          continue;
-        }
-        if (!wins(key, d2, t)) continue;
+  if (custom_) refresh_view();
+  const auto& ri = items_.free_rects();
+  for (const std::uint32_t i : regions_at_least(fw, fh, index_list(kScanList))) {
+    const Rect& r = ri[i];
+    const Area d2 = items_.corner_dist2(i);
+    bool near_known = false;
+    std::size_t n_near = 0;
+    for (const Orientation& o : orientations_) {
+      if ((o.w > r.w) | (o.h > r.h)) continue;
+      const Key key = custom_ ? 0 : fit_score(objective_, r, o.w, o.h);
+      if ((!custom_ && !may_win(key, d2)) || !column_may_cross(r, o)) continue;
+      if (!near_known) {  // the guards reaching into the region, once for its orientations
+        n_near = guards_reaching_into(r);
+        near_known = true;
+      }
+      const std::optional<Rect> item = off_the_guards(i, o, n_near);
+      if (!item) continue;
+      const std::uint64_t t = rank(*item, o);
+      if (custom_) {  // scored where the push put it: the place the objective judges is the real one
+        const Score s = checked_score(*custom_, custom_name_, candidate(i, *item, o));
+        if (best.o && !(s < custom_best || (s == custom_best && (d2 < best.dist2 || (d2 == best.dist2 && t < best.tie))))) continue;
+        custom_best = s;
+        best = Best{0, *item, &o, i, true, d2, t};
+      } else if (wins(key, d2, t)) {
         best = Best{key, *item, &o, i, true, d2, t};
       }
     }
   }
+}
+
+std::optional<Placement> ZonePacker::place(Length length, Length width, std::optional<JawsAcross> jaws) {
+  const Rejected asked{length, width, jaws ? static_cast<int>(*jaws) : -1};
+  if (!admit(length, width, jaws, asked)) return std::nullopt;
+  // Not a std::optional: GCC zeroes its 88 bytes with `rep stos` on every
+  // call, a startup cost that was 2 % of the policies' time. None yet: o null.
+  Best best;
+  best.o = nullptr, best.key = 0, best.dist2 = 0, best.tie = 0;
+  // Quick rejects: no orientation's enlarged box (footprint) fits a region
+  // narrower or lower than the smallest of them. What a placement needs
+  // free of items, inside one region: the enlarged box (the paper's rule);
+  // for the fallback its column.
+  Length ew = kMaxLength, eh = kMaxLength, fw = kMaxLength, fh = kMaxLength;
+  bool primary_possible = false, fallback_possible = false;
+  for (const Orientation& o : orientations_) {
+    ew = std::min(ew, o.enlarged.w), eh = std::min(eh, o.enlarged.h);
+    fw = std::min(fw, o.w), fh = std::min(fh, o.h);
+    primary_possible |= items_.may_fit(o.enlarged.w, o.enlarged.h);
+    fallback_possible |= shared_ && items_.may_fit(o.column.w, o.column.h);
+  }
+  if (primary_possible) place_primary(regions_at_least(ew, eh, index_list(kScanList)), best);
+  // Off a neighbour's zone only when the paper's rule finds no place: as
+  // equal competitors such candidates win too often and leave slivers
+  // (BR1-BR7, jaws + free jaw axis, bestfitDist: 69.7 % against 74.2 %).
+  if (shared_ && !best.o && fallback_possible) place_fallback(fw, fh, best);
   if (!best.o) {
     rejected_.push_back(asked);
     return std::nullopt;
   }
   // Built at the return from values at hand: a Placement written field by
   // field and then read (by occupy(), by the copy out) stalled on store
-  // forwarding (3 % of the policies' time); a std::optional named and
-  // returned on every path is zeroed with rep stos on every call.
+  // forwarding (3 % of the policies' time).
   const Axis jaw_axis = best.o->jaw_axis;
-  const int region_index = static_cast<int>(items_.list_position(best.region) + (best.fallback ? ri.size() : 0));
+  const int region_index = static_cast<int>(items_.list_position(best.region) + (best.fallback ? items_.free_region_count() : 0));
   occupy(best.item, jaw_axis);
   return Placement{.item = best.item,
                    .enlarged = geometry_.enlarge(best.item, jaw_axis),

@@ -52,6 +52,7 @@
 // jaws 74.3 % against 74.2 %) at half the cost per item.
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <optional>
 #include <span>
@@ -65,6 +66,8 @@
 #include "zone_geometry.hpp"
 
 namespace graspack::packing::detail {
+
+using Key = Area;  // fit_score
 
 class ZonePacker {
  public:
@@ -200,6 +203,32 @@ class ZonePacker {
   /// Gives each of the `n` primary candidates, as key, its rank under the
   /// objective of one's own (equal scores, equal ranks).
   void rank_by_objective(Candidate* cand, std::size_t n);
+  /// The place a search chose: its score, footprint, orientation, region,
+  /// whether the fallback found it, its corner distance and tie rank.
+  struct Best {
+    Key key;
+    Rect item;
+    const Orientation* o;
+    std::size_t region;  // storage position in items_
+    bool fallback;
+    Area dist2;          // the region's corner distance (the list's sort key)
+    std::uint64_t tie;   // tie_rank, with a tie seed
+  };
+  static constexpr Key kTaken = std::numeric_limits<Key>::max();  // no fit scores this
+  /// The item's jaw choices and orientations (orientations_); false when its
+  /// side bounds or the list of items turned away turn it away.
+  bool admit(Length length, Length width, std::optional<JawsAcross> jaws, const Rejected& asked);
+  void build_orientations(Length length, Length width, const std::array<JawsAcross, 2>& choices, int n_choices);
+  /// Writes the primary's candidates (the regions in `primary`), the best
+  /// one's index into `b`; returns how many.
+  std::size_t write_candidates(std::span<const std::uint32_t> primary, std::size_t& b);
+  /// The paper's rule over the regions in `primary`: the best valid candidate into `best`.
+  void place_primary(std::span<const std::uint32_t> primary, Best& best);
+  /// The footprint pushed off its neighbours' jaw zones (regions at least fw x fh).
+  void place_fallback(Length fw, Length fh, Best& best);
+  [[nodiscard]] std::uint64_t rank(const Rect& item, const Orientation& o) const noexcept;
+  [[nodiscard]] Rect item_of(const Candidate& c) const noexcept;
+  void refresh_view();
   /// The objective's candidate of footprint `item` in region `i` under `o`.
   [[nodiscard]] PlacementCandidate candidate(std::size_t i, const Rect& item, const Orientation& o) const;
   std::vector<std::pair<Score, std::uint32_t>> scored_;  // scratch of rank_by_objective
