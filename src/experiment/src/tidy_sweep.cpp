@@ -149,187 +149,237 @@ double tidy_pick_clearance_mm(const std::string& level, const executor::Executio
   return k ? executor::error_clearance_mm(e, *k, g.jaw_length_mm, g.jaw_clearance_mm) : 0;  // fixed: the gripper's own
 }
 
-ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
-  TidyOptions o = sweep;
-  o.out = target.out;
-  const std::string& experiment = target.experiment;
-  const std::string& identity = target.identity;
-  const RunControl& control = target.control;
-  const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
-  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--summary", summary}}, control.overwrite);
-  check_draw_folder(o.draw, control.overwrite);
-  check_gripper(o.gripper, "--");
-  const std::pair<std::int64_t, std::int64_t> tray_um = parse_tray(o.tray);
-  const std::int64_t tw = tray_um.first, th = tray_um.second;  // not a structured binding: the cells capture them
-  int lo = 0, hi = 0;
-  {
-    const auto r = parse_ranges(o.objects, 1, 60, "--objects");
-    lo = r.front();
-    hi = r.back();
-  }
-  // One cell per table: error levels in the given order, seeds seed, seed+1, ...
-  // With safety levels, each error level once per margin, on the same tables.
-  std::vector<Job> jobs;
-  const bool by_safety = !o.safety.empty(), by_loop = !o.loops.empty(), by_policy = !o.policies.empty();
-  const bool loop_columns = by_loop || !o.faults.empty();
-  const executor::Faults faults = executor::Faults::parse(o.faults);  // validates the form
-  const std::vector<std::string> margins = by_safety ? o.safety : std::vector<std::string>{""};
-  const std::vector<std::string> loops = by_loop ? o.loops : std::vector<std::string>{""};
-  for (const std::string& loop : loops)
+namespace {
+
+// The levels a sweep compares (each empty: not compared, one level "").
+struct Levels {
+  bool by_safety, by_loop, by_policy, loop_columns;
+  std::vector<std::string> margins, loops, policies;
+  explicit Levels(const TidyOptions& o)
+      : by_safety(!o.safety.empty()), by_loop(!o.loops.empty()), by_policy(!o.policies.empty()),
+        loop_columns(by_loop || !o.faults.empty()),
+        margins(by_safety ? o.safety : std::vector<std::string>{""}),
+        loops(by_loop ? o.loops : std::vector<std::string>{""}),
+        policies(by_policy ? o.policies : std::vector<std::string>{""}) {}
+};
+
+// One job per table: error levels in the given order, seeds seed, seed+1, ...;
+// with safety levels (loops, policies) each error level once per level, on the same tables.
+std::vector<Job> tidy_jobs(const TidyOptions& o, const Levels& lv) {
+  const auto r = parse_ranges(o.objects, 1, 60, "--objects");
+  const int lo = r.front(), hi = r.back();
+  for (const std::string& loop : lv.loops)
     if (!loop.empty()) (void)executor::tray_loop_named(loop);
-  const std::vector<std::string> policies = by_policy ? o.policies : std::vector<std::string>{""};
-  for (const std::string& policy : policies)
+  for (const std::string& policy : lv.policies)
     if (!policy.empty()) (void)tidy_policy(policy);
+  std::vector<Job> jobs;
   for (const std::string& level : o.errors) {
     const executor::ExecutionErrors errors = executor::ExecutionErrors::level(level);  // validates the name
-    for (const std::string& margin : margins)
-      for (const std::string& loop : loops)
-      for (const std::string& policy : policies)
-      for (int k = 0; k < o.scenes; ++k) {
-        Job j;
-        // The table's number, the same under every level, so that a
-        // comparison across levels pairs the rows of one table by default.
-        j.scene = k;
-        j.seed = o.seed + static_cast<std::uint64_t>(k);
-        j.errors = level;
-        j.safety = margin;
-        j.loop = loop;
-        j.policy = policy;
-        j.safety_mm = by_safety ? tidy_safety_mm(margin, errors) : executor::TidyParams{}.packing.margins.safety_mm;
-        core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
-        j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
-        jobs.push_back(j);
-      }
+    for (const std::string& margin : lv.margins)
+      for (const std::string& loop : lv.loops)
+        for (const std::string& policy : lv.policies)
+          for (int k = 0; k < o.scenes; ++k) {
+            Job j;
+            // The table's number, the same under every level, so that a
+            // comparison across levels pairs the rows of one table by default.
+            j.scene = k;
+            j.seed = o.seed + static_cast<std::uint64_t>(k);
+            j.errors = level, j.safety = margin, j.loop = loop, j.policy = policy;
+            j.safety_mm = lv.by_safety ? tidy_safety_mm(margin, errors) : executor::TidyParams{}.packing.margins.safety_mm;
+            core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
+            j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
+            jobs.push_back(j);
+          }
   }
-  const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
-  // Steps: one row each; summaries in their own file (one row per table),
-  // which the summary reads back through its schema.
+  return jobs;
+}
+
+// Steps: one row each.
+Schema<StepRow> step_schema(const Levels& lv, bool timing) {
   using C = io::CsvWriter;
-  std::vector<Column<StepRow>> step_cols = key_columns<StepRow>(by_safety, by_loop, by_policy);
-  const std::vector<Column<StepRow>> step_rest = {
+  std::vector<Column<StepRow>> cols = key_columns<StepRow>(lv.by_safety, lv.by_loop, lv.by_policy);
+  const std::vector<Column<StepRow>> rest = {
       {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
       {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
       {"name", [](const StepRow& r) { return r.s.name; }},
       {"grasp_outcome", [](const StepRow& r) { return executor::to_string(r.s.outcome); }},
       {"placed", [](const StepRow& r) { return C::cell(r.s.placed); }},
-      {"x_mm", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.x_mm) : ""; }},
-      {"y_mm", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.y_mm) : ""; }},
-      {"yaw_deg", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.yaw_deg) : ""; }},
-      {"pos_err_mm", [&](const StepRow& r) { return r.s.placed ? mm3(r.s.pos_err_mm) : ""; }},
+      {"x_mm", [](const StepRow& r) { return r.s.placed ? mm3(r.s.x_mm) : ""; }},
+      {"y_mm", [](const StepRow& r) { return r.s.placed ? mm3(r.s.y_mm) : ""; }},
+      {"yaw_deg", [](const StepRow& r) { return r.s.placed ? mm3(r.s.yaw_deg) : ""; }},
+      {"pos_err_mm", [](const StepRow& r) { return r.s.placed ? mm3(r.s.pos_err_mm) : ""; }},
       {"collision", [](const StepRow& r) { return C::cell(r.s.collision); }},
       {"regraspable", [](const StepRow& r) { return C::cell(r.s.regraspable); }},
       {"stored", [](const StepRow& r) { return C::cell(r.s.stored); }},
-      {"plan_ms", [&](const StepRow& r) { return o.timing ? mm3(r.s.plan_ms) : ""; }},
+      {"plan_ms", [timing](const StepRow& r) { return timing ? mm3(r.s.plan_ms) : ""; }},
   };
-  step_cols.insert(step_cols.end(), step_rest.begin(), step_rest.end());
-  if (loop_columns) {
-    const std::vector<Column<StepRow>> step_loop = {
+  cols.insert(cols.end(), rest.begin(), rest.end());
+  if (lv.loop_columns) {
+    const std::vector<Column<StepRow>> loop = {
         {"action", [](const StepRow& r) { return r.s.action; }},
         {"round", [](const StepRow& r) { return C::cell(r.s.round); }},
         {"fault", [](const StepRow& r) { return r.s.fault; }},
         {"issues", [](const StepRow& r) { return C::cell(r.s.issues); }},
         {"seen", [](const StepRow& r) { return no_commas(r.s.seen); }},
-        {"observe_ms", [&](const StepRow& r) { return o.timing ? mm3(r.s.observe_ms) : ""; }},
+        {"observe_ms", [timing](const StepRow& r) { return timing ? mm3(r.s.observe_ms) : ""; }},
     };
-    step_cols.insert(step_cols.end(), step_loop.begin(), step_loop.end());
+    cols.insert(cols.end(), loop.begin(), loop.end());
   }
-  const Schema<StepRow> steps(std::move(step_cols));
-  std::vector<Column<TableRow>> table_cols = key_columns<TableRow>(by_safety, by_loop, by_policy);
-  const std::vector<Column<TableRow>> table_rest = {
-      {"objects", [](const TableRow& r) { return C::cell(r.m.objects); },
-       [](TableRow& r, std::string_view v) { r.m.objects = static_cast<int>(read_integer(v)); }},
-      {"moved", [](const TableRow& r) { return C::cell(r.m.moved); },
-       [](TableRow& r, std::string_view v) { r.m.moved = static_cast<int>(read_integer(v)); }},
+  return Schema<StepRow>(std::move(cols));
+}
+
+// Tables: one summary row each, read back by the summary.
+Schema<TableRow> table_schema(const Levels& lv) {
+  using C = io::CsvWriter;
+  std::vector<Column<TableRow>> cols = key_columns<TableRow>(lv.by_safety, lv.by_loop, lv.by_policy);
+  const auto count = [](int executor::TidySummary::*field, const char* name) {
+    return Column<TableRow>{name, [field](const TableRow& r) { return C::cell(r.m.*field); },
+                            [field](TableRow& r, std::string_view v) { r.m.*field = static_cast<int>(read_integer(v)); }};
+  };
+  const std::vector<Column<TableRow>> rest = {
+      count(&executor::TidySummary::objects, "objects"),
+      count(&executor::TidySummary::moved, "moved"),
       {"left_behind", [](const TableRow& r) { return C::cell(r.m.left_behind); }},
       {"density", [](const TableRow& r) { return fmt::format("{:.6f}", r.m.density); },
        [](TableRow& r, std::string_view v) { r.m.density = read_number(v); }},
-      {"collisions", [](const TableRow& r) { return C::cell(r.m.collisions); },
-       [](TableRow& r, std::string_view v) { r.m.collisions = static_cast<int>(read_integer(v)); }},
-      {"regraspable", [](const TableRow& r) { return C::cell(r.m.regraspable); },
-       [](TableRow& r, std::string_view v) { r.m.regraspable = static_cast<int>(read_integer(v)); }},
+      count(&executor::TidySummary::collisions, "collisions"),
+      count(&executor::TidySummary::regraspable, "regraspable"),
       {"regraspable_fraction",
-       [](const TableRow& r) {
-         return fmt::format("{:.4f}", r.m.moved ? static_cast<double>(r.m.regraspable) / r.m.moved : 0.0);
-       }},
+       [](const TableRow& r) { return fmt::format("{:.4f}", r.m.moved ? static_cast<double>(r.m.regraspable) / r.m.moved : 0.0); }},
       {"tray_valid", [](const TableRow& r) { return C::cell(r.m.tray_valid); },
        [](TableRow& r, std::string_view v) { r.m.tray_valid = v == "1"; }},
       {"steps", [](const TableRow& r) { return C::cell(r.m.steps); }},
       {"first_violation", [](const TableRow& r) { return no_commas(r.m.first_violation); }},
   };
-  table_cols.insert(table_cols.end(), table_rest.begin(), table_rest.end());
-  if (loop_columns) {
-    const auto count = [](int executor::TidySummary::*field, const char* name) {
-      return Column<TableRow>{name, [field](const TableRow& r) { return C::cell(r.m.*field); },
-                              [field](TableRow& r, std::string_view v) { r.m.*field = static_cast<int>(read_integer(v)); }};
-    };
-    table_cols.push_back(count(&executor::TidySummary::corrections, "corrections"));
-    table_cols.push_back(count(&executor::TidySummary::set_aside, "set_aside"));
-    table_cols.push_back(count(&executor::TidySummary::faults, "faults"));
-    table_cols.push_back(count(&executor::TidySummary::faults_seen, "faults_seen"));
-    table_cols.push_back(count(&executor::TidySummary::issues_left, "issues_left"));
-    table_cols.push_back({"invalid_unreported", [](const TableRow& r) { return C::cell(r.m.invalid_unreported); },
-                          [](TableRow& r, std::string_view v) { r.m.invalid_unreported = v == "1"; }});
+  cols.insert(cols.end(), rest.begin(), rest.end());
+  if (lv.loop_columns) {
+    cols.push_back(count(&executor::TidySummary::corrections, "corrections"));
+    cols.push_back(count(&executor::TidySummary::set_aside, "set_aside"));
+    cols.push_back(count(&executor::TidySummary::faults, "faults"));
+    cols.push_back(count(&executor::TidySummary::faults_seen, "faults_seen"));
+    cols.push_back(count(&executor::TidySummary::issues_left, "issues_left"));
+    cols.push_back({"invalid_unreported", [](const TableRow& r) { return C::cell(r.m.invalid_unreported); },
+                    [](TableRow& r, std::string_view v) { r.m.invalid_unreported = v == "1"; }});
   }
-  const Schema<TableRow> tables(std::move(table_cols));
+  return Schema<TableRow>(std::move(cols));
+}
+
+std::string tidy_identity(const TidyOptions& o, const Levels& lv) {
+  return fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed, o.errors_list, o.tray, o.regrasp,
+                     o.timing, gripper_key(o.gripper)) +
+         (o.planner == "hough" ? "" : ":" + o.planner) +
+         (lv.by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "") +
+         (lv.by_loop ? ":loop=" + fmt::format("{}", fmt::join(o.loops, "|")) : "") +
+         (lv.by_policy ? ":policy=" + fmt::format("{}", fmt::join(o.policies, "|")) : "") +
+         (o.faults.empty() ? "" : ":faults=" + o.faults);
+}
+
+executor::TidyParams tidy_params(const TidyOptions& o, const Job& j, std::pair<std::int64_t, std::int64_t> tray,
+                                 const executor::Faults& faults) {
+  executor::TidyParams p;
+  p.tray_w_mm = static_cast<double>(tray.first) / 1000;
+  p.tray_h_mm = static_cast<double>(tray.second) / 1000;
+  p.errors = executor::ExecutionErrors::level(j.errors);
+  p.gripper = o.gripper;
+  p.packing.margins.jaw_mm = o.gripper.jaw_thickness_mm;
+  p.packing.margins.clearance_mm = o.gripper.jaw_clearance_mm;
+  p.packing.margins.safety_mm = j.safety_mm;
+  p.pick_clearance_mm = tidy_pick_clearance_mm(j.safety, p.errors, o.gripper);
+  p.regrasp_check = o.regrasp;
+  if (!j.loop.empty()) p.loop = executor::tray_loop_named(j.loop);
+  if (!j.policy.empty()) p.packing.margins.policy = tidy_policy(j.policy);
+  p.packing.margins.jaw_length_mm = o.gripper.jaw_length_mm;  // the zones' length under jaws and jaws_outer
+  p.faults = faults;
+  p.planner = o.planner;
+  return p;
+}
+
+// The first table's pictures: each step's image and scene, the loop's tray images, the final tray.
+void draw_table(io::OutputSet& drawings, const std::string& dir, const executor::TidyResult& r) {
+  for (const auto& shot : r.step_images) {
+    const std::filesystem::path base = std::filesystem::path(dir) / fmt::format("step_{:02}", shot.step);
+    drawings.add(base.string() + ".png", encode_png(shot.image));
+    drawings.add(base.string() + ".json", shot.scene_json);
+  }
+  for (const auto& [name, image] : r.tray_images)
+    drawings.add((std::filesystem::path(dir) / fmt::format("look_{}.png", name)).string(), encode_png(image));
+  if (!r.tray_scene.objects.empty())
+    drawings.add((std::filesystem::path(dir) / "tray.png").string(), encode_png(vision::render(r.tray_scene)));
+}
+
+// Per error level (and level compared), from the tables' rows (resumed tables included).
+std::string tidy_summary(const std::vector<TableRow>& rows, const TidyOptions& o, const Levels& lv) {
+  std::string out = fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
+                                lv.by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
+                                lv.by_loop ? fmt::format("{:>9}", "loop") : "", lv.by_policy ? fmt::format("{:>11}", "policy") : "",
+                                "tables", "objects", "moved", "density", "collisions", "regrasp", "valid",
+                                lv.loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", "corrections", "set_aside", "faults",
+                                                              "unreported")
+                                                : "");
+  for (const std::string& level : o.errors)
+    for (const std::string& margin : lv.margins)
+      for (const std::string& loop : lv.loops)
+        for (const std::string& policy : lv.policies) {
+          long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0, corr = 0, aside = 0, flt = 0, flt_seen = 0, unrep = 0;
+          double dens = 0, mm = 0;
+          for (const TableRow& r : rows) {
+            if (r.errors != level || r.safety != margin || r.loop != loop || r.policy != policy) continue;
+            mm = r.safety_mm;
+            ++t, objs += r.m.objects, moved += r.m.moved, coll += r.m.collisions, regr += r.m.regraspable;
+            valid += r.m.tray_valid, dens += r.m.density, corr += r.m.corrections, aside += r.m.set_aside;
+            flt += r.m.faults, flt_seen += r.m.faults_seen, unrep += r.m.invalid_unreported;
+          }
+          out += fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
+                             lv.by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "",
+                             lv.by_loop ? fmt::format("{:>9}", loop) : "", lv.by_policy ? fmt::format("{:>11}", policy) : "", t,
+                             objs, 100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll,
+                             100.0 * regr / std::max(moved, 1L), valid, t,
+                             lv.loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", corr, aside, fmt::format("{}/{}", flt_seen, flt), unrep)
+                                             : "");
+        }
+  return out;
+}
+
+}  // namespace
+
+ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
+  TidyOptions o = sweep;
+  o.out = target.out;
+  const std::string& experiment = target.experiment;
+  const RunControl& control = target.control;
+  const std::string summary = o.summary.empty() ? role_path(o.out, "summary") : o.summary;
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--summary", summary}}, control.overwrite);
+  check_draw_folder(o.draw, control.overwrite);
+  check_gripper(o.gripper, "--");
+  const auto tray = parse_tray(o.tray);
+  const Levels lv(o);
+  const executor::Faults faults = executor::Faults::parse(o.faults);  // validates the form
+  std::vector<Job> jobs = tidy_jobs(o, lv);
+  const vision::Scene given = o.scene.empty() ? vision::Scene{} : vision::parse_scene(o.scene);
+  const Schema<StepRow> steps = step_schema(lv, o.timing);
+  const Schema<TableRow> tables = table_schema(lv);
   const std::string h1 = steps.header(experiment), h2 = tables.header(experiment);
   CellPlan plan;
   plan.experiment = experiment.empty() ? "tidy" : experiment;
-  plan.identity = !identity.empty() ? identity
-                                    : fmt::format("tidy:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.scene, o.objects, o.scenes, o.seed,
-                                                  o.errors_list, o.tray, o.regrasp, o.timing, gripper_key(o.gripper)) +
-                                                  (o.planner == "hough" ? "" : ":" + o.planner) +
-                                                  (by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "") +
-                                                  (by_loop ? ":loop=" + fmt::format("{}", fmt::join(o.loops, "|")) : "") +
-                                                  (by_policy ? ":policy=" + fmt::format("{}", fmt::join(o.policies, "|")) : "") +
-                                                  (o.faults.empty() ? "" : ":faults=" + o.faults);
+  plan.identity = !target.identity.empty() ? target.identity : tidy_identity(o, lv);
   plan.outputs = {{"rows", o.out, h1}, {"summary", summary, h2, true}};
   plan.failed = [&, h2](std::size_t i) {  // no steps; the table's summary row says why
     const Job& j = jobs[i];
     std::vector<std::string> keys = {io::CsvWriter::cell(j.scene), io::CsvWriter::cell(j.seed), j.errors};
-    if (by_safety) {
-      keys.push_back(j.safety);
-      keys.push_back(mm3(j.safety_mm));
-    }
-    if (by_loop) keys.push_back(j.loop);
-    if (by_policy) keys.push_back(j.policy);
+    if (lv.by_safety) keys.insert(keys.end(), {j.safety, mm3(j.safety_mm)});
+    if (lv.by_loop) keys.push_back(j.loop);
+    if (lv.by_policy) keys.push_back(j.policy);
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
   plan.cells = jobs.size();
-  io::OutputSet& drawings = *plan.files;
   plan.run = [&](std::size_t i) {
     Job j = jobs[i];
-    executor::TidyParams p;
-    p.tray_w_mm = static_cast<double>(tw) / 1000;
-    p.tray_h_mm = static_cast<double>(th) / 1000;
-    p.errors = executor::ExecutionErrors::level(j.errors);
-    p.gripper = o.gripper;
-    p.packing.margins.jaw_mm = o.gripper.jaw_thickness_mm;
-    p.packing.margins.clearance_mm = o.gripper.jaw_clearance_mm;
-    p.packing.margins.safety_mm = j.safety_mm;
-    p.pick_clearance_mm = tidy_pick_clearance_mm(j.safety, p.errors, o.gripper);
-    p.regrasp_check = o.regrasp;
-    if (!j.loop.empty()) p.loop = executor::tray_loop_named(j.loop);
-    if (!j.policy.empty()) p.packing.margins.policy = tidy_policy(j.policy);
-    p.packing.margins.jaw_length_mm = o.gripper.jaw_length_mm;  // the zones' length under jaws and jaws_outer
-    p.faults = faults;
-    p.planner = o.planner;
     const vision::Scene table = o.scene.empty() ? executor::random_table(j.objects, j.seed) : given;
     if (!o.scene.empty()) j.objects = static_cast<int>(table.objects.size());
     const bool drawn = !o.draw.empty() && i == 0;
-    j.result = executor::tidy(table, p, j.seed, drawn);
-    if (drawn) {
-      const auto& r = j.result;
-      for (const auto& shot : r.step_images) {
-        const std::filesystem::path base = std::filesystem::path(o.draw) / fmt::format("step_{:02}", shot.step);
-        drawings.add(base.string() + ".png", encode_png(shot.image));
-        drawings.add(base.string() + ".json", shot.scene_json);
-      }
-      for (const auto& [name, image] : r.tray_images)
-        drawings.add((std::filesystem::path(o.draw) / fmt::format("look_{}.png", name)).string(), encode_png(image));
-      if (!r.tray_scene.objects.empty())
-        drawings.add((std::filesystem::path(o.draw) / "tray.png").string(), encode_png(vision::render(r.tray_scene)));
-    }
+    j.result = executor::tidy(table, tidy_params(o, j, tray, faults), j.seed, drawn);
+    if (drawn) draw_table(*plan.files, o.draw, j.result);
     io::CellLines lines(2);
     for (const auto& step : j.result.steps)
       lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, step}, experiment));
@@ -342,49 +392,10 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
   ExperimentRun result;
   result.cells = run_cells(plan, ctl);
   const CellRun& run = result.cells;
-  std::string& out = result.summary;
-
-  // Summary per error level, from the tables' rows (resumed tables included).
-  const std::vector<TableRow> rows = tables.read(run.csv[1], summary);
-  out += fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
-                     by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
-                     by_loop ? fmt::format("{:>9}", "loop") : "", by_policy ? fmt::format("{:>11}", "policy") : "", "tables", "objects", "moved", "density", "collisions",
-                     "regrasp", "valid", loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", "corrections", "set_aside",
-                                                                    "faults", "unreported") : "");
-  for (const std::string& level : o.errors) {
-    for (const std::string& margin : margins)
-      for (const std::string& loop : loops)
-      for (const std::string& policy : policies) {
-        long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0, corr = 0, aside = 0, flt = 0, flt_seen = 0, unrep = 0;
-        double dens = 0, mm = 0;
-        for (const TableRow& r : rows) {
-          if (r.errors != level || r.safety != margin || r.loop != loop || r.policy != policy) continue;
-          mm = r.safety_mm;
-          ++t;
-          objs += r.m.objects;
-          moved += r.m.moved;
-          coll += r.m.collisions;
-          regr += r.m.regraspable;
-          valid += r.m.tray_valid;
-          dens += r.m.density;
-          corr += r.m.corrections;
-          aside += r.m.set_aside;
-          flt += r.m.faults;
-          flt_seen += r.m.faults_seen;
-          unrep += r.m.invalid_unreported;
-        }
-        out += fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
-                           by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "",
-                           by_loop ? fmt::format("{:>9}", loop) : "", by_policy ? fmt::format("{:>11}", policy) : "", t, objs, 100.0 * moved / std::max(objs, 1L),
-                           100.0 * dens / std::max(t, 1L), coll, 100.0 * regr / std::max(moved, 1L), valid, t,
-                           loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", corr, aside,
-                                                      fmt::format("{}/{}", flt_seen, flt), unrep)
-                                        : "");
-      }
-  }
-  out += fmt::format("tables {}-{} of {} ({} resumed) in {:.1f} s -> {} and {}\n", run.first, run.end, run.total, run.resumed,
-             run.seconds, o.out, summary);
-  out += failure_note(run, summary, result.ok);
+  result.summary = tidy_summary(tables.read(run.csv[1], summary), o, lv);
+  result.summary += fmt::format("tables {}-{} of {} ({} resumed) in {:.1f} s -> {} and {}\n", run.first, run.end, run.total, run.resumed,
+                                run.seconds, o.out, summary);
+  result.summary += failure_note(run, summary, result.ok);
   return result;
 }
 
