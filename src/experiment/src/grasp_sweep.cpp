@@ -237,23 +237,19 @@ ExperimentRun run_photo(const GraspOptions& o, const RunTarget& target) {
 }
 }  // namespace
 
-ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
-  if (!sweep.image.empty()) return run_photo(sweep, target);
-  GraspOptions o = sweep;
-  o.out = target.out;
-  const std::string& experiment = target.experiment;
-  const std::string& identity = target.identity;
-  const RunControl& control = target.control;
-  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, control.overwrite);
-  check_gripper(o.gripper, "--");
+namespace {
+
+// The objects a sweep grasps: a scene of one's own, a folder of one's own
+// objects (`own`, by name), or shape names.
+std::vector<std::string> grasp_objects(const GraspOptions& o, std::optional<vision::Scene>& given,
+                                       std::map<std::string, vision::ShapeSpec>& own) {
   std::vector<std::string> objects;
-  std::map<std::string, vision::ShapeSpec> own;  // the user's objects (--objects DIR), by name
-  std::optional<vision::Scene> given;
   if (!o.scene.empty()) {
     given = vision::parse_scene(o.scene, o.seed);
     const std::string stem = o.scene.front() == '{' ? "scene" : std::filesystem::path(o.scene).stem().string();
-    objects = {instances::is_valid_label(stem) ? stem : "scene"};
-  } else if (!o.objects_dir.empty()) {
+    return {instances::is_valid_label(stem) ? stem : "scene"};
+  }
+  if (!o.objects_dir.empty()) {
     for (const std::string& f : vision::object_files(o.objects_dir)) {
       vision::ShapeSpec spec = vision::shape_from_file(f, o.mask_length_mm);
       if (!instances::is_valid_label(spec.label))
@@ -263,38 +259,34 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
       objects.push_back(spec.label);
       own.emplace(spec.label, std::move(spec));
     }
-  } else if (o.objects == "paper") {
-    objects = {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
-  } else if (o.objects == "all") {
+    return objects;
+  }
+  if (o.objects == "paper") return {"rattle", "salt_shaker", "pepper_shaker", "remote_control", "music_player", "overlapping"};
+  if (o.objects == "families") return vision::shape_families();
+  if (o.objects == "all") {
     objects = vision::shape_names();
     objects.push_back("overlapping");
-  } else if (o.objects == "families") {
-    objects = vision::shape_families();
-  } else {
-    objects = parse_name_list(o.objects);
-    if (objects.empty()) throw std::invalid_argument("--object: no object named");
+    return objects;
   }
-  if (!given && own.empty())
-    for (const auto& n : objects)
-      if (n != "overlapping") {
-        try {
-          vision::make_shape(n);
-        } catch (const std::invalid_argument& e) {
-          throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
-        }
+  objects = parse_name_list(o.objects);
+  if (objects.empty()) throw std::invalid_argument("--object: no object named");
+  for (const auto& n : objects)
+    if (n != "overlapping") {
+      try {
+        vision::make_shape(n);
+      } catch (const std::invalid_argument& e) {
+        throw std::invalid_argument(fmt::format("--object '{}': {}", n, e.what()));
       }
-  const std::vector<std::string> planner_names = parse_name_list(o.planner);
-  if (planner_names.empty()) throw std::invalid_argument("--planner: no planner named");
-  std::vector<Planners> planners;
-  for (const std::string& p : planner_names) planners.emplace_back(p);
-  // One cell per trial, in a fixed order (planner, noise, object, trial).
-  const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
-  const std::size_t per_planner = o.noises.size() * per_noise;
-  // One row per trial; the summary reads the columns it needs back through the same schema.
+    }
+  return objects;
+}
+
+// One row per trial; the summary reads the columns it needs back through the same schema.
+Schema<Row> grasp_schema(bool timing) {
   using C = io::CsvWriter;
   const auto if_planned = [](const Row& r, std::string v) { return r.planned ? v : std::string(); };
-  const auto timed = [&o](double v, int digits) { return o.timing ? num(v, digits) : std::string(); };
-  const Schema<Row> schema({
+  const auto timed = [timing](double v, int digits) { return timing ? num(v, digits) : std::string(); };
+  return Schema<Row>({
       {"planner", [](const Row& r) { return r.planner; }, [](Row& r, std::string_view v) { r.planner = v; }},
       {"object", [](const Row& r) { return r.object; }, [](Row& r, std::string_view v) { r.object = v; }},
       {"trial", [](const Row& r) { return C::cell(r.trial); }},
@@ -302,7 +294,7 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
       {"noise", [](const Row& r) { return C::cell(r.noise); }, [](Row& r, std::string_view v) { r.noise = read_number(v); }},
       {"status", [](const Row& r) { return std::string(grasp::name(r.status)); },
        [](Row& r, std::string_view v) { r.status = parse_status(v); }},
-      {"outcome", [&](const Row& r) { return if_planned(r, std::string(grasp::name(r.outcome))); },
+      {"outcome", [if_planned](const Row& r) { return if_planned(r, std::string(grasp::name(r.outcome))); },
        [](Row& r, std::string_view v) {
          r.planned = !v.empty();
          if (r.planned) r.outcome = parse_outcome(v);
@@ -315,60 +307,33 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
        [](Row& r, std::string_view v) { r.yaw_err_raw = read_number(v); }},
       {"width_err_raw_mm", [](const Row& r) { return num(r.width_err_raw); },
        [](Row& r, std::string_view v) { r.width_err_raw = read_number(v); }},
-      {"cornell", [&](const Row& r) { return if_planned(r, r.cornell ? "1" : "0"); }},
+      {"cornell", [if_planned](const Row& r) { return if_planned(r, r.cornell ? "1" : "0"); }},
       {"graspable", [](const Row& r) { return r.graspable < 0 ? std::string() : std::to_string(r.graspable); },
        [](Row& r, std::string_view v) { r.graspable = v.empty() ? -1 : v == "1" ? 1 : 0; }},
-      {"score", [&](const Row& r) { return if_planned(r, num(r.g.score)); }},
-      {"opening_mm", [&](const Row& r) { return if_planned(r, num(r.g.opening_mm)); }},
-      {"plan_ms", [&](const Row& r) { return timed(r.plan_ms, 4); }, [](Row& r, std::string_view v) { r.plan_ms = read_number(v); }},
-      {"model_ms", [&](const Row& r) { return timed(r.model_ms, 4); }},
-      {"hough_us", [&](const Row& r) { return timed(r.timings.hough_us, 1); }},
-      {"pairing_us", [&](const Row& r) { return timed(r.timings.pairing_us, 1); }},
-      {"refine_us", [&](const Row& r) { return timed(r.timings.refine_us, 1); }},
+      {"score", [if_planned](const Row& r) { return if_planned(r, num(r.g.score)); }},
+      {"opening_mm", [if_planned](const Row& r) { return if_planned(r, num(r.g.opening_mm)); }},
+      {"plan_ms", [timed](const Row& r) { return timed(r.plan_ms, 4); }, [](Row& r, std::string_view v) { r.plan_ms = read_number(v); }},
+      {"model_ms", [timed](const Row& r) { return timed(r.model_ms, 4); }},
+      {"hough_us", [timed](const Row& r) { return timed(r.timings.hough_us, 1); }},
+      {"pairing_us", [timed](const Row& r) { return timed(r.timings.pairing_us, 1); }},
+      {"refine_us", [timed](const Row& r) { return timed(r.timings.refine_us, 1); }},
   });
-  const std::string header = schema.header(experiment);
-  CellPlan plan;
-  plan.experiment = experiment.empty() ? "grasp" : experiment;
-  plan.identity = !identity.empty() ? identity
-                                    : fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}", o.objects_dir.empty() ? o.objects : "dir=" + o.objects_dir + ":" + C::cell(o.mask_length_mm), o.scene, o.trials, o.noise_list,
-                                                  o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
-                                                  ":" + o.planner + (o.bound ? ":bound" : "");
-  plan.outputs = {{"rows", o.out, header, true}};
-  plan.failed = [&, header](std::size_t i) {
-    const std::size_t j = i % per_planner, k = j % per_noise;
-    const std::string& object = objects[k / static_cast<std::size_t>(o.trials)];
-    const auto trial = static_cast<std::uint64_t>(k % static_cast<std::size_t>(o.trials));
-    std::vector<std::string> keys = {planner_names[i / per_planner], object, io::CsvWriter::cell(trial),
-                                     io::CsvWriter::cell(trial_seed(o.seed, object, trial)),
-                                     io::CsvWriter::cell(o.noises[j / per_noise])};
-    if (!experiment.empty()) keys.insert(keys.begin(), experiment);
-    return io::CellLines{{failed_row(header, std::move(keys))}};
-  };
-  plan.cells = planners.size() * per_planner;
-  io::OutputSet& drawings = *plan.files;
-  plan.run = [&](std::size_t i) {
-    const std::size_t p = i / per_planner, j = i % per_planner, k = j % per_noise;
-    const bool drawn = !o.draw.empty() && i == 0;
-    const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, own, objects[k / static_cast<std::size_t>(o.trials)],
-                            o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
-    if (drawn) draw(r, o.draw, drawings);
-    return io::CellLines{{schema.line(r, experiment)}};
-  };
-  RunControl ctl = control;
-  if (ctl.jobs == 0) ctl.jobs = o.jobs;
-  ExperimentRun result;
-  result.cells = run_cells(plan, ctl);
-  const CellRun& run = result.cells;
-  std::string& out = result.summary;
-  const std::vector<Row> rows = schema.read(run.csv.front(), o.out);
+}
 
-  // Summary like the paper's Figure 4: success per object with failure
-  // causes; with several planners, one block per planner; with the bound,
-  // the share of trials that admit a grasp at all.
-  const bool several = planner_names.size() > 1;
+std::string grasp_identity(const GraspOptions& o) {
+  return fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}",
+                     o.objects_dir.empty() ? o.objects : "dir=" + o.objects_dir + ":" + io::CsvWriter::cell(o.mask_length_mm),
+                     o.scene, o.trials, o.noise_list, o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
+         ":" + o.planner + (o.bound ? ":bound" : "");
+}
+
+// Like the paper's Figure 4: success per object with failure causes; with
+// several planners one block per planner; with the bound, the share of
+// trials that admit a grasp at all.
+std::string success_table(const std::vector<Row>& rows, bool several) {
   const bool bounded = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.graspable >= 0; });
-  out += fmt::format("{}{:<18}{:>6}{:>8}{:>9}{}  {}\n", several ? fmt::format("{:<12}", "planner") : "", "object", "noise", "trials",
-                     "success", bounded ? fmt::format("{:>9}", "bound") : "", "failures");
+  std::string out = fmt::format("{}{:<18}{:>6}{:>8}{:>9}{}  {}\n", several ? fmt::format("{:<12}", "planner") : "", "object", "noise",
+                                "trials", "success", bounded ? fmt::format("{:>9}", "bound") : "", "failures");
   std::vector<std::tuple<std::string, double, std::string>> groups;  // (planner, noise, object), first-seen order
   for (const Row& r : rows)
     if (std::find(groups.begin(), groups.end(), std::tuple{r.planner, r.noise, r.object}) == groups.end())
@@ -385,24 +350,16 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
     }
     std::string causes;
     for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
-    out += fmt::format("{}{:<18}{:>6}{:>8}{:>8.1f}%{}  {}\n", several ? fmt::format("{:<12}", pl) : "", name, C::cell(nz), n,
+    out += fmt::format("{}{:<18}{:>6}{:>8}{:>8.1f}%{}  {}\n", several ? fmt::format("{:<12}", pl) : "", name, io::CsvWriter::cell(nz), n,
                        100.0 * ok / std::max(n, 1), bounded ? fmt::format("{:>8.1f}%", 100.0 * graspable / std::max(n, 1)) : "",
                        causes.empty() ? "-" : causes);
   }
-  double we = 0, wr = 0, ye = 0, yr = 0;
-  int nw = 0, ny = 0;
-  for (const Row& r : rows) {
-    if (!std::isnan(r.width_err) && !std::isnan(r.width_err_raw)) {
-      we += std::fabs(r.width_err);
-      wr += std::fabs(r.width_err_raw);
-      ++nw;
-    }
-    if (!std::isnan(r.yaw_err) && !std::isnan(r.yaw_err_raw)) {
-      ye += r.yaw_err;
-      yr += r.yaw_err_raw;
-      ++ny;
-    }
-  }
+  return out;
+}
+
+// Planning time per planner and the refinement's effect on the errors.
+std::string timing_lines(const std::vector<Row>& rows, const std::vector<std::string>& planner_names) {
+  std::string out;
   for (const std::string& pl : planner_names) {
     std::vector<double> plan_ms;
     for (const Row& r : rows)
@@ -414,15 +371,75 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
     mean /= static_cast<double>(plan_ms.size());
     out += fmt::format("{}model + plan time over {} runs: mean {:.3f} ms, median {:.3f} ms, p99 {:.3f} ms, max {:.3f} ms "
                        "(paper: 26.51 ms mean, 34.45 ms max)\n",
-                       several ? pl + ": " : "", plan_ms.size(), mean, plan_ms[plan_ms.size() / 2],
+                       planner_names.size() > 1 ? pl + ": " : "", plan_ms.size(), mean, plan_ms[plan_ms.size() / 2],
                        plan_ms[plan_ms.size() * 99 / 100], plan_ms.back());
   }
+  double we = 0, wr = 0, ye = 0, yr = 0;
+  int nw = 0, ny = 0;
+  for (const Row& r : rows) {
+    if (!std::isnan(r.width_err) && !std::isnan(r.width_err_raw)) we += std::fabs(r.width_err), wr += std::fabs(r.width_err_raw), ++nw;
+    if (!std::isnan(r.yaw_err) && !std::isnan(r.yaw_err_raw)) ye += r.yaw_err, yr += r.yaw_err_raw, ++ny;
+  }
   if (nw && ny)
-    out += fmt::format("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n",
-               wr / nw, we / nw, yr / ny, ye / ny);
-  out += fmt::format("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed, run.seconds,
-             o.out);
-  out += failure_note(run, o.out, result.ok);
+    out += fmt::format("Ceres refinement: mean |width error| {:.3f} -> {:.3f} mm, mean yaw error {:.3f} -> {:.3f} deg\n", wr / nw,
+                       we / nw, yr / ny, ye / ny);
+  return out;
+}
+
+}  // namespace
+
+ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
+  if (!sweep.image.empty()) return run_photo(sweep, target);
+  GraspOptions o = sweep;
+  o.out = target.out;
+  const std::string& experiment = target.experiment;
+  io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, target.control.overwrite);
+  check_gripper(o.gripper, "--");
+  std::map<std::string, vision::ShapeSpec> own;  // the user's objects (--objects DIR), by name
+  std::optional<vision::Scene> given;
+  const std::vector<std::string> objects = grasp_objects(o, given, own);
+  const std::vector<std::string> planner_names = parse_name_list(o.planner);
+  if (planner_names.empty()) throw std::invalid_argument("--planner: no planner named");
+  std::vector<Planners> planners;
+  for (const std::string& p : planner_names) planners.emplace_back(p);
+  // One cell per trial, in a fixed order (planner, noise, object, trial).
+  const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
+  const std::size_t per_planner = o.noises.size() * per_noise;
+  const Schema<Row> schema = grasp_schema(o.timing);
+  const std::string header = schema.header(experiment);
+  CellPlan plan;
+  plan.experiment = experiment.empty() ? "grasp" : experiment;
+  plan.identity = !target.identity.empty() ? target.identity : grasp_identity(o);
+  plan.outputs = {{"rows", o.out, header, true}};
+  plan.failed = [&, header](std::size_t i) {
+    const std::size_t j = i % per_planner, k = j % per_noise;
+    const std::string& object = objects[k / static_cast<std::size_t>(o.trials)];
+    const auto trial = static_cast<std::uint64_t>(k % static_cast<std::size_t>(o.trials));
+    std::vector<std::string> keys = {planner_names[i / per_planner], object, io::CsvWriter::cell(trial),
+                                     io::CsvWriter::cell(trial_seed(o.seed, object, trial)),
+                                     io::CsvWriter::cell(o.noises[j / per_noise])};
+    if (!experiment.empty()) keys.insert(keys.begin(), experiment);
+    return io::CellLines{{failed_row(header, std::move(keys))}};
+  };
+  plan.cells = planners.size() * per_planner;
+  plan.run = [&](std::size_t i) {
+    const std::size_t p = i / per_planner, j = i % per_planner, k = j % per_noise;
+    const bool drawn = !o.draw.empty() && i == 0;
+    const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, own, objects[k / static_cast<std::size_t>(o.trials)],
+                            o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
+    if (drawn) draw(r, o.draw, *plan.files);
+    return io::CellLines{{schema.line(r, experiment)}};
+  };
+  RunControl ctl = target.control;
+  if (ctl.jobs == 0) ctl.jobs = o.jobs;
+  ExperimentRun result;
+  result.cells = run_cells(plan, ctl);
+  const CellRun& run = result.cells;
+  const std::vector<Row> rows = schema.read(run.csv.front(), o.out);
+  result.summary = success_table(rows, planner_names.size() > 1) + timing_lines(rows, planner_names);
+  result.summary += fmt::format("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed,
+                                run.seconds, o.out);
+  result.summary += failure_note(run, o.out, result.ok);
   return result;
 }
 
