@@ -130,8 +130,11 @@ void add_role_sidecars(io::OutputSet& files, const CellPlan& plan, const std::st
 
 }  // namespace
 
-CellRun run_cells(const CellPlan& plan, const RunControl& control) {
-  if (plan.outputs.empty()) throw std::logic_error("run_cells: no outputs");
+namespace {
+
+// Every output, its sidecars and the journal, refused before any work when
+// they may not be written; returns the main sidecar's path.
+std::string check_plan_outputs(const CellPlan& plan, const RunControl& control, const std::string& jpath) {
   if (plan.cells > kMaxCells)
     throw io::InputError(control.config, 0,
                          fmt::format("experiment {} has {} cells, more than the {} one run may hold; split it into "
@@ -141,7 +144,6 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   if (meta.empty())
     throw io::InputError(plan.outputs.front().path, 0,
                          "an experiment writes files (its journal and sidecar sit beside them): give a file path");
-  const std::string jpath = journal_path(plan.outputs.front().path);
   {
     std::vector<io::OutputSpec> specs;
     for (const auto& o : plan.outputs) specs.push_back({"output '" + o.role + "'", o.path});
@@ -155,13 +157,14 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
     if (journal_exists) specs.pop_back();
     io::check_outputs(specs, control.overwrite);
   }
-  const std::string identity = fmt::format("{} shard {}/{} cells {}", plan.identity, control.shard.k, control.shard.n, plan.cells);
+  return meta;
+}
 
-  CellRun result;
-  result.total = plan.cells;
-  std::tie(result.first, result.end) = shard_range(plan.cells, control.shard);
-  std::vector<std::optional<io::CellLines>> done(result.end - result.first);
-  std::optional<io::JournalWriter> journal;
+using Done = std::vector<std::optional<io::CellLines>>;
+
+// The journal: resumed (its cells into `done`) or started anew.
+io::JournalWriter open_journal(const CellPlan& plan, const RunControl& control, const std::string& jpath, const std::string& identity,
+                               CellRun& result, Done& done) {
   std::error_code ec;
   if (control.resume && fs::exists(jpath, ec)) {
     io::JournalContents j = io::read_journal(jpath, plan.outputs.size());
@@ -174,17 +177,18 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
       done[cell - result.first] = std::move(lines);
       ++result.resumed;
     }
-    journal.emplace(io::JournalWriter::resume(jpath, j.valid_bytes));
     std::cerr << fmt::format("{}: resuming from {}: {} of {} cells already done{}\n", plan.experiment, jpath,
                              result.resumed, done.size(), j.torn_tail ? " (dropped a torn record)" : "");
-  } else {
-    if (control.resume) std::cerr << fmt::format("{}: no journal {}: nothing to resume, running all cells\n", plan.experiment, jpath);
-    if (!control.resume && fs::exists(jpath, ec) && control.overwrite == io::Overwrite::refuse)
-      throw io::InputError(jpath, 0,
-                           "an interrupted run left this journal: pass --resume to continue it or --force to start over");
-    journal.emplace(io::JournalWriter::create(jpath, identity));
+    return io::JournalWriter::resume(jpath, j.valid_bytes);
   }
+  if (control.resume) std::cerr << fmt::format("{}: no journal {}: nothing to resume, running all cells\n", plan.experiment, jpath);
+  if (!control.resume && fs::exists(jpath, ec) && control.overwrite == io::Overwrite::refuse)
+    throw io::InputError(jpath, 0, "an interrupted run left this journal: pass --resume to continue it or --force to start over");
+  return io::JournalWriter::create(jpath, identity);
+}
 
+// Runs the cells not done, in parallel, journalling each as it finishes.
+void run_todo(const CellPlan& plan, const RunControl& control, CellRun& result, Done& done, io::JournalWriter& journal) {
   result.threads = control.jobs > 0 ? control.jobs : tbb::this_task_arena::max_concurrency();
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<std::size_t> todo;
@@ -216,14 +220,17 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
       error = error.substr(0, 1000);
       std::replace_if(error.begin(), error.end(), [](char c) { return c == '\n' || c == '\r'; }, ' ');
       status(lines, error);
-      journal->write(cell, lines);
+      journal.write(cell, lines);
       done[cell - result.first] = std::move(lines);
     });
   });
   result.ran = todo.size();
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
-  // Failed cells, resumed ones included: their per-cell row ends in ",failed,<message>".
+}
+
+// Failed cells, resumed ones included: their per-cell row ends in ",failed,<message>".
+void count_failures(const CellPlan& plan, const Done& done, CellRun& result) {
   for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
     if (!plan.outputs[o].per_cell) continue;
     for (std::size_t i = 0; i < done.size(); ++i)
@@ -237,14 +244,11 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
         }
       }
   }
-  // Outputs in cell order; all complete in memory before any is renamed into place.
-  result.csv.assign(plan.outputs.size(), {});
-  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
-    std::string& text = result.csv[o];
-    text = plan.outputs[o].header + (plan.outputs[o].per_cell ? ",cell_status,error_message" : "") + "\n";
-    for (const auto& cell : done)
-      for (const std::string& line : (*cell)[o]) (text += line) += '\n';
-  }
+}
+
+// The outputs, their sidecars (with the shard's place) and the cells' files, all or none.
+void write_outputs(const CellPlan& plan, const RunControl& control, const std::string& meta, const std::string& jpath,
+                   const Done& done, const CellRun& result) {
   nlohmann::ordered_json m = nlohmann::ordered_json::parse(
       metadata_json(plan.experiment, control.config.empty() ? "command line" : control.config, result.threads,
                     result.seconds));
@@ -270,7 +274,32 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
                          fmt::format("{}; nothing was written, the finished cells stay in {}: run again with --resume",
                                      e.message(), jpath));
   }
-  journal->finish();
+}
+
+}  // namespace
+
+CellRun run_cells(const CellPlan& plan, const RunControl& control) {
+  if (plan.outputs.empty()) throw std::logic_error("run_cells: no outputs");
+  const std::string jpath = journal_path(plan.outputs.front().path);
+  const std::string meta = check_plan_outputs(plan, control, jpath);
+  const std::string identity = fmt::format("{} shard {}/{} cells {}", plan.identity, control.shard.k, control.shard.n, plan.cells);
+  CellRun result;
+  result.total = plan.cells;
+  std::tie(result.first, result.end) = shard_range(plan.cells, control.shard);
+  Done done(result.end - result.first);
+  io::JournalWriter journal = open_journal(plan, control, jpath, identity, result, done);
+  run_todo(plan, control, result, done, journal);
+  count_failures(plan, done, result);
+  // Outputs in cell order; all complete in memory before any is renamed into place.
+  result.csv.assign(plan.outputs.size(), {});
+  for (std::size_t o = 0; o < plan.outputs.size(); ++o) {
+    std::string& text = result.csv[o];
+    text = plan.outputs[o].header + (plan.outputs[o].per_cell ? ",cell_status,error_message" : "") + "\n";
+    for (const auto& cell : done)
+      for (const std::string& line : (*cell)[o]) (text += line) += '\n';
+  }
+  write_outputs(plan, control, meta, jpath, done, result);
+  journal.finish();
   return result;
 }
 
