@@ -303,65 +303,60 @@ CellRun run_cells(const CellPlan& plan, const RunControl& control) {
   return result;
 }
 
-void merge_shards(const std::vector<std::string>& files, const std::string& out, io::Overwrite overwrite) {
-  if (files.empty()) throw std::invalid_argument("merge: give the shard CSVs");
-  struct Part {
-    std::string file, meta;
-    int k = 0;
-    std::size_t first = 0, end = 0;
-    std::vector<std::string> paths;  // per output role
-    std::vector<std::size_t> rows;   // per output role, as the shard wrote them
-    nlohmann::ordered_json json;
-  };
-  std::vector<Part> parts;
-  std::vector<std::string> roles;
+namespace {
+
+// One shard of a run, as its sidecar describes it.
+struct Part {
+  std::string file, meta;
+  int k = 0, n = 0;
+  std::size_t first = 0, end = 0, total = 0;
   std::string identity;
-  int n = 0;
-  std::size_t total = 0;
-  for (const std::string& f : files) {
-    Part p;
-    p.file = f;
-    p.meta = metadata_path(f);
-    const std::string text = io::TextFile::read(p.meta, std::size_t{1} << 20).text();
-    try {
-      p.json = nlohmann::ordered_json::parse(text);
-      const auto& s = p.json.at("shard");
-      // Counts as written by a shard: a negative or wrapped one is this sidecar's damage.
-      const auto count = [&](const nlohmann::ordered_json& v, const char* key, std::size_t hi) {
-        if (!v.is_number_integer() || v.get<long long>() < 0 || static_cast<std::size_t>(v.get<long long>()) > hi)
-          throw io::InputError(p.meta, 0, fmt::format("shard.{}: expected an integer in 0..{}, got {}", key, hi, v.dump()));
-        return static_cast<std::size_t>(v.get<long long>());
-      };
-      const int pn = static_cast<int>(count(s.at("n"), "n", 100000));
-      p.k = static_cast<int>(count(s.at("k"), "k", static_cast<std::size_t>(pn)));
-      if (pn < 1 || p.k < 1) throw io::InputError(p.meta, 0, "shard.k and shard.n count from 1");
-      const auto pt = count(s.at("cells_total"), "cells_total", kMaxCells);
-      p.first = count(s.at("first_cell"), "first_cell", pt);
-      p.end = count(s.at("end_cell"), "end_cell", pt);
-      if (p.first > p.end) throw io::InputError(p.meta, 0, "shard.first_cell is after shard.end_cell");
-      const auto id = s.at("identity").get<std::string>();
-      std::vector<std::string> r;
-      for (const auto& o : s.at("outputs")) {
-        r.push_back(o.at("role").get<std::string>());
-        p.paths.push_back(resolve_ref(p.meta, o.at("path").get<std::string>()));
-        p.rows.push_back(count(o.at("rows"), "outputs.rows", std::size_t{1} << 40));
-      }
-      if (parts.empty()) {
-        n = pn, total = pt, identity = id, roles = r;
-      } else if (pn != n || pt != total || id != identity || r != roles) {
-        throw io::InputError(p.meta, 0,
-                             fmt::format("shard of another run (experiment {}, {} shards) than {} ({} shards)", id, pn,
-                                         parts.front().meta, n));
-      }
-    } catch (const nlohmann::json::exception& e) {
-      throw io::InputError(p.meta, 0, std::string("not a shard's metadata sidecar: ") + e.what());
+  std::vector<std::string> roles;  // the outputs' roles, in order
+  std::vector<std::string> paths;  // per output role
+  std::vector<std::size_t> rows;   // per output role, as the shard wrote them
+  nlohmann::ordered_json json;
+};
+
+// The shard `f` through its sidecar: its place, its outputs and their rows.
+Part read_part(const std::string& f) {
+  Part p;
+  p.file = f;
+  p.meta = metadata_path(f);
+  const std::string text = io::TextFile::read(p.meta, std::size_t{1} << 20).text();
+  try {
+    p.json = nlohmann::ordered_json::parse(text);
+    const auto& s = p.json.at("shard");
+    // Counts as written by a shard: a negative or wrapped one is this sidecar's damage.
+    const auto count = [&](const nlohmann::ordered_json& v, const char* key, std::size_t hi) {
+      if (!v.is_number_integer() || v.get<long long>() < 0 || static_cast<std::size_t>(v.get<long long>()) > hi)
+        throw io::InputError(p.meta, 0, fmt::format("shard.{}: expected an integer in 0..{}, got {}", key, hi, v.dump()));
+      return static_cast<std::size_t>(v.get<long long>());
+    };
+    p.n = static_cast<int>(count(s.at("n"), "n", 100000));
+    p.k = static_cast<int>(count(s.at("k"), "k", static_cast<std::size_t>(p.n)));
+    if (p.n < 1 || p.k < 1) throw io::InputError(p.meta, 0, "shard.k and shard.n count from 1");
+    p.total = count(s.at("cells_total"), "cells_total", kMaxCells);
+    p.first = count(s.at("first_cell"), "first_cell", p.total);
+    p.end = count(s.at("end_cell"), "end_cell", p.total);
+    if (p.first > p.end) throw io::InputError(p.meta, 0, "shard.first_cell is after shard.end_cell");
+    p.identity = s.at("identity").get<std::string>();
+    for (const auto& o : s.at("outputs")) {
+      p.roles.push_back(o.at("role").get<std::string>());
+      p.paths.push_back(resolve_ref(p.meta, o.at("path").get<std::string>()));
+      p.rows.push_back(count(o.at("rows"), "outputs.rows", std::size_t{1} << 40));
     }
-    if (fs::path(p.paths.front()).lexically_normal() != fs::path(f).lexically_normal() &&
-        fs::path(p.paths.front()).filename() != fs::path(f).filename())
-      throw io::InputError(p.meta, 0, "describes " + p.paths.front() + ", not " + f);
-    p.paths.front() = f;
-    parts.push_back(std::move(p));
+  } catch (const nlohmann::json::exception& e) {
+    throw io::InputError(p.meta, 0, std::string("not a shard's metadata sidecar: ") + e.what());
   }
+  if (fs::path(p.paths.front()).lexically_normal() != fs::path(f).lexically_normal() &&
+      fs::path(p.paths.front()).filename() != fs::path(f).filename())
+    throw io::InputError(p.meta, 0, "describes " + p.paths.front() + ", not " + f);
+  p.paths.front() = f;
+  return p;
+}
+
+// The parts, sorted, are the shards 1..n of one run, tiling its cells.
+void check_tiling(std::vector<Part>& parts, int n, std::size_t total) {
   std::sort(parts.begin(), parts.end(), [](const Part& a, const Part& b) { return a.k < b.k; });
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (i > 0 && parts[i].k == parts[i - 1].k)
@@ -379,52 +374,77 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
   for (std::size_t i = 0; i < parts.size(); ++i)
     if (parts[i].first != (i ? parts[i - 1].end : 0) || (i + 1 == parts.size() && parts[i].end != total))
       throw io::InputError(parts[i].meta, 0, "shard cell ranges do not tile the experiment");
+}
 
+
+// One role's CSV: every shard's rows after one header, each shard's row count checked.
+std::string merge_role(const std::vector<Part>& parts, std::size_t r) {
+  std::string merged, header;
+  for (const Part& p : parts) {
+    const std::string& path = p.paths[r];
+    const io::TextFile t = io::TextFile::read(path);
+    const std::string& text = t.text();
+    const auto nl = text.find('\n');
+    if (nl == std::string::npos) throw io::InputError(path, 1, "no CSV header line");
+    const std::string h = text.substr(0, nl);
+    if (header.empty()) {
+      header = h;
+      merged = h + "\n";
+    } else if (h != header) {
+      throw io::InputError(path, 1, "header differs from " + parts.front().paths[r]);
+    }
+    std::size_t lines = 0;
+    for (std::size_t i = nl + 1; i < text.size(); ++i) lines += text[i] == '\n';
+    if (!text.empty() && text.back() != '\n') ++lines;
+    if (lines != p.rows[r])
+      throw io::InputError(path, 0,
+                           fmt::format("has {} rows but its sidecar {} records {}: the shard is damaged or was "
+                                       "edited; run it again",
+                                       lines, p.meta, p.rows[r]));
+    merged.append(text, nl + 1, std::string::npos);
+    if (!merged.empty() && merged.back() != '\n') merged += '\n';
+  }
+  return merged;
+}
+
+// The merged files may be written, and none of them is a shard being merged.
+void check_merged_outputs(const std::vector<Part>& parts, const std::vector<std::string>& roles, const std::vector<std::string>& targets,
+                          io::Overwrite overwrite) {
+  std::vector<io::OutputSpec> specs = {{"--out", targets.front()}};
+  for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"merged " + roles[r], targets[r]});
+  specs.push_back({"the merged sidecar", metadata_path(targets.front())});
+  for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"the sidecar of merged " + roles[r], metadata_path(targets[r])});
+  io::check_outputs(specs, overwrite);
+  for (const auto& s : specs)
+    for (const Part& p : parts) {
+      std::error_code ec;
+      if (fs::equivalent(s.path, p.file, ec))
+        throw io::InputError(s.path, 0, fmt::format("{} is the shard {}/{} being merged", s.flag, p.k, p.n));
+    }
+}
+
+}  // namespace
+
+void merge_shards(const std::vector<std::string>& files, const std::string& out, io::Overwrite overwrite) {
+  if (files.empty()) throw std::invalid_argument("merge: give the shard CSVs");
+  std::vector<Part> parts;
+  for (const std::string& f : files) {
+    Part p = read_part(f);
+    if (!parts.empty() && (p.n != parts.front().n || p.total != parts.front().total || p.identity != parts.front().identity ||
+                           p.roles != parts.front().roles))
+      throw io::InputError(p.meta, 0,
+                           fmt::format("shard of another run (experiment {}, {} shards) than {} ({} shards)", p.identity, p.n,
+                                       parts.front().meta, parts.front().n));
+    parts.push_back(std::move(p));
+  }
+  const std::vector<std::string> roles = parts.front().roles;
+  check_tiling(parts, parts.front().n, parts.front().total);
   std::vector<std::string> targets = {out};
   for (std::size_t r = 1; r < roles.size(); ++r) targets.push_back(role_path(out, roles[r]));
-  {
-    std::vector<io::OutputSpec> specs = {{"--out", out}};
-    for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"merged " + roles[r], targets[r]});
-    specs.push_back({"the merged sidecar", metadata_path(out)});
-    for (std::size_t r = 1; r < targets.size(); ++r) specs.push_back({"the sidecar of merged " + roles[r], metadata_path(targets[r])});
-    io::check_outputs(specs, overwrite);
-    for (const auto& s : specs)
-      for (const Part& p : parts) {
-        std::error_code ec;
-        if (fs::equivalent(s.path, p.file, ec))
-          throw io::InputError(s.path, 0, fmt::format("{} is the shard {}/{} being merged", s.flag, p.k, n));
-      }
-  }
+  check_merged_outputs(parts, roles, targets, overwrite);
   io::OutputSet outs(overwrite);
   double wall = 0;
-  for (std::size_t r = 0; r < roles.size(); ++r) {
-    std::string merged, header;
-    for (const Part& p : parts) {
-      const std::string& path = p.paths[r];
-      const io::TextFile t = io::TextFile::read(path);
-      const std::string& text = t.text();
-      const auto nl = text.find('\n');
-      if (nl == std::string::npos) throw io::InputError(path, 1, "no CSV header line");
-      const std::string h = text.substr(0, nl);
-      if (header.empty()) {
-        header = h;
-        merged = h + "\n";
-      } else if (h != header) {
-        throw io::InputError(path, 1, "header differs from " + parts.front().paths[r]);
-      }
-      std::size_t lines = 0;
-      for (std::size_t i = nl + 1; i < text.size(); ++i) lines += text[i] == '\n';
-      if (!text.empty() && text.back() != '\n') ++lines;
-      if (lines != p.rows[r])
-        throw io::InputError(path, 0,
-                             fmt::format("has {} rows but its sidecar {} records {}: the shard is damaged or was "
-                                         "edited; run it again",
-                                         lines, p.meta, p.rows[r]));
-      merged.append(text, nl + 1, std::string::npos);
-      if (!merged.empty() && merged.back() != '\n') merged += '\n';
-    }
-    outs.add(targets[r], std::move(merged));
-  }
+  for (std::size_t r = 0; r < roles.size(); ++r) outs.add(targets[r], merge_role(parts, r));
   nlohmann::ordered_json m = parts.front().json;
   m.erase("shard");
   nlohmann::ordered_json from = nlohmann::ordered_json::array();
