@@ -275,23 +275,41 @@ bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol)
 
 }  // namespace
 
-PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outlines& obstacles, const vision::Camera& camera,
-                                  const core::Gripper& gripper) const {
-  using Clock = std::chrono::steady_clock;
-  const auto t0 = Clock::now();
-  const AntipodalParams& prm = params_;
-  PlanResult res;
-  if (object.contour.size() < 3) return res;  // no_contour
-  // The object's outline as the search sees it: the contour simplified
-  // (Douglas-Peucker, which removes the pixel staircase but keeps corners)
-  // and pushed out with mitred corners. Contour pixels sit about half a pixel
-  // inside the 50 % edge, and a sharp tip loses more: where it is thinner
-  // than a pixel it is not segmented at all. A mitred offset by r moves a
-  // straight edge by r and a corner of angle a by r / sin(a / 2), which is
-  // about what the segmentation cut off, so spikes get their tips back.
+namespace {
+
+// One plan() call's state: the outline in table millimetres, the neighbours,
+// the candidates found and the best distinct ones checked.
+struct Planning {
+  const AntipodalParams& prm;
+  const core::Gripper& gripper;
+  const vision::Camera& camera;
+  std::vector<Pt> S, P, Q, R;  // searched outline, the same resampled densely (the checks), neighbours, raw contour
+  Pt centroid;
+  Search search;
+  std::vector<double> scanned;  // every direction scanned
+  std::vector<Candidate> best;
+  std::vector<Pt> nearP, nearQ;
+  std::size_t next = 0;  // the next candidate the robustness batches look at
+
+  bool prepare(const vision::ObjectModel& object, const Outlines& obstacles);
+  void search_directions(const vision::ObjectModel& object);
+  void robustness(Candidate& c);
+  bool clear_raw_contour(Candidate& c) const;
+  bool check_batches();
+  void search_everywhere();
+  [[nodiscard]] Grasp to_grasp(const Candidate& c) const;
+};
+
+// The object's outline as the search sees it: the contour simplified
+// (Douglas-Peucker, which removes the pixel staircase but keeps corners)
+// and pushed out with mitred corners. Contour pixels sit about half a pixel
+// inside the 50 % edge, and a sharp tip loses more: where it is thinner
+// than a pixel it is not segmented at all. A mitred offset by r moves a
+// straight edge by r and a corner of angle a by r / sin(a / 2), which is
+// about what the segmentation cut off, so spikes get their tips back.
+bool Planning::prepare(const vision::ObjectModel& object, const Outlines& obstacles) {
   const std::vector<cv::Point2d> grown = fitted_outline(object.contour, prm.simplify_px, prm.edge_bias_px, prm.mitre_limit);
-  if (grown.size() < 3) return res;
-  std::vector<Pt> S, P, Q;  // searched outline, the same resampled densely (the checks), neighbours
+  if (grown.size() < 3) return false;
   for (const cv::Point2d& q : grown) {
     const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
     S.push_back({t.x(), t.y()});
@@ -302,23 +320,28 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     const int n = std::max(1, static_cast<int>(std::ceil(std::hypot(b.x - a.x, b.y - a.y) / prm.check_spacing_mm)));
     for (int k = 0; k < n; ++k) P.push_back({a.x + (b.x - a.x) * k / n, a.y + (b.y - a.y) * k / n});
   }
-  Pt centroid;
-  {
-    const cv::Moments m = cv::moments(object.contour);
-    if (m.m00 <= 0) return res;
-    const Eigen::Vector2d t = camera.pixel_to_table({m.m10 / m.m00, m.m01 / m.m00});
-    centroid = {t.x(), t.y()};
-  }
+  const cv::Moments m = cv::moments(object.contour);
+  if (m.m00 <= 0) return false;
+  const Eigen::Vector2d t = camera.pixel_to_table({m.m10 / m.m00, m.m01 / m.m00});
+  centroid = {t.x(), t.y()};
   for (const auto& outline : obstacles)
     for (const cv::Point& q : outline) {
-      const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
-      Q.push_back({t.x(), t.y()});
+      const Eigen::Vector2d o = camera.pixel_to_table({q.x, q.y});
+      Q.push_back({o.x(), o.y()});
     }
-  // Directions: a coarse fan, plus the normals of the outline's straight
-  // stretches (a jaw flush on one touches it along its whole length: the
-  // antipodal sampler's contact normals); then the best few refined, and
-  // where fewer pass, the directions that came closest.
-  Search search;
+  R.reserve(object.contour.size());
+  for (const cv::Point& q : object.contour) {
+    const Eigen::Vector2d o = camera.pixel_to_table({q.x, q.y});
+    R.push_back({o.x(), o.y()});
+  }
+  return true;
+}
+
+// Directions: a coarse fan, plus the normals of the outline's straight
+// stretches (a jaw flush on one touches it along its whole length: the
+// antipodal sampler's contact normals); then the best few refined, and
+// where fewer pass, the directions that came closest.
+void Planning::search_directions(const vision::ObjectModel& object) {
   std::vector<double> dirs;
   const auto add_dir = [&dirs](double t) {
     t = std::fmod(std::fmod(t, CV_PI) + CV_PI, CV_PI);
@@ -334,7 +357,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
     const Eigen::Vector2d b = camera.pixel_to_table({stretches[(i + 1) % stretches.size()].x, stretches[(i + 1) % stretches.size()].y});
     if ((b - a).norm() >= prm.stretch_min_mm) add_dir(std::atan2(b.y() - a.y(), b.x() - a.x()) + CV_PI / 2);
   }
-  std::vector<double> scanned = dirs;
+  scanned = dirs;
   for (double t : dirs) scan_direction(t, S, Q, centroid, gripper, prm, search);
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   std::vector<double> refined;
@@ -354,6 +377,141 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
         scan_direction(scanned.back(), S, Q, centroid, gripper, prm, search);
       }
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+}
+
+// The share of perturbed grasps (yaw, along, across the jaws) that still hold on the model.
+void Planning::robustness(Candidate& c) {
+  const Dir d(c.theta);
+  // Only what lies near the jaws can decide a perturbed grasp.
+  const double cx = c.uc * d.c - c.vc * d.s, cy = c.uc * d.s + c.vc * d.c;
+  const double reach = std::hypot(c.opening / 2 + gripper.jaw_thickness_mm + prm.perturb_across_mm,
+                                  gripper.jaw_length_mm / 2 + prm.perturb_along_mm) + 1;
+  const auto close = [&](const Pt& p) { return std::hypot(p.x - cx, p.y - cy) <= reach; };
+  nearP.clear();
+  nearQ.clear();
+  std::copy_if(P.begin(), P.end(), std::back_inserter(nearP), close);
+  std::copy_if(Q.begin(), Q.end(), std::back_inserter(nearQ), close);
+  double holds = 0;
+  int tried = 0;
+  const auto variant = [&](double dyaw, double dv, double du) {
+    const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
+    // Turning the gripper about its centre is the modeller's yaw error.
+    const Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm);
+    // A variant that holds counts fully once its shorter contact has
+    // margin_mm to spare, partly below that (how far it is from failing).
+    if (k.holds)
+      holds += prm.contact_margin_mm <= 0 ? 1.0
+               : std::clamp(0.5 + 0.5 * (std::min(k.contact[0], k.contact[1]) - prm.check_contact_mm) / prm.contact_margin_mm, 0.5, 1.0);
+    ++tried;
+  };
+  for (double dyaw : {-prm.perturb_yaw_deg, 0.0, prm.perturb_yaw_deg})
+    for (double dv : {-prm.perturb_along_mm, 0.0, prm.perturb_along_mm}) variant(dyaw * kDeg, dv, 0);
+  variant(0, 0, -prm.perturb_across_mm);
+  variant(0, 0, prm.perturb_across_mm);
+  c.robustness = holds / tried;
+}
+
+// The searched outline is fitted lines: where the pixels scatter (noise,
+// texture at the edge) some lie outside it. The open jaws must clear the
+// contour itself, so each candidate that reaches the checks has its
+// opening widened (and centre moved) until the raw contour, pushed out by
+// edge_bias_px, clears the jaws with jaw_end_margin_mm beyond their ends;
+// a candidate that then no longer fits the gripper is dropped.
+bool Planning::clear_raw_contour(Candidate& c) const {
+  const double raw_bias = prm.edge_bias_px * camera.mm_per_pixel();
+  const Dir d(c.theta);
+  const double reach_v = gripper.jaw_length_mm / 2 + prm.jaw_end_margin_mm;
+  double a = c.uc + (c.opening / 2 - gripper.jaw_clearance_mm), b = c.uc - (c.opening / 2 - gripper.jaw_clearance_mm);
+  for (const Pt& p : R) {
+    if (std::fabs(d.v(p) - c.vc) > reach_v) continue;
+    const double u = d.u(p);
+    a = std::max(a, u + raw_bias);
+    b = std::min(b, u - raw_bias);
+  }
+  const double opening = a - b + 2 * gripper.jaw_clearance_mm;
+  if (opening > gripper.max_opening_mm) return false;
+  c.uc = (a + b) / 2;
+  c.opening = opening;
+  return true;
+}
+
+// Robustness of the best distinct candidates, a batch at a time: when no
+// candidate of a batch is robust, the next batch is checked too (hard
+// objects admit few good grasps, and the score alone does not find them).
+bool Planning::check_batches() {
+  for (int batch = 0; batch < prm.robust_batches; ++batch) {
+    const std::size_t before = best.size();
+    for (; next < search.cands.size() && best.size() < before + static_cast<std::size_t>(prm.robust_candidates); ++next) {
+      Candidate c = search.cands[next];
+      if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }) &&
+          clear_raw_contour(c))
+        best.push_back(c);
+    }
+    bool robust = false;
+    for (std::size_t i = before; i < best.size(); ++i) {
+      robustness(best[i]);
+      robust = robust || best[i].robustness >= prm.robust_enough;
+    }
+    if (robust || next >= search.cands.size()) return true;
+  }
+  return false;
+}
+
+// Still nothing robust: a hard object. Search every direction at the fine
+// step and check what that adds.
+void Planning::search_everywhere() {
+  const std::size_t old = search.cands.size();
+  const int all = std::max(1, static_cast<int>(std::lround(180 / prm.fine_step_deg)));
+  for (int i = 0; i < all; ++i) {
+    const double t = CV_PI * i / all;
+    if (std::none_of(scanned.begin(), scanned.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
+      scan_direction(t, S, Q, centroid, gripper, prm, search);
+  }
+  std::stable_sort(search.cands.begin() + static_cast<std::ptrdiff_t>(old), search.cands.end(),
+                   [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  next = old;
+  check_batches();
+}
+
+Grasp Planning::to_grasp(const Candidate& c) const {
+  const Dir d(c.theta);
+  const auto table = [&d](double u, double v) { return Eigen::Vector2d(u * d.c - v * d.s, u * d.s + v * d.c); };
+  Grasp g;
+  const Eigen::Vector2d centre = table(c.uc, c.vc);
+  g.x_mm = centre.x();
+  g.y_mm = centre.y();
+  g.yaw = c.theta;
+  g.width_mm = c.width;
+  g.opening_mm = c.opening;
+  g.contact_mm = c.contact;
+  for (int s = 0; s < 2; ++s) {
+    const double face = s == 0 ? c.face_hi : c.face_lo;
+    const Eigen::Vector2d a = table(face, c.c_lo[s]), b = table(face, c.c_hi[s]);
+    g.regions_mm[static_cast<std::size_t>(s)] = Segment2{a.x(), a.y(), b.x(), b.y()};
+    const Eigen::Vector2d pa = camera.table_to_pixel(a), pb = camera.table_to_pixel(b);
+    g.regions_px[static_cast<std::size_t>(s)] = Segment2{pa.x(), pa.y(), pb.x(), pb.y()};
+  }
+  g.score_length = std::min(1.0, c.contact / gripper.jaw_length_mm);
+  g.score_clearance = std::clamp((gripper.max_opening_mm - c.opening) / gripper.max_opening_mm, 0.0, 1.0);
+  const double dc = std::hypot(centre.x() - centroid.x, centre.y() - centroid.y) / prm.centroid_sigma_mm;
+  g.score_centroid = std::exp(-dc * dc);
+  g.score = c.score;
+  g.robustness = c.robustness;
+  return g;
+}
+
+}  // namespace
+
+PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outlines& obstacles, const vision::Camera& camera,
+                                  const core::Gripper& gripper) const {
+  using Clock = std::chrono::steady_clock;
+  const auto t0 = Clock::now();
+  PlanResult res;
+  if (object.contour.size() < 3) return res;  // no_contour
+  Planning pl{params_, gripper, camera, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
+  if (!pl.prepare(object, obstacles)) return res;
+  pl.search_directions(object);
+  const Search& search = pl.search;
   res.candidates = static_cast<int>(search.cands.size());
   const auto t1 = Clock::now();
   res.timings.pairing_us = std::chrono::duration<double, std::micro>(t1 - t0).count();
@@ -364,135 +522,16 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
                                          : PlanStatus::collision;
     return res;
   }
-  // Robustness of the best distinct candidates, a batch at a time: when no
-  // candidate of a batch is robust, the next batch is checked too (hard
-  // objects admit few good grasps, and the score alone does not find them).
-  std::vector<Candidate> best;
-  std::vector<Pt> nearP, nearQ;
-  const auto robustness = [&](Candidate& c) {
-    const Dir d(c.theta);
-    // Only what lies near the jaws can decide a perturbed grasp.
-    const double cx = c.uc * d.c - c.vc * d.s, cy = c.uc * d.s + c.vc * d.c;
-    const double reach = std::hypot(c.opening / 2 + gripper.jaw_thickness_mm + prm.perturb_across_mm,
-                                    gripper.jaw_length_mm / 2 + prm.perturb_along_mm) + 1;
-    const auto close = [&](const Pt& p) { return std::hypot(p.x - cx, p.y - cy) <= reach; };
-    nearP.clear();
-    nearQ.clear();
-    std::copy_if(P.begin(), P.end(), std::back_inserter(nearP), close);
-    std::copy_if(Q.begin(), Q.end(), std::back_inserter(nearQ), close);
-    double holds = 0;
-    int tried = 0;
-    const auto variant = [&](double dyaw, double dv, double du) {
-      const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
-      // Turning the gripper about its centre is the modeller's yaw error.
-      const Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm);
-      // A variant that holds counts fully once its shorter contact has
-      // margin_mm to spare, partly below that (how far it is from failing).
-      if (k.holds)
-        holds += prm.contact_margin_mm <= 0 ? 1.0
-                 : std::clamp(0.5 + 0.5 * (std::min(k.contact[0], k.contact[1]) - prm.check_contact_mm) / prm.contact_margin_mm, 0.5, 1.0);
-      ++tried;
-    };
-    for (double dyaw : {-prm.perturb_yaw_deg, 0.0, prm.perturb_yaw_deg})
-      for (double dv : {-prm.perturb_along_mm, 0.0, prm.perturb_along_mm}) variant(dyaw * kDeg, dv, 0);
-    variant(0, 0, -prm.perturb_across_mm);
-    variant(0, 0, prm.perturb_across_mm);
-    c.robustness = holds / tried;
-  };
-  // The searched outline is fitted lines: where the pixels scatter (noise,
-  // texture at the edge) some lie outside it. The open jaws must clear the
-  // contour itself, so each candidate that reaches the checks has its
-  // opening widened (and centre moved) until the raw contour, pushed out by
-  // edge_bias_px, clears the jaws with jaw_end_margin_mm beyond their ends;
-  // a candidate that then no longer fits the gripper is dropped.
-  std::vector<Pt> R;
-  R.reserve(object.contour.size());
-  for (const cv::Point& q : object.contour) {
-    const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});
-    R.push_back({t.x(), t.y()});
-  }
-  const double raw_bias = prm.edge_bias_px * camera.mm_per_pixel();
-  const auto clear_raw_contour = [&](Candidate& c) {
-    const Dir d(c.theta);
-    const double reach_v = gripper.jaw_length_mm / 2 + prm.jaw_end_margin_mm;
-    double a = c.uc + (c.opening / 2 - gripper.jaw_clearance_mm), b = c.uc - (c.opening / 2 - gripper.jaw_clearance_mm);
-    for (const Pt& p : R) {
-      if (std::fabs(d.v(p) - c.vc) > reach_v) continue;
-      const double u = d.u(p);
-      a = std::max(a, u + raw_bias);
-      b = std::min(b, u - raw_bias);
-    }
-    const double opening = a - b + 2 * gripper.jaw_clearance_mm;
-    if (opening > gripper.max_opening_mm) return false;
-    c.uc = (a + b) / 2;
-    c.opening = opening;
-    return true;
-  };
-  std::size_t next = 0;
-  const auto check_batches = [&] {
-    for (int batch = 0; batch < prm.robust_batches; ++batch) {
-      const std::size_t before = best.size();
-      for (; next < search.cands.size() && best.size() < before + static_cast<std::size_t>(prm.robust_candidates); ++next) {
-        Candidate c = search.cands[next];
-        if (std::none_of(best.begin(), best.end(), [&](const Candidate& b) { return near(b, c, prm.duplicate_yaw_deg * kDeg, prm.duplicate_mm); }) &&
-            clear_raw_contour(c))
-          best.push_back(c);
-      }
-      bool robust = false;
-      for (std::size_t i = before; i < best.size(); ++i) {
-        robustness(best[i]);
-        robust = robust || best[i].robustness >= prm.robust_enough;
-      }
-      if (robust || next >= search.cands.size()) return true;
-    }
-    return false;
-  };
-  check_batches();
-  // Still nothing robust: a hard object. Search every direction at the fine
-  // step and check what that adds.
-  if (std::none_of(best.begin(), best.end(), [&](const Candidate& c) { return c.robustness >= prm.robust_enough; })) {
-    const std::size_t old = search.cands.size();
-    const int all = std::max(1, static_cast<int>(std::lround(180 / prm.fine_step_deg)));
-    for (int i = 0; i < all; ++i) {
-      const double t = CV_PI * i / all;
-      if (std::none_of(scanned.begin(), scanned.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
-        scan_direction(t, S, Q, centroid, gripper, prm, search);
-    }
-    std::stable_sort(search.cands.begin() + static_cast<std::ptrdiff_t>(old), search.cands.end(),
-                     [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
-    next = old;
-    check_batches();
-  }
-  std::stable_sort(best.begin(), best.end(), [](const Candidate& a, const Candidate& b) {
+  pl.check_batches();
+  const auto robust = [&](const Candidate& c) { return c.robustness >= params_.robust_enough; };
+  if (std::none_of(pl.best.begin(), pl.best.end(), robust)) pl.search_everywhere();
+  std::stable_sort(pl.best.begin(), pl.best.end(), [](const Candidate& a, const Candidate& b) {
     return a.robustness + 0.3 * a.score > b.robustness + 0.3 * b.score;
   });
   res.timings.refine_us = std::chrono::duration<double, std::micro>(Clock::now() - t1).count();
-  for (const Candidate& c : best) {
-    if (static_cast<int>(res.grasps.size()) >= prm.max_grasps) break;
-    const Dir d(c.theta);
-    const auto table = [&d](double u, double v) { return Eigen::Vector2d(u * d.c - v * d.s, u * d.s + v * d.c); };
-    Grasp g;
-    const Eigen::Vector2d centre = table(c.uc, c.vc);
-    g.x_mm = centre.x();
-    g.y_mm = centre.y();
-    g.yaw = c.theta;
-    g.width_mm = c.width;
-    g.opening_mm = c.opening;
-    g.contact_mm = c.contact;
-    for (int s = 0; s < 2; ++s) {
-      const double face = s == 0 ? c.face_hi : c.face_lo;
-      const Eigen::Vector2d a = table(face, c.c_lo[s]), b = table(face, c.c_hi[s]);
-      g.regions_mm[static_cast<std::size_t>(s)] = Segment2{a.x(), a.y(), b.x(), b.y()};
-      const Eigen::Vector2d pa = camera.table_to_pixel(a), pb = camera.table_to_pixel(b);
-      g.regions_px[static_cast<std::size_t>(s)] = Segment2{pa.x(), pa.y(), pb.x(), pb.y()};
-    }
-    g.score_length = std::min(1.0, c.contact / gripper.jaw_length_mm);
-    g.score_clearance = std::clamp((gripper.max_opening_mm - c.opening) / gripper.max_opening_mm, 0.0, 1.0);
-    const double dc = std::hypot(centre.x() - centroid.x, centre.y() - centroid.y) / prm.centroid_sigma_mm;
-    g.score_centroid = std::exp(-dc * dc);
-    g.score = c.score;
-    g.robustness = c.robustness;
-    res.grasps.push_back(g);
+  for (const Candidate& c : pl.best) {
+    if (static_cast<int>(res.grasps.size()) >= params_.max_grasps) break;
+    res.grasps.push_back(pl.to_grasp(c));
   }
   res.status = PlanStatus::ok;
   return res;
