@@ -264,53 +264,63 @@ constexpr std::size_t kMinSamples = 40;
 /// cut mix object and table colours.
 constexpr float kRimWidth = 2.0f;
 
-void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
-                     const cv::Mat& mask, const cv::Mat& blob, cv::Mat& table_dist, int depth, double min_area,
-                     std::vector<Part>& out) {
-  auto dir_at = [&](int x, int y) {
+// The colour split of one blob (Stage 4): the blob's fixed inputs, and its
+// parts as they are found.
+struct ColourSplit {
+  const cv::Mat& bgr;
+  const TableModel& table;
+  int f;
+  const Thresholds& tf;
+  const cv::Rect& roi;
+  const cv::Mat& blob;
+  cv::Mat& table_dist;  // each blob pixel's distance to the table, filled when first needed
+  double min_area;
+  std::vector<Part>& out;
+
+  Eigen::Vector3f dir_at(int x, int y) const {
     float d[3];
     score2(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f), tf, d);
     return Eigen::Vector3f(d[0], d[1], d[2]);
-  };
-  auto keep_whole = [&] {
-    // Blobs merged at the coarse level may still be apart at full resolution:
-    // every sizeable outline is an object of its own.
-    // (Below an object's size, a piece of a colour split is kept as evidence:
-    // a crescent of a disc between two shakers lying on it.)
-    auto contours = sizeable_contours(mask, roi.tl(), depth > 0 ? std::min(kEvidenceArea, min_area) : min_area);
-    // A blob that stays one part is never compared by colour: skip measuring it.
-    const bool measure = depth > 0 || contours.size() > 1;
-    for (auto& c : contours) {
-      if (!measure) {
-        out.push_back({std::move(c), Eigen::Vector3f::Zero(), false});
-        continue;
-      }
-      const bool evidence_only = cv::contourArea(c) < min_area;
-      cv::Mat own = cv::Mat::zeros(mask.size(), CV_8U);
-      cv::drawContours(own, std::vector<std::vector<cv::Point>>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
-                       INT_MAX, -roi.tl());
-      Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-      int n = 0;
-      for (int y = 0; y < own.rows; y += 2)
-        for (int x = 0; x < own.cols; x += 2)
-          if (own.at<std::uint8_t>(y, x) && mask.at<std::uint8_t>(y, x)) {
-            sum += dir_at(x, y);
-            ++n;
-          }
-      out.push_back({std::move(c), n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, n > 0, evidence_only});
+  }
+  void keep_whole(const cv::Mat& mask, int depth);
+  bool two_means(const std::vector<Eigen::Vector3f>& D, Eigen::Vector3f& c1, Eigen::Vector3f& c2, std::size_t& n1) const;
+  bool only_at_the_rim(const std::vector<Eigen::Vector3f>& D, const std::vector<cv::Point>& at, const Eigen::Vector3f& c1,
+                       const Eigen::Vector3f& c2);
+  void split(const cv::Mat& mask, int depth);
+};
+
+void ColourSplit::keep_whole(const cv::Mat& mask, int depth) {
+  // Blobs merged at the coarse level may still be apart at full resolution:
+  // every sizeable outline is an object of its own.
+  // (Below an object's size, a piece of a colour split is kept as evidence:
+  // a crescent of a disc between two shakers lying on it.)
+  auto contours = sizeable_contours(mask, roi.tl(), depth > 0 ? std::min(kEvidenceArea, min_area) : min_area);
+  // A blob that stays one part is never compared by colour: skip measuring it.
+  const bool measure = depth > 0 || contours.size() > 1;
+  for (auto& c : contours) {
+    if (!measure) {
+      out.push_back({std::move(c), Eigen::Vector3f::Zero(), false});
+      continue;
     }
-  };
-  if (depth >= kMaxDepth) return keep_whole();
-  // Colours d of every third pixel in each direction.
-  std::vector<Eigen::Vector3f> D;
-  std::vector<cv::Point> at;  // where each sample lies
-  for (int y = 1; y < mask.rows; y += 3)
-    for (int x = 1; x < mask.cols; x += 3) {
-      if (!mask.at<std::uint8_t>(y, x)) continue;
-      D.push_back(dir_at(x, y));
-      at.emplace_back(x, y);
-    }
-  if (D.size() < 40) return keep_whole();
+    const bool evidence_only = cv::contourArea(c) < min_area;
+    cv::Mat own = cv::Mat::zeros(mask.size(), CV_8U);
+    cv::drawContours(own, std::vector<std::vector<cv::Point>>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(),
+                     INT_MAX, -roi.tl());
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    int n = 0;
+    for (int y = 0; y < own.rows; y += 2)
+      for (int x = 0; x < own.cols; x += 2)
+        if (own.at<std::uint8_t>(y, x) && mask.at<std::uint8_t>(y, x)) {
+          sum += dir_at(x, y);
+          ++n;
+        }
+    out.push_back({std::move(c), n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, n > 0, evidence_only});
+  }
+}
+
+// 2-means of the colours, started from the halves either side of the mean
+// along their main axis; false when they are one colour.
+bool ColourSplit::two_means(const std::vector<Eigen::Vector3f>& D, Eigen::Vector3f& c1, Eigen::Vector3f& c2, std::size_t& n1) const {
   // Start from the halves either side of the mean along the colours' main
   // axis: between two colours that axis joins them, whatever a few mixed
   // pixels on the seams do (a farthest-pixel start can seed on one of those
@@ -322,7 +332,7 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
   for (const auto& v : D) cov += (v - mean) * (v - mean).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
   const Eigen::Vector3f axis = eig.eigenvectors().col(2);
-  Eigen::Vector3f c1 = Eigen::Vector3f::Zero(), c2 = Eigen::Vector3f::Zero();
+  c1 = Eigen::Vector3f::Zero(), c2 = Eigen::Vector3f::Zero();
   std::size_t below = 0;
   for (const auto& v : D)
     if (axis.dot(v - mean) < 0) {
@@ -331,10 +341,10 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
     } else {
       c2 += v;
     }
-  if (below == 0 || below == D.size()) return keep_whole();
+  if (below == 0 || below == D.size()) return false;
   c1 /= static_cast<float>(below);
   c2 /= static_cast<float>(D.size() - below);
-  std::size_t n1 = 0;
+  n1 = 0;
   for (int it = 0; it < 10; ++it) {
     Eigen::Vector3f s1 = Eigen::Vector3f::Zero(), s2 = Eigen::Vector3f::Zero();
     n1 = 0;
@@ -351,26 +361,42 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
     c2 = s2 / static_cast<float>(D.size() - n1);
   }
   const std::size_t smaller = std::min(n1, D.size() - n1);
-  if (!((c1 - c2).norm() > kColourStep && smaller >= std::max<std::size_t>(kMinSamples, D.size() / 50))) return keep_whole();
-  // The pixels at an object's edge mix its colour with the table's: a paler
-  // copy of it, as far from it as another object's colour may be (a brown
-  // box beside an orange ellipse). Only where they lie tells them apart: a
-  // colour found only along the blob's edge is the edge of the other.
-  {
-    // Each blob pixel's distance to the table, once per blob and only when a
-    // split is in question.
-    if (table_dist.empty()) cv::distanceTransform(blob, table_dist, cv::DIST_L2, 3);
-    const bool first_paler = c1.norm() < c2.norm();
-    std::vector<float> paler;
-    for (std::size_t i = 0; i < D.size(); ++i)
-      if (((D[i] - c1).squaredNorm() <= (D[i] - c2).squaredNorm()) == first_paler)
-        paler.push_back(table_dist.at<float>(at[i]));
-    if (!paler.empty()) {
-      const auto mid = paler.begin() + static_cast<std::ptrdiff_t>(paler.size() / 2);
-      std::nth_element(paler.begin(), mid, paler.end());
-      if (*mid <= kRimWidth) return keep_whole();
+  return (c1 - c2).norm() > kColourStep && smaller >= std::max<std::size_t>(kMinSamples, D.size() / 50);
+}
+
+
+// The pixels at an object's edge mix its colour with the table's: a paler
+// copy of it, as far from it as another object's colour may be (a brown
+// box beside an orange ellipse). Only where they lie tells them apart: a
+// colour found only along the blob's edge is the edge of the other.
+bool ColourSplit::only_at_the_rim(const std::vector<Eigen::Vector3f>& D, const std::vector<cv::Point>& at, const Eigen::Vector3f& c1,
+                                  const Eigen::Vector3f& c2) {
+  if (table_dist.empty()) cv::distanceTransform(blob, table_dist, cv::DIST_L2, 3);
+  const bool first_paler = c1.norm() < c2.norm();
+  std::vector<float> paler;
+  for (std::size_t i = 0; i < D.size(); ++i)
+    if (((D[i] - c1).squaredNorm() <= (D[i] - c2).squaredNorm()) == first_paler) paler.push_back(table_dist.at<float>(at[i]));
+  if (paler.empty()) return false;
+  const auto mid = paler.begin() + static_cast<std::ptrdiff_t>(paler.size() / 2);
+  std::nth_element(paler.begin(), mid, paler.end());
+  return *mid <= kRimWidth;
+}
+
+void ColourSplit::split(const cv::Mat& mask, int depth) {
+  if (depth >= kMaxDepth) return keep_whole(mask, depth);
+  // Colours d of every third pixel in each direction.
+  std::vector<Eigen::Vector3f> D;
+  std::vector<cv::Point> at;  // where each sample lies
+  for (int y = 1; y < mask.rows; y += 3)
+    for (int x = 1; x < mask.cols; x += 3) {
+      if (!mask.at<std::uint8_t>(y, x)) continue;
+      D.push_back(dir_at(x, y));
+      at.emplace_back(x, y);
     }
-  }
+  if (D.size() < 40) return keep_whole(mask, depth);
+  Eigen::Vector3f c1, c2;
+  std::size_t n1 = 0;
+  if (!two_means(D, c1, c2, n1) || only_at_the_rim(D, at, c1, c2)) return keep_whole(mask, depth);
   cv::Mat m1 = cv::Mat::zeros(mask.size(), CV_8U), m2 = m1.clone();
   for (int y = 0; y < mask.rows; ++y)
     for (int x = 0; x < mask.cols; ++x) {
@@ -390,8 +416,14 @@ void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const T
     for (int i = 1; i < k; ++i)
       if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
   }
-  if (pieces.size() < 2) return keep_whole();
-  for (const cv::Mat& piece : pieces) split_by_colour(bgr, table, f, tf, roi, piece, blob, table_dist, depth + 1, min_area, out);
+  if (pieces.size() < 2) return keep_whole(mask, depth);
+  for (const cv::Mat& piece : pieces) split(piece, depth + 1);
+}
+
+void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,
+                     const cv::Mat& mask, const cv::Mat& blob, cv::Mat& table_dist, int depth, double min_area,
+                     std::vector<Part>& out) {
+  ColourSplit{bgr, table, f, tf, roi, blob, table_dist, min_area, out}.split(mask, depth);
 }
 
 }  // namespace
