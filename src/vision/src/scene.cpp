@@ -355,12 +355,11 @@ Scene parse_scene(const std::string& spec, std::uint64_t seed_if_missing) {
   return parse_scene_json(io::TextFile::read(spec, std::size_t{1} << 20).text(), spec, seed_if_missing);
 }
 
-Scene parse_scene_json(const std::string& text, const std::string& src, std::uint64_t seed_if_missing) {
-  Scene scene;
-  scene.seed = seed_if_missing;
-  json j;
+namespace {
+
+json parse_json(const std::string& text, const std::string& src) {
   try {
-    j = json::parse(text);
+    return json::parse(text);
   } catch (const json::parse_error& e) {
     long line = 1;
     for (std::size_t i = 0; i < std::min<std::size_t>(e.byte, text.size()); ++i) line += text[i] == '\n';
@@ -368,6 +367,102 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
   } catch (const json::exception& e) {  // e.g. a number too large for a double (found by fuzz_scene)
     throw io::InputError(src, 0, fmt::format("malformed JSON: {}", e.what()));
   }
+}
+
+RenderParams render_of(const json& r, const std::string& src, RenderParams p) {
+  if (!r.is_object()) bad(src, "scene.render: expected an object");
+  only(r, {"noise", "blur", "illumination", "table_texture", "object_texture", "shadow", "shadow_strength",
+           "shadow_offset_mm", "table_colour"}, src, "scene.render");
+  p.noise = number(r, "noise", p.noise, 0, 50, src, "scene.render");
+  p.blur = number(r, "blur", p.blur, 0, 10, src, "scene.render");
+  p.illumination = number(r, "illumination", p.illumination, 0, 0.6, src, "scene.render");
+  p.table_texture = number(r, "table_texture", p.table_texture, 0, 40, src, "scene.render");
+  p.object_texture = number(r, "object_texture", p.object_texture, 0, 40, src, "scene.render");
+  p.shadow_strength = number(r, "shadow_strength", p.shadow_strength, 0, 0.5, src, "scene.render");
+  p.shadow_offset_mm = number(r, "shadow_offset_mm", p.shadow_offset_mm, 0, 50, src, "scene.render");
+  if (r.contains("shadow")) {
+    if (!r["shadow"].is_boolean()) bad(src, "scene.render.shadow: expected true or false");
+    p.shadow = r["shadow"].get<bool>();
+  }
+  if (r.contains("table_colour")) p.table_colour = colour(r["table_colour"], src, "scene.render.table_colour");
+  return p;
+}
+
+// The user's own footprint: inline points, a polygon file or a silhouette image.
+ShapeSpec own_footprint(const json& o, const std::string& src, const std::string& path) {
+  ShapeSpec spec;
+  const auto beside = [&src](const std::string& f) {
+    const std::filesystem::path fp(f);
+    if (fp.is_absolute() || src == "--scene" || !std::filesystem::is_regular_file(src)) return f;
+    return (std::filesystem::path(src).parent_path() / fp).string();
+  };
+  const auto file_key = [&](const char* key) {
+    if (!o[key].is_string()) bad(src, fmt::format("{}.{}: expected a file name", path, key));
+    return beside(o[key].get<std::string>());
+  };
+  const int given = o.contains("points_mm") + o.contains("file") + o.contains("mask");
+  if (given != 1) bad(src, path + ": a polygon needs exactly one of points_mm, file (polygon CSV or JSON) or mask (image)");
+  if (o.contains("points_mm")) {
+    nlohmann::json poly = {{"points_mm", o["points_mm"]}};
+    if (o.contains("holes_mm")) poly["holes_mm"] = o["holes_mm"];
+    spec = polygon_from_json(poly, src, path);
+    spec.label = "polygon";
+  } else if (o.contains("file")) {
+    spec = polygon_from_file(file_key("file"));
+  } else {
+    spec = polygon_from_mask(file_key("mask"), number(o, "length_mm", 80, 0.001, 1000, src, path));
+  }
+  if (o.contains("holes_mm") && !o.contains("points_mm")) bad(src, path + ".holes_mm: only beside points_mm");
+  if (o.contains("length_mm") && !o.contains("mask")) bad(src, path + ".length_mm: only beside mask");
+  return spec;
+}
+
+SceneObject object_of(const json& o, const std::string& src, const std::string& path, std::size_t i) {
+  if (!o.is_object()) bad(src, path + ": expected an object");
+  only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour", "points_mm", "holes_mm",
+           "file", "mask", "length_mm"},
+       src, path);
+  if (!o.contains("shape") || !o["shape"].is_string()) bad(src, path + ".shape: expected a shape name");
+  SceneObject so;
+  so.spec.name = o["shape"].get<std::string>();
+  if (so.spec.name == "polygon" || so.spec.name == "mask") {
+    so.spec = own_footprint(o, src, path);
+  } else {
+    for (const char* k : {"points_mm", "holes_mm", "file", "mask", "length_mm"})
+      if (o.contains(k)) bad(src, fmt::format("{}.{}: only for shape \"polygon\"", path, k));
+  }
+  so.x_mm = number(o, "x_mm", 0, -1e4, 1e4, src, path);
+  so.y_mm = number(o, "y_mm", 0, -1e4, 1e4, src, path);
+  so.theta = number(o, "theta", 0, -100, 100, src, path);
+  so.spec.width_mm = number(o, "width_mm", 0, 0, 1000, src, path);
+  so.spec.height_mm = number(o, "height_mm", 0, 0, 1000, src, path);
+  so.spec.radius_mm = number(o, "radius_mm", 0, 0, 1000, src, path);
+  if (o.contains("width_mm") && so.spec.width_mm <= 0) bad(src, path + ".width_mm: must be positive");
+  if (o.contains("height_mm") && so.spec.height_mm <= 0) bad(src, path + ".height_mm: must be positive");
+  if (o.contains("radius_mm") && so.spec.radius_mm <= 0) bad(src, path + ".radius_mm: must be positive");
+  // Any 64-bit seed written as an integer (a tidy-up's tables use them all);
+  // a seed written as a float only where doubles hold integers exactly.
+  so.spec.seed = o.contains("seed") && o["seed"].is_number_unsigned()
+                     ? o["seed"].get<std::uint64_t>()
+                     : static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
+  if (o.contains("colour")) {
+    so.colour = colour(o["colour"], src, path + ".colour");
+    so.has_colour = true;
+  }
+  try {
+    make_shape(so.spec);
+  } catch (const std::invalid_argument& e) {
+    bad(src, path + ": " + e.what());
+  }
+  return so;
+}
+
+}  // namespace
+
+Scene parse_scene_json(const std::string& text, const std::string& src, std::uint64_t seed_if_missing) {
+  Scene scene;
+  scene.seed = seed_if_missing;
+  json j = parse_json(text, src);
   if (!j.is_object()) bad(src, "a scene must be a JSON object");
   // A ground-truth file that `graspack render` wrote reads back as the scene
   // it describes: it carries that scene's spec under "scene".
@@ -383,92 +478,12 @@ Scene parse_scene_json(const std::string& text, const std::string& src, std::uin
     scene.seed = j["seed"].get<std::uint64_t>();
   }
   if (j.contains("camera")) scene.camera = camera_from_json(j["camera"], src, "scene.camera", 640, 480);
-  if (j.contains("render")) {
-    const json& r = j["render"];
-    if (!r.is_object()) bad(src, "scene.render: expected an object");
-    only(r, {"noise", "blur", "illumination", "table_texture", "object_texture", "shadow", "shadow_strength",
-             "shadow_offset_mm", "table_colour"}, src, "scene.render");
-    RenderParams& p = scene.render;
-    p.noise = number(r, "noise", p.noise, 0, 50, src, "scene.render");
-    p.blur = number(r, "blur", p.blur, 0, 10, src, "scene.render");
-    p.illumination = number(r, "illumination", p.illumination, 0, 0.6, src, "scene.render");
-    p.table_texture = number(r, "table_texture", p.table_texture, 0, 40, src, "scene.render");
-    p.object_texture = number(r, "object_texture", p.object_texture, 0, 40, src, "scene.render");
-    p.shadow_strength = number(r, "shadow_strength", p.shadow_strength, 0, 0.5, src, "scene.render");
-    p.shadow_offset_mm = number(r, "shadow_offset_mm", p.shadow_offset_mm, 0, 50, src, "scene.render");
-    if (r.contains("shadow")) {
-      if (!r["shadow"].is_boolean()) bad(src, "scene.render.shadow: expected true or false");
-      p.shadow = r["shadow"].get<bool>();
-    }
-    if (r.contains("table_colour")) p.table_colour = colour(r["table_colour"], src, "scene.render.table_colour");
-  }
+  if (j.contains("render")) scene.render = render_of(j["render"], src, scene.render);
   if (!j.contains("objects") || !j["objects"].is_array() || j["objects"].empty())
     bad(src, "scene.objects: expected a non-empty array of objects");
   if (j["objects"].size() > 200) bad(src, "scene.objects: more than 200 objects");
-  for (std::size_t i = 0; i < j["objects"].size(); ++i) {
-    const json& o = j["objects"][i];
-    const std::string path = fmt::format("scene.objects[{}]", i);
-    if (!o.is_object()) bad(src, path + ": expected an object");
-    only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour", "points_mm", "holes_mm",
-             "file", "mask", "length_mm"},
-         src, path);
-    if (!o.contains("shape") || !o["shape"].is_string()) bad(src, path + ".shape: expected a shape name");
-    SceneObject so;
-    so.spec.name = o["shape"].get<std::string>();
-    if (so.spec.name == "polygon" || so.spec.name == "mask") {
-      // The user's own footprint: inline points, a polygon file or a silhouette image.
-      const auto beside = [&src](const std::string& f) {
-        const std::filesystem::path fp(f);
-        if (fp.is_absolute() || src == "--scene" || !std::filesystem::is_regular_file(src)) return f;
-        return (std::filesystem::path(src).parent_path() / fp).string();
-      };
-      const auto file_key = [&](const char* key) {
-        if (!o[key].is_string()) bad(src, fmt::format("{}.{}: expected a file name", path, key));
-        return beside(o[key].get<std::string>());
-      };
-      const int given = o.contains("points_mm") + o.contains("file") + o.contains("mask");
-      if (given != 1) bad(src, path + ": a polygon needs exactly one of points_mm, file (polygon CSV or JSON) or mask (image)");
-      if (o.contains("points_mm")) {
-        nlohmann::json poly = {{"points_mm", o["points_mm"]}};
-        if (o.contains("holes_mm")) poly["holes_mm"] = o["holes_mm"];
-        so.spec = polygon_from_json(poly, src, path);
-        so.spec.label = "polygon";
-      } else if (o.contains("file")) {
-        so.spec = polygon_from_file(file_key("file"));
-      } else {
-        so.spec = polygon_from_mask(file_key("mask"), number(o, "length_mm", 80, 0.001, 1000, src, path));
-      }
-      if (o.contains("holes_mm") && !o.contains("points_mm")) bad(src, path + ".holes_mm: only beside points_mm");
-      if (o.contains("length_mm") && !o.contains("mask")) bad(src, path + ".length_mm: only beside mask");
-    } else {
-      for (const char* k : {"points_mm", "holes_mm", "file", "mask", "length_mm"})
-        if (o.contains(k)) bad(src, fmt::format("{}.{}: only for shape \"polygon\"", path, k));
-    }
-    so.x_mm = number(o, "x_mm", 0, -1e4, 1e4, src, path);
-    so.y_mm = number(o, "y_mm", 0, -1e4, 1e4, src, path);
-    so.theta = number(o, "theta", 0, -100, 100, src, path);
-    so.spec.width_mm = number(o, "width_mm", 0, 0, 1000, src, path);
-    so.spec.height_mm = number(o, "height_mm", 0, 0, 1000, src, path);
-    so.spec.radius_mm = number(o, "radius_mm", 0, 0, 1000, src, path);
-    if (o.contains("width_mm") && so.spec.width_mm <= 0) bad(src, path + ".width_mm: must be positive");
-    if (o.contains("height_mm") && so.spec.height_mm <= 0) bad(src, path + ".height_mm: must be positive");
-    if (o.contains("radius_mm") && so.spec.radius_mm <= 0) bad(src, path + ".radius_mm: must be positive");
-    // Any 64-bit seed written as an integer (a tidy-up's tables use them all);
-    // a seed written as a float only where doubles hold integers exactly.
-    so.spec.seed = o.contains("seed") && o["seed"].is_number_unsigned()
-                       ? o["seed"].get<std::uint64_t>()
-                       : static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
-    if (o.contains("colour")) {
-      so.colour = colour(o["colour"], src, path + ".colour");
-      so.has_colour = true;
-    }
-    try {
-      make_shape(so.spec);
-    } catch (const std::invalid_argument& e) {
-      bad(src, path + ": " + e.what());
-    }
-    scene.objects.push_back(so);
-  }
+  for (std::size_t i = 0; i < j["objects"].size(); ++i)
+    scene.objects.push_back(object_of(j["objects"][i], src, fmt::format("scene.objects[{}]", i), i));
   check_scene_in_view(scene, src);
   return scene;
 }
