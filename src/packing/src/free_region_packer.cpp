@@ -11,6 +11,10 @@
 
 namespace graspack::packing {
 
+namespace {
+using Key = std::pair<Area, Area>;  // a built-in objective's measure, lexicographic (fit_key)
+}  // namespace
+
 FreeRegionPacker::FreeRegionPacker(Length tray_w, Length tray_h, Objective objective, SplitRule split,
                                    std::uint64_t tie_seed)
     : tray_w_(tray_w), tray_h_(tray_h), objective_(objective), split_(split), tie_seed_(tie_seed) {
@@ -135,85 +139,79 @@ std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find(Length w, Leng
   if (w <= 0 || h <= 0) throw std::invalid_argument("box sides must be positive");
   if (!may_fit(w, h)) return std::nullopt;
   if (custom_) return find_by_objective(w, h);
-  using Key = std::pair<Area, Area>;
+  if (tie_seed_ != 0) return find_with_ties(w, h);
+  return objective_ == Objective::firstfit ? find_nearest_fit(w, h) : find_best_score(w, h);
+}
+
+std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find_nearest_fit(Length w, Length h) const {
+  // firstfit: the fitting region nearest a tray corner, the earliest of equals.
+  int best = -1;
+  bool best_rot = false;
+  Area nearest = std::numeric_limits<Area>::max();
+  for (std::size_t i = 0; i < rects_.size(); ++i) {
+    const Rect& f = rects_[i];
+    const bool fits0 = (w <= f.w) & (h <= f.h), fits1 = (h <= f.w) & (w <= f.h);
+    const Area d2 = meta_[i].corner_dist2;
+    if ((fits0 | fits1) & (d2 < nearest)) best = static_cast<int>(i), best_rot = !fits0, nearest = d2;
+  }
+  if (best < 0) return std::nullopt;
+  return Candidate{Key{0, 0}, nearest, best, best_rot};
+}
+
+std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find_best_score(Length w, Length h) const {
+  // bestfitVol and bestfitDist: one integer per candidate (fit_score), one
+  // compare; a box that does not fit scores the maximum.
+  constexpr Area kNone = std::numeric_limits<Area>::max();
+  Area best_score = kNone, best_d2 = 0;
+  int best = -1;
+  bool best_rot = false;
+  const auto scan_scores = [&](auto score_of) {
+    for (std::size_t i = 0; i < rects_.size(); ++i) {
+      const Rect& f = rects_[i];
+      for (int rot = 0; rot < 2; ++rot) {
+        const Length bw = rot ? h : w, bh = rot ? w : h;
+        const Area s = ((bw <= f.w) & (bh <= f.h)) ? score_of(f, bw, bh) : kNone;
+        if (s < best_score || (s == best_score && s != kNone && meta_[i].corner_dist2 < best_d2))
+          best_score = s, best = static_cast<int>(i), best_rot = rot != 0, best_d2 = meta_[i].corner_dist2;
+      }
+    }
+  };
+  // One lambda per objective, so each scan's score is inlined.
+  if (objective_ == Objective::bestfitDist)
+    scan_scores([](const Rect& f, Length bw, Length bh) { return fit_score(Objective::bestfitDist, f, bw, bh); });
+  else
+    scan_scores([](const Rect& f, Length bw, Length bh) { return fit_score(Objective::bestfitVol, f, bw, bh); });
+  if (best < 0) return std::nullopt;
+  const Key key = fit_key(objective_, rects_[static_cast<std::size_t>(best)], best_rot ? h : w, best_rot ? w : h);
+  return Candidate{key, best_d2, best, best_rot};
+}
+
+std::optional<FreeRegionPacker::Candidate> FreeRegionPacker::find_with_ties(Length w, Length h) const {
   int best = -1;
   bool best_rot = false;
   Key best_key{std::numeric_limits<Area>::max(), std::numeric_limits<Area>::max()};
   Area best_d2 = 0;
   std::uint64_t best_tie = 0;
-  const std::size_t n = rects_.size();
-  const Rect* rects = rects_.data();
   const auto take = [&](std::size_t i, int rot, const Key& key) {
     best = static_cast<int>(i), best_rot = rot != 0, best_key = key, best_d2 = meta_[i].corner_dist2;
-    if (tie_seed_ != 0) best_tie = tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot));
+    best_tie = tie_rank(tie_seed_, rects_[i], static_cast<std::uint64_t>(rot));
   };
-  // An equal key: the list order decides (the nearer corner, then the earlier
-  // formation, which is the storage order scanned), or with a tie seed, among
-  // equal distances, the tie rank.
+  // An equal key: the nearer corner decides, then among equal distances
+  // the tie rank.
   const auto on_tie = [&](std::size_t i, int rot, const Key& key) {
     const Area d2 = meta_[i].corner_dist2;
-    if (d2 < best_d2) take(i, rot, key);
-    else if (tie_seed_ != 0 && d2 == best_d2 && tie_rank(tie_seed_, rects[i], static_cast<std::uint64_t>(rot)) < best_tie)
+    if (d2 < best_d2 || (d2 == best_d2 && tie_rank(tie_seed_, rects_[i], static_cast<std::uint64_t>(rot)) < best_tie))
       take(i, rot, key);
   };
-  const auto scan = [&](auto key_of) {
-    for (std::size_t i = 0; i < n; ++i) {
-      const Rect& f = rects[i];
-      for (int rot = 0; rot < 2; ++rot) {
-        const Length bw = rot ? h : w, bh = rot ? w : h;
-        if (bw > f.w || bh > f.h) continue;
-        const Key key = key_of(f, bw, bh);
-        if (key < best_key) take(i, rot, key);
-        else if (key == best_key) on_tie(i, rot, key);
-      }
+  for (std::size_t i = 0; i < rects_.size(); ++i) {
+    const Rect& f = rects_[i];
+    for (int rot = 0; rot < 2; ++rot) {
+      const Length bw = rot ? h : w, bh = rot ? w : h;
+      if (bw > f.w || bh > f.h) continue;
+      const Key key = objective_ == Objective::firstfit ? Key{0, 0} : fit_key(objective_, f, bw, bh);
+      if (key < best_key) take(i, rot, key);
+      else if (key == best_key) on_tie(i, rot, key);
     }
-  };
-  switch (objective_) {
-    case Objective::firstfit:
-      if (tie_seed_ == 0) {  // the fitting region nearest a tray corner, the earliest of equals
-        Area nearest = std::numeric_limits<Area>::max();
-        for (std::size_t i = 0; i < n; ++i) {
-          const Rect& f = rects[i];
-          const bool fits0 = (w <= f.w) & (h <= f.h), fits1 = (h <= f.w) & (w <= f.h);
-          const Area d2 = meta_[i].corner_dist2;
-          if ((fits0 | fits1) & (d2 < nearest)) best = static_cast<int>(i), best_rot = !fits0, nearest = d2;
-        }
-        if (best >= 0) best_key = Key{0, 0}, best_d2 = nearest;
-        break;
-      }
-      scan([](const Rect&, Length, Length) { return Key{0, 0}; });
-      break;
-    case Objective::bestfitVol:
-    case Objective::bestfitDist:
-      if (tie_seed_ == 0) {
-        // One integer per candidate (fit_score), one compare; a box that does
-        // not fit scores the maximum.
-        constexpr Area kNone = std::numeric_limits<Area>::max();
-        Area best_score = kNone;
-        const auto scan_scores = [&](auto score_of) {
-          for (std::size_t i = 0; i < n; ++i) {
-            const Rect& f = rects[i];
-            for (int rot = 0; rot < 2; ++rot) {
-              const Length bw = rot ? h : w, bh = rot ? w : h;
-              const Length a = f.w - bw, b = f.h - bh;
-              const Area s = ((a >= 0) & (b >= 0)) ? score_of(f, a, b, bw, bh) : kNone;
-              if (s < best_score || (s == best_score && s != kNone && meta_[i].corner_dist2 < best_d2))
-                best_score = s, best = static_cast<int>(i), best_rot = rot != 0, best_d2 = meta_[i].corner_dist2;
-            }
-          }
-        };
-        if (objective_ == Objective::bestfitDist)
-          scan_scores([](const Rect& f, Length, Length, Length bw, Length bh) { return fit_score(Objective::bestfitDist, f, bw, bh); });
-        else
-          scan_scores([](const Rect& f, Length, Length, Length bw, Length bh) { return fit_score(Objective::bestfitVol, f, bw, bh); });
-        if (best >= 0) best_key = fit_key(objective_, rects[static_cast<std::size_t>(best)], best_rot ? h : w, best_rot ? w : h);
-        break;
-      }
-      if (objective_ == Objective::bestfitVol)
-        scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitVol, f, bw, bh); });
-      else
-        scan([](const Rect& f, Length bw, Length bh) { return fit_key(Objective::bestfitDist, f, bw, bh); });
-      break;
   }
   if (best < 0) return std::nullopt;
   return Candidate{best_key, best_d2, best, best_rot};
@@ -248,13 +246,20 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   // surviving region only if that region ends exactly at the box's edge on
   // that side (it spans rows the box spans, so it cannot reach past the edge
   // without overlapping the box).
+  cut_overlapping(box);
+  drop_contained_pieces();
+  keep_surviving_pieces();
+  add_pieces();
+}
+
+void FreeRegionPacker::cut_overlapping(const Rect& box) {
   pieces_.clear();
   piece_dist2_.clear();
   for (auto& v : by_side_) v.clear();
   for (auto& v : side_edges_) v.clear();
   for (auto& v : touching_) v.clear();
   std::size_t kept = 0;
-  Length short_side = 0, long_side = 0;  // over the survivors, then the pieces (may_fit())
+  Length short_side = 0, long_side = 0;  // over the survivors; the pieces follow in keep_surviving_pieces()
   const std::size_t n = rects_.size();
   const Length bx0 = box.x, by0 = box.y, bx1 = box.x1(), by1 = box.y1();
   for (std::size_t i = 0; i < n; ++i) {
@@ -287,13 +292,16 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
   }
   rects_.resize(kept);
   meta_.resize(kept);
+  max_short_ = short_side, max_long_ = long_side;
+}
+
+void FreeRegionPacker::drop_contained_pieces() {
   // A piece goes when another piece of its side contains it (of two equal
   // ones the later goes) or a survivor touching that side does. Pieces
   // dropped earlier still count as containers: whatever one contains, its
   // own container contains too, so the answer is the order-free one that
   // detail::prune_pieces gives, and each side's test is a branch-free scan
   // of three edges.
-  const std::size_t k = pieces_.size();
   for (std::size_t side = 0; side < 4; ++side) {
     const std::vector<std::uint32_t>& ids = by_side_[side];
     const SideEdges* e = side_edges_[side].data();
@@ -312,11 +320,15 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
       pieces_[ids[i]].w &= -static_cast<Length>(!dropped);  // zeroed without a branch: which pieces go is data
     }
   }
+}
+
+void FreeRegionPacker::keep_surviving_pieces() {
   // The survivors moved up without a branch (which pieces went is data),
   // then put into list order of the regions they were cut from (insertion:
   // a handful of pieces).
+  Length short_side = max_short_, long_side = max_long_;
   std::size_t out = 0;
-  for (std::size_t i = 0; i < k; ++i) {
+  for (std::size_t i = 0; i < pieces_.size(); ++i) {
     const Rect p = pieces_[i];
     const Length keep = -static_cast<Length>((p.w > 0) & (p.h > 0));  // all ones or zero: not empty()
     short_side = std::max(short_side, std::min(p.w, p.h) & keep);
@@ -337,7 +349,6 @@ void FreeRegionPacker::split_maximal(const Rect& box) {
     piece_dist2_[at] = d2;
   }
   pieces_.resize(out);
-  add_pieces();
   max_short_ = short_side, max_long_ = long_side;
 }
 

@@ -135,7 +135,18 @@ class FreeRegionPacker {
   /// Stored positions in list order.
   [[nodiscard]] std::vector<std::size_t> list_order() const;
   [[nodiscard]] std::optional<Candidate> find_by_objective(Length w, Length h) const;
+  // find()'s paths: firstfit and the scored objectives without a tie seed
+  // (the common, fast cases), and any built-in objective with one.
+  [[nodiscard]] std::optional<Candidate> find_nearest_fit(Length w, Length h) const;
+  [[nodiscard]] std::optional<Candidate> find_best_score(Length w, Length h) const;
+  [[nodiscard]] std::optional<Candidate> find_with_ties(Length w, Length h) const;
   void split_maximal(const Rect& box);
+  // split_maximal's stages: cut the regions the box overlaps into pieces
+  // (the others survive), drop pieces another piece or survivor contains,
+  // and keep the rest in list order.
+  void cut_overlapping(const Rect& box);
+  void drop_contained_pieces();
+  void keep_surviving_pieces();
   void split_guillotine(int index, const Rect& box);
   void update_side_bounds();
 
