@@ -159,6 +159,13 @@ struct Checker {
   }
   FT outside_area(const Shape& s) const { return s.area - overlap(s, tray); }
 
+  // The shapes of every item, prepared once; an item with a bad shape of any
+  // kind is reported and left out of the other checks.
+  std::vector<Shape> items, enlarged;
+  std::vector<std::vector<Shape>> zones;
+  std::vector<std::optional<Shape>> clear;
+  std::vector<bool> usable;
+
   void run() {
     tray = make_shape(rectangle(0, 0, in.tray_w, in.tray_h));
     if (!tray.ok || !(in.tray_w > 0) || !(in.tray_h > 0)) {
@@ -166,100 +173,102 @@ struct Checker {
       report.density_exact = "0";
       return;
     }
-    const std::size_t n = in.items.size();
-    std::vector<Shape> items(n), enlarged(n);
-    std::vector<std::vector<Shape>> zones(n);
-    std::vector<std::optional<Shape>> clear(n);
-    std::vector<bool> usable(n, false);
-    for (std::size_t i = 0; i < n; ++i) {
-      const ItemInput& it = in.items[i];
-      items[i] = make_shape(it.footprint);
-      usable[i] = items[i].ok;
-      if (!items[i].ok) add(Check::bad_polygon, int(i), -1, 0, fmt::format("{} {}", it.name, items[i].why));
-      if (it.enlarged) {
-        enlarged[i] = make_shape(*it.enlarged);
-        if (!enlarged[i].ok) {
-          add(Check::bad_polygon, int(i), -1, 0, fmt::format("enlarged box of {} {}", it.name, enlarged[i].why));
-          usable[i] = false;
-        }
-      } else {
-        enlarged[i] = items[i];
-      }
-      if (it.keep_clear) {
-        clear[i] = make_shape(*it.keep_clear);
-        if (!clear[i]->ok) {
-          add(Check::bad_polygon, int(i), -1, 0, fmt::format("safety gap of {} {}", it.name, clear[i]->why));
-          usable[i] = false;
-        }
-      }
-      for (const Polygon& z : it.jaw_zones) {
-        zones[i].push_back(make_shape(z));
-        if (!zones[i].back().ok) {
-          add(Check::bad_polygon, int(i), -1, 0, fmt::format("jaw zone of {} {}", it.name, zones[i].back().why));
-          usable[i] = false;
-        }
-      }
-    }
+    for (std::size_t i = 0; i < in.items.size(); ++i) prepare(in.items[i]);
     bool overlapping = false;
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < items.size(); ++i) {
       if (!usable[i]) continue;
-      const std::string& ni = in.items[i].name;
-      if (!inside_tray(items[i])) {
-        const FT a = outside_area(items[i]);
-        add(Check::item_outside_tray, int(i), -1, a, fmt::format("{} lies {} outside the tray", ni, area_text(mm2(a))));
-      }
-      for (std::size_t j = i + 1; j < n; ++j) {
-        if (!usable[j]) continue;
-        if (same_group(i, j)) {
-          overlapping = true;  // the density then needs the union
-          continue;
-        }
-        const FT a = overlap(items[i], items[j]);
-        if (a > 0) {
-          overlapping = true;
-          add(Check::items_overlap, int(i), int(j), a,
-              fmt::format("{} and {} overlap by {}", ni, in.items[j].name, area_text(mm2(a))));
-        }
-      }
-      if (clear[i]) {
-        if (!inside_tray(*clear[i])) {
-          const FT a = outside_area(*clear[i]);
-          add(Check::too_close, int(i), -1, a,
-              fmt::format("the safety gap of {} reaches {} beyond the tray wall", ni, area_text(mm2(a))));
-        }
-        for (std::size_t j = 0; j < n; ++j) {
-          if (j == i || !usable[j] || same_group(i, j)) continue;
-          const FT a = overlap(*clear[i], items[j]);
-          if (a > 0)
-            add(Check::too_close, int(i), int(j), a,
-                fmt::format("{} reaches {} into the safety gap of {}", in.items[j].name, area_text(mm2(a)), ni));
-        }
-      }
-      for (std::size_t z = 0; z < zones[i].size(); ++z) {
-        const Shape& zone = zones[i][z];
-        if (!inside_tray(zone)) {
-          const FT a = outside_area(zone);
-          add(Check::jaw_zone_outside_tray, int(i), -1, a,
-              fmt::format("jaw zone {} of {} reaches {} beyond the tray wall", z + 1, ni, area_text(mm2(a))));
-        }
-        for (std::size_t j = 0; j < n; ++j) {
-          if (j == i || !usable[j] || same_group(i, j)) continue;
-          const FT a = overlap(zone, items[j]);
-          if (a > 0)
-            add(Check::jaw_zone_blocked, int(i), int(j), a,
-                fmt::format("jaw zone {} of {} is blocked by {} ({})", z + 1, ni, in.items[j].name, area_text(mm2(a))));
-          else if (const FT g = clear[j] ? overlap(zone, *clear[j]) : FT(0); g > 0)
-            add(Check::too_close, int(i), int(j), g,
-                fmt::format("jaw zone {} of {} reaches {} into the safety gap of {}", z + 1, ni, area_text(mm2(g)),
-                            in.items[j].name));
-        }
-      }
+      overlapping |= check_item(i);
+      if (clear[i]) check_safety_gap(i);
+      for (std::size_t z = 0; z < zones[i].size(); ++z) check_jaw_zone(i, z);
     }
-    if (in.check_free_regions) check_free_regions(enlarged, usable);
-    density(items, usable, overlapping);
+    if (in.check_free_regions) check_free_regions();
+    density(overlapping);
   }
 
-  void check_free_regions(const std::vector<Shape>& enlarged, const std::vector<bool>& usable) {
+  /// A usable shape from `poly`, or one reported as `what` of the item.
+  Shape prepared(const Polygon& poly, const std::string& what, bool& ok) {
+    Shape s = make_shape(poly);
+    if (!s.ok) {
+      add(Check::bad_polygon, int(items.size()), -1, 0, fmt::format("{} {}", what, s.why));
+      ok = false;
+    }
+    return s;
+  }
+
+  void prepare(const ItemInput& it) {
+    bool ok = true;
+    Shape item = prepared(it.footprint, it.name, ok);
+    enlarged.push_back(it.enlarged ? prepared(*it.enlarged, "enlarged box of " + it.name, ok) : item);
+    clear.push_back(it.keep_clear ? std::optional(prepared(*it.keep_clear, "safety gap of " + it.name, ok)) : std::nullopt);
+    zones.emplace_back();
+    for (const Polygon& z : it.jaw_zones) zones.back().push_back(prepared(z, "jaw zone of " + it.name, ok));
+    items.push_back(std::move(item));
+    usable.push_back(ok);
+  }
+
+  /// The item inside the tray and clear of the later items; whether it
+  /// overlaps any (the density then needs the union).
+  bool check_item(std::size_t i) {
+    const std::string& ni = in.items[i].name;
+    if (!inside_tray(items[i])) {
+      const FT a = outside_area(items[i]);
+      add(Check::item_outside_tray, int(i), -1, a, fmt::format("{} lies {} outside the tray", ni, area_text(mm2(a))));
+    }
+    bool overlapping = false;
+    for (std::size_t j = i + 1; j < items.size(); ++j) {
+      if (!usable[j]) continue;
+      if (same_group(i, j)) {
+        overlapping = true;
+        continue;
+      }
+      const FT a = overlap(items[i], items[j]);
+      if (a > 0) {
+        overlapping = true;
+        add(Check::items_overlap, int(i), int(j), a,
+            fmt::format("{} and {} overlap by {}", ni, in.items[j].name, area_text(mm2(a))));
+      }
+    }
+    return overlapping;
+  }
+
+  void check_safety_gap(std::size_t i) {
+    const std::string& ni = in.items[i].name;
+    if (!inside_tray(*clear[i])) {
+      const FT a = outside_area(*clear[i]);
+      add(Check::too_close, int(i), -1, a,
+          fmt::format("the safety gap of {} reaches {} beyond the tray wall", ni, area_text(mm2(a))));
+    }
+    for (std::size_t j = 0; j < items.size(); ++j) {
+      if (j == i || !usable[j] || same_group(i, j)) continue;
+      const FT a = overlap(*clear[i], items[j]);
+      if (a > 0)
+        add(Check::too_close, int(i), int(j), a,
+            fmt::format("{} reaches {} into the safety gap of {}", in.items[j].name, area_text(mm2(a)), ni));
+    }
+  }
+
+  void check_jaw_zone(std::size_t i, std::size_t z) {
+    const std::string& ni = in.items[i].name;
+    const Shape& zone = zones[i][z];
+    if (!inside_tray(zone)) {
+      const FT a = outside_area(zone);
+      add(Check::jaw_zone_outside_tray, int(i), -1, a,
+          fmt::format("jaw zone {} of {} reaches {} beyond the tray wall", z + 1, ni, area_text(mm2(a))));
+    }
+    for (std::size_t j = 0; j < items.size(); ++j) {
+      if (j == i || !usable[j] || same_group(i, j)) continue;
+      const FT a = overlap(zone, items[j]);
+      if (a > 0)
+        add(Check::jaw_zone_blocked, int(i), int(j), a,
+            fmt::format("jaw zone {} of {} is blocked by {} ({})", z + 1, ni, in.items[j].name, area_text(mm2(a))));
+      else if (const FT g = clear[j] ? overlap(zone, *clear[j]) : FT(0); g > 0)
+        add(Check::too_close, int(i), int(j), g,
+            fmt::format("jaw zone {} of {} reaches {} into the safety gap of {}", z + 1, ni, area_text(mm2(g)),
+                        in.items[j].name));
+    }
+  }
+
+  void check_free_regions() {
     std::vector<Shape> regions;
     bool all_ok = true;
     for (std::size_t r = 0; r < in.free_regions.size(); ++r) {
@@ -371,7 +380,7 @@ struct Checker {
                       invented_at.empty() ? "" : ", e.g. " + invented_at));
   }
 
-  void density(const std::vector<Shape>& items, const std::vector<bool>& usable, bool overlapping) {
+  void density(bool overlapping) {
     FT covered = 0;
     if (!overlapping) {
       ExactSum sum;
@@ -420,7 +429,7 @@ std::string_view name(Check c) {
 std::string_view cgal_version() noexcept { return CGAL_VERSION_STR; }
 
 Report validate(const LayoutInput& layout) {
-  Checker c{layout, {}, {}};
+  Checker c{layout, {}, {}, {}, {}, {}, {}, {}};
   c.run();
   return std::move(c.report);
 }
