@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 #include <opencv2/imgproc.hpp>
 
 #include "exact_region.hpp"
@@ -49,95 +50,116 @@ const std::vector<Outcome>& all_outcomes() {
   return all;
 }
 
+namespace {
+
+/// One grasp's simulation: the jaws descend open, close, and hold the target.
+struct GraspSimulation {
+  const Frame f;
+  const std::vector<ExactRegion> regions;
+  const std::size_t target;
+  const double half_open, jaw_thickness, half_length;
+  std::vector<bool> below;  // objects under the target, beneath the jaws
+
+  GraspSimulation(const Grasp& g, const std::vector<vision::TruthObject>& objects, int target_index, const Gripper& gr)
+      : f(g),
+        regions(exact_regions(objects)),
+        target(static_cast<std::size_t>(target_index)),
+        half_open(g.opening_mm / 2),
+        jaw_thickness(gr.jaw_thickness_mm),
+        half_length(gr.jaw_length_mm / 2),
+        below(objects_below(objects)) {}
+
+  static std::vector<ExactRegion> exact_regions(const std::vector<vision::TruthObject>& objects) {
+    std::vector<ExactRegion> r;
+    r.reserve(objects.size());
+    for (const auto& o : objects) r.emplace_back(o.parts, o.holes);
+    return r;
+  }
+
+  /// Objects under the target (earlier and overlapping it) are below the
+  /// jaws: those overlapping the target's bounding box in the grasp frame (a
+  /// conservative "lies under").
+  [[nodiscard]] std::vector<bool> objects_below(const std::vector<vision::TruthObject>& objects) const {
+    double u0 = kFar, u1 = -kFar, v0 = kFar, v1 = -kFar;
+    for (const auto& part : objects[target].parts)
+      for (const auto& p : part) {
+        u0 = std::min(u0, f.u(p)), u1 = std::max(u1, f.u(p));
+        v0 = std::min(v0, f.v(p)), v1 = std::max(v1, f.v(p));
+      }
+    std::vector<bool> b(objects.size(), false);
+    for (std::size_t i = 0; i < target && i < objects.size(); ++i) b[i] = !regions[i].clip(f.window(u0, u1, v0, v1)).empty();
+    return b;
+  }
+
+  /// 1. Descent: the first object either open jaw meets, or -1.
+  [[nodiscard]] int descent_collision() const {
+    for (std::size_t i = 0; i < regions.size(); ++i)
+      if (!below[i])
+        for (int s : {+1, -1}) {
+          const double u0 = s > 0 ? half_open : -half_open - jaw_thickness;
+          const double u1 = s > 0 ? half_open + jaw_thickness : -half_open;
+          if (!regions[i].clip(f.window(u0, u1, -half_length, half_length)).empty()) return static_cast<int>(i);
+        }
+    return -1;
+  }
+
+  /// 2. Closing: the jaw on side `s` sweeps the strip |v| <= half length from
+  /// the open position inwards and stops at the first point it meets; the
+  /// object it meets (-1: none) and where, as u.
+  [[nodiscard]] std::pair<int, double> first_contact(int s) const {
+    double first = -kFar;  // as s * u: larger = met earlier
+    int first_obj = -1;
+    const auto swept = s > 0 ? f.window(-kFar, half_open, -half_length, half_length)
+                             : f.window(-half_open, kFar, -half_length, half_length);
+    for (std::size_t i = 0; i < regions.size(); ++i) {
+      if (below[i]) continue;
+      for (const auto& q : regions[i].clip(swept))
+        if (s * f.u(q) > first) first = s * f.u(q), first_obj = static_cast<int>(i);
+    }
+    return {first_obj, s * first};
+  }
+
+  /// 3. The target's extent along the jaw closed at `face` on `side`, within
+  /// the pads' compliance: {lo, hi} in v.
+  [[nodiscard]] std::pair<double, double> contact_interval(int side, double face, double compliance) const {
+    double lo = kFar, hi = -kFar;
+    const auto band = side == 0 ? f.window(face - compliance, face, -half_length, half_length)
+                                : f.window(face, face + compliance, -half_length, half_length);
+    for (const auto& q : regions[target].clip(band)) lo = std::min(lo, f.v(q)), hi = std::max(hi, f.v(q));
+    return {lo, hi};
+  }
+};
+
+}  // namespace
+
 Evaluation evaluate_grasp(const Grasp& g, const std::vector<vision::TruthObject>& objects, int target,
                           const Gripper& gr, const EvalParams& ep) {
   Evaluation ev;
-  const Frame f(g);
-  std::vector<ExactRegion> regions;
-  regions.reserve(objects.size());
-  for (const auto& o : objects) regions.emplace_back(o.parts, o.holes);
-  const auto t = static_cast<std::size_t>(target);
-  const double half_open = g.opening_mm / 2, T = gr.jaw_thickness_mm, hl = gr.jaw_length_mm / 2;
-  // Objects under the target (earlier and overlapping it) are below the jaws:
-  // those overlapping the target's bounding box in the grasp frame (a
-  // conservative "lies under").
-  double tu0 = kFar, tu1 = -kFar, tv0 = kFar, tv1 = -kFar;
-  for (const auto& part : objects[t].parts)
-    for (const auto& p : part) {
-      tu0 = std::min(tu0, f.u(p));
-      tu1 = std::max(tu1, f.u(p));
-      tv0 = std::min(tv0, f.v(p));
-      tv1 = std::max(tv1, f.v(p));
-    }
-  std::vector<bool> below(objects.size(), false);
-  for (std::size_t i = 0; i < t && i < objects.size(); ++i) below[i] = !regions[i].clip(f.window(tu0, tu1, tv0, tv1)).empty();
-  // 1. Descent: the open jaws against every object.
-  for (std::size_t i = 0; i < objects.size(); ++i)
-    if (!below[i])
-      for (int s : {+1, -1}) {
-        const double u0 = s > 0 ? half_open : -half_open - T, u1 = s > 0 ? half_open + T : -half_open;
-        if (!regions[i].clip(f.window(u0, u1, -hl, hl)).empty()) {
-          ev.outcome = Outcome::collision_on_descent;
-          ev.collided_with = static_cast<int>(i);
-          return ev;
-        }
-      }
-  // 2. Closing: each jaw sweeps the strip |v| <= hl from the open position
-  // inwards and stops at the first point it meets.
+  const GraspSimulation sim(g, objects, target, gr);
+  const auto fail = [&](Outcome o, int with = -1) {
+    ev.outcome = o;
+    ev.collided_with = with;
+    return ev;
+  };
+  if (const int hit = sim.descent_collision(); hit >= 0) return fail(Outcome::collision_on_descent, hit);
   double contact_u[2] = {0, 0};
   for (int side = 0; side < 2; ++side) {
-    const int s = side == 0 ? +1 : -1;
-    double first = -kFar;  // as s * u: larger = met earlier
-    int first_obj = -1;
-    const auto swept = s > 0 ? f.window(-kFar, half_open, -hl, hl) : f.window(-half_open, kFar, -hl, hl);
-    for (std::size_t i = 0; i < objects.size(); ++i) {
-      if (below[i]) continue;
-      for (const auto& q : regions[i].clip(swept))
-        if (s * f.u(q) > first) {
-          first = s * f.u(q);
-          first_obj = static_cast<int>(i);
-        }
-    }
-    if (first_obj < 0) {
-      ev.outcome = Outcome::no_contact;
-      return ev;
-    }
-    if (first_obj != target) {
-      ev.outcome = Outcome::collision_on_descent;
-      ev.collided_with = first_obj;
-      return ev;
-    }
-    contact_u[side] = s * first;
+    const auto [obj, u] = sim.first_contact(side == 0 ? +1 : -1);
+    if (obj < 0) return fail(Outcome::no_contact);
+    if (obj != target) return fail(Outcome::collision_on_descent, obj);
+    contact_u[side] = u;
   }
   ev.final_width_mm = contact_u[0] - contact_u[1];
   ev.centre_offset_mm = -(contact_u[0] + contact_u[1]) / 2;
-  if (ev.final_width_mm > gr.max_opening_mm) {
-    ev.outcome = Outcome::too_wide;
-    return ev;
-  }
-  // 3. Contact intervals along the jaws: the target within the pads'
-  // compliance of each closed face.
+  if (ev.final_width_mm > gr.max_opening_mm) return fail(Outcome::too_wide);
   double lo[2], hi[2];
   for (int side = 0; side < 2; ++side) {
-    const double face = contact_u[side];
-    lo[side] = kFar;
-    hi[side] = -kFar;
-    const auto band = side == 0 ? f.window(face - ep.compliance_mm, face, -hl, hl) : f.window(face, face + ep.compliance_mm, -hl, hl);
-    for (const auto& q : regions[t].clip(band)) {
-      lo[side] = std::min(lo[side], f.v(q));
-      hi[side] = std::max(hi[side], f.v(q));
-    }
+    std::tie(lo[side], hi[side]) = sim.contact_interval(side, contact_u[side], ep.compliance_mm);
     ev.contact_mm[side] = std::max(0.0, hi[side] - lo[side]);
   }
   const double gap = std::max({0.0, lo[0] - hi[1], lo[1] - hi[0]});
-  if (gap > gr.friction * ev.final_width_mm) {
-    ev.outcome = Outcome::not_antipodal;
-    return ev;
-  }
-  if (std::min(ev.contact_mm[0], ev.contact_mm[1]) < ep.min_contact_mm) {
-    ev.outcome = Outcome::contact_too_short;
-    return ev;
-  }
+  if (gap > gr.friction * ev.final_width_mm) return fail(Outcome::not_antipodal);
+  if (std::min(ev.contact_mm[0], ev.contact_mm[1]) < ep.min_contact_mm) return fail(Outcome::contact_too_short);
   ev.outcome = Outcome::success;
   return ev;
 }
