@@ -90,6 +90,35 @@ struct Search {
   std::vector<Pt> q;
 };
 
+/// Whether the profile's whole width, with clearance, fits the opening.
+bool whole_width_fits(const Profile& pr, const core::Gripper& gr) {
+  double top = -kInf, bottom = kInf;
+  for (int j = 0; j < pr.n; ++j) {
+    top = std::max(top, pr.hi[static_cast<std::size_t>(j)]);
+    bottom = std::min(bottom, pr.lo[static_cast<std::size_t>(j)]);
+  }
+  return top - bottom + 2 * gr.jaw_clearance_mm <= gr.max_opening_mm;
+}
+
+/// A candidate's rating in [0, 1]: contact length, friction reserve,
+/// nearness to the centroid (cu, cv) and room left in the opening.
+double rate(const Candidate& c, double gap, double cu, double cv, const core::Gripper& gr, const AntipodalParams& prm) {
+  const double along = (c.vc - cv) / prm.centroid_sigma_mm, across = (c.uc - cu) / prm.centroid_sigma_mm;
+  return 0.4 * std::min(1.0, c.contact / gr.jaw_length_mm) + 0.2 * (1 - gap / (gr.friction * c.width + 1e-9)) +
+         0.2 / (1 + along * along + across * across) +
+         0.2 * std::clamp((gr.max_opening_mm - c.opening) / gr.max_opening_mm, 0.0, 1.0);
+}
+
+/// Keeps a direction's best `keep` candidates (those from `first` on), best
+/// first: the rest never reach the robustness checks.
+void keep_best(std::vector<Candidate>& cands, std::size_t first, const Candidate& c, int keep) {
+  auto pos = cands.end();
+  while (pos != cands.begin() + static_cast<std::ptrdiff_t>(first) && (pos - 1)->score < c.score) --pos;
+  if (pos - cands.begin() - static_cast<std::ptrdiff_t>(first) >= keep) return;
+  cands.insert(pos, c);
+  if (cands.size() - first > static_cast<std::size_t>(keep)) cands.pop_back();
+}
+
 /// One closing direction: every jaw position along the jaws.
 void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt>& Q, const Pt& centroid,
                     const core::Gripper& gr, const AntipodalParams& prm, Search& out) {
@@ -114,68 +143,40 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
   for (const Pt& p : Q) out.q.push_back({d.u(p), d.v(p)});
   const double cu = d.u(centroid), cv = d.v(centroid);
   const int step = std::max(1, static_cast<int>(std::lround(prm.offset_step_mm / prm.bin_mm)));
-  const double T = gr.jaw_thickness_mm, cl = gr.jaw_clearance_mm;
   const std::size_t first = out.cands.size();
   double longest = -kInf;
-  {
-    double top = -kInf, bottom = kInf;
-    for (int j = 0; j < pr.n; ++j) {
-      top = std::max(top, pr.hi[static_cast<std::size_t>(j)]);
-      bottom = std::min(bottom, pr.lo[static_cast<std::size_t>(j)]);
-    }
-    out.whole_fits = out.whole_fits || top - bottom + 2 * gr.jaw_clearance_mm <= gr.max_opening_mm;
-  }
+  out.whole_fits = out.whole_fits || whole_width_fits(pr, gr);
   for (int k = H; k + H <= pr.n; k += step) {
     const auto K = static_cast<std::size_t>(k);
     if (!std::isfinite(out.core_hi[K]) || !std::isfinite(out.core_lo[K])) continue;
-    const double fhi = out.core_hi[K], flo = out.core_lo[K], width = fhi - flo;
-    const double a = union_of_strips ? std::max(out.core_hi[K - UE], out.core_hi[K + UE]) : out.ext_hi[K];
-    const double b = union_of_strips ? std::min(out.core_lo[K - UE], out.core_lo[K + UE]) : out.ext_lo[K];
-    const double opening = a - b + 2 * cl;
-    if (opening > gr.max_opening_mm) continue;
-    out.any_fits = true;
-    double lo[2], hi[2];
-    if (!detail::contact_interval(pr, k - H, k + H, true, fhi, prm.compliance_mm, lo[0], hi[0]) ||
-        !detail::contact_interval(pr, k - H, k + H, false, flo, prm.compliance_mm, lo[1], hi[1]))
-      continue;
-    // Bins are counted whole; the contact is at least one bin shorter.
-    const double contact = std::min(hi[0] - lo[0], hi[1] - lo[1]) - prm.bin_mm;
-    longest = std::max(longest, contact);
-    if (contact < prm.min_contact_mm) continue;
-    out.any_long = true;
-    const double gap = std::max({0.0, lo[0] - hi[1], lo[1] - hi[0]});
-    if (gap > prm.friction_share * gr.friction * width) continue;
-    out.any_antipodal = true;
-    const double uc = (a + b) / 2, vc = pr.v_at(k), half = opening / 2;
-    const double reach_v = gr.jaw_length_mm / 2 + prm.jaw_end_margin_mm + prm.obstacle_margin_mm;
-    const double reach_u = half + T + prm.obstacle_margin_mm;
-    const bool blocked = std::any_of(out.q.begin(), out.q.end(), [&](const Pt& p) {
-      return std::fabs(p.y - vc) <= reach_v && std::fabs(p.x - uc) <= reach_u;
-    });
-    if (blocked) continue;
     Candidate c;
     c.theta = theta;
-    c.uc = uc;
-    c.vc = vc;
-    c.opening = opening;
-    c.width = width;
-    c.face_hi = fhi;
-    c.face_lo = flo;
-    for (int s = 0; s < 2; ++s) {
-      c.c_lo[s] = lo[s];
-      c.c_hi[s] = hi[s];
-    }
-    c.contact = contact;
-    const double along = (vc - cv) / prm.centroid_sigma_mm, across = (uc - cu) / prm.centroid_sigma_mm;
-    c.score = 0.4 * std::min(1.0, contact / gr.jaw_length_mm) + 0.2 * (1 - gap / (gr.friction * width + 1e-9)) +
-              0.2 / (1 + along * along + across * across) +
-              0.2 * std::clamp((gr.max_opening_mm - opening) / gr.max_opening_mm, 0.0, 1.0);
-    // Keep the direction's best few, best first (the rest never reach the robustness checks).
-    auto pos = out.cands.end();
-    while (pos != out.cands.begin() + static_cast<std::ptrdiff_t>(first) && (pos - 1)->score < c.score) --pos;
-    if (pos - out.cands.begin() - static_cast<std::ptrdiff_t>(first) >= prm.per_direction) continue;
-    out.cands.insert(pos, c);
-    if (out.cands.size() - first > static_cast<std::size_t>(prm.per_direction)) out.cands.pop_back();
+    c.face_hi = out.core_hi[K], c.face_lo = out.core_lo[K], c.width = c.face_hi - c.face_lo;
+    const double a = union_of_strips ? std::max(out.core_hi[K - UE], out.core_hi[K + UE]) : out.ext_hi[K];
+    const double b = union_of_strips ? std::min(out.core_lo[K - UE], out.core_lo[K + UE]) : out.ext_lo[K];
+    c.opening = a - b + 2 * gr.jaw_clearance_mm;
+    if (c.opening > gr.max_opening_mm) continue;
+    out.any_fits = true;
+    if (!detail::contact_interval(pr, k - H, k + H, true, c.face_hi, prm.compliance_mm, c.c_lo[0], c.c_hi[0]) ||
+        !detail::contact_interval(pr, k - H, k + H, false, c.face_lo, prm.compliance_mm, c.c_lo[1], c.c_hi[1]))
+      continue;
+    // Bins are counted whole; the contact is at least one bin shorter.
+    c.contact = std::min(c.c_hi[0] - c.c_lo[0], c.c_hi[1] - c.c_lo[1]) - prm.bin_mm;
+    longest = std::max(longest, c.contact);
+    if (c.contact < prm.min_contact_mm) continue;
+    out.any_long = true;
+    const double gap = std::max({0.0, c.c_lo[0] - c.c_hi[1], c.c_lo[1] - c.c_hi[0]});
+    if (gap > prm.friction_share * gr.friction * c.width) continue;
+    out.any_antipodal = true;
+    c.uc = (a + b) / 2, c.vc = pr.v_at(k);
+    const double reach_v = gr.jaw_length_mm / 2 + prm.jaw_end_margin_mm + prm.obstacle_margin_mm;
+    const double reach_u = c.opening / 2 + gr.jaw_thickness_mm + prm.obstacle_margin_mm;
+    const bool blocked = std::any_of(out.q.begin(), out.q.end(), [&](const Pt& p) {
+      return std::fabs(p.y - c.vc) <= reach_v && std::fabs(p.x - c.uc) <= reach_u;
+    });
+    if (blocked) continue;
+    c.score = rate(c, gap, cu, cv, gr, prm);
+    keep_best(out.cands, first, c, prm.per_direction);
   }
   out.near_miss.emplace_back(longest, theta);
 }
