@@ -539,88 +539,106 @@ std::map<StreamKey, double> best_offline(const std::vector<PackRow>& rows, std::
 }
 }  // namespace
 
-std::string density_table(const std::vector<PackRow>& rows) {
-  // (margins, class, algorithm) -> sum, count; keep first-seen orders.
+namespace {
+
+/// The pack rows gathered by (margins, class, algorithm), in first-seen orders.
+struct DensityCells {
+  using CellKey = std::tuple<std::size_t, std::string, std::string>;
   std::vector<std::string> classes, algorithms;
   std::vector<packing::Margins> margins;
-  std::map<std::tuple<std::size_t, std::string, std::string>, std::pair<double, int>> acc;
-  std::map<std::pair<std::size_t, std::string>, double> best;
-  // (margins, class, algorithm) -> problem -> sum, count over its arrival orders and rows
-  std::map<std::tuple<std::size_t, std::string, std::string>, std::map<int, std::pair<double, int>>> problems;
-  const auto paper_objective = [](std::string_view a) {  // the algorithms a split rule applies to
+  std::map<CellKey, std::pair<double, int>> sum;              // density sum, rows
+  std::map<std::pair<std::size_t, std::string>, double> best;  // (margins, algorithm) -> best row
+  std::map<CellKey, std::map<int, std::pair<double, int>>> problems;  // per problem: over its arrival orders
+  std::size_t name_width = 6;
+};
+
+DensityCells gather_densities(const std::vector<PackRow>& rows) {
+  DensityCells d;
+  const auto takes_split = [](std::string_view a) {  // the algorithms a split rule applies to
     const auto alg = packing::parse_algorithm(a);
     return alg && alg->info().takes_split_rule;
   };
   std::vector<std::string> splits;
   for (const PackRow& r : rows)
-    if (paper_objective(r.algorithm)) first_seen(splits, r.split);
+    if (takes_split(r.algorithm)) first_seen(splits, r.split);
   for (const PackRow& r : rows) {
-    first_seen(classes, r.label);
-    const std::string alg = r.algorithm + (paper_objective(r.algorithm) && splits.size() > 1 ? "/" + r.split : "");
-    first_seen(algorithms, alg);
-    const std::size_t m = first_seen(margins, r.margins);
-    auto& acc_cell = acc[{m, r.label, alg}];
-    acc_cell.first += r.density;
-    acc_cell.second += 1;
-    auto& per_problem = problems[{m, r.label, alg}][r.problem];
-    per_problem.first += r.density;
-    per_problem.second += 1;
-    auto& b = best[{m, alg}];
+    first_seen(d.classes, r.label);
+    const std::string alg = r.algorithm + (takes_split(r.algorithm) && splits.size() > 1 ? "/" + r.split : "");
+    first_seen(d.algorithms, alg);
+    const std::size_t m = first_seen(d.margins, r.margins);
+    auto& cell = d.sum[{m, r.label, alg}];
+    cell.first += r.density, cell.second += 1;
+    auto& per_problem = d.problems[{m, r.label, alg}][r.problem];
+    per_problem.first += r.density, per_problem.second += 1;
+    auto& b = d.best[{m, alg}];
     b = std::max(b, r.density);
   }
-  std::string out;
-  for (std::size_t m = 0; m < margins.size(); ++m) {
-    out += "Mean density (%) — " + margins_heading(margins[m]) + "\n";
-    std::size_t width = 6;
-    for (const auto& a : algorithms) width = std::max(width, a.size());
-    out += fmt::format("{:<{}}", "algorithm", width + 1);
-    for (const auto& c : classes) out += fmt::format("{:>7}", c);
-    out += fmt::format("{:>7}{:>7}\n", "all", "best");
-    for (const auto& a : algorithms) {
-      out += fmt::format("{:<{}}", a, width + 1);
-      double sum = 0;
-      int n = 0;
-      for (const auto& c : classes) {
-        const auto it = acc.find({m, c, a});
-        if (it == acc.end()) {
-          out += fmt::format("{:>7}", "-");
-          continue;
-        }
-        out += fmt::format("{:>7.1f}", 100.0 * it->second.first / it->second.second);
-        sum += it->second.first;
-        n += it->second.second;
+  for (const auto& a : d.algorithms) d.name_width = std::max(d.name_width, a.size());
+  return d;
+}
+
+std::string mean_table(const DensityCells& d, std::size_t m) {
+  std::string out = fmt::format("{:<{}}", "algorithm", d.name_width + 1);
+  for (const auto& c : d.classes) out += fmt::format("{:>7}", c);
+  out += fmt::format("{:>7}{:>7}\n", "all", "best");
+  for (const auto& a : d.algorithms) {
+    out += fmt::format("{:<{}}", a, d.name_width + 1);
+    double sum = 0;
+    int n = 0;
+    for (const auto& c : d.classes) {
+      const auto it = d.sum.find({m, c, a});
+      if (it == d.sum.end()) {
+        out += fmt::format("{:>7}", "-");
+        continue;
       }
-      out += fmt::format("{:>7.1f}{:>7.1f}\n", n ? 100.0 * sum / n : 0.0, 100.0 * best[{m, a}]);
+      out += fmt::format("{:>7.1f}", 100.0 * it->second.first / it->second.second);
+      sum += it->second.first;
+      n += it->second.second;
     }
-    // The uncertainty of those means over the problems drawn: each problem's
-    // mean over its arrival orders is one value, resampled (seeded, so the
-    // summary is reproducible).
-    out += "95 % CI of the mean (%), bootstrap over problems (2,000 resamples, seeded)\n";
-    out += fmt::format("{:<{}}", "algorithm", width + 1);
-    for (const auto& c : classes) out += fmt::format("{:>12}", c);
-    out += fmt::format("{:>12}\n", "all");
-    for (const auto& a : algorithms) {
-      out += fmt::format("{:<{}}", a, width + 1);
-      std::vector<double> all;
-      const auto cell = [&](const std::vector<double>& v, std::uint64_t salt) {
-        const MeanInterval ci = bootstrap_interval(v, core::mix_seed(core::fnv1a64(a), salt));
-        return std::isnan(ci.low) ? fmt::format("{:>12}", "-") : fmt::format("{:>12}", fmt::format("{:.1f}-{:.1f}", 100 * ci.low, 100 * ci.high));
-      };
-      for (std::size_t c = 0; c < classes.size(); ++c) {
-        const auto it = problems.find({m, classes[c], a});
-        if (it == problems.end()) {
-          out += fmt::format("{:>12}", "-");
-          continue;
-        }
-        std::vector<double> v;
-        for (const auto& [problem, sc] : it->second) v.push_back(sc.first / sc.second);
-        all.insert(all.end(), v.begin(), v.end());
-        out += cell(v, c + 1);
-      }
-      out += cell(all, 0) + "\n";
-    }
-    out += "\n";
+    const auto b = d.best.find({m, a});
+    out += fmt::format("{:>7.1f}{:>7.1f}\n", n ? 100.0 * sum / n : 0.0, b == d.best.end() ? 0.0 : 100.0 * b->second);
   }
+  return out;
+}
+
+/// The uncertainty of the means over the problems drawn: each problem's mean
+/// over its arrival orders is one value, resampled (seeded, so the summary is
+/// reproducible).
+std::string interval_table(const DensityCells& d, std::size_t m) {
+  std::string out = "95 % CI of the mean (%), bootstrap over problems (2,000 resamples, seeded)\n";
+  out += fmt::format("{:<{}}", "algorithm", d.name_width + 1);
+  for (const auto& c : d.classes) out += fmt::format("{:>12}", c);
+  out += fmt::format("{:>12}\n", "all");
+  for (const auto& a : d.algorithms) {
+    out += fmt::format("{:<{}}", a, d.name_width + 1);
+    std::vector<double> all;
+    const auto cell = [&](const std::vector<double>& v, std::uint64_t salt) {
+      const MeanInterval ci = bootstrap_interval(v, core::mix_seed(core::fnv1a64(a), salt));
+      return std::isnan(ci.low) ? fmt::format("{:>12}", "-") : fmt::format("{:>12}", fmt::format("{:.1f}-{:.1f}", 100 * ci.low, 100 * ci.high));
+    };
+    for (std::size_t c = 0; c < d.classes.size(); ++c) {
+      const auto it = d.problems.find({m, d.classes[c], a});
+      if (it == d.problems.end()) {
+        out += fmt::format("{:>12}", "-");
+        continue;
+      }
+      std::vector<double> v;
+      for (const auto& [problem, sc] : it->second) v.push_back(sc.first / sc.second);
+      all.insert(all.end(), v.begin(), v.end());
+      out += cell(v, c + 1);
+    }
+    out += cell(all, 0) + "\n";
+  }
+  return out;
+}
+
+}  // namespace
+
+std::string density_table(const std::vector<PackRow>& rows) {
+  const DensityCells d = gather_densities(rows);
+  std::string out;
+  for (std::size_t m = 0; m < d.margins.size(); ++m)
+    out += "Mean density (%) — " + margins_heading(d.margins[m]) + "\n" + mean_table(d, m) + interval_table(d, m) + "\n";
   return out;
 }
 

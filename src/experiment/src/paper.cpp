@@ -274,6 +274,71 @@ std::string significance_section(const std::string& density_csv, const std::vect
   return md;
 }
 
+std::string grasp_section(const io::CsvTable& success, const Reference& ref) {
+  std::map<std::string, std::pair<int, int>> per;
+  std::map<std::string, std::map<std::string, int>> causes;
+  for (std::size_t r = 0; r < success.size(); ++r) {
+    auto& c = per[std::string(success.text(r, "object"))];
+    ++c.second;
+    const std::string out(success.text(r, "outcome")), status(success.text(r, "status"));
+    if (out == "success") ++c.first;
+    else ++causes[std::string(success.text(r, "object"))][out.empty() ? "plan:" + status : out];
+  }
+  std::string md = fmt::format("## Grasp planning (paper Figure 4: {} trials per object on the real robot)\n\n"
+                               "| object | trials | success | failure causes |\n|---|---|---|---|\n",
+                               ref["grasp_trials_per_object"]);
+  for (const auto& [obj, c] : per) {
+    std::string why;
+    for (const auto& [k, v] : causes[obj]) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", k, v);
+    md += fmt::format("| {} | {} | {:.0f} % | {} |\n", obj, c.second, 100.0 * c.first / std::max(c.second, 1),
+                      why.empty() ? "-" : why);
+  }
+  return md;
+}
+
+std::string timing_section(const io::CsvTable& timing, const std::optional<io::CsvTable>& delivery_t, const Reference& ref) {
+  std::vector<double> ms;
+  for (std::size_t r = 0; r < timing.size(); ++r)
+    if (!timing.text(r, "plan_ms").empty()) ms.push_back(timing.number(r, "plan_ms", 0, 1e9));
+  double plan_us_max = 0, delivery_us_sum = 0;
+  std::size_t delivery_runs = 0;
+  for (std::size_t r = 0; delivery_t && r < delivery_t->size(); ++r) {
+    if (delivery_t->text(r, "plan_us_max").empty()) continue;
+    plan_us_max = std::max(plan_us_max, delivery_t->number(r, "plan_us_max", 0, 1e12));
+    const auto items = static_cast<std::size_t>(delivery_t->integer(r, "items", 0, INT64_MAX));
+    delivery_us_sum += delivery_t->number(r, "plan_us_mean", 0, 1e12) * static_cast<double>(items);
+    delivery_runs += items;
+  }
+  const double total = mean(ms) + plan_us_max / 1000;
+  return fmt::format("\n## Computation time (one thread, {} runs, object model included)\n\n"
+                     "| quantity | paper | graspack |\n|---|---|---|\n"
+                     "| grasp planner, mean | {} ms | {:.2f} ms |\n| grasp planner, median | – | {:.2f} ms |\n"
+                     "| grasp planner, p99 | – | {:.2f} ms |\n| grasp planner, max | {} ms | {:.2f} ms |\n"
+                     "| delivery planner, mean per object ({} runs) | – | {:.4f} ms |\n"
+                     "| delivery planner, max per object | {} ms | {:.3f} ms |\n"
+                     "| total (mean grasp + max delivery) | < {} ms | {:.2f} ms |\n\n",
+                     ms.size(), ref["grasp_plan_mean_ms"], mean(ms), quantile(ms, 0.5), quantile(ms, 0.99),
+                     ref["grasp_plan_max_ms"], quantile(ms, 1.0), delivery_runs,
+                     delivery_us_sum / static_cast<double>(std::max<std::size_t>(delivery_runs, 1)) / 1000,
+                     ref["delivery_plan_max_ms"], plan_us_max / 1000, ref["total_plan_ms"], total);
+}
+
+std::string tidy_section(const io::CsvTable& tidy) {
+  std::map<std::string, std::array<int, 3>> ts;
+  for (std::size_t r = 0; r < tidy.size(); ++r) {
+    auto& a = ts[std::string(tidy.text(r, "errors"))];
+    a[0] += static_cast<int>(tidy.integer(r, "objects", 0, 1000));
+    a[1] += static_cast<int>(tidy.integer(r, "moved", 0, 1000));
+    a[2] += static_cast<int>(tidy.integer(r, "regraspable", 0, 1000));
+  }
+  std::string md = "## Tidy-up (paper: the system tidies a table and every stored object is regraspable)\n\n"
+                   "| robot errors | objects | delivered | regraspable of delivered |\n|---|---|---|---|\n";
+  for (const auto& [level, a] : ts)
+    md += fmt::format("| {} | {} | {} ({:.0f} %) | {} ({:.0f} %) |\n", level, a[0], a[1], 100.0 * a[1] / std::max(a[0], 1),
+                      a[2], 100.0 * a[2] / std::max(a[1], 1));
+  return md;
+}
+
 }  // namespace
 
 std::string paper_summary(const std::string& results_dir, const std::string& reference_csv) {
@@ -294,68 +359,10 @@ std::string paper_summary(const std::string& results_dir, const std::string& ref
   } else {
     md += "## Delivery planning\n\nnot run (no density.csv)\n\n";
   }
-
-  if (const auto success = table(dir / "grasp_success.csv", {"object", "outcome", "status"})) {
-    std::map<std::string, std::pair<int, int>> per;
-    std::map<std::string, std::map<std::string, int>> causes;
-    for (std::size_t r = 0; r < success->size(); ++r) {
-      auto& c = per[std::string(success->text(r, "object"))];
-      ++c.second;
-      const std::string out(success->text(r, "outcome")), status(success->text(r, "status"));
-      if (out == "success") ++c.first;
-      else ++causes[std::string(success->text(r, "object"))][out.empty() ? "plan:" + status : out];
-    }
-    md += fmt::format("## Grasp planning (paper Figure 4: {} trials per object on the real robot)\n\n"
-                      "| object | trials | success | failure causes |\n|---|---|---|---|\n",
-                      ref["grasp_trials_per_object"]);
-    for (const auto& [obj, c] : per) {
-      std::string why;
-      for (const auto& [k, v] : causes[obj]) why += fmt::format("{}{} {}", why.empty() ? "" : ", ", k, v);
-      md += fmt::format("| {} | {} | {:.0f} % | {} |\n", obj, c.second, 100.0 * c.first / std::max(c.second, 1),
-                        why.empty() ? "-" : why);
-    }
-  }
-  if (const auto timing = table(dir / "grasp_timing.csv", {"plan_ms"})) {
-    std::vector<double> ms;
-    for (std::size_t r = 0; r < timing->size(); ++r)
-      if (!timing->text(r, "plan_ms").empty()) ms.push_back(timing->number(r, "plan_ms", 0, 1e9));
-    double plan_us_max = 0, delivery_us_sum = 0;
-    std::size_t delivery_runs = 0;
-    const auto delivery_t = table(dir / "delivery_timing.csv", {"items", "plan_us_mean", "plan_us_max"});
-    for (std::size_t r = 0; delivery_t && r < delivery_t->size(); ++r) {
-      if (delivery_t->text(r, "plan_us_max").empty()) continue;
-      plan_us_max = std::max(plan_us_max, delivery_t->number(r, "plan_us_max", 0, 1e12));
-      const auto items = static_cast<std::size_t>(delivery_t->integer(r, "items", 0, INT64_MAX));
-      delivery_us_sum += delivery_t->number(r, "plan_us_mean", 0, 1e12) * static_cast<double>(items);
-      delivery_runs += items;
-    }
-    const double total = mean(ms) + plan_us_max / 1000;
-    md += fmt::format("\n## Computation time (one thread, {} runs, object model included)\n\n"
-                      "| quantity | paper | graspack |\n|---|---|---|\n"
-                      "| grasp planner, mean | {} ms | {:.2f} ms |\n| grasp planner, median | – | {:.2f} ms |\n"
-                      "| grasp planner, p99 | – | {:.2f} ms |\n| grasp planner, max | {} ms | {:.2f} ms |\n"
-                      "| delivery planner, mean per object ({} runs) | – | {:.4f} ms |\n"
-                      "| delivery planner, max per object | {} ms | {:.3f} ms |\n"
-                      "| total (mean grasp + max delivery) | < {} ms | {:.2f} ms |\n\n",
-                      ms.size(), ref["grasp_plan_mean_ms"], mean(ms), quantile(ms, 0.5), quantile(ms, 0.99),
-                      ref["grasp_plan_max_ms"], quantile(ms, 1.0), delivery_runs,
-                      delivery_us_sum / static_cast<double>(std::max<std::size_t>(delivery_runs, 1)) / 1000,
-                      ref["delivery_plan_max_ms"], plan_us_max / 1000, ref["total_plan_ms"], total);
-  }
-  if (const auto tidy = table(dir / "tidy_summary.csv", {"errors", "objects", "moved", "regraspable"})) {
-    std::map<std::string, std::array<int, 3>> ts;
-    for (std::size_t r = 0; r < tidy->size(); ++r) {
-      auto& a = ts[std::string(tidy->text(r, "errors"))];
-      a[0] += static_cast<int>(tidy->integer(r, "objects", 0, 1000));
-      a[1] += static_cast<int>(tidy->integer(r, "moved", 0, 1000));
-      a[2] += static_cast<int>(tidy->integer(r, "regraspable", 0, 1000));
-    }
-    md += "## Tidy-up (paper: the system tidies a table and every stored object is regraspable)\n\n"
-          "| robot errors | objects | delivered | regraspable of delivered |\n|---|---|---|---|\n";
-    for (const auto& [level, a] : ts)
-      md += fmt::format("| {} | {} | {} ({:.0f} %) | {} ({:.0f} %) |\n", level, a[0], a[1], 100.0 * a[1] / std::max(a[0], 1),
-                        a[2], 100.0 * a[2] / std::max(a[1], 1));
-  }
+  if (const auto success = table(dir / "grasp_success.csv", {"object", "outcome", "status"})) md += grasp_section(*success, ref);
+  if (const auto timing = table(dir / "grasp_timing.csv", {"plan_ms"}))
+    md += timing_section(*timing, table(dir / "delivery_timing.csv", {"items", "plan_us_mean", "plan_us_max"}), ref);
+  if (const auto tidy = table(dir / "tidy_summary.csv", {"errors", "objects", "moved", "regraspable"})) md += tidy_section(*tidy);
   return md;
 }
 
