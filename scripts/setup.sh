@@ -15,6 +15,7 @@ GRASPACK_PACKAGES=(
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
   slurm-wlm munge
   clang libclang-rt-14-dev
+  universal-ctags
 )
 
 graspack_install_packages() {

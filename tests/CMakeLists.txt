@@ -79,6 +79,11 @@ if(GRASPACK_HAVE_PYTHON)
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASPACK_BIN=$<TARGET_FILE:graspack>;GRASPACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
 endif()
 
+# The code's shape: no function in src/ longer than a screen (80 lines).
+if(NOT GRASPACK_SANITIZE)
+  add_test(NAME code.function_length COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/long_functions)
+endif()
+
 get_property(_cli_tests DIRECTORY PROPERTY TESTS)
 foreach(t IN LISTS _cli_tests)
   if(t IN_LIST GRASPACK_SLOW_CLI_TESTS)
