@@ -76,7 +76,7 @@ if(GRASPACK_FUZZ)
                               "-fno-sanitize=all;-O1;-g0")
 endif()
 graspack_module(executor
-  SOURCES executor/src/tidy.cpp executor/src/observe.cpp
+  SOURCES executor/src/tidy.cpp executor/src/tray_check.cpp executor/src/errors.cpp executor/src/random_table.cpp executor/src/observe.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
 
 set(_bi ${CMAKE_CURRENT_BINARY_DIR}/generated/graspack_buildinfo.hpp)
@@ -88,7 +88,7 @@ add_custom_target(graspack_buildinfo
   BYPRODUCTS ${_bi} COMMENT "" VERBATIM)
 graspack_module(experiment
   SOURCES experiment/src/definition.cpp experiment/src/options.cpp experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
-          experiment/src/pack_sweep.cpp experiment/src/grasp_sweep.cpp experiment/src/tidy_sweep.cpp experiment/src/model_sweep.cpp
+          experiment/src/pack_sweep.cpp experiment/src/pack_schema.cpp experiment/src/pack_tables.cpp experiment/src/pack_keys.cpp experiment/src/grasp_sweep.cpp experiment/src/grasp_keys.cpp experiment/src/tidy_sweep.cpp experiment/src/tidy_keys.cpp experiment/src/model_sweep.cpp experiment/src/model_keys.cpp
           experiment/src/run.cpp experiment/src/paper.cpp experiment/src/regression.cpp experiment/src/png.cpp experiment/src/process.cpp experiment/src/photo.cpp
           experiment/src/compare.cpp experiment/src/plugins.cpp experiment/src/listing.cpp experiment/src/keys.cpp
   DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor

@@ -1,9 +1,10 @@
+// The tidy-up's tray loop (TidyRun): perceive, pick, deliver, grasp, carry,
+// check, and under observe and correct look at the tray and act on it.
 #include "graspack/executor/tidy.hpp"
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <charconv>
 #include <chrono>
 #include <optional>
 #include <cmath>
@@ -17,11 +18,16 @@
 #include "graspack/validation/validator.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/executor/observe.hpp"
+#include "tray_check.hpp"
 
 namespace graspack::executor {
 namespace {
 
 using core::SplitMix64;
+using detail::check_tray;
+using detail::grasp_at_zones;
+using detail::jaw_zones;
+using detail::zone_place;
 
 double gauss(SplitMix64& rng) {
   const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
@@ -41,191 +47,10 @@ struct Pose {
   }
 };
 
-validation::Polygon to_polygon(const vision::Polygon2& p) {
-  validation::Polygon out;
-  for (const auto& v : p) out.push_back({v.x(), v.y()});
-  return out;
-}
-
-/// Jaw zones of a stored object: beside the long sides of a box, along the
-/// whole side or where `place` puts them (observe.hpp).
-std::vector<validation::Polygon> jaw_zones(const vision::Box& b, double depth, const ZonePlace& place) {
-  if (depth <= 0) return {};
-  const double c = std::cos(b.angle), s = std::sin(b.angle);
-  const auto corner = [&](double u, double v) { return validation::Point{b.cx + c * u - s * v, b.cy + s * u + c * v}; };
-  const double hw = b.w / 2, hh = b.h / 2;
-  double u0 = -hw, u1 = hw;
-  if (place.length_mm > 0) {
-    const double u = zone_offset(b, place);
-    u0 = u - place.length_mm / 2, u1 = u + place.length_mm / 2;
-  }
-  return {{corner(u0, hh), corner(u1, hh), corner(u1, hh + depth), corner(u0, hh + depth)},
-          {corner(u0, -hh - depth), corner(u1, -hh - depth), corner(u1, -hh), corner(u0, -hh)}};
-}
-
-/// Where the delivery planner reserved the jaw zones of `place`'s item,
-/// in the frame of its planned box (angle `planned_angle`, centred on the
-/// item): along the whole side, or (jaws, jaws_outer) the zone's centre and
-/// length along it.
-ZonePlace zone_place(const packing::Placement& place, const TidyParams& p, double planned_angle) {
-  const packing::Margins& m = p.packing.margins;
-  if (m.policy != packing::MarginPolicy::jaws && m.policy != packing::MarginPolicy::jaws_outer) return {planned_angle, 0, 0};
-  const std::vector<packing::Rect> z =
-      packing::jaw_zones(place.item, place.jaw_axis, m, packing::from_mm(p.tray_w_mm), packing::from_mm(p.tray_h_mm));
-  if (z.empty()) return {planned_angle, 0, 0};
-  const packing::Rect& r = place.item;
-  // Twice the centres, so the offset is exact in micrometres.
-  const double dx = packing::to_mm((2 * z[0].x + z[0].w) - (2 * r.x + r.w)) / 2;
-  const double dy = packing::to_mm((2 * z[0].y + z[0].h) - (2 * r.y + r.h)) / 2;
-  const bool along_x = place.jaw_axis == packing::Axis::y;  // the zones lie below and above the item
-  return {planned_angle, along_x ? dx * std::cos(planned_angle) : dy * std::sin(planned_angle),
-          packing::to_mm(along_x ? z[0].w : z[0].h)};
-}
-
-/// The regrasp of a stored object whose jaw zones lie at one place (jaws,
-/// jaws_outer) is the one grasp the tray keeps room for: across the zoned sides at the zones' centre, the jaws
-/// opened to the modelled box's width plus the gripper's clearance (so each
-/// jaw comes down inside its zone), closing on whatever the object is there.
-/// (The planner's own grasp slid there kept its opening, made for the
-/// object's width where the planner found it: a rattle's jaws then came
-/// down on its head.) A nearly square box turns to the sides the zones were
-/// planned on, as the tray's observation does.
-grasp::Grasp grasp_at_zones(vision::Box box, const ZonePlace& place, const packing::Gripper& gripper, double square_ratio) {
-  box = square_to(box, place.angle, square_ratio);
-  const double ux = std::cos(box.angle), uy = std::sin(box.angle);
-  const double u = zone_offset(box, place), hl = gripper.jaw_length_mm / 2, hh = box.h / 2;
-  grasp::Grasp g;
-  g.x_mm = box.cx + u * ux;
-  g.y_mm = box.cy + u * uy;
-  g.yaw = box.angle + CV_PI / 2;
-  g.width_mm = box.h;
-  g.opening_mm = box.h + 2 * gripper.jaw_clearance_mm;
-  g.contact_mm = gripper.jaw_length_mm;
-  for (int side = 0; side < 2; ++side) {
-    const double v = side == 0 ? hh : -hh;
-    g.regions_mm[static_cast<std::size_t>(side)] = {g.x_mm - hl * ux - v * uy, g.y_mm - hl * uy + v * ux,
-                                                    g.x_mm + hl * ux - v * uy, g.y_mm + hl * uy + v * ux};
-  }
-  return g;
-}
-
-/// The exact check of the tray: real footprints, and jaw zones beside the
-/// long sides of the box the executor would regrasp each object by (`boxes`):
-/// under open the table's model carried along by the real motion; under
-/// observe and correct the model of the last image of the tray that showed
-/// it. (The real minimum box would not do: a shaker's is nearly square and
-/// its angle arbitrary.)
-validation::Report check_tray(const std::vector<vision::TruthObject>& stored, const std::vector<vision::Box>& boxes,
-                              const std::vector<ZonePlace>& places, const TidyParams& p) {
-  validation::LayoutInput in;
-  in.tray_w = p.tray_w_mm;
-  in.tray_h = p.tray_h_mm;
-  const double depth = p.gripper.jaw_thickness_mm + p.gripper.jaw_clearance_mm;
-  for (std::size_t i = 0; i < stored.size(); ++i)
-    for (std::size_t k = 0; k < stored[i].parts.size(); ++k) {
-      validation::ItemInput it;
-      it.footprint = to_polygon(stored[i].parts[k]);
-      if (k == 0) it.jaw_zones = jaw_zones(boxes[i], depth, places[i]);
-      it.name = fmt::format("object {} ({})", i, stored[i].name);
-      it.group = static_cast<int>(i);
-      in.items.push_back(std::move(it));
-    }
-  return validation::validate(in);
-}
-
-const std::vector<std::string>& table_objects() {
-  static const std::vector<std::string> names = {"remote_control", "music_player", "box", "pepper_shaker", "salt_shaker",
-                                                 "rattle", "rectangle", "rounded_rectangle", "ellipse", "l_shape"};
-  return names;
-}
 
 }  // namespace
 
-ExecutionErrors ExecutionErrors::level(const std::string& name) {
-  if (name == "none") return {};
-  if (name == "low") return {0.5, 0.5, 0.3, 0.5, 0.5};
-  if (name == "medium") return {1.0, 1.0, 0.5, 1.0, 1.0};
-  if (name == "high") return {3.0, 3.0, 1.5, 3.0, 3.0};
-  throw std::invalid_argument(fmt::format("unknown error level '{}': expected none, low, medium or high", name));
-}
 
-std::string_view name(TrayLoop loop) {
-  switch (loop) {
-    case TrayLoop::open: return "open";
-    case TrayLoop::observe: return "observe";
-    case TrayLoop::correct: return "correct";
-  }
-  return "?";
-}
-
-TrayLoop tray_loop_named(const std::string& n) {
-  for (const TrayLoop l : {TrayLoop::open, TrayLoop::observe, TrayLoop::correct})
-    if (n == name(l)) return l;
-  throw std::invalid_argument(fmt::format("unknown tray loop '{}': expected open, observe or correct", n));
-}
-
-Faults Faults::parse(const std::string& text) {
-  Faults f;
-  if (text == "none" || text.empty()) return f;
-  std::size_t at = 0;
-  while (at <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', at), text.size());
-    const std::string item = text.substr(at, comma - at);
-    const std::size_t colon = item.find(':');
-    const std::string key = item.substr(0, colon);
-    double* slot = key == "slip" ? &f.slip : key == "drop" ? &f.drop : key == "noise" ? &f.noise : nullptr;
-    if (!slot || colon == std::string::npos)
-      throw std::invalid_argument(fmt::format("faults '{}': expected slip:P, drop:P and noise:P, comma-separated", text));
-    const std::string value = item.substr(colon + 1);
-    double v = -1;
-    const auto [end, ec] = std::from_chars(value.data(), value.data() + value.size(), v);
-    if (value.empty() || ec != std::errc{} || end != value.data() + value.size() || !(v >= 0 && v <= 1))
-      throw std::invalid_argument(fmt::format("faults '{}': {} must be a probability in [0, 1]", text, key));
-    *slot = v;
-    at = comma + 1;
-  }
-  return f;
-}
-
-double error_safety_mm(const ExecutionErrors& e, double k, double half_length_mm, double floor_mm) {
-  constexpr double rad = CV_PI / 180;
-  const double turn = std::sqrt(2 * std::pow(e.yaw_deg * rad, 2) + std::pow(e.slip_deg * rad, 2));
-  const double sigma = std::sqrt(2 * e.position_mm * e.position_mm + e.slip_mm * e.slip_mm + std::pow(half_length_mm * turn, 2));
-  return std::max(floor_mm, k * std::sqrt(2.0) * sigma);
-}
-
-double error_clearance_mm(const ExecutionErrors& e, double k, double jaw_length_mm, double floor_mm) {
-  const double turn = jaw_length_mm / 2 * e.yaw_deg * CV_PI / 180;
-  const double sigma = std::sqrt(e.position_mm * e.position_mm + std::pow(e.opening_mm / 2, 2) + turn * turn);
-  return std::max(floor_mm, k * sigma);
-}
-
-vision::Scene random_table(int n, std::uint64_t seed) {
-  if (n < 1 || n > 60) throw std::invalid_argument("a table holds 1..60 objects");
-  SplitMix64 rng(core::mix_seed(seed, 0x7ab1e));
-  vision::Scene scene;
-  scene.seed = seed;
-  for (int i = 0; i < n; ++i) {
-    vision::SceneObject o;
-    o.spec.name = table_objects()[rng.below(table_objects().size())];
-    o.spec.seed = rng.next();
-    for (int attempt = 0; attempt < 30; ++attempt) {
-      o.x_mm = -210 + 420 * rng.uniform();
-      o.y_mm = -155 + 310 * rng.uniform();
-      o.theta = 2 * CV_PI * rng.uniform();
-      vision::Scene one;
-      one.objects = {o};
-      try {
-        vision::check_scene_in_view(one, "");
-        break;
-      } catch (const std::exception&) {
-        o.x_mm = o.y_mm = 0;
-      }
-    }
-    scene.objects.push_back(o);
-  }
-  return scene;
-}
 
 namespace {
 
@@ -860,14 +685,6 @@ class TidyRun {
 
 }  // namespace
 
-std::string to_string(const StepOutcome& o) {
-  struct Name {
-    std::string operator()(NoPlace) const { return "no_place"; }
-    std::string operator()(grasp::PlanStatus s) const { return "plan:" + std::string(grasp::name(s)); }
-    std::string operator()(grasp::Outcome g) const { return std::string(grasp::name(g)); }
-  };
-  return std::visit(Name{}, o);
-}
 
 TidyResult tidy(const vision::Scene& table, const TidyParams& p, std::uint64_t seed, bool keep_images) {
   return TidyRun(table, p, seed, keep_images).run();

@@ -54,7 +54,7 @@ class TomlReader {
     std::set<std::string> allowed;
     for (const Key& k : keys)
       if (k.section == section) allowed.insert(std::string(k.name));
-    only(t, allowed, section.empty() ? "the experiment" : "[" + std::string(section) + "]");
+    only(t, allowed, section.empty() ? std::string("the experiment") : fmt::format("[{}]", section));
   }
   const toml::table& table(const toml::table& t, const char* key) const {
     const toml::node* n = t.get(key);

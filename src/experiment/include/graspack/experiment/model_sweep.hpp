@@ -36,6 +36,9 @@ struct ModelSweep {
 
 /// One cell per trial into target.out; the summary is the error table per object and noise.
 ExperimentRun run_sweep(const ModelSweep& sweep, const RunTarget& target);
+/// The shapes an `objects` value names: all, paper, families or a comma
+/// list; throws std::invalid_argument on an unknown name.
+std::vector<std::string> model_object_names(const std::string& objects);
 struct SweepReader;
 /// Reads the [model] section of an experiment file.
 ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in);

@@ -1,0 +1,137 @@
+// The grasp kind's keys, its outputs and its reader (an experiment file's [grasp]).
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <chrono>
+#include <filesystem>
+#include <optional>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <tuple>
+#include <memory>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "graspack/experiment/options.hpp"
+#include "graspack/instances/br_generator.hpp"
+#include "sweep_reader.hpp"
+#include "graspack/experiment/cells.hpp"
+#include "graspack/experiment/options.hpp"
+#include "graspack/experiment/metadata.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/experiment/png.hpp"
+#include "graspack/experiment/schema.hpp"
+#include "graspack/experiment/grasp_sweep.hpp"
+#include "graspack/experiment/photo.hpp"
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/draw.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/oracle.hpp"
+#include "graspack/grasp/target.hpp"
+#include "graspack/core/prng.hpp"
+#include "graspack/instances/stream.hpp"
+#include "graspack/io/atomic_file.hpp"
+#include "graspack/io/csv.hpp"
+#include "graspack/io/text.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/outline_io.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace graspack::experiment {
+// The [grasp] section of an experiment file.
+std::vector<io::OutputSpec> sweep_outputs(const GraspOptions& s, const std::string& out) {
+  std::vector<io::OutputSpec> o = {{"rows", out}};
+  if (!s.draw.empty()) o.push_back({"drawing", s.draw});
+  return o;
+}
+
+const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
+  using T = KeyType;
+  static const std::vector<Key> keys = {
+      {"", "output", "--out", T::path, "", "", "CSV output, one row per trial", "", "results/grasp.csv"},
+      {"grasp", "objects", "--object", T::list, "", "paper", "paper (the paper's Figure 4 objects and overlapping objects), all, "
+       "families (the seeded random shape families), or a list of shape names and overlapping"},
+      {"grasp", "scene", "--scene", T::path, "", "", "A scene of one's own instead (JSON file, inline JSON, or a ground truth "
+       "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object", "--object"},
+      {"grasp", "objects_dir", "--objects", T::path, "", "", "A folder of one's own objects instead: polygon files (.csv x_mm,y_mm "
+       "per line, .json {\"points_mm\": [[x, y], ...]}) and silhouette images, one object per file named by its stem",
+       "--object --scene"},
+      {"grasp", "mask_length_mm", "--mask-length-mm", T::number, "mm", "80", "Silhouette images are scaled so their box's longer "
+       "side is this"},
+      {"grasp", "planner", "--planner", T::list, "", "hough", "Grasp planners (each meets the same scenes; with image the default "
+       "is antipodal); their names: graspack list planners"},
+      {"grasp", "bound", "--bound", T::boolean, "", "false", "Also search the exact footprints for any grasp the judge accepts "
+       "(column graspable: the bound on success)"},
+      {"grasp", "trials", "--trials", T::integer, "", "100", "Trials per object and noise level"},
+      {"grasp", "noise", "--noise", T::numbers, "grey levels", "2", "Sensor noise levels (standard deviation)"},
+      {"grasp", "illumination", "--illumination", T::number, "", "0.25", "Uneven lighting strength (0..0.6)"},
+      {"grasp", "shadow", "--shadow", T::boolean, "", "true", "Soft shadows on (1) or off (0)"},
+      {"grasp", "seed", "--seed", T::integer, "", "1", "Base seed"},
+      {"grasp", "jaw_length_mm", "--jaw-length-mm", T::number, "mm", "20", "Jaw length along the object's edge"},
+      {"grasp", "jaw_mm", "--jaw-mm", T::number, "mm", "8", "Jaw thickness, across the closing direction"},
+      {"grasp", "clearance_mm", "--clearance-mm", T::number, "mm", "2", "Room left beside each jaw for positioning error"},
+      {"grasp", "max_opening_mm", "--max-opening-mm", T::number, "mm", "110", "Largest distance between the open jaws"},
+      {"grasp", "friction", "--friction", T::number, "", "0.4", "Jaw-object Coulomb friction coefficient (0..2)"},
+      {"grasp", "draw", "--draw", T::path, "", "", "Draw the first trial like the paper's Figure 5: grasp regions (red), "
+       "supporting line (green), bounding boxes (light blue)"},
+      {"grasp", "timing", "--no-timing", T::boolean, "", "true", "Fill the timing columns; off gives byte-identical CSVs"},
+      {"grasp", "jobs", "--jobs", T::integer, "", "0", "Threads (0: all cores; timing runs use 1); results do not depend on it"},
+      {"grasp", "image", "--image", T::path, "", "", "A real photo instead of rendered trials: model it, plan every whole object, "
+       "write the grasps (table mm and pixels, best first; no outcome: there is no ground truth) and a drawing to draw",
+       "--object --scene"},
+      {"grasp", "camera", "--camera", T::text, "", "", "With image: the camera as JSON (file or inline): height_mm, x_mm, y_mm, yaw "
+       "(pose straight down), fx, fy, cx, cy, k1, k2 (intrinsics, radial distortion), each optional; a ground truth "
+       "graspack render wrote works too"},
+  };
+  return keys;
+}
+
+GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in) {
+  const TomlReader& r = in.r;
+  const toml::table& root = in.root;
+  GraspOptions grasp;
+  const toml::table& g = r.table(root, "grasp");
+  r.only_keys(g, sweep_keys(std::type_identity<GraspOptions>{}), "grasp");
+  grasp.gripper = r.gripper(g);
+  grasp.objects = r.list(g, "objects", "paper");
+  if (g.get("scene")) {
+    if (g.get("objects")) r.fail(g.get("scene"), "give 'objects' or 'scene', not both");
+    grasp.scene = in.beside(r.str(g, "scene"));
+  }
+  if (g.get("objects_dir")) {
+    if (g.get("objects") || g.get("scene")) r.fail(g.get("objects_dir"), "give one of 'objects', 'scene' or 'objects_dir'");
+    grasp.objects_dir = in.beside(r.str(g, "objects_dir"));
+    if (in.make_streams && !std::filesystem::is_directory(grasp.objects_dir))
+      r.fail(g.get("objects_dir"), fmt::format("'objects_dir': no folder '{}'", grasp.objects_dir));
+  }
+  grasp.mask_length_mm = r.number(g, "mask_length_mm", 80, 0.001, 1000);
+  grasp.trials = static_cast<int>(r.integer(g, "trials", 100, 1, 1'000'000));
+  grasp.seed = static_cast<std::uint64_t>(r.integer(g, "seed", 1, 0, INT64_MAX));
+  grasp.jobs = static_cast<int>(r.integer(g, "jobs", 0, 0, 1024));
+  grasp.noises = r.numbers(g, "noise", {2.0}, 0, 50);
+  grasp.noise_list = fmt::format("{}", fmt::join(grasp.noises, ","));
+  if (const toml::node* n = g.get("illumination")) {
+    const auto v = n->value<double>();
+    if (!v || !(*v >= 0 && *v <= 0.6)) r.fail(n, "'illumination' must be a number in 0..0.6");
+    grasp.illumination = *v;
+  }
+  grasp.shadow = r.boolean(g, "shadow", true);
+  grasp.image = r.str(g, "image", "");
+  grasp.camera = r.str(g, "camera", "");
+  if (!grasp.camera.empty() && grasp.image.empty()) r.fail(g.get("camera"), "'camera' goes with 'image'");
+  if (!grasp.image.empty() && (g.get("objects") || g.get("scene") || g.get("objects_dir")))
+    r.fail(g.get("image"), "give 'image' or one of 'objects', 'scene', 'objects_dir', not both");
+  if (!grasp.image.empty()) grasp.image = in.beside(grasp.image);
+  grasp.planner = g.get("planner") || grasp.image.empty() ? r.planner_list(g) : std::string("antipodal");
+  grasp.bound = r.boolean(g, "bound", false);
+  grasp.draw = r.str(g, "draw", "");  // a PNG of the first trial
+  grasp.timing = r.boolean(g, "timing", true);
+  grasp.out = in.x.output;
+  const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" || grasp.objects == "families" ? 32 : 1;  // upper bound
+  in.check_cells(&g, parse_name_list(grasp.planner).size() * objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size());
+  return grasp;
+}
+
+}  // namespace graspack::experiment
