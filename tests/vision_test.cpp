@@ -9,6 +9,7 @@
 #include "graspack/core/prng.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/vision/camera.hpp"
+#include "graspack/vision/model_accuracy.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 

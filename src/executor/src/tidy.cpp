@@ -16,6 +16,7 @@
 #include "graspack/grasp/draw.hpp"
 #include "graspack/grasp/target.hpp"
 #include "graspack/validation/validator.hpp"
+#include "graspack/vision/model_accuracy.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/executor/observe.hpp"
 #include "tray_check.hpp"

@@ -13,6 +13,7 @@
 #include "graspack/experiment/schema.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
+#include "graspack/vision/model_accuracy.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 #include "graspack/vision/shapes.hpp"
