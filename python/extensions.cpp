@@ -14,7 +14,7 @@
 #include <string>
 
 #include "graspack/core/gripper.hpp"
-#include "graspack/experiment/compare.hpp"
+#include "graspack/analysis/compare.hpp"
 #include "graspack/experiment/listing.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/packing/algorithm.hpp"
@@ -236,15 +236,15 @@ void bind_extensions(py::module_& m) {
       "_compare",
       [](const std::string& path, const std::string& factor, const std::string& metric, const std::string& baseline,
          const std::vector<std::string>& by, const std::vector<std::string>& keys, const std::vector<std::string>& average) {
-        experiment::CompareOptions o;
+        analysis::CompareOptions o;
         o.factor = factor, o.metric = metric, o.baseline = baseline, o.by = by, o.keys = keys, o.average = average;
-        experiment::CompareResult r;
+        analysis::CompareResult r;
         {
           py::gil_scoped_release release;
-          r = experiment::compare_csv(path, o);
+          r = analysis::compare_csv(path, o);
         }
         if (r.rows.empty()) throw std::invalid_argument(path + ": fewer than two levels of " + factor + " to compare");
-        return py::make_tuple(experiment::comparison_table(o, r), experiment::comparison_csv(o, r));
+        return py::make_tuple(analysis::comparison_table(o, r), analysis::comparison_csv(o, r));
       },
       py::arg("path"), py::arg("factor"), py::arg("metric"), py::arg("baseline"), py::arg("by"), py::arg("keys"),
       py::arg("average"));

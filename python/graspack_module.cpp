@@ -19,9 +19,9 @@
 
 #include "extensions.hpp"
 #include "graspack/core/gripper.hpp"
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/grasp/target.hpp"
@@ -85,7 +85,7 @@ packing::Margins margins_of(const py::object& m, const std::string& policy, bool
   if (m.is_none()) {
     out = packing::Margins::none();
   } else if (py::isinstance<py::str>(m)) {
-    const auto list = experiment::parse_margins(m.cast<std::string>());
+    const auto list = runner::parse_margins(m.cast<std::string>());
     if (list.size() != 1) throw std::invalid_argument("margins: one setting, not a list");
     out = list.front();
   } else if (py::isinstance<py::dict>(m)) {
@@ -101,7 +101,7 @@ packing::Margins margins_of(const py::object& m, const std::string& policy, bool
       else throw std::invalid_argument("margins: unknown key '" + key +
                                        "' (jaw_mm, clearance_mm, safety_mm, jaw_length_mm, max_opening_mm)");
     }
-    const packing::Margins checked = experiment::parse_margin_values(out.jaw_mm, out.clearance_mm, out.safety_mm);
+    const packing::Margins checked = runner::parse_margin_values(out.jaw_mm, out.clearance_mm, out.safety_mm);
     out.jaw_mm = checked.jaw_mm;
     out.clearance_mm = checked.clearance_mm;
     out.safety_mm = checked.safety_mm;
@@ -124,10 +124,10 @@ packing::PackParameters params_of(const std::string& algorithm, const py::object
     p.objective_name = py::hasattr(objective, "__name__") ? py::str(objective.attr("__name__")).cast<std::string>() : "objective";
     p.objective = python_objective(objective.cast<py::function>(), p.objective_name);
   }
-  const auto algs = experiment::parse_algorithms(algorithm);
+  const auto algs = runner::parse_algorithms(algorithm);
   if (algs.size() != 1) throw std::invalid_argument("algorithm: one name, not a list");
   p.algorithm = algs.front();
-  const auto splits = experiment::parse_splits(split);
+  const auto splits = runner::parse_splits(split);
   if (splits.size() != 1) throw std::invalid_argument("split: one rule, not a list");
   p.split = splits.front();
   p.margins = margins_of(margins, policy, free_jaw_axis);
@@ -228,7 +228,7 @@ core::Gripper gripper_of(const py::object& g) {
     else throw std::invalid_argument("gripper: unknown key '" + key +
                                      "' (jaw_thickness_mm, jaw_clearance_mm, jaw_length_mm, max_opening_mm, friction)");
   }
-  experiment::check_gripper(out, "gripper: ");  // the CLI's ranges
+  runner::check_gripper(out, "gripper: ");  // the CLI's ranges
   return out;
 }
 
@@ -254,7 +254,7 @@ PYBIND11_MODULE(_graspack, m) {
   m.def(
       "_generate",
       [](const std::string& cls, const std::vector<int>& problems, bool stream, std::uint64_t seed) {
-        const auto classes = experiment::parse_classes(cls, "cls");
+        const auto classes = runner::parse_classes(cls, "cls");
         if (classes.size() != 1) throw std::invalid_argument("cls: one class, e.g. 'BR3'");
         const int c = classes.front();
         for (int p : problems)
@@ -541,13 +541,13 @@ PYBIND11_MODULE(_graspack, m) {
       "_run",
       [](const std::string& file, const std::string& out, int jobs, const std::string& shard, bool force, bool resume) {
         if (jobs < 0 || jobs > 1024) throw std::invalid_argument("jobs: " + std::to_string(jobs) + " is outside 0..1024");
-        experiment::RunControl c;
+        runner::RunControl c;
         c.jobs = jobs;
         c.resume = resume;
-        c.shard = experiment::parse_shard(shard);
+        c.shard = runner::parse_shard(shard);
         c.overwrite = io::overwrite_if(force);
         std::string path;
-        experiment::ExperimentRun run;
+        runner::ExperimentRun run;
         {
           py::gil_scoped_release release;
           run = experiment::run_experiment_file(file, out, c, &path);

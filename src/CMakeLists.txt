@@ -31,8 +31,15 @@ install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/include/ DESTINATION ${CMAKE_
 
 graspack_module(io
   SOURCES io/src/error.cpp io/src/text.cpp io/src/read.cpp io/src/atomic_file.cpp io/src/csv.cpp io/src/journal.cpp io/src/units.cpp
+          io/src/process.cpp
   DEPS fmt::fmt
   PRIVATE_DEPS CSV::csv)
+# analysis: the statistics (Wilcoxon, Holm, t and bootstrap intervals) and
+# the paired comparison of a results CSV's levels; on CSVs alone.
+graspack_module(analysis
+  SOURCES analysis/src/statistics.cpp analysis/src/compare.cpp
+  DEPS graspack::core graspack::io
+  PRIVATE_DEPS fmt::fmt Boost::headers)
 graspack_module(instances
   SOURCES instances/src/problem.cpp instances/src/br_generator.cpp instances/src/thpack.cpp
           instances/src/stream.cpp
@@ -54,9 +61,6 @@ graspack_module(grasp
   DEPS graspack::core graspack::vision
   PRIVATE_DEPS Ceres::ceres CGAL::CGAL)
 
-# experiment: definitions (TOML), the cell planner, the journalled parallel
-# runner, metadata sidecars, and the pack, grasp, tidy and model sweeps (each
-# kind's reader lives beside its runner, so the fuzz build has them all).
 # CGAL stays behind validation/src/validator.cpp and grasp/src/exact_region.cpp (its headers cost ~30 s and
 # 1.2 GB per translation unit); everything else sees a plain header.
 graspack_module(validation
@@ -86,17 +90,29 @@ add_custom_target(graspack_buildinfo
           "-DCOMPILER=${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
           -P ${PROJECT_SOURCE_DIR}/cmake/write_buildinfo.cmake
   BYPRODUCTS ${_bi} COMMENT "" VERBATIM)
+# runner: what every experiment kind runs on: the kinds' keys (flags and
+# file keys in one list), the cell planner and its journalled parallel
+# runner, shards, CSV schemas, metadata sidecars, build information and
+# plugin loading.
+graspack_module(runner
+  SOURCES runner/src/keys.cpp runner/src/options.cpp runner/src/cells.cpp runner/src/metadata.cpp runner/src/buildinfo.cpp
+          runner/src/plugins.cpp
+  DEPS graspack::io graspack::instances graspack::packing
+  PRIVATE_DEPS graspack::grasp graspack::validation TBB::tbb nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
+target_include_directories(graspack_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_dependencies(graspack_runner graspack_buildinfo)
+# experiment: the experiment kinds (pack, grasp, tidy, model: each its keys,
+# reader, cells, outputs and summaries), reading experiment files (TOML), the
+# paper's experiments, the regression instances and the registries' listing.
 graspack_module(experiment
-  SOURCES experiment/src/definition.cpp experiment/src/options.cpp experiment/src/cells.cpp experiment/src/metadata.cpp experiment/src/buildinfo.cpp
-          experiment/src/pack_sweep.cpp experiment/src/pack_schema.cpp experiment/src/pack_tables.cpp experiment/src/pack_keys.cpp experiment/src/grasp_sweep.cpp experiment/src/grasp_keys.cpp experiment/src/tidy_sweep.cpp experiment/src/tidy_keys.cpp experiment/src/model_sweep.cpp experiment/src/model_keys.cpp
-          experiment/src/run.cpp experiment/src/paper.cpp experiment/src/regression.cpp experiment/src/png.cpp experiment/src/process.cpp experiment/src/photo.cpp
-          experiment/src/compare.cpp experiment/src/plugins.cpp experiment/src/listing.cpp experiment/src/keys.cpp
-  DEPS graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
-       graspack::io
-  PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen
-               Boost::headers)
-target_include_directories(graspack_experiment PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
-add_dependencies(graspack_experiment graspack_buildinfo)
+  SOURCES experiment/src/definition.cpp experiment/src/run.cpp experiment/src/listing.cpp
+          experiment/src/pack_sweep.cpp experiment/src/pack_schema.cpp experiment/src/pack_tables.cpp experiment/src/pack_keys.cpp
+          experiment/src/grasp_sweep.cpp experiment/src/grasp_keys.cpp experiment/src/grasp_photo.cpp
+          experiment/src/tidy_sweep.cpp experiment/src/tidy_keys.cpp experiment/src/model_sweep.cpp experiment/src/model_keys.cpp
+          experiment/src/paper.cpp experiment/src/regression.cpp
+  DEPS graspack::runner graspack::analysis graspack::instances graspack::packing graspack::validation graspack::vision
+       graspack::grasp graspack::executor graspack::io
+  PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen)
 # plugin: what a plugin of one's own includes (graspack/plugin/plugin.hpp:
 # the host's registries and the ABI stamp, which loading checks: a plugin
 # built against another graspack or compiler is refused). Headers only.
@@ -113,8 +129,7 @@ install(TARGETS graspack_plugin EXPORT graspackTargets)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plugin/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspack/plugin)
-target_link_libraries(graspack_experiment PRIVATE graspack::plugin)
-target_link_libraries(graspack_experiment PRIVATE ${CMAKE_DL_LIBS})
+target_link_libraries(graspack_runner PRIVATE graspack::plugin)
 
 # find_package(graspack): the exported modules and the dependencies they carry.
 include(CMakePackageConfigHelpers)

@@ -8,11 +8,11 @@
 #include <filesystem>
 #include <fstream>
 
-#include "graspack/experiment/compare.hpp"
+#include "graspack/analysis/compare.hpp"
 #include "graspack/io/error.hpp"
 
 namespace {
-using namespace graspack::experiment;
+using namespace graspack::analysis;
 namespace fs = std::filesystem;
 
 // Darwin's Zea mays data as differences cross - self (Fisher 1935; the

@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
@@ -25,8 +25,8 @@ struct Scratch {
   [[nodiscard]] std::string file(const std::string& name) const { return (dir / name).string(); }
 };
 
-experiment::CellPlan squares(const std::string& out, std::size_t throwing_cell) {
-  experiment::CellPlan plan;
+runner::CellPlan squares(const std::string& out, std::size_t throwing_cell) {
+  runner::CellPlan plan;
   plan.experiment = "squares";
   plan.identity = "squares-v1";
   plan.outputs = {{"rows", out, "n,square", true}};
@@ -36,7 +36,7 @@ experiment::CellPlan squares(const std::string& out, std::size_t throwing_cell) 
     return io::CellLines{{std::to_string(i) + "," + std::to_string(i * i)}};
   };
   plan.failed = [header = plan.outputs.front().header](std::size_t i) {
-    return io::CellLines{{experiment::failed_row(header, {std::to_string(i)})}};
+    return io::CellLines{{runner::failed_row(header, {std::to_string(i)})}};
   };
   return plan;
 }
@@ -44,16 +44,16 @@ experiment::CellPlan squares(const std::string& out, std::size_t throwing_cell) 
 TEST(CellRunner, ACellThatThrowsBecomesAFailedRowAndTheRunGoesOn) {
   Scratch s;
   const std::string out = s.file("squares.csv");
-  experiment::RunControl control;
+  runner::RunControl control;
   control.jobs = 2;
-  const experiment::CellRun run = experiment::run_cells(squares(out, 3), control);
+  const runner::CellRun run = runner::run_cells(squares(out, 3), control);
   EXPECT_EQ(run.failed, 1u);
   EXPECT_NE(run.first_error.find("cell 3"), std::string::npos) << run.first_error;
   const io::CsvTable t = io::CsvTable::read(out, {"n", "square", "cell_status", "error_message"});
   ASSERT_EQ(t.size(), 6u);
   for (std::size_t r = 0; r < t.size(); ++r) {
     EXPECT_EQ(t.integer(r, "n", 0, 10), static_cast<std::int64_t>(r));
-    EXPECT_EQ(experiment::cell_failed(t, r), r == 3);
+    EXPECT_EQ(io::failed_cell(t, r), r == 3);
     if (r == 3) {
       EXPECT_EQ(t.text(r, "square"), "");
       EXPECT_EQ(t.text(r, "error_message"), "the sensor \"fell off\", twice");  // quoted, read back whole
@@ -67,9 +67,9 @@ TEST(CellRunner, ACellThatThrowsBecomesAFailedRowAndTheRunGoesOn) {
 TEST(CellRunner, WithoutAFailureRuleACellThatThrowsStopsTheRunAndWritesNothing) {
   Scratch s;
   const std::string out = s.file("squares.csv");
-  experiment::CellPlan plan = squares(out, 2);
+  runner::CellPlan plan = squares(out, 2);
   plan.failed = nullptr;
-  EXPECT_THROW(experiment::run_cells(plan, {}), std::runtime_error);
+  EXPECT_THROW(runner::run_cells(plan, {}), std::runtime_error);
   EXPECT_FALSE(fs::exists(out));
 }
 
@@ -80,10 +80,10 @@ struct Trial {
 };
 
 TEST(Schema, HeaderRowsAndTheRowsReadBackComeFromOneListOfColumns) {
-  const experiment::Schema<Trial> schema({
+  const runner::Schema<Trial> schema({
       {"name", [](const Trial& t) { return t.name; }, [](Trial& t, std::string_view v) { t.name = v; }},
       {"value", [](const Trial& t) { return io::CsvWriter::cell(t.value); },
-       [](Trial& t, std::string_view v) { t.value = experiment::read_number(v); }},
+       [](Trial& t, std::string_view v) { t.value = runner::read_number(v); }},
       {"hidden", [](const Trial& t) { return io::CsvWriter::cell(t.hidden); }},  // written, not needed back
   });
   EXPECT_EQ(schema.header("exp"), "experiment,name,value,hidden");
@@ -118,10 +118,10 @@ TEST(ExperimentKinds, AModelExperimentFileRunsItsTrialsAsCells) {
       "timing = false\n",
       "m.toml");
   ASSERT_TRUE(std::holds_alternative<experiment::ModelSweep>(x.sweep));
-  experiment::RunControl control;
+  runner::RunControl control;
   control.jobs = 1;
   const std::string out = s.file("m.csv");
-  const experiment::ExperimentRun run = experiment::run_experiment(x, out, control, "m-test");
+  const runner::ExperimentRun run = experiment::run_experiment(x, out, control, "m-test");
   EXPECT_TRUE(run.ok);
   const io::CsvTable t = io::CsvTable::read(out, {"experiment", "trial", "object", "noise", "detected", "centre_err_mm"});
   ASSERT_EQ(t.size(), 4u);
@@ -144,7 +144,7 @@ TEST(ExperimentKinds, AModelExperimentFileRunsItsTrialsAsCells) {
 #include <opencv2/imgcodecs.hpp>
 
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/photo.hpp"
+#include "graspack/experiment/grasp_photo.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/vision/outline_io.hpp"
 #include "graspack/vision/scene.hpp"
@@ -228,7 +228,7 @@ TEST(OwnObjects, PolygonFilesAndSilhouettesBecomeFootprints) {
   g.planner = "antipodal";
   g.trials = 3;
   g.timing = false;
-  const auto run = experiment::run_sweep(g, experiment::RunTarget{"", s.file("own.csv"), "", {}});
+  const auto run = experiment::run_sweep(g, runner::RunTarget{"", s.file("own.csv"), "", {}});
   EXPECT_TRUE(run.ok);
   EXPECT_NE(run.summary.find("plate"), std::string::npos);
   EXPECT_NE(run.summary.find("bar"), std::string::npos);

@@ -13,10 +13,10 @@
 #endif
 
 #include "commands.hpp"
-#include "graspack/experiment/buildinfo.hpp"
+#include "graspack/runner/buildinfo.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/plugins.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/plugins.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
 
@@ -62,9 +62,9 @@ void load_plugins(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view a(argv[i]);
     if (a == "--plugin" && i + 1 < argc) {
-      experiment::load_plugin(argv[++i]);
+      runner::load_plugin(argv[++i]);
     } else if (a.starts_with("--plugin=")) {
-      experiment::load_plugin(std::string(a.substr(9)));
+      runner::load_plugin(std::string(a.substr(9)));
     } else if (!a.starts_with("-")) {
       return;  // the subcommand
     }

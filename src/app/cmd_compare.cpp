@@ -4,9 +4,9 @@
 #include <chrono>
 #include <memory>
 
-#include "graspack/experiment/compare.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/analysis/compare.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "commands.hpp"
 

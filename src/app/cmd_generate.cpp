@@ -7,14 +7,14 @@
 #include <chrono>
 
 #include "commands.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/experiment/definition.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/instances/thpack.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 
 namespace graspack::app {
 namespace {

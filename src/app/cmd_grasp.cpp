@@ -4,9 +4,9 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/experiment/definition.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 

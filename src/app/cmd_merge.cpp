@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "commands.hpp"
 
 namespace graspack::app {

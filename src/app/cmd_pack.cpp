@@ -9,7 +9,7 @@
 
 #include "commands.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/packing/layout_io.hpp"

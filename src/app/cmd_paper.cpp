@@ -10,10 +10,10 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/experiment/paper.hpp"
-#include "graspack/experiment/process.hpp"
+#include "graspack/io/process.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
@@ -101,8 +101,8 @@ int run_paper(PaperFlags& f, io::Overwrite overwrite) {
   // Absolute paths: a folder named like an option (-c...) stays a path.
   const std::string script = fs::absolute(fs::path(o.plots_dir) / "plot_paper.py").string();
   if (!o.only.empty()) return 0;  // the plots need every part
-  if (fs::exists(script) && run_program({py, "-c", "import matplotlib"}, true) == 0) {
-    if (const int rc = run_program({py, script, fs::absolute(o.results_dir).string(), fs::absolute(o.plots_dir).string()}); rc != 0) {
+  if (fs::exists(script) && io::run_program({py, "-c", "import matplotlib"}, true) == 0) {
+    if (const int rc = io::run_program({py, script, fs::absolute(o.results_dir).string(), fs::absolute(o.plots_dir).string()}); rc != 0) {
       std::cerr << fmt::format("graspack: error: {} failed (exit {}); the results are written, the plots are not\n",
                                script, rc);
       return 1;

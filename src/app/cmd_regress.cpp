@@ -9,7 +9,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/experiment/regression.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"

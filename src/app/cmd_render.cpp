@@ -7,7 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
-#include "graspack/experiment/png.hpp"
+#include "graspack/vision/image_io.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
@@ -49,7 +49,7 @@ int run_render(const RenderOptions& o, io::Overwrite overwrite) {
   }
   // Both files or neither.
   io::OutputSet outputs(overwrite);
-  outputs.add(o.out, encode_png(img));
+  outputs.add(o.out, vision::encode_png(img));
   outputs.add(truth, vision::scene_truth_json(scene));
   outputs.commit();
   fmt::print("{} ({}x{}) and {}\n", o.out, img.cols, img.rows, truth);

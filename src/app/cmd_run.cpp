@@ -5,7 +5,7 @@
 #include <iostream>
 #include <memory>
 
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "commands.hpp"
 #include "graspack/experiment/definition.hpp"
 #include "graspack/io/csv.hpp"

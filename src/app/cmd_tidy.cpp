@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/experiment/definition.hpp"
 
 namespace graspack::app {

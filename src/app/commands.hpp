@@ -6,19 +6,24 @@
 #include <functional>
 #include <memory>
 
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/keys.hpp"
 #include "graspack/io/atomic_file.hpp"
 
 #include "graspack/packing/online_packer.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 struct RunControl;
 }
+namespace graspack::experiment {}
+namespace graspack::analysis {}
 
 namespace graspack::app {
 
-// The commands are thin: flags, help and printing over the experiment library.
+// The commands are thin: flags, help and printing over the experiment kinds,
+// the runner and the analysis.
 using namespace graspack::experiment;
+using namespace graspack::runner;
+using namespace graspack::analysis;
 
 /// What every command is told besides its own flags.
 struct Context {

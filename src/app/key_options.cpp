@@ -1,4 +1,4 @@
-// A kind's keys as a command's flags (graspack/experiment/keys.hpp): the
+// A kind's keys as a command's flags (graspack/runner/keys.hpp): the
 // flags given are kept as typed, by key name, for experiment_from_flags.
 #include <fmt/format.h>
 

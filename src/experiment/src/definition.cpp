@@ -15,12 +15,13 @@
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/options.hpp"
-#include "graspack/experiment/plugins.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/options.hpp"
+#include "graspack/runner/plugins.hpp"
 #include "sweep_reader.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace {
 
 /// The reader of the kind named `kind`: the Sweep alternative whose `kind`

@@ -14,17 +14,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/options.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/options.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/io/error.hpp"
-#include "graspack/experiment/png.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/vision/image_io.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/photo.hpp"
+#include "graspack/experiment/grasp_photo.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/draw.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
@@ -40,6 +40,7 @@
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 // The [grasp] section of an experiment file.
 std::vector<io::OutputSpec> sweep_outputs(const GraspOptions& s, const std::string& out) {
   std::vector<io::OutputSpec> o = {{"rows", out}};

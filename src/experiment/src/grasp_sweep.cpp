@@ -15,17 +15,17 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/options.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/options.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/io/error.hpp"
-#include "graspack/experiment/png.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/vision/image_io.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/photo.hpp"
+#include "graspack/experiment/grasp_photo.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/draw.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
@@ -41,6 +41,7 @@
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace {
 
 
@@ -214,7 +215,7 @@ void draw(const Row& r, const std::string& path, io::OutputSet& files) {
   cv::Mat img = r.image.clone();
   for (const auto& m : r.models) grasp::draw_box(img, m.box_px);
   if (r.planned) grasp::draw_grasp(img, r.g);
-  files.add(path, encode_png(img));
+  files.add(path, vision::encode_png(img));
 }
 
 std::string num(double v, int digits = 4) { return std::isnan(v) ? std::string() : fmt::format("{:.{}f}", v, digits); }

@@ -13,6 +13,7 @@
 #include "graspack/packing/algorithm.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace {
 
 std::string yes(bool b) { return b ? "yes" : "no"; }

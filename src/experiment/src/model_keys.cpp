@@ -9,9 +9,9 @@
 #include <map>
 
 #include "graspack/core/prng.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/options.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/options.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -20,6 +20,7 @@
 #include "sweep_reader.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 std::vector<io::OutputSpec> sweep_outputs(const ModelSweep&, const std::string& out) { return {{"rows", out}}; }
 
 const std::vector<Key>& sweep_keys(std::type_identity<ModelSweep>) {

@@ -8,9 +8,9 @@
 #include <map>
 
 #include "graspack/core/prng.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/options.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/options.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/vision/model_accuracy.hpp"
@@ -20,6 +20,7 @@
 #include "sweep_reader.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace {
 
 struct Trial {

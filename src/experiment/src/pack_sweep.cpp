@@ -1,8 +1,8 @@
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
-#include "graspack/experiment/compare.hpp"
+#include "graspack/analysis/compare.hpp"
 #include "graspack/core/prng.hpp"
 
 #include <fmt/format.h>
@@ -23,6 +23,8 @@
 #include "graspack/validation/packing_adapter.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
+using namespace graspack::analysis;
 
 using packing::Algorithm;
 using packing::from_mm;

@@ -1,10 +1,10 @@
 // The pack kind's summaries: mean densities with bootstrap intervals, ratios to the offline
 // layouts, the bounds, and the spread over tie orders.
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
-#include "graspack/experiment/compare.hpp"
+#include "graspack/analysis/compare.hpp"
 #include "graspack/core/prng.hpp"
 
 #include <fmt/format.h>
@@ -25,6 +25,8 @@
 #include "graspack/validation/packing_adapter.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
+using namespace graspack::analysis;
 
 using packing::Algorithm;
 using packing::from_mm;

@@ -15,10 +15,10 @@
 #include <variant>
 
 #include "graspack/core/prng.hpp"
-#include "graspack/experiment/compare.hpp"
+#include "graspack/analysis/compare.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
@@ -26,6 +26,8 @@
 #include "graspack/packing/algorithm.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
+using namespace graspack::analysis;
 namespace fs = std::filesystem;
 
 namespace {

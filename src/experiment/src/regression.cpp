@@ -23,6 +23,7 @@
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace {
 
 namespace fs = std::filesystem;

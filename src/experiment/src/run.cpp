@@ -5,6 +5,7 @@
 #include "graspack/experiment/definition.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 
 ExperimentRun run_experiment(const Experiment& x, const std::string& out, const RunControl& control,
                              const std::string& identity) {

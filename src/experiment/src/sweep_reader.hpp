@@ -13,9 +13,9 @@
 #include <toml++/toml.h>
 #include <vector>
 
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/keys.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/error.hpp"
@@ -30,7 +30,7 @@ class TomlReader {
   explicit TomlReader(std::string file) : file_(std::move(file)) {}
   /// A definition made from a command's flags (definition_from_flags): errors
   /// name the flag a line came from instead of the line.
-  TomlReader(std::string file, const std::map<long, FlagOfLine>* flags) : file_(std::move(file)), flags_(flags) {}
+  TomlReader(std::string file, const std::map<long, runner::FlagOfLine>* flags) : file_(std::move(file)), flags_(flags) {}
 
   [[noreturn]] void fail(const toml::node* n, const std::string& msg) const {
     const long line = n ? static_cast<long>(n->source().begin.line) : 0;
@@ -50,9 +50,9 @@ class TomlReader {
         fail(&v, fmt::format("unknown key '{}' in {}", k.str(), where));
   }
   /// Refuses keys of `t` that `keys` does not give `section`.
-  void only_keys(const toml::table& t, const std::vector<Key>& keys, std::string_view section) const {
+  void only_keys(const toml::table& t, const std::vector<runner::Key>& keys, std::string_view section) const {
     std::set<std::string> allowed;
-    for (const Key& k : keys)
+    for (const runner::Key& k : keys)
       if (k.section == section) allowed.insert(std::string(k.name));
     only(t, allowed, section.empty() ? std::string("the experiment") : fmt::format("[{}]", section));
   }
@@ -117,7 +117,7 @@ class TomlReader {
   /// a comma list; "hough" when absent.
   std::string planner_list(const toml::table& t) const {
     const std::string text = list(t, "planner", "hough");
-    for (const std::string& p : parse_name_list(text)) {
+    for (const std::string& p : runner::parse_name_list(text)) {
       try {
         (void)grasp::make_grasp_planner(p);
       } catch (const std::invalid_argument& e) {
@@ -185,7 +185,7 @@ class TomlReader {
 
  private:
   std::string file_;
-  const std::map<long, FlagOfLine>* flags_ = nullptr;
+  const std::map<long, runner::FlagOfLine>* flags_ = nullptr;
 };
 
 // A file an experiment names lies beside the experiment file unless the
@@ -206,10 +206,10 @@ struct SweepReader {
   [[nodiscard]] std::string beside(const std::string& ref) const { return experiment::beside(x.file, ref); }
   /// Refuses more than kMaxCells cells, at `where`, before any work.
   void check_cells(const toml::node* where, std::size_t cells) const {
-    if (cells > kMaxCells)
+    if (cells > runner::kMaxCells)
       r.fail(where, fmt::format("experiment {} has {} cells, more than the {} one run may hold; split it into several "
                                 "experiments",
-                                x.name, cells, kMaxCells));
+                                x.name, cells, runner::kMaxCells));
   }
 };
 

@@ -11,15 +11,15 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
-#include "graspack/experiment/png.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/vision/image_io.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/executor/tidy.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/core/prng.hpp"
@@ -27,10 +27,11 @@
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/experiment/tidy_sweep.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace fs = std::filesystem;
 // The [tidy] section of an experiment file.
 std::vector<io::OutputSpec> sweep_outputs(const TidyOptions& s, const std::string& out) {

@@ -11,15 +11,15 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "sweep_reader.hpp"
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
-#include "graspack/experiment/png.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/vision/image_io.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/executor/tidy.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/core/prng.hpp"
@@ -27,10 +27,11 @@
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 #include "graspack/experiment/tidy_sweep.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 namespace fs = std::filesystem;
 namespace {
 
@@ -298,13 +299,13 @@ executor::TidyParams tidy_params(const TidyOptions& o, const Job& j, std::pair<s
 void draw_table(io::OutputSet& drawings, const std::string& dir, const executor::TidyResult& r) {
   for (const auto& shot : r.step_images) {
     const std::filesystem::path base = std::filesystem::path(dir) / fmt::format("step_{:02}", shot.step);
-    drawings.add(base.string() + ".png", encode_png(shot.image));
+    drawings.add(base.string() + ".png", vision::encode_png(shot.image));
     drawings.add(base.string() + ".json", shot.scene_json);
   }
   for (const auto& [name, image] : r.tray_images)
-    drawings.add((std::filesystem::path(dir) / fmt::format("look_{}.png", name)).string(), encode_png(image));
+    drawings.add((std::filesystem::path(dir) / fmt::format("look_{}.png", name)).string(), vision::encode_png(image));
   if (!r.tray_scene.objects.empty())
-    drawings.add((std::filesystem::path(dir) / "tray.png").string(), encode_png(vision::render(r.tray_scene)));
+    drawings.add((std::filesystem::path(dir) / "tray.png").string(), vision::encode_png(vision::render(r.tray_scene)));
 }
 
 // Per error level (and level compared), from the tables' rows (resumed tables included).

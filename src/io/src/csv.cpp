@@ -148,4 +148,8 @@ double CsvTable::number(std::size_t row, std::string_view column, double lo, dou
   return parse_double(text(row, column), lo, hi, file_, rows_.at(row).number, fmt::format("column '{}'", column));
 }
 
+bool failed_cell(const CsvTable& t, std::size_t r) {
+  return t.has("cell_status") && t.text(r, "cell_status") == "failed";
+}
+
 }  // namespace graspack::io

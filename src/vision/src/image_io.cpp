@@ -185,4 +185,10 @@ cv::Mat decode_image(std::string_view bytes, const std::string& path, ImageMode 
   return img;
 }
 
+std::string encode_png(const cv::Mat& img) {
+  std::vector<std::uint8_t> buf;
+  if (!cv::imencode(".png", img, buf)) throw std::runtime_error("PNG encoding failed");
+  return {buf.begin(), buf.end()};
+}
+
 }  // namespace graspack::vision

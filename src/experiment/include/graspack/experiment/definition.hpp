@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "graspack/experiment/grasp_sweep.hpp"
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/keys.hpp"
 #include "graspack/experiment/model_sweep.hpp"
 #include "graspack/experiment/tidy_sweep.hpp"
 #include "graspack/experiment/pack_sweep.hpp"
@@ -24,14 +24,14 @@ using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions, ModelSweep>;
 struct KindInfo {
   std::string_view name;
   std::string_view summary;
-  const std::vector<Key>& (*keys)();
+  const std::vector<runner::Key>& (*keys)();
 };
 /// Every kind, in the variant's order.
 const std::vector<KindInfo>& experiment_kind_infos();
 /// The kinds' names, in the variant's order ("pack", "grasp", "tidy", "model").
 std::vector<std::string> experiment_kinds();
 /// The keys every experiment file has (name, description, kind, output, plugins).
-const std::vector<Key>& common_keys();
+const std::vector<runner::Key>& common_keys();
 
 struct Experiment {
   std::string file;
@@ -46,14 +46,14 @@ struct Experiment {
 
 /// Runs the experiment into `out` (a shard's path when sharded) and returns
 /// its summary; `identity` guards resume and merge (see cells.hpp).
-ExperimentRun run_experiment(const Experiment& x, const std::string& out, const RunControl& control,
+runner::ExperimentRun run_experiment(const Experiment& x, const std::string& out, const runner::RunControl& control,
                              const std::string& identity);
 
 /// What `graspack run FILE` does: reads the definition, runs it into `out`
 /// (empty: the file's own output), the shard's path when control.shard
 /// slices it, with the experiment's name and a hash of the file's text as
 /// identity; `path` gets the CSV's path.
-ExperimentRun run_experiment_file(const std::string& file, const std::string& out, RunControl control, std::string* path);
+runner::ExperimentRun run_experiment_file(const std::string& file, const std::string& out, runner::RunControl control, std::string* path);
 
 /// Reads and checks an experiment file; throws io::InputError naming file,
 /// line and key on malformed input or unknown keys.
@@ -62,10 +62,10 @@ Experiment read_experiment(const std::string& path);
 /// `make_streams` the item streams are checked but not generated and no
 /// plugin is loaded (fuzzing).
 Experiment parse_experiment(const std::string& text, const std::string& path, bool make_streams = true,
-                            const std::map<long, FlagOfLine>* flags = nullptr);
+                            const std::map<long, runner::FlagOfLine>* flags = nullptr);
 /// The experiment a command's flags describe (`graspack pack|grasp|tidy|model`):
 /// the definition an experiment file of that kind would hold, read by the
 /// same reader; errors name the flag. Paths are relative to the working folder.
-Experiment experiment_from_flags(const std::string& kind, const FlagValues& given);
+Experiment experiment_from_flags(const std::string& kind, const runner::FlagValues& given);
 
 }  // namespace graspack::experiment

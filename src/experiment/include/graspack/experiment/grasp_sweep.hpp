@@ -7,8 +7,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/keys.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::experiment {
@@ -53,12 +53,12 @@ struct GraspOptions {
 
 /// Runs the trials into target.out (one cell per trial); the summary is the
 /// Figure-4 style table.
-ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target);
+runner::ExperimentRun run_sweep(const GraspOptions& sweep, const runner::RunTarget& target);
 struct SweepReader;
 /// Reads the [grasp] section of an experiment file.
 GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in);
 /// Its keys: the files' [grasp], graspack grasp's flags.
-const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>);
+const std::vector<runner::Key>& sweep_keys(std::type_identity<GraspOptions>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const GraspOptions& sweep, const std::string& out);
 

@@ -14,8 +14,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/keys.hpp"
 
 namespace graspack::experiment {
 
@@ -35,7 +35,7 @@ struct ModelSweep {
 };
 
 /// One cell per trial into target.out; the summary is the error table per object and noise.
-ExperimentRun run_sweep(const ModelSweep& sweep, const RunTarget& target);
+runner::ExperimentRun run_sweep(const ModelSweep& sweep, const runner::RunTarget& target);
 /// The shapes an `objects` value names: all, paper, families or a comma
 /// list; throws std::invalid_argument on an unknown name.
 std::vector<std::string> model_object_names(const std::string& objects);
@@ -43,7 +43,7 @@ struct SweepReader;
 /// Reads the [model] section of an experiment file.
 ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in);
 /// Its keys: the files' [model], graspack model's flags.
-const std::vector<Key>& sweep_keys(std::type_identity<ModelSweep>);
+const std::vector<runner::Key>& sweep_keys(std::type_identity<ModelSweep>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const ModelSweep& sweep, const std::string& out);
 

@@ -9,9 +9,9 @@
 #include <type_traits>
 #include <vector>
 
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/keys.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/keys.hpp"
+#include "graspack/runner/schema.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
@@ -109,19 +109,19 @@ void check_tie_seeds(const PackSweep& sweep);
 
 /// The sweep as cells for run_cells (one CSV row each, in the order of
 /// run_pack_sweep). `sweep` must outlive the plan.
-CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
+runner::CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
                    const std::string& identity);
 
 /// Runs the sweep as cells into `out`; the summary is the density table (and
 /// the exact validation's report, which sets `ok`).
-ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target);
+runner::ExperimentRun run_sweep(const PackSweep& sweep, const runner::RunTarget& target);
 struct SweepReader;
 /// Reads the [instances] and [pack] sections of an experiment file.
 PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in);
 /// The first layout drawn as SVG (graspack pack --svg).
 std::string svg_of(const PackSweep& sweep, const PackRow& row);
 /// Its keys: the files' [instances] and [pack], graspack pack's flags.
-const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>);
+const std::vector<runner::Key>& sweep_keys(std::type_identity<PackSweep>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const PackSweep& sweep, const std::string& out);
 
@@ -146,7 +146,7 @@ std::string bound_table(const std::vector<PackRow>& rows);
 std::string tie_table(const std::vector<PackRow>& rows);
 
 /// The columns of a pack CSV (with the validation columns when `validate`).
-Schema<PackRow> pack_schema(bool validate, bool bounds = false);
+runner::Schema<PackRow> pack_schema(bool validate, bool bounds = false);
 /// The rows of a pack CSV text graspack wrote (failed cells left out).
 std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::string& what);
 

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/experiment/definition.hpp"
 #include "graspack/io/atomic_file.hpp"
 
@@ -27,7 +27,7 @@ struct PaperOptions {
   /// trials per object, tidy tables per error level, pack problems per class.
   std::optional<int> trials, tables;
   std::optional<std::string> problems;
-  RunControl control;
+  runner::RunControl control;
 };
 
 /// One part as it will run: its definition with outputs moved into the results folder.

@@ -8,8 +8,8 @@
 #include <vector>
 
 #include "graspack/executor/tidy.hpp"
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/keys.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::experiment {
@@ -63,12 +63,12 @@ double tidy_pick_clearance_mm(const std::string& level, const executor::Executio
 packing::MarginPolicy tidy_policy(const std::string& name);
 
 /// One cell per table; `identity` (default: from the options) guards resume and merge.
-ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target);
+runner::ExperimentRun run_sweep(const TidyOptions& sweep, const runner::RunTarget& target);
 struct SweepReader;
 /// Reads the [tidy] section of an experiment file.
 TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in);
 /// Its keys: the files' [tidy], graspack tidy's flags.
-const std::vector<Key>& sweep_keys(std::type_identity<TidyOptions>);
+const std::vector<runner::Key>& sweep_keys(std::type_identity<TidyOptions>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const TidyOptions& sweep, const std::string& out);
 

@@ -109,4 +109,8 @@ class CsvTable {
   std::vector<Row> rows_;
 };
 
+/// Whether row `r` of a results CSV records a failed cell (cell_status
+/// failed): graspack's runs write such rows, summaries and comparisons skip them.
+[[nodiscard]] bool failed_cell(const CsvTable& t, std::size_t r);
+
 }  // namespace graspack::io

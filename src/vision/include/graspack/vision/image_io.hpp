@@ -1,5 +1,7 @@
 #pragma once
-// Reading photos and masks from files, guarded like every other input: the
+// Reading photos and masks from files (and PNG bytes of the pictures the
+// commands draw, queued with a command's other outputs in an io::OutputSet),
+// guarded like every other input: the
 // size in the header is checked before anything is decoded (a 20000 x 20000
 // claim is refused at once, not after a gigabyte), and what the codec says
 // about a damaged file becomes the one-line error instead of a second line
@@ -35,5 +37,8 @@ enum class ImageMode { colour, unchanged };
 [[nodiscard]] cv::Mat read_image(const std::string& path, ImageMode mode);
 /// The same for an image's bytes already in memory; `name` is used in errors.
 [[nodiscard]] cv::Mat decode_image(std::string_view bytes, const std::string& name, ImageMode mode);
+
+/// The PNG bytes of `img` (8-bit BGR or grey); throws on failure.
+[[nodiscard]] std::string encode_png(const cv::Mat& img);
 
 }  // namespace graspack::vision

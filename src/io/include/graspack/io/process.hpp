@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-namespace graspack::experiment {
+namespace graspack::io {
 
 /// Runs argv[0] (looked up on PATH) with the arguments, waits, and returns
 /// its exit code (128 + signal when killed, 127 when it cannot be started).
 /// `quiet` sends its standard output and error to /dev/null.
 int run_program(const std::vector<std::string>& argv, bool quiet = false);
 
-}  // namespace graspack::experiment
+}  // namespace graspack::io

@@ -15,7 +15,7 @@
 #include "graspack/io/csv.hpp"
 #include "graspack/io/journal.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 /// The K-th (1-based) of N contiguous slices of an experiment's cells.
 struct Shard {
@@ -80,8 +80,6 @@ struct CellRun {
   int threads = 1;
 };
 
-/// Whether row `r` of an experiment's CSV records a failed cell (summaries skip them).
-[[nodiscard]] bool cell_failed(const io::CsvTable& t, std::size_t r);
 /// What a summary says about failed cells ("" when none), and `ok` false when any.
 std::string failure_note(const CellRun& run, const std::string& out, bool& ok);
 
@@ -118,4 +116,4 @@ std::string role_path(const std::string& path, const std::string& role);
 /// of different experiments, or have different headers.
 void merge_shards(const std::vector<std::string>& files, const std::string& out, io::Overwrite overwrite);
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

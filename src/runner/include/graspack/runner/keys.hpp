@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 enum class KeyType {
   text,      ///< a string
@@ -60,4 +60,4 @@ std::string definition_from_flags(const std::string& kind, const std::vector<Key
 /// The keys of every kind, with the top-level ones, in documentation order.
 std::vector<Key> all_keys();
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

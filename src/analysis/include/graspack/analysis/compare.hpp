@@ -11,37 +11,15 @@
 // test (zero differences dropped; exact below `exact_limit` nonzero
 // differences when no magnitudes tie, otherwise the normal approximation
 // with tie and continuity correction), Holm's step-down correction over the
-// pairs of the group, and wins / ties / losses. The t and normal
-// distributions are Boost.Math's.
+// pairs of the group, and wins / ties / losses.
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace graspack::experiment {
+#include "graspack/analysis/statistics.hpp"
 
-struct SignedRank {
-  int n = 0;                       ///< nonzero differences (the ones ranked)
-  double w_plus = 0, w_minus = 0;  ///< rank sums of the positive and the negative differences
-  double p = 1;                    ///< two-sided p-value
-  bool exact = true;               ///< exact null distribution (else the normal approximation)
-};
-SignedRank wilcoxon_signed_rank(const std::vector<double>& differences, int exact_limit = 50);
-
-/// Holm's step-down adjusted p-values, in the order given.
-std::vector<double> holm_adjust(const std::vector<double>& p);
-
-struct MeanInterval {
-  double mean = 0, low = 0, high = 0;  ///< NaN bounds for fewer than two values
-};
-/// The mean with its Student t confidence interval at `level`.
-MeanInterval t_interval(const std::vector<double>& x, double level = 0.95);
-
-/// The mean with a percentile bootstrap interval at `level`: `resamples`
-/// resamples of x with replacement drawn from SplitMix64(seed), so the same
-/// values and seed give the same interval on every machine.
-MeanInterval bootstrap_interval(const std::vector<double>& x, std::uint64_t seed, int resamples = 2000,
-                                double level = 0.95);
+namespace graspack::analysis {
 
 struct CompareOptions {
   std::string factor;               ///< the column whose levels are compared
@@ -88,4 +66,4 @@ std::string comparison_csv(const CompareOptions& options, const CompareResult& r
 /// The same as an aligned text table.
 std::string comparison_table(const CompareOptions& options, const CompareResult& result);
 
-}  // namespace graspack::experiment
+}  // namespace graspack::analysis

@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "graspack/experiment/cells.hpp"
+#include "graspack/runner/cells.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/text.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 template <class Row>
 struct Column {
@@ -50,7 +50,7 @@ class Schema {
     const io::CsvTable t = io::CsvTable::parse(io::TextFile::from_string(what, text), {});
     std::vector<Row> rows;
     for (std::size_t r = 0; r < t.size(); ++r) {
-      if (cell_failed(t, r)) continue;
+      if (io::failed_cell(t, r)) continue;
       Row row;
       for (const auto& c : columns_)
         if (c.read) c.read(row, t.text(r, c.name));
@@ -67,4 +67,4 @@ class Schema {
 double read_number(std::string_view cell);  ///< NaN for an empty cell
 std::int64_t read_integer(std::string_view cell);
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

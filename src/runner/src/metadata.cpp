@@ -7,12 +7,12 @@
 
 #include <sys/stat.h>
 
-#include "graspack/experiment/buildinfo.hpp"
+#include "graspack/runner/buildinfo.hpp"
 #include "graspack/io/atomic_file.hpp"
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/plugins.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/plugins.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 std::string metadata_path(const std::string& csv_path) {
   const auto dot = csv_path.rfind(".csv");
@@ -82,4 +82,4 @@ std::string metadata_json(const std::string& experiment, const std::string& conf
   return j.dump(2) + "\n";
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

@@ -5,7 +5,7 @@
 #include <vector>
 #include <utility>
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 struct BuildInfo {
   std::string version, git_commit, build_type, compiler;
@@ -15,4 +15,4 @@ struct BuildInfo {
 BuildInfo build_info();
 std::string version_text();
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

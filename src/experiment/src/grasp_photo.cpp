@@ -1,4 +1,4 @@
-#include "graspack/experiment/photo.hpp"
+#include "graspack/experiment/grasp_photo.hpp"
 
 #include <fmt/format.h>
 
@@ -7,9 +7,9 @@
 #include <filesystem>
 #include <sstream>
 
-#include "graspack/experiment/metadata.hpp"
-#include "graspack/experiment/options.hpp"
-#include "graspack/experiment/png.hpp"
+#include "graspack/runner/metadata.hpp"
+#include "graspack/runner/options.hpp"
+#include "graspack/vision/image_io.hpp"
 #include "graspack/grasp/draw.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/grasp/target.hpp"
@@ -20,6 +20,7 @@
 #include "graspack/vision/scene.hpp"
 
 namespace graspack::experiment {
+using namespace graspack::runner;  // the kinds run on the runner
 
 PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}, {"--draw", o.draw}}, overwrite);
@@ -83,7 +84,7 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
     }
   io::OutputSet outputs(overwrite);
   outputs.add(o.out, csv.str());
-  if (!o.draw.empty()) outputs.add(o.draw, encode_png(drawing));
+  if (!o.draw.empty()) outputs.add(o.draw, vision::encode_png(drawing));
   add_sidecar(outputs, o.out, "grasp --image", std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   outputs.commit();
   res.summary = fmt::format("{}: {} objects modelled, {} with a grasp ({}) -> {}{}\n", o.image, res.objects, res.planned, planners.front(),

@@ -1,5 +1,5 @@
-#include "graspack/experiment/cells.hpp"
-#include "graspack/experiment/schema.hpp"
+#include "graspack/runner/cells.hpp"
+#include "graspack/runner/schema.hpp"
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -15,13 +15,13 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
-#include "graspack/experiment/metadata.hpp"
+#include "graspack/runner/metadata.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
 #include "graspack/io/text.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 namespace fs = std::filesystem;
 
 Shard parse_shard(const std::string& text) {
@@ -75,10 +75,6 @@ std::int64_t read_integer(std::string_view cell) {
   if (r.ec != std::errc() || r.ptr != cell.data() + cell.size())
     throw std::logic_error("schema: '" + std::string(cell) + "' is not an integer");
   return v;
-}
-
-bool cell_failed(const io::CsvTable& t, std::size_t r) {
-  return t.has("cell_status") && t.text(r, "cell_status") == "failed";
 }
 
 std::string failure_note(const CellRun& run, const std::string& out, bool& ok) {
@@ -464,4 +460,4 @@ void merge_shards(const std::vector<std::string>& files, const std::string& out,
   outs.commit();
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

@@ -1,4 +1,4 @@
-#include "graspack/experiment/process.hpp"
+#include "graspack/io/process.hpp"
 
 #include <fcntl.h>
 #include <spawn.h>
@@ -11,7 +11,7 @@
 
 extern char** environ;
 
-namespace graspack::experiment {
+namespace graspack::io {
 
 int run_program(const std::vector<std::string>& argv, bool quiet) {
   if (argv.empty()) return 127;
@@ -38,4 +38,4 @@ int run_program(const std::vector<std::string>& argv, bool quiet) {
   return 127;
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::io

@@ -1,4 +1,4 @@
-#include "graspack/experiment/plugins.hpp"
+#include "graspack/runner/plugins.hpp"
 
 #include <dlfcn.h>
 #include <fmt/format.h>
@@ -16,7 +16,7 @@
 #include "graspack/plugin/plugin.hpp"
 #include "graspack/io/error.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 namespace {
 
 // The host side of PluginHost: the registries of this process, each entry
@@ -103,4 +103,4 @@ std::vector<External> registered_externals() {
   return out;
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

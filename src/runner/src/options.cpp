@@ -1,4 +1,4 @@
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 
 #include <fmt/format.h>
 
@@ -13,7 +13,7 @@
 #include "graspack/io/error.hpp"
 #include "graspack/io/units.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 namespace {
 int to_int(std::string_view s, const std::string& whole) {
   int v = 0;
@@ -233,4 +233,4 @@ std::vector<double> parse_number_list(const std::string& s, double lo, double hi
   return out;
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

@@ -6,7 +6,7 @@
 #include "graspack/io/atomic_file.hpp"
 #include <vector>
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 /// The metadata sidecar written beside every result CSV (NAME.meta.json).
 std::string metadata_json(const std::string& experiment, const std::string& config_file, int threads,
@@ -22,4 +22,4 @@ void add_sidecar(io::OutputSet& outputs, const std::string& csv_path, const std:
 void set_command_line(std::vector<std::string> argv);
 [[nodiscard]] const std::vector<std::string>& command_line();
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

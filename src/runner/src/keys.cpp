@@ -1,4 +1,4 @@
-#include "graspack/experiment/keys.hpp"
+#include "graspack/runner/keys.hpp"
 
 #include <fmt/format.h>
 
@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <stdexcept>
 
-#include "graspack/experiment/options.hpp"
+#include "graspack/runner/options.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 namespace {
 
 std::string quoted(std::string_view s) {
@@ -142,4 +142,4 @@ std::string definition_from_flags(const std::string& kind, const std::vector<Key
   return text;
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

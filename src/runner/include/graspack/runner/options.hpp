@@ -11,7 +11,7 @@
 #include "graspack/instances/stream.hpp"
 #include "graspack/packing/online_packer.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 /// Runs `f`, prefixing the message of its std::invalid_argument with `what`
 /// (the flag or key the text came from): "--class: unknown instance class ...".
@@ -60,4 +60,4 @@ std::vector<packing::MarginPolicy> parse_policies(const std::string& text);
 std::vector<bool> parse_jaw_axes(const std::string& text);
 packing::Margins parse_margin_values(double jaw, double clearance, double safety);
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 /// Loads the plugin at `path` and registers what it brings. Throws
 /// io::InputError("PATH: ...") when it is not readable, not a shared
@@ -21,4 +21,4 @@ struct External {
 /// Everything registered from outside graspack (plugins, a program of one's own), in order.
 std::vector<External> registered_externals();
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner

@@ -1,4 +1,4 @@
-#include "graspack/experiment/buildinfo.hpp"
+#include "graspack/runner/buildinfo.hpp"
 
 #include <fmt/format.h>
 
@@ -9,7 +9,7 @@
 #include "graspack/validation/validator.hpp"
 #include "graspack_buildinfo.hpp"
 
-namespace graspack::experiment {
+namespace graspack::runner {
 
 BuildInfo build_info() {
   BuildInfo b{GRASPACK_VERSION, GRASPACK_GIT_COMMIT, GRASPACK_BUILD_TYPE, GRASPACK_COMPILER, {}};
@@ -30,4 +30,4 @@ std::string version_text() {
   return s;
 }
 
-}  // namespace graspack::experiment
+}  // namespace graspack::runner
