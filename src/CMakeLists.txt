@@ -52,7 +52,7 @@ graspack_module(packing
   PRIVATE_DEPS glpk::glpk)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/scene.cpp vision/src/modeller.cpp vision/src/model_accuracy.cpp
-          vision/src/outline_io.cpp vision/src/image_io.cpp
+          vision/src/outline_io.cpp vision/src/image_io.cpp vision/src/draw.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
 graspack_module(grasp
@@ -109,7 +109,7 @@ graspack_module(experiment
           experiment/src/pack_sweep.cpp experiment/src/pack_schema.cpp experiment/src/pack_tables.cpp experiment/src/pack_keys.cpp
           experiment/src/grasp_sweep.cpp experiment/src/grasp_keys.cpp experiment/src/grasp_photo.cpp
           experiment/src/tidy_sweep.cpp experiment/src/tidy_keys.cpp experiment/src/model_sweep.cpp experiment/src/model_keys.cpp
-          experiment/src/paper.cpp experiment/src/regression.cpp
+          experiment/src/paper.cpp experiment/src/paper_summary.cpp experiment/src/regression.cpp
   DEPS graspack::runner graspack::analysis graspack::instances graspack::packing graspack::validation graspack::vision
        graspack::grasp graspack::executor graspack::io
   PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen)

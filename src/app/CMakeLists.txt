@@ -3,7 +3,7 @@
 # (graspack::cli, graspack/app/cli.hpp), so a program of one's own can
 # register its algorithms and then run graspack's command line with them.
 add_library(graspack_cli STATIC cli.cpp cmd_generate.cpp cmd_paper.cpp cmd_pack.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp
-            cmd_model.cpp cmd_grasp.cpp cmd_tidy.cpp cmd_regress.cpp cmd_merge.cpp cmd_compare.cpp cmd_list.cpp checks.cpp key_options.cpp)
+            cmd_kind.cpp cmd_regress.cpp cmd_merge.cpp cmd_compare.cpp cmd_list.cpp checks.cpp key_options.cpp)
 add_library(graspack::cli ALIAS graspack_cli)
 set_target_properties(graspack_cli PROPERTIES EXPORT_NAME cli POSITION_INDEPENDENT_CODE ON)
 target_include_directories(graspack_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

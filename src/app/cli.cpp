@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include <iostream>
+#include <functional>
 #include <map>
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -30,17 +31,21 @@ struct Commands {
 };
 
 void add_commands(CLI::App& app, Commands& c) {
-  auto reg = [&](const char* name, const char* help, Runner (*add)(CLI::App&)) {
-    CLI::App* sub = app.add_subcommand(name, help);
+  auto reg = [&](std::string_view name, std::string_view help, const std::function<Runner(CLI::App&)>& add) {
+    CLI::App* sub = app.add_subcommand(std::string(name));
     c.runners[sub] = add(*sub);
+    // The command's own text (what a run does, examples) after its options;
+    // graspack --help lists the commands by their one line.
+    sub->footer("\n" + sub->get_description());
+    sub->description(std::string(help));
   };
   reg("generate", "Generate Bischoff-Ratcliff instances or item streams, or convert a thpack file", add_generate);
-  reg("pack", "Pack item streams online into the tray (paper's objectives and baselines)", add_pack);
+  // The experiment kinds, from their registry; pack has a one-shot runner of
+  // its own (the CSV may go to standard output, with trace, regions and SVG).
+  for (const KindInfo& kind : experiment_kind_infos())
+    reg(kind.name, kind.summary, [&](CLI::App& sub) { return kind.name == "pack" ? add_pack(sub) : add_kind(sub, kind); });
   reg("validate", "Check saved layouts exactly (CGAL): containment, overlaps, jaw zones, free regions", add_validate);
   reg("render", "Render a synthetic camera scene and write its ground truth", add_render);
-  reg("model", "Measure the object modeller's accuracy on rendered scenes", add_model);
-  reg("grasp", "Plan grasps on rendered scenes and check them against ground truth", add_grasp);
-  reg("tidy", "Tidy a table into a tray end to end with the mock executor", add_tidy);
   reg("regress", "Compare the stored regression instances with their expected results", add_regress);
   reg("run", "Run one experiment defined in a TOML file under experiments/", add_run);
   reg("merge", "Join the shard CSVs of one experiment into the CSV of an unsharded run", add_merge);
@@ -84,13 +89,13 @@ int reporting_errors(F run) {
   try {
     return run();
   } catch (const io::InputError& e) {
-    std::cerr << "graspack: error: " << one_line(e.what()) << "\n";
+    std::cerr << "graspack: error: " << io::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::invalid_argument& e) {
-    std::cerr << "graspack: error: " << one_line(e.what()) << "\n";
+    std::cerr << "graspack: error: " << io::one_line(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
-    std::cerr << "graspack: internal error: " << one_line(e.what()) << "\n";
+    std::cerr << "graspack: internal error: " << io::one_line(e.what()) << "\n";
     return 1;
   }
 }
@@ -107,14 +112,10 @@ int parse_and_run(int argc, char** argv) {
   add_commands(app, commands);
   try {
     app.parse(argc, argv);
-  } catch (const CLI::CallForHelp& e) {
-    return printed(app.exit(e));
-  } catch (const CLI::CallForAllHelp& e) {
-    return printed(app.exit(e));
-  } catch (const CLI::CallForVersion& e) {
+  } catch (const CLI::Success& e) {  // --help, --help-all, --version
     return printed(app.exit(e));
   } catch (const CLI::ParseError& e) {
-    std::cerr << "graspack: error: " << one_line(e.what()) << " (see --help)\n";
+    std::cerr << "graspack: error: " << io::one_line(e.what()) << " (see --help)\n";
     return 2;
   }
   if (app.get_subcommands().empty()) {

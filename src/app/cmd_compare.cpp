@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <chrono>
-#include <memory>
 
 #include "graspack/analysis/compare.hpp"
 #include "graspack/runner/metadata.hpp"

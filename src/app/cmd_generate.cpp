@@ -2,18 +2,15 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <memory>
 
 #include <chrono>
 
 #include "commands.hpp"
 #include "graspack/runner/metadata.hpp"
-#include "graspack/experiment/definition.hpp"
 #include "graspack/instances/br_generator.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/instances/thpack.hpp"
 #include "graspack/io/atomic_file.hpp"
-#include "graspack/io/csv.hpp"
 #include "graspack/runner/options.hpp"
 
 namespace graspack::app {
@@ -33,33 +30,15 @@ struct GenerateOptions {
   std::string out = "-";
 };
 
-void write_instance_csv(std::ostream& out, const std::string& label, const std::vector<Problem>& problems) {
-  io::CsvWriter w(out, {"class", "problem", "seed", "type", "length_mm", "length_vertical", "width_mm",
-                        "width_vertical", "height_mm", "height_vertical", "count"});
-  for (const Problem& p : problems)
-    for (const BoxType& t : p.types())
-      w.row(label, p.number(), p.seed(), t.id, t.dims[0], t.may_be_vertical[0], t.dims[1], t.may_be_vertical[1],
-            t.dims[2], t.may_be_vertical[2], t.count);
-}
-
 int run_generate(const GenerateOptions& o, io::Overwrite overwrite) {
   const auto t0 = std::chrono::steady_clock::now();
   io::check_outputs({{"--out", o.out}, {"--out's sidecar", sidecar_for(o.out)}}, overwrite);
   std::vector<Problem> problems;
   std::string label;
   if (!o.from.empty()) {
-    std::vector<Problem> all = read_thpack_file(o.from);
     label = o.label.empty() ? std::filesystem::path(o.from).stem().string() : o.label;
-    if (!o.problems.empty()) {
-      const std::vector<int> wanted = parse_ranges(o.problems, 1, Limits::kMaxProblems, "--problems");
-      for (int k : wanted) {
-        const auto it = std::find_if(all.begin(), all.end(), [k](const Problem& p) { return p.number() == k; });
-        if (it == all.end()) throw std::invalid_argument(fmt::format("--problems: {} has no problem {}", o.from, k));
-        problems.push_back(*it);
-      }
-    } else {
-      problems = std::move(all);
-    }
+    problems = o.problems.empty() ? read_thpack_file(o.from)
+                                  : read_thpack_problems(o.from, parse_ranges(o.problems, 1, Limits::kMaxProblems, "--problems"));
   } else {
     const int c = naming("--class", [&] { return BrClass::parse(o.br_class); });
     label = o.label.empty() ? BrClass::name(c) : o.label;
@@ -81,7 +60,7 @@ int run_generate(const GenerateOptions& o, io::Overwrite overwrite) {
   } else if (format == "thpack") {
     write_thpack(out.stream(), problems);
   } else {
-    write_instance_csv(out.stream(), label, problems);
+    write_box_types_csv(out.stream(), label, problems);
   }
   io::OutputSet outputs(overwrite);
   out.commit_with(outputs);

@@ -2,7 +2,6 @@
 #include <fmt/format.h>
 
 #include <iostream>
-#include <memory>
 
 #include "commands.hpp"
 #include "graspack/experiment/listing.hpp"

@@ -1,8 +1,6 @@
 // graspack merge: shard CSVs of one experiment -> the CSV of an unsharded run.
 #include <fmt/format.h>
 
-#include <memory>
-
 #include "graspack/runner/cells.hpp"
 #include "commands.hpp"
 

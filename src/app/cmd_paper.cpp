@@ -2,20 +2,16 @@
 // paper's experiment files (graspack/experiment/paper.hpp), writes
 // SUMMARY.md beside their CSVs and, with matplotlib, the plots.
 #include <fmt/format.h>
-#include <tbb/task_arena.h>
 
 #include <chrono>
 #include <filesystem>
 #include <iostream>
-#include <memory>
 
 #include "commands.hpp"
 #include "graspack/runner/metadata.hpp"
 #include "graspack/runner/options.hpp"
 #include "graspack/experiment/paper.hpp"
 #include "graspack/io/process.hpp"
-#include "graspack/instances/br_generator.hpp"
-#include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
 
 namespace graspack::app {
@@ -29,26 +25,6 @@ struct PaperFlags {
   std::string problems;
 };
 
-fs::path stream_file(const PaperOptions& o, int c) {
-  return fs::path(o.instances_dir) / "streams" / (instances::BrClass::name(c) + ".csv");
-}
-
-/// The instance streams; a resumed run keeps those an earlier start wrote
-/// (they depend on nothing but the generator).
-void write_streams(const PaperOptions& o, io::Overwrite overwrite) {
-  using namespace instances;
-  for (int c = 1; c <= 7; ++c) {
-    const std::string label = BrClass::name(c);
-    std::error_code ec;
-    if (o.control.resume && fs::is_regular_file(stream_file(o, c), ec)) continue;
-    io::AtomicFile out(stream_file(o, c).string(), overwrite);
-    write_stream_csv_header(out.stream());
-    for (int p = 1; p <= BrClass::kProblems; ++p)
-      write_stream_csv_rows(out.stream(), make_stream(generate_br_problem(c, p), label, StreamOrder::shuffled, kDefaultStreamSeed));
-    out.commit();
-  }
-}
-
 int run_paper(PaperFlags& f, io::Overwrite overwrite) {
   PaperOptions& o = f.o;
   o.control.overwrite = overwrite;
@@ -58,42 +34,15 @@ int run_paper(PaperFlags& f, io::Overwrite overwrite) {
   if (!f.problems.empty()) o.problems = f.problems;
   const auto t_start = std::chrono::steady_clock::now();
   const std::vector<PaperPart> parts = paper_parts(o);
-  // Everything this run writes is checked before any work (with --resume:
-  // what the finished parts and an earlier start wrote is kept, not rewritten).
-  std::vector<io::OutputSpec> outputs;
-  for (int c = 1; c <= 7; ++c) {
-    std::error_code ec;
-    if (!o.control.resume || !fs::is_regular_file(stream_file(o, c), ec)) outputs.push_back({"--instances", stream_file(o, c).string()});
-  }
-  for (const PaperPart& p : parts)
-    if (!o.control.resume || !part_done(p))
-      for (auto& spec : part_outputs(p)) outputs.push_back(std::move(spec));
-  io::check_outputs(outputs, overwrite);
-  // The report is derived from the results alone: a resumed run rewrites it.
+  // Everything this run writes is checked before any work; the report is
+  // derived from the results alone, so a resumed run rewrites it.
+  io::check_outputs(paper_run_outputs(parts, o), overwrite);
   const io::Overwrite report = o.control.resume ? io::Overwrite::replace : overwrite;
-  const fs::path dir(o.results_dir);
-  std::vector<io::OutputSpec> report_files = {{"--results", (dir / "SUMMARY.md").string()},
-                                              {"--results", (dir / "paper.meta.json").string()}};
-  // The pictures plots/plot_paper.py draws (a test keeps this list and the script in step).
-  for (const char* png : {"density_per_class.png", "density_vs_margin.png", "grasp_success.png", "timing.png",
-                          "layout_figure3.png"})
-    report_files.push_back({"--plots", (fs::path(o.plots_dir) / png).string()});
-  io::check_outputs(report_files, report);
-
-  write_streams(o, overwrite);
+  io::check_outputs(paper_report_outputs(o), report);
+  write_paper_streams(o, overwrite);
   const int ran = run_paper_parts(parts, o, std::cerr);
-  const std::string reference = (fs::path(o.experiments_dir) / "reference.csv").string();
-  std::string md = paper_summary(o.results_dir, reference);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  md += fmt::format("\nWall time of this run: {:.0f} s on {} hardware threads{}.\n", secs, tbb::this_task_arena::max_concurrency(),
-                    ran < static_cast<int>(parts.size())
-                        ? fmt::format(" (resumed: {} of {} parts run, each part's own time is in its .meta.json)", ran, parts.size())
-                        : std::string());
-  io::OutputSet summary(report);
-  summary.add((dir / "SUMMARY.md").string(), md);
-  summary.add((dir / "paper.meta.json").string(),
-              metadata_json("paper", o.experiments_dir, tbb::this_task_arena::max_concurrency(), secs));
-  summary.commit();
+  const std::string md = write_paper_report(o, parts.size(), ran, secs, report);
   std::cout << md;
   // Plots, when matplotlib is there: Debian's python3-matplotlib is installed
   // for Debian's interpreter, not for a pyenv python3 first on PATH.

@@ -6,7 +6,6 @@
 
 #include <chrono>
 #include <filesystem>
-#include <memory>
 
 #include "commands.hpp"
 #include "graspack/runner/metadata.hpp"

@@ -2,13 +2,11 @@
 #include <fmt/format.h>
 
 #include <filesystem>
-#include <memory>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 
 #include "commands.hpp"
 #include "graspack/vision/image_io.hpp"
 #include "graspack/io/atomic_file.hpp"
+#include "graspack/vision/draw.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
 
@@ -29,24 +27,7 @@ int run_render(const RenderOptions& o, io::Overwrite overwrite) {
   const vision::Scene scene = vision::parse_scene(o.scene, o.seed);
   vision::check_scene_in_view(scene, o.scene);
   cv::Mat img = vision::render(scene);
-  if (o.model) {
-    // Draw the object model like the paper's Figure 2: contour pixels and
-    // the minimum bounding box (light blue; green for the top object, the
-    // first model, which a tidy-up would grasp).
-    const auto models = vision::model_objects(img, scene.camera);
-    for (std::size_t k = models.size(); k-- > 0;) {  // the top object's box drawn last, over the others
-      const vision::ObjectModel& m = models[k];
-      const bool top = k == 0 && !m.occluded;
-      for (const cv::Point& p : m.contour) img.at<cv::Vec3b>(p) = cv::Vec3b(0, 0, 255);
-      const cv::RotatedRect r(cv::Point2f(static_cast<float>(m.box_px.cx), static_cast<float>(m.box_px.cy)),
-                              cv::Size2f(static_cast<float>(m.box_px.w), static_cast<float>(m.box_px.h)),
-                              static_cast<float>(m.box_px.angle * 180 / CV_PI));
-      cv::Point2f v[4];
-      r.points(v);
-      for (int i = 0; i < 4; ++i)
-        cv::line(img, v[i], v[(i + 1) % 4], top ? cv::Scalar(60, 220, 60) : cv::Scalar(255, 200, 120), top ? 2 : 1, cv::LINE_AA);
-    }
-  }
+  if (o.model) vision::draw_models(img, vision::model_objects(img, scene.camera));  // like the paper's Figure 2
   // Both files or neither.
   io::OutputSet outputs(overwrite);
   outputs.add(o.out, vision::encode_png(img));

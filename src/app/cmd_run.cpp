@@ -2,13 +2,9 @@
 // one shard, resumable after a kill.
 #include <fmt/format.h>
 
-#include <iostream>
-#include <memory>
-
 #include "graspack/runner/cells.hpp"
 #include "commands.hpp"
 #include "graspack/experiment/definition.hpp"
-#include "graspack/io/csv.hpp"
 
 namespace graspack::app {
 namespace {
@@ -30,15 +26,6 @@ int run_run(RunOptions& o, io::Overwrite overwrite) {
 }
 
 }  // namespace
-
-int run_kind(const std::string& kind, const FlagValues& given, RunControl control, const Context& ctx) {
-  const Experiment x = experiment_from_flags(kind, given);
-  control.overwrite = ctx.overwrite;
-  // A one-shot command: no experiment column, the run's identity from the sweep itself.
-  const ExperimentRun run = std::visit([&](const auto& sweep) { return run_sweep(sweep, RunTarget{"", x.output, "", control}); }, x.sweep);
-  fmt::print("{}", run.summary);
-  return run.ok ? 0 : 1;
-}
 
 void add_run_control(CLI::App& app, RunControl& c, bool with_jobs) {
   if (with_jobs)

@@ -1,9 +1,6 @@
 // graspack validate: exact check of saved layouts (trace + optional regions).
 #include <fmt/format.h>
 
-#include <iostream>
-#include <memory>
-
 #include "commands.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "graspack/validation/packing_adapter.hpp"

@@ -14,7 +14,9 @@
 namespace graspack::runner {
 struct RunControl;
 }
-namespace graspack::experiment {}
+namespace graspack::experiment {
+struct KindInfo;
+}
 namespace graspack::analysis {}
 
 namespace graspack::app {
@@ -37,18 +39,12 @@ Runner add_pack(CLI::App& app);
 Runner add_run(CLI::App& app);
 Runner add_validate(CLI::App& app);
 Runner add_render(CLI::App& app);
-Runner add_model(CLI::App& app);
-Runner add_grasp(CLI::App& app);
-Runner add_tidy(CLI::App& app);
 Runner add_regress(CLI::App& app);
 Runner add_merge(CLI::App& app);
 Runner add_compare(CLI::App& app);
 Runner add_list(CLI::App& app);
 
 
-/// A message as one line: line breaks and other control characters escaped,
-/// so a user's string (a label with a newline) cannot split the error line.
-std::string one_line(std::string_view text);
 
 /// A number flag in [lo, hi]; unlike CLI::Range it refuses NaN.
 CLI::Validator finite_in(double lo, double hi);
@@ -66,5 +62,7 @@ void add_run_control(CLI::App& app, RunControl& control, bool with_jobs = true);
 /// Runs the experiment of kind `kind` that the flags `given` describe (the
 /// definition an experiment file would hold), as a one-shot command: prints its summary.
 int run_kind(const std::string& kind, const FlagValues& given, RunControl control, const Context& ctx);
+/// An experiment kind as a command: its keys as flags, its help, run_kind.
+Runner add_kind(CLI::App& app, const experiment::KindInfo& kind);
 
 }  // namespace graspack::app

@@ -9,31 +9,6 @@
 #include "commands.hpp"
 
 namespace graspack::app {
-namespace {
-
-std::string help_of(const Key& k) {
-  std::string h(k.doc);
-  if (!k.unit.empty()) h += fmt::format(" ({})", k.unit);
-  return h;
-}
-
-const char* type_name(KeyType t) {
-  switch (t) {
-    case KeyType::integer: return "INT";
-    case KeyType::number: return "NUMBER";
-    case KeyType::boolean: return "0|1";
-    case KeyType::list: return "NAME[,NAME...]";
-    case KeyType::ranges: return "RANGES";
-    case KeyType::numbers: return "NUMBER[,NUMBER...]";
-    case KeyType::integers: return "INT[,INT|A-B...]";
-    case KeyType::path: return "PATH";
-    case KeyType::text: return "TEXT";
-  }
-  return "TEXT";
-}
-
-}  // namespace
-
 void add_key_options(CLI::App& app, const std::vector<Key>& keys, const std::shared_ptr<FlagValues>& values) {
   std::map<std::string, CLI::Option*> by_flag;
   for (const Key& k : keys) {
@@ -43,10 +18,10 @@ void add_key_options(CLI::App& app, const std::vector<Key>& keys, const std::sha
     CLI::Option* o = nullptr;
     const bool negated = primary_flag(k).starts_with("--no-");
     if (k.type == KeyType::boolean && (negated || shown == "false" || shown.empty())) {
-      o = app.add_flag_callback(flags, [values, key, negated] { (*values)[key] = negated ? "false" : "true"; }, help_of(k));
+      o = app.add_flag_callback(flags, [values, key, negated] { (*values)[key] = negated ? "false" : "true"; }, help_line(k));
     } else {
-      o = app.add_option_function<std::string>(flags, [values, key](const std::string& v) { (*values)[key] = v; }, help_of(k))
-              ->type_name(type_name(k.type));
+      o = app.add_option_function<std::string>(flags, [values, key](const std::string& v) { (*values)[key] = v; }, help_line(k))
+              ->type_name(std::string(metavar(k.type)));
       if (!shown.empty()) o->default_str(shown);
     }
     by_flag[std::string(primary_flag(k))] = o;

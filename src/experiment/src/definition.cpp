@@ -50,6 +50,7 @@ void read_kind(const std::string& kind, const SweepReader& in, Sweep& out) {
 const std::vector<KindInfo>& experiment_kind_infos() {
   static const std::vector<KindInfo> kinds = []<std::size_t... K>(std::index_sequence<K...>) {
     return std::vector<KindInfo>{KindInfo{std::variant_alternative_t<K, Sweep>::kind, std::variant_alternative_t<K, Sweep>::about,
+                                          sweep_help(std::type_identity<std::variant_alternative_t<K, Sweep>>{}),
                                           []() -> const std::vector<Key>& {
                                             return sweep_keys(std::type_identity<std::variant_alternative_t<K, Sweep>>{});
                                           }}...};

@@ -135,4 +135,16 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   return grasp;
 }
 
+std::string_view sweep_help(std::type_identity<GraspOptions>) {
+  return
+      "Plan parallel-jaw grasps from rendered camera images and check each one against the exact footprints:\n"
+      "each trial renders a fresh scene (new seed, pose, noise), models the top object, plans, evaluates.\n"
+      "Outcomes: success, collision_on_descent, no_contact, too_wide, not_antipodal, contact_too_short.\n"
+      "Every flag is a key of an experiment file's [grasp] (graspack list keys).\n"
+      "Examples:\n"
+      "  graspack grasp --object paper --trials 100 --out results/grasp.csv\n"
+      "  graspack grasp --object rattle --trials 1 --draw rattle.png --out rattle.csv\n"
+      "  graspack grasp --scene instances/regression/scenes/overlapping.json --trials 20 --jaw-length-mm 30 --out mine.csv";
+}
+
 }  // namespace graspack::experiment

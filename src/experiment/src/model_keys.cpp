@@ -73,4 +73,14 @@ ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in) {
   return s;
 }
 
+std::string_view sweep_help(std::type_identity<ModelSweep>) {
+  return
+      "Measure the object modeller against exact ground truth: each trial renders one object of the library\n"
+      "at a random pose (seeded), models it from the image alone and compares the minimum box (mm, degrees).\n"
+      "Every flag is a key of an experiment file's [model] (graspack list keys).\n"
+      "Example:\n"
+      "  graspack model --trials 1200 --noise 1,2,4 --out results/modeller.csv --force\n"
+      "  graspack model --pile 3-6 --trials 400 --noise 2 --out piles.csv";
+}
+
 }  // namespace graspack::experiment

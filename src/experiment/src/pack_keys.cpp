@@ -226,4 +226,18 @@ PackSweep read_pack(const SweepReader& in) {
 
 }  // namespace
 
+std::string_view sweep_help(std::type_identity<PackSweep>) {
+  return
+      "Pack item streams online into the tray with the paper's delivery planner (firstfit, bestfitVol,\n"
+      "bestfitDist) or a classic baseline, with regrasp margins. One CSV row per (instance, algorithm,\n"
+      "split, margin setting); lengths in millimetres, planning times in microseconds.\n"
+      "Every flag is a key of an experiment file's [instances] or [pack] (graspack list keys).\n"
+      "Examples:\n"
+      "  graspack pack --class BR1-BR7 --algorithm all --margins none,gripper --out results/pack.csv\n"
+      "  graspack pack --class BR3 --problems 1 --algorithm bestfitDist --trace t.csv --svg layout.svg\n"
+      "  graspack pack --class BR1-BR7 --problems 1-10 --margins gripper --policy paper,shared,jaws --validate\n"
+      "  graspack pack --class BR3 --problems 1 --trace t.csv --out a.csv && graspack pack --class BR4 --problems 1 --tray-state t.csv --out b.csv\n"
+      "  graspack pack --stream instances/streams/BR1.csv --jaw-mm 8 --clearance-mm 2";
+}
+
 }  // namespace graspack::experiment

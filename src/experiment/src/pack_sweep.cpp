@@ -313,6 +313,22 @@ std::vector<PackRow> run_pack_sweep(const PackSweep& sweep) {
   return rows;
 }
 
+void add_layout_outputs(io::OutputSet& outputs, const PackSweep& sweep, const std::vector<PackRow>& rows) {
+  std::string trace = packing::trace_header(), regions = packing::regions_header();
+  const PackRow* first_layout = nullptr;
+  for (const PackRow& r : rows) {
+    if (!r.layout) continue;
+    if (!first_layout) first_layout = &r;
+    const auto& s = sweep.streams[r.stream];
+    const packing::LayoutKey key{s.label, s.problem, s.stream_seed, r.algorithm, r.split, r.margins};
+    if (!sweep.trace_path.empty()) packing::append_trace(trace, key, *r.layout);
+    if (!sweep.regions_path.empty() && r.layout->has_free_regions) packing::append_regions(regions, key, *r.layout);
+  }
+  outputs.add(sweep.trace_path, std::move(trace));
+  outputs.add(sweep.regions_path, std::move(regions));
+  if (!sweep.svg_path.empty() && first_layout) outputs.add(sweep.svg_path, svg_of(sweep, *first_layout));
+}
+
 std::string svg_of(const PackSweep& sweep, const PackRow& row) {
   const auto& s = sweep.streams[row.stream];
   return packing::layout_svg(*row.layout, fmt::format("{} problem {} · {} ({}) · density {:.1f}%", s.label, s.problem, row.algorithm,
@@ -425,7 +441,7 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   const CellRun& run = result.cells;
   const std::vector<PackRow> rows = pack_schema(sweep.validate, sweep.knapsack_bound).read(run.csv.front(), out);
   result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
-                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, density_table(rows) + ratio_table(rows) + bound_table(rows) + tie_table(rows));
+                               run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, pack_summary(rows));
   if (sweep.validate) {
     std::ostringstream report;
     result.ok = report_validation(rows, report);

@@ -348,4 +348,8 @@ std::string tie_table(const std::vector<PackRow>& rows) {
   return out;
 }
 
+std::string pack_summary(const std::vector<PackRow>& rows) {
+  return density_table(rows) + ratio_table(rows) + bound_table(rows) + tie_table(rows);
+}
+
 }  // namespace graspack::experiment

@@ -133,4 +133,15 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
   return tidy;
 }
 
+std::string_view sweep_help(std::type_identity<TidyOptions>) {
+  return
+      "Tidy a table into a tray with the mock executor: per step a fresh image, the object model of the topmost\n"
+      "object, delivery planning on its box, grasp planning, execution with seeded robot errors, the exact tray\n"
+      "check and the regrasp check of every stored object. One CSV row per step, one summary row per table.\n"
+      "Every flag is a key of an experiment file's [tidy] (graspack list keys).\n"
+      "Examples:\n"
+      "  graspack tidy --objects 12 --seed 4 --errors low --out my_tidy.csv --draw tidy_pictures\n"
+      "  graspack tidy --objects 5-25 --scenes 5 --errors none,low,medium,high --out my_tidies.csv";
+}
+
 }  // namespace graspack::experiment

@@ -2,9 +2,11 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <map>
 #include <stdexcept>
 
+#include "graspack/io/csv.hpp"
 #include "graspack/io/error.hpp"
 
 namespace graspack::instances {
@@ -130,6 +132,26 @@ void write_thpack(std::ostream& out, const std::vector<Problem>& problems) {
                      t.dims[1], int{t.may_be_vertical[1]}, t.dims[2], int{t.may_be_vertical[2]}, t.count);
   }
   out << s;
+}
+
+std::vector<Problem> read_thpack_problems(const std::string& path, const std::vector<int>& wanted) {
+  const std::vector<Problem> all = read_thpack_file(path);
+  std::vector<Problem> out;
+  for (int k : wanted) {
+    const auto it = std::find_if(all.begin(), all.end(), [k](const Problem& p) { return p.number() == k; });
+    if (it == all.end()) throw std::invalid_argument(fmt::format("--problems: {} has no problem {}", path, k));
+    out.push_back(*it);
+  }
+  return out;
+}
+
+void write_box_types_csv(std::ostream& out, const std::string& label, const std::vector<Problem>& problems) {
+  io::CsvWriter w(out, {"class", "problem", "seed", "type", "length_mm", "length_vertical", "width_mm",
+                        "width_vertical", "height_mm", "height_vertical", "count"});
+  for (const Problem& p : problems)
+    for (const BoxType& t : p.types())
+      w.row(label, p.number(), p.seed(), t.id, t.dims[0], t.may_be_vertical[0], t.dims[1], t.may_be_vertical[1],
+            t.dims[2], t.may_be_vertical[2], t.count);
 }
 
 }  // namespace graspack::instances

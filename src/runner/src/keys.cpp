@@ -113,7 +113,28 @@ std::string_view name(KeyType t) {
   return "text";
 }
 
+std::string_view metavar(KeyType t) {
+  switch (t) {
+    case KeyType::integer: return "INT";
+    case KeyType::number: return "NUMBER";
+    case KeyType::boolean: return "0|1";
+    case KeyType::list: return "NAME[,NAME...]";
+    case KeyType::ranges: return "RANGES";
+    case KeyType::numbers: return "NUMBER[,NUMBER...]";
+    case KeyType::integers: return "INT[,INT|A-B...]";
+    case KeyType::path: return "PATH";
+    case KeyType::text: return "TEXT";
+  }
+  return "TEXT";
+}
+
 std::string_view primary_flag(const Key& k) { return k.flag.substr(0, k.flag.find(',')); }
+
+std::string help_line(const Key& k) {
+  std::string h(k.doc);
+  if (!k.unit.empty()) h += fmt::format(" ({})", k.unit);
+  return h;
+}
 
 std::string definition_from_flags(const std::string& kind, const std::vector<Key>& keys, const FlagValues& given,
                                   std::map<long, FlagOfLine>* flag_of_line) {

@@ -45,12 +45,11 @@ class Host final : public plugin::PluginHost {
 using AbiFn = const char* (*)();
 using RegisterFn = void (*)(plugin::PluginHost&);
 
-std::string one_line(const char* text) {
-  std::string s = text ? text : "unknown error";
-  for (char& c : s)
-    if (c == '\n' || c == '\r') c = ' ';
-  return s;
+std::string dl_error() {
+  const char* e = ::dlerror();
+  return e ? e : "unknown error";
 }
+
 
 }  // namespace
 
@@ -68,7 +67,7 @@ void load_plugin(const std::string& path) {
   // A path without a slash would make dlopen search the library path.
   const std::string where = path.find('/') == std::string::npos ? "./" + path : path;
   void* handle = ::dlopen(where.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!handle) throw io::InputError(path, 0, fmt::format("not a shared library graspack can load ({})", one_line(::dlerror())));
+  if (!handle) throw io::InputError(path, 0, fmt::format("not a shared library graspack can load ({})", io::one_line(dl_error())));
   const auto abi = reinterpret_cast<AbiFn>(::dlsym(handle, "graspack_plugin_abi"));
   const auto reg = reinterpret_cast<RegisterFn>(::dlsym(handle, "graspack_plugin_register"));
   if (!abi || !reg) {
@@ -86,7 +85,7 @@ void load_plugin(const std::string& path) {
     reg(host);
   } catch (const std::exception& e) {
     // What it registered before the failure stays: the command stops here anyway.
-    throw io::InputError(path, 0, fmt::format("the plugin's registration failed: {}", one_line(e.what())));
+    throw io::InputError(path, 0, fmt::format("the plugin's registration failed: {}", io::one_line(e.what())));
   }
   loaded.insert(canonical);  // never closed: its code runs until the process ends
 }

@@ -22,8 +22,9 @@ using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions, ModelSweep>;
 /// A kind of experiment: its name (the file's `kind` and section), what it
 /// measures, and its keys (its reader reads them, its command takes them as flags).
 struct KindInfo {
-  std::string_view name;
-  std::string_view summary;
+  std::string_view name;     ///< the file's kind and section, and the command (graspack NAME)
+  std::string_view summary;  ///< one line
+  std::string_view help;     ///< the command's help: what a run does, and examples
   const std::vector<runner::Key>& (*keys)();
 };
 /// Every kind, in the variant's order.

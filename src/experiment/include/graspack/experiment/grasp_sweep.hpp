@@ -59,6 +59,8 @@ struct SweepReader;
 GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in);
 /// Its keys: the files' [grasp], graspack grasp's flags.
 const std::vector<runner::Key>& sweep_keys(std::type_identity<GraspOptions>);
+/// The command's help: what a run does, and examples (graspack grasp --help).
+std::string_view sweep_help(std::type_identity<GraspOptions>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const GraspOptions& sweep, const std::string& out);
 

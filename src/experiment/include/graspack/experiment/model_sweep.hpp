@@ -44,6 +44,8 @@ struct SweepReader;
 ModelSweep read_sweep(std::type_identity<ModelSweep>, const SweepReader& in);
 /// Its keys: the files' [model], graspack model's flags.
 const std::vector<runner::Key>& sweep_keys(std::type_identity<ModelSweep>);
+/// The command's help: what a run does, and examples (graspack model --help).
+std::string_view sweep_help(std::type_identity<ModelSweep>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const ModelSweep& sweep, const std::string& out);
 

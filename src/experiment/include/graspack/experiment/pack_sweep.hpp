@@ -112,6 +112,11 @@ void check_tie_seeds(const PackSweep& sweep);
 runner::CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const std::string& out,
                    const std::string& identity);
 
+/// The layout files a one-shot run asks for (`graspack pack --trace --regions
+/// --svg`): the trace and free regions of every row that kept its layout,
+/// and the first one's drawing.
+void add_layout_outputs(io::OutputSet& outputs, const PackSweep& sweep, const std::vector<PackRow>& rows);
+
 /// Runs the sweep as cells into `out`; the summary is the density table (and
 /// the exact validation's report, which sets `ok`).
 runner::ExperimentRun run_sweep(const PackSweep& sweep, const runner::RunTarget& target);
@@ -122,6 +127,8 @@ PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in);
 std::string svg_of(const PackSweep& sweep, const PackRow& row);
 /// Its keys: the files' [instances] and [pack], graspack pack's flags.
 const std::vector<runner::Key>& sweep_keys(std::type_identity<PackSweep>);
+/// The command's help: what a run does, and examples (graspack pack --help).
+std::string_view sweep_help(std::type_identity<PackSweep>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const PackSweep& sweep, const std::string& out);
 
@@ -144,6 +151,8 @@ std::string bound_table(const std::vector<PackRow>& rows);
 /// class the mean under list order (seed 0) and the range of the means over
 /// the tie seeds, i.e. how far exact ties alone move each number. Empty otherwise.
 std::string tie_table(const std::vector<PackRow>& rows);
+/// The four tables one after the other: what a pack run prints.
+std::string pack_summary(const std::vector<PackRow>& rows);
 
 /// The columns of a pack CSV (with the validation columns when `validate`).
 runner::Schema<PackRow> pack_schema(bool validate, bool bounds = false);

@@ -49,6 +49,18 @@ std::vector<io::OutputSpec> part_outputs(const PaperPart& part);
 /// for a whole (unsharded) run and every output it lists exists.
 bool part_done(const PaperPart& part);
 
+/// What a run writes before its report, checked before any work: the
+/// instance streams and every part's outputs (with --resume, the streams and
+/// the finished parts an earlier start wrote are kept, so not listed).
+std::vector<io::OutputSpec> paper_run_outputs(const std::vector<PaperPart>& parts, const PaperOptions& o);
+/// The report's files: SUMMARY.md, paper.meta.json and the plots
+/// plots/plot_paper.py draws.
+std::vector<io::OutputSpec> paper_report_outputs(const PaperOptions& o);
+/// The instance streams BR1..BR7 (every problem, the default stream seed);
+/// with --resume those an earlier start wrote are kept (they depend on
+/// nothing but the generator).
+void write_paper_streams(const PaperOptions& o, io::Overwrite overwrite);
+
 /// Runs the parts (skipping finished ones with --resume) and prints progress
 /// to `log`; returns how many ran.
 int run_paper_parts(const std::vector<PaperPart>& parts, const PaperOptions& o, std::ostream& log);
@@ -56,5 +68,8 @@ int run_paper_parts(const std::vector<PaperPart>& parts, const PaperOptions& o, 
 /// The SUMMARY.md text from whatever results the folder holds, the paper's
 /// numbers from `reference_csv`.
 std::string paper_summary(const std::string& results_dir, const std::string& reference_csv);
+/// Writes SUMMARY.md (the summary and this run's wall time: `parts` parts,
+/// `ran` of them run now) and paper.meta.json together; returns the summary.
+std::string write_paper_report(const PaperOptions& o, std::size_t parts, int ran, double seconds, io::Overwrite overwrite);
 
 }  // namespace graspack::experiment

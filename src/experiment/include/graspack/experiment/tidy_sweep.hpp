@@ -69,6 +69,8 @@ struct SweepReader;
 TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in);
 /// Its keys: the files' [tidy], graspack tidy's flags.
 const std::vector<runner::Key>& sweep_keys(std::type_identity<TidyOptions>);
+/// The command's help: what a run does, and examples (graspack tidy --help).
+std::string_view sweep_help(std::type_identity<TidyOptions>);
 /// What a run writes into `out` and beside it, by role ("rows", "trace", "summary", "drawing", ...).
 std::vector<io::OutputSpec> sweep_outputs(const TidyOptions& sweep, const std::string& out);
 

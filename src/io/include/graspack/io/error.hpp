@@ -3,6 +3,7 @@
 // problem, so `main` can print them as one line and exit non-zero.
 #include <stdexcept>
 #include <string>
+#include <string_view>
 
 namespace graspack::io {
 
@@ -20,5 +21,9 @@ class InputError : public std::runtime_error {
   long line_;
   std::string message_;
 };
+
+/// A message as one line: line breaks and other control characters escaped,
+/// so a user's string (a label with a newline) cannot split an error line.
+[[nodiscard]] std::string one_line(std::string_view text);
 
 }  // namespace graspack::io

@@ -26,6 +26,8 @@ enum class KeyType {
   integers,  ///< a comma list or range list of integers; in a file an array
 };
 std::string_view name(KeyType t);
+/// How a flag's value is shown in --help ("INT", "NAME[,NAME...]", ...).
+std::string_view metavar(KeyType t);
 
 struct Key {
   std::string_view section;   ///< the file's table ("" the top level, "instances", "pack", ...)
@@ -41,6 +43,8 @@ struct Key {
 
 /// The first of a key's flag names ("--stream-seed").
 std::string_view primary_flag(const Key& k);
+/// The key's one line with its unit: "Jaw length (mm)".
+std::string help_line(const Key& k);
 
 /// The flags a command was given, by key name, as typed (switches as "true" / "false").
 using FlagValues = std::map<std::string, std::string>;
