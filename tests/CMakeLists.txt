@@ -79,6 +79,10 @@ if(GRASPACK_HAVE_PYTHON)
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASPACK_BIN=$<TARGET_FILE:graspack>;GRASPACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
 endif()
 
+# The docs' generated parts (every --help, every experiment key, the
+# registries, the committed summaries) are what the code prints today.
+add_test(NAME docs.generated COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs.py ${GP} --check)
+
 # The code's shape: no function in src/ longer than a screen (80 lines).
 if(NOT GRASPACK_SANITIZE)
   add_test(NAME code.function_length COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/long_functions)

@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
-"""Every example in the README and in `graspack SUB --help` runs as written.
+"""Every example in the README, in docs/*.md and in `graspack SUB --help` runs as written.
 
-Each example (a README code block of commands, a row of the README's command
-table, the Examples of one --help) runs in its own scratch copy of the
+Each example (a code block of commands, a row of a command table, the
+Examples of one --help) runs in its own scratch copy of the
 checkout's data folders, with `graspack` on PATH being the built binary, and
 must exit 0. `scripts/graspack X` is the same command as `graspack X` once
 built; `scripts/test` (this very suite) is left out. A SLURM array script runs
@@ -28,8 +28,8 @@ DATA = ["experiments", "instances", "results", "plots"]
 COMMAND = re.compile(r"^(scripts/)?graspack |^parallel |^#!/bin/bash")
 
 
-def readme_examples(text):
-    """(name, script) for each command block and command-table row."""
+def doc_examples(name, text):
+    """(name, script) for each command block and command-table row of a Markdown file."""
     out = []
     lines = text.split("\n")
     i = 0
@@ -47,11 +47,11 @@ def readme_examples(text):
                 block.pop()
             first = next((b for b in block if b.strip()), "")
             if COMMAND.match(first):
-                out.append((f"README.md:{start + 1}", "\n".join(block)))
+                out.append((f"{name}:{start + 1}", "\n".join(block)))
             continue
         cells = re.match(r"^\| `graspack \w+` \| `(graspack [^`]*)`", line)
         if cells:
-            out.append((f"README.md:{i + 1}", cells.group(1)))
+            out.append((f"{name}:{i + 1}", cells.group(1)))
         i += 1
     return out
 
@@ -100,8 +100,13 @@ def main():
     gp, src = os.path.abspath(sys.argv[1]), os.path.abspath(sys.argv[2])
     bindir = tempfile.mkdtemp(prefix="graspack_bin_")
     os.symlink(gp, os.path.join(bindir, "graspack"))
-    with open(os.path.join(src, "README.md"), encoding="utf-8") as f:
-        examples = readme_examples(f.read()) + help_examples(gp)
+    docs = ["README.md"] + sorted(os.path.join("docs", f) for f in os.listdir(os.path.join(src, "docs"))
+                                  if f.endswith(".md"))
+    examples = []
+    for doc in docs:
+        with open(os.path.join(src, doc), encoding="utf-8") as f:
+            examples += doc_examples(doc, f.read())
+    examples += help_examples(gp)
     if shutil.which("parallel") is None:
         print("GNU parallel is not installed (apt-get install parallel)")
         return 1

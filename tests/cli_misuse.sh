@@ -367,4 +367,6 @@ printf 'name = "own"\nkind = "grasp"\noutput = "own.csv"\n[grasp]\nscene = "rt1.
 [ "$(tail -n +2 set.csv | cut -d, -f2 | tr '\n' ' ')" = "box rattle " ] || fail "object set: $(cat set.csv)"
 (cd exp && "$GP" run p.toml > /dev/null)
 [ "$(tail -n +2 exp/own_pack.csv | cut -d, -f2,3,13,14)" = "items,1,2,2" ] || fail "own stream experiment: $(cat exp/own_pack.csv)"
+# The docs say how many cases run here; a new case updates them.
+grep -q "tests/cli_misuse.sh\` runs $cases cases" "$SRC/docs/cli.md" || fail "docs/cli.md does not say that tests/cli_misuse.sh runs $cases cases"
 echo "misuse test passed: $cases cases"

@@ -370,8 +370,10 @@ void check_layout(const Layout& l, const std::string& what) {
         if (occ[static_cast<std::size_t>(y * W + x)]) return false;
     return true;
   };
-  const bool maximal = l.params.algorithm != Algorithm::named("guillotine_baf") &&
-                       !(is_paper_objective(l.params.algorithm) && l.params.split == SplitRule::guillotine);
+  // Maximal free rectangles are what the registry says the algorithm keeps
+  // (its split rule, or the one it always uses), never a name.
+  const auto& info = l.params.algorithm.info();
+  const bool maximal = info.takes_split_rule ? l.params.split == SplitRule::maximal : info.split_label == "maximal";
   for (const Rect& f : l.free_regions) {
     ASSERT_FALSE(f.empty()) << what;
     ASSERT_TRUE(is_free(f.x, f.y, f.x1(), f.y1())) << what << " free region overlaps a box or leaves the tray";

@@ -1,12 +1,12 @@
 #!/bin/bash
-# The README's cluster path on a real SLURM: starts a one-node SLURM cluster
+# The cluster path of docs/experiments.md on a real SLURM: starts a one-node SLURM cluster
 # (munged, slurmctld, slurmd from Debian's slurm-wlm and munge, every file
-# under one temporary folder), submits the README's array script as written
-# there (extracted from README.md, so the two cannot drift apart), merges the
+# under one temporary folder), submits its array script as written
+# there (extracted from that file, so the two cannot drift apart), merges the
 # shards and compares the merged CSV byte for byte with an unsharded run.
 # Then the failure path: one array task cancelled -> merge refuses and names
 # the missing shard; that task resubmitted alone -> merge succeeds. Last, the
-# README's GNU parallel lines, compared the same way.
+# GNU parallel lines there, compared the same way.
 #
 #   tests/slurm/run.sh GRASPACK_BINARY SOURCE_DIR
 #
@@ -99,11 +99,12 @@ done
 [ "$state" = "idle" ] || skip "the node did not come up (state '$state'): $(tail -n 3 "$T/slurmd.log" "$T/slurmctld.log" 2>/dev/null | tr '\n' ' ')"
 echo "slurm: one-node cluster up ($(sinfo -V))"
 
-# The README's array script and GNU parallel lines, as written there.
-awk '/^ +#!\/bin\/bash/{on=1} on&&/^$/{exit} on{sub(/^      /,""); print}' "$SRC/README.md" > "$T/array.sh"
-grep -q 'graspack run' "$T/array.sh" || fail "no SLURM array script found in README.md"
-awk '/^ +parallel -j/{on=1} on&&/^$/{exit} on{sub(/^      /,""); print}' "$SRC/README.md" > "$T/parallel.sh"
-grep -q '^parallel' "$T/parallel.sh" || fail "no GNU parallel lines found in README.md"
+# The array script and GNU parallel lines of docs/experiments.md, as written there.
+DOC="$SRC/docs/experiments.md"
+awk '/^ +#!\/bin\/bash/{on=1} on&&/^$/{exit} on{sub(/^    /,""); print}' "$DOC" > "$T/array.sh"
+grep -q 'graspack run' "$T/array.sh" || fail "no SLURM array script found in $DOC"
+awk '/^ +parallel -j/{on=1} on&&/^$/{exit} on{sub(/^    /,""); print}' "$DOC" > "$T/parallel.sh"
+grep -q '^parallel' "$T/parallel.sh" || fail "no GNU parallel lines found in $DOC"
 EXP=$(grep -o 'experiments/[a-z_]*\.toml' "$T/array.sh" | head -n 1)
 OUT=$(grep -o 'results/[a-z_]*\.csv' "$T/array.sh" | grep -v part | head -n 1)
 STEM=${OUT%.csv}
@@ -157,7 +158,7 @@ echo "slurm: task 3 resubmitted alone -> merged = unsharded"
 
 # 3. The GNU parallel lines, as written.
 workdir parallel
-(cd "$T/parallel" && bash "$T/parallel.sh" > /dev/null 2>&1) || fail "the README's GNU parallel lines failed"
+(cd "$T/parallel" && bash "$T/parallel.sh" > /dev/null 2>&1) || fail "the GNU parallel lines of docs/experiments.md failed"
 cmp "$T/parallel/$OUT" "$T/unsharded.csv" || fail "the GNU parallel merge differs from the unsharded run"
-echo "parallel: README lines merged = unsharded"
+echo "parallel: docs lines merged = unsharded"
 echo "PASSED"

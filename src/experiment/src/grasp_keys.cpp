@@ -61,8 +61,8 @@ const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
        "--object --scene"},
       {"grasp", "mask_length_mm", "--mask-length-mm", T::number, "mm", "80", "Silhouette images are scaled so their box's longer "
        "side is this"},
-      {"grasp", "planner", "--planner", T::list, "", "hough", "Grasp planners (each meets the same scenes; with image the default "
-       "is antipodal); their names: graspack list planners"},
+      {"grasp", "planner", "--planner", T::list, "", "hough", "Grasp planners, or all (every registered one), each meeting the same scenes; with image the default "
+       "is antipodal; their names: graspack list planners"},
       {"grasp", "bound", "--bound", T::boolean, "", "false", "Also search the exact footprints for any grasp the judge accepts "
        "(column graspable: the bound on success)"},
       {"grasp", "trials", "--trials", T::integer, "", "100", "Trials per object and noise level"},

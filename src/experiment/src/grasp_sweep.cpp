@@ -333,7 +333,10 @@ std::string grasp_identity(const GraspOptions& o) {
 // trials that admit a grasp at all.
 std::string success_table(const std::vector<Row>& rows, bool several) {
   const bool bounded = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.graspable >= 0; });
-  std::string out = fmt::format("{}{:<18}{:>6}{:>8}{:>9}{}  {}\n", several ? fmt::format("{:<12}", "planner") : "", "object", "noise",
+  std::size_t width = 11;  // the planner column: its longest name and a space
+  for (const Row& r : rows) width = std::max(width, r.planner.size());
+  const auto planner_cell = [&](std::string_view p) { return several ? fmt::format("{:<{}}", p, width + 1) : std::string(); };
+  std::string out = fmt::format("{}{:<18}{:>6}{:>8}{:>9}{}  {}\n", planner_cell("planner"), "object", "noise",
                                 "trials", "success", bounded ? fmt::format("{:>9}", "bound") : "", "failures");
   std::vector<std::tuple<std::string, double, std::string>> groups;  // (planner, noise, object), first-seen order
   for (const Row& r : rows)
@@ -351,7 +354,7 @@ std::string success_table(const std::vector<Row>& rows, bool several) {
     }
     std::string causes;
     for (const auto& [k, v] : why) causes += fmt::format("{}{} {}", causes.empty() ? "" : ", ", k, v);
-    out += fmt::format("{}{:<18}{:>6}{:>8}{:>8.1f}%{}  {}\n", several ? fmt::format("{:<12}", pl) : "", name, io::CsvWriter::cell(nz), n,
+    out += fmt::format("{}{:<18}{:>6}{:>8}{:>8.1f}%{}  {}\n", planner_cell(pl), name, io::CsvWriter::cell(nz), n,
                        100.0 * ok / std::max(n, 1), bounded ? fmt::format("{:>8.1f}%", 100.0 * graspable / std::max(n, 1)) : "",
                        causes.empty() ? "-" : causes);
   }

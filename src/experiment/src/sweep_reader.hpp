@@ -114,9 +114,10 @@ class TomlReader {
     return p;
   }
   /// One registered planner or several (a string or an array of names), as
-  /// a comma list; "hough" when absent.
+  /// a comma list; "all" is every registered planner; "hough" when absent.
   std::string planner_list(const toml::table& t) const {
     const std::string text = list(t, "planner", "hough");
+    if (text == "all") return grasp::grasp_planner_names(",");
     for (const std::string& p : runner::parse_name_list(text)) {
       try {
         (void)grasp::make_grasp_planner(p);

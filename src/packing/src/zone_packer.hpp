@@ -15,41 +15,36 @@
 // items_ region (the paper's rule; the zones may reach a wall or lie on a
 // neighbour's zone strip), kept when its footprint clears every guard. Under
 // jaws and jaws_outer the footprint itself takes that corner instead when
-// its zones find room beyond the region (a zone shorter than the side can
-// pass a neighbour the whole side would touch): BR1-BR7, bestfitDist, free
-// jaw axis, stream seeds 1-5, jaws_outer 75.01 -> 75.08 %, jaws 74.32 ->
-// 74.40 %, for 6 % more instructions per item (bestfitVol: -0.03 to -0.17).
-// These candidates are all scored first, branch-free, and the best checked
-// against the guards, the next best only if it fails: the choice of a scan
-// that kept the best valid one so far. Only when no such candidate exists:
-// the footprint at a corner of an items_
-// region (the nearest first, then the others in the order of Corner), pushed off
-// the guards it lies on along x, along y, or alternately, until it clears
-// them or leaves the region; kept when its safety zone and jaw zones are free
-// of items. Each is scored by the objective on the leftover around the
-// footprint in its region (under `paper` with a free jaw axis: around the
-// enlarged box, the item's own); ties keep list order, then 0 before 90
-// degrees, then the default jaw axis before the other (with a tie seed:
-// equal scores in regions at the same corner distance are ranked by tie_rank
-// of the footprint and orientation). firstfit takes the first valid one.
+// its zones find room beyond the region: a zone shorter than the side can
+// pass a neighbour the whole side would touch. These candidates are scored
+// first and the best checked against the guards, the next best only if it
+// fails, which chooses what a scan keeping the best valid one would. Only
+// when no such candidate exists: the footprint at a corner of an items_
+// region (the nearest first, then the others in the order of Corner),
+// pushed off the guards it lies on along x, along y, or alternately, until
+// it clears them or leaves the region; kept when its safety zone and jaw
+// zones are free of items. Each is scored by the objective on the leftover
+// around the footprint in its region (under `paper` with a free jaw axis:
+// around the enlarged box, the item's own); ties keep list order, then 0
+// before 90 degrees, then the default jaw axis before the other (with a tie
+// seed: equal scores in regions at the same corner distance are ranked by
+// tie_rank of the footprint and orientation). firstfit takes the first
+// valid one.
 //
 // The fallback's filter, which changes no choice: the item's column (the
 // rectangle its safety zone and its two guarded zones cover together) is
 // free of items wherever the item may go, so it lies in one region, a
 // holder. A region is tried only if some footprint inside it has its column
-// inside a holder, and a pushed place only if its column is; on BR7 under
-// `jaws` that turns 87 zone scans per place found into the one that finds it.
+// inside a holder, and a pushed place only if its column is: most zone
+// scans would find nothing.
 //
 // An item like one place() turned away since the tray last changed is turned
-// away again at once: the answer depends on nothing else (BR7, jaws + free
-// jaw axis: 69 % of the rejected items, a fifth of the instructions). The
-// paper's map gains nothing from it (a rejection there is one scan).
+// away again at once: the answer depends on nothing else, and with twenty
+// box types per problem most rejections are such repeats.
 //
-// Departure from the hint (a second map free of items and zones):
-// keeping that map cut three rectangles per placement, half the policies'
-// time, for the fallback's few placements (2 % on BR7). The push finds them
-// as well (BR1-BR7, bestfitDist, free jaw axis: shared 74.0 % either way,
-// jaws 74.3 % against 74.2 %) at half the cost per item.
+// Why one map and a push, not a second map free of items and zones: that
+// map would cut three rectangles per placement for the fallback's few
+// placements, and the push finds them as well.
 #include <array>
 #include <cstdint>
 #include <limits>

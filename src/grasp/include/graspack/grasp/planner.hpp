@@ -28,8 +28,8 @@
 //    refined one would collide).
 //  - Open jaws: contour pixels are taken half a pixel further out (they sit
 //    inside the 50 % edge), must keep a margin from the jaws' inner faces,
-//    and are checked a little beyond the jaws' ends (issue 15: most of the
-//    paper planner's descent collisions were sub-millimetre near misses).
+//    and are checked a little beyond the jaws' ends: without this, most of
+//    the paper planner's descent collisions are sub-millimetre near misses.
 #include <array>
 #include <string>
 #include <string_view>
