@@ -8,6 +8,8 @@ command or from committed files, never by hand:
     <!-- generated: keys pack -->        the kind's keys (graspack list keys)
     <!-- generated: list algorithms -->  a registry (graspack list WHAT)
     <!-- generated: file results/density_summary.txt -->   a committed file
+    <!-- generated: header t.csv pack --class BR1 --problems 1 --trace t.csv --out p.csv -->
+                                          the header line of a file a command writes
     ...
     <!-- end generated -->
 
@@ -22,11 +24,13 @@ import csv
 import io
 import os
 import re
+import shutil
 import subprocess
 import sys
+import tempfile
 
 SRC = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-BEGIN = re.compile(r"^<!-- generated: (\w+) ?(.*?) -->$")
+BEGIN = re.compile(r"^( *)<!-- generated: (\w+) ?(.*?) -->$")
 END = "<!-- end generated -->"
 
 
@@ -61,6 +65,21 @@ def keys_table(gp, kind):
     return table(rows, ["key", "flag", "type", "unit", "default", "doc"])
 
 
+def header_of(gp, arg):
+    """The first line of FILE after running `graspack ARGS...` in a scratch folder."""
+    name, *args = arg.split()
+    work = tempfile.mkdtemp(prefix="docs_")
+    try:
+        for d in ("instances", "experiments"):
+            shutil.copytree(os.path.join(SRC, d), os.path.join(work, d), symlinks=True)
+        subprocess.run([gp, *args], cwd=work, capture_output=True, check=True)
+        with open(os.path.join(work, name), encoding="utf-8") as f:
+            line = f.readline().rstrip("\n")
+    finally:
+        shutil.rmtree(work, ignore_errors=True)
+    return ["```text", line, "```"]
+
+
 def generate(gp, what, arg):
     if what == "help":
         return fenced(run(gp, *arg.split(), "--help"))
@@ -70,6 +89,8 @@ def generate(gp, what, arg):
         text = run(gp, "list", arg, "--format", "csv")
         reader = csv.DictReader(io.StringIO(text))
         return table(list(reader), reader.fieldnames)
+    if what == "header":
+        return header_of(gp, arg)
     if what == "file":
         with open(os.path.join(SRC, arg), encoding="utf-8") as f:
             return fenced(f.read())
@@ -86,13 +107,14 @@ def process(path, gp):
         i += 1
         if not m:
             continue
-        end = next((j for j in range(i, len(lines)) if lines[j] == END), None)
+        end = next((j for j in range(i, len(lines)) if lines[j].strip() == END), None)
         if end is None:
             raise ValueError(f"{path}:{i}: '{lines[i - 1]}' has no '{END}'")
-        fresh = generate(gp, m.group(1), m.group(2))
+        indent = m.group(1)  # a part inside a list item keeps the item's indentation
+        fresh = [indent + line if line else line for line in generate(gp, m.group(2), m.group(3))]
         parts.append((i, lines[i - 1], lines[i:end] != fresh))
         out.extend(fresh)
-        out.append(END)
+        out.append(indent + END)
         i = end + 1
     return "\n".join(out), parts
 

@@ -5,7 +5,7 @@ include(GoogleTest)
 set(GRASPACK_SLOW_GTESTS
     "Validator.EveryPackerLayoutOnTenThousandRandomStreamsIsValid:Validator.NoLayoutBeatsTheKnapsackBoundAndItIsNeverLooserThanTheAreaLp:Modeller.SeamBulgeFindsTheTopOfOverlappingObjectsMoreOftenThanSolidityAlone")
 set(GRASPACK_SLOW_CLI_TESTS cli.misuse cli.shard_merge cli.resume_after_kill cli.install_and_consume cli.examples
-    cli.validate_100k)
+    cli.validate_100k results.reproduce)
 
 function(graspack_test name)
   cmake_parse_arguments(T "" "" "SOURCES;DEPS" ${ARGN})
@@ -82,6 +82,15 @@ endif()
 # The docs' generated parts (every --help, every experiment key, the
 # registries, the committed summaries) are what the code prints today.
 add_test(NAME docs.generated COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/docs.py ${GP} --check)
+
+# Committed results are what the code writes: three experiments rerun in a
+# scratch copy match results/ apart from timing (scripts/results.py --check
+# reruns them all, the paper included, in about an hour).
+if(NOT GRASPACK_SANITIZE)
+  add_test(NAME results.reproduce COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/results.py ${GP} --check
+                                          density policies modeller)
+  set_tests_properties(results.reproduce PROPERTIES TIMEOUT 1800 COST 500)
+endif()
 
 # The code's shape: no function in src/ longer than a screen (80 lines).
 if(NOT GRASPACK_SANITIZE)

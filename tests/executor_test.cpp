@@ -52,8 +52,8 @@ TEST(Tidy, UnderShortJawZonesTheTrayIsCheckedAndRegraspedWhereTheZonesAre) {
     EXPECT_EQ(r.summary.regraspable, 4) << packing::name(policy);
   }
   // A rattle's box middle is its thin handle: a regrasp closing there slips
-  // (the tidy-up keeps `shared` for objects like it; README, "Margin
-  // policies in the tidy-up").
+  // (the tidy-up keeps `shared` for objects like it; docs/results.md,
+  // "Tidy-up").
   executor::TidyParams jaws;
   jaws.packing.margins.policy = packing::MarginPolicy::jaws;
   const auto rattle = vision::parse_scene(R"({"seed": 3, "objects": [{"shape": "rattle", "x_mm": 0, "y_mm": 0, "theta": 0.4}]})");

@@ -1,7 +1,7 @@
 // The registries are the one list of algorithms: every registered one must be
 // usable by name, pack a simple stream validly, and appear in the committed
 // density results and the regression set, so that adding an algorithm without
-// running those (README, "Extending graspack") fails here.
+// running those (docs/extending.md) fails here.
 #include <gtest/gtest.h>
 
 #include <set>

@@ -40,7 +40,7 @@ void add_run_control(CLI::App& app, RunControl& c, bool with_jobs) {
 Runner add_run(CLI::App& app) {
   auto o = std::make_shared<RunOptions>();
   app.description(
-      "Run one experiment defined in a TOML file (see experiments/*.toml and the README): write its CSV,\n"
+      "Run one experiment defined in a TOML file (see experiments/*.toml and docs/experiments.md): write its CSV,\n"
       "a metadata sidecar NAME.meta.json beside it, and print its summary. Every finished cell is journalled\n"
       "(OUT.journal) so a killed run continues with --resume. --shard K/N runs the K-th of N slices, for\n"
       "cluster job arrays; `graspack merge` joins the shards into the CSV of an unsharded run.\n"

@@ -22,7 +22,7 @@
 // Beyond the paper, TidyParams::loop closes the loop: the tray is modelled
 // from its image after every placement, the next placement is planned on
 // what was seen, and (correct) an object seen breaking the tray's rules is
-// regrasped and re-placed (executor/observe.hpp; README, "The tray loop").
+// regrasped and re-placed (executor/observe.hpp; docs/method.md, "The tidy-up").
 #include <cstdint>
 #include <string>
 #include <string_view>

@@ -16,7 +16,7 @@
 namespace graspack::experiment {
 
 /// Every kind of experiment: a sweep type with a `kind` name, a read_sweep()
-/// for its section and a run_sweep() (README, "Extending graspack").
+/// for its section and a run_sweep() (docs/extending.md).
 using Sweep = std::variant<PackSweep, GraspOptions, TidyOptions, ModelSweep>;
 
 /// A kind of experiment: its name (the file's `kind` and section), what it

@@ -3,7 +3,7 @@
 // grasp`, the regression set, the tidy-up executor — asks the registry for a
 // planner by name and calls plan(); none calls a planner's functions directly.
 // A new planner is one file pair (a class derived from GraspPlanner) plus one
-// row in src/grasp/src/registry.cpp (README, "Extending graspack").
+// row in src/grasp/src/registry.cpp (docs/extending.md).
 #include <functional>
 #include <memory>
 #include <string>
@@ -34,7 +34,7 @@ class GraspPlanner {
 
 struct PlannerInfo {
   std::string_view name;          ///< as on the command line and in experiment files
-  std::string_view summary;       ///< one line for --help and the README
+  std::string_view summary;       ///< one line for --help and graspack list
   bool builtin = true;            ///< compiled into graspack (false: registered at run time)
   std::string_view version = {};  ///< of a registered planner: its author's version string
   std::string_view origin = {};   ///< of a registered planner: the plugin's path, or "program"

@@ -32,7 +32,7 @@ struct AlgorithmInfo {
   bool keeps_free_regions = false;    ///< keeps a free-rectangle list (--regions, free_regions_max count rectangles)
   bool takes_split_rule = false;      ///< the sweep's split rules apply; otherwise `split_label` is what it always does
   std::string_view split_label = {};  ///< the split column for algorithms that do not take a split rule
-  std::string_view summary = {};      ///< one line for --help and the README
+  std::string_view summary = {};      ///< one line for --help and graspack list
   // Capabilities, which the tests and the sweeps read (never names):
   bool can_occupy = false;        ///< starts from a partly filled tray (--tray-state, the tidy-up's observations)
   bool breaks_ties = false;       ///< a tie seed changes which of equal candidates wins
