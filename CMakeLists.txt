@@ -12,8 +12,10 @@ endif()
 
 option(GRASPACK_WERROR "Treat compiler warnings as errors" OFF)
 option(GRASPACK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(GRASPACK_BUILD_TESTS "Build the GoogleTest suites" ON)
-option(GRASPACK_BUILD_BENCH "Build the Google Benchmark targets" ON)
+# Tests and benchmarks are graspack's own business: off when graspack is a
+# subproject of another (add_subdirectory, FetchContent).
+option(GRASPACK_BUILD_TESTS "Build the GoogleTest suites" ${PROJECT_IS_TOP_LEVEL})
+option(GRASPACK_BUILD_BENCH "Build the Google Benchmark targets" ${PROJECT_IS_TOP_LEVEL})
 option(GRASPACK_FUZZ "Build the libraries and the libFuzzer targets of the input readers only (clang)" OFF)
 option(GRASPACK_PYTHON "Build the Python module (pybind11; off when pybind11 or Python's headers are missing)" ON)
 option(GRASPACK_BUILD_CLI "Build the graspack command (off: only the libraries, e.g. inside another project)" ON)
@@ -76,15 +78,25 @@ if(GRASPACK_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
 
-# The Python module, for Debian's interpreter (python3-numpy, python3-pytest
-# are its packages; a pyenv python3 first on PATH would lack them). Not in
-# the sanitizer and fuzz builds: an instrumented module needs the sanitizer
-# runtime preloaded into the interpreter.
+# The Python module, for the first interpreter on PATH that has numpy
+# (-DPython3_EXECUTABLE=... chooses one). A pyenv python3 first on PATH often
+# lacks it; then the system's python3 is tried, where Debian's
+# python3-numpy and python3-pytest are. Not in the sanitizer and fuzz
+# builds: an instrumented module needs the sanitizer runtime preloaded into
+# the interpreter.
 if(GRASPACK_PYTHON AND NOT GRASPACK_SANITIZE AND NOT GRASPACK_FUZZ AND GRASPACK_BUILD_CLI)
-  if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
-    set(Python3_EXECUTABLE /usr/bin/python3)
+  set(_graspack_chosen_python ${Python3_EXECUTABLE})
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(NOT Python3_FOUND AND NOT _graspack_chosen_python)
+    unset(_Python3_EXECUTABLE CACHE)
+    unset(_Python3_INCLUDE_DIR CACHE)
+    unset(_Python3_NumPy_INCLUDE_DIR CACHE)
+    find_program(GRASPACK_SYSTEM_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+    if(GRASPACK_SYSTEM_PYTHON)
+      set(Python3_EXECUTABLE ${GRASPACK_SYSTEM_PYTHON})
+      find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+    endif()
   endif()
-  find_package(Python3 COMPONENTS Interpreter Development.Module)
   if(Python3_FOUND)
     set(PYBIND11_FINDPYTHON ON)
     find_package(pybind11 2.10 CONFIG QUIET)
@@ -93,7 +105,7 @@ if(GRASPACK_PYTHON AND NOT GRASPACK_SANITIZE AND NOT GRASPACK_FUZZ AND GRASPACK_
     add_subdirectory(python)
     set(GRASPACK_HAVE_PYTHON ON)
   else()
-    message(STATUS "graspack: Python module off (pybind11-dev or python3-dev missing)")
+    message(STATUS "graspack: Python module off (pybind11-dev, python3-dev or python3-numpy missing)")
   endif()
 endif()
 

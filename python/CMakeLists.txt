@@ -6,3 +6,15 @@ target_link_libraries(_graspack PRIVATE graspack::experiment graspack::packing g
 set(_pkg ${CMAKE_CURRENT_BINARY_DIR}/graspack)
 set_target_properties(_graspack PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${_pkg})
 configure_file(${CMAKE_CURRENT_SOURCE_DIR}/graspack/__init__.py ${_pkg}/__init__.py COPYONLY)
+
+# cmake --install puts the package where the interpreter it was built for
+# looks under a prefix (PREFIX/lib/python3.X/site-packages; Debian's
+# /usr/local uses dist-packages, so give GRASPACK_PYTHON_INSTALL_DIR there).
+if(NOT GRASPACK_PYTHON_INSTALL_DIR)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c
+                  "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'platbase': '', 'base': ''}).lstrip('/'))"
+                  OUTPUT_VARIABLE _site OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  set(GRASPACK_PYTHON_INSTALL_DIR ${_site} CACHE PATH "Where cmake --install puts the Python package graspack, relative to the prefix")
+endif()
+install(TARGETS _graspack LIBRARY DESTINATION ${GRASPACK_PYTHON_INSTALL_DIR}/graspack)
+install(FILES ${CMAKE_CURRENT_SOURCE_DIR}/graspack/__init__.py DESTINATION ${GRASPACK_PYTHON_INSTALL_DIR}/graspack)

@@ -21,6 +21,7 @@
 #include "graspack/core/gripper.hpp"
 #include "graspack/runner/cells.hpp"
 #include "graspack/experiment/definition.hpp"
+#include "graspack/runner/buildinfo.hpp"
 #include "graspack/runner/options.hpp"
 #include "graspack/grasp/evaluate.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
@@ -237,6 +238,9 @@ core::Gripper gripper_of(const py::object& g) {
 PYBIND11_MODULE(_graspack, m) {
   bind_extensions(m);
   m.doc() = "graspack: grasp and delivery planning for unknown objects (Baumgartl & Henrich), from Python";
+  // The version and commit of the build, as `graspack --version` prints them.
+  m.attr("__version__") = runner::build_info().version;
+  m.attr("__commit__") = runner::build_info().git_commit;
   // Malformed files and values name their source and line, as on the CLI.
   static py::exception<io::InputError> input_error(m, "InputError", PyExc_ValueError);
   py::register_exception_translator([](std::exception_ptr p) {

@@ -1,7 +1,57 @@
 # One folder per module, each a library target with a small public header set
 # under include/graspack/<module>/.
-# Each module is installed with its headers and exported as graspack::<module>
-# (graspackConfig.cmake, see the end of this file).
+# Each module is installed with its headers and exported as graspack::<module>,
+# one export file per module, so find_package(graspack COMPONENTS ...) loads
+# only the modules asked for and the packages they need (see the end of this
+# file and cmake/graspackConfig.cmake.in).
+include(GNUInstallDirs)
+set(GRASPACK_CONFIG_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/graspack)
+set_property(GLOBAL PROPERTY GRASPACK_COMPONENTS "")
+
+# The package behind each dependency target, as find_dependency's arguments
+# ('|' between them): a consumer of an installed module finds exactly these.
+function(graspack_package_of target out)
+  set(map "fmt::fmt=fmt" "CSV::csv=CSV" "glpk::glpk=glpk" "Boost::headers=Boost" "Eigen3::Eigen=Eigen3|NO_MODULE"
+          "opencv_core=OpenCV|COMPONENTS|core" "opencv_imgproc=OpenCV|COMPONENTS|imgproc"
+          "opencv_imgcodecs=OpenCV|COMPONENTS|imgcodecs" "nlohmann_json::nlohmann_json=nlohmann_json" "Ceres::ceres=Ceres"
+          "CGAL::CGAL=CGAL" "TBB::tbb=TBB" "tomlplusplus::tomlplusplus=tomlplusplus" "CLI11::CLI11=CLI11")
+  set(${out} "" PARENT_SCOPE)
+  foreach(entry IN LISTS map)
+    string(REPLACE "=" ";" pair "${entry}")
+    list(GET pair 0 t)
+    list(GET pair 1 package)
+    if(t STREQUAL target)
+      set(${out} "${package}" PARENT_SCOPE)
+    endif()
+  endforeach()
+endfunction()
+
+# Installs and exports a module's target as component NAME and records what
+# it needs: the graspack modules among DEPS and the packages of the others.
+function(graspack_export name target)
+  install(TARGETS ${target} EXPORT graspack-${name} ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(EXPORT graspack-${name} NAMESPACE graspack:: DESTINATION ${GRASPACK_CONFIG_DIR}
+          FILE graspack-${name}-targets.cmake)
+  set(modules "")
+  set(packages "")
+  foreach(dep IN LISTS ARGN)
+    if(dep MATCHES "^graspack::(.+)$")
+      list(APPEND modules ${CMAKE_MATCH_1})
+    else()
+      graspack_package_of("${dep}" package)
+      if(package)
+        list(APPEND packages "${package}")
+      endif()
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES modules)
+  list(REMOVE_DUPLICATES packages)
+  set_property(GLOBAL APPEND PROPERTY GRASPACK_COMPONENTS ${name})
+  set_property(GLOBAL PROPERTY GRASPACK_COMPONENT_${name}_MODULES "${modules}")
+  set_property(GLOBAL PROPERTY GRASPACK_COMPONENT_${name}_PACKAGES "${packages}")
+endfunction()
+
 function(graspack_module name)
   cmake_parse_arguments(M "" "" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
   add_library(graspack_${name} ${M_SOURCES})
@@ -12,11 +62,11 @@ function(graspack_module name)
   target_link_libraries(graspack_${name} PUBLIC ${M_DEPS} PRIVATE ${M_PRIVATE_DEPS} $<BUILD_INTERFACE:graspack_warnings>)
   # The headers are C++20: consumers get it with the target.
   target_compile_features(graspack_${name} PUBLIC cxx_std_20)
-  install(TARGETS graspack_${name} EXPORT graspackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-          LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  # Static libraries carry their private dependencies to the link: the
+  # component needs both.
+  graspack_export(${name} graspack_${name} ${M_DEPS} ${M_PRIVATE_DEPS})
   install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${name}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 endfunction()
-include(GNUInstallDirs)
 
 # core: the value types and generators every module shares (the gripper, the
 # portable PRNGs); headers only, so it sits below everything.
@@ -26,7 +76,7 @@ set_target_properties(graspack_core PROPERTIES EXPORT_NAME core)
 target_compile_features(graspack_core INTERFACE cxx_std_20)
 target_include_directories(graspack_core INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/core/include>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-install(TARGETS graspack_core EXPORT graspackTargets)
+graspack_export(core graspack_core)
 install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/core/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 
 graspack_module(io
@@ -83,6 +133,23 @@ graspack_module(executor
   SOURCES executor/src/tidy.cpp executor/src/tray_check.cpp executor/src/errors.cpp executor/src/random_table.cpp executor/src/observe.cpp
   DEPS graspack::grasp graspack::validation graspack::vision graspack::packing)
 
+# plugin: what a plugin of one's own includes (graspack/plugin/plugin.hpp:
+# the host's registries and the ABI stamp, which loading checks: a plugin
+# built against another graspack or compiler is refused). Headers only.
+string(REGEX MATCH "^[0-9]+" GRASPACK_COMPILER_MAJOR "${CMAKE_CXX_COMPILER_VERSION}")
+configure_file(${PROJECT_SOURCE_DIR}/cmake/plugin_abi.hpp.in
+               ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp @ONLY)
+add_library(graspack_plugin INTERFACE)
+add_library(graspack::plugin ALIAS graspack_plugin)
+set_target_properties(graspack_plugin PROPERTIES EXPORT_NAME plugin)
+target_include_directories(graspack_plugin INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugin/include>
+                           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated_public> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(graspack_plugin INTERFACE graspack::packing)
+graspack_export(plugin graspack_plugin graspack::packing)
+install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plugin/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspack/plugin)
+
 set(_bi ${CMAKE_CURRENT_BINARY_DIR}/generated/graspack_buildinfo.hpp)
 add_custom_target(graspack_buildinfo
   COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${_bi} -DGIT_EXECUTABLE=${GIT_EXECUTABLE}
@@ -98,7 +165,8 @@ graspack_module(runner
   SOURCES runner/src/keys.cpp runner/src/options.cpp runner/src/cells.cpp runner/src/metadata.cpp runner/src/buildinfo.cpp
           runner/src/plugins.cpp
   DEPS graspack::io graspack::instances graspack::packing
-  PRIVATE_DEPS graspack::grasp graspack::validation TBB::tbb nlohmann_json::nlohmann_json fmt::fmt ${CMAKE_DL_LIBS})
+  PRIVATE_DEPS graspack::grasp graspack::validation graspack::plugin TBB::tbb nlohmann_json::nlohmann_json fmt::fmt
+               ${CMAKE_DL_LIBS})
 target_include_directories(graspack_runner PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 add_dependencies(graspack_runner graspack_buildinfo)
 # experiment: the experiment kinds (pack, grasp, tidy, model: each its keys,
@@ -113,35 +181,24 @@ graspack_module(experiment
   DEPS graspack::runner graspack::analysis graspack::instances graspack::packing graspack::validation graspack::vision
        graspack::grasp graspack::executor graspack::io
   PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen)
-# plugin: what a plugin of one's own includes (graspack/plugin/plugin.hpp:
-# the host's registries and the ABI stamp, which loading checks: a plugin
-# built against another graspack or compiler is refused). Headers only.
-string(REGEX MATCH "^[0-9]+" GRASPACK_COMPILER_MAJOR "${CMAKE_CXX_COMPILER_VERSION}")
-configure_file(${PROJECT_SOURCE_DIR}/cmake/plugin_abi.hpp.in
-               ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp @ONLY)
-add_library(graspack_plugin INTERFACE)
-add_library(graspack::plugin ALIAS graspack_plugin)
-set_target_properties(graspack_plugin PROPERTIES EXPORT_NAME plugin)
-target_include_directories(graspack_plugin INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/plugin/include>
-                           $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated_public> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(graspack_plugin INTERFACE graspack::packing)
-install(TARGETS graspack_plugin EXPORT graspackTargets)
-install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/plugin/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated_public/graspack/plugin/plugin_abi.hpp
-        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/graspack/plugin)
-target_link_libraries(graspack_runner PRIVATE graspack::plugin)
 
-# find_package(graspack): the exported modules and the dependencies they carry.
+if(GRASPACK_BUILD_CLI AND NOT GRASPACK_FUZZ)
+  add_subdirectory(app)
+endif()
+
+# find_package(graspack [COMPONENTS ...]): per component, the modules it
+# needs and the packages they carry, written into the config file.
+get_property(_components GLOBAL PROPERTY GRASPACK_COMPONENTS)
+set(GRASPACK_COMPONENT_TABLE "set(_graspack_all \"${_components}\")")
+foreach(c IN LISTS _components)
+  get_property(_m GLOBAL PROPERTY GRASPACK_COMPONENT_${c}_MODULES)
+  get_property(_p GLOBAL PROPERTY GRASPACK_COMPONENT_${c}_PACKAGES)
+  string(APPEND GRASPACK_COMPONENT_TABLE "\nset(_graspack_modules_${c} \"${_m}\")\nset(_graspack_packages_${c} \"${_p}\")")
+endforeach()
 include(CMakePackageConfigHelpers)
-set(_cfg ${CMAKE_INSTALL_LIBDIR}/cmake/graspack)
-install(EXPORT graspackTargets NAMESPACE graspack:: DESTINATION ${_cfg})
 configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/graspackConfig.cmake.in
-                              ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake INSTALL_DESTINATION ${_cfg})
+                              ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake INSTALL_DESTINATION ${GRASPACK_CONFIG_DIR})
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/graspackConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/graspackConfigVersion.cmake
-              ${PROJECT_SOURCE_DIR}/cmake/FindCSV.cmake ${PROJECT_SOURCE_DIR}/cmake/Findglpk.cmake DESTINATION ${_cfg})
-
-if(NOT GRASPACK_BUILD_CLI OR GRASPACK_FUZZ)
-  return()
-endif()
-add_subdirectory(app)
+              ${PROJECT_SOURCE_DIR}/cmake/FindCSV.cmake ${PROJECT_SOURCE_DIR}/cmake/Findglpk.cmake
+        DESTINATION ${GRASPACK_CONFIG_DIR})

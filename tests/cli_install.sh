@@ -23,10 +23,26 @@ echo "$out"
 [[ "$out" == *", valid" ]] || { echo "FAIL: consumer output: $out"; exit 1; }
 # The consumer's code sees no CGAL flags: -frounding-math stays inside graspack::validation.
 grep -q -- "-frounding-math" "$D/consumer/build.ninja" && { echo "FAIL: CGAL's flags leak to consumers"; exit 1; }
+# A consumer of the packing component alone: OpenCV, Ceres and CGAL cannot
+# even be found, and no header path of theirs reaches its compile line.
+cmake -S "$src/tests/consumer_packing" -B "$D/packing" -G Ninja -DCMAKE_PREFIX_PATH="$D/prefix" "${flags[@]}" \
+  -DCMAKE_DISABLE_FIND_PACKAGE_OpenCV=ON -DCMAKE_DISABLE_FIND_PACKAGE_Ceres=ON -DCMAKE_DISABLE_FIND_PACKAGE_CGAL=ON \
+  -DCMAKE_DISABLE_FIND_PACKAGE_Eigen3=ON > "$D/packing.log" || { cat "$D/packing.log"; exit 1; }
+cmake --build "$D/packing" >> "$D/packing.log" || { cat "$D/packing.log"; exit 1; }
+grep -qiE -- "opencv|ceres|cgal|eigen" "$D/packing/build.ninja" && { echo "FAIL: the packing component carries vision or CGAL paths"; exit 1; }
+[ "$("$D/packing/pack_only")" = "placed 3 of 3" ] || { echo "FAIL: the packing-only consumer"; exit 1; }
 # The installed command, and a plugin of one's own built against the
 # installed tree (examples/plugin): it runs in an experiment and a paired
 # comparison with the installed command, as the README shows.
 [ -x "$D/prefix/bin/graspack" ] || { echo "FAIL: the graspack command is not installed"; exit 1; }
+# The Python package, where the interpreter it was built for finds it under the prefix.
+if [ -d "$build/python/graspack" ]; then
+  site=$(find "$D/prefix" -path '*/graspack/__init__.py' | head -n 1)
+  [ -n "$site" ] || { echo "FAIL: the Python package is not installed"; exit 1; }
+  PYTHONPATH=$(dirname "$(dirname "$site")") /usr/bin/python3 -c \
+    'import graspack; l = graspack.pack([(120, 80), (95.5, 60.25)], tray=(300, 200)); assert l.density > 0' ||
+    { echo "FAIL: the installed Python package does not pack"; exit 1; }
+fi
 cmake -S "$src/examples/plugin" -B "$D/plugin" -G Ninja -DCMAKE_PREFIX_PATH="$D/prefix" "${flags[@]}" > "$D/plugin.log" ||
   { cat "$D/plugin.log"; exit 1; }
 cmake --build "$D/plugin" >> "$D/plugin.log" || { cat "$D/plugin.log"; exit 1; }

@@ -30,6 +30,11 @@ def rows(text):
     return list(csv.DictReader(io.StringIO(text)))
 
 
+def test_version_and_commit_are_the_commands():
+    first = cli("--version").split("\n")[0]
+    assert first.startswith(f"graspack {graspack.__version__} (commit {graspack.__commit__},")
+
+
 def test_generate_matches_the_cli_stream():
     d = graspack.generate("BR3", problem=[1, 2], seed=7)
     want = rows(cli("generate", "--class", "BR3", "--problems", "1-2", "--stream", "--stream-seed", "7"))
