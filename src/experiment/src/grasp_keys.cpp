@@ -50,42 +50,44 @@ std::vector<io::OutputSpec> sweep_outputs(const GraspOptions& s, const std::stri
 
 const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
   using T = KeyType;
-  static const std::vector<Key> keys = {
-      {"", "output", "--out", T::path, "", "", "CSV output, one row per trial", "", "results/grasp.csv"},
-      {"grasp", "objects", "--object", T::list, "", "paper", "paper (the paper's Figure 4 objects and overlapping objects), all, "
-       "families (the seeded random shape families), or a list of shape names and overlapping"},
-      {"grasp", "scene", "--scene", T::path, "", "", "A scene of one's own instead (JSON file, inline JSON, or a ground truth "
-       "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object", "--object"},
-      {"grasp", "objects_dir", "--objects", T::path, "", "", "A folder of one's own objects instead: polygon files (.csv x_mm,y_mm "
-       "per line, .json {\"points_mm\": [[x, y], ...]}) and silhouette images, one object per file named by its stem",
-       "--object --scene"},
-      {"grasp", "mask_length_mm", "--mask-length-mm", T::number, "mm", "80", "Silhouette images are scaled so their box's longer "
-       "side is this"},
-      {"grasp", "planner", "--planner", T::list, "", "hough", "Grasp planners, or all (every registered one), each meeting the same scenes; with image the default "
-       "is antipodal; their names: graspack list planners"},
-      {"grasp", "bound", "--bound", T::boolean, "", "false", "Also search the exact footprints for any grasp the judge accepts "
-       "(column graspable: the bound on success)"},
-      {"grasp", "trials", "--trials", T::integer, "", "100", "Trials per object and noise level"},
-      {"grasp", "noise", "--noise", T::numbers, "grey levels", "2", "Sensor noise levels (standard deviation)"},
-      {"grasp", "illumination", "--illumination", T::number, "", "0.25", "Uneven lighting strength (0..0.6)"},
-      {"grasp", "shadow", "--shadow", T::boolean, "", "true", "Soft shadows on (1) or off (0)"},
-      {"grasp", "seed", "--seed", T::integer, "", "1", "Base seed"},
-      {"grasp", "jaw_length_mm", "--jaw-length-mm", T::number, "mm", "20", "Jaw length along the object's edge"},
-      {"grasp", "jaw_mm", "--jaw-mm", T::number, "mm", "8", "Jaw thickness, across the closing direction"},
-      {"grasp", "clearance_mm", "--clearance-mm", T::number, "mm", "2", "Room left beside each jaw for positioning error"},
-      {"grasp", "max_opening_mm", "--max-opening-mm", T::number, "mm", "110", "Largest distance between the open jaws"},
-      {"grasp", "friction", "--friction", T::number, "", "0.4", "Jaw-object Coulomb friction coefficient (0..2)"},
-      {"grasp", "draw", "--draw", T::path, "", "", "Draw the first trial like the paper's Figure 5: grasp regions (red), "
-       "supporting line (green), bounding boxes (light blue)"},
-      {"grasp", "timing", "--no-timing", T::boolean, "", "true", "Fill the timing columns; off gives byte-identical CSVs"},
-      {"grasp", "jobs", "--jobs", T::integer, "", "0", "Threads (0: all cores; timing runs use 1); results do not depend on it"},
-      {"grasp", "image", "--image", T::path, "", "", "A real photo instead of rendered trials: model it, plan every whole object, "
-       "write the grasps (table mm and pixels, best first; no outcome: there is no ground truth) and a drawing to draw",
-       "--object --scene"},
-      {"grasp", "camera", "--camera", T::text, "", "", "With image: the camera as JSON (file or inline): height_mm, x_mm, y_mm, yaw "
-       "(pose straight down), fx, fy, cx, cy, k1, k2 (intrinsics, radial distortion), each optional; a ground truth "
-       "graspack render wrote works too"},
-  };
+  static const std::vector<Key> keys = [] {
+    std::vector<Key> k = {
+        {"", "output", "--out", T::path, "", "", "CSV output, one row per trial", "", "results/grasp.csv"},
+        {"grasp", "objects", "--object", T::list, "", "paper", "paper (the paper's Figure 4 objects and overlapping objects), all, "
+         "families (the seeded random shape families), or a list of shape names and overlapping"},
+        {"grasp", "scene", "--scene", T::path, "", "", "A scene of one's own instead (JSON file, inline JSON, or a ground truth "
+         "graspack render wrote): every trial renders it with a fresh seed and grasps its top (last) object", "--object"},
+        {"grasp", "objects_dir", "--objects", T::path, "", "", "A folder of one's own objects instead: polygon files (.csv x_mm,y_mm "
+         "per line, .json {\"points_mm\": [[x, y], ...]}) and silhouette images, one object per file named by its stem",
+         "--object --scene"},
+        {"grasp", "mask_length_mm", "--mask-length-mm", T::number, "mm", "80", "Silhouette images are scaled so their box's longer "
+         "side is this"},
+        {"grasp", "planner", "--planner", T::list, "", "hough", "Grasp planners, or all (every registered one), each meeting the same scenes; with image the default "
+         "is antipodal; their names: graspack list planners"},
+        {"grasp", "bound", "--bound", T::boolean, "", "false", "Also search the exact footprints for any grasp the judge accepts "
+         "(column graspable: the bound on success)"},
+        {"grasp", "trials", "--trials", T::integer, "", "100", "Trials per object and noise level"},
+        {"grasp", "noise", "--noise", T::numbers, "grey levels", "2", "Sensor noise levels (standard deviation)"},
+        {"grasp", "illumination", "--illumination", T::number, "", "0.25", "Uneven lighting strength (0..0.6)"},
+        {"grasp", "shadow", "--shadow", T::boolean, "", "true", "Soft shadows on (1) or off (0)"},
+        {"grasp", "seed", "--seed", T::integer, "", "1", "Base seed"},
+    };
+    const std::vector<Key> gripper = gripper_keys("grasp");
+    k.insert(k.end(), gripper.begin(), gripper.end());
+    k.insert(k.end(), {
+        {"grasp", "draw", "--draw", T::path, "", "", "Draw the first trial like the paper's Figure 5: grasp regions (red), "
+         "supporting line (green), bounding boxes (light blue)"},
+        {"grasp", "timing", "--no-timing", T::boolean, "", "true", "Fill the timing columns; off gives byte-identical CSVs"},
+        {"grasp", "jobs", "--jobs", T::integer, "", "0", "Threads (0: all cores; timing runs use 1); results do not depend on it"},
+        {"grasp", "image", "--image", T::path, "", "", "A real photo instead of rendered trials: model it, plan every whole object, "
+         "write the grasps (table mm and pixels, best first; no outcome: there is no ground truth) and a drawing to draw",
+         "--object --scene"},
+        {"grasp", "camera", "--camera", T::text, "", "", "With image: the camera as JSON (file or inline): height_mm, x_mm, y_mm, yaw "
+         "(pose straight down), fx, fy, cx, cy, k1, k2 (intrinsics, radial distortion), each optional; a ground truth "
+         "graspack render wrote works too"},
+    });
+    return k;
+  }();
   return keys;
 }
 

@@ -25,10 +25,7 @@
 
 namespace graspack::experiment {
 using namespace graspack::runner;  // the kinds run on the runner
-using namespace graspack::analysis;
 
-using packing::Algorithm;
-using packing::from_mm;
 using packing::Length;
 
 // The [pack] section of an experiment file.

@@ -25,11 +25,6 @@
 
 namespace graspack::experiment {
 using namespace graspack::runner;  // the kinds run on the runner
-using namespace graspack::analysis;
-
-using packing::Algorithm;
-using packing::from_mm;
-using packing::Length;
 
 namespace {
 template <typename T>

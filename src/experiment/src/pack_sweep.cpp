@@ -27,7 +27,6 @@ using namespace graspack::runner;  // the kinds run on the runner
 using namespace graspack::analysis;
 
 using packing::Algorithm;
-using packing::from_mm;
 using packing::Length;
 
 std::vector<packing::ItemBox> item_boxes(const instances::ItemStream& s) {
@@ -450,6 +449,5 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   result.summary += failure_note(run, out, result.ok);
   return result;
 }
-
 
 }  // namespace graspack::experiment

@@ -28,10 +28,6 @@ namespace graspack::experiment {
 using namespace graspack::runner;  // the kinds run on the runner
 using namespace graspack::analysis;
 
-using packing::Algorithm;
-using packing::from_mm;
-using packing::Length;
-
 namespace {
 /// "margins: jaw 8 mm, clearance 2 mm, safety 0 mm, policy paper[, free jaw axis]": the heading of each summary table.
 std::string margins_heading(const packing::Margins& m) {

@@ -214,4 +214,18 @@ struct SweepReader {
   }
 };
 
+/// The gripper keys of [grasp] and [tidy] (SweepReader::gripper reads them),
+/// in a kind's section: one list, so the two kinds cannot drift apart.
+inline std::vector<runner::Key> gripper_keys(std::string_view section) {
+  using T = runner::KeyType;
+  return {
+      {section, "jaw_length_mm", "--jaw-length-mm", T::number, "mm", "20", "Jaw length along the object's edge"},
+      {section, "jaw_mm", "--jaw-mm", T::number, "mm", "8", "Jaw thickness, across the closing direction"},
+      {section, "clearance_mm", "--clearance-mm", T::number, "mm", "2", "Room left beside each jaw for positioning error"},
+      {section, "max_opening_mm", "--max-opening-mm", T::number, "mm", "110", "Largest distance between the open jaws"},
+      {section, "friction", "--friction", T::number, "", "0.4", "Jaw-object Coulomb friction coefficient (0..2)"},
+  };
+}
+
+
 }  // namespace graspack::experiment

@@ -40,39 +40,41 @@ std::vector<io::OutputSpec> sweep_outputs(const TidyOptions& s, const std::strin
 
 const std::vector<Key>& sweep_keys(std::type_identity<TidyOptions>) {
   using T = KeyType;
-  static const std::vector<Key> keys = {
-      {"", "output", "--out", T::path, "", "", "Step CSV, one row per step", "", "results/tidy.csv"},
-      {"tidy", "scene", "--scene", T::path, "", "", "A scene of one's own (shape name, JSON or file) instead of random tables"},
-      {"tidy", "objects", "--objects", T::ranges, "", "10", "Objects per random table: N or a range like 5-25"},
-      {"tidy", "scenes", "--scenes", T::integer, "", "1", "Random tables per error level (seeds seed, seed+1, ...)"},
-      {"tidy", "seed", "--seed", T::integer, "", "1", "First table's seed"},
-      {"tidy", "errors", "--errors", T::list, "", "none", "Error levels: none, low (0.5 mm, 0.5 deg, 0.3 mm opening, 0.5 mm slip), "
-       "medium (1, 1, 0.5, 1), high (3, 3, 1.5, 3); standard deviations"},
-      {"tidy", "safety", "--safety", T::list, "", "", "Safety margins to compare on the same tables: a margin in mm (4 is the "
-       "executor's fixed default) or errors / errors:K, sized from the error level as K sqrt(2) sigma of where an object lands "
-       "(K = 2; floor 4 mm), which also opens the jaws of every pick K sigma of the gripper's error wider; adds the columns "
-       "safety, safety_mm"},
-      {"tidy", "loop", "--loop", T::list, "", "", "Tray loops to compare: open (plan on where objects were planned to go, the "
-       "paper), observe (model the tray after every placement), correct (observe, and regrasp and re-place an object seen "
-       "breaking the tray's rules); adds the loop's columns"},
-      {"tidy", "policy", "--policy", T::list, "", "", "The delivery planner's margin policies to compare: paper, shared (the "
-       "default), jaws, jaws_outer; the tray check and the regrasps use the zones the policy reserved; adds the column policy"},
-      {"tidy", "faults", "--faults", T::text, "", "", "Seeded faults besides the errors: slip:P (an object slides 6-12 mm after "
-       "release), drop:P (it drops on the way), noise:P (a tray image with a burst of noise), comma-separated, P in [0, 1]"},
-      {"tidy", "tray", "--tray", T::text, "mm", "380x280", "Tray size LxW"},
-      {"tidy", "planner", "--planner", T::text, "", "hough", "Grasp planner, for picking and the regrasp check (graspack list planners)"},
-      {"tidy", "regrasp", "--regrasp", T::boolean, "", "true", "Check every stored object for regrasping after each placement (1/0)"},
-      {"tidy", "jaw_length_mm", "--jaw-length-mm", T::number, "mm", "20", "Jaw length along the object's edge"},
-      {"tidy", "jaw_mm", "--jaw-mm", T::number, "mm", "8", "Jaw thickness, across the closing direction"},
-      {"tidy", "clearance_mm", "--clearance-mm", T::number, "mm", "2", "Room left beside each jaw for positioning error"},
-      {"tidy", "max_opening_mm", "--max-opening-mm", T::number, "mm", "110", "Largest distance between the open jaws"},
-      {"tidy", "friction", "--friction", T::number, "", "0.4", "Jaw-object Coulomb friction coefficient (0..2)"},
-      {"tidy", "summary", "--summary", T::path, "", "", "Summary CSV, one row per table (default: OUT with _summary.csv)"},
-      {"tidy", "draw", "--draw", T::path, "", "", "Folder for the first table's step images (step_NN.png, with the step's table as "
-       "a scene file step_NN.json that graspack render --scene reads), the loop's tray images and its final tray (tray.png)"},
-      {"tidy", "timing", "--no-timing", T::boolean, "", "true", "Fill plan_ms; off gives byte-identical CSVs"},
-      {"tidy", "jobs", "--jobs", T::integer, "", "0", "Threads (0: all cores); results do not depend on it"},
-  };
+  static const std::vector<Key> keys = [] {
+    std::vector<Key> k = {
+        {"", "output", "--out", T::path, "", "", "Step CSV, one row per step", "", "results/tidy.csv"},
+        {"tidy", "scene", "--scene", T::path, "", "", "A scene of one's own (shape name, JSON or file) instead of random tables"},
+        {"tidy", "objects", "--objects", T::ranges, "", "10", "Objects per random table: N or a range like 5-25"},
+        {"tidy", "scenes", "--scenes", T::integer, "", "1", "Random tables per error level (seeds seed, seed+1, ...)"},
+        {"tidy", "seed", "--seed", T::integer, "", "1", "First table's seed"},
+        {"tidy", "errors", "--errors", T::list, "", "none", "Error levels: none, low (0.5 mm, 0.5 deg, 0.3 mm opening, 0.5 mm slip), "
+         "medium (1, 1, 0.5, 1), high (3, 3, 1.5, 3); standard deviations"},
+        {"tidy", "safety", "--safety", T::list, "", "", "Safety margins to compare on the same tables: a margin in mm (4 is the "
+         "executor's fixed default) or errors / errors:K, sized from the error level as K sqrt(2) sigma of where an object lands "
+         "(K = 2; floor 4 mm), which also opens the jaws of every pick K sigma of the gripper's error wider; adds the columns "
+         "safety, safety_mm"},
+        {"tidy", "loop", "--loop", T::list, "", "", "Tray loops to compare: open (plan on where objects were planned to go, the "
+         "paper), observe (model the tray after every placement), correct (observe, and regrasp and re-place an object seen "
+         "breaking the tray's rules); adds the loop's columns"},
+        {"tidy", "policy", "--policy", T::list, "", "", "The delivery planner's margin policies to compare: paper, shared (the "
+         "default), jaws, jaws_outer; the tray check and the regrasps use the zones the policy reserved; adds the column policy"},
+        {"tidy", "faults", "--faults", T::text, "", "", "Seeded faults besides the errors: slip:P (an object slides 6-12 mm after "
+         "release), drop:P (it drops on the way), noise:P (a tray image with a burst of noise), comma-separated, P in [0, 1]"},
+        {"tidy", "tray", "--tray", T::text, "mm", "380x280", "Tray size LxW"},
+        {"tidy", "planner", "--planner", T::text, "", "hough", "Grasp planner, for picking and the regrasp check (graspack list planners)"},
+        {"tidy", "regrasp", "--regrasp", T::boolean, "", "true", "Check every stored object for regrasping after each placement (1/0)"},
+    };
+    const std::vector<Key> gripper = gripper_keys("tidy");
+    k.insert(k.end(), gripper.begin(), gripper.end());
+    k.insert(k.end(), {
+        {"tidy", "summary", "--summary", T::path, "", "", "Summary CSV, one row per table (default: OUT with _summary.csv)"},
+        {"tidy", "draw", "--draw", T::path, "", "", "Folder for the first table's step images (step_NN.png, with the step's table as "
+         "a scene file step_NN.json that graspack render --scene reads), the loop's tray images and its final tray (tray.png)"},
+        {"tidy", "timing", "--no-timing", T::boolean, "", "true", "Fill plan_ms; off gives byte-identical CSVs"},
+        {"tidy", "jobs", "--jobs", T::integer, "", "0", "Threads (0: all cores); results do not depend on it"},
+    });
+    return k;
+  }();
   return keys;
 }
 
