@@ -41,20 +41,23 @@ int run_render(const RenderOptions& o, io::Overwrite overwrite) {
 
 Runner add_render(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
-  app.description(
+  std::string seeded;  // the families after the two polygons, which take width_mm and height_mm
+  for (std::size_t i = 2; i < vision::shape_families().size(); ++i) seeded += (i > 2 ? ", " : "") + vision::shape_families()[i];
+  app.description(fmt::format(
       "Render a synthetic wrist-camera image of objects on the table, with its exact ground truth (JSON:\n"
       "objects, poses, footprint polygons in mm, minimum boxes, camera).\n"
       "SPEC is a shape name (one object under the camera), inline JSON or a JSON file:\n"
-      "  {\"seed\": 3, \"render\": {\"noise\": 2, \"shadow\": true},\n"
-      "   \"objects\": [{\"shape\": \"remote_control\", \"x_mm\": 10, \"y_mm\": -5, \"theta\": 0.4}]}\n"
+      "  {{\"seed\": 3, \"render\": {{\"noise\": 2, \"shadow\": true}},\n"
+      "   \"objects\": [{{\"shape\": \"remote_control\", \"x_mm\": 10, \"y_mm\": -5, \"theta\": 0.4}}]}}\n"
       "Shapes: rattle, salt_shaker, pepper_shaker, remote_control, music_player, box, rectangle,\n"
       "rounded_rectangle, ellipse, l_shape (sizes width_mm, height_mm, radius_mm in (0, 1000] mm; left out: the default); seeded\n"
-      "families (seed picks the member): convex_polygon, nonconvex_polygon (width_mm, height_mm), star,\n"
-      "crown, comb, fork, fourier, ring, wrench, bone (width_mm: the longer side); your own: {\"shape\": \"polygon\", \"points_mm\":\n"
-      "[[x, y], ...], \"holes_mm\": [...]} or \"file\": \"cup.csv\" (x_mm,y_mm per line) or {\"shape\":\n"
-      "\"mask\", \"mask\": \"cup.png\", \"length_mm\": 80} (a silhouette image). Render keys: noise (grey levels), blur (px), illumination (0..0.6),\n"
+      "families (seed picks the member): convex_polygon, nonconvex_polygon (width_mm, height_mm), {}\n"
+      "(width_mm: the longer side); your own: {{\"shape\": \"polygon\", \"points_mm\":\n"
+      "[[x, y], ...], \"holes_mm\": [...]}} or \"file\": \"cup.csv\" (x_mm,y_mm per line) or {{\"shape\":\n"
+      "\"mask\", \"mask\": \"cup.png\", \"length_mm\": 80}} (a silhouette image). Render keys: noise (grey levels), blur (px), illumination (0..0.6),\n"
       "table_texture, object_texture, shadow, shadow_strength, shadow_offset_mm, table_colour [b,g,r].\n"
-      "Camera keys: height_mm (500), x_mm, y_mm, yaw, width, height, fx, fy, cx, cy, k1, k2.");
+      "Camera keys: height_mm (500), x_mm, y_mm, yaw, width, height, fx, fy, cx, cy, k1, k2.",
+      seeded));
   app.add_option("--scene", o->scene, "Scene spec: shape name, inline JSON or JSON file")->required();
   app.add_option("--out", o->out, "PNG image to write")->capture_default_str();
   app.add_option("--truth", o->truth, "Ground-truth JSON to write (default: the image path with .json)");

@@ -39,8 +39,11 @@ const std::vector<std::string>& shape_names();
 /// The seeded random families (ShapeSpec::seed picks the member): the
 /// generic polygons and the unknown-object families — star, crown, comb,
 /// fork, fourier (organic outlines), ring (a hole), wrench (thin handle, hole,
-/// open jaw), bone. A family member's longer side is 60-100 mm unless
-/// width_mm gives it.
+/// open jaw), bone, insect (thin jointed legs and antennae), lobes (a disc
+/// edged with small round lobes), neck (blobs joined by narrow necks), notch
+/// (a plate with near-parallel slots), truncated_triangle (cut tips), animal
+/// (a four-legged silhouette) and tool (hammer, spoon, key, spatula). A
+/// family member's longer side is 60-100 mm unless width_mm gives it.
 const std::vector<std::string>& shape_families();
 /// The paper's Figure 4 objects.
 const std::vector<std::string>& paper_objects();
