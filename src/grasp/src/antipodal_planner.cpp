@@ -7,6 +7,7 @@
 #include <limits>
 #include <opencv2/imgproc.hpp>
 
+#include "fitted_outline.hpp"
 #include "strip_profile.hpp"
 
 namespace graspack::grasp {
@@ -181,90 +182,6 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
   out.near_miss.emplace_back(longest, theta);
 }
 
-/// The outline as straight stretches: the contour simplified (Douglas-
-/// Peucker at `eps` px), a line fitted to the pixels of each stretch (total
-/// least squares: the stretch's direction and place to a fraction of a
-/// pixel, where the simplified polygon's own vertices are off by up to eps),
-/// each line moved outwards by r, and consecutive lines intersected. The
-/// intersections are a mitred offset: a straight edge moves by r, a corner
-/// of angle a by r / sin(a / 2), at most limit x r from where the contour
-/// put it.
-std::vector<cv::Point2d> fitted_outline(const std::vector<cv::Point>& contour, double eps, double r, double limit) {
-  std::vector<cv::Point> dp;
-  cv::approxPolyDP(contour, dp, eps, true);
-  const std::size_t n = dp.size(), m = contour.size();
-  if (n < 3) return {};
-  // The simplified vertices are contour points, in the contour's order.
-  std::vector<std::size_t> at(n);
-  std::size_t j = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t tries = 0;
-    while (contour[j % m] != dp[i] && tries++ < m) ++j;
-    at[i] = j % m;
-  }
-  double area2 = 0;
-  for (std::size_t i = 0; i < n; ++i)
-    area2 += static_cast<double>(dp[i].x) * dp[(i + 1) % n].y - static_cast<double>(dp[(i + 1) % n].x) * dp[i].y;
-  const double out = area2 > 0 ? 1 : -1;
-  // Line i: through point c with unit direction d (from vertex i to i + 1), outward normal nrm.
-  struct Line {
-    cv::Point2d c, d, nrm;
-  };
-  std::vector<Line> lines(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const cv::Point2d a(dp[i]), b(dp[(i + 1) % n]);
-    cv::Point2d d = b - a;
-    const double len = std::hypot(d.x, d.y);
-    d = len > 0 ? d / len : cv::Point2d(1, 0);
-    // Fit to the stretch's pixels when there are enough of them.
-    const std::size_t first = at[i], count = (at[(i + 1) % n] + m - first) % m + 1;
-    cv::Point2d c = (a + b) * 0.5;
-    if (count >= 4) {
-      double sx = 0, sy = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        sx += contour[(first + k) % m].x;
-        sy += contour[(first + k) % m].y;
-      }
-      const cv::Point2d mean(sx / static_cast<double>(count), sy / static_cast<double>(count));
-      double xx = 0, xy = 0, yy = 0;
-      for (std::size_t k = 0; k < count; ++k) {
-        const double x = contour[(first + k) % m].x - mean.x, y = contour[(first + k) % m].y - mean.y;
-        xx += x * x;
-        xy += x * y;
-        yy += y * y;
-      }
-      const double phi = 0.5 * std::atan2(2 * xy, xx - yy);
-      cv::Point2d fd(std::cos(phi), std::sin(phi));
-      if (fd.dot(d) < 0) fd = -fd;
-      if (fd.dot(d) > std::cos(20 * kDeg)) {  // a fit that turns the stretch far is a curve: keep the chord
-        c = mean;
-        d = fd;
-      }
-    }
-    const cv::Point2d nrm(out * d.y, -out * d.x);
-    lines[i] = {c + nrm * r, d, nrm};
-  }
-  std::vector<cv::Point2d> res(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Line& p = lines[(i + n - 1) % n];
-    const Line& q = lines[i];
-    const cv::Point2d v(dp[i]);
-    // Where the contour put the vertex, moved out along both neighbours' normals.
-    const cv::Point2d fallback = v + (p.nrm + q.nrm) * (r / std::max(1e-9, std::hypot((p.nrm + q.nrm).x, (p.nrm + q.nrm).y)));
-    const double det = p.d.x * q.d.y - p.d.y * q.d.x;
-    cv::Point2d x = fallback;
-    if (std::fabs(det) > 0.05) {  // lines at more than ~3 degrees: intersect them
-      const cv::Point2d w = q.c - p.c;
-      const double t = (w.x * q.d.y - w.y * q.d.x) / det;
-      x = p.c + p.d * t;
-    }
-    const cv::Point2d shift = x - v;
-    const double len = std::hypot(shift.x, shift.y);
-    res[i] = len > limit * r ? v + shift * (limit * r / len) : x;
-  }
-  return res;
-}
-
 bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol) {
   const double dyaw = std::fabs(std::remainder(a.theta - b.theta, CV_PI));
   if (dyaw >= yaw_tol) return false;
@@ -309,7 +226,8 @@ struct Planning {
 // straight edge by r and a corner of angle a by r / sin(a / 2), which is
 // about what the segmentation cut off, so spikes get their tips back.
 bool Planning::prepare(const vision::ObjectModel& object, const Outlines& obstacles) {
-  const std::vector<cv::Point2d> grown = fitted_outline(object.contour, prm.simplify_px, prm.edge_bias_px, prm.mitre_limit);
+  const std::vector<cv::Point2d> grown =
+      detail::fitted_outline(object.contour, {prm.simplify_px, prm.fit_px, prm.edge_bias_px, prm.mitre_limit});
   if (grown.size() < 3) return false;
   for (const cv::Point2d& q : grown) {
     const Eigen::Vector2d t = camera.pixel_to_table({q.x, q.y});

@@ -10,116 +10,16 @@
 #include <stdexcept>
 
 #include "graspack/vision/image_io.hpp"
+#include "table_model.hpp"
+#include "thin_parts.hpp"
 
 namespace graspack::vision {
 namespace {
 
-/// The table's colour as a field: per channel a quadratic in the normalised
-/// image coordinates, evaluated once per coarse cell as 1 / F (the field is
-/// smooth: within a cell it changes by well under 1 %).
-struct TableModel {
-  static constexpr int kStep = 4;  ///< coarse cells per field cell
-  cv::Mat inv;                     ///< CV_32FC3: 1 / F per channel, one value per kStep x kStep coarse cells
-  double sigma_e_coarse = 0, sigma_m_coarse = 0;
-  /// 1 / F at coarse cell (x, y).
-  [[nodiscard]] const float* at(int x, int y) const {
-    return inv.ptr<float>(std::min(y / kStep, inv.rows - 1)) + 3 * std::min(x / kStep, inv.cols - 1);
-  }
-};
-
-Eigen::Matrix<double, 6, 1> basis(double u, double v) {
-  Eigen::Matrix<double, 6, 1> b;
-  b << 1, u, v, u * u, u * v, v * v;
-  return b;
-}
-
-TableModel fit_table(const cv::Mat& coarse, int factor, int W, int H) {
-  struct Sample {
-    Eigen::Matrix<double, 6, 1> b;
-    Eigen::Vector3d c;
-    bool inlier = true;
-  };
-  std::vector<Sample> samples;
-  const int cw = coarse.cols, ch = coarse.rows, ring = 2;
-  auto coord = [&](int x, int y) {
-    const double xf = x * factor + factor / 2, yf = y * factor + factor / 2;
-    return basis((xf - W / 2.0) / W, (yf - H / 2.0) / W);
-  };
-  // The border ring, every second cell: about 550 samples.
-  for (int y = 0; y < ch; ++y) {
-    const bool full_row = y < ring || y >= ch - ring;
-    for (int x = 0; x < cw; ++x) {
-      if (!full_row && x == ring) x = cw - ring;  // skip the interior
-      if ((x + y) & 1) continue;
-      const cv::Vec3b p = coarse.at<cv::Vec3b>(y, x);
-      samples.push_back({coord(x, y), Eigen::Vector3d(p[0], p[1], p[2]), true});
-    }
-  }
-  Eigen::Matrix<double, 6, 3> beta = Eigen::Matrix<double, 6, 3>::Zero();
-  std::vector<double> rel(samples.size());
-  for (int pass = 0; pass < 2; ++pass) {
-    Eigen::Matrix<double, 6, 6> A = Eigen::Matrix<double, 6, 6>::Zero();
-    Eigen::Matrix<double, 6, 3> B = Eigen::Matrix<double, 6, 3>::Zero();
-    for (const Sample& s : samples)
-      if (s.inlier) {
-        A += s.b * s.b.transpose();
-        B += s.b * s.c.transpose();
-      }
-    beta = A.ldlt().solve(B);
-    // Objects touching the border are outliers: drop samples far from the fit.
-    for (std::size_t i = 0; i < samples.size(); ++i) {
-      const Eigen::Vector3d f = (samples[i].b.transpose() * beta).transpose();
-      rel[i] = ((samples[i].c - f).array() / f.array().max(1.0)).abs().maxCoeff();
-    }
-    std::vector<double> sorted = rel;
-    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
-    const double cut = std::max(0.04, 4 * sorted[sorted.size() / 2]);
-    for (std::size_t i = 0; i < samples.size(); ++i) samples[i].inlier = rel[i] <= cut;
-  }
-  TableModel t;
-  const int step = TableModel::kStep;
-  t.inv.create((ch + step - 1) / step, (cw + step - 1) / step, CV_32FC3);
-  for (int gy = 0; gy < t.inv.rows; ++gy)
-    for (int gx = 0; gx < t.inv.cols; ++gx) {
-      // The field at the middle of the coarse cells it stands for.
-      const double xf = (gx * step + (step - 1) / 2.0) * factor + factor / 2, yf = (gy * step + (step - 1) / 2.0) * factor + factor / 2;
-      const Eigen::Vector3d fv = (basis((xf - W / 2.0) / W, (yf - H / 2.0) / W).transpose() * beta).transpose();
-      for (int c = 0; c < 3; ++c) t.inv.ptr<float>(gy)[3 * gx + c] = static_cast<float>(1.0 / std::max(fv[c], 1.0));
-    }
-  double se = 0, sm = 0;
-  int n = 0;
-  for (const Sample& s : samples) {
-    if (!s.inlier) continue;
-    const Eigen::Vector3d f = (s.b.transpose() * beta).transpose();
-    const Eigen::Vector3d d = s.c.array() / f.array().max(1.0) - 1.0;
-    const double m = d.mean();
-    se += (d.array() - m).square().sum();
-    sm += m * m;
-    ++n;
-  }
-  t.sigma_e_coarse = std::sqrt(se / std::max(n, 1));
-  t.sigma_m_coarse = std::sqrt(sm / std::max(n, 1));
-  return t;
-}
-
-struct Thresholds {
-  float inv_e2, inv_dark2, inv_bright2;  // 1 / threshold^2
-};
-
-/// Squared object score: >= 1 means "not table". Linear in coverage before squaring.
-inline float score2(const std::uint8_t* px, const float* inv, const Thresholds& t, float* dir = nullptr) {
-  const float d0 = px[0] * inv[0] - 1.f, d1 = px[1] * inv[1] - 1.f, d2 = px[2] * inv[2] - 1.f;
-  const float m = (d0 + d1 + d2) * (1.f / 3.f);
-  const float e0 = d0 - m, e1 = d1 - m, e2 = d2 - m;
-  const float se = (e0 * e0 + e1 * e1 + e2 * e2) * t.inv_e2;
-  const float sm = m * m * (m < 0 ? t.inv_dark2 : t.inv_bright2);
-  if (dir) {
-    dir[0] = d0;
-    dir[1] = d1;
-    dir[2] = d2;
-  }
-  return std::max(se, sm);
-}
+using detail::TableModel;
+using detail::Thresholds;
+using detail::fit_table;
+using detail::score2;
 
 Box to_box(const cv::RotatedRect& r, double grow) {
   Box b;
@@ -667,7 +567,8 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   for (int c = 1; c < blobs.count; ++c) {
     if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
     cv::Rect roi;
-    const cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi);
+    cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi);
+    if (p.follow_thin_parts) detail::follow_thin_parts(bgr, table, t, f, blobs.labels, c, mask, roi);
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {

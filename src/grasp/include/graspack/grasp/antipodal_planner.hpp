@@ -53,6 +53,7 @@ struct AntipodalParams {
   /// the object does not have (convex polygons: 93 % at 0.7 px, 96 % at
   /// 1.3-1.8 px, bound 97 %).
   double simplify_px = 1.5;
+  double fit_px = 0.75;            ///< a stretch whose pixels stray further from its fitted line is a curve: split (fitted_outline.hpp)
   int per_direction = 6;           ///< best jaw positions kept per direction
   double offset_step_mm = 1.0;     ///< jaw positions tried along the jaws
   double jaw_end_margin_mm = 1.5;  ///< the object's reach is taken this far beyond the jaws' ends

@@ -58,6 +58,7 @@ struct ModellerParams {
   double chroma_threshold = 0.08; ///< minimum chromatic difference |e| (raised to 6 sigma of the table's)
   double dark_threshold = 0.45;   ///< darker than -this is an object, not a shadow
   double bright_threshold = 0.25; ///< brighter than +this is an object (raised to 6 sigma)
+  bool follow_thin_parts = true;  ///< follow legs, antennae and wires past the coarse detection (thin_parts.hpp)
   bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
   bool seam_rule = true;          ///< judge the top part by its seams' ends and bulge (else the gap and solidity only)
 };
