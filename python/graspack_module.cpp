@@ -24,6 +24,7 @@
 #include "graspack/runner/buildinfo.hpp"
 #include "graspack/runner/options.hpp"
 #include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/oracle.hpp"
 #include "graspack/grasp/grasp_planner.hpp"
 #include "graspack/grasp/target.hpp"
 #include "graspack/instances/br_generator.hpp"
@@ -540,6 +541,20 @@ PYBIND11_MODULE(_graspack, m) {
       },
       py::arg("grasp"), py::arg("truth"), py::arg("target") = -1, py::arg("gripper") = py::none(),
       "Checks a grasp on the exact footprints (target: the object's index, -1 the top one)");
+
+  m.def(
+      "bound_grasp",
+      [](const Truth& truth, int target, const py::object& gripper) -> py::object {
+        const auto objects = vision::ground_truth(truth.scene);
+        const int n = static_cast<int>(objects.size());
+        if (target < -n || target >= n) throw std::invalid_argument("target: no object " + std::to_string(target));
+        const grasp::OracleResult r = grasp::exhaustive_grasp(objects, target < 0 ? n + target : target, gripper_of(gripper));
+        if (!r.grasp) return py::none();
+        return py::cast(*r.grasp);
+      },
+      py::arg("truth"), py::arg("target") = -1, py::arg("gripper") = py::none(),
+      "The bound: a grasp the judge accepts, searched exhaustively on the exact footprints, or None where none exists "
+      "(what graspack grasp --bound counts as graspable)");
 
   m.def(
       "_run",

@@ -23,6 +23,7 @@ from ._graspack import (  # noqa: F401  (the public names)
     ObjectModel,
     Packer,
     Truth,
+    bound_grasp,
     evaluate,
     knapsack_bound,
     model,
@@ -36,7 +37,7 @@ __version__ = _graspack.__version__  # graspack's version, as `graspack --versio
 __commit__ = _graspack.__commit__    # the git commit it was built from
 
 __all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "render", "model", "plan_grasp",
-           "evaluate", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict",
+           "evaluate", "bound_grasp", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict",
            "register_objective", "register_planner", "registered", "compare", "Comparison", "Candidate", "Camera"]
 
 

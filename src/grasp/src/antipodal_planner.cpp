@@ -110,6 +110,14 @@ double rate(const Candidate& c, double gap, double cu, double cv, const core::Gr
          0.2 * std::clamp((gr.max_opening_mm - c.opening) / gr.max_opening_mm, 0.0, 1.0);
 }
 
+/// The best rating a candidate at c's place and opening can get: contact
+/// along the whole jaw and no gap.
+double rate_bound(const Candidate& c, double cu, double cv, const core::Gripper& gr, const AntipodalParams& prm) {
+  const double along = (c.vc - cv) / prm.centroid_sigma_mm, across = (c.uc - cu) / prm.centroid_sigma_mm;
+  return 0.6 + 0.2 / (1 + along * along + across * across) +
+         0.2 * std::clamp((gr.max_opening_mm - c.opening) / gr.max_opening_mm, 0.0, 1.0);
+}
+
 /// Keeps a direction's best `keep` candidates (those from `first` on), best
 /// first: the rest never reach the robustness checks.
 void keep_best(std::vector<Candidate>& cands, std::size_t first, const Candidate& c, int keep) {
@@ -158,6 +166,12 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
     c.opening = a - b + 2 * gr.jaw_clearance_mm;
     if (c.opening > gr.max_opening_mm) continue;
     out.any_fits = true;
+    c.uc = (a + b) / 2, c.vc = pr.v_at(k);
+    // A position that could not enter the direction's best even with a
+    // contact along the whole jaw and no gap is not looked at further.
+    if (out.cands.size() - first >= static_cast<std::size_t>(prm.per_direction) &&
+        rate_bound(c, cu, cv, gr, prm) <= out.cands.back().score)
+      continue;
     if (!detail::contact_interval(pr, k - H, k + H, true, c.face_hi, prm.compliance_mm, c.c_lo[0], c.c_hi[0]) ||
         !detail::contact_interval(pr, k - H, k + H, false, c.face_lo, prm.compliance_mm, c.c_lo[1], c.c_hi[1]))
       continue;
@@ -169,7 +183,6 @@ void scan_direction(double theta, const std::vector<Pt>& P, const std::vector<Pt
     const double gap = std::max({0.0, c.c_lo[0] - c.c_hi[1], c.c_lo[1] - c.c_hi[0]});
     if (gap > prm.friction_share * gr.friction * c.width) continue;
     out.any_antipodal = true;
-    c.uc = (a + b) / 2, c.vc = pr.v_at(k);
     const double reach_v = gr.jaw_length_mm / 2 + prm.jaw_end_margin_mm + prm.obstacle_margin_mm;
     const double reach_u = c.opening / 2 + gr.jaw_thickness_mm + prm.obstacle_margin_mm;
     const bool blocked = std::any_of(out.q.begin(), out.q.end(), [&](const Pt& p) {
@@ -191,6 +204,26 @@ bool near(const Candidate& a, const Candidate& b, double yaw_tol, double mm_tol)
   return std::hypot(ax - bx, ay - by) < mm_tol;
 }
 
+/// Closing directions already scanned, in buckets of a quarter degree: a
+/// direction within a bucket of one scanned is not scanned again.
+class ScannedDirections {
+ public:
+  static constexpr int kBuckets = 720;
+  static int bucket(double t) {
+    const int b = static_cast<int>(std::lround(t / CV_PI * kBuckets)) % kBuckets;
+    return b < 0 ? b + kBuckets : b;
+  }
+  [[nodiscard]] bool near(double t) const {
+    const int b = bucket(t);
+    return seen_[static_cast<std::size_t>(b)] || seen_[static_cast<std::size_t>((b + 1) % kBuckets)] ||
+           seen_[static_cast<std::size_t>((b + kBuckets - 1) % kBuckets)];
+  }
+  void add(double t) { seen_[static_cast<std::size_t>(bucket(t))] = true; }
+
+ private:
+  std::vector<bool> seen_ = std::vector<bool>(kBuckets, false);
+};
+
 }  // namespace
 
 namespace {
@@ -204,7 +237,7 @@ struct Planning {
   std::vector<Pt> S, P, Q, R;  // searched outline, the same resampled densely (the checks), neighbours, raw contour
   Pt centroid;
   Search search;
-  std::vector<double> scanned;  // every direction scanned
+  ScannedDirections scanned;
   std::vector<Candidate> best;
   std::vector<Pt> nearP, nearQ;
   std::size_t next = 0;  // the next candidate the robustness batches look at
@@ -262,10 +295,12 @@ bool Planning::prepare(const vision::ObjectModel& object, const Outlines& obstac
 // where fewer pass, the directions that came closest.
 void Planning::search_directions(const vision::ObjectModel& object) {
   std::vector<double> dirs;
-  const auto add_dir = [&dirs](double t) {
+  const auto add_dir = [&](double t) {
     t = std::fmod(std::fmod(t, CV_PI) + CV_PI, CV_PI);
-    if (std::none_of(dirs.begin(), dirs.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
+    if (!scanned.near(t)) {
       dirs.push_back(t);
+      scanned.add(t);
+    }
   };
   const int coarse = std::max(1, static_cast<int>(std::lround(180 / prm.coarse_step_deg)));
   for (int i = 0; i < coarse; ++i) add_dir(CV_PI * i / coarse);
@@ -276,7 +311,6 @@ void Planning::search_directions(const vision::ObjectModel& object) {
     const Eigen::Vector2d b = camera.pixel_to_table({stretches[(i + 1) % stretches.size()].x, stretches[(i + 1) % stretches.size()].y});
     if ((b - a).norm() >= prm.stretch_min_mm) add_dir(std::atan2(b.y() - a.y(), b.x() - a.x()) + CV_PI / 2);
   }
-  scanned = dirs;
   for (double t : dirs) scan_direction(t, S, Q, centroid, gripper, prm, search);
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
   std::vector<double> refined;
@@ -292,8 +326,9 @@ void Planning::search_directions(const vision::ObjectModel& object) {
   for (double t : refined)
     for (int j = -fine; j <= fine; ++j)
       if (j != 0) {
-        scanned.push_back(std::fmod(t + j * prm.fine_step_deg * kDeg + CV_PI, CV_PI));
-        scan_direction(scanned.back(), S, Q, centroid, gripper, prm, search);
+        const double u = std::fmod(t + j * prm.fine_step_deg * kDeg + CV_PI, CV_PI);
+        scanned.add(u);
+        scan_direction(u, S, Q, centroid, gripper, prm, search);
       }
   std::stable_sort(search.cands.begin(), search.cands.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
 }
@@ -301,11 +336,16 @@ void Planning::search_directions(const vision::ObjectModel& object) {
 // The share of perturbed grasps (yaw, along, across the jaws) that still hold on the model.
 void Planning::robustness(Candidate& c) {
   const Dir d(c.theta);
-  // Only what lies near the jaws can decide a perturbed grasp.
-  const double cx = c.uc * d.c - c.vc * d.s, cy = c.uc * d.s + c.vc * d.c;
-  const double reach = std::hypot(c.opening / 2 + gripper.jaw_thickness_mm + prm.perturb_across_mm,
-                                  gripper.jaw_length_mm / 2 + prm.perturb_along_mm) + 1;
-  const auto close = [&](const Pt& p) { return std::hypot(p.x - cx, p.y - cy) <= reach; };
+  // Only what lies under the jaws' strip can decide a perturbed grasp: the
+  // candidate's strip widened by the perturbations, a point turned by the
+  // yaw moving by its distance times sin(yaw) (and half a millimetre spare).
+  const double turn = std::sin(std::fabs(prm.perturb_yaw_deg) * kDeg);
+  const double reach_u = c.opening / 2 + gripper.jaw_thickness_mm + prm.perturb_across_mm + 0.5;
+  const double reach_v = gripper.jaw_length_mm / 2 + prm.perturb_along_mm + 0.5;
+  const auto close = [&](const Pt& p) {
+    const double du = std::fabs(d.u(p) - c.uc), dv = std::fabs(d.v(p) - c.vc);
+    return du <= reach_u + (reach_v + 1) * turn && dv <= reach_v + (du + prm.perturb_across_mm) * turn;
+  };
   nearP.clear();
   nearQ.clear();
   std::copy_if(P.begin(), P.end(), std::back_inserter(nearP), close);
@@ -383,7 +423,7 @@ void Planning::search_everywhere() {
   const int all = std::max(1, static_cast<int>(std::lround(180 / prm.fine_step_deg)));
   for (int i = 0; i < all; ++i) {
     const double t = CV_PI * i / all;
-    if (std::none_of(scanned.begin(), scanned.end(), [&](double x) { return std::fabs(std::remainder(x - t, CV_PI)) < 0.25 * kDeg; }))
+    if (!scanned.near(t))
       scan_direction(t, S, Q, centroid, gripper, prm, search);
   }
   std::stable_sort(search.cands.begin() + static_cast<std::ptrdiff_t>(old), search.cands.end(),

@@ -230,6 +230,12 @@ bool ColourSplit::two_means(const std::vector<Eigen::Vector3f>& D, Eigen::Vector
   mean /= static_cast<float>(D.size());
   Eigen::Matrix3f cov = Eigen::Matrix3f::Zero();
   for (const auto& v : D) cov += (v - mean) * (v - mean).transpose();
+  // Two colours kColourStep apart, the smaller a share p >= 1/50 of the
+  // samples, spread the colours by at least p (1 - p) kColourStep^2 (the
+  // between-cluster part of the total variance): a single colour, the common
+  // case, needs no 2-means.
+  const float least_spread = (1.f / 50) * (49.f / 50) * kColourStep * kColourStep;
+  if (cov.trace() / static_cast<float>(D.size()) < 0.99f * least_spread) return false;
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3f> eig(cov);
   const Eigen::Vector3f axis = eig.eigenvectors().col(2);
   c1 = Eigen::Vector3f::Zero(), c2 = Eigen::Vector3f::Zero();
@@ -375,7 +381,7 @@ Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresho
 /// filled. The outline is cut at half the object's contrast (scores are
 /// squared: a quarter).
 cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds& tf, const Blobs& blobs, int c, int f,
-                  double min_area, cv::Rect& roi) {
+                  double min_area, cv::Rect& roi, float& full) {
   const int cols = blobs.labels.cols, rows = blobs.labels.rows;
   const int left = blobs.stats.at<int>(c, cv::CC_STAT_LEFT), top = blobs.stats.at<int>(c, cv::CC_STAT_TOP);
   const int cx0 = std::max(0, left - 1), cy0 = std::max(0, top - 1);
@@ -389,6 +395,7 @@ cv::Mat blob_mask(const cv::Mat& bgr, const TableModel& table, const Thresholds&
   const auto mid = scores.begin() + static_cast<std::ptrdiff_t>(scores.size() * 3 / 5);
   std::nth_element(scores.begin(), mid, scores.end());
   const float cut = std::max(1.f, *mid * 0.25f);
+  full = *mid;
   roi = cv::Rect(cx0 * f, cy0 * f, (cx1 - cx0 + 1) * f, (cy1 - cy0 + 1) * f) & cv::Rect(0, 0, bgr.cols, bgr.rows);
   cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U);
   // Pixels unlike the table but under the cut: the blob's soft rim, or an
@@ -567,8 +574,14 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   for (int c = 1; c < blobs.count; ++c) {
     if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
     cv::Rect roi;
-    cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi);
-    if (p.follow_thin_parts) detail::follow_thin_parts(bgr, table, t, f, blobs.labels, c, mask, roi);
+    float full = 0;  // the object's score at full coverage
+    cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi, full);
+    if (p.follow_thin_parts) {
+      std::vector<bool> foreign(static_cast<std::size_t>(blobs.count), false);
+      for (int o = 1; o < blobs.count; ++o)
+        foreign[static_cast<std::size_t>(o)] = o != c && blobs.stats.at<int>(o, cv::CC_STAT_AREA) * f * f >= p.min_area_px;
+      detail::follow_thin_parts(bgr, table, t, f, blobs.labels, foreign, full, mask, roi);
+    }
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {

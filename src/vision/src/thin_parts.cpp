@@ -1,89 +1,134 @@
 #include "thin_parts.hpp"
 
-#include <opencv2/imgproc.hpp>
+#include <opencv2/core.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace graspack::vision::detail {
 namespace {
 
-/// The flood fill from the mask's pixels: every pixel of `area` (image
-/// coordinates; the mask and the fill in its coordinates) unlike the table
-/// at the detection threshold and 8-connected to the mask, outside the
-/// cells of other blobs (a neighbour within a rim's width is not a part).
-/// False when the fill passes `limit` pixels.
-bool flood(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels, int blob,
-           const cv::Rect& area, const cv::Mat& mask, cv::Mat& fill, std::size_t limit) {
-  fill = cv::Mat::zeros(area.size(), CV_8U);
-  std::vector<cv::Point> queue;
-  for (int y = 0; y < mask.rows; ++y)
-    for (int x = 0; x < mask.cols; ++x)
-      if (mask.at<std::uint8_t>(y, x)) queue.emplace_back(x, y);
-  std::size_t added = 0;
-  for (std::size_t head = 0; head < queue.size(); ++head) {
-    const cv::Point p = queue[head];
-    for (int dy = -1; dy <= 1; ++dy)
-      for (int dx = -1; dx <= 1; ++dx) {
-        const cv::Point q(p.x + dx, p.y + dy);
-        if (q.x < 0 || q.y < 0 || q.x >= area.width || q.y >= area.height) continue;
-        if (mask.at<std::uint8_t>(q) || fill.at<std::uint8_t>(q)) continue;
-        const int X = area.x + q.x, Y = area.y + q.y;
-        const int cell = labels.at<int>(std::min(Y / f, labels.rows - 1), std::min(X / f, labels.cols - 1));
-        if (cell != 0 && cell != blob) continue;
-        if (score2(bgr.ptr<std::uint8_t>(Y) + 3 * X, table.at(X / f, Y / f), t) < 1.f) continue;
-        fill.at<std::uint8_t>(q) = 255;
-        if (++added > limit) return false;
-        queue.push_back(q);
+// Pixel states in the widened region of interest.
+enum : std::uint8_t { kFree = 0, kObject = 1, kRim = 2, kBeyond = 3, kPart = 4 };
+
+constexpr int kDx[8] = {-1, 0, 1, -1, 1, -1, 0, 1}, kDy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+
+struct Region {
+  cv::Rect area;
+  cv::Mat state;  ///< CV_8U, the states above
+  cv::Mat score;  ///< CV_32F, the filled pixels' scores
+  [[nodiscard]] bool inside(int x, int y) const { return x >= 0 && y >= 0 && x < area.width && y < area.height; }
+};
+
+/// The flood fill, a breadth-first search out of the object's outline: every
+/// pixel unlike the table at the detection threshold, 8-connected to the
+/// object and outside other objects' blobs. Pixels reached within rim_px
+/// steps are the rim, the rest beyond. Returns the pixels beyond, or
+/// nothing when the fill passes `limit` pixels (no table model there).
+std::vector<cv::Point> flood(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
+                             const std::vector<bool>& foreign, Region& rg, int rim_px, std::size_t limit) {
+  std::vector<cv::Point> layer, next, beyond;
+  for (int y = 0; y < rg.state.rows; ++y)
+    for (int x = 0; x < rg.state.cols; ++x)
+      if (rg.state.at<std::uint8_t>(y, x) == kObject &&
+          (!rg.inside(x - 1, y) || !rg.inside(x + 1, y) || !rg.inside(x, y - 1) || !rg.inside(x, y + 1) ||
+           rg.state.at<std::uint8_t>(y, x - 1) != kObject || rg.state.at<std::uint8_t>(y, x + 1) != kObject ||
+           rg.state.at<std::uint8_t>(y - 1, x) != kObject || rg.state.at<std::uint8_t>(y + 1, x) != kObject))
+        layer.emplace_back(x, y);
+  std::size_t filled = 0;
+  for (int depth = 1; !layer.empty(); ++depth, layer.swap(next)) {
+    next.clear();
+    for (const cv::Point& p : layer)
+      for (int k = 0; k < 8; ++k) {
+        const int x = p.x + kDx[k], y = p.y + kDy[k];
+        if (!rg.inside(x, y) || rg.state.at<std::uint8_t>(y, x) != kFree) continue;
+        const int X = rg.area.x + x, Y = rg.area.y + y;
+        if (foreign[static_cast<std::size_t>(labels.at<int>(std::min(Y / f, labels.rows - 1), std::min(X / f, labels.cols - 1)))]) continue;
+        const float sc = score2(bgr.ptr<std::uint8_t>(Y) + 3 * X, table.at(X / f, Y / f), t);
+        if (sc < 1.f) continue;
+        rg.state.at<std::uint8_t>(y, x) = depth <= rim_px ? kRim : kBeyond;
+        rg.score.at<float>(y, x) = sc;
+        if (depth > rim_px) beyond.emplace_back(x, y);
+        if (++filled > limit) return {};
+        next.emplace_back(x, y);
       }
   }
-  return true;
+  return beyond;
+}
+
+/// The pixels beyond the rim in 8-connected parts; a part of at least
+/// min_px pixels is kept where it reaches half its own contrast (at most
+/// half the object's, `full`): marked kPart.
+bool keep_parts(Region& rg, const std::vector<cv::Point>& beyond, int min_px, float full) {
+  bool any = false;
+  std::vector<cv::Point> part;
+  for (const cv::Point& seed : beyond) {
+    if (rg.state.at<std::uint8_t>(seed) != kBeyond) continue;
+    part = {seed};
+    rg.state.at<std::uint8_t>(seed) = kFree;  // taken; restored or promoted below
+    float peak = 0;
+    for (std::size_t i = 0; i < part.size(); ++i) {
+      peak = std::max(peak, rg.score.at<float>(part[i]));
+      for (int k = 0; k < 8; ++k) {
+        const cv::Point q(part[i].x + kDx[k], part[i].y + kDy[k]);
+        if (rg.inside(q.x, q.y) && rg.state.at<std::uint8_t>(q) == kBeyond) {
+          rg.state.at<std::uint8_t>(q) = kFree;
+          part.push_back(q);
+        }
+      }
+    }
+    const float cut = std::max(1.f, 0.25f * std::min(peak, full));
+    const bool big = static_cast<int>(part.size()) >= min_px;
+    for (const cv::Point& q : part)
+      if (big && rg.score.at<float>(q) >= cut) {
+        rg.state.at<std::uint8_t>(q) = kPart;
+        any = true;
+      }
+  }
+  return any;
+}
+
+/// The rim pixels that join the parts to the object: those within
+/// rim_px + 1 steps of a part through the rim.
+void join_parts(Region& rg, int rim_px) {
+  std::vector<cv::Point> layer, next;
+  for (int y = 0; y < rg.state.rows; ++y)
+    for (int x = 0; x < rg.state.cols; ++x)
+      if (rg.state.at<std::uint8_t>(y, x) == kPart) layer.emplace_back(x, y);
+  for (int step = 0; step <= rim_px && !layer.empty(); ++step, layer.swap(next)) {
+    next.clear();
+    for (const cv::Point& p : layer)
+      for (int k = 0; k < 8; ++k) {
+        const int x = p.x + kDx[k], y = p.y + kDy[k];
+        if (rg.inside(x, y) && rg.state.at<std::uint8_t>(y, x) == kRim) {
+          rg.state.at<std::uint8_t>(y, x) = kPart;
+          next.emplace_back(x, y);
+        }
+      }
+  }
 }
 
 }  // namespace
 
 void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
-                       int blob, cv::Mat& mask, cv::Rect& roi, const ThinPartParams& p) {
+                       const std::vector<bool>& foreign, float full, cv::Mat& mask, cv::Rect& roi, const ThinPartParams& p) {
   const int r = p.reach_px;
-  const cv::Rect area = cv::Rect(roi.x - r, roi.y - r, roi.width + 2 * r, roi.height + 2 * r) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-  cv::Mat grown = cv::Mat::zeros(area.size(), CV_8U);
-  mask.copyTo(grown(cv::Rect(roi.x - area.x, roi.y - area.y, roi.width, roi.height)));
-  const auto own = static_cast<std::size_t>(cv::countNonZero(grown));
-  cv::Mat fill;
-  if (own == 0 || !flood(bgr, table, t, f, labels, blob, area, grown, fill, static_cast<std::size_t>(p.max_growth * static_cast<double>(own))))
-    return;
-  cv::Mat rim, beyond;
-  const cv::Mat disc = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * p.rim_px + 1, 2 * p.rim_px + 1));
-  cv::dilate(grown, rim, disc);
-  cv::bitwise_and(fill, ~rim, beyond);
-  if (cv::countNonZero(beyond) == 0) return;
-  // A part is thin: its pixels lie within thin_px of its side (a wide
-  // component beyond the rim is something else the fill reached).
-  cv::Mat parts_of, stats, centroids, half_width;
-  const int n = cv::connectedComponentsWithStats(beyond, parts_of, stats, centroids, 8, CV_32S);
-  cv::distanceTransform(beyond, half_width, cv::DIST_L2, 3);
-  std::vector<float> widest(static_cast<std::size_t>(n), 0.f);
-  for (int y = 0; y < beyond.rows; ++y)
-    for (int x = 0; x < beyond.cols; ++x) {
-      const auto i = static_cast<std::size_t>(parts_of.at<int>(y, x));
-      widest[i] = std::max(widest[i], half_width.at<float>(y, x));
-    }
-  cv::Mat parts = cv::Mat::zeros(area.size(), CV_8U);
-  for (int y = 0; y < beyond.rows; ++y)
-    for (int x = 0; x < beyond.cols; ++x) {
-      const int i = parts_of.at<int>(y, x);
-      if (i > 0 && stats.at<int>(i, cv::CC_STAT_AREA) >= p.min_part_px && widest[static_cast<std::size_t>(i)] <= p.thin_px)
-        parts.at<std::uint8_t>(y, x) = 255;
-    }
-  if (cv::countNonZero(parts) == 0) return;
-  // The rim pixels that join each part to the object: the fill within the rim's width of a part.
-  cv::Mat joint;
-  cv::dilate(parts, joint, cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(2 * p.rim_px + 3, 2 * p.rim_px + 3)));
-  cv::bitwise_and(joint, fill, joint);
-  cv::bitwise_or(grown, parts, grown);
-  cv::bitwise_or(grown, joint, grown);
+  Region rg;
+  rg.area = cv::Rect(roi.x - r, roi.y - r, roi.width + 2 * r, roi.height + 2 * r) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  rg.state = cv::Mat::zeros(rg.area.size(), CV_8U);
+  rg.score = cv::Mat::zeros(rg.area.size(), CV_32F);
+  const cv::Rect inner(roi.x - rg.area.x, roi.y - rg.area.y, roi.width, roi.height);
+  rg.state(inner).setTo(kObject, mask);
+  const auto own = static_cast<std::size_t>(cv::countNonZero(mask));
+  if (own == 0) return;
+  const std::vector<cv::Point> beyond =
+      flood(bgr, table, t, f, labels, foreign, rg, p.rim_px, static_cast<std::size_t>(p.max_growth * static_cast<double>(own)));
+  if (beyond.empty() || !keep_parts(rg, beyond, p.min_part_px, full)) return;
+  join_parts(rg, p.rim_px);
+  cv::Mat grown = (rg.state == kObject) | (rg.state == kPart);
   mask = grown;
-  roi = area;
+  roi = rg.area;
 }
 
 }  // namespace graspack::vision::detail

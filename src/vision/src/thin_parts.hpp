@@ -20,6 +20,8 @@
 // thin parts grow while the outline of the body stays at 50 %.
 #include <opencv2/core/mat.hpp>
 
+#include <vector>
+
 #include "table_model.hpp"
 
 namespace graspack::vision::detail {
@@ -27,16 +29,17 @@ namespace graspack::vision::detail {
 struct ThinPartParams {
   int reach_px = 48;     ///< how far beyond the region of interest a part is followed
   int rim_px = 2;        ///< the fill's pixels this close to the object are its soft rim, not a part
-  int min_part_px = 3;   ///< a part has at least this many pixels beyond the rim ...
-  float thin_px = 3.f;   ///< ... and none farther than this from its side (wider ones are found by the first stages)
+  int min_part_px = 3;   ///< a part has at least this many pixels beyond the rim
   double max_growth = 3; ///< a fill larger than this x the object's area is not a part (no table model there): dropped
 };
 
 /// Grows `mask` (region of interest `roi` of the image) by the thin parts
-/// connected to it (outside the coarse cells of other blobs: `labels` are
-/// the coarse blobs, `blob` the object's); on return both cover the
-/// widened region.
+/// connected to it, never into the coarse cells (`labels`, CV_32S) of
+/// blobs marked `foreign` (other objects). `full` is the object's score at
+/// full coverage (parts are cut at half their own contrast, at most half
+/// of it). On return both cover the widened region.
 void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
-                       int blob, cv::Mat& mask, cv::Rect& roi, const ThinPartParams& params = {});
+                       const std::vector<bool>& foreign, float full, cv::Mat& mask, cv::Rect& roi,
+                       const ThinPartParams& params = {});
 
 }  // namespace graspack::vision::detail
