@@ -41,7 +41,7 @@ namespace graspack::grasp {
 struct AntipodalParams {
   double coarse_step_deg = 5;      ///< closing directions over [0, 180) at this step
   double fine_step_deg = 1;        ///< then around the best coarse directions at this step
-  int fine_directions = 6;         ///< how many directions are refined (+- half the coarse step)
+  int fine_directions = 4;         ///< how many directions are refined (+- half the coarse step)
   double stretch_simplify_px = 1.0;///< straight stretches: the contour simplified to this (Douglas-Peucker) ...
   double stretch_min_mm = 4.0;     ///< ... edges at least this long add their normal as a direction
   double bin_mm = 0.5;             ///< resolution along the jaws
@@ -68,7 +68,7 @@ struct AntipodalParams {
   // Robustness: each of the best candidates is checked on the model under
   // these perturbations (a 3 x 3 grid of yaw x shift along the jaws, plus
   // shifts across), with the judge's rules and slightly stricter thresholds.
-  int robust_candidates = 12;      ///< checked per batch ...
+  int robust_candidates = 8;       ///< checked per batch ...
   int robust_batches = 4;          ///< ... and further batches while none is robust_enough
   double robust_enough = 0.8;
   double check_pads_mm = 0.8;      ///< the checks' pad compliance (the judge's is 1 mm) ...
