@@ -230,3 +230,34 @@ TEST(Oracle, ATriangleAdmitsNoGraspAndARectangleDoes) {
   ASSERT_TRUE(some.grasp.has_value());
   EXPECT_EQ(grasp::evaluate_grasp(*some.grasp, {truth_of(rect(60, 30, 0.4))}, 0).outcome, Outcome::success);
 }
+
+TEST(Antipodal, ContactIsNotOverstatedOnCurvesAndThinParts) {
+  // The contact the planner expects against what the judge finds, on
+  // rendered members of families with curved outlines and thin parts: a
+  // chord across a curve, or a part the model misses, overstates it.
+  int planned = 0, overstated = 0, held = 0;
+  for (const char* family : {"lobes", "animal", "insect", "neck", "tool", "fourier"})
+    for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+      vision::Scene s;
+      s.seed = seed;
+      vision::SceneObject o;
+      o.spec.name = family;
+      o.spec.seed = seed;
+      o.theta = 0.41 * static_cast<double>(seed);
+      s.objects = {o};
+      const auto truth = vision::ground_truth(s);
+      const auto models = vision::model_objects(vision::render(s), s.camera);
+      ASSERT_FALSE(models.empty()) << family << " " << seed;
+      const auto plan = antipodal(models.front());
+      if (plan.status != grasp::PlanStatus::ok) continue;
+      ++planned;
+      const grasp::Grasp& g = plan.grasps.front();
+      const grasp::Evaluation e = grasp::evaluate_grasp(g, truth, 0);
+      held += e.outcome == Outcome::success;
+      const double judged = std::min(e.contact_mm[0], e.contact_mm[1]);
+      overstated += e.outcome != Outcome::collision_on_descent && g.contact_mm > judged + 1.0;
+    }
+  ASSERT_GE(planned, 45);
+  EXPECT_GE(held, planned - 3);
+  EXPECT_LE(overstated, 3) << "of " << planned;  // 3 of 48 today
+}

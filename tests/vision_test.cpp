@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -75,6 +76,64 @@ TEST(Modeller, BoxOfARotatedRectangleIsWithinTolerance) {
   EXPECT_NEAR(truth.front().box_w, 90, 1e-3);
   EXPECT_FALSE(m.occluded);
   EXPECT_GT(m.contour.size(), 200u);
+}
+
+namespace {
+// A disc with a bar 1.6 mm wide (two pixels) reaching 30 mm beyond it, as
+// the polygon of a scene: x_mm of the bar's tip is 50 mm from the centre.
+std::string disc_with_a_bar(double theta) {
+  std::string pts;
+  for (int i = 0; i <= 60; ++i) {
+    const double t = 0.05 + (2 * CV_PI - 0.1) * i / 60;
+    pts += fmt::format("[{:.4f}, {:.4f}],", 20 * std::cos(t), 20 * std::sin(t));
+  }
+  pts += "[50, -0.8], [50, 0.8]";
+  return fmt::format(R"({{"seed": 5, "objects": [{{"shape": "polygon", "points_mm": [{}], "x_mm": 10, "y_mm": 15, "theta": {}}}]}})",
+                     pts, theta);
+}
+double reach_along(const ObjectModel& m, const Camera& cam, double theta) {
+  double reach = 0;
+  for (const cv::Point& p : m.contour) {
+    const Eigen::Vector2d t = cam.pixel_to_table({p.x, p.y}) - Eigen::Vector2d(10, 15);
+    reach = std::max(reach, t.x() * std::cos(theta) + t.y() * std::sin(theta));
+  }
+  return reach;
+}
+}  // namespace
+
+TEST(Modeller, FollowsAThinPartPastTheCoarseDetection) {
+  // A part two pixels wide falls between the coarse samples and under the
+  // half-contrast cut; a jaw that comes down on it collides. With the thin
+  // parts stage the outline reaches the bar's tip; without it, it does not.
+  for (double theta : {0.3, 1.2, 2.5}) {
+    const Scene s = parse_scene(disc_with_a_bar(theta));
+    const cv::Mat img = render(s);
+    const auto with = model_objects(img, s.camera);
+    ModellerParams off;
+    off.follow_thin_parts = false;
+    const auto without = model_objects(img, s.camera, off);
+    ASSERT_EQ(with.size(), 1u);
+    ASSERT_EQ(without.size(), 1u);
+    EXPECT_NEAR(reach_along(with.front(), s.camera, theta), 50, 1.5) << theta;
+    EXPECT_LT(reach_along(without.front(), s.camera, theta), 48) << theta;
+  }
+}
+
+TEST(Modeller, ThinPartsLeaveAPlainOutlineAndItsNeighboursAlone) {
+  // A box's outline stays at 50 % coverage (the soft rim is not a part), and
+  // two boxes 2.5 mm apart (3 px: their rims touch) stay two objects.
+  const std::string spec = R"({"seed": 7, "objects": [{"shape": "box", "x_mm": 0, "y_mm": 0, "theta": 0.2},
+      {"shape": "rectangle", "x_mm": 0, "y_mm": 0, "theta": 0.2}]})";
+  Scene s = parse_scene(spec);
+  s.objects[1].x_mm = (90 / 2.0 + 80 / 2.0 + 2.5) * std::cos(0.2);
+  s.objects[1].y_mm = (90 / 2.0 + 80 / 2.0 + 2.5) * std::sin(0.2);
+  const cv::Mat img = render(s);
+  ModellerParams off;
+  off.follow_thin_parts = false;
+  const auto with = model_objects(img, s.camera), without = model_objects(img, s.camera, off);
+  ASSERT_EQ(with.size(), 2u);
+  ASSERT_EQ(without.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(with[i].contour, without[i].contour);
 }
 
 TEST(Modeller, SurvivesNoiseUnevenLightAndShadow) {

@@ -325,3 +325,15 @@ def test_the_bring_your_own_examples_run(tmp_path, script, args, expect):
     out = subprocess.run([sys.executable, os.path.join(SOURCE, "examples", script), "--out", str(tmp_path / "r.csv")] + args,
                          check=True, capture_output=True, text=True, cwd=tmp_path).stdout
     assert re.search(expect, out), out
+
+
+def test_bound_grasp_is_the_exhaustive_search_on_the_exact_footprint():
+    image, truth = graspack.render("box", seed=3)
+    found = graspack.bound_grasp(truth)
+    assert found is not None and graspack.evaluate(found, truth)["success"]
+    # An equilateral triangle: each corner faces a side, no 5 mm contact anywhere.
+    triangle = '{"objects": [{"shape": "polygon", "points_mm": [[0, 0], [40, 0], [20, 34.641]]}]}'
+    _, truth = graspack.render(triangle, seed=3)
+    assert graspack.bound_grasp(truth) is None
+    with pytest.raises(ValueError, match="target"):
+        graspack.bound_grasp(truth, target=4)
