@@ -4,6 +4,8 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <filesystem>
 #include <optional>
@@ -361,6 +363,46 @@ std::string success_table(const std::vector<Row>& rows, bool several) {
   return out;
 }
 
+// With several planners: success per object and noise level with the
+// planners side by side (the bound last), and each planner over all objects.
+std::string side_by_side(const std::vector<Row>& rows, const std::vector<std::string>& planners) {
+  const bool bounded = std::any_of(rows.begin(), rows.end(), [](const Row& r) { return r.graspable >= 0; });
+  std::vector<std::pair<double, std::string>> groups;  // (noise, object), first-seen order
+  for (const Row& r : rows)
+    if (std::find(groups.begin(), groups.end(), std::pair{r.noise, r.object}) == groups.end()) groups.emplace_back(r.noise, r.object);
+  std::map<std::string, std::size_t> column;
+  for (std::size_t i = 0; i < planners.size(); ++i) column[planners[i]] = i;
+  const auto width = [](const std::string& name) { return std::max<std::size_t>(8, name.size() + 2); };
+  std::string out = fmt::format("\nsuccess, planners side by side\n{:<18}{:>6}", "object", "noise");
+  for (const std::string& p : planners) out += fmt::format("{:>{}}", p, width(p));
+  if (bounded) out += fmt::format("{:>8}", "bound");
+  out += "\n";
+  std::map<double, std::vector<std::array<int, 2>>> totals;  // per noise: (success, trials) per planner, then the bound
+  const auto line = [&](const std::string& name, double noise, const std::vector<std::array<int, 2>>& c) {
+    std::string l = fmt::format("{:<18}{:>6}", name, io::CsvWriter::cell(noise));
+    for (std::size_t i = 0; i < planners.size(); ++i)
+      l += fmt::format("{:>{}.1f}%", 100.0 * c[i][0] / std::max(c[i][1], 1), width(planners[i]) - 1);
+    if (bounded) l += fmt::format("{:>7.1f}%", 100.0 * c.back()[0] / std::max(c.back()[1], 1));
+    return l + "\n";
+  };
+  for (const auto& [noise, object] : groups) {
+    std::vector<std::array<int, 2>> c(planners.size() + 1, {0, 0});
+    for (const Row& r : rows) {
+      if (r.noise != noise || r.object != object) continue;
+      auto& cell = c[column[r.planner]];
+      cell[0] += r.planned && r.outcome == grasp::Outcome::success;
+      ++cell[1];
+      if (r.planner == planners.front()) c.back()[0] += r.graspable > 0, ++c.back()[1];
+    }
+    out += line(object, noise, c);
+    auto& t = totals[noise];
+    if (t.empty()) t.assign(c.size(), {0, 0});
+    for (std::size_t i = 0; i < c.size(); ++i) t[i][0] += c[i][0], t[i][1] += c[i][1];
+  }
+  for (const auto& [noise, t] : totals) out += line("all", noise, t);
+  return out;
+}
+
 // Planning time per planner and the refinement's effect on the errors.
 std::string timing_lines(const std::vector<Row>& rows, const std::vector<std::string>& planner_names) {
   std::string out;
@@ -440,7 +482,8 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   result.cells = run_cells(plan, ctl);
   const CellRun& run = result.cells;
   const std::vector<Row> rows = schema.read(run.csv.front(), o.out);
-  result.summary = success_table(rows, planner_names.size() > 1) + timing_lines(rows, planner_names);
+  result.summary = success_table(rows, planner_names.size() > 1) +
+                   (planner_names.size() > 1 ? side_by_side(rows, planner_names) + "\n" : "") + timing_lines(rows, planner_names);
   result.summary += fmt::format("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed,
                                 run.seconds, o.out);
   result.summary += failure_note(run, o.out, result.ok);
