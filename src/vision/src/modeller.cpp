@@ -571,16 +571,24 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
                      static_cast<float>(1 / (tb * tb))};
   const Blobs blobs = detect_blobs(coarse, table, t);
   std::vector<ObjectModel> models;
-  for (int c = 1; c < blobs.count; ++c) {
-    if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f < p.min_area_px) continue;
+  // Larger blobs first: a blob a thin part joins to a larger one is modelled with it.
+  std::vector<int> order;
+  for (int c = 1; c < blobs.count; ++c)
+    if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f >= p.min_area_px) order.push_back(c);
+  std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
+    return blobs.stats.at<int>(a, cv::CC_STAT_AREA) > blobs.stats.at<int>(b, cv::CC_STAT_AREA);
+  });
+  std::vector<bool> joined(static_cast<std::size_t>(blobs.count), false);
+  for (const int c : order) {
+    if (joined[static_cast<std::size_t>(c)]) continue;
     cv::Rect roi;
     float full = 0;  // the object's score at full coverage
     cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi, full);
     if (p.follow_thin_parts) {
-      std::vector<bool> foreign(static_cast<std::size_t>(blobs.count), false);
-      for (int o = 1; o < blobs.count; ++o)
-        foreign[static_cast<std::size_t>(o)] = o != c && blobs.stats.at<int>(o, cv::CC_STAT_AREA) * f * f >= p.min_area_px;
-      detail::follow_thin_parts(bgr, table, t, f, blobs.labels, foreign, full, mask, roi);
+      std::vector<bool> foreign(static_cast<std::size_t>(blobs.count), false), now(foreign.size(), false);
+      for (const int o : order) foreign[static_cast<std::size_t>(o)] = o != c;
+      detail::follow_thin_parts(bgr, table, t, f, blobs.labels, blobs.stats, foreign, full, mask, roi, now);
+      for (std::size_t o = 0; o < now.size(); ++o) joined[o] = joined[o] || now[o];
     }
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;

@@ -1,6 +1,7 @@
 #include "thin_parts.hpp"
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include <algorithm>
 #include <cstdint>
@@ -23,11 +24,13 @@ struct Region {
 
 /// The flood fill, a breadth-first search out of the object's outline: every
 /// pixel unlike the table at the detection threshold, 8-connected to the
-/// object and outside other objects' blobs. Pixels reached within rim_px
+/// object, in other objects' blobs only at `strong` and above and where the
+/// blob lies wholly in the region (`joined`: the blobs so reached). Pixels reached within rim_px
 /// steps are the rim, the rest beyond. Returns the pixels beyond, or
 /// nothing when the fill passes `limit` pixels (no table model there).
 std::vector<cv::Point> flood(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
-                             const std::vector<bool>& foreign, Region& rg, int rim_px, std::size_t limit) {
+                             const std::vector<bool>& foreign, const std::vector<bool>& joinable, float strong,
+                             std::vector<bool>& joined, Region& rg, int rim_px, std::size_t limit) {
   std::vector<cv::Point> layer, next, beyond;
   for (int y = 0; y < rg.state.rows; ++y)
     for (int x = 0; x < rg.state.cols; ++x)
@@ -44,9 +47,17 @@ std::vector<cv::Point> flood(const cv::Mat& bgr, const TableModel& table, const 
         const int x = p.x + kDx[k], y = p.y + kDy[k];
         if (!rg.inside(x, y) || rg.state.at<std::uint8_t>(y, x) != kFree) continue;
         const int X = rg.area.x + x, Y = rg.area.y + y;
-        if (foreign[static_cast<std::size_t>(labels.at<int>(std::min(Y / f, labels.rows - 1), std::min(X / f, labels.cols - 1)))]) continue;
         const float sc = score2(bgr.ptr<std::uint8_t>(Y) + 3 * X, table.at(X / f, Y / f), t);
         if (sc < 1.f) continue;
+        const auto cell = static_cast<std::size_t>(labels.at<int>(std::min(Y / f, labels.rows - 1), std::min(X / f, labels.cols - 1)));
+        if (foreign[cell]) {
+          // Into another blob's cells only at the object's own contrast: a
+          // neck the coarse samples missed joins two blobs of one object,
+          // touching rims of two objects do not. Reaching the pixel the
+          // blob was detected at joins the blob.
+          if (!joinable[cell] || sc < strong) continue;
+          if (X % f == f / 2 && Y % f == f / 2) joined[cell] = true;
+        }
         rg.state.at<std::uint8_t>(y, x) = depth <= rim_px ? kRim : kBeyond;
         rg.score.at<float>(y, x) = sc;
         if (depth > rim_px) beyond.emplace_back(x, y);
@@ -112,7 +123,8 @@ void join_parts(Region& rg, int rim_px) {
 }  // namespace
 
 void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
-                       const std::vector<bool>& foreign, float full, cv::Mat& mask, cv::Rect& roi, const ThinPartParams& p) {
+                       const cv::Mat& stats, const std::vector<bool>& foreign, float full, cv::Mat& mask, cv::Rect& roi,
+                       std::vector<bool>& joined, const ThinPartParams& p) {
   const int r = p.reach_px;
   Region rg;
   rg.area = cv::Rect(roi.x - r, roi.y - r, roi.width + 2 * r, roi.height + 2 * r) & cv::Rect(0, 0, bgr.cols, bgr.rows);
@@ -122,9 +134,19 @@ void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresh
   rg.state(inner).setTo(kObject, mask);
   const auto own = static_cast<std::size_t>(cv::countNonZero(mask));
   if (own == 0) return;
+  std::vector<bool> joinable(foreign.size(), false);
+  for (std::size_t i = 0; i < foreign.size(); ++i) {
+    const int* st = stats.ptr<int>(static_cast<int>(i));
+    const cv::Rect cells(st[cv::CC_STAT_LEFT] * f, st[cv::CC_STAT_TOP] * f, st[cv::CC_STAT_WIDTH] * f, st[cv::CC_STAT_HEIGHT] * f);
+    joinable[i] = foreign[i] && (cells & rg.area) == cells;
+  }
   const std::vector<cv::Point> beyond =
-      flood(bgr, table, t, f, labels, foreign, rg, p.rim_px, static_cast<std::size_t>(p.max_growth * static_cast<double>(own)));
-  if (beyond.empty() || !keep_parts(rg, beyond, p.min_part_px, full)) return;
+      flood(bgr, table, t, f, labels, foreign, joinable, std::max(1.f, 0.25f * full), joined, rg, p.rim_px,
+            static_cast<std::size_t>(p.max_growth * static_cast<double>(own)));
+  if (beyond.empty() || !keep_parts(rg, beyond, p.min_part_px, full)) {
+    std::fill(joined.begin(), joined.end(), false);  // nothing kept: nothing joined
+    return;
+  }
   join_parts(rg, p.rim_px);
   cv::Mat grown = (rg.state == kObject) | (rg.state == kPart);
   mask = grown;

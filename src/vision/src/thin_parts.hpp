@@ -34,12 +34,16 @@ struct ThinPartParams {
 };
 
 /// Grows `mask` (region of interest `roi` of the image) by the thin parts
-/// connected to it, never into the coarse cells (`labels`, CV_32S) of
-/// blobs marked `foreign` (other objects). `full` is the object's score at
-/// full coverage (parts are cut at half their own contrast, at most half
-/// of it). On return both cover the widened region.
+/// connected to it; on return both cover the widened region. The fill
+/// enters the coarse cells (`labels`, CV_32S; `stats` as OpenCV gives them)
+/// of blobs marked `foreign` (other objects) only at the object's own
+/// contrast and only where such a blob lies wholly in the widened region:
+/// a neck the coarse samples missed splits one object into blobs, and the
+/// blobs the fill so reaches are part of this object (`joined`, by label;
+/// they are not modelled again). `full` is the object's score at full
+/// coverage (parts are cut at half their own contrast, at most half of it).
 void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
-                       const std::vector<bool>& foreign, float full, cv::Mat& mask, cv::Rect& roi,
-                       const ThinPartParams& params = {});
+                       const cv::Mat& stats, const std::vector<bool>& foreign, float full, cv::Mat& mask, cv::Rect& roi,
+                       std::vector<bool>& joined, const ThinPartParams& params = {});
 
 }  // namespace graspack::vision::detail
