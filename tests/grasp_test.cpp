@@ -156,6 +156,17 @@ namespace {
 grasp::PlanResult antipodal(const vision::ObjectModel& m, const grasp::Outlines& obstacles = {}) {
   return grasp::AntipodalPlanner().plan(m, obstacles, kCam, core::Gripper{});
 }
+/// A scene of one member of a seeded family under the camera, turned by theta.
+vision::Scene family_member(const std::string& family, std::uint64_t seed, double theta) {
+  vision::Scene s;
+  s.seed = seed;
+  vision::SceneObject o;
+  o.spec.name = family;
+  o.spec.seed = seed;
+  o.theta = theta;
+  s.objects = {o};
+  return s;
+}
 }  // namespace
 
 TEST(Antipodal, RectangleIsGraspedAcrossItsShortSideAtItsCentre) {
@@ -176,13 +187,7 @@ TEST(Antipodal, UnknownObjectsAreGraspedWhereThePaperPlannerFails) {
   int graspable = 0, antipodal_ok = 0, hough_ok = 0;
   for (const char* family : {"star", "fourier", "nonconvex_polygon", "comb"})
     for (std::uint64_t seed = 1; seed <= 6; ++seed) {
-      vision::Scene s;
-      s.seed = seed;
-      vision::SceneObject o;
-      o.spec.name = family;
-      o.spec.seed = seed;
-      o.theta = 0.37 * static_cast<double>(seed);
-      s.objects = {o};
+      const vision::Scene s = family_member(family, seed, 0.37 * static_cast<double>(seed));
       const auto truth = vision::ground_truth(s);
       if (!grasp::exhaustive_grasp(truth, 0).grasp) continue;
       ++graspable;
@@ -234,17 +239,12 @@ TEST(Oracle, ATriangleAdmitsNoGraspAndARectangleDoes) {
 TEST(Antipodal, ContactIsNotOverstatedOnCurvesAndThinParts) {
   // The contact the planner expects against what the judge finds, on
   // rendered members of families with curved outlines and thin parts: a
-  // chord across a curve, or a part the model misses, overstates it.
-  int planned = 0, overstated = 0, held = 0;
+  // chord across a curve, or a part the model misses, overstates it, and
+  // where the judge then finds under 5 mm the grasp slips.
+  int planned = 0, overstated = 0, slipped = 0, held = 0;
   for (const char* family : {"lobes", "animal", "insect", "neck", "tool", "fourier"})
     for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-      vision::Scene s;
-      s.seed = seed;
-      vision::SceneObject o;
-      o.spec.name = family;
-      o.spec.seed = seed;
-      o.theta = 0.41 * static_cast<double>(seed);
-      s.objects = {o};
+      const vision::Scene s = family_member(family, seed, 0.41 * static_cast<double>(seed));
       const auto truth = vision::ground_truth(s);
       const auto models = vision::model_objects(vision::render(s), s.camera);
       ASSERT_FALSE(models.empty()) << family << " " << seed;
@@ -254,10 +254,11 @@ TEST(Antipodal, ContactIsNotOverstatedOnCurvesAndThinParts) {
       const grasp::Grasp& g = plan.grasps.front();
       const grasp::Evaluation e = grasp::evaluate_grasp(g, truth, 0);
       held += e.outcome == Outcome::success;
-      const double judged = std::min(e.contact_mm[0], e.contact_mm[1]);
-      overstated += e.outcome != Outcome::collision_on_descent && g.contact_mm > judged + 1.0;
+      slipped += e.outcome == Outcome::contact_too_short;
+      overstated += e.outcome != Outcome::collision_on_descent && g.contact_mm > std::min(e.contact_mm[0], e.contact_mm[1]) + 2.0;
     }
   ASSERT_GE(planned, 45);
   EXPECT_GE(held, planned - 3);
-  EXPECT_LE(overstated, 3) << "of " << planned;  // 3 of 48 today
+  EXPECT_LE(slipped, 2) << "of " << planned;     // 1 of 48 today
+  EXPECT_LE(overstated, 2) << "of " << planned;  // by over 2 mm: 1 of 48 today
 }
