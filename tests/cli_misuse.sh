@@ -172,8 +172,9 @@ def png(w, h, fill=128):
     raw = b"".join(b"\x00" + bytes([fill]) * (w * 3) for _ in range(h))
     def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
-for w, h in [(1, 1), (7, 7), (640, 1), (5, 480), (8193, 40)]:
+for w, h in [(1, 1), (7, 7), (640, 1), (5, 480), (8193, 40), (40, 32)]:
     open(f"tiny_{w}x{h}.png", "wb").write(png(w, h))
+open("blank_mask.png", "wb").write(png(640, 480, fill=0))
 whole = png(64, 64)
 open("truncated.png", "wb").write(whole[: len(whole) // 2])
 head = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + struct.pack(">IIBBBBB", 20000, 20000, 8, 2, 0, 0, 0)
@@ -189,6 +190,18 @@ expect_error "^graspack: error: claims_huge.png: the PNG image is 20000 x 20000 
 expect_error "^graspack: error: notimage.png: not a PNG, JPEG, BMP or TIFF image$" "$GP" grasp --image notimage.png --out img.csv
 mkdir -p masks && cp truncated.png masks/m.png
 expect_error "^graspack: error: masks/m.png: a damaged or truncated PNG image" "$GP" grasp --objects masks --trials 1 --out img.csv
+# The table's region of a photo (--table-roi): a polygon of pixels or a mask image of the photo's size.
+"$GP" render --scene box --out photo.png > /dev/null
+expect_error "^graspack: error: --table-roi goes with 'image'$" "$GP" grasp --table-roi "0,0 100,0 100,100" --trials 1 --out roi.csv
+expect_error "^graspack: error: --table-roi: a region needs at least 3 vertices x,y, got 2$" "$GP" grasp --image photo.png --table-roi "0,0 100,0" --out roi.csv
+expect_error "^graspack: error: --table-roi: 'a,0' is not a vertex x,y in pixels$" "$GP" grasp --image photo.png --table-roi "a,0 100,0 100,100" --out roi.csv
+expect_error "^graspack: error: --table-roi: vertex 2 (700,0) lies outside the 640 x 480 image$" "$GP" grasp --image photo.png --table-roi "0,0 700,0 100,100" --out roi.csv
+expect_error "^graspack: error: --table-roi: the region: edges 2 and 4 cross" "$GP" grasp --image photo.png --table-roi "0,0 200,0 0,100 100,150" --out roi.csv
+expect_error "^graspack: error: --table-roi: the table region holds 9 detection cells of 8 px" "$GP" grasp --image photo.png --table-roi "0,0 24,0 24,24 0,24" --out roi.csv
+expect_error "^graspack: error: nosuch_mask.png: no such mask file" "$GP" grasp --image photo.png --table-roi nosuch_mask.png --out roi.csv
+expect_error "^graspack: error: tiny_40x32.png: the mask is 40 x 32 px, the photo 640 x 480$" "$GP" grasp --image photo.png --table-roi tiny_40x32.png --out roi.csv
+expect_error "^graspack: error: truncated.png: a damaged or truncated PNG image" "$GP" grasp --image photo.png --table-roi truncated.png --out roi.csv
+expect_error "^graspack: error: blank_mask.png: the table region holds 0 detection cells" "$GP" grasp --image photo.png --table-roi blank_mask.png --out roi.csv
 # Readers never block: a FIFO without a writer is refused after GRASPACK_INPUT_TIMEOUT seconds.
 mkfifo silent
 export GRASPACK_INPUT_TIMEOUT=1

@@ -136,6 +136,44 @@ TEST(Modeller, ThinPartsLeaveAPlainOutlineAndItsNeighboursAlone) {
   for (std::size_t i = 0; i < 2; ++i) EXPECT_EQ(with[i].contour, without[i].contour);
 }
 
+TEST(Modeller, ATableRegionKeepsTheFloorOutAndFlagsObjectsItsEdgeCuts) {
+  // A photo whose border shows floor and clutter, not table: the table is
+  // the polygon in the middle. Without the region the modeller learns the
+  // floor as the table; with it, it finds the box and only the box, and
+  // the object its edge cuts is flagged.
+  const std::string spec = R"({"seed": 3, "objects": [{"shape": "box", "x_mm": -20, "y_mm": 10, "theta": 0.5},
+      {"shape": "salt_shaker", "x_mm": 225, "y_mm": 0}]})";
+  const Scene s = parse_scene(spec);
+  cv::Mat img = render(s);
+  const std::vector<cv::Point> table = {{80, 60}, {580, 40}, {600, 440}, {60, 420}};
+  cv::Mat region = cv::Mat::zeros(img.size(), CV_8U);
+  cv::fillPoly(region, std::vector<std::vector<cv::Point>>{table}, cv::Scalar(255));
+  graspack::core::SplitMix64 rng(9);
+  cv::Mat floor(img.size(), CV_8UC3, cv::Scalar(60, 90, 140));
+  for (int i = 0; i < 60; ++i) {  // tiles and things lying on the floor
+    const cv::Point a(static_cast<int>(rng.below(640)), static_cast<int>(rng.below(480)));
+    cv::rectangle(floor, a, a + cv::Point(10 + static_cast<int>(rng.below(40)), 10 + static_cast<int>(rng.below(40))),
+                  cv::Scalar(static_cast<double>(rng.below(256)), static_cast<double>(rng.below(256)), static_cast<double>(rng.below(256))),
+                  cv::FILLED);
+  }
+  floor.copyTo(img, region == 0);
+  ModellerParams with;
+  with.table_region = region;
+  const auto models = model_objects(img, s.camera, with);
+  const auto truth = ground_truth(s);
+  std::vector<const ObjectModel*> whole;
+  for (const auto& m : models)
+    if (!m.touches_border) whole.push_back(&m);
+  ASSERT_EQ(whole.size(), 1u);
+  const BoxError e = compare_box(whole.front()->box_mm, truth.front());
+  EXPECT_LT(e.centre_mm, 1.0);
+  EXPECT_LT(e.angle_deg, 1.0);
+  EXPECT_LT(std::fabs(e.width_mm), 1.5);
+  EXPECT_EQ(models.size(), 2u);  // and the shaker, which the region's edge cuts
+  const auto without = model_objects(img, s.camera);
+  EXPECT_NE(without.size(), 2u);
+}
+
 TEST(Modeller, SurvivesNoiseUnevenLightAndShadow) {
   const std::string spec = R"({"seed": 4, "render": {"noise": 5, "illumination": 0.5, "shadow": true},
       "objects": [{"shape": "remote_control", "x_mm": -40, "y_mm": 30, "theta": 2.2}]})";

@@ -18,6 +18,7 @@
 #include "graspack/vision/image_io.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
+#include "graspack/vision/table_region.hpp"
 
 namespace graspack::experiment {
 using namespace graspack::runner;  // the kinds run on the runner
@@ -43,7 +44,9 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
     throw io::InputError(o.camera.front() == '{' ? "--camera" : o.camera, 0,
                          fmt::format("the camera is {} x {} pixels, the image {} x {}", cam.intrinsics().width,
                                      cam.intrinsics().height, img.cols, img.rows));
-  const auto models = vision::model_objects(img, cam);
+  vision::ModellerParams modeller;
+  if (!o.table_roi.empty()) modeller.table_region = vision::parse_table_region(o.table_roi, img.cols, img.rows, "--table-roi");
+  const auto models = vision::model_objects(img, cam, modeller);
   std::ostringstream csv;
   io::CsvWriter w(csv, {"image", "planner", "object", "top", "rank", "status", "x_mm", "y_mm", "yaw_deg", "width_mm", "opening_mm",
                         "contact_mm", "score", "robustness", "x_px", "y_px", "region1_x0_px", "region1_y0_px", "region1_x1_px",

@@ -230,6 +230,7 @@ ExperimentRun run_photo(const GraspOptions& o, const RunTarget& target) {
   PhotoOptions p;
   p.image = o.image;
   p.camera = o.camera;
+  p.table_roi = o.table_roi;
   p.planner = o.planner;
   p.gripper = o.gripper;
   p.out = target.out;

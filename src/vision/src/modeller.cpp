@@ -38,7 +38,17 @@ Box to_box(const cv::RotatedRect& r, double grow) {
   return b;
 }
 
-ObjectModel make_model(std::vector<cv::Point> contour, const Camera& cam, int W, int H) {
+/// Whether pixel p lies beside the table region's edge (a 4-neighbour outside it).
+bool at_region_edge(const cv::Mat& region, const cv::Point& p) {
+  if (region.empty()) return false;
+  for (const cv::Point d : {cv::Point(1, 0), cv::Point(-1, 0), cv::Point(0, 1), cv::Point(0, -1)}) {
+    const cv::Point q = p + d;
+    if (q.x >= 0 && q.y >= 0 && q.x < region.cols && q.y < region.rows && !region.at<std::uint8_t>(q)) return true;
+  }
+  return false;
+}
+
+ObjectModel make_model(std::vector<cv::Point> contour, const Camera& cam, int W, int H, const cv::Mat& region) {
   ObjectModel m;
   m.area_px = cv::contourArea(contour);
   // Outline pixels are the outermost pixels at >= 50 % coverage. For an edge
@@ -51,7 +61,7 @@ ObjectModel make_model(std::vector<cv::Point> contour, const Camera& cam, int W,
   for (const cv::Point& p : contour) {
     const Eigen::Vector2d t = cam.pixel_to_table({p.x, p.y});
     mm.emplace_back(static_cast<float>(t.x()), static_cast<float>(t.y()));
-    m.touches_border = m.touches_border || p.x <= 0 || p.y <= 0 || p.x >= W - 1 || p.y >= H - 1;
+    m.touches_border = m.touches_border || p.x <= 0 || p.y <= 0 || p.x >= W - 1 || p.y >= H - 1 || at_region_edge(region, p);
   }
   m.box_mm = to_box(cv::minAreaRect(mm), 0.0);
   m.contour = std::move(contour);
@@ -357,7 +367,7 @@ struct Blobs {
   int count = 0;  ///< labels 1..count-1 are blobs
 };
 
-Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresholds& t) {
+Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresholds& t, const cv::Mat& region_cells) {
   Blobs b;
   cv::Mat mask(coarse.rows, coarse.cols, CV_8U);
   b.score.create(coarse.rows, coarse.cols, CV_32F);
@@ -367,7 +377,7 @@ Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresho
     auto* sc = b.score.ptr<float>(y);
     for (int x = 0; x < coarse.cols; ++x) {
       sc[x] = score2(px + 3 * x, table.at(x, y), t);
-      out[x] = sc[x] >= 1.f ? 255 : 0;
+      out[x] = sc[x] >= 1.f && (region_cells.empty() || region_cells.at<std::uint8_t>(y, x)) ? 255 : 0;
     }
   }
   cv::Mat centroids;
@@ -555,6 +565,22 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
   return uppermost;
 }
 
+/// The coarse cells whose sample pixel lies in the table region (empty
+/// without one). Throws on a region that does not match the image.
+cv::Mat table_cells(const cv::Mat& region, cv::Size image, int f, cv::Size cells) {
+  if (region.empty()) return {};
+  if (region.size() != image || region.type() != CV_8U)
+    throw std::invalid_argument(fmt::format("the table region is {} x {} px, the image {} x {}", region.cols, region.rows, image.width,
+                                            image.height));
+  cv::Mat c(cells, CV_8U);
+  for (int y = 0; y < cells.height; ++y)
+    for (int x = 0; x < cells.width; ++x) c.at<std::uint8_t>(y, x) = region.at<std::uint8_t>(y * f + f / 2, x * f + f / 2) ? 255 : 0;
+  if (cv::countNonZero(c) < kMinTableCells)
+    throw std::invalid_argument(fmt::format("the table region holds {} detection cells of {} px; the table's colour needs at least {}",
+                                            cv::countNonZero(c), f, kMinTableCells));
+  return c;
+}
+
 }  // namespace
 
 std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, const ModellerParams& p) {
@@ -564,12 +590,13 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   if (W / f < 4 || H / f < 4)  // the table's field is fitted to the border ring of the detection cells
     throw std::invalid_argument(fmt::format("the image is {} x {} px, too small for detection cells of {} px", W, H, f));
   const cv::Mat coarse = coarse_samples(bgr, f);
-  const TableModel table = fit_table(coarse, f, W, H);
+  const cv::Mat region_cells = table_cells(p.table_region, bgr.size(), f, coarse.size());
+  const TableModel table = fit_table(coarse, f, W, H, region_cells);
   const double te = std::max(p.chroma_threshold, 6 * table.sigma_e_coarse),
                tb = std::max(p.bright_threshold, 6 * table.sigma_m_coarse);
   const Thresholds t{static_cast<float>(1 / (te * te)), static_cast<float>(1 / (p.dark_threshold * p.dark_threshold)),
                      static_cast<float>(1 / (tb * tb))};
-  const Blobs blobs = detect_blobs(coarse, table, t);
+  const Blobs blobs = detect_blobs(coarse, table, t, region_cells);
   std::vector<ObjectModel> models;
   // Larger blobs first: a blob a thin part joins to a larger one is modelled with it.
   std::vector<int> order;
@@ -590,6 +617,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
       detail::follow_thin_parts(bgr, table, t, f, blobs.labels, blobs.stats, foreign, full, mask, roi, now);
       for (std::size_t o = 0; o < now.size(); ++o) joined[o] = joined[o] || now[o];
     }
+    if (!p.table_region.empty()) mask &= p.table_region(roi);
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
     if (p.split_overlaps) {
@@ -601,7 +629,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
     const std::size_t uppermost = uppermost_part(parts, roi, p.seam_rule);
     for (std::size_t i = 0; i < parts.size(); ++i) {
       if (parts[i].evidence_only) continue;
-      models.push_back(make_model(std::move(parts[i].contour), cam, W, H));
+      models.push_back(make_model(std::move(parts[i].contour), cam, W, H, p.table_region));
       models.back().occluded = i != uppermost;
     }
   }

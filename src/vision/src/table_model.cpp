@@ -1,6 +1,7 @@
 #include "table_model.hpp"
 
 #include <Eigen/Dense>
+#include <opencv2/imgproc.hpp>
 
 #include <cmath>
 #include <vector>
@@ -14,30 +15,48 @@ Eigen::Matrix<double, 6, 1> basis(double u, double v) {
   return b;
 }
 
-}  // namespace
+struct Sample {
+  Eigen::Matrix<double, 6, 1> b;
+  Eigen::Vector3d c;
+  bool inlier = true;
+};
 
-TableModel fit_table(const cv::Mat& coarse, int factor, int W, int H) {
-  struct Sample {
-    Eigen::Matrix<double, 6, 1> b;
-    Eigen::Vector3d c;
-    bool inlier = true;
-  };
+/// The cells the field is fitted to: the image's border ring, or the
+/// table region's own ring (its cells within `ring` of its edge), every
+/// second cell.
+std::vector<Sample> table_samples(const cv::Mat& coarse, int factor, int W, int H, const cv::Mat& region_cells) {
   std::vector<Sample> samples;
   const int cw = coarse.cols, ch = coarse.rows, ring = 2;
-  auto coord = [&](int x, int y) {
+  const auto take = [&](int x, int y) {
     const double xf = x * factor + factor / 2, yf = y * factor + factor / 2;
-    return basis((xf - W / 2.0) / W, (yf - H / 2.0) / W);
+    const cv::Vec3b p = coarse.at<cv::Vec3b>(y, x);
+    samples.push_back({basis((xf - W / 2.0) / W, (yf - H / 2.0) / W), Eigen::Vector3d(p[0], p[1], p[2]), true});
   };
-  // The border ring, every second cell: about 550 samples.
-  for (int y = 0; y < ch; ++y) {
-    const bool full_row = y < ring || y >= ch - ring;
-    for (int x = 0; x < cw; ++x) {
-      if (!full_row && x == ring) x = cw - ring;  // skip the interior
-      if ((x + y) & 1) continue;
-      const cv::Vec3b p = coarse.at<cv::Vec3b>(y, x);
-      samples.push_back({coord(x, y), Eigen::Vector3d(p[0], p[1], p[2]), true});
+  if (region_cells.empty()) {  // about 550 samples
+    for (int y = 0; y < ch; ++y) {
+      const bool full_row = y < ring || y >= ch - ring;
+      for (int x = 0; x < cw; ++x) {
+        if (!full_row && x == ring) x = cw - ring;  // skip the interior
+        if ((x + y) & 1) continue;
+        take(x, y);
+      }
     }
+    return samples;
   }
+  cv::Mat inner;
+  cv::erode(region_cells, inner, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(2 * ring + 1, 2 * ring + 1)), cv::Point(-1, -1), 1,
+            cv::BORDER_CONSTANT, cv::Scalar(0));
+  for (int y = 0; y < ch; ++y)
+    for (int x = 0; x < cw; ++x)
+      if (region_cells.at<std::uint8_t>(y, x) && !inner.at<std::uint8_t>(y, x) && !((x + y) & 1)) take(x, y);
+  return samples;
+}
+
+}  // namespace
+
+TableModel fit_table(const cv::Mat& coarse, int factor, int W, int H, const cv::Mat& region_cells) {
+  std::vector<Sample> samples = table_samples(coarse, factor, W, H, region_cells);
+  const int cw = coarse.cols, ch = coarse.rows;
   Eigen::Matrix<double, 6, 3> beta = Eigen::Matrix<double, 6, 3>::Zero();
   std::vector<double> rel(samples.size());
   for (int pass = 0; pass < 2; ++pass) {

@@ -22,8 +22,11 @@ struct TableModel {
 };
 
 /// Fits the field robustly to the border ring of the coarse cells (every
-/// `factor`-th pixel of a W x H image): objects touching the border are outliers.
-TableModel fit_table(const cv::Mat& coarse, int factor, int W, int H);
+/// `factor`-th pixel of a W x H image): objects touching the border are
+/// outliers. With `region_cells` (CV_8U, the coarse grid's size: the
+/// table's cells in a photo whose border shows more than table), to the
+/// ring along that region's edge instead.
+TableModel fit_table(const cv::Mat& coarse, int factor, int W, int H, const cv::Mat& region_cells = {});
 
 struct Thresholds {
   float inv_e2, inv_dark2, inv_bright2;  // 1 / threshold^2

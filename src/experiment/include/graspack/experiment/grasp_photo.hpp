@@ -3,8 +3,9 @@
 // the object modeller and the planners on one image, without ground truth.
 // Assumptions: the camera looks straight down at a flat table (camera JSON:
 // vision::parse_camera), the table is one smooth colour (the modeller fits
-// it from the image border, so the border must show table only), objects
-// differ from it in colour or brightness, and nothing touches the border.
+// it from the image border, so the border must show table only, or from the
+// edge of the region `table_roi` gives), objects differ from it in colour or
+// brightness, and nothing touches the border (or the region's edge).
 #include <string>
 #include <vector>
 
@@ -16,6 +17,7 @@ namespace graspack::experiment {
 struct PhotoOptions {
   std::string image;              ///< the photo (any format OpenCV reads)
   std::string camera;             ///< camera JSON, inline or a file; empty: the simulated wrist camera
+  std::string table_roi;          ///< the table's region: a pixel polygon or a mask file (vision/table_region.hpp); empty: the whole image
   std::string planner = "antipodal";  ///< registered planners, a comma list
   core::Gripper gripper;
   std::string out;                ///< CSV: one row per grasp (best first) per whole object and planner

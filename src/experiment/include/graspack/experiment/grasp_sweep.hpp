@@ -47,8 +47,9 @@ struct GraspOptions {
   std::string out = "results/grasp.csv";
   std::string draw;
   /// A real photo instead of rendered trials (graspack grasp --image): it is
-  /// modelled and every whole object planned; `camera` is its JSON (optional).
-  std::string image, camera;
+  /// modelled and every whole object planned; `camera` is its JSON (optional),
+  /// `table_roi` the table's region (optional; vision::parse_table_region).
+  std::string image, camera, table_roi;
 };
 
 /// Runs the trials into target.out (one cell per trial); the summary is the

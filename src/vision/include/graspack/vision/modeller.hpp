@@ -49,7 +49,7 @@ struct ObjectModel {
   Box box_mm;                      ///< minimum-area box on the table, millimetres
   double area_px = 0;
   bool occluded = false;           ///< partly under another object: outline is the visible part only
-  bool touches_border = false;     ///< cut by the image border: box is not the whole object
+  bool touches_border = false;     ///< cut by the image border or the table region's edge: box is not the whole object
 };
 
 struct ModellerParams {
@@ -61,7 +61,16 @@ struct ModellerParams {
   bool follow_thin_parts = true;  ///< follow legs, antennae and wires past the coarse detection (thin_parts.hpp)
   bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
   bool seam_rule = true;          ///< judge the top part by its seams' ends and bulge (else the gap and solidity only)
+  /// A photo's table (CV_8U, the image's size, non-zero: table; empty: the
+  /// whole image, its border showing table only). The table's colour is
+  /// learned along this region's edge, objects are looked for inside it, and
+  /// an object its edge cuts is flagged `touches_border` (not planned).
+  /// vision::parse_table_region reads one (table_region.hpp).
+  cv::Mat table_region{};
 };
+
+/// The fewest detection cells a table region must hold to fit the table's colour.
+inline constexpr int kMinTableCells = 64;
 
 /// All objects in the image: unoccluded ones first, larger first.
 std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& camera, const ModellerParams& params = {});
