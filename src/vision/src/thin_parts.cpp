@@ -136,9 +136,10 @@ void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresh
   if (own == 0) return;
   std::vector<bool> joinable(foreign.size(), false);
   for (std::size_t i = 0; i < foreign.size(); ++i) {
+    if (!foreign[i]) continue;  // the background's row may hold no box at all (INT_MAX)
     const int* st = stats.ptr<int>(static_cast<int>(i));
     const cv::Rect cells(st[cv::CC_STAT_LEFT] * f, st[cv::CC_STAT_TOP] * f, st[cv::CC_STAT_WIDTH] * f, st[cv::CC_STAT_HEIGHT] * f);
-    joinable[i] = foreign[i] && (cells & rg.area) == cells;
+    joinable[i] = (cells & rg.area) == cells;
   }
   const std::vector<cv::Point> beyond =
       flood(bgr, table, t, f, labels, foreign, joinable, std::max(1.f, 0.25f * full), joined, rg, p.rim_px,
