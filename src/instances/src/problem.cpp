@@ -57,7 +57,11 @@ Problem ProblemBuilder::build() const {
     if (std::string why = check_box_type(t); !why.empty())
       throw std::invalid_argument(fmt::format("problem {}: {}", p.number_, why));
     p.box_count_ += t.count;
-    p.box_volume_ += t.volume() * t.count;
+    if (p.box_count_ > Limits::kMaxItems) break;  // refused below, before a product can overflow
+    decltype(p.box_volume_) v = 0;
+    if (__builtin_mul_overflow(t.volume(), static_cast<decltype(p.box_volume_)>(t.count), &v) ||
+        __builtin_add_overflow(p.box_volume_, v, &p.box_volume_))
+      throw std::invalid_argument(fmt::format("problem {}: the boxes' total volume is too large to count", p.number_));
   }
   if (p.box_count_ > Limits::kMaxItems)
     throw std::invalid_argument(fmt::format("problem {}: {} boxes in all, more than the limit {}", p.number_,
