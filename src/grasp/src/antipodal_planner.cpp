@@ -112,10 +112,9 @@ double rate(const Candidate& c, double gap, double cu, double cv, const core::Gr
 
 /// The best rating a candidate at c's place and opening can get: contact
 /// along the whole jaw and no gap.
-double rate_bound(const Candidate& c, double cu, double cv, const core::Gripper& gr, const AntipodalParams& prm) {
-  const double along = (c.vc - cv) / prm.centroid_sigma_mm, across = (c.uc - cu) / prm.centroid_sigma_mm;
-  return 0.6 + 0.2 / (1 + along * along + across * across) +
-         0.2 * std::clamp((gr.max_opening_mm - c.opening) / gr.max_opening_mm, 0.0, 1.0);
+double rate_bound(Candidate c, double cu, double cv, const core::Gripper& gr, const AntipodalParams& prm) {
+  c.contact = gr.jaw_length_mm;
+  return rate(c, 0, cu, cv, gr, prm);
 }
 
 /// Keeps a direction's best `keep` candidates (those from `first` on), best
