@@ -105,6 +105,12 @@ graspack_module(vision
           vision/src/outline_io.cpp vision/src/image_io.cpp vision/src/draw.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json)
+# photoreal: the povray engine (POV-Ray run as a child process, renders
+# cached by scene key) beside vision's synthetic one.
+graspack_module(photoreal
+  SOURCES photoreal/src/canvas.cpp photoreal/src/pov_source.cpp photoreal/src/povray_render.cpp
+  DEPS graspack::vision graspack::io
+  PRIVATE_DEPS fmt::fmt opencv_imgproc)
 graspack_module(grasp
   SOURCES grasp/src/registry.cpp grasp/src/planner.cpp grasp/src/evaluate.cpp grasp/src/draw.cpp grasp/src/box_planner.cpp
           grasp/src/antipodal_planner.cpp grasp/src/fitted_outline.cpp grasp/src/oracle.cpp grasp/src/exact_region.cpp

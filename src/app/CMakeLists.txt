@@ -8,7 +8,7 @@ add_library(graspack::cli ALIAS graspack_cli)
 set_target_properties(graspack_cli PROPERTIES EXPORT_NAME cli POSITION_INDEPENDENT_CODE ON)
 target_include_directories(graspack_cli PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                            $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}> PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-set(_cli_private graspack::instances graspack::packing graspack::validation graspack::vision graspack::grasp graspack::executor
+set(_cli_private graspack::instances graspack::packing graspack::validation graspack::vision graspack::photoreal graspack::grasp graspack::executor
     graspack::io opencv_imgcodecs CLI11::CLI11 TBB::tbb nlohmann_json::nlohmann_json fmt::fmt Eigen3::Eigen opencv_core)
 target_link_libraries(graspack_cli PUBLIC graspack::experiment PRIVATE ${_cli_private} $<BUILD_INTERFACE:graspack_warnings>)
 graspack_export(cli graspack_cli graspack::experiment ${_cli_private})

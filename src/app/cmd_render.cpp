@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "commands.hpp"
+#include "graspack/photoreal/photoreal.hpp"
 #include "graspack/vision/image_io.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/vision/draw.hpp"
@@ -19,14 +20,17 @@ struct RenderOptions {
   std::string truth;
   std::uint64_t seed = 1;
   bool model = false;
+  std::string engine;  ///< overrides the scene's render.engine when given
+  std::string render_cache = photoreal::default_cache_dir();
 };
 
 int run_render(const RenderOptions& o, io::Overwrite overwrite) {
   const std::string truth = o.truth.empty() ? std::filesystem::path(o.out).replace_extension(".json").string() : o.truth;
   io::check_outputs({{"--out", o.out}, {"--truth", truth}}, overwrite);
-  const vision::Scene scene = vision::parse_scene(o.scene, o.seed);
+  vision::Scene scene = vision::parse_scene(o.scene, o.seed);
+  if (!o.engine.empty()) scene.render.engine = o.engine;
   vision::check_scene_in_view(scene, o.scene);
-  cv::Mat img = vision::render(scene);
+  cv::Mat img = photoreal::render(scene, {o.render_cache, true});
   if (o.model) vision::draw_models(img, vision::model_objects(img, scene.camera));  // like the paper's Figure 2
   // Both files or neither.
   io::OutputSet outputs(overwrite);
@@ -55,12 +59,17 @@ Runner add_render(CLI::App& app) {
       "(width_mm: the longer side); your own: {{\"shape\": \"polygon\", \"points_mm\":\n"
       "[[x, y], ...], \"holes_mm\": [...]}} or \"file\": \"cup.csv\" (x_mm,y_mm per line) or {{\"shape\":\n"
       "\"mask\", \"mask\": \"cup.png\", \"length_mm\": 80}} (a silhouette image). Render keys: noise (grey levels), blur (px), illumination (0..0.6),\n"
-      "table_texture, object_texture, shadow, shadow_strength, shadow_offset_mm, table_colour [b,g,r].\n"
-      "Camera keys: height_mm (500), x_mm, y_mm, yaw, width, height, fx, fy, cx, cy, k1, k2.",
-      seeded));
+      "table_texture, object_texture, shadow, shadow_strength, shadow_offset_mm, table_colour [b,g,r], engine\n"
+      "(synthetic, povray: ray-traced by POV-Ray), table (povray: {}).\n"
+      "Object keys for povray: material ({}), thickness_mm (20).\n"
+      "Camera keys: height_mm (500), x_mm, y_mm, yaw, tilt (rad, oblique), width, height, fx, fy, cx, cy, k1, k2.",
+      seeded, fmt::join(vision::table_finishes(), ", "), fmt::join(vision::material_names(), ", ")));
   app.add_option("--scene", o->scene, "Scene spec: shape name, inline JSON or JSON file")->required();
   app.add_option("--out", o->out, "PNG image to write")->capture_default_str();
   app.add_option("--truth", o->truth, "Ground-truth JSON to write (default: the image path with .json)");
+  app.add_option("--engine", o->engine, "Render engine instead of the scene's: synthetic, or povray (a photoreal image by "
+                 "POV-Ray, cached)")->check(CLI::IsMember(vision::render_engines()));
+  app.add_option("--render-cache", o->render_cache, "Folder of povray renders by scene key (made when missing)")->capture_default_str();
   app.add_option("--seed", o->seed, "Seed when the spec has none")->check(seed_check())->capture_default_str();
   app.add_flag("--model", o->model, "Draw the object modeller's contours (red) and minimum boxes on the image: light blue, the top\n"
                "object's (the first model, which a tidy-up grasps) green");

@@ -13,7 +13,7 @@ extern char** environ;
 
 namespace graspack::io {
 
-int run_program(const std::vector<std::string>& argv, bool quiet) {
+int run_program(const std::vector<std::string>& argv, bool quiet, const std::string& cwd) {
   if (argv.empty()) return 127;
   std::vector<char*> args;
   for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
@@ -24,6 +24,7 @@ int run_program(const std::vector<std::string>& argv, bool quiet) {
     posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
     posix_spawn_file_actions_addopen(&actions, STDERR_FILENO, "/dev/null", O_WRONLY, 0);
   }
+  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&actions, cwd.c_str());
   std::cout.flush();  // the child's output must come after ours
   std::fflush(stdout);
   pid_t pid = 0;

@@ -7,15 +7,19 @@
 
 namespace graspack::vision {
 
-Camera Camera::looking_down(double height_mm, double x_mm, double y_mm, double yaw, const Intrinsics& k) {
+Camera Camera::looking_down(double height_mm, double x_mm, double y_mm, double yaw, const Intrinsics& k, double tilt) {
   if (!(height_mm > 0) || !std::isfinite(height_mm)) throw std::invalid_argument("camera height must be positive");
   // Camera x = table x, camera y = -table y (image rows grow downwards),
   // camera z = -table z (looking down); then the yaw about the vertical.
   Eigen::Matrix3d down;
   down << 1, 0, 0, 0, -1, 0, 0, 0, -1;
   const Eigen::Matrix3d yaw_m = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  return Camera(k, down * yaw_m.transpose(), Eigen::Vector3d(x_mm, y_mm, height_mm));
+  if (!(std::abs(tilt) < 1.4)) throw std::invalid_argument("camera tilt must be within 80 degrees of straight down");
+  const Eigen::Matrix3d tip = Eigen::AngleAxisd(tilt, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  return Camera(k, tip * down * yaw_m.transpose(), Eigen::Vector3d(x_mm, y_mm, height_mm));
 }
+
+double Camera::tilt() const noexcept { return std::atan2(R_(1, 2), -R_(2, 2)); }
 
 Camera::Camera(const Intrinsics& k, const Eigen::Matrix3d& R, const Eigen::Vector3d& C) : k_(k), R_(R), C_(C) {
   if (k.width < kMinImageSide || k.height < kMinImageSide || k.width > kMaxImageSide || k.height > kMaxImageSide)

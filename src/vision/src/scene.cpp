@@ -45,11 +45,6 @@ cv::Mat smooth_noise(int w, int h, int cell, SplitMix64& rng) {
   return up(cv::Rect(0, 0, w, h)).clone();
 }
 
-double gauss(SplitMix64& rng) {
-  // Box-Muller on graspack's own generator.
-  const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
-  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * CV_PI * u2);
-}
 
 /// Exact area coverage (to 1/256 of a pixel) of a union of polygons:
 /// filled without anti-aliasing at 16x resolution in the region of interest,
@@ -187,6 +182,19 @@ std::vector<double> hidden_fraction(const Scene& scene) {
   return out;
 }
 
+const std::vector<std::string>& render_engines() {
+  static const std::vector<std::string> v = {"synthetic", "povray"};
+  return v;
+}
+const std::vector<std::string>& table_finishes() {
+  static const std::vector<std::string> v = {"grey", "wood", "granite", "low_contrast"};
+  return v;
+}
+const std::vector<std::string>& material_names() {
+  static const std::vector<std::string> v = {"matte", "metal", "wood", "paper"};
+  return v;
+}
+
 cv::Mat render(const Scene& scene) {
   const RenderParams& rp = scene.render;
   const Intrinsics& k = scene.camera.intrinsics();
@@ -259,7 +267,7 @@ cv::Mat render(const Scene& scene) {
     for (int y = 0; y < H; ++y) {
       auto* row = img.ptr<cv::Vec3f>(y);
       for (int x = 0; x < W; ++x)
-        for (int c = 0; c < 3; ++c) row[x][c] += static_cast<float>(rp.noise * gauss(rng));
+        for (int c = 0; c < 3; ++c) row[x][c] += static_cast<float>(rp.noise * core::standard_normal(rng));
     }
   cv::Mat out;
   img.convertTo(out, CV_8UC3);
@@ -303,7 +311,7 @@ std::array<int, 3> colour(const json& j, const std::string& src, const std::stri
 
 Camera camera_from_json(const json& c, const std::string& src, const std::string& path, int width, int height) {
   if (!c.is_object()) bad(src, path + ": expected an object");
-  only(c, {"height_mm", "x_mm", "y_mm", "yaw", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, path);
+  only(c, {"height_mm", "x_mm", "y_mm", "yaw", "tilt", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, path);
   Intrinsics k;
   k.width = static_cast<int>(number(c, "width", width, kMinImageSide, kMaxImageSide, src, path));
   k.height = static_cast<int>(number(c, "height", height, kMinImageSide, kMaxImageSide, src, path));
@@ -314,7 +322,8 @@ Camera camera_from_json(const json& c, const std::string& src, const std::string
   k.k1 = number(c, "k1", 0, -1, 1, src, path);
   k.k2 = number(c, "k2", 0, -1, 1, src, path);
   return Camera::looking_down(number(c, "height_mm", 500, 50, 5000, src, path), number(c, "x_mm", 0, -1e4, 1e4, src, path),
-                              number(c, "y_mm", 0, -1e4, 1e4, src, path), number(c, "yaw", 0, -10, 10, src, path), k);
+                              number(c, "y_mm", 0, -1e4, 1e4, src, path), number(c, "yaw", 0, -10, 10, src, path), k,
+                              number(c, "tilt", 0, -1.3, 1.3, src, path));
 }
 
 }  // namespace
@@ -369,10 +378,19 @@ json parse_json(const std::string& text, const std::string& src) {
   }
 }
 
+std::string one_of(const json& j, const char* key, const std::string& fallback, const std::vector<std::string>& names,
+                   const std::string& src, const std::string& path) {
+  if (!j.contains(key)) return fallback;
+  const json& v = j.at(key);
+  for (const std::string& n : names)
+    if (v.is_string() && v.get<std::string>() == n) return n;
+  bad(src, fmt::format("{}.{}: expected one of {}", path, key, fmt::join(names, ", ")));
+}
+
 RenderParams render_of(const json& r, const std::string& src, RenderParams p) {
   if (!r.is_object()) bad(src, "scene.render: expected an object");
   only(r, {"noise", "blur", "illumination", "table_texture", "object_texture", "shadow", "shadow_strength",
-           "shadow_offset_mm", "table_colour"}, src, "scene.render");
+           "shadow_offset_mm", "table_colour", "engine", "table"}, src, "scene.render");
   p.noise = number(r, "noise", p.noise, 0, 50, src, "scene.render");
   p.blur = number(r, "blur", p.blur, 0, 10, src, "scene.render");
   p.illumination = number(r, "illumination", p.illumination, 0, 0.6, src, "scene.render");
@@ -385,6 +403,8 @@ RenderParams render_of(const json& r, const std::string& src, RenderParams p) {
     p.shadow = r["shadow"].get<bool>();
   }
   if (r.contains("table_colour")) p.table_colour = colour(r["table_colour"], src, "scene.render.table_colour");
+  p.engine = one_of(r, "engine", p.engine, render_engines(), src, "scene.render");
+  p.table = one_of(r, "table", p.table, table_finishes(), src, "scene.render");
   return p;
 }
 
@@ -420,7 +440,7 @@ ShapeSpec own_footprint(const json& o, const std::string& src, const std::string
 SceneObject object_of(const json& o, const std::string& src, const std::string& path, std::size_t i) {
   if (!o.is_object()) bad(src, path + ": expected an object");
   only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour", "points_mm", "holes_mm",
-           "file", "mask", "length_mm"},
+           "file", "mask", "length_mm", "material", "thickness_mm"},
        src, path);
   if (!o.contains("shape") || !o["shape"].is_string()) bad(src, path + ".shape: expected a shape name");
   SceneObject so;
@@ -445,6 +465,8 @@ SceneObject object_of(const json& o, const std::string& src, const std::string& 
   so.spec.seed = o.contains("seed") && o["seed"].is_number_unsigned()
                      ? o["seed"].get<std::uint64_t>()
                      : static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
+  so.material = one_of(o, "material", so.material, material_names(), src, path);
+  so.thickness_mm = number(o, "thickness_mm", so.thickness_mm, 0.5, 500, src, path);
   if (o.contains("colour")) {
     so.colour = colour(o["colour"], src, path + ".colour");
     so.has_colour = true;
@@ -526,10 +548,15 @@ nlohmann::ordered_json spec_json(const Scene& scene) {
                     {"fx", k.fx},                             {"fy", k.fy},
                     {"cx", k.cx},                             {"cy", k.cy},
                     {"k1", k.k1},                             {"k2", k.k2}};
+  if (scene.camera.tilt() != 0) spec["camera"]["tilt"] = scene.camera.tilt();
   spec["render"] = {{"noise", r.noise}, {"blur", r.blur}, {"illumination", r.illumination},
                     {"table_texture", r.table_texture}, {"object_texture", r.object_texture}, {"shadow", r.shadow},
                     {"shadow_strength", r.shadow_strength}, {"shadow_offset_mm", r.shadow_offset_mm},
                     {"table_colour", r.table_colour}};
+  if (r.engine != "synthetic") {  // written only when used, so older scene files keep their bytes
+    spec["render"]["engine"] = r.engine;
+    spec["render"]["table"] = r.table;
+  }
   nlohmann::ordered_json sobjs = nlohmann::ordered_json::array();
   for (const SceneObject& so : scene.objects) {
     nlohmann::ordered_json o;
@@ -547,6 +574,8 @@ nlohmann::ordered_json spec_json(const Scene& scene) {
     }
     o["seed"] = so.spec.seed;
     if (so.has_colour) o["colour"] = so.colour;
+    if (so.material != "matte") o["material"] = so.material;
+    if (so.thickness_mm != 20) o["thickness_mm"] = so.thickness_mm;
     sobjs.push_back(o);
   }
   spec["objects"] = sobjs;

@@ -1,6 +1,8 @@
 #pragma once
 // Portable pseudo-random generators: their output is fixed by this header, not
 // by the standard library, so streams and scenes are identical everywhere.
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string_view>
@@ -59,6 +61,13 @@ class SplitMix64 {
  private:
   std::uint64_t state_;
 };
+
+/// A standard normal deviate (Box-Muller on graspack's own generator, so
+/// images carry the same noise on every platform).
+inline double standard_normal(SplitMix64& rng) noexcept {
+  const double u1 = std::max(rng.uniform(), 1e-300), u2 = rng.uniform();
+  return std::sqrt(-2 * std::log(u1)) * std::cos(2 * 3.14159265358979323846 * u2);
+}
 
 /// FNV-1a over bytes: a portable hash for turning labels into seeds.
 constexpr std::uint64_t fnv1a64(std::string_view s) noexcept {

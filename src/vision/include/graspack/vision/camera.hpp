@@ -24,8 +24,13 @@ class Camera {
   /// Straight down from `height_mm` above table point (x_mm, y_mm), image x
   /// along the table's x axis turned by `yaw` (rad). Default: a webcam on the
   /// robot's wrist 500 mm above the table, about 0.83 mm per pixel.
+  /// `tilt` (rad) then tips it about its image x axis: an oblique camera whose
+  /// optical axis meets the table at (x_mm, y_mm - height_mm tan(tilt)) for
+  /// yaw 0, the image's top edge seeing furthest.
   static Camera looking_down(double height_mm = 500, double x_mm = 0, double y_mm = 0, double yaw = 0,
-                             const Intrinsics& k = {});
+                             const Intrinsics& k = {}, double tilt = 0);
+  /// The tilt of a camera made by looking_down (rad): 0 straight down.
+  [[nodiscard]] double tilt() const noexcept;
   /// A general pose: world-to-camera rotation and the camera centre (mm).
   Camera(const Intrinsics& k, const Eigen::Matrix3d& R_world_to_camera, const Eigen::Vector3d& centre_mm);
 

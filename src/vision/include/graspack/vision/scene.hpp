@@ -24,13 +24,35 @@ struct RenderParams {
   double shadow_strength = 0.3; ///< darkening at the shadow's core (0..0.5)
   double shadow_offset_mm = 4;  ///< shift of the shadow from the object
   std::array<int, 3> table_colour = {105, 125, 110};  ///< BGR, a muted green-grey desk
+  /// Who draws the image: "synthetic" (render() below: flat colours, fast) or
+  /// "povray" (graspack/photoreal: a ray-traced photo with area lights, soft
+  /// shadows, materials and object thickness; noise and blur as here).
+  std::string engine = "synthetic";
+  /// The table's surface under the povray engine (table_finishes()); the
+  /// synthetic engine uses table_colour and table_texture instead.
+  std::string table = "grey";
 };
+
+/// The render engines, the photoreal tables and the object materials, in the
+/// order documented (the scene reader accepts exactly these names).
+const std::vector<std::string>& render_engines();
+/// grey (a light grey board), wood, granite (a speckled stone), low_contrast
+/// (the colour of the scene's first object, halfway to grey).
+const std::vector<std::string>& table_finishes();
+/// matte (painted plastic), metal (polished steel: reflections and
+/// highlights), wood, paper (white, thin).
+const std::vector<std::string>& material_names();
 
 struct SceneObject {
   ShapeSpec spec;
   double x_mm = 0, y_mm = 0, theta = 0;  ///< pose on the table (rad)
   std::array<int, 3> colour{};           ///< BGR; all zero = the shape's default
   bool has_colour = false;
+  /// What the povray engine makes it of (material_names()) and how far it
+  /// stands above the table: the footprint extruded. The synthetic engine
+  /// draws the footprint alone.
+  std::string material = "matte";
+  double thickness_mm = 20;
 };
 
 struct Scene {
