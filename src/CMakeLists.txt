@@ -185,7 +185,7 @@ graspack_module(experiment
           experiment/src/tidy_sweep.cpp experiment/src/tidy_keys.cpp experiment/src/model_sweep.cpp experiment/src/model_keys.cpp
           experiment/src/paper.cpp experiment/src/paper_summary.cpp experiment/src/regression.cpp
   DEPS graspack::runner graspack::analysis graspack::instances graspack::packing graspack::validation graspack::vision
-       graspack::grasp graspack::executor graspack::io
+       graspack::grasp graspack::executor graspack::io graspack::photoreal
   PRIVATE_DEPS tomlplusplus::tomlplusplus TBB::tbb nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs Eigen3::Eigen)
 
 if(GRASPACK_BUILD_CLI AND NOT GRASPACK_FUZZ)

@@ -38,6 +38,7 @@
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/outline_io.hpp"
 #include "graspack/vision/scene.hpp"
+#include "graspack/photoreal/photoreal.hpp"
 
 namespace graspack::experiment {
 using namespace graspack::runner;  // the kinds run on the runner
@@ -71,6 +72,16 @@ const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
         {"grasp", "illumination", "--illumination", T::number, "", "0.25", "Uneven lighting strength (0..0.6)"},
         {"grasp", "shadow", "--shadow", T::boolean, "", "true", "Soft shadows on (1) or off (0)"},
         {"grasp", "seed", "--seed", T::integer, "", "1", "Base seed"},
+        {"grasp", "engine", "--engine", T::text, "", "synthetic", "Render engine: synthetic (flat colours, fast) or povray "
+         "(ray-traced photos by POV-Ray, cached; needs povray or the renders in render_cache)"},
+        {"grasp", "material", "--material", T::list, "", "matte", "With engine povray: the objects' materials, each meeting the "
+         "same scenes: matte, metal, wood, paper, or all"},
+        {"grasp", "table", "--table", T::list, "", "grey", "With engine povray: the tables: grey, wood, granite, low_contrast, or all"},
+        {"grasp", "tilt_deg", "--tilt-deg", T::numbers, "deg", "0", "With engine povray: camera tilts from straight down (0..45), "
+         "the camera looking at the table's centre"},
+        {"grasp", "thickness_mm", "--thickness-mm", T::number, "mm", "20", "With engine povray: how far the objects stand above the table"},
+        {"grasp", "render_cache", "--render-cache", T::path, "", "~/.cache/graspack/renders", "With engine povray: the folder of "
+         "renders by scene key (made when missing)"},
     };
     const std::vector<Key> gripper = gripper_keys("grasp");
     k.insert(k.end(), gripper.begin(), gripper.end());
@@ -93,6 +104,35 @@ const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
   }();
   return keys;
 }
+
+namespace {
+/// The names of `key`, each one of `known` ("all": every one).
+std::vector<std::string> names_of(const TomlReader& r, const toml::table& g, const char* key, const std::vector<std::string>& known) {
+  const std::string text = r.list(g, key, known.front());
+  if (text == "all") return known;
+  std::vector<std::string> out = parse_name_list(text);
+  for (const std::string& n : out)
+    if (std::find(known.begin(), known.end(), n) == known.end())
+      r.fail(g.get(key), fmt::format("'{}': unknown name '{}' (known: {})", key, n, fmt::join(known, ", ")));
+  if (out.empty()) r.fail(g.get(key), fmt::format("'{}': no name given", key));
+  return out;
+}
+
+// The photoreal keys: only with engine povray.
+void read_look(const TomlReader& r, const toml::table& g, const SweepReader& in, GraspOptions& grasp) {
+  grasp.engine = r.str(g, "engine", "synthetic");
+  if (std::find(vision::render_engines().begin(), vision::render_engines().end(), grasp.engine) == vision::render_engines().end())
+    r.fail(g.get("engine"), fmt::format("'engine': unknown engine '{}' (known: {})", grasp.engine, fmt::join(vision::render_engines(), ", ")));
+  if (grasp.engine != "povray")
+    for (const char* k : {"material", "table", "tilt_deg", "thickness_mm", "render_cache"})
+      if (g.get(k)) r.fail(g.get(k), fmt::format("'{}' goes with engine = \"povray\"", k));
+  grasp.materials = names_of(r, g, "material", vision::material_names());
+  grasp.tables = names_of(r, g, "table", vision::table_finishes());
+  grasp.tilts_deg = r.numbers(g, "tilt_deg", {0.0}, 0, 45);
+  grasp.thickness_mm = r.number(g, "thickness_mm", 20, 0.5, 200);
+  grasp.render_cache = g.get("render_cache") ? in.beside(r.str(g, "render_cache")) : photoreal::default_cache_dir();
+}
+}  // namespace
 
 GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in) {
   const TomlReader& r = in.r;
@@ -124,6 +164,7 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
     grasp.illumination = *v;
   }
   grasp.shadow = r.boolean(g, "shadow", true);
+  read_look(r, g, in, grasp);
   grasp.image = r.str(g, "image", "");
   grasp.camera = r.str(g, "camera", "");
   if (!grasp.camera.empty() && grasp.image.empty()) r.fail(g.get("camera"), "'camera' goes with 'image'");
@@ -139,7 +180,8 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   grasp.timing = r.boolean(g, "timing", true);
   grasp.out = in.x.output;
   const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" || grasp.objects == "families" ? 32 : 1;  // upper bound
-  in.check_cells(&g, parse_name_list(grasp.planner).size() * objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size());
+  in.check_cells(&g, parse_name_list(grasp.planner).size() * objects * static_cast<std::size_t>(grasp.trials) * grasp.noises.size() *
+                         grasp.materials.size() * grasp.tables.size() * grasp.tilts_deg.size());
   return grasp;
 }
 

@@ -41,6 +41,8 @@
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/outline_io.hpp"
 #include "graspack/vision/scene.hpp"
+#include "graspack/vision/model_accuracy.hpp"
+#include "graspack/photoreal/photoreal.hpp"
 
 namespace graspack::experiment {
 using namespace graspack::runner;  // the kinds run on the runner
@@ -117,6 +119,11 @@ struct Row {
   int graspable = -1;  // the exhaustive search on the exact footprints: 1 found, 0 none, -1 not run
   double plan_ms = 0, model_ms = 0;
   grasp::PlanTimings timings;
+  // Under the povray engine: the look of the scene, and the modeller on the
+  // target (outline IoU, box centre and angle errors; NaN when it was missed).
+  std::string material, table;
+  double tilt_deg = 0;
+  double iou = NAN, model_centre_err = NAN, model_angle_err = NAN;
   cv::Mat image;
   std::vector<vision::ObjectModel> models;  // kept for drawing only
 };
@@ -146,10 +153,57 @@ struct Planners {
         unrefined(name == "hough" ? grasp::make_grasp_planner("hough_unrefined") : nullptr) {}
 };
 
+/// How a povray trial looks: the objects' material, the table and the
+/// camera's tilt. The synthetic engine has one look, empty.
+struct Look {
+  std::string material, table;
+  double tilt_deg = 0;
+};
+
+std::vector<Look> looks_of(const GraspOptions& o) {
+  if (o.engine != "povray") return {Look{}};
+  std::vector<Look> looks;
+  for (const std::string& m : o.materials)
+    for (const std::string& t : o.tables)
+      for (double tilt : o.tilts_deg) looks.push_back({m, t, tilt});
+  return looks;
+}
+
+/// Dresses a trial's scene in its look: the camera tipped to look at the
+/// table's centre from the same height, then the table and the materials.
+void set_camera(const Look& look, vision::Scene& scene) {
+  if (look.tilt_deg == 0) return;
+  const double t = look.tilt_deg * CV_PI / 180, h = scene.camera.centre().z();
+  scene.camera = vision::Camera::looking_down(h, 0, h * std::tan(t), 0, scene.camera.intrinsics(), t);
+}
+void dress(const GraspOptions& o, const Look& look, vision::Scene& scene) {
+  if (look.material.empty()) return;
+  scene.render.engine = o.engine;
+  scene.render.table = look.table;
+  for (vision::SceneObject& so : scene.objects) {
+    so.material = look.material;
+    so.thickness_mm = o.thickness_mm;
+  }
+}
+
+/// The modeller against the truth on the trial's target (povray trials).
+void judge_model(const vision::ObjectModel& model, const std::vector<vision::TruthObject>& truth, int target,
+                 const vision::Camera& camera, Row& r) {
+  if (vision::shown_truth(model, truth, camera) != target) return;
+  const vision::TruthObject& t = truth[static_cast<std::size_t>(target)];
+  r.iou = vision::outline_iou(model, t, camera);
+  const vision::BoxError e = vision::compare_box(model.box_mm, t);
+  r.model_centre_err = e.centre_mm;
+  r.model_angle_err = e.angle_deg;
+}
+
 Row run_trial(const GraspOptions& o, const std::string& planner, const Planners& planners, const vision::Scene* given,
               const std::map<std::string, vision::ShapeSpec>& own, const std::string& object, double noise, int trial,
-              bool keep_image) {
+              const Look& look, bool keep_image) {
   Row r;
+  r.material = look.material;
+  r.table = look.table;
+  r.tilt_deg = look.tilt_deg;
   r.planner = planner;
   r.object = object;
   r.trial = trial;
@@ -159,6 +213,7 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   int target = 0;
   if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
     scene = *given;
+    set_camera(look, scene);
     scene.seed = r.seed;
     scene.render.noise = noise;
     target = static_cast<int>(scene.objects.size()) - 1;
@@ -167,10 +222,12 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
     scene.render.noise = noise;
     scene.render.illumination = o.illumination;
     scene.render.shadow = o.shadow;
+    set_camera(look, scene);
     const auto it = own.find(object);
     target = make_scene(object, it == own.end() ? nullptr : &it->second, r.seed, scene);
   }
-  const cv::Mat img = vision::render(scene);
+  dress(o, look, scene);
+  const cv::Mat img = photoreal::render(scene, {o.render_cache, true});
   const auto truth = vision::ground_truth(scene);
   if (o.bound) r.graspable = grasp::exhaustive_grasp(truth, target, o.gripper).grasp.has_value() ? 1 : 0;
   using Clock = std::chrono::steady_clock;
@@ -185,6 +242,7 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   const std::optional<grasp::Target> t = grasp::choose_target(models);
   if (!t) return r;
   const vision::ObjectModel& model = models[t->model];
+  if (!look.material.empty()) judge_model(model, truth, target, scene.camera, r);
   const auto t2 = Clock::now();
   const grasp::PlanResult plan = planners.main->plan(model, t->obstacles, scene.camera, o.gripper);
   r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t2).count() + r.model_ms;
@@ -286,16 +344,37 @@ std::vector<std::string> grasp_objects(const GraspOptions& o, std::optional<visi
 }
 
 // One row per trial; the summary reads the columns it needs back through the same schema.
-Schema<Row> grasp_schema(bool timing) {
+// The povray engine's columns, after noise: the look and the modeller on the target.
+std::vector<Column<Row>> look_columns() {
+  using C = io::CsvWriter;
+  return {
+      {"material", [](const Row& r) { return r.material; }, [](Row& r, std::string_view v) { r.material = v; }},
+      {"table", [](const Row& r) { return r.table; }, [](Row& r, std::string_view v) { r.table = v; }},
+      {"tilt_deg", [](const Row& r) { return C::cell(r.tilt_deg); }, [](Row& r, std::string_view v) { r.tilt_deg = read_number(v); }},
+      {"outline_iou", [](const Row& r) { return num(r.iou); }, [](Row& r, std::string_view v) { r.iou = read_number(v); }},
+      {"model_center_err_mm", [](const Row& r) { return num(r.model_centre_err); },
+       [](Row& r, std::string_view v) { r.model_centre_err = read_number(v); }},
+      {"model_angle_err_deg", [](const Row& r) { return num(r.model_angle_err); },
+       [](Row& r, std::string_view v) { r.model_angle_err = read_number(v); }},
+  };
+}
+
+Schema<Row> grasp_schema(bool timing, bool photoreal) {
   using C = io::CsvWriter;
   const auto if_planned = [](const Row& r, std::string v) { return r.planned ? v : std::string(); };
   const auto timed = [timing](double v, int digits) { return timing ? num(v, digits) : std::string(); };
-  return Schema<Row>({
+  std::vector<Column<Row>> columns = {
       {"planner", [](const Row& r) { return r.planner; }, [](Row& r, std::string_view v) { r.planner = v; }},
       {"object", [](const Row& r) { return r.object; }, [](Row& r, std::string_view v) { r.object = v; }},
       {"trial", [](const Row& r) { return C::cell(r.trial); }},
       {"seed", [](const Row& r) { return C::cell(r.seed); }},
       {"noise", [](const Row& r) { return C::cell(r.noise); }, [](Row& r, std::string_view v) { r.noise = read_number(v); }},
+  };
+  if (photoreal) {
+    const auto look = look_columns();
+    columns.insert(columns.end(), look.begin(), look.end());
+  }
+  const std::vector<Column<Row>> rest = {
       {"status", [](const Row& r) { return std::string(grasp::name(r.status)); },
        [](Row& r, std::string_view v) { r.status = parse_status(v); }},
       {"outcome", [if_planned](const Row& r) { return if_planned(r, std::string(grasp::name(r.outcome))); },
@@ -321,14 +400,79 @@ Schema<Row> grasp_schema(bool timing) {
       {"hough_us", [timed](const Row& r) { return timed(r.timings.hough_us, 1); }},
       {"pairing_us", [timed](const Row& r) { return timed(r.timings.pairing_us, 1); }},
       {"refine_us", [timed](const Row& r) { return timed(r.timings.refine_us, 1); }},
-  });
+  };
+  columns.insert(columns.end(), rest.begin(), rest.end());
+  return Schema<Row>(std::move(columns));
 }
 
 std::string grasp_identity(const GraspOptions& o) {
   return fmt::format("grasp:{}:{}:{}:{}:{}:{}:{}:{}:{}",
                      o.objects_dir.empty() ? o.objects : "dir=" + o.objects_dir + ":" + io::CsvWriter::cell(o.mask_length_mm),
                      o.scene, o.trials, o.noise_list, o.illumination, o.shadow, o.seed, o.timing, gripper_key(o.gripper)) +
-         ":" + o.planner + (o.bound ? ":bound" : "");
+         ":" + o.planner + (o.bound ? ":bound" : "") +
+         (o.engine == "povray" ? fmt::format(":povray:{}:{}:{}:{}", fmt::join(o.materials, ","), fmt::join(o.tables, ","),
+                                             fmt::join(o.tilts_deg, ","), o.thickness_mm)
+                               : std::string());
+}
+
+// Under the povray engine: per look (material, table, tilt), and per
+// material and per table over the rest, the planners' success side by side,
+// the bound, and the modeller on the target (mean outline IoU, median box
+// centre and angle errors over the trials that found it; found: the share).
+std::string look_table(const std::vector<Row>& rows, const std::vector<std::string>& planners) {
+  const auto median = [](std::vector<double> v) {
+    if (v.empty()) return std::nan("");
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  std::string out = fmt::format("{:<12}{:<14}{:>5}{:>7}", "material", "table", "tilt", "trials");
+  for (const std::string& p : planners) out += fmt::format("{:>{}}", p, std::max<std::size_t>(10, p.size() + 2));
+  out += fmt::format("{:>8}{:>7}{:>7}{:>11}{:>10}\n", "bound", "found", "IoU", "centre mm", "angle deg");
+  const auto line = [&](const std::string& m, const std::string& t, const std::string& tilt, const auto& keep) {
+    std::vector<int> ok(planners.size(), 0);
+    int n = 0, graspable = 0, found = 0;
+    std::vector<double> iou, centre, angle;
+    for (const Row& r : rows) {
+      if (!keep(r)) continue;
+      const std::size_t p = static_cast<std::size_t>(std::find(planners.begin(), planners.end(), r.planner) - planners.begin());
+      ok[p] += r.planned && r.outcome == grasp::Outcome::success;
+      if (p != 0) continue;  // the look's scenes, counted once
+      ++n;
+      graspable += r.graspable > 0;
+      if (std::isnan(r.iou)) continue;
+      ++found;
+      iou.push_back(r.iou);
+      centre.push_back(r.model_centre_err);
+      if (!std::isnan(r.model_angle_err)) angle.push_back(r.model_angle_err);
+    }
+    if (n == 0) return std::string();
+    std::string l = fmt::format("{:<12}{:<14}{:>5}{:>7}", m, t, tilt, n);
+    for (std::size_t p = 0; p < planners.size(); ++p)
+      l += fmt::format("{:>{}.1f}%", 100.0 * ok[p] / n, std::max<std::size_t>(10, planners[p].size() + 2) - 1);
+    double mean_iou = 0;
+    for (double v : iou) mean_iou += v / static_cast<double>(iou.size());
+    return l + fmt::format("{:>7.1f}%{:>6.0f}%{:>7.3f}{:>11.2f}{:>10.2f}\n", 100.0 * graspable / n, 100.0 * found / n,
+                           iou.empty() ? std::nan("") : mean_iou, median(centre), median(angle));
+  };
+  std::vector<std::tuple<std::string, std::string, double>> looks;
+  for (const Row& r : rows)
+    if (std::find(looks.begin(), looks.end(), std::tuple{r.material, r.table, r.tilt_deg}) == looks.end())
+      looks.emplace_back(r.material, r.table, r.tilt_deg);
+  for (const auto& [m, t, tilt] : looks)
+    out += line(m, t, io::CsvWriter::cell(tilt), [&, m = m, t = t, tilt = tilt](const Row& r) {
+      return r.material == m && r.table == t && r.tilt_deg == tilt;
+    });
+  std::vector<std::string> materials, tables;
+  for (const auto& [m, t, tilt] : looks) {
+    if (std::find(materials.begin(), materials.end(), m) == materials.end()) materials.push_back(m);
+    if (std::find(tables.begin(), tables.end(), t) == tables.end()) tables.push_back(t);
+  }
+  if (looks.size() > 1) {
+    for (const std::string& m : materials) out += line(m, "all", "all", [&](const Row& r) { return r.material == m; });
+    for (const std::string& t : tables) out += line("all", t, "all", [&](const Row& r) { return r.table == t; });
+    out += line("all", "all", "all", [](const Row&) { return true; });
+  }
+  return out + "\n";
 }
 
 // Like the paper's Figure 4: success per object with failure causes; with
@@ -449,31 +593,36 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   if (planner_names.empty()) throw std::invalid_argument("--planner: no planner named");
   std::vector<Planners> planners;
   for (const std::string& p : planner_names) planners.emplace_back(p);
-  // One cell per trial, in a fixed order (planner, noise, object, trial).
+  // One cell per trial, in a fixed order (planner, look, noise, object, trial).
+  const std::vector<Look> looks = looks_of(o);
   const std::size_t per_noise = objects.size() * static_cast<std::size_t>(o.trials);
-  const std::size_t per_planner = o.noises.size() * per_noise;
-  const Schema<Row> schema = grasp_schema(o.timing);
+  const std::size_t per_look = o.noises.size() * per_noise;
+  const std::size_t per_planner = looks.size() * per_look;
+  const Schema<Row> schema = grasp_schema(o.timing, o.engine == "povray");
   const std::string header = schema.header(experiment);
   CellPlan plan;
   plan.experiment = experiment.empty() ? "grasp" : experiment;
   plan.identity = !target.identity.empty() ? target.identity : grasp_identity(o);
   plan.outputs = {{"rows", o.out, header, true}};
   plan.failed = [&, header](std::size_t i) {
-    const std::size_t j = i % per_planner, k = j % per_noise;
+    const std::size_t j = i % per_look, k = j % per_noise;
+    const Look& look = looks[(i % per_planner) / per_look];
     const std::string& object = objects[k / static_cast<std::size_t>(o.trials)];
     const auto trial = static_cast<std::uint64_t>(k % static_cast<std::size_t>(o.trials));
     std::vector<std::string> keys = {planner_names[i / per_planner], object, io::CsvWriter::cell(trial),
                                      io::CsvWriter::cell(trial_seed(o.seed, object, trial)),
                                      io::CsvWriter::cell(o.noises[j / per_noise])};
+    if (!look.material.empty()) keys.insert(keys.end(), {look.material, look.table, io::CsvWriter::cell(look.tilt_deg)});
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{failed_row(header, std::move(keys))}};
   };
   plan.cells = planners.size() * per_planner;
   plan.run = [&](std::size_t i) {
-    const std::size_t p = i / per_planner, j = i % per_planner, k = j % per_noise;
+    const std::size_t p = i / per_planner, j = i % per_look, k = j % per_noise;
     const bool drawn = !o.draw.empty() && i == 0;
     const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, own, objects[k / static_cast<std::size_t>(o.trials)],
-                            o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)), drawn);
+                            o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)),
+                            looks[(i % per_planner) / per_look], drawn);
     if (drawn) draw(r, o.draw, *plan.files);
     return io::CellLines{{schema.line(r, experiment)}};
   };
@@ -483,7 +632,8 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   result.cells = run_cells(plan, ctl);
   const CellRun& run = result.cells;
   const std::vector<Row> rows = schema.read(run.csv.front(), o.out);
-  result.summary = success_table(rows, planner_names.size() > 1) +
+  result.summary = (o.engine == "povray" ? look_table(rows, planner_names) : std::string()) +
+                   success_table(rows, planner_names.size() > 1) +
                    (planner_names.size() > 1 ? side_by_side(rows, planner_names) + "\n" : "") + timing_lines(rows, planner_names);
   result.summary += fmt::format("cells {}-{} of {} ({} resumed) in {:.1f} s -> {}\n", run.first, run.end, run.total, run.resumed,
                                 run.seconds, o.out);

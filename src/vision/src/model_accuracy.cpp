@@ -25,6 +25,32 @@ BoxError compare_box(const Box& m, const TruthObject& t) {
   return e;
 }
 
+double outline_iou(const ObjectModel& m, const TruthObject& t, const Camera& cam) {
+  constexpr double kCell = 0.25;  // mm per raster cell
+  std::vector<Eigen::Vector2d> outline;
+  for (const cv::Point& p : m.contour) outline.push_back(cam.pixel_to_table({p.x, p.y}));
+  double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
+  const auto grow = [&](const Eigen::Vector2d& v) {
+    x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y()), x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
+  };
+  for (const auto& v : outline) grow(v);
+  for (const auto& p : t.parts)
+    for (const auto& v : p) grow(v);
+  if (outline.size() < 3 || !(x1 - x0 < 2000 && y1 - y0 < 2000)) return 0;
+  const cv::Size size(static_cast<int>((x1 - x0) / kCell) + 3, static_cast<int>((y1 - y0) / kCell) + 3);
+  const auto raster = [&](const std::vector<Eigen::Vector2d>& poly) {
+    std::vector<cv::Point> q;
+    for (const auto& v : poly) q.emplace_back(static_cast<int>(std::lround((v.x() - x0) / kCell)) + 1,
+                                             static_cast<int>(std::lround((v.y() - y0) / kCell)) + 1);
+    return q;
+  };
+  cv::Mat a = cv::Mat::zeros(size, CV_8U), b = cv::Mat::zeros(size, CV_8U);
+  cv::fillPoly(a, std::vector<std::vector<cv::Point>>{raster(outline)}, cv::Scalar(255));
+  for (const auto& p : t.parts) cv::fillPoly(b, std::vector<std::vector<cv::Point>>{raster(p)}, cv::Scalar(255));
+  const int both = cv::countNonZero(a & b), either = cv::countNonZero(a | b);
+  return either > 0 ? static_cast<double>(both) / either : 0;
+}
+
 double outside_by(const TruthObject& t, double x, double y) {
   double best = 1e18;
   for (const auto& part : t.parts) {

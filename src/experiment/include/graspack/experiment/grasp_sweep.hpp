@@ -39,6 +39,16 @@ struct GraspOptions {
   std::vector<double> noises = {2.0};
   double illumination = 0.25;
   bool shadow = true;
+  /// The render engine (vision::render_engines()). Under "povray" the trials
+  /// also sweep the objects' materials, the tables and the camera's tilt
+  /// (deg; the camera turned about the table's x axis to look at the
+  /// table's centre), renders come from `render_cache`, and the rows gain
+  /// those columns and the modeller's accuracy on the target.
+  std::string engine = "synthetic";
+  std::vector<std::string> materials = {"matte"}, tables = {"grey"};
+  std::vector<double> tilts_deg = {0};
+  double thickness_mm = 20;
+  std::string render_cache;
   std::uint64_t seed = 1;
   int jobs = 0;                   ///< the definition's thread count (timing runs use 1); --jobs overrides
   bool timing = true;

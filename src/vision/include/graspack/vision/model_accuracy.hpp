@@ -23,6 +23,12 @@ struct BoxError {
 /// [0, 45] for the second.
 BoxError compare_box(const Box& model_mm, const TruthObject& truth);
 
+/// Intersection over union, on the table, of the model's outline (its
+/// outer contour's pixels taken to the table, filled) and the truth's
+/// footprint (its parts' union: the outer outline too, holes filled),
+/// rasterised at 0.25 mm. 1 is a perfect outline.
+double outline_iou(const ObjectModel& model, const TruthObject& truth, const Camera& camera);
+
 /// Distance (mm) of a table point outside an object's footprint; <= 0 inside.
 double outside_by(const TruthObject& truth, double x_mm, double y_mm);
 
