@@ -202,6 +202,19 @@ expect_error "^graspack: error: nosuch_mask.png: no such mask file" "$GP" grasp 
 expect_error "^graspack: error: tiny_40x32.png: the mask is 40 x 32 px, the photo 640 x 480$" "$GP" grasp --image photo.png --table-roi tiny_40x32.png --out roi.csv
 expect_error "^graspack: error: truncated.png: a damaged or truncated PNG image" "$GP" grasp --image photo.png --table-roi truncated.png --out roi.csv
 expect_error "^graspack: error: blank_mask.png: the table region holds 0 detection cells" "$GP" grasp --image photo.png --table-roi blank_mask.png --out roi.csv
+# The povray engine: POV-Ray missing or failing, its keys without it, unknown looks.
+mkdir -p pcache fakepov
+printf '#!/bin/sh\necho "Parse Error: no objects in scene" > fatal.txt\nexit 1\n' > fakepov/povray && chmod +x fakepov/povray
+expect_error "^graspack: error: povray: POV-Ray is not on PATH (Debian: apt-get install povray)" env PATH=/nonexistent "$GP" render --scene box --engine povray --render-cache pcache --out pov.png
+expect_error "^graspack: error: pcache/[0-9a-f]*.png: POV-Ray failed (exit 1): Parse Error: no objects in scene$" env PATH="$D/fakepov:$PATH" "$GP" render --scene box --engine povray --render-cache pcache --out pov.png
+expect_error "^graspack: error: s.csv: cannot create a render folder in the cache: Not a directory$" env PATH="$D/fakepov:$PATH" "$GP" render --scene box --engine povray --render-cache s.csv --out pov.png
+expect_error "^graspack: error: --material goes with engine = \"povray\"$" "$GP" grasp --material metal --trials 1 --out pov.csv
+expect_error "^graspack: error: --material: unknown name 'gold' (known: matte, metal, wood, paper)$" "$GP" grasp --engine povray --material gold --trials 1 --out pov.csv
+expect_error "^graspack: error: --table: unknown name 'marble'" "$GP" grasp --engine povray --table marble --trials 1 --out pov.csv
+expect_error "^graspack: error: --tilt-deg values must be numbers in 0..45$" "$GP" grasp --engine povray --tilt-deg 60 --trials 1 --out pov.csv
+expect_error "^graspack: error: --engine: unknown engine 'blender'" "$GP" grasp --engine blender --trials 1 --out pov.csv
+expect_error "^graspack: error: --scene: scene.objects\[0\].material: expected one of matte, metal, wood, paper$" "$GP" render --scene '{"objects": [{"shape": "box", "material": "gold"}]}' --out pov.png
+expect_error "^graspack: error: --scene: scene.camera.tilt: 2 is outside -1.3..1.3$" "$GP" render --scene '{"camera": {"tilt": 2}, "objects": [{"shape": "box"}]}' --out pov.png
 # Readers never block: a FIFO without a writer is refused after GRASPACK_INPUT_TIMEOUT seconds.
 mkfifo silent
 export GRASPACK_INPUT_TIMEOUT=1

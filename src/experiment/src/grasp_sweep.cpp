@@ -170,7 +170,9 @@ std::vector<Look> looks_of(const GraspOptions& o) {
 }
 
 /// Dresses a trial's scene in its look: the camera tipped to look at the
-/// table's centre from the same height, then the table and the materials.
+/// table's centre from the same height, then the table and the target's
+/// material (the objects under it stay matte in their own colours: two
+/// objects of one wood or one paper would be one blob to any modeller).
 void set_camera(const Look& look, vision::Scene& scene) {
   if (look.tilt_deg == 0) return;
   const double t = look.tilt_deg * CV_PI / 180, h = scene.camera.centre().z();
@@ -180,10 +182,8 @@ void dress(const GraspOptions& o, const Look& look, vision::Scene& scene) {
   if (look.material.empty()) return;
   scene.render.engine = o.engine;
   scene.render.table = look.table;
-  for (vision::SceneObject& so : scene.objects) {
-    so.material = look.material;
-    so.thickness_mm = o.thickness_mm;
-  }
+  for (vision::SceneObject& so : scene.objects) so.thickness_mm = o.thickness_mm;
+  scene.objects.back().material = look.material;
 }
 
 /// The modeller against the truth on the trial's target (povray trials).

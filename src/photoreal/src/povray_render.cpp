@@ -48,8 +48,10 @@ std::string fatal_line(const fs::path& p) {
 }
 
 /// Renders into the cache: POV-Ray writes only below its working directory
-/// (its I/O security), so it runs in a fresh folder inside the cache, and
-/// the finished PNG is renamed into place (a reader never sees half a file).
+/// (its I/O security), so it runs in a fresh folder inside the cache. Its
+/// PNG carries the render's date: the pixels are encoded again without it,
+/// so a render's file is the same bytes every time, and renamed into place
+/// (a reader never sees half a file).
 void render_into(const vision::Scene& scene, const fs::path& target, const std::string& cache_dir) {
   static std::atomic<unsigned> counter{0};
   const fs::path work = fs::path(cache_dir) / fmt::format(".render-{}-{}-{}", target.stem().string(), ::getpid(), counter++);
@@ -66,7 +68,11 @@ void render_into(const vision::Scene& scene, const fs::path& target, const std::
   const int rc = io::run_program(argv, true, work.string());
   const bool made = rc == 0 && fs::is_regular_file(work / "scene.png");
   std::string why = made ? "" : fmt::format("POV-Ray failed (exit {}): {}", rc, fatal_line(work / "fatal.txt"));
-  if (made) fs::rename(work / "scene.png", target, ec);
+  if (made) {
+    const std::string png = vision::encode_png(vision::read_image((work / "scene.png").string(), vision::ImageMode::colour));
+    std::ofstream((work / "plain.png"), std::ios::binary) << png;
+    fs::rename(work / "plain.png", target, ec);
+  }
   if (made && ec) why = fmt::format("cannot store the render: {}", ec.message());
   fs::remove_all(work, ec);
   if (!why.empty()) throw io::InputError(target.string(), 0, why);

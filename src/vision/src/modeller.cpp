@@ -197,6 +197,7 @@ struct ColourSplit {
   bool only_at_the_rim(const std::vector<Eigen::Vector3f>& D, const std::vector<cv::Point>& at, const Eigen::Vector3f& c1,
                        const Eigen::Vector3f& c2);
   void split(const cv::Mat& mask, int depth);
+  void join_shaded_sides(const cv::Mat& mask, std::vector<cv::Mat>& pieces) const;
 };
 
 void ColourSplit::keep_whole(const cv::Mat& mask, int depth) {
@@ -333,7 +334,71 @@ void ColourSplit::split(const cv::Mat& mask, int depth) {
       if (st.at<int>(i, cv::CC_STAT_AREA) >= 80) pieces.push_back(lab == i);
   }
   if (pieces.size() < 2) return keep_whole(mask, depth);
+  join_shaded_sides(mask, pieces);
+  if (pieces.size() < 2) return keep_whole(mask, depth);
   for (const cv::Mat& piece : pieces) split(piece, depth + 1);
+}
+
+// A thick object seen from off its axis shows a side face: a strip along its
+// outline, lit differently from its top, so of another brightness and a
+// paler copy of its hue (a face in the key light's shadow takes more of the
+// grey fill and the table's bounce, and mixes with the shadow on the table).
+// Split off, it would leave the top alone as the object, shifted from the
+// footprint by the strip's width, and the strip as a neighbour to avoid.
+// A strip at most kSideWidth px thick, 1/4 to 2 times as bright as an
+// adjacent piece, whose chromaticity departs from grey in the same direction
+// (within 18 deg) by 0.3 to 1.3 times as much (or both are grey), joins it. (Two objects of one chromaticity,
+// a black shaker on a white one, are told apart by brightness as before
+// unless one is a strip: kSideWidth is about a 20 mm object's side at the
+// image's edge.)
+void ColourSplit::join_shaded_sides(const cv::Mat& mask, std::vector<cv::Mat>& pieces) const {
+  constexpr float kSideWidth = 6.f, kGrey = 0.06f, kSameHue = 0.95f;
+  struct Look {
+    Eigen::Vector3f q;
+    float width;
+  };
+  std::vector<Look> looks;
+  for (const cv::Mat& piece : pieces) {
+    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+    int n = 0;
+    for (int y = 0; y < piece.rows; y += 2)
+      for (int x = 0; x < piece.cols; x += 2)
+        if (piece.at<std::uint8_t>(y, x)) sum += dir_at(x, y) + Eigen::Vector3f::Ones(), ++n;
+    cv::Mat dist;
+    cv::distanceTransform(piece, dist, cv::DIST_L2, 3);
+    double widest = 0;
+    cv::minMaxLoc(dist, nullptr, &widest);
+    looks.push_back({n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, static_cast<float>(widest)});
+  }
+  // A colour's departure from grey: its chromaticity less (1, 1, 1).
+  const auto hue = [](const Eigen::Vector3f& q) {
+    return Eigen::Vector3f(q / std::max(q.sum() / 3.f, 1e-3f) - Eigen::Vector3f::Ones());
+  };
+  const auto same_hue = [&](const Eigen::Vector3f& side, const Eigen::Vector3f& top) {
+    const Eigen::Vector3f a = hue(side), b = hue(top);
+    if (b.norm() < kGrey) return a.norm() < 1.5f * kGrey;
+    const float ratio = a.norm() / b.norm();
+    return ratio >= 0.3f && ratio <= 1.3f && a.dot(b) >= kSameHue * a.norm() * b.norm();
+  };
+  const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  for (std::size_t i = 0; i < pieces.size(); ++i) {
+    if (looks[i].width > kSideWidth || pieces[i].empty()) continue;
+    cv::Mat reach;
+    cv::dilate(pieces[i], reach, k5);
+    for (std::size_t j = 0; j < pieces.size(); ++j) {
+      if (j == i || pieces[j].empty() || looks[j].width <= kSideWidth) continue;
+      const float scale = looks[i].q.sum() / std::max(looks[j].q.sum(), 1e-3f);
+      if (scale < 0.25f || scale > 2.f || !same_hue(looks[i].q, looks[j].q)) continue;
+      if (cv::countNonZero(reach & pieces[j]) == 0) continue;
+      // The seam the opening took away goes back with the strip.
+      cv::Mat joined = pieces[i] | pieces[j];
+      cv::morphologyEx(joined, joined, cv::MORPH_CLOSE, k5);
+      pieces[j] = joined & mask;
+      pieces[i] = cv::Mat();
+      break;
+    }
+  }
+  pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const cv::Mat& m) { return m.empty(); }), pieces.end());
 }
 
 void split_by_colour(const cv::Mat& bgr, const TableModel& table, int f, const Thresholds& tf, const cv::Rect& roi,

@@ -1,0 +1,140 @@
+// The povray engine: renders keyed by what POV-Ray sees, deterministic, and
+// true to the ground truth (the modeller finds the objects where the exact
+// footprints are, through the lens's distortion and the objects' side faces).
+// The renders live in tests/data/renders, so these tests never start POV-Ray
+// except to check that it still draws the same bytes (skipped without it).
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "graspack/core/gripper.hpp"
+#include "graspack/io/error.hpp"
+#include "graspack/photoreal/photoreal.hpp"
+#include "graspack/vision/model_accuracy.hpp"
+#include "graspack/vision/modeller.hpp"
+#include "graspack/vision/scene.hpp"
+
+namespace {
+using namespace graspack;
+
+const std::string kCache = std::string(GRASPACK_SOURCE_DIR) + "/tests/data/renders";
+
+vision::Scene one_object(const std::string& shape, double x, double y, double theta, double thickness_mm) {
+  vision::Scene s;
+  s.seed = 11;
+  s.render.engine = "povray";
+  vision::SceneObject o;
+  o.spec.name = shape;
+  o.x_mm = x;
+  o.y_mm = y;
+  o.theta = theta;
+  o.thickness_mm = thickness_mm;
+  s.objects = {o};
+  return s;
+}
+
+// A thin blue box off the image's centre.
+vision::Scene thin_box() { return one_object("box", 35, -20, 0.35, 2); }
+// A 20 mm rattle far from the camera's axis: its side faces show.
+vision::Scene thick_rattle() { return one_object("rattle", 95, 55, 0.9, 20); }
+// The thin box near a corner under a strong barrel distortion.
+vision::Scene distorted_box() {
+  vision::Scene s = one_object("box", -150, 95, -0.5, 2);
+  vision::Intrinsics k;
+  k.k1 = -0.25;
+  k.k2 = 0.05;
+  s.camera = vision::Camera::looking_down(500, 0, 0, 0, k);
+  return s;
+}
+
+std::string file_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+TEST(Photoreal, ARenderIsKeyedByWhatPovRaySeesNotByTheSensor) {
+  const vision::Scene base = thin_box();
+  vision::Scene noisy = base;
+  noisy.render.noise = 8;
+  noisy.render.blur = 1.5;
+  EXPECT_EQ(photoreal::scene_key(base), photoreal::scene_key(noisy)) << "noise levels must share one render";
+  vision::Scene metal = base, wood_table = base, moved = base, thick = base;
+  metal.objects[0].material = "metal";
+  wood_table.render.table = "wood";
+  moved.objects[0].x_mm += 0.5;
+  thick.objects[0].thickness_mm = 10;
+  for (const vision::Scene* s : {&metal, &wood_table, &moved, &thick})
+    EXPECT_NE(photoreal::scene_key(base), photoreal::scene_key(*s));
+}
+
+TEST(Photoreal, AMissingRenderIsAnErrorWhenRenderingIsOff) {
+  vision::Scene s = thin_box();
+  s.objects[0].x_mm = 1.25;  // a render nobody made
+  EXPECT_THROW((void)photoreal::render(s, {kCache, false}), io::InputError);
+}
+
+TEST(Photoreal, TheModellerFindsAThinMatteObjectWhereTheTruthIs) {
+  const vision::Scene s = thin_box();
+  const cv::Mat img = photoreal::render(s, {kCache, false});
+  ASSERT_EQ(img.cols, 640);
+  const auto models = vision::model_objects(img, s.camera);
+  ASSERT_EQ(models.size(), 1u);
+  const auto truth = vision::ground_truth(s);
+  const vision::BoxError e = vision::compare_box(models[0].box_mm, truth[0]);
+  EXPECT_LT(e.centre_mm, 0.6);
+  EXPECT_LT(e.angle_deg, 0.5);
+  EXPECT_LT(std::abs(e.width_mm), 1.5);
+  EXPECT_LT(std::abs(e.height_mm), 1.5);
+  EXPECT_GT(vision::outline_iou(models[0], truth[0], s.camera), 0.93);
+}
+
+TEST(Photoreal, TheLensDistortionIsTheCamerasOwn) {
+  // The modeller undistorts with the camera's model: if the engine bent the
+  // image the other way, the box would land millimetres off.
+  const vision::Scene s = distorted_box();
+  const cv::Mat img = photoreal::render(s, {kCache, false});
+  const auto models = vision::model_objects(img, s.camera);
+  ASSERT_EQ(models.size(), 1u);
+  const vision::BoxError e = vision::compare_box(models[0].box_mm, vision::ground_truth(s)[0]);
+  EXPECT_LT(e.centre_mm, 1.0);
+  EXPECT_LT(e.angle_deg, 1.0);
+}
+
+TEST(Photoreal, AThickObjectsSideFacesStayWithIt) {
+  // Seen off its axis, a 20 mm object shows a shaded side: one model, and
+  // no part of the footprint lies further outside it than the clearance the
+  // planner leaves beside each jaw (so a jaw kept clear of the model misses
+  // the object).
+  const vision::Scene s = thick_rattle();
+  const cv::Mat img = photoreal::render(s, {kCache, false});
+  const auto models = vision::model_objects(img, s.camera);
+  ASSERT_EQ(models.size(), 1u);
+  const double clearance_px = core::Gripper{}.jaw_clearance_mm / s.camera.mm_per_pixel();
+  double worst = 0;
+  const auto truth = vision::ground_truth(s);
+  for (const auto& part : truth[0].parts)
+    for (const auto& v : part) {
+      const Eigen::Vector2d px = s.camera.table_to_pixel(v);
+      const cv::Point2f p(static_cast<float>(px.x()), static_cast<float>(px.y()));
+      worst = std::max(worst, -cv::pointPolygonTest(models[0].contour, p, true));
+    }
+  EXPECT_LT(worst, clearance_px) << "a footprint point lies " << worst << " px outside the model";
+}
+
+TEST(Photoreal, PovRayDrawsTheCommittedRendersAgain) {
+  if (!photoreal::povray_available()) GTEST_SKIP() << "povray is not on PATH";
+  const std::string dir = testing::TempDir() + "/graspack_renders";
+  std::filesystem::remove_all(dir);
+  const vision::Scene s = thin_box();
+  (void)photoreal::render(s, {dir, true});
+  const std::string key = photoreal::scene_key(s);
+  EXPECT_TRUE(file_bytes(dir + "/" + key + ".png") == file_bytes(kCache + "/" + key + ".png")) << "render " << key << " differs";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
