@@ -11,6 +11,8 @@
 
 #include "graspack/vision/image_io.hpp"
 #include "table_model.hpp"
+#include "dim_objects.hpp"
+#include "side_faces.hpp"
 #include "thin_parts.hpp"
 
 namespace graspack::vision {
@@ -20,6 +22,9 @@ using detail::TableModel;
 using detail::Thresholds;
 using detail::fit_table;
 using detail::score2;
+using detail::PieceLook;
+using detail::look_of;
+using detail::join_side_faces;
 
 Box to_box(const cv::RotatedRect& r, double grow) {
   Box b;
@@ -339,65 +344,12 @@ void ColourSplit::split(const cv::Mat& mask, int depth) {
   for (const cv::Mat& piece : pieces) split(piece, depth + 1);
 }
 
-// A thick object seen from off its axis shows a side face: a strip along its
-// outline, lit differently from its top, so of another brightness and a
-// paler copy of its hue (a face in the key light's shadow takes more of the
-// grey fill and the table's bounce, and mixes with the shadow on the table).
-// Split off, it would leave the top alone as the object, shifted from the
-// footprint by the strip's width, and the strip as a neighbour to avoid.
-// A strip at most kSideWidth px thick, 1/4 to 2 times as bright as an
-// adjacent piece, whose chromaticity departs from grey in the same direction
-// (within 18 deg) by 0.3 to 1.3 times as much (or both are grey), joins it. (Two objects of one chromaticity,
-// a black shaker on a white one, are told apart by brightness as before
-// unless one is a strip: kSideWidth is about a 20 mm object's side at the
-// image's edge.)
+// A side face split off by colour goes back to its object (side_faces.hpp).
 void ColourSplit::join_shaded_sides(const cv::Mat& mask, std::vector<cv::Mat>& pieces) const {
-  constexpr float kSideWidth = 6.f, kGrey = 0.06f, kSameHue = 0.95f;
-  struct Look {
-    Eigen::Vector3f q;
-    float width;
-  };
-  std::vector<Look> looks;
-  for (const cv::Mat& piece : pieces) {
-    Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-    int n = 0;
-    for (int y = 0; y < piece.rows; y += 2)
-      for (int x = 0; x < piece.cols; x += 2)
-        if (piece.at<std::uint8_t>(y, x)) sum += dir_at(x, y) + Eigen::Vector3f::Ones(), ++n;
-    cv::Mat dist;
-    cv::distanceTransform(piece, dist, cv::DIST_L2, 3);
-    double widest = 0;
-    cv::minMaxLoc(dist, nullptr, &widest);
-    looks.push_back({n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, static_cast<float>(widest)});
-  }
-  // A colour's departure from grey: its chromaticity less (1, 1, 1).
-  const auto hue = [](const Eigen::Vector3f& q) {
-    return Eigen::Vector3f(q / std::max(q.sum() / 3.f, 1e-3f) - Eigen::Vector3f::Ones());
-  };
-  const auto same_hue = [&](const Eigen::Vector3f& side, const Eigen::Vector3f& top) {
-    const Eigen::Vector3f a = hue(side), b = hue(top);
-    if (b.norm() < kGrey) return a.norm() < 1.5f * kGrey;
-    const float ratio = a.norm() / b.norm();
-    return ratio >= 0.3f && ratio <= 1.3f && a.dot(b) >= kSameHue * a.norm() * b.norm();
-  };
-  const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
-  for (std::size_t i = 0; i < pieces.size(); ++i) {
-    if (looks[i].width > kSideWidth || pieces[i].empty()) continue;
-    cv::Mat reach;
-    cv::dilate(pieces[i], reach, k5);
-    for (std::size_t j = 0; j < pieces.size(); ++j) {
-      if (j == i || pieces[j].empty() || looks[j].width <= kSideWidth) continue;
-      const float scale = looks[i].q.sum() / std::max(looks[j].q.sum(), 1e-3f);
-      if (scale < 0.25f || scale > 2.f || !same_hue(looks[i].q, looks[j].q)) continue;
-      if (cv::countNonZero(reach & pieces[j]) == 0) continue;
-      // The seam the opening took away goes back with the strip.
-      cv::Mat joined = pieces[i] | pieces[j];
-      cv::morphologyEx(joined, joined, cv::MORPH_CLOSE, k5);
-      pieces[j] = joined & mask;
-      pieces[i] = cv::Mat();
-      break;
-    }
-  }
+  std::vector<PieceLook> looks;
+  for (const cv::Mat& piece : pieces)
+    looks.push_back(look_of(piece, [this](int x, int y) { return Eigen::Vector3f(dir_at(x, y) + Eigen::Vector3f::Ones()); }));
+  join_side_faces(pieces, looks, mask);
   pieces.erase(std::remove_if(pieces.begin(), pieces.end(), [](const cv::Mat& m) { return m.empty(); }), pieces.end());
 }
 
@@ -632,6 +584,90 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
 
 /// The coarse cells whose sample pixel lies in the table region (empty
 /// without one). Throws on a region that does not match the image.
+/// A blob whose cells lie mostly on a dim object is part of it: a steel
+/// object's highlight, bright enough for the colour test.
+bool inside_dim_object(const Blobs& blobs, int c, int f, const std::vector<detail::DimObject>& dims) {
+  if (dims.empty()) return false;
+  int on = 0, all = 0;
+  const int x0 = blobs.stats.at<int>(c, cv::CC_STAT_LEFT), y0 = blobs.stats.at<int>(c, cv::CC_STAT_TOP);
+  for (int y = y0; y < y0 + blobs.stats.at<int>(c, cv::CC_STAT_HEIGHT); ++y)
+    for (int x = x0; x < x0 + blobs.stats.at<int>(c, cv::CC_STAT_WIDTH); ++x) {
+      if (blobs.labels.at<int>(y, x) != c) continue;
+      ++all;
+      const cv::Point px(x * f + f / 2, y * f + f / 2);
+      for (const detail::DimObject& d : dims) {
+        if (!d.roi.contains(px)) continue;
+        // Near the object: its mask grown by a cell (the highlight's own pixels are bright, not dim).
+        const cv::Rect around = cv::Rect(px.x - d.roi.x - f, px.y - d.roi.y - f, 2 * f + 1, 2 * f + 1) &
+                                cv::Rect(0, 0, d.roi.width, d.roi.height);
+        if (cv::countNonZero(d.mask(around)) > 0) {
+          ++on;
+          break;
+        }
+      }
+    }
+  return 2 * on > all;
+}
+
+/// A dim region that touches an object is part of it: the grey side face of
+/// a white box (a steel object lying against a coloured one is split from
+/// it again by colour, Stage 4). `mask` and `roi` grow to hold it.
+void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vector<bool>& absorbed, cv::Mat& mask, cv::Rect& roi) {
+  const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    const detail::DimObject& d = dims[i];
+    const cv::Rect common = d.roi & roi;
+    if (absorbed[i] || common.empty()) continue;
+    cv::Mat reach;
+    cv::dilate(d.mask(common - d.roi.tl()), reach, k5);
+    if (cv::countNonZero(reach & mask(common - roi.tl())) == 0) continue;
+    const cv::Rect both = roi | d.roi;
+    cv::Mat grown = cv::Mat::zeros(both.size(), CV_8U);
+    mask.copyTo(grown(roi - both.tl()));
+    grown(d.roi - both.tl()) |= d.mask;
+    mask = grown;
+    roi = both;
+    absorbed[i] = true;
+  }
+}
+
+/// A side face found as a blob of its own (its coarse cells apart from its
+/// top's) goes back to its object, as one split off by colour does.
+void join_side_models(std::vector<ObjectModel>& models, const cv::Mat& bgr, const TableModel& table, int f, const Camera& cam,
+                      const cv::Mat& region) {
+  // Only a strip can be a side face: twice its area over its perimeter is its width.
+  const auto thin = [](const ObjectModel& m) {
+    return 2 * m.area_px / std::max(1.0, cv::arcLength(m.contour, true)) <= 2 * detail::kSideWidth + 2;
+  };
+  if (models.size() < 2 || std::none_of(models.begin(), models.end(), thin)) return;
+  cv::Rect frame;
+  for (const ObjectModel& m : models) frame |= cv::boundingRect(m.contour);
+  frame = cv::Rect(frame.x - 3, frame.y - 3, frame.width + 6, frame.height + 6) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  std::vector<cv::Mat> pieces;
+  std::vector<PieceLook> looks;
+  for (const ObjectModel& m : models) {
+    pieces.push_back(cv::Mat::zeros(frame.size(), CV_8U));
+    cv::drawContours(pieces.back(), std::vector<std::vector<cv::Point>>{m.contour}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8,
+                     cv::noArray(), INT_MAX, -frame.tl());
+    looks.push_back(look_of(pieces.back(), [&](int x, int y) {
+      const std::uint8_t* px = bgr.ptr<std::uint8_t>(frame.y + y) + 3 * (frame.x + x);
+      const float* inv = table.at((frame.x + x) / f, (frame.y + y) / f);
+      return Eigen::Vector3f(px[0] * inv[0], px[1] * inv[1], px[2] * inv[2]);
+    }));
+  }
+  if (!join_side_faces(pieces, looks, {})) return;
+  std::vector<ObjectModel> kept;
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    if (pieces[i].empty()) continue;
+    auto contours = sizeable_contours(pieces[i], frame.tl(), 0);
+    if (contours.empty()) continue;
+    const bool occluded = models[i].occluded;
+    kept.push_back(make_model(std::move(contours.front()), cam, bgr.cols, bgr.rows, region));
+    kept.back().occluded = occluded;
+  }
+  models = std::move(kept);
+}
+
 cv::Mat table_cells(const cv::Mat& region, cv::Size image, int f, cv::Size cells) {
   if (region.empty()) return {};
   if (region.size() != image || region.type() != CV_8U)
@@ -662,6 +698,9 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   const Thresholds t{static_cast<float>(1 / (te * te)), static_cast<float>(1 / (p.dark_threshold * p.dark_threshold)),
                      static_cast<float>(1 / (tb * tb))};
   const Blobs blobs = detect_blobs(coarse, table, t, region_cells);
+  std::vector<detail::DimObject> dims;
+  if (p.find_dim_objects)
+    dims = detail::find_dim_objects(bgr, coarse, table, f, blobs.labels > 0, region_cells, {p.dark_threshold, p.min_area_px});
   std::vector<ObjectModel> models;
   // Larger blobs first: a blob a thin part joins to a larger one is modelled with it.
   std::vector<int> order;
@@ -670,9 +709,9 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) {
     return blobs.stats.at<int>(a, cv::CC_STAT_AREA) > blobs.stats.at<int>(b, cv::CC_STAT_AREA);
   });
-  std::vector<bool> joined(static_cast<std::size_t>(blobs.count), false);
+  std::vector<bool> joined(static_cast<std::size_t>(blobs.count), false), absorbed(dims.size(), false);
   for (const int c : order) {
-    if (joined[static_cast<std::size_t>(c)]) continue;
+    if (joined[static_cast<std::size_t>(c)] || inside_dim_object(blobs, c, f, dims)) continue;
     cv::Rect roi;
     float full = 0;  // the object's score at full coverage
     cv::Mat mask = blob_mask(bgr, table, t, blobs, c, f, p.min_area_px, roi, full);
@@ -682,6 +721,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
       detail::follow_thin_parts(bgr, table, t, f, blobs.labels, blobs.stats, foreign, full, mask, roi, now);
       for (std::size_t o = 0; o < now.size(); ++o) joined[o] = joined[o] || now[o];
     }
+    absorb_dim_neighbours(dims, absorbed, mask, roi);
     if (!p.table_region.empty()) mask &= p.table_region(roi);
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;
@@ -698,6 +738,14 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
       models.back().occluded = i != uppermost;
     }
   }
+  for (std::size_t i = 0; i < dims.size(); ++i) {
+    detail::DimObject& d = dims[i];
+    if (absorbed[i]) continue;
+    if (!p.table_region.empty()) d.mask &= p.table_region(d.roi);
+    for (auto& contour : sizeable_contours(d.mask, d.roi.tl(), p.min_area_px))
+      models.push_back(make_model(std::move(contour), cam, W, H, p.table_region));
+  }
+  join_side_models(models, bgr, table, f, cam, p.table_region);
   std::stable_sort(models.begin(), models.end(), [](const ObjectModel& a, const ObjectModel& b) {
     if (a.occluded != b.occluded) return !a.occluded;
     return a.area_px > b.area_px;

@@ -59,6 +59,10 @@ struct ModellerParams {
   double dark_threshold = 0.45;   ///< darker than -this is an object, not a shadow
   double bright_threshold = 0.25; ///< brighter than +this is an object (raised to 6 sigma)
   bool follow_thin_parts = true;  ///< follow legs, antennae and wires past the coarse detection (thin_parts.hpp)
+  /// Find objects a shade darker than the table and of its hue (steel on a
+  /// grey board), which the colour test takes for shadows, by their step
+  /// edges (a shadow fades over its penumbra; dim_objects.hpp).
+  bool find_dim_objects = true;
   bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
   bool seam_rule = true;          ///< judge the top part by its seams' ends and bulge (else the gap and solidity only)
   /// A photo's table (CV_8U, the image's size, non-zero: table; empty: the
