@@ -584,10 +584,12 @@ std::size_t uppermost_part(const std::vector<Part>& parts, const cv::Rect& roi, 
 
 /// The coarse cells whose sample pixel lies in the table region (empty
 /// without one). Throws on a region that does not match the image.
-/// A blob whose cells lie mostly on a dim object is part of it: a steel
-/// object's highlight, bright enough for the colour test.
+/// A small blob whose cells lie mostly on a larger dim object is part of
+/// it: a steel object's highlight, bright enough for the colour test.
 bool inside_dim_object(const Blobs& blobs, int c, int f, const std::vector<detail::DimObject>& dims) {
-  if (dims.empty()) return false;
+  double largest = 0;
+  for (const detail::DimObject& d : dims) largest = std::max(largest, static_cast<double>(cv::countNonZero(d.mask)));
+  if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f * 4 > largest) return false;
   int on = 0, all = 0;
   const int x0 = blobs.stats.at<int>(c, cv::CC_STAT_LEFT), y0 = blobs.stats.at<int>(c, cv::CC_STAT_TOP);
   for (int y = y0; y < y0 + blobs.stats.at<int>(c, cv::CC_STAT_HEIGHT); ++y)
@@ -609,9 +611,12 @@ bool inside_dim_object(const Blobs& blobs, int c, int f, const std::vector<detai
   return 2 * on > all;
 }
 
-/// A dim region that touches an object is part of it: the grey side face of
-/// a white box (a steel object lying against a coloured one is split from
-/// it again by colour, Stage 4). `mask` and `roi` grow to hold it.
+/// A dim region that touches an object is part of it -- the grey side face
+/// of a white box (a steel object lying against a coloured one is split from
+/// it again by colour, Stage 4) -- unless the object holds most of the
+/// region's surroundings: then it is table, shaded, between the object's
+/// parts (a comb's teeth). Either way it is no object of its own. `mask`
+/// and `roi` grow to hold what joins.
 void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vector<bool>& absorbed, cv::Mat& mask, cv::Rect& roi) {
   const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
   for (std::size_t i = 0; i < dims.size(); ++i) {
@@ -620,14 +625,19 @@ void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vect
     if (absorbed[i] || common.empty()) continue;
     cv::Mat reach;
     cv::dilate(d.mask(common - d.roi.tl()), reach, k5);
-    if (cv::countNonZero(reach & mask(common - roi.tl())) == 0) continue;
+    const cv::Mat touching = reach & mask(common - roi.tl());
+    if (cv::countNonZero(touching) == 0) continue;
+    absorbed[i] = true;
+    cv::Mat ring;
+    cv::dilate(d.mask, ring, k5);
+    ring &= ~d.mask;
+    if (2 * cv::countNonZero(touching & ring(common - d.roi.tl())) > cv::countNonZero(ring)) continue;
     const cv::Rect both = roi | d.roi;
     cv::Mat grown = cv::Mat::zeros(both.size(), CV_8U);
     mask.copyTo(grown(roi - both.tl()));
     grown(d.roi - both.tl()) |= d.mask;
     mask = grown;
     roi = both;
-    absorbed[i] = true;
   }
 }
 
