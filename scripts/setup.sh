@@ -11,7 +11,7 @@ GRASPACK_PACKAGES=(
   libeigen3-dev libcgal-dev libgmp-dev libmpfr-dev libceres-dev libopencv-dev
   libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev libcsv-dev libboost-dev libglpk-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
-  python3 python3-matplotlib parallel
+  python3 python3-matplotlib parallel povray
   python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
   slurm-wlm munge
   clang libclang-rt-14-dev

@@ -208,6 +208,7 @@ printf '#!/bin/sh\necho "Parse Error: no objects in scene" > fatal.txt\nexit 1\n
 expect_error "^graspack: error: povray: POV-Ray is not on PATH (Debian: apt-get install povray)" env PATH=/nonexistent "$GP" render --scene box --engine povray --render-cache pcache --out pov.png
 expect_error "^graspack: error: pcache/[0-9a-f]*.png: POV-Ray failed (exit 1): Parse Error: no objects in scene$" env PATH="$D/fakepov:$PATH" "$GP" render --scene box --engine povray --render-cache pcache --out pov.png
 expect_error "^graspack: error: s.csv: cannot create a render folder in the cache: Not a directory$" env PATH="$D/fakepov:$PATH" "$GP" render --scene box --engine povray --render-cache s.csv --out pov.png
+expect_error "^graspack: error: povray: POV-Ray is not on PATH" env PATH=/nonexistent "$GP" grasp --engine povray --object box --trials 2 --render-cache pcache --out pov.csv
 expect_error "^graspack: error: --material goes with engine = \"povray\"$" "$GP" grasp --material metal --trials 1 --out pov.csv
 expect_error "^graspack: error: --material: unknown name 'gold' (known: matte, metal, wood, paper)$" "$GP" grasp --engine povray --material gold --trials 1 --out pov.csv
 expect_error "^graspack: error: --table: unknown name 'marble'" "$GP" grasp --engine povray --table marble --trials 1 --out pov.csv

@@ -197,6 +197,29 @@ void judge_model(const vision::ObjectModel& model, const std::vector<vision::Tru
   r.model_angle_err = e.angle_deg;
 }
 
+/// A trial's scene, dressed in its look; returns the target's index.
+int trial_scene(const GraspOptions& o, const vision::Scene* given, const std::map<std::string, vision::ShapeSpec>& own,
+                const std::string& object, double noise, std::uint64_t seed, const Look& look, vision::Scene& scene) {
+  int target = 0;
+  if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
+    scene = *given;
+    set_camera(look, scene);
+    scene.seed = seed;
+    scene.render.noise = noise;
+    target = static_cast<int>(scene.objects.size()) - 1;
+  } else {
+    scene.seed = seed;
+    scene.render.noise = noise;
+    scene.render.illumination = o.illumination;
+    scene.render.shadow = o.shadow;
+    set_camera(look, scene);
+    const auto it = own.find(object);
+    target = make_scene(object, it == own.end() ? nullptr : &it->second, seed, scene);
+  }
+  dress(o, look, scene);
+  return target;
+}
+
 Row run_trial(const GraspOptions& o, const std::string& planner, const Planners& planners, const vision::Scene* given,
               const std::map<std::string, vision::ShapeSpec>& own, const std::string& object, double noise, int trial,
               const Look& look, bool keep_image) {
@@ -210,23 +233,7 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   r.noise = noise;
   r.seed = trial_seed(o.seed, object, static_cast<std::uint64_t>(trial));
   vision::Scene scene;
-  int target = 0;
-  if (given) {  // the user's scene as it is; only the seed (texture, sensor noise) and the noise level vary
-    scene = *given;
-    set_camera(look, scene);
-    scene.seed = r.seed;
-    scene.render.noise = noise;
-    target = static_cast<int>(scene.objects.size()) - 1;
-  } else {
-    scene.seed = r.seed;
-    scene.render.noise = noise;
-    scene.render.illumination = o.illumination;
-    scene.render.shadow = o.shadow;
-    set_camera(look, scene);
-    const auto it = own.find(object);
-    target = make_scene(object, it == own.end() ? nullptr : &it->second, r.seed, scene);
-  }
-  dress(o, look, scene);
+  const int target = trial_scene(o, given, own, object, noise, r.seed, look, scene);
   const cv::Mat img = photoreal::render(scene, {o.render_cache, true});
   const auto truth = vision::ground_truth(scene);
   if (o.bound) r.graspable = grasp::exhaustive_grasp(truth, target, o.gripper).grasp.has_value() ? 1 : 0;
@@ -626,6 +633,12 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
     if (drawn) draw(r, o.draw, *plan.files);
     return io::CellLines{{schema.line(r, experiment)}};
   };
+  if (o.engine == "povray") {  // POV-Ray missing, or the cache unusable: one line before any work
+    vision::Scene first;
+    (void)trial_scene(o, given ? &*given : nullptr, own, objects.front(), o.noises.front(), trial_seed(o.seed, objects.front(), 0),
+                      looks.front(), first);
+    photoreal::check_render(first, {o.render_cache, true});
+  }
   RunControl ctl = target.control;
   if (ctl.jobs == 0) ctl.jobs = o.jobs;
   ExperimentRun result;

@@ -137,19 +137,26 @@ bool povray_available() {
   return false;
 }
 
+void check_render(const vision::Scene& scene, const RenderCache& cache) {
+  if (scene.render.engine != "povray") return;
+  if (cache.dir.empty()) throw io::InputError("render_cache", 0, "the povray engine needs a render cache folder");
+  std::error_code ec;
+  if (fs::exists(cache.dir, ec) && !fs::is_directory(cache.dir, ec))
+    throw io::InputError(cache.dir, 0, "cannot create a render folder in the cache: Not a directory");
+  const std::string key = scene_key(scene);
+  if (fs::is_regular_file(fs::path(cache.dir) / (key + ".png"))) return;
+  if (!cache.may_render) throw io::InputError(cache.dir, 0, fmt::format("render {} is not in the cache, and rendering is off", key));
+  if (!povray_available())
+    throw io::InputError("povray", 0, fmt::format("POV-Ray is not on PATH (Debian: apt-get install povray); the povray "
+                                                  "engine needs it for render {}, which {} does not hold", key, cache.dir));
+}
+
 cv::Mat render(const vision::Scene& scene, const RenderCache& cache) {
   if (scene.render.engine != "povray") return vision::render(scene);
-  if (cache.dir.empty()) throw io::InputError("render_cache", 0, "the povray engine needs a render cache folder");
+  check_render(scene, cache);
   const std::string key = scene_key(scene);
   const fs::path file = fs::path(cache.dir) / (key + ".png");
-  if (!fs::is_regular_file(file)) {
-    if (!cache.may_render)
-      throw io::InputError(cache.dir, 0, fmt::format("render {} is not in the cache, and rendering is off", key));
-    if (!povray_available())
-      throw io::InputError("povray", 0, fmt::format("POV-Ray is not on PATH (Debian: apt-get install povray); the povray "
-                                                    "engine needs it for render {}, which {} does not hold", key, cache.dir));
-    render_into(scene, file, cache.dir);
-  }
+  if (!fs::is_regular_file(file)) render_into(scene, file, cache.dir);
   const Canvas canvas = canvas_of(scene.camera);
   const cv::Mat drawn = vision::read_image(file.string(), vision::ImageMode::colour);
   if (drawn.cols != canvas.width || drawn.rows != canvas.height)

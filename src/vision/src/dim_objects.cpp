@@ -84,6 +84,18 @@ cv::Mat enclosed_regions(const cv::Mat& m, const cv::Mat& edges, const cv::Mat& 
 
 }  // namespace
 
+float mean_brightness(const cv::Mat& bgr, const TableModel& table, int f, const cv::Rect& roi, const cv::Mat& mask) {
+  double sum = 0;
+  int n = 0;
+  for (int y = 0; y < mask.rows; y += 2)
+    for (int x = 0; x < mask.cols; x += 2)
+      if (mask.at<std::uint8_t>(y, x)) {
+        sum += brightness(bgr.ptr<std::uint8_t>(roi.y + y) + 3 * (roi.x + x), table.at((roi.x + x) / f, (roi.y + y) / f));
+        ++n;
+      }
+  return n ? static_cast<float>(sum / n) : 0.f;
+}
+
 std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coarse, const TableModel& table, int f,
                                         const cv::Mat& detected, const cv::Mat& region_cells, const DimObjectParams& p) {
   // The least dimming that is not the table's own variation, and the half
@@ -110,7 +122,8 @@ std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coars
     own = own(cv::Rect(0, 0, roi.width, roi.height)).clone();
     cv::Mat mask = enclosed_regions(m, edges, own, low, p);
     if (cv::countNonZero(mask) < p.min_area_px) continue;
-    out.push_back({roi, std::move(mask)});
+    const float mean = static_cast<float>(cv::mean(m, mask)[0]);
+    out.push_back({roi, std::move(mask), mean});
   }
   return out;
 }

@@ -28,7 +28,11 @@ namespace graspack::vision::detail {
 struct DimObject {
   cv::Rect roi;  ///< in the image
   cv::Mat mask;  ///< CV_8U, roi's size: the object's pixels at half its contrast
+  float brightness = 0;  ///< its mean brightness relative to the table (pixel / table - 1)
 };
+
+/// Mean brightness relative to the table of the pixels of `mask` (region `roi` of the image).
+float mean_brightness(const cv::Mat& bgr, const TableModel& table, int f, const cv::Rect& roi, const cv::Mat& mask);
 
 struct DimObjectParams {
   double dark_threshold = 0.45;  ///< darker than this the colour test finds the object itself

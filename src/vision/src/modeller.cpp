@@ -615,9 +615,13 @@ bool inside_dim_object(const Blobs& blobs, int c, int f, const std::vector<detai
 /// of a white box (a steel object lying against a coloured one is split from
 /// it again by colour, Stage 4) -- unless the object holds most of the
 /// region's surroundings: then it is table, shaded, between the object's
-/// parts (a comb's teeth). Either way it is no object of its own. `mask`
-/// and `roi` grow to hold what joins.
-void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vector<bool>& absorbed, cv::Mat& mask, cv::Rect& roi) {
+/// parts (a comb's teeth), or the object is darker than it (then it is the
+/// shadow a black object casts, partly edged by the object's own step).
+/// Either way it is no object of its own. `mask` and `roi` grow to hold what
+/// joins.
+void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vector<bool>& absorbed, cv::Mat& mask, cv::Rect& roi,
+                           const cv::Mat& bgr, const TableModel& table, int f) {
+  float own = NAN;  // the object's brightness, measured when a dim region first touches it
   const cv::Mat k5 = cv::getStructuringElement(cv::MORPH_ELLIPSE, cv::Size(5, 5));
   for (std::size_t i = 0; i < dims.size(); ++i) {
     const detail::DimObject& d = dims[i];
@@ -628,6 +632,8 @@ void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vect
     const cv::Mat touching = reach & mask(common - roi.tl());
     if (cv::countNonZero(touching) == 0) continue;
     absorbed[i] = true;
+    if (std::isnan(own)) own = detail::mean_brightness(bgr, table, f, roi, mask);
+    if (own < d.brightness) continue;
     cv::Mat ring;
     cv::dilate(d.mask, ring, k5);
     ring &= ~d.mask;
@@ -731,7 +737,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
       detail::follow_thin_parts(bgr, table, t, f, blobs.labels, blobs.stats, foreign, full, mask, roi, now);
       for (std::size_t o = 0; o < now.size(); ++o) joined[o] = joined[o] || now[o];
     }
-    absorb_dim_neighbours(dims, absorbed, mask, roi);
+    absorb_dim_neighbours(dims, absorbed, mask, roi, bgr, table, f);
     if (!p.table_region.empty()) mask &= p.table_region(roi);
     // Stage 4: one blob may be several objects of different colours.
     std::vector<Part> parts;

@@ -43,6 +43,11 @@ struct RenderCache {
 /// missing, fails, or may not run and the render is not cached.
 [[nodiscard]] cv::Mat render(const vision::Scene& scene, const RenderCache& cache);
 
+/// Throws what render() would before it starts POV-Ray: the cache is not a
+/// folder, or the render is missing and POV-Ray cannot be run. For checking
+/// an experiment before any work.
+void check_render(const vision::Scene& scene, const RenderCache& cache);
+
 /// The cache a user's renders go to unless told: $XDG_CACHE_HOME/graspack/renders,
 /// else ~/.cache/graspack/renders, else renders/ in the working directory.
 [[nodiscard]] std::string default_cache_dir();
