@@ -13,7 +13,7 @@ set_property(GLOBAL PROPERTY GRASPACK_COMPONENTS "")
 function(graspack_package_of target out)
   set(map "fmt::fmt=fmt" "CSV::csv=CSV" "glpk::glpk=glpk" "Boost::headers=Boost" "Eigen3::Eigen=Eigen3|NO_MODULE"
           "opencv_core=OpenCV|COMPONENTS|core" "opencv_imgproc=OpenCV|COMPONENTS|imgproc"
-          "opencv_imgcodecs=OpenCV|COMPONENTS|imgcodecs" "nlohmann_json::nlohmann_json=nlohmann_json" "Ceres::ceres=Ceres"
+          "opencv_imgcodecs=OpenCV|COMPONENTS|imgcodecs" "opencv_calib3d=OpenCV|COMPONENTS|calib3d" "nlohmann_json::nlohmann_json=nlohmann_json" "Ceres::ceres=Ceres"
           "CGAL::CGAL=CGAL" "TBB::tbb=TBB" "tomlplusplus::tomlplusplus=tomlplusplus" "CLI11::CLI11=CLI11")
   set(${out} "" PARENT_SCOPE)
   foreach(entry IN LISTS map)
@@ -102,9 +102,9 @@ graspack_module(packing
   PRIVATE_DEPS glpk::glpk)
 graspack_module(vision
   SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/families.cpp vision/src/outline_geometry.cpp vision/src/scene.cpp vision/src/modeller.cpp vision/src/table_model.cpp vision/src/table_region.cpp vision/src/thin_parts.cpp vision/src/dim_objects.cpp vision/src/side_faces.cpp vision/src/model_accuracy.cpp
-          vision/src/outline_io.cpp vision/src/image_io.cpp vision/src/draw.cpp
+          vision/src/outline_io.cpp vision/src/image_io.cpp vision/src/draw.cpp vision/src/calibration.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs graspack::core graspack::io
-  PRIVATE_DEPS nlohmann_json::nlohmann_json)
+  PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_calib3d)
 # photoreal: the povray engine (POV-Ray run as a child process, renders
 # cached by scene key) beside vision's synthetic one.
 graspack_module(photoreal

@@ -38,7 +38,7 @@ add_test(NAME cli.pack COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT
 graspack_test(validation_test SOURCES validation_test.cpp DEPS graspack::validation graspack::instances)
 add_test(NAME cli.validate COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_validate.cmake)
 graspack_test(vision_test SOURCES vision_test.cpp DEPS graspack::vision graspack::instances)
-graspack_test(photoreal_test SOURCES photoreal_test.cpp DEPS graspack::photoreal)
+graspack_test(photoreal_test SOURCES photoreal_test.cpp DEPS graspack::photoreal graspack::grasp)
 graspack_test(grasp_test SOURCES grasp_test.cpp DEPS graspack::grasp)
 graspack_test(evaluate_test SOURCES evaluate_test.cpp DEPS graspack::grasp)
 graspack_test(executor_test SOURCES executor_test.cpp DEPS graspack::executor)

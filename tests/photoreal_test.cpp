@@ -5,6 +5,7 @@
 // except to check that it still draws the same bytes (skipped without it).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgproc.hpp>
@@ -12,7 +13,12 @@
 
 #include "graspack/core/gripper.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/grasp/evaluate.hpp"
+#include "graspack/grasp/grasp_planner.hpp"
+#include "graspack/grasp/target.hpp"
 #include "graspack/photoreal/photoreal.hpp"
+#include "graspack/vision/calibration.hpp"
+#include "graspack/vision/image_io.hpp"
 #include "graspack/vision/model_accuracy.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
@@ -135,6 +141,55 @@ TEST(Photoreal, PovRayDrawsTheCommittedRendersAgain) {
   const std::string key = photoreal::scene_key(s);
   EXPECT_TRUE(file_bytes(dir + "/" + key + ".png") == file_bytes(kCache + "/" + key + ".png")) << "render " << key << " differs";
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+
+namespace {
+
+// Part 4 of issue 43: a photo as a user has it -- a plain PNG and a camera
+// calibrated from chessboard photos (tests/data/photo, made by
+// tests/data/photo/make.py with POV-Ray) -- modelled and grasped, the grasps
+// judged on the scene's exact footprints.
+const std::string kPhoto = std::string(GRASPACK_SOURCE_DIR) + "/tests/data/photo";
+
+std::vector<std::string> board_photos() {
+  std::vector<std::string> out;
+  for (const auto& e : std::filesystem::directory_iterator(kPhoto + "/boards")) out.push_back(e.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+TEST(PhotoEndToEnd, TheCalibratedCameraPutsTheTableWhereItIs) {
+  const vision::Calibration c = vision::calibrate(board_photos(), kPhoto + "/table.png", {9, 6, 20});
+  EXPECT_EQ(c.boards, 18);
+  EXPECT_LT(c.rms_px, 0.3);
+  // Where the photo's objects lie, the calibrated camera maps pixels to the
+  // table within 1.5 mm of the true camera (the scene's).
+  const vision::Scene truth_scene = vision::parse_scene(kPhoto + "/scene.json");
+  for (const vision::TruthObject& t : vision::ground_truth(truth_scene)) {
+    const Eigen::Vector2d px = truth_scene.camera.table_to_pixel({t.x_mm, t.y_mm});
+    EXPECT_LT((c.camera.pixel_to_table(px) - Eigen::Vector2d(t.x_mm, t.y_mm)).norm(), 1.5) << t.name;
+  }
+}
+
+TEST(PhotoEndToEnd, APhotoIsModelledAndGraspedThroughACalibration) {
+  const vision::Calibration c = vision::calibrate(board_photos(), kPhoto + "/table.png", {9, 6, 20});
+  const cv::Mat photo = vision::read_image(kPhoto + "/photo.png", vision::ImageMode::colour);
+  const auto truth = vision::ground_truth(vision::parse_scene(kPhoto + "/scene.json"));
+  const auto models = vision::model_objects(photo, c.camera);
+  const auto planner = grasp::make_grasp_planner("antipodal");
+  std::vector<int> grasped(truth.size(), 0);
+  for (std::size_t m = 0; m < models.size(); ++m) {
+    if (models[m].occluded || models[m].touches_border) continue;
+    const int shown = vision::shown_truth(models[m], truth, c.camera);
+    if (shown < 0) continue;
+    const grasp::PlanResult plan = planner->plan(models[m], grasp::obstacles_for(models, m), c.camera, core::Gripper{});
+    if (plan.status != grasp::PlanStatus::ok) continue;
+    const grasp::Evaluation ev = grasp::evaluate_grasp(plan.grasps.front(), truth, shown, core::Gripper{});
+    grasped[static_cast<std::size_t>(shown)] += ev.outcome == grasp::Outcome::success;
+  }
+  for (std::size_t i = 0; i < truth.size(); ++i) EXPECT_EQ(grasped[i], 1) << truth[i].name << " (a " << i << ")";
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 # libraries (src/experiment runs experiments). The command is a library too
 # (graspack::cli, graspack/app/cli.hpp), so a program of one's own can
 # register its algorithms and then run graspack's command line with them.
-add_library(graspack_cli STATIC cli.cpp cmd_generate.cpp cmd_paper.cpp cmd_pack.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp
+add_library(graspack_cli STATIC cli.cpp cmd_generate.cpp cmd_paper.cpp cmd_pack.cpp cmd_run.cpp cmd_validate.cpp cmd_render.cpp cmd_calibrate.cpp
             cmd_kind.cpp cmd_regress.cpp cmd_merge.cpp cmd_compare.cpp cmd_list.cpp checks.cpp key_options.cpp)
 add_library(graspack::cli ALIAS graspack_cli)
 set_target_properties(graspack_cli PROPERTIES EXPORT_NAME cli POSITION_INDEPENDENT_CODE ON)

@@ -46,6 +46,7 @@ void add_commands(CLI::App& app, Commands& c) {
     reg(kind.name, kind.summary, [&](CLI::App& sub) { return kind.name == "pack" ? add_pack(sub) : add_kind(sub, kind); });
   reg("validate", "Check saved layouts exactly (CGAL): containment, overlaps, jaw zones, free regions", add_validate);
   reg("render", "Render a synthetic camera scene and write its ground truth", add_render);
+  reg("calibrate", "Calibrate the camera from chessboard photos: the camera JSON that --camera reads", add_calibrate);
   reg("regress", "Compare the stored regression instances with their expected results", add_regress);
   reg("run", "Run one experiment defined in a TOML file under experiments/", add_run);
   reg("merge", "Join the shard CSVs of one experiment into the CSV of an unsharded run", add_merge);

@@ -39,6 +39,7 @@ Runner add_pack(CLI::App& app);
 Runner add_run(CLI::App& app);
 Runner add_validate(CLI::App& app);
 Runner add_render(CLI::App& app);
+Runner add_calibrate(CLI::App& app);
 Runner add_regress(CLI::App& app);
 Runner add_merge(CLI::App& app);
 Runner add_compare(CLI::App& app);

@@ -73,7 +73,19 @@ std::string table_texture(const vision::Scene& scene, core::SplitMix64& rng) {
   return fmt::format("pigment {{ {} }} normal {{ granite 0.04 scale 12 {} }} {}", srgb(c), place, matte);
 }
 
+/// Black and white squares from the corner of the footprint's box, turned
+/// and moved with the object (POV-Ray turns about its y axis the other way).
+std::string chessboard_texture(const vision::SceneObject& o) {
+  double x0 = 1e18, y0 = 1e18;
+  for (const auto& p : vision::make_shape(o.spec).parts)
+    for (const auto& v : p) x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y());
+  return fmt::format("pigment {{ checker color rgb 0.02 color rgb 0.85 scale {:.4f} translate <{:.4f}, 0, {:.4f}> "
+                     "rotate <0, {:.6f}, 0> translate <{:.4f}, 0, {:.4f}> }} finish {{ ambient 0 diffuse 0.85 }}",
+                     o.square_mm, x0, y0, -o.theta * 180 / M_PI, o.x_mm, o.y_mm);
+}
+
 std::string material_texture(const vision::SceneObject& o, const std::array<int, 3>& colour, core::SplitMix64& rng) {
+  if (o.material == "chessboard") return chessboard_texture(o);
   if (o.material == "metal")
     return "pigment { srgb <0.78, 0.78, 0.80> } normal { bumps 0.04 scale <30, 0.2, 0.2> } "
            "finish { ambient 0 diffuse 0.12 specular 0.9 roughness 0.004 metallic brilliance 3 reflection { 0.55 metallic } }";

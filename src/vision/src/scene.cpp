@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <stdexcept>
+#include <Eigen/LU>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
@@ -309,9 +310,36 @@ std::array<int, 3> colour(const json& j, const std::string& src, const std::stri
   return c;
 }
 
+/// A general pose: "rotation" (world to camera, 3 rows of 3) and
+/// "centre_mm" [x, y, z], as graspack calibrate writes them.
+Camera posed_camera(const json& c, const Intrinsics& k, const std::string& src, const std::string& path) {
+  for (const char* key : {"height_mm", "x_mm", "y_mm", "yaw", "tilt"})
+    if (c.contains(key)) bad(src, fmt::format("{}: give '{}' or 'rotation' and 'centre_mm', not both", path, key));
+  if (!c.contains("rotation") || !c.contains("centre_mm")) bad(src, path + ": 'rotation' and 'centre_mm' go together");
+  const json& r = c["rotation"];
+  const json& t = c["centre_mm"];
+  Eigen::Matrix3d R;
+  bool ok = r.is_array() && r.size() == 3 && t.is_array() && t.size() == 3;
+  for (std::size_t i = 0; ok && i < 3; ++i) {
+    ok = r[i].is_array() && r[i].size() == 3 && t[i].is_number() && std::isfinite(t[i].get<double>());
+    for (std::size_t j = 0; ok && j < 3; ++j) {
+      ok = r[i][j].is_number() && std::isfinite(r[i][j].get<double>());
+      if (ok) R(static_cast<int>(i), static_cast<int>(j)) = r[i][j].get<double>();
+    }
+  }
+  if (!ok) bad(src, path + ": 'rotation' is 3 rows of 3 numbers, 'centre_mm' 3 numbers");
+  if (!(R * R.transpose()).isApprox(Eigen::Matrix3d::Identity(), 1e-6) || !(R.determinant() > 0))
+    bad(src, path + ".rotation: not a rotation (its rows must be orthonormal and right-handed)");
+  const Eigen::Vector3d C(t[0].get<double>(), t[1].get<double>(), t[2].get<double>());
+  if (!(C.z() > 0)) bad(src, path + ".centre_mm: the camera must be above the table (z > 0)");
+  if (!(R.row(2).z() < 0)) bad(src, path + ".rotation: the camera must look down at the table");
+  return Camera(k, R, C);
+}
+
 Camera camera_from_json(const json& c, const std::string& src, const std::string& path, int width, int height) {
   if (!c.is_object()) bad(src, path + ": expected an object");
-  only(c, {"height_mm", "x_mm", "y_mm", "yaw", "tilt", "width", "height", "fx", "fy", "cx", "cy", "k1", "k2"}, src, path);
+  only(c, {"height_mm", "x_mm", "y_mm", "yaw", "tilt", "rotation", "centre_mm", "width", "height", "fx", "fy", "cx", "cy", "k1",
+           "k2", "rms_px", "boards"}, src, path);
   Intrinsics k;
   k.width = static_cast<int>(number(c, "width", width, kMinImageSide, kMaxImageSide, src, path));
   k.height = static_cast<int>(number(c, "height", height, kMinImageSide, kMaxImageSide, src, path));
@@ -321,6 +349,7 @@ Camera camera_from_json(const json& c, const std::string& src, const std::string
   k.cy = number(c, "cy", (k.height - 1) / 2.0, -1e4, 1e4, src, path);
   k.k1 = number(c, "k1", 0, -1, 1, src, path);
   k.k2 = number(c, "k2", 0, -1, 1, src, path);
+  if (c.contains("rotation") || c.contains("centre_mm")) return posed_camera(c, k, src, path);
   return Camera::looking_down(number(c, "height_mm", 500, 50, 5000, src, path), number(c, "x_mm", 0, -1e4, 1e4, src, path),
                               number(c, "y_mm", 0, -1e4, 1e4, src, path), number(c, "yaw", 0, -10, 10, src, path), k,
                               number(c, "tilt", 0, -1.3, 1.3, src, path));
@@ -440,7 +469,7 @@ ShapeSpec own_footprint(const json& o, const std::string& src, const std::string
 SceneObject object_of(const json& o, const std::string& src, const std::string& path, std::size_t i) {
   if (!o.is_object()) bad(src, path + ": expected an object");
   only(o, {"shape", "x_mm", "y_mm", "theta", "width_mm", "height_mm", "radius_mm", "seed", "colour", "points_mm", "holes_mm",
-           "file", "mask", "length_mm", "material", "thickness_mm"},
+           "file", "mask", "length_mm", "material", "thickness_mm", "square_mm"},
        src, path);
   if (!o.contains("shape") || !o["shape"].is_string()) bad(src, path + ".shape: expected a shape name");
   SceneObject so;
@@ -465,8 +494,12 @@ SceneObject object_of(const json& o, const std::string& src, const std::string& 
   so.spec.seed = o.contains("seed") && o["seed"].is_number_unsigned()
                      ? o["seed"].get<std::uint64_t>()
                      : static_cast<std::uint64_t>(number(o, "seed", static_cast<double>(i), 0, 1e15, src, path));
-  so.material = one_of(o, "material", so.material, material_names(), src, path);
-  so.thickness_mm = number(o, "thickness_mm", so.thickness_mm, 0.5, 500, src, path);
+  std::vector<std::string> materials = material_names();
+  materials.push_back("chessboard");
+  so.material = one_of(o, "material", so.material, materials, src, path);
+  so.square_mm = number(o, "square_mm", so.square_mm, 1, 200, src, path);
+  if (o.contains("square_mm") && so.material != "chessboard") bad(src, path + ".square_mm: only for material \"chessboard\"");
+  so.thickness_mm = number(o, "thickness_mm", so.thickness_mm, 0.1, 500, src, path);
   if (o.contains("colour")) {
     so.colour = colour(o["colour"], src, path + ".colour");
     so.has_colour = true;
@@ -549,6 +582,15 @@ nlohmann::ordered_json spec_json(const Scene& scene) {
                     {"cx", k.cx},                             {"cy", k.cy},
                     {"k1", k.k1},                             {"k2", k.k2}};
   if (scene.camera.tilt() != 0) spec["camera"]["tilt"] = scene.camera.tilt();
+  const Camera same = Camera::looking_down(scene.camera.centre().z(), scene.camera.centre().x(), scene.camera.centre().y(),
+                                           std::atan2(R(0, 1), R(0, 0)), k, scene.camera.tilt());
+  if (!same.rotation().isApprox(R, 1e-12)) {  // a general pose (a calibrated camera): rotation and centre
+    for (const char* key : {"height_mm", "x_mm", "y_mm", "yaw", "tilt"}) spec["camera"].erase(key);
+    nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+    for (int i = 0; i < 3; ++i) rows.push_back({R(i, 0), R(i, 1), R(i, 2)});
+    spec["camera"]["rotation"] = rows;
+    spec["camera"]["centre_mm"] = {scene.camera.centre().x(), scene.camera.centre().y(), scene.camera.centre().z()};
+  }
   spec["render"] = {{"noise", r.noise}, {"blur", r.blur}, {"illumination", r.illumination},
                     {"table_texture", r.table_texture}, {"object_texture", r.object_texture}, {"shadow", r.shadow},
                     {"shadow_strength", r.shadow_strength}, {"shadow_offset_mm", r.shadow_offset_mm},
@@ -576,6 +618,7 @@ nlohmann::ordered_json spec_json(const Scene& scene) {
     if (so.has_colour) o["colour"] = so.colour;
     if (so.material != "matte") o["material"] = so.material;
     if (so.thickness_mm != 20) o["thickness_mm"] = so.thickness_mm;
+    if (so.material == "chessboard") o["square_mm"] = so.square_mm;
     sobjs.push_back(o);
   }
   spec["objects"] = sobjs;

@@ -40,7 +40,9 @@ const std::vector<std::string>& render_engines();
 /// (the colour of the scene's first object, halfway to grey).
 const std::vector<std::string>& table_finishes();
 /// matte (painted plastic), metal (polished steel: reflections and
-/// highlights), wood, paper (white, thin).
+/// highlights), wood, paper (white, thin): what objects are made of. The
+/// scene reader also takes "chessboard", a calibration target: black and
+/// white squares of square_mm from the corner of the footprint's box.
 const std::vector<std::string>& material_names();
 
 struct SceneObject {
@@ -53,6 +55,7 @@ struct SceneObject {
   /// draws the footprint alone.
   std::string material = "matte";
   double thickness_mm = 20;
+  double square_mm = 20;  ///< the chessboard's squares
 };
 
 struct Scene {
