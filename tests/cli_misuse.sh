@@ -217,9 +217,9 @@ expect_error "^graspack: error: --engine: unknown engine 'blender'" "$GP" grasp 
 expect_error "^graspack: error: --scene: scene.objects\[0\].material: expected one of matte, metal, wood, paper, chessboard$" "$GP" render --scene '{"objects": [{"shape": "box", "material": "gold"}]}' --out pov.png
 expect_error "^graspack: error: --scene: scene.camera.tilt: 2 is outside -1.3..1.3$" "$GP" render --scene '{"camera": {"tilt": 2}, "objects": [{"shape": "box"}]}' --out pov.png
 # graspack calibrate: too few boards, no board on the table, a bad pattern, a pose given twice.
-mkdir -p twoboards && cp "$SRC/tests/data/photo/boards/b0.jpg" "$SRC/tests/data/photo/boards/b1.jpg" twoboards/
-expect_error "^graspack: error: --boards: too few boards: a 9 x 6 board found in 2 of 2 photos, at least 3 needed$" "$GP" calibrate --boards twoboards --table "$SRC/tests/data/photo/table.png" --out cam.json
-expect_error "^graspack: error: .*photo.png: no 9 x 6 board found on the table$" "$GP" calibrate --boards "$SRC/tests/data/photo/boards" --table "$SRC/tests/data/photo/photo.png" --out cam.json
+mkdir -p twoboards && cp "$SRC/instances/photo/boards/b0.jpg" "$SRC/instances/photo/boards/b1.jpg" twoboards/
+expect_error "^graspack: error: --boards: too few boards: a 9 x 6 board found in 2 of 2 photos, at least 3 needed$" "$GP" calibrate --boards twoboards --table "$SRC/instances/photo/table.png" --out cam.json
+expect_error "^graspack: error: .*photo.png: no 9 x 6 board found on the table$" "$GP" calibrate --boards "$SRC/instances/photo/boards" --table "$SRC/instances/photo/photo.png" --out cam.json
 expect_error "^graspack: error: --inner: '8x6': at least 3 x 3 inner corners, one count odd and one even" "$GP" calibrate --boards twoboards --table photo.png --inner 8x6 --out cam.json
 expect_error "^graspack: error: --boards: 's.csv' is not a folder$" "$GP" calibrate --boards s.csv --table photo.png --out cam.json
 expect_error "^graspack: error: --camera: camera: give 'yaw' or 'rotation' and 'centre_mm', not both$" "$GP" grasp --image photo.png --camera '{"yaw": 1, "rotation": [[1,0,0],[0,-1,0],[0,0,-1]], "centre_mm": [0,0,500]}' --out cam.csv

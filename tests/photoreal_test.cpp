@@ -148,10 +148,10 @@ TEST(Photoreal, PovRayDrawsTheCommittedRendersAgain) {
 namespace {
 
 // Part 4 of issue 43: a photo as a user has it -- a plain PNG and a camera
-// calibrated from chessboard photos (tests/data/photo, made by
-// tests/data/photo/make.py with POV-Ray) -- modelled and grasped, the grasps
+// calibrated from chessboard photos (instances/photo, made by
+// instances/photo/make.py with POV-Ray) -- modelled and grasped, the grasps
 // judged on the scene's exact footprints.
-const std::string kPhoto = std::string(GRASPACK_SOURCE_DIR) + "/tests/data/photo";
+const std::string kPhoto = std::string(GRASPACK_SOURCE_DIR) + "/instances/photo";
 
 std::vector<std::string> board_photos() {
   std::vector<std::string> out;

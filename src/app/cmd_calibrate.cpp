@@ -69,7 +69,8 @@ Runner add_calibrate(CLI::App& app) {
       "camera's working pose. The table's frame is that board's: the origin at its first inner corner, beside a\n"
       "black corner square; x along its rows of --inner's first count; z up.\n"
       "Example:\n"
-      "  graspack calibrate --boards boards/ --table table.png --inner 9x6 --square-mm 20 --out camera.json");
+      "  graspack calibrate --boards instances/photo/boards --table instances/photo/table.png --inner 9x6 --square-mm 20 --out camera.json\n"
+      "  graspack grasp --image instances/photo/photo.png --camera camera.json --out photo_grasps.csv");
   app.add_option("--boards", o->boards, "Folder of photos of the board in several poses")->required();
   app.add_option("--table", o->table, "Photo of the board lying on the table")->required();
   app.add_option("--inner", o->inner, "Inner corners COLSxROWS (one odd, one even)")->capture_default_str();

@@ -1,10 +1,10 @@
 #!/usr/bin/python3
-"""Makes tests/data/photo: chessboard photos, a photo of the board on the
+"""Makes instances/photo: chessboard photos, a photo of the board on the
 table and a photo of four objects, rendered by graspack's povray engine
 through one camera with lens distortion (k1 -0.08, k2 0.02). The boards are
 stored as JPEG (quality 92, Pillow), as a camera gives them.
 
-    tests/data/photo/make.py GRASPACK_BINARY
+    instances/photo/make.py GRASPACK_BINARY
 
 The table board's canonical corner (beside a black corner square; see
 graspack calibrate --help) lies at the table's origin, its rows along +x, so
