@@ -3,7 +3,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 
 #include "commands.hpp"
 #include "graspack/io/atomic_file.hpp"
@@ -33,10 +32,16 @@ std::vector<std::string> photos_in(const std::string& dir) {
 }
 
 vision::BoardSpec board_of(const CalibrateOptions& o) {
-  std::smatch m;
-  static const std::regex kInner("^([0-9]{1,2})x([0-9]{1,2})$");
-  if (!std::regex_match(o.inner, m, kInner)) throw io::InputError("--inner", 0, fmt::format("'{}': expected COLSxROWS, as 9x6", o.inner));
-  vision::BoardSpec b{std::stoi(m[1]), std::stoi(m[2]), o.square_mm};
+  // COLSxROWS, each one or two digits.
+  const std::size_t x = o.inner.find('x');
+  const auto count = [&](std::size_t from, std::size_t to) {
+    const std::string d = o.inner.substr(from, to - from);
+    if (d.empty() || d.size() > 2 || d.find_first_not_of("0123456789") != std::string::npos)
+      throw io::InputError("--inner", 0, fmt::format("'{}': expected COLSxROWS, as 9x6", o.inner));
+    return std::stoi(d);
+  };
+  if (x == std::string::npos) throw io::InputError("--inner", 0, fmt::format("'{}': expected COLSxROWS, as 9x6", o.inner));
+  vision::BoardSpec b{count(0, x), count(x + 1, o.inner.size()), o.square_mm};
   if (b.cols < 3 || b.rows < 3 || (b.cols + b.rows) % 2 == 0)
     throw io::InputError("--inner", 0, fmt::format("'{}': at least 3 x 3 inner corners, one count odd and one even (so the "
                                                    "board's corners tell its two ends apart)", o.inner));
