@@ -115,11 +115,13 @@ std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coars
     const cv::Mat m = brightness_field(bgr, table, f, roi);
     const cv::Mat edges = step_edges(m, low / 4, p.sharp_ratio);
     // This component's cells at full resolution.
-    cv::Mat own_cells = labels(cv::Rect(roi.x / f, roi.y / f, (roi.width + f - 1) / f, (roi.height + f - 1) / f) &
-                               cv::Rect(0, 0, labels.cols, labels.rows)) == i;
-    cv::Mat own;
-    cv::resize(own_cells, own, cv::Size(own_cells.cols * f, own_cells.rows * f), 0, 0, cv::INTER_NEAREST);
-    own = own(cv::Rect(0, 0, roi.width, roi.height)).clone();
+    // (The cells cover the image only to a multiple of f: pixels past them belong to no cell.)
+    cv::Mat own = cv::Mat::zeros(roi.size(), CV_8U);
+    for (int y = 0; y < roi.height; ++y)
+      for (int x = 0; x < roi.width; ++x) {
+        const int cx = (roi.x + x) / f, cy = (roi.y + y) / f;
+        if (cx < labels.cols && cy < labels.rows && labels.at<int>(cy, cx) == i) own.at<std::uint8_t>(y, x) = 255;
+      }
     cv::Mat mask = enclosed_regions(m, edges, own, low, p);
     if (cv::countNonZero(mask) < p.min_area_px) continue;
     const float mean = static_cast<float>(cv::mean(m, mask)[0]);
