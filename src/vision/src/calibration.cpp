@@ -4,7 +4,9 @@
 
 #include <cmath>
 #include <nlohmann/json.hpp>
+#include <Eigen/Core>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "graspack/io/error.hpp"
@@ -23,14 +25,13 @@ std::vector<cv::Point2f> board_corners(const cv::Mat& grey, const BoardSpec& b) 
                    cv::TermCriteria(cv::TermCriteria::EPS + cv::TermCriteria::COUNT, 60, 1e-4));
   // The square beyond the first corner, diagonally away from the board:
   // black in the canonical order, white when the order runs from the far corner.
-  const cv::Point2f first = c.front(), diagonal = c[static_cast<std::size_t>(b.cols) + 1];
-  const cv::Point2f beyond = first + 0.5f * (first - diagonal);
-  const int x = std::clamp(static_cast<int>(std::lround(beyond.x)), 0, grey.cols - 1);
-  const int y = std::clamp(static_cast<int>(std::lround(beyond.y)), 0, grey.rows - 1);
-  const cv::Point2f opposite_beyond = c.back() + 0.5f * (c.back() - c[c.size() - static_cast<std::size_t>(b.cols) - 2]);
-  const int ox = std::clamp(static_cast<int>(std::lround(opposite_beyond.x)), 0, grey.cols - 1);
-  const int oy = std::clamp(static_cast<int>(std::lround(opposite_beyond.y)), 0, grey.rows - 1);
-  if (grey.at<std::uint8_t>(y, x) > grey.at<std::uint8_t>(oy, ox)) std::reverse(c.begin(), c.end());
+  const auto beyond = [&](const cv::Point2f& corner, const cv::Point2f& diagonal) {
+    const cv::Point2f p = corner + 0.5f * (corner - diagonal);
+    return grey.at<std::uint8_t>(std::clamp(static_cast<int>(std::lround(p.y)), 0, grey.rows - 1),
+                                 std::clamp(static_cast<int>(std::lround(p.x)), 0, grey.cols - 1));
+  };
+  const std::size_t step = static_cast<std::size_t>(b.cols) + 1;
+  if (beyond(c.front(), c[step]) > beyond(c.back(), c[c.size() - 1 - step])) std::reverse(c.begin(), c.end());
   return c;
 }
 
@@ -66,10 +67,8 @@ Camera posed(const Intrinsics& k, const cv::Mat& K, const cv::Mat& dist, std::ve
     cv::Rodrigues(rvec, Rm);
     Eigen::Matrix3d R;
     Eigen::Vector3d t;
-    for (int i = 0; i < 3; ++i) {
-      t(i) = tvec.at<double>(i);
-      for (int j = 0; j < 3; ++j) R(i, j) = Rm.at<double>(i, j);
-    }
+    cv::cv2eigen(Rm, R);
+    cv::cv2eigen(tvec, t);
     const Eigen::Vector3d C = -R.transpose() * t;
     if (C.z() > 0) {
       // Looking along the table (its normal more than 80 deg from the optical axis) is no pose to plan from.
