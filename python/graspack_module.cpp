@@ -484,7 +484,8 @@ PYBIND11_MODULE(_graspack, m) {
         return a;
       }, "(N, 2) outline pixels x, y")
       .def_readonly("occluded", &vision::ObjectModel::occluded)
-      .def_readonly("touches_border", &vision::ObjectModel::touches_border);
+      .def_readonly("touches_border", &vision::ObjectModel::touches_border)
+      .def_readonly("height_mm", &vision::ObjectModel::height_mm);
 
   m.def(
       "model",
@@ -507,13 +508,13 @@ PYBIND11_MODULE(_graspack, m) {
           const vision::ObjectModel& model = object.cast<const vision::ObjectModel&>();
           const vision::Camera cam = camera_of(camera, 0, 0);
           py::gil_scoped_release release;
-          r = p->plan(model, {}, cam, g);
+          r = p->plan(model, {}, vision::camera_for(model, cam), g);
         } else {
           const cv::Mat img = image_of(object.cast<py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>>());
           const vision::Camera cam = camera_of(camera, img.cols, img.rows);
           py::gil_scoped_release release;
           const auto models = vision::model_objects(img, cam);
-          if (const auto t = grasp::choose_target(models)) r = p->plan(models[t->model], t->obstacles, cam, g);
+          if (const auto t = grasp::choose_target(models)) r = p->plan(models[t->model], t->obstacles, vision::camera_for(models[t->model], cam), g);
         }
         py::dict out;
         out["status"] = std::string(grasp::name(r.status));

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
+#include <unistd.h>
 
 #include "graspack/core/gripper.hpp"
 #include "graspack/io/error.hpp"
@@ -46,6 +47,14 @@ vision::Scene one_object(const std::string& shape, double x, double y, double th
 vision::Scene thin_box() { return one_object("box", 35, -20, 0.35, 2); }
 // A 20 mm rattle far from the camera's axis: its side faces show.
 vision::Scene thick_rattle() { return one_object("rattle", 95, 55, 0.9, 20); }
+// A 30 mm remote control under a camera tilted 25 degrees: its top is seen
+// 10 mm from its footprint.
+vision::Scene tilted_remote() {
+  vision::Scene s = one_object("remote_control", 30, -40, 2.6, 30);
+  const double tilt = 25 * CV_PI / 180;
+  s.camera = vision::Camera::looking_down(500, 0, 500 * std::tan(tilt), 0, {}, tilt);
+  return s;
+}
 // The thin box near a corner under a strong barrel distortion.
 vision::Scene distorted_box() {
   vision::Scene s = one_object("box", -150, 95, -0.5, 2);
@@ -111,30 +120,53 @@ TEST(Photoreal, TheLensDistortionIsTheCamerasOwn) {
   EXPECT_LT(e.angle_deg, 1.0);
 }
 
-TEST(Photoreal, AThickObjectsSideFacesStayWithIt) {
-  // Seen off its axis, a 20 mm object shows a shaded side: one model, and
-  // no part of the footprint lies further outside it than the clearance the
-  // planner leaves beside each jaw (so a jaw kept clear of the model misses
-  // the object).
-  const vision::Scene s = thick_rattle();
+/// The largest distance (mm) by which a footprint vertex lies outside the
+/// model's outline seen at its height.
+double footprint_outside_mm(const vision::ObjectModel& m, const vision::TruthObject& t, const vision::Camera& cam) {
+  const vision::Camera seen = vision::camera_for(m, cam);
+  std::vector<cv::Point2f> outline;
+  for (const cv::Point& p : m.contour) {
+    const Eigen::Vector2d v = seen.pixel_to_table({p.x, p.y});
+    outline.emplace_back(static_cast<float>(v.x()), static_cast<float>(v.y()));
+  }
+  double worst = 0;
+  for (const auto& part : t.parts)
+    for (const auto& v : part)
+      worst = std::max(worst, -cv::pointPolygonTest(outline, cv::Point2f(static_cast<float>(v.x()), static_cast<float>(v.y())), true));
+  return worst;
+}
+
+/// A thick object is one model, and a jaw kept clear of it by the
+/// planner's clearance misses the object: its outline, seen at the height
+/// the modeller found (or at the table when it found none), covers the
+/// footprint.
+std::vector<vision::ObjectModel> expect_one_covering_model(const vision::Scene& s) {
   const cv::Mat img = photoreal::render(s, {kCache, false});
   const auto models = vision::model_objects(img, s.camera);
-  ASSERT_EQ(models.size(), 1u);
-  const double clearance_px = core::Gripper{}.jaw_clearance_mm / s.camera.mm_per_pixel();
-  double worst = 0;
-  const auto truth = vision::ground_truth(s);
-  for (const auto& part : truth[0].parts)
-    for (const auto& v : part) {
-      const Eigen::Vector2d px = s.camera.table_to_pixel(v);
-      const cv::Point2f p(static_cast<float>(px.x()), static_cast<float>(px.y()));
-      worst = std::max(worst, -cv::pointPolygonTest(models[0].contour, p, true));
-    }
-  EXPECT_LT(worst, clearance_px) << "a footprint point lies " << worst << " px outside the model";
+  EXPECT_EQ(models.size(), 1u);
+  if (!models.empty()) {
+    EXPECT_LT(footprint_outside_mm(models[0], vision::ground_truth(s)[0], s.camera), core::Gripper{}.jaw_clearance_mm);
+  }
+  return models;
+}
+
+TEST(Photoreal, AThickObjectsSideFacesStayWithIt) { expect_one_covering_model(thick_rattle()); }
+
+TEST(Photoreal, AnObliqueViewOfAThickObjectIsSeenAtItsHeight) {
+  // Seen at the table, its top would lie 10 mm off the footprint.
+  const vision::Scene s = tilted_remote();
+  const auto models = expect_one_covering_model(s);
+  ASSERT_FALSE(models.empty());
+  const vision::TruthObject t = vision::ground_truth(s)[0];
+  EXPECT_NEAR(models[0].height_mm, 30, 3);
+  EXPECT_GT(vision::outline_iou(models[0], t, s.camera), 0.9);
+  EXPECT_LT(vision::compare_box(models[0].box_mm, t).centre_mm, 1.5);
 }
 
 TEST(Photoreal, PovRayDrawsTheCommittedRendersAgain) {
   if (!photoreal::povray_available()) GTEST_SKIP() << "povray is not on PATH";
-  const std::string dir = testing::TempDir() + "/graspack_renders";
+  // A folder of this process's own: two test runs at once must not share it.
+  const std::string dir = testing::TempDir() + "/graspack_renders_" + std::to_string(::getpid());
   std::filesystem::remove_all(dir);
   const vision::Scene s = thin_box();
   (void)photoreal::render(s, {dir, true});

@@ -169,9 +169,9 @@ class TidyRun {
       record_unmoved(st);
       return true;
     }
-    grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, view->scene.camera, pick_gripper_);
+    grasp::PlanResult plan = planner_->plan(model, chosen.obstacles, vision::camera_for(model, view->scene.camera), pick_gripper_);
     if (plan.status != grasp::PlanStatus::ok && picks_open_wider())
-      plan = planner_->plan(model, chosen.obstacles, view->scene.camera, p_.gripper);
+      plan = planner_->plan(model, chosen.obstacles, vision::camera_for(model, view->scene.camera), p_.gripper);
     st.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     if (keep_images_ && plan.status == grasp::PlanStatus::ok) grasp::draw_grasp(res_.step_images.back().image, plan.grasps.front());
     if (plan.status != grasp::PlanStatus::ok) {
@@ -387,7 +387,8 @@ class TidyRun {
                                                                        std::size_t m, std::size_t slot) const {
     if (zone_places_[slot].length_mm > 0)
       return {grasp::PlanStatus::ok, {grasp_at_zones(models[m].box_mm, zone_places_[slot], p_.gripper, observe_.square_ratio)}};
-    grasp::PlanResult rp = planner_->plan(models[m], grasp::obstacles_for(models, m, true), res_.tray_scene.camera, p_.gripper);
+    grasp::PlanResult rp = planner_->plan(models[m], grasp::obstacles_for(models, m, true),
+                                              vision::camera_for(models[m], res_.tray_scene.camera), p_.gripper);
     return {rp.status, std::move(rp.grasps)};
   }
 
@@ -602,7 +603,7 @@ class TidyRun {
     // (Not from zones at one place: the tray keeps room there for the gripper's own clearance only.)
     if (picks_open_wider() && zone_places_[slot].length_mm <= 0) {
       const auto rp = planner_->plan(model, grasp::obstacles_for(lk.models, static_cast<std::size_t>(m), true),
-                                     res_.tray_scene.camera, pick_gripper_);
+                                     vision::camera_for(model, res_.tray_scene.camera), pick_gripper_);
       if (rp.status == grasp::PlanStatus::ok) wide = rp.grasps;
     }
     const std::vector<grasp::Grasp>& ranked = wide.empty() ? lk.regrasps[slot] : wide;

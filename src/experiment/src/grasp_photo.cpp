@@ -61,7 +61,7 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
     for (std::size_t m = 0; m < models.size(); ++m) {
       if (models[m].occluded || models[m].touches_border) continue;
       const bool is_top = top && top->model == m;
-      const grasp::PlanResult plan = made[p]->plan(models[m], grasp::obstacles_for(models, m), cam, o.gripper);
+      const grasp::PlanResult plan = made[p]->plan(models[m], grasp::obstacles_for(models, m), vision::camera_for(models[m], cam), o.gripper);
       if (p == 0) {
         grasp::draw_box(drawing, models[m].box_px);
         if (!plan.grasps.empty()) {

@@ -120,10 +120,11 @@ struct Row {
   double plan_ms = 0, model_ms = 0;
   grasp::PlanTimings timings;
   // Under the povray engine: the look of the scene, and the modeller on the
-  // target (outline IoU, box centre and angle errors; NaN when it was missed).
+  // target (outline IoU, box centre and angle errors, the height its top
+  // was seen at; NaN when it was missed).
   std::string material, table;
   double tilt_deg = 0;
-  double iou = NAN, model_centre_err = NAN, model_angle_err = NAN;
+  double iou = NAN, model_centre_err = NAN, model_angle_err = NAN, model_height = NAN;
   cv::Mat image;
   std::vector<vision::ObjectModel> models;  // kept for drawing only
 };
@@ -195,6 +196,7 @@ void judge_model(const vision::ObjectModel& model, const std::vector<vision::Tru
   const vision::BoxError e = vision::compare_box(model.box_mm, t);
   r.model_centre_err = e.centre_mm;
   r.model_angle_err = e.angle_deg;
+  r.model_height = model.height_mm;
 }
 
 /// A trial's scene, dressed in its look; returns the target's index.
@@ -251,7 +253,7 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   const vision::ObjectModel& model = models[t->model];
   if (!look.material.empty()) judge_model(model, truth, target, scene.camera, r);
   const auto t2 = Clock::now();
-  const grasp::PlanResult plan = planners.main->plan(model, t->obstacles, scene.camera, o.gripper);
+  const grasp::PlanResult plan = planners.main->plan(model, t->obstacles, vision::camera_for(model, scene.camera), o.gripper);
   r.plan_ms = std::chrono::duration<double, std::milli>(Clock::now() - t2).count() + r.model_ms;
   r.timings = plan.timings;
   r.status = plan.status;
@@ -267,7 +269,7 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   if (truth[static_cast<std::size_t>(target)].straight_sides) r.yaw_err = cr.yaw_err_deg;
   // The same pair without the Ceres refinement, for its effect (Hough planner only).
   if (!planners.unrefined) return r;
-  const grasp::PlanResult plan_raw = planners.unrefined->plan(model, t->obstacles, scene.camera, o.gripper);
+  const grasp::PlanResult plan_raw = planners.unrefined->plan(model, t->obstacles, vision::camera_for(model, scene.camera), o.gripper);
   if (plan_raw.status == grasp::PlanStatus::ok) {
     const grasp::Grasp& g0 = plan_raw.grasps.front();
     const grasp::Evaluation ev0 = grasp::evaluate_grasp(g0, truth, target, o.gripper);
@@ -363,6 +365,8 @@ std::vector<Column<Row>> look_columns() {
        [](Row& r, std::string_view v) { r.model_centre_err = read_number(v); }},
       {"model_angle_err_deg", [](const Row& r) { return num(r.model_angle_err); },
        [](Row& r, std::string_view v) { r.model_angle_err = read_number(v); }},
+      {"model_height_mm", [](const Row& r) { return num(r.model_height); },
+       [](Row& r, std::string_view v) { r.model_height = read_number(v); }},
   };
 }
 
@@ -434,11 +438,11 @@ std::string look_table(const std::vector<Row>& rows, const std::vector<std::stri
   };
   std::string out = fmt::format("{:<12}{:<14}{:>5}{:>7}", "material", "table", "tilt", "trials");
   for (const std::string& p : planners) out += fmt::format("{:>{}}", p, std::max<std::size_t>(10, p.size() + 2));
-  out += fmt::format("{:>8}{:>7}{:>7}{:>11}{:>10}\n", "bound", "found", "IoU", "centre mm", "angle deg");
+  out += fmt::format("{:>8}{:>7}{:>7}{:>11}{:>10}{:>11}\n", "bound", "found", "IoU", "centre mm", "angle deg", "height mm");
   const auto line = [&](const std::string& m, const std::string& t, const std::string& tilt, const auto& keep) {
     std::vector<int> ok(planners.size(), 0);
     int n = 0, graspable = 0, found = 0;
-    std::vector<double> iou, centre, angle;
+    std::vector<double> iou, centre, angle, height;
     for (const Row& r : rows) {
       if (!keep(r)) continue;
       const std::size_t p = static_cast<std::size_t>(std::find(planners.begin(), planners.end(), r.planner) - planners.begin());
@@ -451,6 +455,7 @@ std::string look_table(const std::vector<Row>& rows, const std::vector<std::stri
       iou.push_back(r.iou);
       centre.push_back(r.model_centre_err);
       if (!std::isnan(r.model_angle_err)) angle.push_back(r.model_angle_err);
+      height.push_back(r.model_height);
     }
     if (n == 0) return std::string();
     std::string l = fmt::format("{:<12}{:<14}{:>5}{:>7}", m, t, tilt, n);
@@ -458,8 +463,8 @@ std::string look_table(const std::vector<Row>& rows, const std::vector<std::stri
       l += fmt::format("{:>{}.1f}%", 100.0 * ok[p] / n, std::max<std::size_t>(10, planners[p].size() + 2) - 1);
     double mean_iou = 0;
     for (double v : iou) mean_iou += v / static_cast<double>(iou.size());
-    return l + fmt::format("{:>7.1f}%{:>6.0f}%{:>7.3f}{:>11.2f}{:>10.2f}\n", 100.0 * graspable / n, 100.0 * found / n,
-                           iou.empty() ? std::nan("") : mean_iou, median(centre), median(angle));
+    return l + fmt::format("{:>7.1f}%{:>6.0f}%{:>7.3f}{:>11.2f}{:>10.2f}{:>11.1f}\n", 100.0 * graspable / n, 100.0 * found / n,
+                           iou.empty() ? std::nan("") : mean_iou, median(centre), median(angle), median(height));
   };
   std::vector<std::tuple<std::string, std::string, double>> looks;
   for (const Row& r : rows)

@@ -100,7 +100,8 @@ void grasp_cases(const std::string& dir, RegressionValues& out) {
     const auto truth = vision::ground_truth(s);
     for (const grasp::PlannerInfo& info : grasp::builtin_grasp_planners()) {  // every built-in planner
       const std::string v(info.name);
-      const auto plan = grasp::make_grasp_planner(info.name)->plan(models[target->model], target->obstacles, s.camera, {});
+      const auto plan = grasp::make_grasp_planner(info.name)->plan(models[target->model], target->obstacles,
+                                                                vision::camera_for(models[target->model], s.camera), {});
       out[key("grasp", id, v, "status")] = std::string(grasp::name(plan.status));
       if (plan.status != grasp::PlanStatus::ok) continue;
       const grasp::Grasp& g = plan.grasps.front();

@@ -60,6 +60,13 @@ Eigen::Vector2d Camera::pixel_to_table(const Eigen::Vector2d& px) const {
   return {C_.x() + t * ray.x(), C_.y() + t * ray.y()};
 }
 
+Camera Camera::for_plane(double z_mm) const {
+  if (!std::isfinite(z_mm) || !(z_mm < C_.z())) throw std::invalid_argument("a plane seen by the camera lies below it");
+  Camera c = *this;
+  c.C_.z() -= z_mm;  // a ray meets z = z_mm where, from a camera z_mm lower, it meets z = 0
+  return c;
+}
+
 double Camera::mm_per_pixel() const {
   const Eigen::Vector2d a = pixel_to_table({k_.cx, k_.cy}), b = pixel_to_table({k_.cx + 1, k_.cy});
   return (b - a).norm();

@@ -38,14 +38,6 @@ cv::Mat brightness_field(const cv::Mat& bgr, const TableModel& table, int f, con
   return m;
 }
 
-cv::Mat gradient_at(const cv::Mat& m, double sigma) {
-  cv::Mat s, gx, gy, g;
-  cv::GaussianBlur(m, s, cv::Size(0, 0), sigma);
-  cv::Sobel(s, gx, CV_32F, 1, 0, 3, 1.0 / 8);
-  cv::Sobel(s, gy, CV_32F, 0, 1, 3, 1.0 / 8);
-  cv::magnitude(gx, gy, g);
-  return g;
-}
 
 /// Pixels on a step edge: a gradient of at least `least` per pixel at sigma
 /// 1 that is `ratio` times the gradient at sigma 3.
@@ -128,6 +120,15 @@ std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coars
     out.push_back({roi, std::move(mask), mean});
   }
   return out;
+}
+
+cv::Mat gradient_at(const cv::Mat& m, double sigma) {
+  cv::Mat s, gx, gy, g;
+  cv::GaussianBlur(m, s, cv::Size(0, 0), sigma);
+  cv::Sobel(s, gx, CV_32F, 1, 0, 3, 1.0 / 8);
+  cv::Sobel(s, gy, CV_32F, 0, 1, 3, 1.0 / 8);
+  cv::magnitude(gx, gy, g);
+  return g;
 }
 
 }  // namespace graspack::vision::detail

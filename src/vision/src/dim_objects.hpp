@@ -31,6 +31,9 @@ struct DimObject {
   float brightness = 0;  ///< its mean brightness relative to the table (pixel / table - 1)
 };
 
+/// The brightness gradient's magnitude of a CV_32F image smoothed at `sigma` px.
+cv::Mat gradient_at(const cv::Mat& m, double sigma);
+
 /// Mean brightness relative to the table of the pixels of `mask` (region `roi` of the image).
 float mean_brightness(const cv::Mat& bgr, const TableModel& table, int f, const cv::Rect& roi, const cv::Mat& mask);
 

@@ -28,7 +28,8 @@ BoxError compare_box(const Box& m, const TruthObject& t) {
 double outline_iou(const ObjectModel& m, const TruthObject& t, const Camera& cam) {
   constexpr double kCell = 0.25;  // mm per raster cell
   std::vector<Eigen::Vector2d> outline;
-  for (const cv::Point& p : m.contour) outline.push_back(cam.pixel_to_table({p.x, p.y}));
+  const Camera seen = camera_for(m, cam);
+  for (const cv::Point& p : m.contour) outline.push_back(seen.pixel_to_table({p.x, p.y}));
   double x0 = 1e18, y0 = 1e18, x1 = -1e18, y1 = -1e18;
   const auto grow = [&](const Eigen::Vector2d& v) {
     x0 = std::min(x0, v.x()), y0 = std::min(y0, v.y()), x1 = std::max(x1, v.x()), y1 = std::max(y1, v.y());
@@ -64,8 +65,9 @@ double outside_by(const TruthObject& t, double x, double y) {
 int shown_truth(const ObjectModel& m, const std::vector<TruthObject>& truth, const Camera& cam) {
   std::vector<int> votes(truth.size(), 0);
   const std::size_t step = std::max<std::size_t>(1, m.contour.size() / 40);
+  const Camera seen = camera_for(m, cam);
   for (std::size_t i = 0; i < m.contour.size(); i += step) {
-    const Eigen::Vector2d p = cam.pixel_to_table({m.contour[i].x, m.contour[i].y});
+    const Eigen::Vector2d p = seen.pixel_to_table({m.contour[i].x, m.contour[i].y});
     for (std::size_t k = 0; k < truth.size(); ++k)
       if (outside_by(truth[k], p.x(), p.y()) <= 2.0) ++votes[k];
   }

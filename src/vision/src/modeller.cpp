@@ -12,6 +12,7 @@
 #include "graspack/vision/image_io.hpp"
 #include "table_model.hpp"
 #include "dim_objects.hpp"
+#include "raised_tops.hpp"
 #include "side_faces.hpp"
 #include "thin_parts.hpp"
 
@@ -647,6 +648,15 @@ void absorb_dim_neighbours(const std::vector<detail::DimObject>& dims, std::vect
   }
 }
 
+/// The colour relative to the table at a pixel of a frame whose corner is `origin`.
+auto relative_colour(const cv::Mat& bgr, const TableModel& table, int f, cv::Point origin) {
+  return [&bgr, &table, f, origin](int x, int y) {
+    const std::uint8_t* px = bgr.ptr<std::uint8_t>(origin.y + y) + 3 * (origin.x + x);
+    const float* inv = table.at((origin.x + x) / f, (origin.y + y) / f);
+    return Eigen::Vector3f(px[0] * inv[0], px[1] * inv[1], px[2] * inv[2]);
+  };
+}
+
 /// A side face found as a blob of its own (its coarse cells apart from its
 /// top's) goes back to its object, as one split off by colour does.
 void join_side_models(std::vector<ObjectModel>& models, const cv::Mat& bgr, const TableModel& table, int f, const Camera& cam,
@@ -665,11 +675,7 @@ void join_side_models(std::vector<ObjectModel>& models, const cv::Mat& bgr, cons
     pieces.push_back(cv::Mat::zeros(frame.size(), CV_8U));
     cv::drawContours(pieces.back(), std::vector<std::vector<cv::Point>>{m.contour}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8,
                      cv::noArray(), INT_MAX, -frame.tl());
-    looks.push_back(look_of(pieces.back(), [&](int x, int y) {
-      const std::uint8_t* px = bgr.ptr<std::uint8_t>(frame.y + y) + 3 * (frame.x + x);
-      const float* inv = table.at((frame.x + x) / f, (frame.y + y) / f);
-      return Eigen::Vector3f(px[0] * inv[0], px[1] * inv[1], px[2] * inv[2]);
-    }));
+    looks.push_back(look_of(pieces.back(), relative_colour(bgr, table, f, frame.tl())));
   }
   if (!join_side_faces(pieces, looks, {})) return;
   std::vector<ObjectModel> kept;
@@ -681,6 +687,27 @@ void join_side_models(std::vector<ObjectModel>& models, const cv::Mat& bgr, cons
     kept.push_back(make_model(std::move(contours.front()), cam, bgr.cols, bgr.rows, region));
     kept.back().occluded = occluded;
   }
+  models = std::move(kept);
+}
+
+/// A raised top is seen at its height; its side faces, the walls above its
+/// footprint's edge, are no objects of their own (raised_tops.hpp).
+void raise_tops(std::vector<ObjectModel>& models, const cv::Mat& bgr, const TableModel& table, int f, const Camera& cam,
+                const cv::Mat& region, double max_height_mm) {
+  std::vector<detail::RaisedTop> raised =
+      detail::find_raised_tops(models, relative_colour(bgr, table, f, {0, 0}), bgr, cam, max_height_mm);
+  if (raised.empty()) return;
+  std::vector<bool> gone(models.size(), false);
+  for (detail::RaisedTop& r : raised) {
+    if (!r.top_outline.empty()) models[r.top].contour = std::move(r.top_outline);
+    // (make_model leaves it unoccluded: a raised top lies under nothing but its own side faces.)
+    models[r.top] = make_model(std::move(models[r.top].contour), cam.for_plane(r.height_mm), bgr.cols, bgr.rows, region);
+    models[r.top].height_mm = r.height_mm;
+    for (const std::size_t s : r.sides) gone[s] = true;
+  }
+  std::vector<ObjectModel> kept;
+  for (std::size_t i = 0; i < models.size(); ++i)
+    if (!gone[i]) kept.push_back(std::move(models[i]));
   models = std::move(kept);
 }
 
@@ -762,6 +789,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
       models.push_back(make_model(std::move(contour), cam, W, H, p.table_region));
   }
   join_side_models(models, bgr, table, f, cam, p.table_region);
+  if (p.estimate_heights) raise_tops(models, bgr, table, f, cam, p.table_region, p.max_height_mm);
   std::stable_sort(models.begin(), models.end(), [](const ObjectModel& a, const ObjectModel& b) {
     if (a.occluded != b.occluded) return !a.occluded;
     return a.area_px > b.area_px;

@@ -13,15 +13,26 @@ float widest_inside(const cv::Mat& piece) {
   return static_cast<float>(widest);
 }
 
+namespace {
+
+constexpr float kGrey = 0.06f;
+
+/// A colour's departure from grey: its chromaticity less (1, 1, 1).
+Eigen::Vector3f hue(const Eigen::Vector3f& q) { return q / std::max(q.sum() / 3.f, 1e-3f) - Eigen::Vector3f::Ones(); }
+
+}  // namespace
+
+bool of_the_tops_hue(const PieceLook& strip, const PieceLook& top) {
+  const Eigen::Vector3f a = hue(strip.q), b = hue(top.q);
+  if (b.norm() < kGrey) return true;
+  return a.norm() >= 0.3f * b.norm() && a.dot(b) >= 0.7f * a.norm() * b.norm();
+}
+
 bool is_side_face(const PieceLook& side, const PieceLook& top) {
-  constexpr float kGrey = 0.06f, kSameHue = 0.95f;
+  constexpr float kSameHue = 0.95f;
   if (side.width > kSideWidth || top.width <= kSideWidth) return false;
   const float scale = side.q.sum() / std::max(top.q.sum(), 1e-3f);
   if (scale < 0.25f || scale > 2.f) return false;
-  // A colour's departure from grey: its chromaticity less (1, 1, 1).
-  const auto hue = [](const Eigen::Vector3f& q) {
-    return Eigen::Vector3f(q / std::max(q.sum() / 3.f, 1e-3f) - Eigen::Vector3f::Ones());
-  };
   const Eigen::Vector3f a = hue(side.q), b = hue(top.q);
   if (b.norm() < kGrey) return a.norm() < 1.5f * kGrey;
   const float ratio = a.norm() / b.norm();

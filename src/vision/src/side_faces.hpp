@@ -33,6 +33,11 @@ PieceLook look_of(const cv::Mat& piece, ColourAt q_at);
 /// True when `side` may be the shaded side face of `top`.
 bool is_side_face(const PieceLook& side, const PieceLook& top);
 
+/// True when `strip` may be a side face of `top` at all, however dark: of
+/// the top's hue, or both grey. A shadow is the table darkened, grey
+/// relative to it: beside a coloured top it is no side face.
+bool of_the_tops_hue(const PieceLook& strip, const PieceLook& top);
+
 /// Joins every side-face piece to the adjacent piece it belongs to (all
 /// pieces CV_8U in one frame), closing the seam between them; `limit`
 /// (empty: none) bounds the result. A joined piece becomes empty. Returns

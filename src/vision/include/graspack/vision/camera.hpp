@@ -39,6 +39,11 @@ class Camera {
   /// Pixel to table point (mm): undistorts by fixed-point iteration, then
   /// intersects the viewing ray with z = 0. Exact for the undistorted model.
   [[nodiscard]] Eigen::Vector2d pixel_to_table(const Eigen::Vector2d& px) const;
+  /// The same camera with the plane z = `z_mm` as its table: pixel_to_table
+  /// then gives where a point seen at that height lies (an object's top),
+  /// table_to_pixel where a point at that height is seen. Table x and y are
+  /// unchanged; `z_mm` must lie below the camera.
+  [[nodiscard]] Camera for_plane(double z_mm) const;
   /// Millimetres per pixel at the image centre (for tolerances and messages).
   [[nodiscard]] double mm_per_pixel() const;
 

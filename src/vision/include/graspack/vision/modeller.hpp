@@ -50,6 +50,10 @@ struct ObjectModel {
   double area_px = 0;
   bool occluded = false;           ///< partly under another object: outline is the visible part only
   bool touches_border = false;     ///< cut by the image border or the table region's edge: box is not the whole object
+  /// How high the object's top stands (mm; 0: flat, or no side face to tell).
+  /// Its outline is seen at that height, and box_mm is taken there: map the
+  /// contour with camera.for_plane(height_mm) (raised_tops.hpp).
+  double height_mm = 0;
 };
 
 struct ModellerParams {
@@ -63,6 +67,10 @@ struct ModellerParams {
   /// grey board), which the colour test takes for shadows, by their step
   /// edges (a shadow fades over its penumbra; dim_objects.hpp).
   bool find_dim_objects = true;
+  /// Tell a thick object's height from the side face beside its top, and see
+  /// its outline at that height (raised_tops.hpp).
+  bool estimate_heights = true;
+  double max_height_mm = 150;     ///< tallest object looked for
   bool split_overlaps = true;     ///< split blobs of several colours (Figure 5c)
   bool seam_rule = true;          ///< judge the top part by its seams' ends and bulge (else the gap and solidity only)
   /// A photo's table (CV_8U, the image's size, non-zero: table; empty: the
@@ -72,6 +80,10 @@ struct ModellerParams {
   /// vision::parse_table_region reads one (table_region.hpp).
   cv::Mat table_region{};
 };
+
+/// The camera that maps model m's outline to the table: `cam` itself, or
+/// `cam` for the plane of m's top when m is raised.
+inline Camera camera_for(const ObjectModel& m, const Camera& cam) { return m.height_mm > 0 ? cam.for_plane(m.height_mm) : cam; }
 
 /// The fewest detection cells a table region must hold to fit the table's colour.
 inline constexpr int kMinTableCells = 64;
