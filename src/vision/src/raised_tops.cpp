@@ -191,6 +191,8 @@ class Foot {
 
 /// A foot is a step edge: sharpness at least this.
 constexpr double kStepRatio = 1.5;
+/// A foot found alone must be this sharp (shadows' edges measure 1.0-1.3, feet 1.5-5).
+constexpr double kLoneStepRatio = 1.75;
 /// Fewer samples off the top than this cannot tell a foot's sharpness.
 constexpr int kFewSamples = 10;
 
@@ -211,7 +213,10 @@ double height_from_foot(const Contour& top, const cv::Mat& bgr, const Camera& ca
     if (e.strength > best.strength) best = e, best_h = h;
     last = e;
   }
-  return best.strength >= 0.25 && best.strength >= 3 * last.strength && best.sharpness >= kStepRatio ? best_h : 0;
+  // With nothing else to go on, the foot must be a clear step: a quarter of
+  // the top's own edge, twice the table's texture where the prism is tallest,
+  // and sharper than kStepRatio asks of a foot that only confirms a fit.
+  return best.strength >= 0.25 && best.strength >= 2 * last.strength && best.sharpness >= kLoneStepRatio ? best_h : 0;
 }
 
 /// The foot's height near h: the strongest edge within 30 % of h, when it
