@@ -193,6 +193,8 @@ class Foot {
 constexpr double kStepRatio = 1.5;
 /// A foot found alone must be this sharp (shadows' edges measure 1.0-1.3, feet 1.5-5).
 constexpr double kLoneStepRatio = 1.75;
+/// Two faces of one object in different light differ in brightness by at least this share.
+constexpr double kFaceStep = 0.15;
 /// Fewer samples off the top than this cannot tell a foot's sharpness.
 constexpr int kFewSamples = 10;
 
@@ -304,23 +306,28 @@ RaisedTop raised_by_strips(const std::vector<ObjectModel>& models, std::size_t i
   return r;
 }
 
-/// Otsu's threshold of the grey levels under `mask`.
-int otsu_under(const cv::Mat& grey, const cv::Mat& mask) {
+struct GreySplit {
+  int threshold = 128;
+  double dark = 0, bright = 0;  ///< the two classes' mean grey levels
+};
+
+/// Otsu's split of the grey levels under `mask`.
+GreySplit otsu_under(const cv::Mat& grey, const cv::Mat& mask) {
   std::array<double, 256> hist{};
   double n = 0, total = 0;
   for (int y = 0; y < grey.rows; ++y)
     for (int x = 0; x < grey.cols; ++x)
       if (mask.at<std::uint8_t>(y, x)) ++hist[grey.at<std::uint8_t>(y, x)], ++n, total += grey.at<std::uint8_t>(y, x);
   double below = 0, below_sum = 0, best = -1;
-  int t = 128;
+  GreySplit split;
   for (int k = 0; k < 255; ++k) {
     below += hist[static_cast<std::size_t>(k)], below_sum += k * hist[static_cast<std::size_t>(k)];
     if (below == 0 || below == n) continue;
     const double m0 = below_sum / below, m1 = (total - below_sum) / (n - below);
     const double between = below * (n - below) * (m0 - m1) * (m0 - m1);
-    if (between > best) best = between, t = k;
+    if (between > best) best = between, split = {k, m0, m1};
   }
-  return t;
+  return split;
 }
 
 /// A model whose side faces joined it (by colour, or as a dim neighbour):
@@ -332,13 +339,16 @@ RaisedTop raised_by_own_faces(const ObjectModel& m, std::size_t i, const ColourA
   cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U), grey, top_px;
   fill(mask, m.contour, roi.tl());
   cv::cvtColor(bgr(roi), grey, cv::COLOR_BGR2GRAY);
-  cv::threshold(grey, top_px, otsu_under(grey, mask), 255, dark_top ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  const GreySplit split = otsu_under(grey, mask);
+  RaisedTop r{i, {}, 0, {}};
+  // A face in another light differs by a step; one colour and its noise split anyway.
+  if (split.bright - split.dark < kFaceStep * split.bright) return r;
+  cv::threshold(grey, top_px, split.threshold, 255, dark_top ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
   top_px &= mask;
   const cv::Mat open = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
   cv::morphologyEx(top_px, top_px, cv::MORPH_OPEN, open);
   std::vector<Contour> tops, walls;
   cv::findContours(top_px, tops, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE, roi.tl());
-  RaisedTop r{i, {}, 0, {}};
   const auto larger = [](const Contour& a, const Contour& b) { return cv::contourArea(a) < cv::contourArea(b); };
   if (tops.empty()) return r;
   Contour& top = *std::max_element(tops.begin(), tops.end(), larger);
