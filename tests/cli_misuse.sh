@@ -168,13 +168,23 @@ PY=python3; [ -x /usr/bin/python3 ] && PY=/usr/bin/python3
 # Images: tiny, truncated, claiming a huge size, not an image, too large.
 "$PY" - <<'PYEOF'
 import struct, zlib
-def png(w, h, fill=128):
-    raw = b"".join(b"\x00" + bytes([fill]) * (w * 3) for _ in range(h))
+def png(w, h, fill=128, raw=None):
+    raw = raw or b"".join(b"\x00" + bytes([fill]) * (w * 3) for _ in range(h))
     def chunk(t, d): return struct.pack(">I", len(d)) + t + d + struct.pack(">I", zlib.crc32(t + d) & 0xffffffff)
     return b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", struct.pack(">IIBBBBB", w, h, 8, 2, 0, 0, 0)) + chunk(b"IDAT", zlib.compress(raw)) + chunk(b"IEND", b"")
 for w, h in [(1, 1), (7, 7), (640, 1), (5, 480), (8193, 40), (40, 32)]:
     open(f"tiny_{w}x{h}.png", "wb").write(png(w, h))
 open("blank_mask.png", "wb").write(png(640, 480, fill=0))
+def noise(w, h):  # every pixel its own grey: no smooth region, no table
+    x, rows = 7, []
+    for _ in range(h):
+        row = bytearray(b"\x00")
+        for _ in range(w * 3):
+            x = (1103515245 * x + 12345) % 2**31
+            row.append(x >> 23)
+        rows.append(bytes(row))
+    return png(w, h, raw=b"".join(rows))
+open("noise.png", "wb").write(noise(640, 480))
 whole = png(64, 64)
 open("truncated.png", "wb").write(whole[: len(whole) // 2])
 head = b"\x89PNG\r\n\x1a\n" + struct.pack(">I", 13) + b"IHDR" + struct.pack(">IIBBBBB", 20000, 20000, 8, 2, 0, 0, 0)
@@ -199,6 +209,7 @@ expect_error "^graspack: error: --table-roi: vertex 2 (700,0) lies outside the 6
 expect_error "^graspack: error: --table-roi: the region: edges 2 and 4 cross" "$GP" grasp --image photo.png --table-roi "0,0 200,0 0,100 100,150" --out roi.csv
 expect_error "^graspack: error: --table-roi: the table region holds 9 detection cells of 8 px" "$GP" grasp --image photo.png --table-roi "0,0 24,0 24,24 0,24" --out roi.csv
 expect_error "^graspack: error: nosuch_mask.png: no such mask file" "$GP" grasp --image photo.png --table-roi nosuch_mask.png --out roi.csv
+expect_error "^graspack: error: --table-roi: no table region found: the largest smooth region of one colour covers 0 % of the photo" "$GP" grasp --image noise.png --table-roi auto --out roi.csv
 expect_error "^graspack: error: tiny_40x32.png: the mask is 40 x 32 px, the photo 640 x 480$" "$GP" grasp --image photo.png --table-roi tiny_40x32.png --out roi.csv
 expect_error "^graspack: error: truncated.png: a damaged or truncated PNG image" "$GP" grasp --image photo.png --table-roi truncated.png --out roi.csv
 expect_error "^graspack: error: blank_mask.png: the table region holds 0 detection cells" "$GP" grasp --image photo.png --table-roi blank_mask.png --out roi.csv

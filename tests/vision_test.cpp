@@ -13,6 +13,7 @@
 #include "graspack/vision/model_accuracy.hpp"
 #include "graspack/vision/modeller.hpp"
 #include "graspack/vision/scene.hpp"
+#include "graspack/vision/table_region.hpp"
 
 using namespace graspack::vision;
 
@@ -172,6 +173,60 @@ TEST(Modeller, ATableRegionKeepsTheFloorOutAndFlagsObjectsItsEdgeCuts) {
   EXPECT_EQ(models.size(), 2u);  // and the shaker, which the region's edge cuts
   const auto without = model_objects(img, s.camera);
   EXPECT_NE(without.size(), 2u);
+}
+
+/// A floor of tiles (60 px, each its own shade, parted by dark joints) with
+/// things lying on it, outside `table`.
+cv::Mat tiled_floor(cv::Size size, std::uint64_t seed) {
+  graspack::core::SplitMix64 rng(seed);
+  cv::Mat floor(size, CV_8UC3, cv::Scalar(40, 45, 50));
+  for (int y = 0; y < size.height; y += 60)
+    for (int x = 0; x < size.width; x += 60) {
+      const double g = 120 + static_cast<double>(rng.below(60));
+      cv::rectangle(floor, {x + 2, y + 2}, {x + 57, y + 57}, cv::Scalar(g - 10, g, g + 15), cv::FILLED);
+    }
+  for (int i = 0; i < 12; ++i) {  // chair feet, cables, a robot's base
+    const cv::Point a(static_cast<int>(rng.below(static_cast<std::uint64_t>(size.width))),
+                      static_cast<int>(rng.below(static_cast<std::uint64_t>(size.height))));
+    cv::circle(floor, a, 6 + static_cast<int>(rng.below(20)),
+               cv::Scalar(static_cast<double>(rng.below(256)), static_cast<double>(rng.below(256)), static_cast<double>(rng.below(256))),
+               cv::FILLED);
+  }
+  return floor;
+}
+
+TEST(TableRegion, TheTableIsFoundAmongTheFloorsTilesAndWhatLiesOnIt) {
+  // Found automatically (--table-roi auto), the region holds the table with
+  // the objects on it and none of the floor, and the modeller then finds
+  // what the given region finds.
+  const Scene s = parse_scene(R"({"seed": 5, "objects": [{"shape": "box", "x_mm": -20, "y_mm": 10, "theta": 0.5},
+      {"shape": "rattle", "x_mm": 60, "y_mm": -40, "theta": 2.0}]})");
+  const std::vector<cv::Point> corners = {{90, 70}, {570, 50}, {590, 430}, {70, 410}};  // an oblique camera's board
+  cv::Mat table = cv::Mat::zeros(480, 640, CV_8U);
+  cv::fillPoly(table, std::vector<std::vector<cv::Point>>{corners}, cv::Scalar(255));
+  for (std::uint64_t seed : {1u, 2u, 3u}) {
+    cv::Mat img = render(s);
+    tiled_floor(img.size(), seed).copyTo(img, table == 0);
+    const cv::Mat found = find_table_region(img, "test");
+    cv::Mat inner;
+    cv::erode(table, inner, cv::getStructuringElement(cv::MORPH_RECT, {33, 33}));
+    EXPECT_GT(cv::countNonZero(found & inner), 0.95 * cv::countNonZero(inner)) << "seed " << seed;
+    EXPECT_LT(cv::countNonZero(found & ~table), 0.01 * cv::countNonZero(~table)) << "seed " << seed;
+    ModellerParams given, automatic;
+    given.table_region = table;
+    automatic.table_region = found;
+    const auto a = model_objects(img, s.camera, given), b = model_objects(img, s.camera, automatic);
+    ASSERT_EQ(a.size(), b.size()) << "seed " << seed;
+    EXPECT_EQ(a.size(), 2u) << "seed " << seed;
+    for (std::size_t i = 0; i < a.size(); ++i)
+      EXPECT_LT(std::hypot(a[i].box_mm.cx - b[i].box_mm.cx, a[i].box_mm.cy - b[i].box_mm.cy), 0.5) << "seed " << seed;
+  }
+}
+
+TEST(TableRegion, APhotoWithNoSmoothRegionHasNoTable) {
+  cv::Mat tiles(480, 640, CV_8UC3);
+  cv::randu(tiles, cv::Scalar::all(0), cv::Scalar::all(255));
+  EXPECT_THROW((void)find_table_region(tiles, "--table-roi"), graspack::io::InputError);
 }
 
 TEST(Modeller, SurvivesNoiseUnevenLightAndShadow) {

@@ -23,6 +23,7 @@
 #include "graspack/io/error.hpp"
 #include "graspack/vision/image_io.hpp"
 #include "graspack/runner/schema.hpp"
+#include "graspack/vision/table_region.hpp"
 #include "graspack/experiment/grasp_sweep.hpp"
 #include "graspack/experiment/grasp_photo.hpp"
 #include "graspack/grasp/evaluate.hpp"
@@ -96,8 +97,8 @@ const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
         {"grasp", "camera", "--camera", T::text, "", "", "With image: the camera as JSON (file or inline): height_mm, x_mm, y_mm, yaw "
          "(pose straight down), fx, fy, cx, cy, k1, k2 (intrinsics, radial distortion), each optional; a ground truth "
          "graspack render wrote works too"},
-        {"grasp", "table_roi", "--table-roi", T::text, "", "", "With image: the table's region, a polygon of pixels \"x,y x,y ...\" or "
-         "a mask image (non-zero: table); the table's colour is learned along its edge, objects are looked for inside it and those "
+        {"grasp", "table_roi", "--table-roi", T::text, "", "", "With image: the table's region: auto (found: the largest smooth region of "
+         "one colour, what lies on it included), a polygon of pixels \"x,y x,y ...\" or a mask image (non-zero: table); the table's colour is learned along its edge, objects are looked for inside it and those "
          "its edge cuts are not planned"},
     });
     return k;
@@ -170,7 +171,8 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   if (!grasp.camera.empty() && grasp.image.empty()) r.fail(g.get("camera"), "'camera' goes with 'image'");
   grasp.table_roi = r.str(g, "table_roi", "");
   if (!grasp.table_roi.empty() && grasp.image.empty()) r.fail(g.get("table_roi"), "'table_roi' goes with 'image'");
-  if (!grasp.table_roi.empty() && grasp.table_roi.find(',') == std::string::npos) grasp.table_roi = in.beside(grasp.table_roi);
+  if (!grasp.table_roi.empty() && grasp.table_roi != vision::kAutoTableRegion && grasp.table_roi.find(',') == std::string::npos)
+    grasp.table_roi = in.beside(grasp.table_roi);
   if (!grasp.image.empty() && (g.get("objects") || g.get("scene") || g.get("objects_dir")))
     r.fail(g.get("image"), "give 'image' or one of 'objects', 'scene', 'objects_dir', not both");
   if (!grasp.image.empty()) grasp.image = in.beside(grasp.image);

@@ -45,7 +45,7 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
                          fmt::format("the camera is {} x {} pixels, the image {} x {}", cam.intrinsics().width,
                                      cam.intrinsics().height, img.cols, img.rows));
   vision::ModellerParams modeller;
-  if (!o.table_roi.empty()) modeller.table_region = vision::parse_table_region(o.table_roi, img.cols, img.rows, "--table-roi");
+  if (!o.table_roi.empty()) modeller.table_region = vision::parse_table_region(o.table_roi, img, "--table-roi");
   const auto models = vision::model_objects(img, cam, modeller);
   std::ostringstream csv;
   io::CsvWriter w(csv, {"image", "planner", "object", "top", "rank", "status", "x_mm", "y_mm", "yaw_deg", "width_mm", "opening_mm",

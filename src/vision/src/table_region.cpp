@@ -63,10 +63,12 @@ cv::Mat mask_region(const std::string& path, int width, int height) {
 
 }  // namespace
 
-cv::Mat parse_table_region(const std::string& spec, int width, int height, const std::string& what) {
-  const bool file = spec.find(',') == std::string::npos;
-  if (file && !std::filesystem::exists(spec)) throw io::InputError(spec, 0, "no such mask file (a region is a file or vertices x,y x,y ...)");
-  const cv::Mat mask = file ? mask_region(spec, width, height) : polygon_region(spec, width, height, what);
+cv::Mat parse_table_region(const std::string& spec, const cv::Mat& bgr, const std::string& what) {
+  const int width = bgr.cols, height = bgr.rows;
+  const bool found = spec == kAutoTableRegion, file = !found && spec.find(',') == std::string::npos;
+  if (file && !std::filesystem::exists(spec))
+    throw io::InputError(spec, 0, "no such mask file (a region is auto, a file or vertices x,y x,y ...)");
+  const cv::Mat mask = found ? find_table_region(bgr, what) : file ? mask_region(spec, width, height) : polygon_region(spec, width, height, what);
   // As the modeller counts: the cells whose sample pixel (every 8th) is table.
   const int f = ModellerParams{}.coarse_factor;
   int cells = 0;
