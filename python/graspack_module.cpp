@@ -485,7 +485,8 @@ PYBIND11_MODULE(_graspack, m) {
       }, "(N, 2) outline pixels x, y")
       .def_readonly("occluded", &vision::ObjectModel::occluded)
       .def_readonly("touches_border", &vision::ObjectModel::touches_border)
-      .def_readonly("height_mm", &vision::ObjectModel::height_mm);
+      .def_readonly("height_mm", &vision::ObjectModel::height_mm)
+      .def_readonly("confidence", &vision::ObjectModel::confidence);
 
   m.def(
       "model",

@@ -170,12 +170,13 @@ TEST(Photo, APngGraspackRenderedIsPlannedAndTheGraspHoldsOnItsTruth) {
   const io::TextFile csv = io::TextFile::read(o.out);
   int judged = 0;
   for (const io::Line& l : csv.csv_lines()) {
-    if (l.number == 1 || l.fields[4] != "1") continue;
+    if (l.number == 1 || l.fields[6] != "1") continue;  // the best grasp of each object
+    EXPECT_GT(std::stod(std::string(l.fields[4])), 0.9) << "confidence, line " << l.number;
     grasp::Grasp g;
-    g.x_mm = std::stod(std::string(l.fields[6]));
-    g.y_mm = std::stod(std::string(l.fields[7]));
-    g.yaw = std::stod(std::string(l.fields[8])) * CV_PI / 180;
-    g.opening_mm = std::stod(std::string(l.fields[10]));
+    g.x_mm = std::stod(std::string(l.fields[8]));
+    g.y_mm = std::stod(std::string(l.fields[9]));
+    g.yaw = std::stod(std::string(l.fields[10])) * CV_PI / 180;
+    g.opening_mm = std::stod(std::string(l.fields[12]));
     const auto near = [&](const vision::TruthObject& t) { return std::hypot(t.x_mm - g.x_mm, t.y_mm - g.y_mm) < 40; };
     const int target = near(truth[0]) ? 0 : 1;
     EXPECT_EQ(grasp::evaluate_grasp(g, truth, target).outcome, grasp::Outcome::success) << l.number;

@@ -229,6 +229,27 @@ TEST(TableRegion, APhotoWithNoSmoothRegionHasNoTable) {
   EXPECT_THROW((void)find_table_region(tiles, "--table-roi"), graspack::io::InputError);
 }
 
+TEST(Modeller, AnObjectsConfidenceIsHighAndASoftDarkBlobsLow) {
+  // A box is an edge all round; a blurred dark blob, darker than a shadow
+  // may be, is modelled too, but its outline runs through its own blur.
+  const Scene s = parse_scene(R"({"seed": 4, "objects": [{"shape": "box", "x_mm": -60, "y_mm": 20, "theta": 0.3}]})");
+  cv::Mat img = render(s);
+  cv::Mat blob = img.clone();
+  cv::circle(blob, {470, 300}, 40, cv::Scalar(30, 30, 30), cv::FILLED);
+  cv::GaussianBlur(blob, blob, cv::Size(0, 0), 12);
+  cv::Mat spot = cv::Mat::zeros(img.size(), CV_8U);
+  cv::circle(spot, {470, 300}, 90, cv::Scalar(255), cv::FILLED);
+  blob.copyTo(img, spot);
+  const auto models = model_objects(img, s.camera);
+  ASSERT_EQ(models.size(), 2u);
+  const auto box = std::min_element(models.begin(), models.end(), [](const ObjectModel& a, const ObjectModel& b) {
+    return a.box_px.cx < b.box_px.cx;
+  });
+  const auto& other = models[box == models.begin() ? 1 : 0];
+  EXPECT_GT(box->confidence, 0.9);
+  EXPECT_LT(other.confidence, 0.5);
+}
+
 TEST(Modeller, SurvivesNoiseUnevenLightAndShadow) {
   const std::string spec = R"({"seed": 4, "render": {"noise": 5, "illumination": 0.5, "shadow": true},
       "objects": [{"shape": "remote_control", "x_mm": -40, "y_mm": 30, "theta": 2.2}]})";

@@ -48,7 +48,7 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
   if (!o.table_roi.empty()) modeller.table_region = vision::parse_table_region(o.table_roi, img, "--table-roi");
   const auto models = vision::model_objects(img, cam, modeller);
   std::ostringstream csv;
-  io::CsvWriter w(csv, {"image", "planner", "object", "top", "rank", "status", "x_mm", "y_mm", "yaw_deg", "width_mm", "opening_mm",
+  io::CsvWriter w(csv, {"image", "planner", "object", "top", "confidence", "height_mm", "rank", "status", "x_mm", "y_mm", "yaw_deg", "width_mm", "opening_mm",
                         "contact_mm", "score", "robustness", "x_px", "y_px", "region1_x0_px", "region1_y0_px", "region1_x1_px",
                         "region1_y1_px", "region2_x0_px", "region2_y0_px", "region2_x1_px", "region2_y1_px"});
   const std::string name = std::filesystem::path(o.image).filename().string();
@@ -70,16 +70,18 @@ PhotoResult plan_photo(const PhotoOptions& o, io::Overwrite overwrite) {
         }
       }
       if (plan.grasps.empty()) {
-        w.row_cells({name, planners[p], std::to_string(m), is_top ? "1" : "0", "", std::string(grasp::name(plan.status)), "", "", "",
+        w.row_cells({name, planners[p], std::to_string(m), is_top ? "1" : "0", num(models[m].confidence), num(models[m].height_mm), "",
+                     std::string(grasp::name(plan.status)), "", "", "",
                      "", "", "", "", "", "", "", "", "", "", "", "", "", "", ""});
         continue;
       }
       for (std::size_t r = 0; r < plan.grasps.size(); ++r) {
         const grasp::Grasp& g = plan.grasps[r];
-        const Eigen::Vector2d px = cam.table_to_pixel({g.x_mm, g.y_mm});
+        const Eigen::Vector2d px = vision::camera_for(models[m], cam).table_to_pixel({g.x_mm, g.y_mm});
         const auto& a = g.regions_px[0];
         const auto& b = g.regions_px[1];
-        w.row_cells({name, planners[p], std::to_string(m), is_top ? "1" : "0", std::to_string(r + 1), "ok", num(g.x_mm), num(g.y_mm),
+        w.row_cells({name, planners[p], std::to_string(m), is_top ? "1" : "0", num(models[m].confidence), num(models[m].height_mm),
+                     std::to_string(r + 1), "ok", num(g.x_mm), num(g.y_mm),
                      num(g.yaw * 180 / CV_PI), num(g.width_mm), num(g.opening_mm), num(g.contact_mm), num(g.score),
                      g.robustness < 0 ? std::string() : num(g.robustness), num(px.x()), num(px.y()), num(a.x0), num(a.y0), num(a.x1),
                      num(a.y1), num(b.x0), num(b.y0), num(b.x1), num(b.y1)});

@@ -12,6 +12,7 @@
 #include "graspack/vision/image_io.hpp"
 #include "table_model.hpp"
 #include "dim_objects.hpp"
+#include "outline_confidence.hpp"
 #include "raised_tops.hpp"
 #include "side_faces.hpp"
 #include "thin_parts.hpp"
@@ -790,6 +791,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, co
   }
   join_side_models(models, bgr, table, f, cam, p.table_region);
   if (p.estimate_heights) raise_tops(models, bgr, table, f, cam, p.table_region, p.max_height_mm);
+  for (ObjectModel& m : models) m.confidence = detail::outline_confidence(m.contour, bgr, table, f);
   std::stable_sort(models.begin(), models.end(), [](const ObjectModel& a, const ObjectModel& b) {
     if (a.occluded != b.occluded) return !a.occluded;
     return a.area_px > b.area_px;

@@ -54,6 +54,10 @@ struct ObjectModel {
   /// Its outline is seen at that height, and box_mm is taken there: map the
   /// contour with camera.for_plane(height_mm) (raised_tops.hpp).
   double height_mm = 0;
+  /// The share of its outline the image shows as an edge, 0..1: near 1 for
+  /// an object clear of the table all round, lower where its outline runs
+  /// through a shadow's penumbra, along a neighbour or through noise.
+  double confidence = 1;
 };
 
 struct ModellerParams {
