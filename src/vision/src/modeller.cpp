@@ -696,7 +696,8 @@ void join_side_models(std::vector<ObjectModel>& models, const cv::Mat& bgr, cons
 void raise_tops(std::vector<ObjectModel>& models, const cv::Mat& bgr, const TableModel& table, int f, const Camera& cam,
                 const cv::Mat& region, double max_height_mm) {
   std::vector<detail::RaisedTop> raised =
-      detail::find_raised_tops(models, relative_colour(bgr, table, f, {0, 0}), bgr, cam, max_height_mm);
+      detail::find_raised_tops(models, {relative_colour(bgr, table, f, {0, 0}), static_cast<float>(table.sigma_m_coarse)}, bgr, cam,
+                               max_height_mm);
   if (raised.empty()) return;
   std::vector<bool> gone(models.size(), false);
   for (detail::RaisedTop& r : raised) {

@@ -31,11 +31,18 @@ Contour simplified(const Contour& c) {
   return out;
 }
 
+/// The mean colour relative to the table inside an outline (of_the_tops_hue reads only that).
 PieceLook look_of_outline(const Contour& c, const ColourAt& colour_at) {
   const cv::Rect frame = cv::boundingRect(c);
   cv::Mat piece = cv::Mat::zeros(frame.size(), CV_8U);
   cv::drawContours(piece, std::vector<Contour>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -frame.tl());
-  return look_of(piece, [&](int x, int y) { return colour_at(frame.x + x, frame.y + y); });
+  PieceLook look;
+  int n = 0;
+  for (int y = 0; y < piece.rows; y += 2)
+    for (int x = 0; x < piece.cols; x += 2)
+      if (piece.at<std::uint8_t>(y, x)) look.q += colour_at(frame.x + x, frame.y + y), ++n;
+  if (n > 0) look.q /= static_cast<float>(n);
+  return look;
 }
 
 /// Whether strip `s` runs along `top`: a tenth of its outline within 3 px of the top.
@@ -144,48 +151,69 @@ class Foot {
     roi_ = frame_of(top, 4);
     for (const cv::Point2d& p : base_outline(outline_, cam, cap))
       roi_ |= cv::Rect(static_cast<int>(p.x) - 4, static_cast<int>(p.y) - 4, 9, 9);
-    roi_ &= cv::Rect(0, 0, bgr.cols, bgr.rows);
+    roi_ &= cv::Rect(0, 0, bgr.cols & ~1, bgr.rows & ~1);
+    roi_ = cv::Rect(roi_.x & ~1, roi_.y & ~1, roi_.width & ~1, roi_.height & ~1);  // whole 2 x 2 blocks
+    // At half resolution (gradients at sigma 0.5 and 1.5 there, about 1 and
+    // 3 px here): a quarter of the cost, and a foot's edge is still a step.
     cv::Mat grey;
     cv::cvtColor(bgr(roi_), grey, cv::COLOR_BGR2GRAY);
-    grey.convertTo(grey, CV_32F);
-    fine_ = gradient_at(grey, 1.0), wide_ = gradient_at(grey, 3.0);
+    cv::resize(grey, grey_, {}, 0.5, 0.5, cv::INTER_AREA);
+    grey_.convertTo(grey_, CV_32F);
+    fine_ = gradient_at(grey_, 0.5);
     // Off the top: 4 px from it, past its own edge's blur.
-    near_ = cv::Mat::zeros(roi_.size(), CV_8U);
-    cv::drawContours(near_, std::vector<Contour>{top}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -roi_.tl());
-    cv::dilate(near_, near_, cv::getStructuringElement(cv::MORPH_ELLIPSE, {9, 9}));
-    for (const cv::Point& p : top) own_ += fine_.at<float>(p - roi_.tl());
+    near_ = cv::Mat::zeros(grey_.size(), CV_8U);
+    std::vector<Contour> half{top};
+    for (cv::Point& p : half[0]) p = (p - roi_.tl()) / 2;
+    cv::drawContours(near_, half, 0, cv::Scalar(255), cv::FILLED);
+    cv::dilate(near_, near_, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
+    for (const cv::Point& p : half[0]) own_ += fine_.at<float>(p);
     own_ /= static_cast<double>(top.size());
   }
 
   struct Edge {
-    int off = 0;           ///< samples of the base outline off the top (one per pixel)
+    int off = 0;           ///< samples of the base outline off the top (one per 2 px)
     bool off_top = false;  ///< a quarter of the base outline lies off the top
     double strength = 0;   ///< mean gradient (sigma 1) there, over the top's own outline's
-    double sharpness = 0;  ///< gradient at sigma 1 over sigma 3 there
   };
 
   [[nodiscard]] Edge at(double h) const {
-    const std::vector<cv::Point2d> base = base_outline(outline_, cam_, h);
-    int samples = 0, off = 0;
+    Edge e;
+    int samples = 0;
+    double fine = 0;
+    for_each_off_top(h, samples, [&](cv::Point q) { ++e.off, fine += fine_.at<float>(q); });
+    e.off_top = 4 * e.off >= samples;
+    e.strength = e.off && own_ > 0 ? fine / e.off / own_ : 0;
+    return e;
+  }
+
+  /// The gradient at sigma 1 over sigma 3 where the base outline at h leaves the top.
+  [[nodiscard]] double sharpness(double h) {
+    if (wide_.empty()) wide_ = gradient_at(grey_, 1.5);  // only for the few heights a profile picks
+    int samples = 0;
     double fine = 0, wide = 0;
-    for (std::size_t i = 0, n = base.size(); i < n; ++i) {
-      const cv::Point2d a = base[i], b = base[(i + 1) % n];
-      const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a))));
-      for (int k = 0; k < steps; ++k, ++samples) {
-        const cv::Point2d p = a + (b - a) * (static_cast<double>(k) / steps);
-        const cv::Point q(static_cast<int>(std::lround(p.x)) - roi_.x, static_cast<int>(std::lround(p.y)) - roi_.y);
-        if (q.x < 0 || q.y < 0 || q.x >= near_.cols || q.y >= near_.rows || near_.at<std::uint8_t>(q)) continue;
-        ++off, fine += fine_.at<float>(q), wide += wide_.at<float>(q);
-      }
-    }
-    return {off, 4 * off >= samples, off && own_ > 0 ? fine / off / own_ : 0, wide > 0 ? fine / wide : 0};
+    for_each_off_top(h, samples, [&](cv::Point q) { fine += fine_.at<float>(q), wide += wide_.at<float>(q); });
+    return wide > 0 ? fine / wide : 0;
   }
 
  private:
+  template <class Visit>
+  void for_each_off_top(double h, int& samples, Visit visit) const {
+    const std::vector<cv::Point2d> base = base_outline(outline_, cam_, h);
+    for (std::size_t i = 0, n = base.size(); i < n; ++i) {
+      const cv::Point2d a = base[i], b = base[(i + 1) % n];
+      const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / 2)));  // one sample per half-resolution pixel
+      for (int k = 0; k < steps; ++k, ++samples) {
+        const cv::Point2d p = a + (b - a) * (static_cast<double>(k) / steps);
+        const cv::Point q((cvRound(p.x) - roi_.x) / 2, (cvRound(p.y) - roi_.y) / 2);
+        if (q.x >= 0 && q.y >= 0 && q.x < near_.cols && q.y < near_.rows && !near_.at<std::uint8_t>(q)) visit(q);
+      }
+    }
+  }
+
   Contour outline_;
   Camera cam_;
   cv::Rect roi_;
-  cv::Mat fine_, wide_, near_;
+  cv::Mat grey_, fine_, wide_, near_;
   double own_ = 0;
 };
 
@@ -201,29 +229,60 @@ constexpr int kFewSamples = 10;
 /// The height of a top whose side faces were not found, from their foot
 /// alone: the strongest sharp edge the base outline meets off the top
 /// (0: none clearly above the table's level).
-double height_from_foot(const Contour& top, const cv::Mat& bgr, const Camera& cam, double max_height_mm) {
+/// Whether anything but the table lies just beside the top where its side
+/// faces would show (3 px from it towards its foot): on a fifth of the
+/// outline that moves at all, a colour 4 sigma of the table's own
+/// variation (and 4 %) off the table's.
+bool beside_the_top_is_not_table(const Contour& outline, const std::vector<cv::Point2d>& base, const TableLook& table,
+                                 cv::Size image) {
+  const float off = std::max(0.04f, 4 * table.sigma);
+  int moved = 0, other = 0;
+  for (std::size_t i = 0; i < outline.size(); ++i) {
+    const cv::Point2d d = base[i] - cv::Point2d(outline[i]);
+    const double len = cv::norm(d);
+    if (len < 4) continue;
+    const cv::Point q(cvRound(outline[i].x + 3 * d.x / len), cvRound(outline[i].y + 3 * d.y / len));
+    if (q.x < 0 || q.y < 0 || q.x >= image.width || q.y >= image.height) continue;
+    if (cv::pointPolygonTest(outline, cv::Point2f(q), false) >= 0) continue;  // the far side: the foot lies under the top
+    ++moved;
+    const Eigen::Vector3f c = table.colour_at(q.x, q.y);
+    other += (c - Eigen::Vector3f::Ones()).cwiseAbs().maxCoeff() > off;
+  }
+  return moved > 0 && 5 * other >= moved;
+}
+
+double height_from_foot(const Contour& top, const TableLook& table, const cv::Mat& bgr, const Camera& cam, double max_height_mm) {
   const Contour outline = simplified(top);
-  const double cap = height_cap(outline, cam, width_of(top), max_height_mm);
-  const Foot foot(top, bgr, cam, cap);
-  constexpr int kSteps = 96;
+  const double cap = height_cap(outline, cam, width_of(top) / 2, max_height_mm);  // side faces up to half the top's width
+  Contour dense;  // every 4th outline pixel: vertices sit at corners, where the edge's blur reaches furthest
+  for (std::size_t i = 0; i < top.size(); i += 4) dense.push_back(top[i]);
+  if (!beside_the_top_is_not_table(dense, base_outline(dense, cam, cap), table, bgr.size())) return 0;
+  Foot foot(top, bgr, cam, cap);
+  // A coarse profile, then a finer one about its best step.
+  constexpr int kCoarse = 24, kFine = 8;
+  const double step = cap / kCoarse;
   Foot::Edge best, last;
   double best_h = 0;
-  for (int k = 1; k <= kSteps; ++k) {
-    const double h = cap * k / kSteps;
+  const auto visit = [&](double h, bool keep_last) {
     const Foot::Edge e = foot.at(h);
-    if (!e.off_top) continue;  // too little of the outline moved off the top to tell
+    if (!e.off_top) return;  // too little of the outline moved off the top to tell
     if (e.strength > best.strength) best = e, best_h = h;
-    last = e;
-  }
+    if (keep_last) last = e;
+  };
+  for (int k = 1; k <= kCoarse; ++k) visit(k * step, true);
+  if (best_h <= 0) return 0;
+  const double centre = best_h;
+  for (int k = -kFine / 2; k <= kFine / 2; ++k) visit(centre + k * step / (kFine / 2), false);
   // With nothing else to go on, the foot must be a clear step: a quarter of
   // the top's own edge, twice the table's texture where the prism is tallest,
   // and sharper than kStepRatio asks of a foot that only confirms a fit.
-  return best.strength >= 0.25 && best.strength >= 2 * last.strength && best.sharpness >= kLoneStepRatio ? best_h : 0;
+  if (best.strength < 0.25 || best.strength < 2 * last.strength) return 0;
+  return foot.sharpness(best_h) >= kLoneStepRatio ? best_h : 0;
 }
 
 /// The foot's height near h: the strongest edge within 30 % of h, when it
 /// is a sharp peak inside that range (not at its ends).
-std::optional<double> foot_near(const Foot& foot, double h) {
+std::optional<double> foot_near(Foot& foot, double h) {
   constexpr int kSteps = 24;
   const double lo = 0.7 * h, step = 0.6 * h / kSteps;
   int best = -1;
@@ -232,7 +291,7 @@ std::optional<double> foot_near(const Foot& foot, double h) {
     const Foot::Edge e = foot.at(lo + k * step);
     if (e.off >= kFewSamples && e.strength > top.strength) top = e, best = k;
   }
-  if (best <= 0 || best >= kSteps || top.sharpness < kStepRatio) return std::nullopt;
+  if (best <= 0 || best >= kSteps || foot.sharpness(lo + best * step) < kStepRatio) return std::nullopt;
   return lo + best * step;
 }
 
@@ -263,8 +322,8 @@ StripFit fit_strips(const Contour& top, const std::vector<const Contour*>& strip
   // foot's edge where it is. A strip of shadow beside the wall fits a taller
   // prism, whose foot then lies in the penumbra and shows no peak.
   double h = fit.h;
-  if (Foot(top, bgr, cam, cap).at(h).off >= kFewSamples) {
-    const std::optional<double> at_foot = foot_near(Foot(top, bgr, cam, std::min(cap * 1.5, max_height_mm)), h);
+  if (Foot foot(top, bgr, cam, std::min(cap * 1.5, max_height_mm)); foot.at(h).off >= kFewSamples) {
+    const std::optional<double> at_foot = foot_near(foot, h);
     if (!at_foot) return r;
     h = *at_foot;
   }
@@ -281,15 +340,18 @@ StripFit fit_strips(const Contour& top, const std::vector<const Contour*>& strip
 }
 
 /// The thin models beside model i that may be its side faces.
-std::vector<std::size_t> strips_beside(const std::vector<ObjectModel>& models, const std::vector<PieceLook>& looks, std::size_t i,
+std::vector<std::size_t> strips_beside(const std::vector<ObjectModel>& models, const ColourAt& colour_at, std::size_t i,
                                        const std::vector<bool>& used) {
   const ObjectModel& top = models[i];
   std::vector<std::size_t> strips;
+  std::optional<PieceLook> top_look;
   for (std::size_t j = 0; j < models.size(); ++j) {
     const ObjectModel& s = models[j];
     if (j == i || used[j] || s.touches_border || s.area_px >= top.area_px || width_of(s.contour) > 0.5 * width_of(top.contour))
       continue;
-    if (of_the_tops_hue(looks[j], looks[i]) && touches(top.contour, s.contour)) strips.push_back(j);
+    if (!touches(top.contour, s.contour)) continue;
+    if (!top_look) top_look = look_of_outline(top.contour, colour_at);
+    if (of_the_tops_hue(look_of_outline(s.contour, colour_at), *top_look)) strips.push_back(j);
   }
   return strips;
 }
@@ -330,20 +392,14 @@ GreySplit otsu_under(const cv::Mat& grey, const cv::Mat& mask) {
   return split;
 }
 
-/// A model whose side faces joined it (by colour, or as a dim neighbour):
-/// its brighter part as the top and the rest as strips (or the darker part
-/// as the top, `dark_top`: a lit wall), raised when a prism explains them.
-RaisedTop raised_by_own_faces(const ObjectModel& m, std::size_t i, const ColourAt& colour_at, const cv::Mat& bgr,
-                              const Camera& cam, double max_height_mm, bool dark_top) {
-  const cv::Rect roi = frame_of(m.contour, 2) & cv::Rect(0, 0, bgr.cols, bgr.rows);
-  cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U), grey, top_px;
-  fill(mask, m.contour, roi.tl());
-  cv::cvtColor(bgr(roi), grey, cv::COLOR_BGR2GRAY);
-  const GreySplit split = otsu_under(grey, mask);
+/// One part of a model whose side faces joined it, as the top (`dark_top`:
+/// the part under Otsu's threshold) and the rest as strips, raised when a
+/// prism explains them.
+RaisedTop raised_by_part(const ObjectModel& m, std::size_t i, const ColourAt& colour_at, const cv::Mat& bgr, const Camera& cam,
+                         double max_height_mm, const cv::Mat& grey, cv::Mat mask, cv::Rect roi, int threshold, bool dark_top) {
   RaisedTop r{i, {}, 0, {}};
-  // A face in another light differs by a step; one colour and its noise split anyway.
-  if (split.bright - split.dark < kFaceStep * split.bright) return r;
-  cv::threshold(grey, top_px, split.threshold, 255, dark_top ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
+  cv::Mat top_px;
+  cv::threshold(grey, top_px, threshold, 255, dark_top ? cv::THRESH_BINARY_INV : cv::THRESH_BINARY);
   top_px &= mask;
   const cv::Mat open = cv::getStructuringElement(cv::MORPH_ELLIPSE, {3, 3});
   cv::morphologyEx(top_px, top_px, cv::MORPH_OPEN, open);
@@ -359,8 +415,8 @@ RaisedTop raised_by_own_faces(const ObjectModel& m, std::size_t i, const ColourA
   std::vector<const Contour*> cs;
   double wall_area = 0;
   const PieceLook top_look = look_of_outline(top, colour_at);
-  for (const Contour& c : walls)
-    if (cv::contourArea(c) >= 20 && of_the_tops_hue(look_of_outline(c, colour_at), top_look))
+  for (const Contour& c : walls)  // a side face lies between the top and the table: along the model's outline
+    if (cv::contourArea(c) >= 20 && touches(m.contour, c) && of_the_tops_hue(look_of_outline(c, colour_at), top_look))
       cs.push_back(&c), wall_area += cv::contourArea(c);
   if (cs.empty() || wall_area < 0.05 * m.area_px) return r;
   r.height_mm = fit_strips(top, cs, bgr, cam, max_height_mm).height_mm;
@@ -368,12 +424,27 @@ RaisedTop raised_by_own_faces(const ObjectModel& m, std::size_t i, const ColourA
   return r;
 }
 
+/// A model whose side faces joined it (by colour, or as a dim neighbour):
+/// its brighter part as the top and the rest as strips, then the darker part
+/// (a lit wall), when its grey levels show two faces at all.
+RaisedTop raised_by_own_faces(const ObjectModel& m, std::size_t i, const ColourAt& colour_at, const cv::Mat& bgr,
+                              const Camera& cam, double max_height_mm) {
+  const cv::Rect roi = frame_of(m.contour, 2) & cv::Rect(0, 0, bgr.cols, bgr.rows);
+  cv::Mat mask = cv::Mat::zeros(roi.size(), CV_8U), grey;
+  fill(mask, m.contour, roi.tl());
+  cv::cvtColor(bgr(roi), grey, cv::COLOR_BGR2GRAY);
+  const GreySplit split = otsu_under(grey, mask);
+  // A face in another light differs by a step; one colour and its noise split anyway.
+  if (split.bright - split.dark < kFaceStep * split.bright) return {i, {}, 0, {}};
+  RaisedTop r = raised_by_part(m, i, colour_at, bgr, cam, max_height_mm, grey, mask.clone(), roi, split.threshold, false);
+  return r.height_mm > 0 ? r : raised_by_part(m, i, colour_at, bgr, cam, max_height_mm, grey, mask, roi, split.threshold, true);
+}
+
 }  // namespace
 
-std::vector<RaisedTop> find_raised_tops(const std::vector<ObjectModel>& models, const ColourAt& colour_at, const cv::Mat& bgr,
+std::vector<RaisedTop> find_raised_tops(const std::vector<ObjectModel>& models, const TableLook& table, const cv::Mat& bgr,
                                         const Camera& cam, double max_height_mm) {
-  std::vector<PieceLook> looks;
-  for (const ObjectModel& m : models) looks.push_back(look_of_outline(m.contour, colour_at));
+  const ColourAt& colour_at = table.colour_at;
   std::vector<RaisedTop> found;
   std::vector<bool> used(models.size(), false);
   std::vector<std::size_t> larger_first(models.size());
@@ -383,16 +454,15 @@ std::vector<RaisedTop> find_raised_tops(const std::vector<ObjectModel>& models, 
   for (const std::size_t i : larger_first) {
     const ObjectModel& top = models[i];
     if (used[i] || top.touches_border || top.contour.size() < 8) continue;
-    const std::vector<std::size_t> strips = strips_beside(models, looks, i, used);
+    const std::vector<std::size_t> strips = strips_beside(models, colour_at, i, used);
     RaisedTop r = strips.empty() ? RaisedTop{i, {}, 0, {}} : raised_by_strips(models, i, strips, bgr, cam, max_height_mm);
     // A top judged to lie under its own side face (the split by colour sees
     // two parts) lies under nothing.
     const bool under_its_side = std::any_of(r.sides.begin(), r.sides.end(), [&](std::size_t j) { return !models[j].occluded; });
     if (top.occluded && !under_its_side) continue;
     // No strip beside it explained: its side faces may be part of it, or not found at all.
-    for (const bool dark_top : {false, true})
-      if (r.height_mm <= 0) r = raised_by_own_faces(top, i, colour_at, bgr, cam, max_height_mm, dark_top);
-    if (r.height_mm <= 0) r.height_mm = height_from_foot(top.contour, bgr, cam, max_height_mm);
+    if (r.height_mm <= 0) r = raised_by_own_faces(top, i, colour_at, bgr, cam, max_height_mm);
+    if (r.height_mm <= 0) r.height_mm = height_from_foot(top.contour, table, bgr, cam, max_height_mm);
     if (r.height_mm <= 0) continue;
     used[i] = true;
     for (const std::size_t j : r.sides) used[j] = true;

@@ -64,8 +64,13 @@ struct RaisedTop {
 /// A pixel's colour relative to the table (pixel / table per channel).
 using ColourAt = std::function<Eigen::Vector3f(int x, int y)>;
 
-/// `colour_at` tells a side face (the top's hue) from a shadow (grey).
-std::vector<RaisedTop> find_raised_tops(const std::vector<ObjectModel>& models, const ColourAt& colour_at, const cv::Mat& bgr,
+/// The table as the modeller learned it.
+struct TableLook {
+  ColourAt colour_at;  ///< tells a side face (the top's hue) from a shadow (grey) and from the table
+  float sigma = 0;     ///< the table's own relative brightness variation
+};
+
+std::vector<RaisedTop> find_raised_tops(const std::vector<ObjectModel>& models, const TableLook& table, const cv::Mat& bgr,
                                         const Camera& cam, double max_height_mm);
 
 }  // namespace graspack::vision::detail
