@@ -24,12 +24,12 @@ Scene one_object(const std::string& shape, bool shadow) {
 }
 
 /// Models the rendered scene once per iteration, one thread.
-void measure(benchmark::State& state, const Scene& s) {
+void measure(benchmark::State& state, const Scene& s, const ModellerParams& p = {}) {
   cv::setNumThreads(1);
   const cv::Mat img = render(s);
   std::size_t found = 0;
   for (auto _ : state) {
-    const auto models = model_objects(img, s.camera);
+    const auto models = model_objects(img, s.camera, p);
     found = models.size();
     benchmark::DoNotOptimize(models.data());
   }
@@ -40,7 +40,7 @@ void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool s
   measure(state, one_object(shape, shadow));
 }
 
-void BM_ModelSixObjects(benchmark::State& state) {
+void BM_ModelSixObjects(benchmark::State& state, bool heights) {
   Scene s;
   s.seed = 9;
   const char* names[] = {"remote_control", "rattle", "salt_shaker", "pepper_shaker", "music_player", "box"};
@@ -53,7 +53,9 @@ void BM_ModelSixObjects(benchmark::State& state) {
     o.theta = 0.3 * i;
     s.objects.push_back(o);
   }
-  measure(state, s);
+  ModellerParams p;
+  p.estimate_heights = heights;  // the raised-tops stage's cost: these objects are flat
+  measure(state, s, p);
 }
 
 void BM_ModelOverlapping(benchmark::State& state) {
@@ -82,7 +84,8 @@ BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control, std::string("remote_control
 BENCHMARK_CAPTURE(BM_ModelOneObject, box, std::string("box"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ModelSixObjects)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelSixObjects, heights, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelSixObjects, no_heights, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelOverlapping)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Render)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

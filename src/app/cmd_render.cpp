@@ -31,7 +31,7 @@ int run_render(const RenderOptions& o, io::Overwrite overwrite) {
   if (!o.engine.empty()) scene.render.engine = o.engine;
   vision::check_scene_in_view(scene, o.scene);
   cv::Mat img = photoreal::render(scene, {o.render_cache, true});
-  if (o.model) vision::draw_models(img, vision::model_objects(img, scene.camera));  // like the paper's Figure 2
+  if (o.model) vision::draw_models(img, vision::model_objects(img, scene.camera, vision::modeller_params_for(scene)));  // like the paper's Figure 2
   // Both files or neither.
   io::OutputSet outputs(overwrite);
   outputs.add(o.out, vision::encode_png(img));

@@ -144,7 +144,7 @@ class TidyRun {
     Step st;
     st.step = step;
     const auto t0 = Clock::now();
-    view->models = vision::model_objects(view->image, view->scene.camera);
+    view->models = vision::model_objects(view->image, view->scene.camera, vision::modeller_params_for(view->scene));
     const auto target = pick(*view);
     if (!target) {  // nothing left that the camera can make out whole
       for (int i : view->index) given_up_[static_cast<std::size_t>(i)] = true;
@@ -397,7 +397,7 @@ class TidyRun {
     const vision::Scene& tray = res_.tray_scene;
     vision::Scene shot = tray;
     shot.seed = core::mix_seed(seed_, 0x10000u + static_cast<std::uint64_t>(step));
-    const auto tray_models = vision::model_objects(vision::render(shot), tray.camera);
+    const auto tray_models = vision::model_objects(vision::render(shot), tray.camera, vision::modeller_params_for(shot));
     int ok = 0;
     for (int j = 0; j < static_cast<int>(tray_truth.size()); ++j) {
       std::size_t mj = tray_models.size();

@@ -241,7 +241,7 @@ Row run_trial(const GraspOptions& o, const std::string& planner, const Planners&
   if (o.bound) r.graspable = grasp::exhaustive_grasp(truth, target, o.gripper).grasp.has_value() ? 1 : 0;
   using Clock = std::chrono::steady_clock;
   const auto t0 = Clock::now();
-  const auto models = vision::model_objects(img, scene.camera);
+  const auto models = vision::model_objects(img, scene.camera, vision::modeller_params_for(scene));
   const auto t1 = Clock::now();
   r.model_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   if (keep_image) {

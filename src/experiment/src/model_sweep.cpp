@@ -59,7 +59,7 @@ Trial run_pile(const ModelSweep& o, const std::vector<std::string>& names, std::
   scene.render.shadow = o.shadow;
   const cv::Mat img = vision::render(scene);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto models = vision::model_objects(img, scene.camera);
+  const auto models = vision::model_objects(img, scene.camera, vision::modeller_params_for(scene));
   r.model_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   r.models = static_cast<int>(models.size());
   if (models.empty()) return r;
@@ -105,7 +105,7 @@ Trial run_trial(const ModelSweep& o, const std::vector<std::string>& names, std:
   }
   const cv::Mat img = vision::render(scene);
   const auto t0 = std::chrono::steady_clock::now();
-  const auto models = vision::model_objects(img, scene.camera);
+  const auto models = vision::model_objects(img, scene.camera, vision::modeller_params_for(scene));
   r.model_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   const auto truth = vision::ground_truth(scene);
   if (!models.empty()) {

@@ -92,7 +92,7 @@ void grasp_cases(const std::string& dir, RegressionValues& out) {
   std::sort(files.begin(), files.end());
   for (const fs::path& f : files) {
     const vision::Scene s = vision::parse_scene(f.string());
-    const auto models = vision::model_objects(vision::render(s), s.camera);
+    const auto models = vision::model_objects(vision::render(s), s.camera, vision::modeller_params_for(s));
     const std::string id = f.stem().string();
     out[key("grasp", id, std::string("-"), "models")] = fmt::format("{}", models.size());
     const auto target = grasp::choose_target(models);

@@ -151,27 +151,20 @@ class Foot {
     roi_ = frame_of(top, 4);
     for (const cv::Point2d& p : base_outline(outline_, cam, cap))
       roi_ |= cv::Rect(static_cast<int>(p.x) - 4, static_cast<int>(p.y) - 4, 9, 9);
-    roi_ &= cv::Rect(0, 0, bgr.cols & ~1, bgr.rows & ~1);
-    roi_ = cv::Rect(roi_.x & ~1, roi_.y & ~1, roi_.width & ~1, roi_.height & ~1);  // whole 2 x 2 blocks
-    // At half resolution (gradients at sigma 0.5 and 1.5 there, about 1 and
-    // 3 px here): a quarter of the cost, and a foot's edge is still a step.
-    cv::Mat grey;
-    cv::cvtColor(bgr(roi_), grey, cv::COLOR_BGR2GRAY);
-    cv::resize(grey, grey_, {}, 0.5, 0.5, cv::INTER_AREA);
+    roi_ &= cv::Rect(0, 0, bgr.cols, bgr.rows);
+    cv::cvtColor(bgr(roi_), grey_, cv::COLOR_BGR2GRAY);
     grey_.convertTo(grey_, CV_32F);
-    fine_ = gradient_at(grey_, 0.5);
+    fine_ = gradient_at(grey_, 1.0);
     // Off the top: 4 px from it, past its own edge's blur.
-    near_ = cv::Mat::zeros(grey_.size(), CV_8U);
-    std::vector<Contour> half{top};
-    for (cv::Point& p : half[0]) p = (p - roi_.tl()) / 2;
-    cv::drawContours(near_, half, 0, cv::Scalar(255), cv::FILLED);
-    cv::dilate(near_, near_, cv::getStructuringElement(cv::MORPH_ELLIPSE, {5, 5}));
-    for (const cv::Point& p : half[0]) own_ += fine_.at<float>(p);
+    near_ = cv::Mat::zeros(roi_.size(), CV_8U);
+    cv::drawContours(near_, std::vector<Contour>{top}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -roi_.tl());
+    cv::dilate(near_, near_, cv::getStructuringElement(cv::MORPH_ELLIPSE, {9, 9}));
+    for (const cv::Point& p : top) own_ += fine_.at<float>(p - roi_.tl());
     own_ /= static_cast<double>(top.size());
   }
 
   struct Edge {
-    int off = 0;           ///< samples of the base outline off the top (one per 2 px)
+    int off = 0;           ///< samples of the base outline off the top (one per pixel)
     bool off_top = false;  ///< a quarter of the base outline lies off the top
     double strength = 0;   ///< mean gradient (sigma 1) there, over the top's own outline's
   };
@@ -188,7 +181,7 @@ class Foot {
 
   /// The gradient at sigma 1 over sigma 3 where the base outline at h leaves the top.
   [[nodiscard]] double sharpness(double h) {
-    if (wide_.empty()) wide_ = gradient_at(grey_, 1.5);  // only for the few heights a profile picks
+    if (wide_.empty()) wide_ = gradient_at(grey_, 3.0);  // only for the few heights a profile picks
     int samples = 0;
     double fine = 0, wide = 0;
     for_each_off_top(h, samples, [&](cv::Point q) { fine += fine_.at<float>(q), wide += wide_.at<float>(q); });
@@ -201,10 +194,10 @@ class Foot {
     const std::vector<cv::Point2d> base = base_outline(outline_, cam_, h);
     for (std::size_t i = 0, n = base.size(); i < n; ++i) {
       const cv::Point2d a = base[i], b = base[(i + 1) % n];
-      const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a) / 2)));  // one sample per half-resolution pixel
+      const int steps = std::max(1, static_cast<int>(std::ceil(cv::norm(b - a))));
       for (int k = 0; k < steps; ++k, ++samples) {
         const cv::Point2d p = a + (b - a) * (static_cast<double>(k) / steps);
-        const cv::Point q((cvRound(p.x) - roi_.x) / 2, (cvRound(p.y) - roi_.y) / 2);
+        const cv::Point q(cvRound(p.x) - roi_.x, cvRound(p.y) - roi_.y);
         if (q.x >= 0 && q.y >= 0 && q.x < near_.cols && q.y < near_.rows && !near_.at<std::uint8_t>(q)) visit(q);
       }
     }
@@ -253,7 +246,7 @@ bool beside_the_top_is_not_table(const Contour& outline, const std::vector<cv::P
 
 double height_from_foot(const Contour& top, const TableLook& table, const cv::Mat& bgr, const Camera& cam, double max_height_mm) {
   const Contour outline = simplified(top);
-  const double cap = height_cap(outline, cam, width_of(top) / 2, max_height_mm);  // side faces up to half the top's width
+  const double cap = height_cap(outline, cam, width_of(top), max_height_mm);  // side faces up to the top's width
   Contour dense;  // every 4th outline pixel: vertices sit at corners, where the edge's blur reaches furthest
   for (std::size_t i = 0; i < top.size(); i += 4) dense.push_back(top[i]);
   if (!beside_the_top_is_not_table(dense, base_outline(dense, cam, cap), table, bgr.size())) return 0;

@@ -656,4 +656,10 @@ std::string scene_truth_json(const Scene& scene) {
 
 std::string scene_spec_json(const Scene& scene) { return spec_json(scene).dump(1) + "\n"; }
 
+ModellerParams modeller_params_for(const Scene& scene) {
+  ModellerParams p;
+  p.estimate_heights = scene.render.engine != "synthetic";
+  return p;
+}
+
 }  // namespace graspack::vision

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "graspack/vision/camera.hpp"
+#include "graspack/vision/modeller.hpp"
 #include "graspack/vision/shapes.hpp"
 
 namespace graspack::vision {
@@ -115,5 +116,11 @@ std::string scene_truth_json(const Scene& scene);
 /// The scene alone, as a scene file (parse_scene reads it back to the same
 /// scene): the "scene" part of scene_truth_json, without the ground truth.
 std::string scene_spec_json(const Scene& scene);
+
+/// The modeller's parameters for an image of `scene`: the synthetic engine
+/// draws objects without height, so the raised-tops stage, which can find
+/// nothing there, is skipped (on the shape families it costs about 0.4 ms
+/// an image, mostly spent telling shadows from side faces).
+ModellerParams modeller_params_for(const Scene& scene);
 
 }  // namespace graspack::vision
