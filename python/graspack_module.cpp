@@ -39,6 +39,7 @@
 #include "graspack/validation/validator.hpp"
 #include "graspack/vision/image_io.hpp"
 #include "graspack/vision/modeller.hpp"
+#include "graspack/photoreal/photoreal.hpp"
 #include "graspack/vision/scene.hpp"
 
 namespace py = pybind11;
@@ -435,23 +436,26 @@ PYBIND11_MODULE(_graspack, m) {
 
   m.def(
       "_render",
-      [](const std::string& spec, std::uint64_t seed, std::optional<double> noise) {
+      [](const std::string& spec, std::uint64_t seed, std::optional<double> noise, const std::string& render_cache) {
         vision::Scene scene = vision::parse_scene(spec, seed);
         if (noise) {
           if (!std::isfinite(*noise) || *noise < 0 || *noise > 50) throw std::invalid_argument("noise: want 0..50 grey levels");
           scene.render.noise = *noise;
         }
         vision::check_scene_in_view(scene, spec);
+        // Under the povray engine, from the render cache (rendered into it when missing).
+        const photoreal::RenderCache cache{render_cache.empty() ? photoreal::default_cache_dir() : render_cache, true};
+        photoreal::check_render(scene, cache);
         cv::Mat img;
         {
           py::gil_scoped_release release;
-          img = vision::render(scene);
+          img = photoreal::render(scene, cache);
         }
         py::array_t<std::uint8_t> a({static_cast<py::ssize_t>(img.rows), static_cast<py::ssize_t>(img.cols), py::ssize_t{3}});
         std::memcpy(a.mutable_data(), img.data, static_cast<std::size_t>(img.total() * img.elemSize()));
         return py::make_tuple(a, Truth{scene, vision::scene_truth_json(scene)});
       },
-      py::arg("scene"), py::arg("seed"), py::arg("noise"));
+      py::arg("scene"), py::arg("seed"), py::arg("noise"), py::arg("render_cache"));
 
   py::class_<grasp::Grasp>(m, "Grasp", "A parallel-jaw grasp on the table plane (mm, rad)")
       .def_readonly("x_mm", &grasp::Grasp::x_mm)

@@ -157,12 +157,15 @@ def registered(what="algorithms"):
     return [dict(zip(header, r)) for r in rows]
 
 
-def render(scene, seed=1, noise=None):
+def render(scene, seed=1, noise=None, render_cache=None):
     """Renders a scene (a library shape name such as "box", a JSON spec inline
     or a path to one): returns (image, truth), image an (H, W, 3) uint8 BGR
     array, truth a Truth (truth.json is the ground truth as JSON text; see
-    truth_dict) to evaluate grasps against and to take the camera from."""
-    return _graspack._render(str(scene), int(seed), noise)
+    truth_dict) to evaluate grasps against and to take the camera from.
+    A spec whose render has "engine": "povray" is ray-traced by POV-Ray, or
+    read from render_cache (default ~/.cache/graspack/renders), as
+    `graspack render --engine povray`."""
+    return _graspack._render(str(scene), int(seed), noise, "" if render_cache is None else str(render_cache))
 
 
 def truth_dict(truth):

@@ -187,6 +187,21 @@ def test_model_then_plan_a_model():
     assert plan["status"] == "ok" and graspack.evaluate(plan["grasps"][0], truth)["success"]
 
 
+def test_a_photoreal_scene_renders_from_the_cache_and_is_modelled_at_its_height():
+    # The committed render of the tests' oblique remote control (photoreal_test.cpp): read, never rendered.
+    spec = {"seed": 11, "render": {"engine": "povray"},
+            "camera": {"height_mm": 500, "y_mm": 500 * math.tan(math.radians(25)), "tilt": math.radians(25)},
+            "objects": [{"shape": "remote_control", "x_mm": 30, "y_mm": -40, "theta": 2.6, "thickness_mm": 30}]}
+    cache = os.path.join(SOURCE, "tests", "data", "renders")
+    before = sorted(os.listdir(cache))
+    image, truth = graspack.render(json.dumps(spec), render_cache=cache)
+    assert sorted(os.listdir(cache)) == before
+    models = graspack.model(image, truth)
+    assert len(models) == 1 and abs(models[0].height_mm - 30) < 3 and models[0].confidence > 0.5
+    plan = graspack.plan_grasp(models[0], truth, planner="antipodal")
+    assert plan["status"] == "ok" and graspack.evaluate(plan["grasps"][0], truth)["success"]
+
+
 def test_the_packer_is_told_where_an_object_really_landed():
     packer = graspack.Packer()
     first = packer.place(100, 50)
