@@ -25,7 +25,9 @@
 //     as a dim neighbour): its brighter part (Otsu's threshold within it;
 //     then the darker, for a lit wall) is the top and the rest the strips;
 //  3. else, a side face not found at all: the h whose base outline, where
-//     it leaves the top, runs along the strongest step edge of the image.
+//     it leaves the top, runs along the strongest step edge of the image
+//     (looked for only where something but the table lies just beside the
+//     top on the side its foot would show).
 // In 1 and 2 the foot must be a step edge too: a strip of shadow beside a
 // wall fits a taller prism, whose foot then lies in the penumbra (the
 // gradient at sigma 1 over sigma 3 is about 1 there, 2-4 at a step). The
