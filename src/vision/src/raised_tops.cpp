@@ -37,11 +37,7 @@ PieceLook look_of_outline(const Contour& c, const ColourAt& colour_at) {
   cv::Mat piece = cv::Mat::zeros(frame.size(), CV_8U);
   cv::drawContours(piece, std::vector<Contour>{c}, 0, cv::Scalar(255), cv::FILLED, cv::LINE_8, cv::noArray(), INT_MAX, -frame.tl());
   PieceLook look;
-  int n = 0;
-  for (int y = 0; y < piece.rows; y += 2)
-    for (int x = 0; x < piece.cols; x += 2)
-      if (piece.at<std::uint8_t>(y, x)) look.q += colour_at(frame.x + x, frame.y + y), ++n;
-  if (n > 0) look.q /= static_cast<float>(n);
+  look.q = mean_colour(piece, [&](int x, int y) { return colour_at(frame.x + x, frame.y + y); });
   return look;
 }
 

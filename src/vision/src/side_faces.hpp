@@ -46,14 +46,20 @@ bool join_side_faces(std::vector<cv::Mat>& pieces, const std::vector<PieceLook>&
 
 float widest_inside(const cv::Mat& piece);
 
+/// The mean colour relative to the table over a piece (every second pixel each way).
 template <class ColourAt>
-PieceLook look_of(const cv::Mat& piece, ColourAt q_at) {
+Eigen::Vector3f mean_colour(const cv::Mat& piece, ColourAt q_at) {
   Eigen::Vector3f sum = Eigen::Vector3f::Zero();
   int n = 0;
   for (int y = 0; y < piece.rows; y += 2)
     for (int x = 0; x < piece.cols; x += 2)
       if (piece.template at<std::uint8_t>(y, x)) sum += q_at(x, y), ++n;
-  return {n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum, widest_inside(piece)};
+  return n ? Eigen::Vector3f(sum / static_cast<float>(n)) : sum;
+}
+
+template <class ColourAt>
+PieceLook look_of(const cv::Mat& piece, ColourAt q_at) {
+  return {mean_colour(piece, q_at), widest_inside(piece)};
 }
 
 }  // namespace graspack::vision::detail
