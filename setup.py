@@ -30,20 +30,24 @@ def cmake_version():
     return found.group(1)
 
 
+def git(*args):
+    return subprocess.run(["git", "-C", str(ROOT), *args], capture_output=True, text=True, check=True).stdout.strip()
+
+
 def git_commit():
-    """The checkout's commit, or "" outside git (a source archive)."""
+    """The checkout's commit, "-dirty" when tracked files changed (as
+    cmake/write_buildinfo.cmake says it), or "" outside git (an archive)."""
     try:
-        out = subprocess.run(["git", "-C", str(ROOT), "rev-parse", "--short=12", "HEAD"], capture_output=True,
-                             text=True, check=True)
+        commit = git("rev-parse", "--short=12", "HEAD")
+        return commit + ("-dirty" if git("status", "--porcelain", "--untracked-files=no") else "")
     except (OSError, subprocess.CalledProcessError):
         return ""
-    return out.stdout.strip()
 
 
 def package_version():
-    """x.y.z, with the commit as PEP 440's local label (0.1.0+g2dbff1a0c3e4),
-    so `pip show graspack` says which commit is installed."""
-    commit = git_commit()
+    """x.y.z, with the commit as PEP 440's local label (0.1.0+g2dbff1a0c3e4,
+    0.1.0+g2dbff1a0c3e4.dirty), so `pip show graspack` says what is installed."""
+    commit = git_commit().replace("-", ".")
     return cmake_version() + (f"+g{commit}" if commit else "")
 
 

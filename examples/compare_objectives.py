@@ -7,28 +7,30 @@ with and without the gripper's regrasp margins, checks every tray exactly,
 prints the mean densities and plots density per problem (matplotlib).
 """
 import argparse
+from typing import Optional
 
 import numpy as np
+import numpy.typing as npt
 
 import graspack
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main() -> None:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--class", dest="cls", default="BR3", help="instance class, BR1..BR7 (default BR3)")
     ap.add_argument("--problems", type=int, default=100, help="problems 1..N of the class (default 100)")
     ap.add_argument("--out", default="objectives.png", help="figure to write (default objectives.png)")
     args = ap.parse_args()
 
     objectives = ["bestfitDist", "firstfit"]
-    density = {}
-    for margins in (None, "gripper"):
+    density: dict[tuple[str, str], npt.NDArray[np.float64]] = {}
+    margin_settings: tuple[Optional[str], ...] = (None, "gripper")
+    for margins in margin_settings:
         for algorithm in objectives:
             values = []
             for problem in range(1, args.problems + 1):
-                items = graspack.items(graspack.generate(args.cls, problem=problem))
-                layout = graspack.pack(items, algorithm=algorithm, margins=margins)
-                assert graspack.validate(layout)["valid"]
+                layout = graspack.pack(graspack.generate(args.cls, problem=problem), algorithm=algorithm, margins=margins)
+                assert graspack.validate(layout).valid
                 values.append(layout.density)
             density[(algorithm, margins or "none")] = np.array(values)
             print(f"{args.cls} {algorithm:12s} margins {margins or 'none':8s} mean density {100 * np.mean(values):.1f} %")

@@ -16,7 +16,7 @@ import tempfile
 import graspack
 
 
-def contact(c):
+def contact(c: graspack.Candidate) -> float:
     """Lowest wins: minus the share of the box's perimeter that touches something."""
     x, y, w, h = c.box
     length, width = c.tray
@@ -26,7 +26,7 @@ def contact(c):
             touching += max(0.0, min(iy + ih, y + h) - max(iy, y))
         if iy + ih == y or iy == y + h:
             touching += max(0.0, min(ix + iw, x + w) - max(ix, x))
-    return -touching / (2 * (w + h))
+    return float(-touching / (2 * (w + h)))
 
 
 EXPERIMENT = """name = "contact_py"
@@ -43,8 +43,8 @@ validate = true
 """
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main() -> None:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--out", default="contact_py.csv", help="results CSV (default contact_py.csv)")
     ap.add_argument("--problems", type=int, default=20, help="problems 1..N of each class (default 20)")
     ap.add_argument("--force", action="store_true", help="replace an existing --out")

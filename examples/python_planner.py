@@ -14,24 +14,26 @@ import os
 import tempfile
 
 import numpy as np
+import numpy.typing as npt
 
 import graspack
 
 
-def narrowest(model, obstacles, camera, gripper):
+def narrowest(model: graspack.ObjectModel, obstacles: list[npt.NDArray[np.int32]], camera: graspack.Camera,
+              gripper: graspack.Gripper) -> list[dict[str, float]]:
     """Grasps best first: across the narrowest direction the jaws open to."""
     mm = np.array([camera.pixel_to_table(float(x), float(y)) for x, y in model.contour[::4]])
-    grasps = []
+    grasps: list[dict[str, float]] = []
     for k in range(36):
         yaw = math.pi * k / 36
         across = mm @ np.array([math.cos(yaw), math.sin(yaw)])
         along = mm @ np.array([-math.sin(yaw), math.cos(yaw)])
         width = across.max() - across.min()
-        if width + 2 * gripper["clearance_mm"] > gripper["max_opening_mm"]:
+        if width + 2 * gripper.clearance_mm > gripper.max_opening_mm:
             continue
         c, a = (across.max() + across.min()) / 2, (along.max() + along.min()) / 2
         grasps.append({"x_mm": c * math.cos(yaw) - a * math.sin(yaw), "y_mm": c * math.sin(yaw) + a * math.cos(yaw),
-                       "yaw": yaw, "width_mm": width, "opening_mm": width + 2 * gripper["clearance_mm"], "score": -width})
+                       "yaw": yaw, "width_mm": width, "opening_mm": width + 2 * gripper.clearance_mm, "score": -width})
     return sorted(grasps, key=lambda g: g["width_mm"])
 
 
@@ -47,8 +49,8 @@ planner = ["antipodal", "narrowest_py"]
 """
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def main() -> None:
+    ap = argparse.ArgumentParser(description=(__doc__ or "").splitlines()[0])
     ap.add_argument("--out", default="planners_py.csv", help="results CSV (default planners_py.csv)")
     ap.add_argument("--trials", type=int, default=20, help="trials per shape family (default 20)")
     ap.add_argument("--force", action="store_true", help="replace an existing --out")

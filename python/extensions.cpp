@@ -20,6 +20,7 @@
 #include "graspack/packing/algorithm.hpp"
 #include "graspack/packing/objective.hpp"
 #include "graspack/vision/camera.hpp"
+#include "graspack/vision/scene.hpp"
 #include "graspack/vision/modeller.hpp"
 
 namespace py = pybind11;
@@ -222,6 +223,15 @@ void bind_extensions(py::module_& m) {
       .def("zones", [](const Candidate& c, std::size_t k) { return rects_mm(c.get().tray->zones(k)); }, py::arg("item"),
            "(n, 4) tray item k's jaw zones under the margin policy");
   py::class_<vision::Camera>(m, "Camera", "The camera a planner sees through: pixels <-> table millimetres")
+      .def_static("looking_down", [] { return vision::Camera::looking_down(); },
+                  "The simulated wrist camera: 500 mm straight above the table, 640 x 480")
+      .def_static("load", [](const std::string& spec, int width, int height) {
+        if (width < 1 || height < 1 || width > 8192 || height > 8192)
+          throw std::invalid_argument("camera: width and height must be 1..8192 pixels");
+        return vision::parse_camera(spec, width, height);
+      }, py::arg("spec"), py::arg("width") = 640, py::arg("height") = 480,
+         "A camera from JSON text or a file, as --camera reads it (graspack calibrate writes one; a scene or a "
+         "ground truth gives its camera); width and height where the JSON has none")
       .def("pixel_to_table", [](const vision::Camera& c, double x, double y) {
         const auto p = c.pixel_to_table({x, y});
         return py::make_tuple(p.x(), p.y());

@@ -194,10 +194,11 @@ struct Truth {
 vision::Camera camera_of(const py::object& camera, int width, int height) {
   const vision::Camera cam = [&] {
     if (camera.is_none()) return vision::Camera::looking_down();
+    if (py::isinstance<vision::Camera>(camera)) return camera.cast<const vision::Camera&>();
     if (py::isinstance<Truth>(camera)) return camera.cast<const Truth&>().scene.camera;
     if (py::isinstance<py::str>(camera))
       return vision::parse_camera(camera.cast<std::string>(), width > 0 ? width : 640, height > 0 ? height : 480);
-    throw py::type_error("camera: None, a Truth from render() or a JSON camera spec");
+    throw py::type_error("camera: None or a Camera (Camera.load, truth.camera)");
   }();
   const vision::Intrinsics& k = cam.intrinsics();
   if (width > 0 && (k.width != width || k.height != height))  // as graspack grasp --image --camera
@@ -223,13 +224,15 @@ core::Gripper gripper_of(const py::object& g) {
     const std::string key = k.cast<std::string>();
     const double x = v.cast<double>();
     if (!std::isfinite(x) || x < 0) throw std::invalid_argument("gripper: " + key + " must be a finite number >= 0");
-    if (key == "jaw_thickness_mm") out.jaw_thickness_mm = x;
-    else if (key == "jaw_clearance_mm") out.jaw_clearance_mm = x;
+    // The CLI's names (--jaw-mm, --clearance-mm); the Python layer turns the
+    // deprecated jaw_thickness_mm / jaw_clearance_mm into them.
+    if (key == "jaw_mm") out.jaw_thickness_mm = x;
+    else if (key == "clearance_mm") out.jaw_clearance_mm = x;
     else if (key == "jaw_length_mm") out.jaw_length_mm = x;
     else if (key == "max_opening_mm") out.max_opening_mm = x;
     else if (key == "friction") out.friction = x;
     else throw std::invalid_argument("gripper: unknown key '" + key +
-                                     "' (jaw_thickness_mm, jaw_clearance_mm, jaw_length_mm, max_opening_mm, friction)");
+                                     "' (jaw_mm, clearance_mm, jaw_length_mm, max_opening_mm, friction)");
   }
   runner::check_gripper(out, "gripper: ");  // the CLI's ranges
   return out;
@@ -255,6 +258,42 @@ PYBIND11_MODULE(_graspack, m) {
     } catch (const std::out_of_range& e) {
       PyErr_SetString(PyExc_ValueError, e.what());
     }
+  });
+
+  // The C++ names of every fixed choice, so the tests can hold the Python
+  // enums (graspack/_types.py) to them. The status enums count from 0 and
+  // their name() answers "?" past the last (scoped enums hold any int).
+  m.def("_choices", [] {
+    const auto names = [](auto enum_tag) {
+      std::vector<std::string> out;
+      for (int i = 0; i < 64; ++i) {
+        const std::string_view n = name(static_cast<decltype(enum_tag)>(i));
+        if (n == "?") break;
+        out.emplace_back(n);
+      }
+      return out;
+    };
+    py::dict d;
+    std::vector<std::string> policies;
+    const std::string listed = packing::policy_names(",");
+    for (std::size_t a = 0, b; a <= listed.size(); a = b + 1) {
+      b = std::min(listed.find(',', a), listed.size());
+      policies.push_back(listed.substr(a, b - a));
+    }
+    d["Policy"] = policies;
+    d["Split"] = std::vector<std::string>{std::string(name(packing::SplitRule::maximal)),
+                                          std::string(name(packing::SplitRule::guillotine))};
+    d["PlanStatus"] = names(grasp::PlanStatus{});
+    d["BoundStatus"] = names(packing::BoundStatus{});
+    d["Outcome"] = names(grasp::Outcome{});
+    return d;
+  });
+  m.def("_gripper_defaults", [] {
+    const core::Gripper g;
+    py::dict d;
+    d["jaw_mm"] = g.jaw_thickness_mm, d["clearance_mm"] = g.jaw_clearance_mm, d["jaw_length_mm"] = g.jaw_length_mm;
+    d["max_opening_mm"] = g.max_opening_mm, d["friction"] = g.friction;
+    return d;
   });
 
   m.def(
@@ -390,7 +429,7 @@ PYBIND11_MODULE(_graspack, m) {
       });
 
   m.def(
-      "validate",
+      "_validate",
       [](const packing::Layout& l) {
         validation::Report r;
         {
@@ -409,7 +448,7 @@ PYBIND11_MODULE(_graspack, m) {
       py::arg("layout"), "The exact (CGAL) check of a layout: valid, density, density_exact (p/q), violations");
 
   m.def(
-      "knapsack_bound",
+      "_knapsack_bound",
       [](const Array& items, std::pair<double, double> tray, const py::object& margins) {
         const auto [tw, th] = tray_of(tray);
         const auto boxes = items_of(items);
@@ -432,7 +471,8 @@ PYBIND11_MODULE(_graspack, m) {
 
   py::class_<Truth>(m, "Truth", "A rendered scene's ground truth (exact footprints, poses, camera)")
       .def_property_readonly("json", [](const Truth& t) { return t.json; })
-      .def_property_readonly("objects", [](const Truth& t) { return t.scene.objects.size(); });
+      .def_property_readonly("objects", [](const Truth& t) { return t.scene.objects.size(); })
+      .def_property_readonly("camera", [](const Truth& t) { return t.scene.camera; }, "the camera the scene was rendered with");
 
   m.def(
       "_render",
@@ -493,7 +533,7 @@ PYBIND11_MODULE(_graspack, m) {
       .def_readonly("confidence", &vision::ObjectModel::confidence);
 
   m.def(
-      "model",
+      "_model",
       [](const py::array_t<std::uint8_t, py::array::c_style | py::array::forcecast>& image, const py::object& camera) {
         const cv::Mat img = image_of(image);
         const vision::Camera cam = camera_of(camera, img.cols, img.rows);
@@ -504,7 +544,7 @@ PYBIND11_MODULE(_graspack, m) {
       "The object modeller: every object in the image, unoccluded ones first, larger first");
 
   m.def(
-      "plan_grasp",
+      "_plan_grasp",
       [](const py::object& object, const py::object& camera, const py::object& gripper, const std::string& planner) {
         const core::Gripper g = gripper_of(gripper);
         const auto p = grasp::make_grasp_planner(planner);
@@ -531,7 +571,7 @@ PYBIND11_MODULE(_graspack, m) {
       "(no obstacles): {'status', 'grasps' (best first)}");
 
   m.def(
-      "evaluate",
+      "_evaluate",
       [](const grasp::Grasp& g, const Truth& truth, int target, const py::object& gripper) {
         const auto objects = vision::ground_truth(truth.scene);
         const int n = static_cast<int>(objects.size());
@@ -549,7 +589,7 @@ PYBIND11_MODULE(_graspack, m) {
       "Checks a grasp on the exact footprints (target: the object's index, -1 the top one)");
 
   m.def(
-      "bound_grasp",
+      "_bound_grasp",
       [](const Truth& truth, int target, const py::object& gripper) -> py::object {
         const auto objects = vision::ground_truth(truth.scene);
         const int n = static_cast<int>(objects.size());

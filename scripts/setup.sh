@@ -12,7 +12,8 @@ GRASPACK_PACKAGES=(
   libcli11-dev libfmt-dev nlohmann-json3-dev libtbb-dev libtomlplusplus-dev libcsv-dev libboost-dev libglpk-dev
   libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
   python3 python3-matplotlib parallel povray
-  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas
+  python3-dev pybind11-dev python3-numpy python3-pytest python3-pandas mypy
+  python3-pip python3-venv python3-setuptools python3-wheel python3-nbclient python3-nbformat python3-ipykernel
   slurm-wlm munge
   clang libclang-rt-14-dev
   universal-ctags

@@ -78,6 +78,14 @@ if(GRASPACK_HAVE_PYTHON)
   add_test(NAME python.pytest COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.pytest PROPERTIES ENVIRONMENT
                        "PYTHONPATH=${PROJECT_BINARY_DIR}/python;GRASPACK_BIN=$<TARGET_FILE:graspack>;GRASPACK_SOURCE_DIR=${PROJECT_SOURCE_DIR};MPLBACKEND=Agg")
+  # The types: mypy --strict over the package (its stubs), examples/ and these tests.
+  add_test(NAME python.mypy COMMAND ${Python3_EXECUTABLE} -m mypy --config-file ${PROJECT_SOURCE_DIR}/python/mypy.ini
+                                    --cache-dir ${PROJECT_BINARY_DIR}/mypy_cache ${PROJECT_SOURCE_DIR}/python/graspack
+                                    ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/python)
+  set_tests_properties(python.mypy PROPERTIES ENVIRONMENT "MYPYPATH=${PROJECT_SOURCE_DIR}/python")
+  # pip install . into a fresh virtual environment, offline; it imports, packs and runs the command.
+  add_test(NAME python.pip_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_pip.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 endif()
 
 # The docs' generated parts (every --help, every experiment key, the
