@@ -83,6 +83,11 @@ if(GRASPACK_HAVE_PYTHON)
                                     --cache-dir ${PROJECT_BINARY_DIR}/mypy_cache ${PROJECT_SOURCE_DIR}/python/graspack
                                     ${PROJECT_SOURCE_DIR}/examples ${CMAKE_CURRENT_SOURCE_DIR}/python)
   set_tests_properties(python.mypy PROPERTIES ENVIRONMENT "MYPYPATH=${PROJECT_SOURCE_DIR}/python")
+  # The tutorial notebook, run top to bottom by nbclient in Debian's ipykernel (its outputs stripped in git).
+  add_test(NAME python.notebook COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run_notebook.py
+                                        ${PROJECT_SOURCE_DIR}/examples/notebooks/tutorial.ipynb)
+  set_tests_properties(python.notebook PROPERTIES ENVIRONMENT
+                       "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYDEVD_DISABLE_FILE_VALIDATION=1")
   # pip install . into a fresh virtual environment, offline; it imports, packs and runs the command.
   add_test(NAME python.pip_install
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/python_pip.sh ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})

@@ -9,6 +9,7 @@ for one release, with a DeprecationWarning.
 from __future__ import annotations
 
 import enum
+import functools
 import warnings
 from dataclasses import asdict, dataclass, field
 from typing import Any, Mapping, NamedTuple, Optional
@@ -234,11 +235,10 @@ class Layout:
 
     placements has one row per offered item: placed, x_mm, y_mm, w_mm, h_mm
     (NaN when rejected), rotated, jaw_axis ("x", "y"; "" when rejected).
-    free_regions are the final free rectangles x_mm, y_mm, w_mm, h_mm.
+    free_regions are the final free rectangles x_mm, y_mm, w_mm, h_mm. Both
+    are built on first use: that halves pack()'s cost on short streams.
     """
     tray: tuple[float, float]
-    placements: Table
-    free_regions: Table
     density: float
     enlarged_density: float
     placed: int
@@ -248,12 +248,19 @@ class Layout:
 
     @classmethod
     def of(cls, native: _graspack.Layout) -> Layout:
-        m = np.asarray(native.placements, float).reshape(-1, 7)
+        return cls(native.tray, native.density, native.enlarged_density, native.placed, native.offered, native.algorithm,
+                   native)
+
+    @functools.cached_property
+    def placements(self) -> Table:
+        m = np.asarray(self.native.placements, float).reshape(-1, 7)
         placed = m[:, 0] == 1
         axis = np.where(placed, np.where(m[:, 6] == 1, "y", "x"), "")
-        rows = table({"placed": placed, "x_mm": m[:, 1], "y_mm": m[:, 2], "w_mm": m[:, 3], "h_mm": m[:, 4],
+        return table({"placed": placed, "x_mm": m[:, 1], "y_mm": m[:, 2], "w_mm": m[:, 3], "h_mm": m[:, 4],
                       "rotated": placed & (m[:, 5] == 1), "jaw_axis": axis},
                      {"placed": bool, "x_mm": float, "y_mm": float, "w_mm": float, "h_mm": float, "rotated": bool,
                       "jaw_axis": "U1"})
-        return cls(native.tray, rows, rect_table(native.free_regions), native.density,
-                   native.enlarged_density, native.placed, native.offered, native.algorithm, native)
+
+    @functools.cached_property
+    def free_regions(self) -> Table:
+        return rect_table(self.native.free_regions)
