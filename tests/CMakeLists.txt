@@ -52,7 +52,8 @@ add_test(NAME cli.shard_merge COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_shard
 add_test(NAME cli.resume_after_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_resume.sh ${GP})
 # The library as others use it: cmake --install + find_package(graspack) in an outside project.
 add_test(NAME cli.install_and_consume
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${GRASPACK_SANITIZE})
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_install.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR} ${GRASPACK_SANITIZE}
+                 "${Python3_EXECUTABLE}")
 # Bad input and misuse: exit 2, one line naming flag or file, nothing written.
 # Test plugins (tests/plugins/): a good one, one that throws in a cell, and
 # the broken kinds the loader must refuse. Headers only, like a small plugin.

@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # cmake --install gives a tree that find_package(graspack) finds: a small
 # outside project builds against it and runs.
-#   tests/cli_install.sh BUILD_DIR SOURCE_DIR SANITIZE(ON|OFF)
+#   tests/cli_install.sh BUILD_DIR SOURCE_DIR SANITIZE(ON|OFF) [PYTHON]
+# PYTHON is the interpreter the module was built for (CMake's Python3_EXECUTABLE).
 set -euo pipefail
-build=$1 src=$2 sanitize=${3:-OFF}
+build=$1 src=$2 sanitize=${3:-OFF} python=${4:-python3}
 D=$(mktemp -d)
 trap 'rm -rf "$D"' EXIT
 cmake --install "$build" --prefix "$D/prefix" > "$D/install.log"
@@ -39,7 +40,7 @@ grep -qiE -- "opencv|ceres|cgal|eigen" "$D/packing/build.ninja" && { echo "FAIL:
 if [ -d "$build/python/graspack" ]; then
   site=$(find "$D/prefix" -path '*/graspack/__init__.py' | head -n 1)
   [ -n "$site" ] || { echo "FAIL: the Python package is not installed"; exit 1; }
-  PYTHONPATH=$(dirname "$(dirname "$site")") /usr/bin/python3 -c \
+  PYTHONPATH=$(dirname "$(dirname "$site")") "$python" -c \
     'import graspack; l = graspack.pack([(120, 80), (95.5, 60.25)], tray=(300, 200)); assert l.density > 0' ||
     { echo "FAIL: the installed Python package does not pack"; exit 1; }
 fi
