@@ -232,6 +232,9 @@ struct Layout {
   PackParameters params;
   std::vector<TrayItem> occupied;                    ///< what the tray held before the stream (pack_stream's tray_state)
   std::vector<std::optional<Placement>> placements;  ///< one per item offered, in order
+  /// The positions in `placements` in the order they were placed, when that
+  /// is not their order (lookahead.hpp); empty: in order.
+  std::vector<std::size_t> order;
   std::vector<double> plan_us;                       ///< planning time per item offered (empty without timing)
   std::vector<Rect> free_regions;                    ///< final free regions, list order
   bool has_free_regions = false;

@@ -1,0 +1,240 @@
+// Delivery with lookahead (lookahead.hpp): each step places one of the next
+// K arrivals, chosen by the planner's objective (greedy) or by a rollout.
+#include "graspack/packing/lookahead.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+#include "graspack/packing/objective.hpp"
+
+namespace graspack::packing {
+
+std::string_view name(LookaheadRule r) { return r == LookaheadRule::greedy ? "greedy" : "rollout"; }
+
+namespace {
+
+/// The corner of `region` that `r` sits in (an edge it shares, left and
+/// bottom first) and that corner's squared distance to the nearest tray
+/// walls, as the planner's list measures it.
+std::pair<Corner, Area> corner_in(const Rect& region, const Rect& r, Length tray_w, Length tray_h) {
+  const bool right = r.x != region.x && r.x1() == region.x1();
+  const bool top = r.y != region.y && r.y1() == region.y1();
+  const Length cx = right ? region.x1() : region.x, cy = top ? region.y1() : region.y;
+  const Length dx = std::min(cx, tray_w - cx), dy = std::min(cy, tray_h - cy);
+  return {static_cast<Corner>(static_cast<int>(right) | (static_cast<int>(top) << 1)), dx * dx + dy * dy};
+}
+
+/// What one window item would do now: its place (none: it fits nowhere)
+/// and the objective's score of that place, on a copy of the tray.
+struct Trial {
+  std::optional<OnlinePacker> after;  ///< the tray with the item placed
+  std::optional<Placement> placement;
+  Score score;
+  Area area = 0;  ///< its footprint
+};
+
+class Stepper {
+ public:
+  Stepper(Length tray_w, Length tray_h, const PackParameters& params)
+      : tray_w_(tray_w), tray_h_(tray_h), params_(params),
+        objective_(params.objective ? params.objective : objective_of(params.algorithm)),
+        objective_name_(params.objective ? params.objective_name : std::string(params.algorithm.name())) {
+    if (!objective_)
+      throw std::invalid_argument("lookahead compares the window's items by the planner's objective: it takes the "
+                                  "paper's objectives (firstfit, bestfitVol, bestfitDist) and registered ones, not " +
+                                  std::string(params.algorithm.name()));
+  }
+
+  /// Item `it` placed on a copy of `tray`, scored as the planner's
+  /// candidate; `regions` are the tray's free regions.
+  Trial trial(const OnlinePacker& tray, const std::vector<Rect>& regions, const ItemBox& it) const {
+    Trial t;
+    t.after.emplace(tray);
+    t.placement = t.after->place(it.length, it.width);
+    if (!t.placement) return t;
+    t.area = t.placement->item.area();
+    t.score = score(tray, regions, *t.placement);
+    return t;
+  }
+
+  /// Whether trial a beats trial b, both placed: the lower score, then the
+  /// larger footprint; equal ones keep the earlier arrival (the caller's order).
+  static bool better(const Trial& a, const Trial& b) {
+    if (a.score < b.score) return true;
+    if (b.score < a.score) return false;
+    return a.area > b.area;
+  }
+
+ private:
+  /// The candidate the planner took, rebuilt from the tray before it: the
+  /// free region it went into (its list position, else the first that
+  /// holds the box), the corner it sits in, its box and footprint.
+  Score score(const OnlinePacker& before, const std::vector<Rect>& regions, const Placement& p) const {
+    const TrayView view{tray_w_, tray_h_, before.tray_items(), regions, &params_.margins};
+    const bool policies = params_.margins.policy != MarginPolicy::paper || params_.margins.free_jaw_axis;
+    const Rect& measured = policies ? p.item : p.enlarged;  // what the built-in objectives measure
+    const auto holds = [&](const Rect& r) { return r.contains(measured); };
+    Rect region = measured;
+    const auto idx = static_cast<std::size_t>(p.region_index);
+    if (idx < regions.size() && holds(regions[idx])) region = regions[idx];
+    else if (const auto r = std::find_if(regions.begin(), regions.end(), holds); r != regions.end()) region = *r;
+    const auto [corner, d2] = corner_in(region, measured, tray_w_, tray_h_);
+    PlacementCandidate c;
+    c.region = region;
+    c.box = p.enlarged;
+    c.footprint = p.item;
+    c.rotated = p.rotated;
+    c.jaw_axis = p.jaw_axis;
+    c.corner = corner;
+    c.corner_dist2 = d2;
+    c.tray = &view;
+    return checked_score(*objective_, objective_name_, c);
+  }
+
+  Length tray_w_, tray_h_;
+  const PackParameters& params_;
+  ObjectivePtr objective_;
+  std::string objective_name_;
+};
+
+/// The window's trials, one per distinct size (equal items place alike: the
+/// earliest stands for them); `rep[j]` is the trial window item j shares.
+struct WindowTrials {
+  std::vector<Trial> trials;
+  std::vector<std::size_t> rep;
+};
+
+WindowTrials try_window(const Stepper& s, const OnlinePacker& tray, const std::vector<ItemBox>& items,
+                        const std::vector<std::size_t>& window) {
+  WindowTrials w;
+  const std::vector<Rect> regions = tray.free_regions();
+  std::vector<std::size_t> first_of;  // window index standing for each trial
+  for (std::size_t j = 0; j < window.size(); ++j) {
+    const ItemBox& it = items[window[j]];
+    std::size_t k = 0;
+    while (k < first_of.size() &&
+           !(items[window[first_of[k]]].length == it.length && items[window[first_of[k]]].width == it.width))
+      ++k;
+    if (k == first_of.size()) {
+      first_of.push_back(j);
+      w.trials.push_back(s.trial(tray, regions, it));
+    }
+    w.rep.push_back(k);
+  }
+  return w;
+}
+
+/// The window index greedy places (the best trial's earliest item), or none.
+std::optional<std::size_t> greedy_pick(const WindowTrials& w) {
+  std::optional<std::size_t> best;
+  for (std::size_t j = 0; j < w.rep.size(); ++j) {
+    const Trial& t = w.trials[w.rep[j]];
+    if (!t.placement) continue;
+    if (!best || Stepper::better(t, w.trials[w.rep[*best]])) best = j;
+  }
+  return best;
+}
+
+/// Footprint area a greedy rollout places from `tray` with `window` and no further arrivals.
+Area rollout_area(const Stepper& s, OnlinePacker tray, const std::vector<ItemBox>& items, std::vector<std::size_t> window) {
+  Area placed = 0;
+  while (!window.empty()) {
+    WindowTrials w = try_window(s, tray, items, window);
+    const auto pick = greedy_pick(w);
+    if (!pick) break;
+    Trial& t = w.trials[w.rep[*pick]];
+    placed += t.area;
+    tray = std::move(*t.after);
+    std::vector<std::size_t> rest;
+    for (std::size_t j = 0; j < window.size(); ++j)
+      if (j != *pick && w.trials[w.rep[j]].placement) rest.push_back(window[j]);
+    window = std::move(rest);
+  }
+  return placed;
+}
+
+/// The window index rollout places: the first step of the rollout that
+/// places the most area; ties go as greedy would rank the first steps.
+std::optional<std::size_t> rollout_pick(const Stepper& s, const WindowTrials& w, const std::vector<ItemBox>& items,
+                                        const std::vector<std::size_t>& window) {
+  std::optional<std::size_t> best;
+  Area best_area = 0;
+  std::vector<bool> done(w.trials.size(), false);
+  for (std::size_t j = 0; j < window.size(); ++j) {
+    const std::size_t k = w.rep[j];
+    const Trial& t = w.trials[k];
+    if (!t.placement || done[k]) continue;
+    done[k] = true;
+    std::vector<std::size_t> rest;
+    for (std::size_t i = 0; i < window.size(); ++i)
+      if (i != j && w.trials[w.rep[i]].placement) rest.push_back(window[i]);
+    const Area a = t.area + rollout_area(s, *t.after, items, std::move(rest));
+    if (!best || a > best_area || (a == best_area && Stepper::better(t, w.trials[w.rep[*best]]))) best = j, best_area = a;
+  }
+  return best;
+}
+
+}  // namespace
+
+Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
+                      const Lookahead& la, bool measure_time, const std::vector<TrayItem>& tray_state) {
+  if (la.window < 1 || la.window > Lookahead::kMaxWindow)
+    throw std::invalid_argument("lookahead: the window must hold 1.." + std::to_string(Lookahead::kMaxWindow) + " items");
+  const Stepper stepper(tray_w, tray_h, params);
+  Layout out;
+  out.tray_w = tray_w;
+  out.tray_h = tray_h;
+  out.params = params;
+  out.occupied = tray_state;
+  OnlinePacker tray(tray_w, tray_h, params);
+  for (const TrayItem& t : tray_state) tray.occupy(t);
+  out.free_regions_max = tray.free_region_count();
+  out.placements.assign(items.size(), std::nullopt);
+  if (measure_time) out.plan_us.assign(items.size(), 0.0);
+  std::vector<std::size_t> window;
+  std::size_t next = 0, decided_until = 0;  // one past the last stream position decided
+  bool stop = false;
+  using Clock = std::chrono::steady_clock;
+  while (!stop) {
+    while (window.size() < la.window && next < items.size()) window.push_back(next++);
+    if (window.empty()) break;
+    const auto t0 = measure_time ? Clock::now() : Clock::time_point{};
+    WindowTrials w = try_window(stepper, tray, items, window);
+    const auto pick = la.rule == LookaheadRule::greedy ? greedy_pick(w) : rollout_pick(stepper, w, items, window);
+    std::vector<std::size_t> decided, rest;
+    for (std::size_t j = 0; j < window.size(); ++j) {
+      const Trial& t = w.trials[w.rep[j]];
+      if (pick && j == *pick) {
+        tray = std::move(*w.trials[w.rep[j]].after);
+        out.placements[window[j]] = t.placement;
+        out.order.push_back(window[j]);
+        decided.push_back(window[j]);
+      } else if (!t.placement) {
+        decided.push_back(window[j]);  // fits nowhere now, so nowhere later: rejected
+        stop = stop || params.stop_at_first_reject;
+      } else {
+        rest.push_back(window[j]);
+      }
+    }
+    window = std::move(rest);
+    for (const std::size_t d : decided) decided_until = std::max(decided_until, d + 1);
+    if (measure_time) {
+      const double us = std::chrono::duration<double, std::micro>(Clock::now() - t0).count();
+      for (const std::size_t d : decided) out.plan_us[d] = us / static_cast<double>(decided.size());
+    }
+    out.free_regions_max = std::max(out.free_regions_max, tray.free_region_count());
+  }
+  out.offered = stop ? decided_until : items.size();
+  out.placements.resize(out.offered);
+  if (measure_time) out.plan_us.resize(out.offered);
+  // Placed in stream order, the layout says nothing more than its placements do.
+  if (std::is_sorted(out.order.begin(), out.order.end())) out.order.clear();
+  out.has_free_regions = tray.has_free_regions();
+  out.free_regions = tray.free_regions();
+  return out;
+}
+
+}  // namespace graspack::packing
