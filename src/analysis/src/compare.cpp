@@ -26,7 +26,7 @@ namespace {
 const std::vector<std::string>& parameter_columns() {
   static const std::vector<std::string> k = {
       "experiment", "class",  "problem", "stream_seed", "algorithm", "split",     "jaw_mm",    "clearance_mm",
-      "safety_mm",  "policy", "free_jaw_axis", "margins", "tie_seed", "tray_w_mm", "tray_h_mm", "jaw_length_mm",
+      "safety_mm",  "policy", "free_jaw_axis", "margins", "tie_seed", "lookahead", "lookahead_rule", "tray_w_mm", "tray_h_mm", "jaw_length_mm",
       "max_opening_mm", "planner", "object", "trial", "seed", "noise", "illumination", "shadow", "scene", "errors"};
   return k;
 }

@@ -73,6 +73,11 @@ const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>) {
        "placement, either pair of sides that fits the gripper's opening with clearance; the paper's objectives only)"},
       {"pack", "tie_seeds", "--tie-seeds", T::integers, "", "0", "Exact ties: 0 keeps each algorithm's list order; more seeds pack "
        "every stream once per seed with ties in a seeded order and add the tie-sensitivity table (one seed with a trace)"},
+      {"pack", "lookahead", "--lookahead", T::integers, "", "1", "Windows K: each step places one of the next K arrivals, where "
+       "the planner's objective scores it best (1: online, the paper's; at most 64). Beyond 1 the rows gain lookahead and "
+       "lookahead_rule; the paper's objectives and registered ones only"},
+      {"pack", "lookahead_rules", "--lookahead-rule", T::list, "", "greedy", "How a window chooses: greedy (the best (item, "
+       "place) now) and/or rollout (the first step of the window's greedy completion that places the most area)"},
       {"pack", "reference", "--reference", T::boolean, "", "false", "Add the offline reference rows: offline_maxrects, "
        "offline_global (global best fit), area_bound and lp_bound"},
       {"pack", "knapsack_bound", "--knapsack-bound", T::boolean, "", "false", "Add a knapsack_bound row per stream (no margins or "
@@ -145,6 +150,38 @@ void check_state_tray(const PackSweep& pack) {
 
 PackSweep read_pack(const SweepReader& in);
 
+// lookahead: window sizes 1..Lookahead::kMaxWindow, each once.
+std::vector<std::size_t> read_lookaheads(const TomlReader& r, const toml::table& pk) {
+  const toml::node* n = pk.get("lookahead");
+  if (!n) return {1};
+  const auto most = packing::Lookahead::kMaxWindow;
+  if (!n->is_array() || n->as_array()->empty())
+    r.fail(n, fmt::format("'lookahead' must be a non-empty array of window sizes 1..{}", most));
+  std::vector<std::size_t> out;
+  for (const auto& e : *n->as_array()) {
+    if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > static_cast<std::int64_t>(most))
+      r.fail(&e, fmt::format("'lookahead' values must be whole numbers of items in 1..{} (1: online)", most));
+    const auto k = static_cast<std::size_t>(e.as_integer()->get());
+    if (std::find(out.begin(), out.end(), k) != out.end()) r.fail(&e, fmt::format("'lookahead' lists {} twice", k));
+    out.push_back(k);
+  }
+  return out;
+}
+
+// lookahead_rules: greedy and/or rollout, each once.
+std::vector<packing::LookaheadRule> read_lookahead_rules(const TomlReader& r, const toml::table& pk) {
+  std::vector<packing::LookaheadRule> out;
+  for (const std::string& name : parse_name_list(r.list(pk, "lookahead_rules", "greedy"))) {
+    const auto rule = name == "greedy" ? packing::LookaheadRule::greedy : packing::LookaheadRule::rollout;
+    if (name != "greedy" && name != "rollout")
+      r.fail(pk.get("lookahead_rules"), fmt::format("'lookahead_rules': unknown rule '{}' (greedy, rollout)", name));
+    if (std::find(out.begin(), out.end(), rule) != out.end())
+      r.fail(pk.get("lookahead_rules"), fmt::format("'lookahead_rules' lists {} twice", name));
+    out.push_back(rule);
+  }
+  return out;
+}
+
 }  // namespace
 
 PackSweep read_sweep(std::type_identity<PackSweep>, const SweepReader& in) {
@@ -186,6 +223,8 @@ PackSweep read_pack(const SweepReader& in) {
   pack.policies = r.at(pk, "policies", [&] { return parse_policies(r.list(pk, "policies", "paper")); });
   pack.free_jaw_axis = r.at(pk, "jaw_axes", [&] { return parse_jaw_axes(r.list(pk, "jaw_axes", "fixed")); });
   if (pk.get("tie_seeds")) pack.tie_seeds = r.seeds(pk, "tie_seeds");
+  pack.lookaheads = read_lookaheads(r, pk);
+  pack.lookahead_rules = read_lookahead_rules(r, pk);
   pack.reference = r.boolean(pk, "reference", false);
   pack.knapsack_bound = r.boolean(pk, "knapsack_bound", false);
   pack.bound.node_limit = static_cast<int>(r.integer(pk, "bound_nodes", pack.bound.node_limit, 1, 1'000'000));
@@ -197,7 +236,8 @@ PackSweep read_pack(const SweepReader& in) {
   if (pk.get("tie_seeds")) r.at(pk, "tie_seeds", [&] { check_tie_seeds(pack); });
   pack.jobs = static_cast<int>(r.integer(pk, "jobs", 0, 0, 1024));
   const std::size_t variants = pack.margins.size() * pack.policies.size() * pack.free_jaw_axis.size() *
-                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() + (pack.reference ? 4 : 0) +
+                               (pack.algorithms.size() * pack.splits.size() * pack.tie_seeds.size() * pack.lookaheads.size() *
+                                    pack.lookahead_rules.size() + (pack.reference ? 4 : 0) +
                                 (pack.knapsack_bound ? 1 : 0));
   if (!from_file) in.check_cells(&pk, classes.size() * problems.size() * seeds.size() * variants);
   if (!in.make_streams) return pack;

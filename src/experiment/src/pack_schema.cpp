@@ -39,7 +39,7 @@ std::optional<T> read_opt(std::string_view v) {
 }
 }  // namespace
 
-Schema<PackRow> pack_schema(bool validate, bool bounds) {
+Schema<PackRow> pack_schema(bool validate, bool bounds, bool lookahead) {
   using C = io::CsvWriter;
   using R = PackRow;
   std::vector<Column<R>> cols = {
@@ -66,6 +66,14 @@ Schema<PackRow> pack_schema(bool validate, bool bounds) {
        [](R& r, std::string_view v) { r.margins.free_jaw_axis = read_integer(v) == 1; }},
       {"tie_seed", [](const R& r) { return opt(r.tie_seed); },
        [](R& r, std::string_view v) { r.tie_seed = read_opt<std::uint64_t>(v); }},
+  };
+  if (lookahead) {
+    cols.push_back({"lookahead", [](const R& r) { return opt(r.lookahead); },
+                    [](R& r, std::string_view v) { r.lookahead = read_opt<std::size_t>(v); }});
+    cols.push_back({"lookahead_rule", [](const R& r) { return r.lookahead_rule; },
+                    [](R& r, std::string_view v) { r.lookahead_rule = v; }});
+  }
+  std::vector<Column<R>> measured = {
       {"items", [](const R& r) { return C::cell(r.items); },
        [](R& r, std::string_view v) { r.items = static_cast<std::size_t>(read_integer(v)); }},
       {"placed", [](const R& r) { return opt(r.placed); }, [](R& r, std::string_view v) { r.placed = read_opt<std::size_t>(v); }},
@@ -78,6 +86,7 @@ Schema<PackRow> pack_schema(bool validate, bool bounds) {
       {"plan_us_max", [](const R& r) { return opt(r.plan_us_max); },
        [](R& r, std::string_view v) { r.plan_us_max = read_opt<double>(v); }},
   };
+  cols.insert(cols.end(), measured.begin(), measured.end());
   if (bounds) {
     cols.push_back({"bound_lp", [](const R& r) { return opt(r.bound_lp); },
                     [](R& r, std::string_view v) { r.bound_lp = read_opt<double>(v); }});
@@ -105,15 +114,20 @@ std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::stri
   const std::string header = csv_text.substr(0, csv_text.find('\n'));
   const bool validated = ("," + header + ",").find(",valid,") != std::string::npos;
   const bool bounds = ("," + header + ",").find(",bound_status,") != std::string::npos;
-  return pack_schema(validated, bounds).read(csv_text, what);
+  const bool lookahead = ("," + header + ",").find(",lookahead,") != std::string::npos;
+  return pack_schema(validated, bounds, lookahead).read(csv_text, what);
+}
+
+Schema<PackRow> pack_schema(const PackSweep& sweep) {
+  return pack_schema(sweep.validate, sweep.knapsack_bound, sweep.lookahead_columns());
 }
 
 std::string pack_csv_header(const PackSweep& sweep, const std::string& experiment) {
-  return pack_schema(sweep.validate, sweep.knapsack_bound).header(experiment);
+  return pack_schema(sweep).header(experiment);
 }
 
 std::string pack_csv(const PackSweep& sweep, const std::vector<PackRow>& rows, const std::string& experiment) {
-  const Schema<PackRow> schema = pack_schema(sweep.validate, sweep.knapsack_bound);
+  const Schema<PackRow> schema = pack_schema(sweep);
   std::string out = schema.header(experiment) + "\n";
   for (const PackRow& r : rows) (out += schema.line(r, experiment)) += '\n';
   return out;

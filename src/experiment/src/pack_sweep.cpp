@@ -75,10 +75,12 @@ struct Cell {
   Algorithm algorithm;
   packing::SplitRule split;
   std::uint64_t tie_seed = 0;
+  std::size_t lookahead = 1;
+  packing::LookaheadRule rule = packing::LookaheadRule::greedy;
 };
 
 PackRow from_layout(const Cell& c, std::string algorithm, std::string split, packing::Layout&& l, bool keep,
-                    bool validate) {
+                    bool validate, bool lookahead_columns = false) {
   PackRow r;
   if (validate) {
     const validation::Report rep = validation::validate(validation::from_layout(l));
@@ -92,6 +94,7 @@ PackRow from_layout(const Cell& c, std::string algorithm, std::string split, pac
   r.split = std::move(split);
   r.margins = c.margins;
   if (c.kind == Cell::online) r.tie_seed = c.tie_seed;
+  if (c.kind == Cell::online && lookahead_columns) r.lookahead = c.lookahead, r.lookahead_rule = packing::name(c.rule);
   r.items = l.offered;
   r.placed = l.placed();
   r.rejected = l.offered - *r.placed;
@@ -142,10 +145,11 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
       p.margins = c.margins;
       p.stop_at_first_reject = sweep.stop_at_first_reject;
       p.tie_seed = c.tie_seed;
+      packing::Layout l = c.lookahead == 1 ? packing::pack_stream(tw, th, boxes, p, sweep.timing, sweep.tray_state)
+                                           : packing::pack_lookahead(tw, th, boxes, p, {c.lookahead, c.rule}, sweep.timing,
+                                                                     sweep.tray_state);
       return from_layout(c, std::string(packing::name(c.algorithm)), std::string(packing::split_label(c.algorithm, c.split)),
-                         packing::pack_stream(tw, th, boxes, p, sweep.timing, sweep.tray_state),
-                         sweep.layouts_wanted(),
-                         sweep.validate);
+                         std::move(l), sweep.layouts_wanted(), sweep.validate, sweep.lookahead_columns());
     }
     case Cell::offline:
       return from_layout(c, algorithm_of(c), "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
@@ -197,14 +201,17 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
           if (!plain && margins.empty()) continue;  // without margins every policy packs the same
           for (Algorithm a : sweep.algorithms) {
             if (!plain && !a.info().takes_policies) continue;  // the policies need the paper's objectives
-            for (const std::uint64_t tie : sweep.tie_seeds) {
-              if (a.info().takes_split_rule) {
-                for (auto split : sweep.splits)
-                  if (plain || split == packing::SplitRule::maximal) cells.push_back({s, m, Cell::online, a, split, tie});
-              } else {
-                cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal, tie});
-              }
-            }
+            for (const std::uint64_t tie : sweep.tie_seeds)
+              for (const std::size_t k : sweep.lookaheads)
+                for (const packing::LookaheadRule rule : sweep.lookahead_rules) {
+                  if (a.info().takes_split_rule) {
+                    for (auto split : sweep.splits)
+                      if (plain || split == packing::SplitRule::maximal)
+                        cells.push_back({s, m, Cell::online, a, split, tie, k, rule});
+                  } else {
+                    cells.push_back({s, m, Cell::online, a, packing::SplitRule::maximal, tie, k, rule});
+                  }
+                }
           }
           if (sweep.reference && plain) {
             cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
@@ -219,10 +226,12 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
 }  // namespace
 
 /// Trace rows are keyed by stream, algorithm and margins: layouts of two tie
-/// seeds would share keys.
+/// seeds, or of two lookahead windows or rules, would share keys.
 void check_tie_seeds(const PackSweep& sweep) {
   if (sweep.layouts_wanted() && sweep.tie_seeds.size() > 1)
     throw std::invalid_argument("a trace, regions or drawing holds the layouts of one tie seed; run one tie seed per trace");
+  if (sweep.layouts_wanted() && sweep.lookaheads.size() * sweep.lookahead_rules.size() > 1)
+    throw std::invalid_argument("lookahead: a trace, regions or drawing holds the layouts of one window and rule; run one per trace");
   std::vector<std::uint64_t> sorted = sweep.tie_seeds;
   std::sort(sorted.begin(), sorted.end());
   if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
@@ -267,6 +276,12 @@ void check_policies(const PackSweep& sweep) {
     if (!any([&](const auto&, auto, bool, Algorithm b, auto) { return b == a; }))
       throw std::invalid_argument(fmt::format("algorithm '{}' runs in no cell: {}; add policy paper with a fixed jaw axis",
                                               a.name(), why));
+  for (const Algorithm a : sweep.algorithms)
+    if (!a.info().takes_policies &&
+        std::any_of(sweep.lookaheads.begin(), sweep.lookaheads.end(), [](std::size_t k) { return k > 1; }))
+      throw std::invalid_argument(fmt::format("lookahead: a window beyond 1 compares its items by the planner's objective, "
+                                              "which '{}' has not; take the paper's objectives or registered ones",
+                                              a.name()));
   const bool splits_matter = std::any_of(sweep.algorithms.begin(), sweep.algorithms.end(),
                                          [](Algorithm a) { return a.info().takes_split_rule; });
   for (const auto split : sweep.splits)
@@ -367,13 +382,18 @@ CellPlan pack_plan(const PackSweep& sweep, const std::string& experiment, const 
                           c.kind == Cell::online ? std::string(packing::split_label(c.algorithm, c.split)) : "",
                           C::cell(c.margins.jaw_mm), C::cell(c.margins.clearance_mm), C::cell(c.margins.safety_mm),
                           std::string(packing::name(c.margins.policy)), C::cell(int{c.margins.free_jaw_axis}),
-                          c.kind == Cell::online ? C::cell(c.tie_seed) : std::string(), C::cell(s.items.size())})
+                          c.kind == Cell::online ? C::cell(c.tie_seed) : std::string()})
       keys.push_back(std::move(v));
+    if (sweep.lookahead_columns()) {
+      keys.push_back(c.kind == Cell::online ? C::cell(c.lookahead) : std::string());
+      keys.push_back(c.kind == Cell::online ? std::string(packing::name(c.rule)) : std::string());
+    }
+    keys.push_back(C::cell(s.items.size()));
     io::CellLines lines{{failed_row(header, std::move(keys))}};
     lines.resize(outputs);
     return lines;
   };
-  auto schema = std::make_shared<const Schema<PackRow>>(pack_schema(sweep.validate, sweep.knapsack_bound));
+  auto schema = std::make_shared<const Schema<PackRow>>(pack_schema(sweep));
   // The SVG shows the first layout: the first online cell's.
   const std::size_t drawn = static_cast<std::size_t>(
       std::find_if(cells->begin(), cells->end(), [](const Cell& c) { return c.kind == Cell::online; }) - cells->begin());
@@ -438,7 +458,7 @@ ExperimentRun run_sweep(const PackSweep& sweep, const RunTarget& target) {
   if (ctl.jobs == 0) ctl.jobs = sweep.jobs;  // the definition's thread count unless --jobs says otherwise
   result.cells = run_cells(pack_plan(sweep, experiment, out, identity), ctl);
   const CellRun& run = result.cells;
-  const std::vector<PackRow> rows = pack_schema(sweep.validate, sweep.knapsack_bound).read(run.csv.front(), out);
+  const std::vector<PackRow> rows = pack_schema(sweep).read(run.csv.front(), out);
   result.summary = fmt::format("{}: cells {}-{} of {} ({} resumed) in {:.1f} s on {} threads -> {}\n\n{}", experiment,
                                run.first, run.end, run.total, run.resumed, run.seconds, run.threads, out, pack_summary(rows));
   if (sweep.validate) {

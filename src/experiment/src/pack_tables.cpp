@@ -65,6 +65,14 @@ std::map<StreamKey, double> best_offline(const std::vector<PackRow>& rows, std::
 
 namespace {
 
+/// A lookahead row's window in the tables' algorithm names: " K=5", " K=5
+/// rollout"; "" for online rows. K = 1 under rollout repeats K = 1 (greedy).
+std::string window_label(const PackRow& r) {
+  if (!r.lookahead || *r.lookahead == 1) return "";
+  return fmt::format(" K={}{}", *r.lookahead, r.lookahead_rule == "greedy" ? "" : " " + r.lookahead_rule);
+}
+bool repeats_online(const PackRow& r) { return r.lookahead && *r.lookahead == 1 && r.lookahead_rule != "greedy"; }
+
 /// The pack rows gathered by (margins, class, algorithm), in first-seen orders.
 struct DensityCells {
   using CellKey = std::tuple<std::size_t, std::string, std::string>;
@@ -86,8 +94,10 @@ DensityCells gather_densities(const std::vector<PackRow>& rows) {
   for (const PackRow& r : rows)
     if (takes_split(r.algorithm)) first_seen(splits, r.split);
   for (const PackRow& r : rows) {
+    if (repeats_online(r)) continue;
     first_seen(d.classes, r.label);
-    const std::string alg = r.algorithm + (takes_split(r.algorithm) && splits.size() > 1 ? "/" + r.split : "");
+    const std::string alg =
+        r.algorithm + (takes_split(r.algorithm) && splits.size() > 1 ? "/" + r.split : "") + window_label(r);
     first_seen(d.algorithms, alg);
     const std::size_t m = first_seen(d.margins, r.margins);
     auto& cell = d.sum[{m, r.label, alg}];
@@ -182,14 +192,15 @@ std::string ratio_table(const std::vector<PackRow>& rows) {
   for (const PackRow& r : rows) {
     // Online rows under list order, with the rules the references keep (the
     // paper's margin policy, jaws across the shorter side).
-    if (!r.tie_seed || *r.tie_seed != 0) continue;
+    if (!r.tie_seed || *r.tie_seed != 0 || repeats_online(r)) continue;
     const auto it = std::find(margins.begin(), margins.end(), r.margins);
     if (it == margins.end()) continue;
     const auto key = std::tuple{static_cast<std::size_t>(it - margins.begin()), r.label, r.problem, r.stream_seed};
     const auto b = best.find(key);
     if (b == best.end() || b->second <= 0) continue;
     const auto alg = packing::parse_algorithm(r.algorithm);
-    const std::string name = r.algorithm + (alg && alg->info().takes_split_rule && r.split != "maximal" ? "/" + r.split : "");
+    const std::string name =
+        r.algorithm + (alg && alg->info().takes_split_rule && r.split != "maximal" ? "/" + r.split : "") + window_label(r);
     if (const auto u = bound.find(key); u != bound.end() && u->second > 0)
       of_bound[{std::get<0>(key), name}].push_back(r.density / u->second);
     if (std::find(algorithms.begin(), algorithms.end(), name) == algorithms.end()) algorithms.push_back(name);
@@ -289,9 +300,10 @@ std::string tie_table(const std::vector<PackRow>& rows) {
     if (r.tie_seed && packing::parse_algorithm(r.algorithm) && packing::parse_algorithm(r.algorithm)->info().takes_split_rule)
       first_seen(splits, r.split);
   for (const PackRow& r : rows) {
-    if (!r.tie_seed) continue;
+    if (!r.tie_seed || repeats_online(r)) continue;
     const auto a = packing::parse_algorithm(r.algorithm);
-    const std::string alg = r.algorithm + (a && a->info().takes_split_rule && splits.size() > 1 ? "/" + r.split : "");
+    const std::string alg =
+        r.algorithm + (a && a->info().takes_split_rule && splits.size() > 1 ? "/" + r.split : "") + window_label(r);
     first_seen(classes, r.label);
     first_seen(algorithms, alg);
     const std::size_t m = first_seen(margins, r.margins);

@@ -69,8 +69,12 @@ void append_trace(std::string& out, const LayoutKey& key, const Layout& layout) 
   const std::string prefix = key_prefix(key);
   const std::string common = fmt::format("{},{},{},{}", prefix, format_mm(layout.tray_w), format_mm(layout.tray_h),
                                          margin_cells(layout.params.margins));
+  // In the order placed: seq counts placements, item is the stream position.
+  std::vector<std::size_t> order = layout.order;
+  if (order.empty())
+    for (std::size_t i = 0; i < layout.placements.size(); ++i) order.push_back(i);
   int seq = 0;
-  for (std::size_t i = 0; i < layout.placements.size(); ++i) {
+  for (const std::size_t i : order) {
     const auto& p = layout.placements[i];
     if (!p) continue;
     fmt::format_to(std::back_inserter(out), "{},{},{},{},{},{},{},{},{},{},{}\n", common, seq++, i,

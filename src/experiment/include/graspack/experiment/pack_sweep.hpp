@@ -15,6 +15,7 @@
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/csv.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
+#include "graspack/packing/lookahead.hpp"
 #include "graspack/packing/online_packer.hpp"
 
 namespace graspack::experiment {
@@ -35,6 +36,14 @@ struct PackSweep {
   /// Each online cell once per tie seed (PackParameters::tie_seed; 0: list
   /// order). With more than one, the summary adds the tie-sensitivity table.
   std::vector<std::uint64_t> tie_seeds = {0};
+  /// Each online cell once per window K and rule (packing/lookahead.hpp;
+  /// K = 1 is the online planner). Beyond {1} x {greedy} the rows gain the
+  /// columns lookahead and lookahead_rule, and K > 1 needs the paper's objectives.
+  std::vector<std::size_t> lookaheads = {1};
+  std::vector<packing::LookaheadRule> lookahead_rules = {packing::LookaheadRule::greedy};
+  [[nodiscard]] bool lookahead_columns() const noexcept {
+    return lookaheads != std::vector<std::size_t>{1} || lookahead_rules != std::vector{packing::LookaheadRule::greedy};
+  }
   /// Objects already in the tray before every stream (graspack pack --tray-state):
   /// taken by every online algorithm; the reference rows ignore them.
   std::vector<packing::TrayItem> tray_state;
@@ -68,6 +77,8 @@ struct PackRow {
   std::string algorithm, split;
   packing::Margins margins;
   std::optional<std::uint64_t> tie_seed;  ///< online rows; the reference rows take none
+  std::optional<std::size_t> lookahead;   ///< online rows of a sweep with lookahead columns: the window K
+  std::string lookahead_rule;             ///< and its rule (greedy, rollout)
   std::size_t items = 0;
   std::optional<std::size_t> placed, rejected, free_regions_max;
   double density = 0;
@@ -154,8 +165,12 @@ std::string tie_table(const std::vector<PackRow>& rows);
 /// The four tables one after the other: what a pack run prints.
 std::string pack_summary(const std::vector<PackRow>& rows);
 
-/// The columns of a pack CSV (with the validation columns when `validate`).
-runner::Schema<PackRow> pack_schema(bool validate, bool bounds = false);
+/// The columns of a pack CSV (with the validation columns when `validate`,
+/// the knapsack bound's with `bounds`, lookahead and lookahead_rule after
+/// tie_seed with `lookahead`).
+runner::Schema<PackRow> pack_schema(bool validate, bool bounds = false, bool lookahead = false);
+/// pack_schema for what `sweep` writes.
+runner::Schema<PackRow> pack_schema(const PackSweep& sweep);
 /// The rows of a pack CSV text graspack wrote (failed cells left out).
 std::vector<PackRow> read_pack_rows(const std::string& csv_text, const std::string& what);
 
