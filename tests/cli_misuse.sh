@@ -39,6 +39,17 @@ expect_error "^graspack: error: --max-opening-mm must be a number in 0.001..1000
 expect_error "^graspack: error: --policy: unknown margin policy 'foo': expected paper, shared, jaws, jaws_outer$" "$GP" pack --class BR1 --policy foo
 expect_error "^graspack: error: --jaw-axis: unknown jaw-axis rule 'sideways'" "$GP" pack --class BR1 --jaw-axis sideways
 expect_error "policy 'shared' runs in no cell: .*one of the paper's objectives" "$GP" pack --class BR1 --margins gripper --policy shared --algorithm maxrects_bssf
+# Lookahead windows: whole numbers 1..64, each once; only with an objective to compare items by; one per trace.
+for k in 0 -3 65; do
+  expect_error "^graspack: error: --lookahead values must be whole numbers of items in 1..64 (1: online)$" "$GP" pack --class BR1 --lookahead "$k" --out la.csv
+done
+expect_error "^graspack: error: --lookahead: '2.5' is not an integer$" "$GP" pack --class BR1 --lookahead 2.5 --out la.csv
+expect_error "^graspack: error: --lookahead lists 2 twice$" "$GP" pack --class BR1 --lookahead 1,2,2 --out la.csv
+expect_error "^graspack: error: lookahead: a window beyond 1 compares its items by the planner's objective, which 'maxrects_bssf' has not" "$GP" pack --class BR1 --lookahead 5 --algorithm maxrects_bssf --out la.csv
+expect_error "^graspack: error: --lookahead-rule: unknown rule 'beam' (greedy, rollout)$" "$GP" pack --class BR1 --lookahead-rule beam --out la.csv
+expect_error "^graspack: error: lookahead: a trace, regions or drawing holds the layouts of one window and rule" "$GP" pack --class BR1 --lookahead 1,5 --trace t.csv --out la.csv
+printf 'name = "la"\nkind = "pack"\noutput = "la.csv"\n[instances]\nclasses = "BR1"\n[pack]\nlookahead = 3\n' > la.toml
+expect_error "^graspack: error: la.toml:7: 'lookahead' must be a non-empty array of window sizes 1..64$" "$GP" run la.toml
 expect_error "^graspack: error: --tie-seeds: 'abc' is not an integer$" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
 expect_error "^graspack: error: --safety: safety '4x': a margin in mm, errors or errors:K" "$GP" tidy --safety 4x --out td.csv
 expect_error "^graspack: error: --safety: safety 'errors:0': k must be in" "$GP" tidy --safety errors:0 --out td.csv
