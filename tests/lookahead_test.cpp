@@ -152,3 +152,19 @@ TEST(Lookahead, RefusesAlgorithmsWithoutAnObjectiveAndBadWindows) {
   EXPECT_THROW(pack_lookahead(kTrayW, kTrayH, items, params("bestfitDist", Margins::none()), {Lookahead::kMaxWindow + 1}),
                std::invalid_argument);
 }
+
+TEST(Lookahead, TheWholeStreamVisibleIsTheOfflineReferenceUnderEveryPolicy) {
+  // pack_global_greedy (offline_global beyond the paper's policy): exactly
+  // valid, and on average denser than any window the tests try.
+  double offline = 0, k10 = 0;
+  for (int cls = 1; cls <= 7; ++cls)
+    for (const Margins& m : margin_settings()) {
+      const auto items = br_stream(cls, 4);
+      const Layout g = pack_global_greedy(kTrayW, kTrayH, items, m);
+      const graspack::validation::Report r = graspack::validation::validate(graspack::validation::from_layout(g));
+      ASSERT_TRUE(r.valid()) << "BR" << cls << " " << name(m.policy) << ": " << r.violations[0].message;
+      offline += g.density();
+      k10 += pack_lookahead(kTrayW, kTrayH, items, params("bestfitDist", m), {10}).density();
+    }
+  EXPECT_GT(offline, k10);
+}

@@ -154,9 +154,13 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
     case Cell::offline:
       return from_layout(c, algorithm_of(c), "maximal", packing::pack_offline_reference(tw, th, boxes, c.margins),
                          sweep.layouts_wanted(), sweep.validate);
-    case Cell::global:
-      return from_layout(c, algorithm_of(c), "maximal", packing::pack_global_best_fit(tw, th, boxes, c.margins),
+    case Cell::global: {
+      const bool plain = c.margins.policy == packing::MarginPolicy::paper && !c.margins.free_jaw_axis;
+      return from_layout(c, algorithm_of(c), "maximal",
+                         plain ? packing::pack_global_best_fit(tw, th, boxes, c.margins)
+                               : packing::pack_global_greedy(tw, th, boxes, c.margins),
                          sweep.layouts_wanted(), sweep.validate);
+    }
     case Cell::bound:
     case Cell::lp_bound:
     case Cell::knapsack: {  // a number, not a layout
@@ -218,6 +222,8 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
             cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::lp_bound, Algorithm(), packing::SplitRule::maximal});
+          } else if (sweep.reference) {  // the other policies: global best fit in the paper's planner under them
+            cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});
           }
           if (sweep.knapsack_bound && plain) cells.push_back({s, m, Cell::knapsack, Algorithm(), packing::SplitRule::maximal});
         }

@@ -179,10 +179,11 @@ std::optional<std::size_t> rollout_pick(const Stepper& s, const WindowTrials& w,
 
 }  // namespace
 
-Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
-                      const Lookahead& la, bool measure_time, const std::vector<TrayItem>& tray_state) {
-  if (la.window < 1 || la.window > Lookahead::kMaxWindow)
-    throw std::invalid_argument("lookahead: the window must hold 1.." + std::to_string(Lookahead::kMaxWindow) + " items");
+namespace {
+
+/// pack_lookahead without the window's limit.
+Layout pack_window(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
+                   const Lookahead& la, bool measure_time, const std::vector<TrayItem>& tray_state) {
   const Stepper stepper(tray_w, tray_h, params);
   Layout out;
   out.tray_w = tray_w;
@@ -235,6 +236,29 @@ Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& 
   out.has_free_regions = tray.has_free_regions();
   out.free_regions = tray.free_regions();
   return out;
+}
+
+}  // namespace
+
+Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
+                      const Lookahead& la, bool measure_time, const std::vector<TrayItem>& tray_state) {
+  if (la.window < 1 || la.window > Lookahead::kMaxWindow)
+    throw std::invalid_argument("lookahead: the window must hold 1.." + std::to_string(Lookahead::kMaxWindow) + " items");
+  return pack_window(tray_w, tray_h, items, params, la, measure_time, tray_state);
+}
+
+Layout pack_global_greedy(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
+  Layout best;
+  bool first = true;
+  for (const char* objective : {"firstfit", "bestfitVol", "bestfitDist"}) {
+    PackParameters p;
+    p.algorithm = Algorithm::named(objective);
+    p.margins = m;
+    Layout l = pack_window(tray_w, tray_h, items, p, {std::max<std::size_t>(items.size(), 1), LookaheadRule::greedy}, false, {});
+    if (first || l.density() > best.density()) best = std::move(l);
+    first = false;
+  }
+  return best;
 }
 
 }  // namespace graspack::packing

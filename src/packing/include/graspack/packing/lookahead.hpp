@@ -52,4 +52,11 @@ struct Lookahead {
 Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
                       const Lookahead& la, bool measure_time = false, const std::vector<TrayItem>& tray_state = {});
 
+/// The offline reference under any margin policy and jaw-axis rule: the
+/// whole stream visible (K = all, greedy), with each of the paper's three
+/// objectives; the densest layout (its params name the objective). Under
+/// the paper's policy with a fixed jaw axis graspack's offline_global is
+/// pack_global_best_fit instead, which also runs the MaxRects rules.
+Layout pack_global_greedy(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m);
+
 }  // namespace graspack::packing
