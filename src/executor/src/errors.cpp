@@ -34,6 +34,14 @@ TrayLoop tray_loop_named(const std::string& n) {
   throw std::invalid_argument(fmt::format("unknown tray loop '{}': expected open, observe or correct", n));
 }
 
+std::string_view name(PickOrder order) { return order == PickOrder::paper ? "paper" : "best_place"; }
+
+PickOrder pick_order_named(const std::string& n) {
+  for (const PickOrder o : {PickOrder::paper, PickOrder::best_place})
+    if (n == name(o)) return o;
+  throw std::invalid_argument(fmt::format("unknown pick order '{}': expected paper or best_place", n));
+}
+
 Faults Faults::parse(const std::string& text) {
   Faults f;
   if (text == "none" || text.empty()) return f;

@@ -15,6 +15,7 @@
 #include "graspack/core/prng.hpp"
 #include "graspack/grasp/draw.hpp"
 #include "graspack/grasp/target.hpp"
+#include "graspack/packing/lookahead.hpp"
 #include "graspack/validation/validator.hpp"
 #include "graspack/vision/model_accuracy.hpp"
 #include "graspack/vision/modeller.hpp"
@@ -218,15 +219,29 @@ class TidyRun {
     return v;
   }
 
-  /// The topmost whole object still to be moved, and which truth object it shows.
+  /// The whole object still to be moved that the pick order takes, and
+  /// which truth object it shows: the topmost (the paper's order), or the
+  /// one the delivery planner places best now (where none fits, the topmost,
+  /// which then finds no place).
   std::optional<std::pair<grasp::Target, int>> pick(const View& v) const {
-    int k = -1;
-    const auto target = grasp::choose_target(v.models, grasp::TargetRule{true}, [&](std::size_t m) {
-      k = vision::shown_truth(v.models[m], v.truth, v.scene.camera);
-      return k >= 0 && !given_up_[static_cast<std::size_t>(v.index[static_cast<std::size_t>(k)])];
-    });
-    if (!target) return std::nullopt;
-    return std::pair{*target, k};
+    std::vector<std::pair<std::size_t, int>> pickable;  // (model, truth object), topmost first
+    for (std::size_t m = 0; m < v.models.size(); ++m) {
+      if (v.models[m].occluded || v.models[m].touches_border) continue;
+      const int k = vision::shown_truth(v.models[m], v.truth, v.scene.camera);
+      if (k >= 0 && !given_up_[static_cast<std::size_t>(v.index[static_cast<std::size_t>(k)])]) pickable.emplace_back(m, k);
+      if (p_.pick_order == PickOrder::paper && !pickable.empty()) break;
+    }
+    if (pickable.empty()) return std::nullopt;
+    std::size_t chosen = 0;
+    if (p_.pick_order == PickOrder::best_place) {
+      std::vector<packing::ItemBox> boxes;
+      for (const auto& [m, k] : pickable)
+        boxes.push_back({packing::from_mm(v.models[m].box_mm.w), packing::from_mm(v.models[m].box_mm.h)});
+      if (const auto best = packing::place_best(packer_, packing::from_mm(p_.tray_w_mm), packing::from_mm(p_.tray_h_mm), boxes))
+        chosen = best->item;
+    }
+    const auto [m, k] = pickable[chosen];
+    return std::pair{grasp::Target{m, grasp::obstacles_for(v.models, m)}, k};
   }
 
   void record_unmoved(Step& st) {

@@ -58,6 +58,8 @@ const std::vector<Key>& sweep_keys(std::type_identity<TidyOptions>) {
          "breaking the tray's rules); adds the loop's columns"},
         {"tidy", "policy", "--policy", T::list, "", "", "The delivery planner's margin policies to compare: paper, shared (the "
          "default), jaws, jaws_outer; the tray check and the regrasps use the zones the policy reserved; adds the column policy"},
+        {"tidy", "pick_order", "--pick-order", T::list, "", "", "Pick orders to compare: paper (the topmost object first) and/or "
+         "best_place (of the objects nothing lies on, the one the delivery planner places best now); adds the column pick_order"},
         {"tidy", "faults", "--faults", T::text, "", "", "Seeded faults besides the errors: slip:P (an object slides 6-12 mm after "
          "release), drop:P (it drops on the way), noise:P (a tray image with a burst of noise), comma-separated, P in [0, 1]"},
         {"tidy", "tray", "--tray", T::text, "mm", "380x280", "Tray size LxW"},
@@ -118,6 +120,13 @@ TidyOptions read_sweep(std::type_identity<TidyOptions>, const SweepReader& in) {
     r.at(t, "policy", [&] {
       for (const auto& name : tidy.policies) (void)tidy_policy(name);
       if (tidy.policies.empty()) throw std::invalid_argument("'policy' lists no margin policy");
+    });
+  }
+  if (t.get("pick_order")) {
+    tidy.pick_orders = parse_name_list(r.list(t, "pick_order"));
+    r.at(t, "pick_order", [&] {
+      for (const auto& name : tidy.pick_orders) (void)executor::pick_order_named(name);
+      if (tidy.pick_orders.empty()) throw std::invalid_argument("'pick_order' lists no pick order");
     });
   }
   tidy.faults = r.str(t, "faults", "");

@@ -43,6 +43,7 @@ struct Job {
   double safety_mm = 0;
   std::string loop;    ///< the TidyOptions::loops level (empty: none given)
   std::string policy;  ///< the TidyOptions::policies level (empty: none given)
+  std::string pick;    ///< the TidyOptions::pick_orders level (empty: none given)
   int objects = 0;
   executor::TidyResult result;
 };
@@ -77,7 +78,7 @@ struct StepRow {
   std::uint64_t seed = 0;
   std::string errors, safety;
   double safety_mm = 0;
-  std::string loop, policy;
+  std::string loop, policy, pick;
   executor::Step s;
 };
 struct TableRow {
@@ -85,7 +86,7 @@ struct TableRow {
   std::uint64_t seed = 0;
   std::string errors, safety;
   double safety_mm = 0;
-  std::string loop, policy;
+  std::string loop, policy, pick;
   executor::TidySummary m;
 };
 
@@ -93,9 +94,9 @@ std::string mm3(double v) { return fmt::format("{:.3f}", v); }
 
 /// The columns both files start with: scene, seed, errors and, when safety
 /// margins are compared, safety and safety_mm; when tray loops are, loop;
-/// when margin policies are, policy.
+/// when margin policies are, policy; when pick orders are, pick_order.
 template <typename Row>
-std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop, bool by_policy) {
+std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop, bool by_policy, bool by_pick) {
   using C = io::CsvWriter;
   std::vector<Column<Row>> cols = {
       {"scene", [](const Row& r) { return C::cell(r.scene); }},
@@ -110,6 +111,8 @@ std::vector<Column<Row>> key_columns(bool by_safety, bool by_loop, bool by_polic
   if (by_loop) cols.push_back({"loop", [](const Row& r) { return r.loop; }, [](Row& r, std::string_view v) { r.loop = v; }});
   if (by_policy)
     cols.push_back({"policy", [](const Row& r) { return r.policy; }, [](Row& r, std::string_view v) { r.policy = v; }});
+  if (by_pick)
+    cols.push_back({"pick_order", [](const Row& r) { return r.pick; }, [](Row& r, std::string_view v) { r.pick = v; }});
   return cols;
 }
 
@@ -154,14 +157,15 @@ namespace {
 
 // The levels a sweep compares (each empty: not compared, one level "").
 struct Levels {
-  bool by_safety, by_loop, by_policy, loop_columns;
-  std::vector<std::string> margins, loops, policies;
+  bool by_safety, by_loop, by_policy, by_pick, loop_columns;
+  std::vector<std::string> margins, loops, policies, picks;
   explicit Levels(const TidyOptions& o)
       : by_safety(!o.safety.empty()), by_loop(!o.loops.empty()), by_policy(!o.policies.empty()),
-        loop_columns(by_loop || !o.faults.empty()),
+        by_pick(!o.pick_orders.empty()), loop_columns(by_loop || !o.faults.empty()),
         margins(by_safety ? o.safety : std::vector<std::string>{""}),
         loops(by_loop ? o.loops : std::vector<std::string>{""}),
-        policies(by_policy ? o.policies : std::vector<std::string>{""}) {}
+        policies(by_policy ? o.policies : std::vector<std::string>{""}),
+        picks(by_pick ? o.pick_orders : std::vector<std::string>{""}) {}
 };
 
 // One job per table: error levels in the given order, seeds seed, seed+1, ...;
@@ -173,19 +177,22 @@ std::vector<Job> tidy_jobs(const TidyOptions& o, const Levels& lv) {
     if (!loop.empty()) (void)executor::tray_loop_named(loop);
   for (const std::string& policy : lv.policies)
     if (!policy.empty()) (void)tidy_policy(policy);
+  for (const std::string& pick : lv.picks)
+    if (!pick.empty()) (void)executor::pick_order_named(pick);
   std::vector<Job> jobs;
   for (const std::string& level : o.errors) {
     const executor::ExecutionErrors errors = executor::ExecutionErrors::level(level);  // validates the name
     for (const std::string& margin : lv.margins)
       for (const std::string& loop : lv.loops)
         for (const std::string& policy : lv.policies)
+          for (const std::string& pick : lv.picks)
           for (int k = 0; k < o.scenes; ++k) {
             Job j;
             // The table's number, the same under every level, so that a
             // comparison across levels pairs the rows of one table by default.
             j.scene = k;
             j.seed = o.seed + static_cast<std::uint64_t>(k);
-            j.errors = level, j.safety = margin, j.loop = loop, j.policy = policy;
+            j.errors = level, j.safety = margin, j.loop = loop, j.policy = policy, j.pick = pick;
             j.safety_mm = lv.by_safety ? tidy_safety_mm(margin, errors) : executor::TidyParams{}.packing.margins.safety_mm;
             core::SplitMix64 rng(core::mix_seed(j.seed, 0x0b1ec7));
             j.objects = lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
@@ -198,7 +205,7 @@ std::vector<Job> tidy_jobs(const TidyOptions& o, const Levels& lv) {
 // Steps: one row each.
 Schema<StepRow> step_schema(const Levels& lv, bool timing) {
   using C = io::CsvWriter;
-  std::vector<Column<StepRow>> cols = key_columns<StepRow>(lv.by_safety, lv.by_loop, lv.by_policy);
+  std::vector<Column<StepRow>> cols = key_columns<StepRow>(lv.by_safety, lv.by_loop, lv.by_policy, lv.by_pick);
   const std::vector<Column<StepRow>> rest = {
       {"step", [](const StepRow& r) { return C::cell(r.s.step); }},
       {"object", [](const StepRow& r) { return C::cell(r.s.object); }},
@@ -232,7 +239,7 @@ Schema<StepRow> step_schema(const Levels& lv, bool timing) {
 // Tables: one summary row each, read back by the summary.
 Schema<TableRow> table_schema(const Levels& lv) {
   using C = io::CsvWriter;
-  std::vector<Column<TableRow>> cols = key_columns<TableRow>(lv.by_safety, lv.by_loop, lv.by_policy);
+  std::vector<Column<TableRow>> cols = key_columns<TableRow>(lv.by_safety, lv.by_loop, lv.by_policy, lv.by_pick);
   const auto count = [](int executor::TidySummary::*field, const char* name) {
     return Column<TableRow>{name, [field](const TableRow& r) { return C::cell(r.m.*field); },
                             [field](TableRow& r, std::string_view v) { r.m.*field = static_cast<int>(read_integer(v)); }};
@@ -272,6 +279,7 @@ std::string tidy_identity(const TidyOptions& o, const Levels& lv) {
          (lv.by_safety ? ":safety=" + fmt::format("{}", fmt::join(o.safety, "|")) : "") +
          (lv.by_loop ? ":loop=" + fmt::format("{}", fmt::join(o.loops, "|")) : "") +
          (lv.by_policy ? ":policy=" + fmt::format("{}", fmt::join(o.policies, "|")) : "") +
+         (lv.by_pick ? ":pick=" + fmt::format("{}", fmt::join(o.pick_orders, "|")) : "") +
          (o.faults.empty() ? "" : ":faults=" + o.faults);
 }
 
@@ -289,6 +297,7 @@ executor::TidyParams tidy_params(const TidyOptions& o, const Job& j, std::pair<s
   p.regrasp_check = o.regrasp;
   if (!j.loop.empty()) p.loop = executor::tray_loop_named(j.loop);
   if (!j.policy.empty()) p.packing.margins.policy = tidy_policy(j.policy);
+  if (!j.pick.empty()) p.pick_order = executor::pick_order_named(j.pick);
   p.packing.margins.jaw_length_mm = o.gripper.jaw_length_mm;  // the zones' length under jaws and jaws_outer
   p.faults = faults;
   p.planner = o.planner;
@@ -310,9 +319,10 @@ void draw_table(io::OutputSet& drawings, const std::string& dir, const executor:
 
 // Per error level (and level compared), from the tables' rows (resumed tables included).
 std::string tidy_summary(const std::vector<TableRow>& rows, const TidyOptions& o, const Levels& lv) {
-  std::string out = fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
+  std::string out = fmt::format("{:<8}{}{}{}{}{:>8}{:>9}{:>9}{:>9}{:>10}{:>11}{:>8}{}\n", "errors",
                                 lv.by_safety ? fmt::format("{:>10}{:>11}", "safety", "safety_mm") : "",
                                 lv.by_loop ? fmt::format("{:>9}", "loop") : "", lv.by_policy ? fmt::format("{:>11}", "policy") : "",
+                                lv.by_pick ? fmt::format("{:>11}", "pick_order") : "",
                                 "tables", "objects", "moved", "density", "collisions", "regrasp", "valid",
                                 lv.loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", "corrections", "set_aside", "faults",
                                                               "unreported")
@@ -320,19 +330,21 @@ std::string tidy_summary(const std::vector<TableRow>& rows, const TidyOptions& o
   for (const std::string& level : o.errors)
     for (const std::string& margin : lv.margins)
       for (const std::string& loop : lv.loops)
-        for (const std::string& policy : lv.policies) {
+        for (const std::string& policy : lv.policies)
+        for (const std::string& pick : lv.picks) {
           long t = 0, objs = 0, moved = 0, coll = 0, regr = 0, valid = 0, corr = 0, aside = 0, flt = 0, flt_seen = 0, unrep = 0;
           double dens = 0, mm = 0;
           for (const TableRow& r : rows) {
-            if (r.errors != level || r.safety != margin || r.loop != loop || r.policy != policy) continue;
+            if (r.errors != level || r.safety != margin || r.loop != loop || r.policy != policy || r.pick != pick) continue;
             mm = r.safety_mm;
             ++t, objs += r.m.objects, moved += r.m.moved, coll += r.m.collisions, regr += r.m.regraspable;
             valid += r.m.tray_valid, dens += r.m.density, corr += r.m.corrections, aside += r.m.set_aside;
             flt += r.m.faults, flt_seen += r.m.faults_seen, unrep += r.m.invalid_unreported;
           }
-          out += fmt::format("{:<8}{}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
+          out += fmt::format("{:<8}{}{}{}{}{:>8}{:>9}{:>8.1f}%{:>8.1f}%{:>10}{:>10.1f}%{:>7}/{}{}\n", level,
                              lv.by_safety ? fmt::format("{:>10}{:>11.1f}", margin, mm) : "",
-                             lv.by_loop ? fmt::format("{:>9}", loop) : "", lv.by_policy ? fmt::format("{:>11}", policy) : "", t,
+                             lv.by_loop ? fmt::format("{:>9}", loop) : "", lv.by_policy ? fmt::format("{:>11}", policy) : "",
+                             lv.by_pick ? fmt::format("{:>11}", pick) : "", t,
                              objs, 100.0 * moved / std::max(objs, 1L), 100.0 * dens / std::max(t, 1L), coll,
                              100.0 * regr / std::max(moved, 1L), valid, t,
                              lv.loop_columns ? fmt::format("{:>13}{:>10}{:>8}{:>12}", corr, aside, fmt::format("{}/{}", flt_seen, flt), unrep)
@@ -370,6 +382,7 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     if (lv.by_safety) keys.insert(keys.end(), {j.safety, mm3(j.safety_mm)});
     if (lv.by_loop) keys.push_back(j.loop);
     if (lv.by_policy) keys.push_back(j.policy);
+    if (lv.by_pick) keys.push_back(j.pick);
     if (!experiment.empty()) keys.insert(keys.begin(), experiment);
     return io::CellLines{{}, {failed_row(h2, std::move(keys))}};
   };
@@ -383,9 +396,9 @@ ExperimentRun run_sweep(const TidyOptions& sweep, const RunTarget& target) {
     if (drawn) draw_table(*plan.files, o.draw, j.result);
     io::CellLines lines(2);
     for (const auto& step : j.result.steps)
-      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, step}, experiment));
+      lines[0].push_back(steps.line(StepRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, j.pick, step}, experiment));
     lines[1].push_back(
-        tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, j.result.summary}, experiment));
+        tables.line(TableRow{j.scene, j.seed, j.errors, j.safety, j.safety_mm, j.loop, j.policy, j.pick, j.result.summary}, experiment));
     return lines;
   };
   RunControl ctl = control;

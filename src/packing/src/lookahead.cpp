@@ -247,6 +247,17 @@ Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& 
   return pack_window(tray_w, tray_h, items, params, la, measure_time, tray_state);
 }
 
+std::optional<BestPlacement> place_best(const OnlinePacker& tray, Length tray_w, Length tray_h,
+                                        const std::vector<ItemBox>& items) {
+  const Stepper stepper(tray_w, tray_h, tray.params());
+  std::vector<std::size_t> all(items.size());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  const WindowTrials w = try_window(stepper, tray, items, all);
+  const auto pick = greedy_pick(w);
+  if (!pick) return std::nullopt;
+  return BestPlacement{*pick, *w.trials[w.rep[*pick]].placement};
+}
+
 Layout pack_global_greedy(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
   Layout best;
   bool first = true;

@@ -84,6 +84,16 @@ std::string_view name(TrayLoop loop);
 /// "open", "observe" or "correct"; throws std::invalid_argument otherwise.
 TrayLoop tray_loop_named(const std::string& name);
 
+/// Which object the tidy-up picks next among those it can pick (whole, with
+/// nothing on them; beyond the paper, issue 44).
+enum class PickOrder {
+  paper,       ///< the topmost found first (the modeller's order: unoccluded, larger first)
+  best_place,  ///< the one the delivery planner places best now (packing::place_best)
+};
+std::string_view name(PickOrder order);
+/// "paper" or "best_place"; throws std::invalid_argument otherwise.
+PickOrder pick_order_named(const std::string& name);
+
 /// Seeded faults besides the Gaussian errors (beyond the paper), each drawn
 /// from its own stream so that adding one leaves the other draws alone.
 struct Faults {
@@ -132,6 +142,7 @@ struct TidyParams {
   /// planned) is regrasped from the tray and re-placed where the planner
   /// finds room around the others as seen; with no room it is set aside.
   TrayLoop loop = TrayLoop::open;
+  PickOrder pick_order = PickOrder::paper;
   int max_corrections = 4;  ///< correct: re-placements per step before the object is set aside
   double observe_clearance_mm = 1.0;  ///< ObserveParams::clearance_mm
   /// The modeller of the loop's tray images. Its detection grid is 4 pixels

@@ -37,6 +37,10 @@ struct TidyOptions {
   /// the tray check and the regrasps use follow it). Empty: the executor's
   /// default (shared), and no policy column.
   std::vector<std::string> policies;
+  /// Pick orders to compare, each a sweep level: paper (the topmost object
+  /// first) and best_place (the one the delivery planner places best;
+  /// executor::PickOrder). Empty: paper, and no pick_order column.
+  std::vector<std::string> pick_orders;
   /// Seeded faults, executor::Faults::parse's form ("slip:0.1,drop:0.05,noise:0.1");
   /// empty: none. Loops or faults add the loop's columns.
   std::string faults;

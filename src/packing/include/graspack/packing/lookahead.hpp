@@ -25,6 +25,7 @@
 // compares items is the planner's own objective, not a packing-specific
 // value function (Zhao et al. learn one).
 #include <cstddef>
+#include <optional>
 #include <string_view>
 #include <vector>
 
@@ -51,6 +52,17 @@ struct Lookahead {
 /// or above Lookahead::kMaxWindow.
 Layout pack_lookahead(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
                       const Lookahead& la, bool measure_time = false, const std::vector<TrayItem>& tray_state = {});
+
+/// One greedy step outside a stream (the tidy-up's pick order): of `items`,
+/// the one the planner of `tray` (a tray_w x tray_h tray, the paper's
+/// family) places best now, as pack_lookahead's greedy rule ranks them;
+/// nullopt when none fits. Equal items rank by their order in `items`.
+struct BestPlacement {
+  std::size_t item = 0;
+  Placement placement;
+};
+std::optional<BestPlacement> place_best(const OnlinePacker& tray, Length tray_w, Length tray_h,
+                                        const std::vector<ItemBox>& items);
 
 /// The offline reference under any margin policy and jaw-axis rule: the
 /// whole stream visible (K = all, greedy), with each of the paper's three
