@@ -19,10 +19,16 @@
 //   (0) and as an objective of one's own (1: builtin_objective, the generic
 //   path a user's objective takes), without margins (0), with the gripper's
 //   under the paper's policy (1) and under jaws_outer with a free jaw axis (2).
+// BM_LookaheadBR7: bestfitDist on the same streams with a window of K
+//   arrivals (packing::pack_lookahead): K = 1, 2, 5, 10 (arg 0), greedy (0)
+//   or rollout (1) (arg 1), without margins (0) and under jaws_outer with a
+//   free jaw axis (2) (arg 2); us_per_item per offered item, to set against
+//   BM_ObjectiveBR7's specialised rows (issue 44: K = 5 at most 10x online).
 // BM_KnapsackBound: packing::knapsack_bound (GLPK) on problems 1-5 of a class,
 //   one per iteration, without margins (0) and with the gripper's (1); the
 //   cost of one bound row of experiments/bounds.toml.
 #include <benchmark/benchmark.h>
+#include <fmt/format.h>
 
 #include <cmath>
 
@@ -35,6 +41,7 @@
 #include "graspack/core/prng.hpp"
 #include "graspack/instances/stream.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
+#include "graspack/packing/lookahead.hpp"
 #include "graspack/packing/objective.hpp"
 #include "graspack/packing/online_packer.hpp"
 
@@ -106,6 +113,23 @@ void BM_ObjectiveBR7(benchmark::State& state) {
   if (state.range(1) == 2) prm.margins.policy = packing::MarginPolicy::jaws_outer, prm.margins.free_jaw_axis = true;
   pack_br7(state, prm, std::string(state.range(0) ? "generic" : "specialised") +
                            (state.range(1) == 0 ? " no margins" : state.range(1) == 1 ? " paper" : " jaws_outer+free"));
+}
+
+void BM_LookaheadBR7(benchmark::State& state) {
+  const auto& streams = br7_streams();
+  packing::PackParameters prm;
+  if (state.range(2) > 0) prm.margins = packing::Margins::of(packing::Gripper{});
+  if (state.range(2) == 2) prm.margins.policy = packing::MarginPolicy::jaws_outer, prm.margins.free_jaw_axis = true;
+  const packing::Lookahead la{static_cast<std::size_t>(state.range(0)),
+                              state.range(1) ? packing::LookaheadRule::rollout : packing::LookaheadRule::greedy};
+  std::size_t k = 0, items = 0;
+  for (auto _ : state) {
+    const auto& s = streams[k++ % streams.size()];
+    benchmark::DoNotOptimize(packing::pack_lookahead(kTrayW, kTrayH, s, prm, la));
+    items += s.size();
+  }
+  state.SetLabel(fmt::format("K={} {}{}", la.window, packing::name(la.rule), state.range(2) ? " jaws_outer+free" : " no margins"));
+  state.counters["us_per_item"] = us_per(items, benchmark::Counter::kIsRate);
 }
 
 void BM_ItemLatency(benchmark::State& state) {
@@ -221,6 +245,7 @@ void scaling_args(benchmark::internal::Benchmark* b) {
 BENCHMARK(BM_PackBR7)->Apply(all_algorithms);
 BENCHMARK(BM_PolicyBR7)->ArgsProduct({{0, 1, 2, 3}, {0, 1}});
 BENCHMARK(BM_ObjectiveBR7)->ArgsProduct({{0, 1}, {0, 1, 2}});
+BENCHMARK(BM_LookaheadBR7)->ArgsProduct({{1, 2, 5, 10}, {0, 1}, {0, 2}});
 BENCHMARK(BM_ItemLatency)->Apply(all_algorithms)->Iterations(5)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Scaling)->Apply(scaling_args)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StreamLength)->Apply([](benchmark::internal::Benchmark* b) {

@@ -14,6 +14,7 @@
 #include "graspack/instances/stream.hpp"
 #include "graspack/packing/lookahead.hpp"
 #include "graspack/packing/objective.hpp"
+#include "graspack/packing/zone_bound.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/validation/validator.hpp"
 
@@ -167,4 +168,44 @@ TEST(Lookahead, TheWholeStreamVisibleIsTheOfflineReferenceUnderEveryPolicy) {
       k10 += pack_lookahead(kTrayW, kTrayH, items, params("bestfitDist", m), {10}).density();
     }
   EXPECT_GT(offline, k10);
+}
+
+TEST(ZoneBound, NoLayoutUnderAPolicyWithSharedZonesBeatsIt) {
+  // Random trays, items and margins (micrometres) under shared, jaws and
+  // jaws_outer, fixed and free jaw axis: online, a window of 5 and the whole
+  // stream visible all stay at or under zone_lp_bound; it is below the area
+  // bound where zones take room, and exact for one item that fits.
+  graspack::core::SplitMix64 rng(45);
+  int layouts = 0, below_area = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    const Length W = 20 + static_cast<Length>(rng.below(60)), H = 20 + static_cast<Length>(rng.below(60));
+    std::vector<ItemBox> items(3 + rng.below(25));
+    for (auto& it : items)
+      it = {1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
+            1 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
+    Margins m{0.001 * static_cast<double>(1 + rng.below(4)), 0.001 * static_cast<double>(rng.below(3)), 0.0};
+    m.jaw_length_mm = 0.001 * static_cast<double>(1 + rng.below(12));
+    m.max_opening_mm = 0.001 * static_cast<double>(5 + rng.below(40));
+    for (const MarginPolicy policy : {MarginPolicy::shared, MarginPolicy::jaws, MarginPolicy::jaws_outer})
+      for (const bool free_axis : {false, true}) {
+        m.policy = policy;
+        m.free_jaw_axis = free_axis;
+        const double bound = zone_lp_bound(W, H, items, m);
+        const PackParameters p = params(trial % 2 ? "bestfitDist" : "firstfit", m);
+        for (const Layout& l : {pack_stream(W, H, items, p, false), pack_lookahead(W, H, items, p, {5}),
+                                pack_global_greedy(W, H, items, m)}) {
+          ASSERT_LE(l.density(), bound + 1e-12) << "trial " << trial << " " << name(policy) << (free_axis ? " free" : "");
+          ++layouts;
+        }
+        double area = 0;
+        for (const auto& it : items) area += static_cast<double>(it.length * it.width);
+        below_area += bound < std::min(1.0, area / static_cast<double>(W * H)) - 1e-9;
+      }
+  }
+  EXPECT_EQ(layouts, 300 * 3 * 2 * 3);
+  EXPECT_GT(below_area, 300);
+  Margins one{8, 2, 0};
+  one.policy = MarginPolicy::shared;
+  EXPECT_DOUBLE_EQ(zone_lp_bound(kTrayW, kTrayH, {ItemBox{100'000, 50'000}}, one),
+                   100'000.0 * 50'000.0 / (static_cast<double>(kTrayW) * kTrayH));
 }

@@ -20,6 +20,7 @@
 #include "graspack/io/error.hpp"
 #include "graspack/io/units.hpp"
 #include "graspack/packing/layout_io.hpp"
+#include "graspack/packing/zone_bound.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 
 namespace graspack::experiment {
@@ -177,7 +178,7 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
         r.bound_status = packing::name(b.status);
         r.bound_nodes = b.nodes;
       } else if (c.kind == Cell::lp_bound) {
-        r.density = packing::margin_lp_bound(tw, th, boxes, c.margins);
+        r.density = packing::zone_lp_bound(tw, th, boxes, c.margins);  // margin_lp_bound under the paper's policy
       } else {
         double area = 0;
         for (const auto& b : boxes) area += static_cast<double>(b.length) * static_cast<double>(b.width);
@@ -222,8 +223,9 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
             cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::bound, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::lp_bound, Algorithm(), packing::SplitRule::maximal});
-          } else if (sweep.reference) {  // the other policies: global best fit in the paper's planner under them
+          } else if (sweep.reference) {  // the other policies: global best fit in the paper's planner, the zone bound
             cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});
+            cells.push_back({s, m, Cell::lp_bound, Algorithm(), packing::SplitRule::maximal});
           }
           if (sweep.knapsack_bound && plain) cells.push_back({s, m, Cell::knapsack, Algorithm(), packing::SplitRule::maximal});
         }

@@ -116,6 +116,7 @@ std::string mean_table(const DensityCells& d, std::size_t m) {
   for (const auto& c : d.classes) out += fmt::format("{:>7}", c);
   out += fmt::format("{:>7}{:>7}\n", "all", "best");
   for (const auto& a : d.algorithms) {
+    if (!d.best.count({m, a})) continue;  // no rows under these margins (the references under other policies)
     out += fmt::format("{:<{}}", a, d.name_width + 1);
     double sum = 0;
     int n = 0;
@@ -144,6 +145,7 @@ std::string interval_table(const DensityCells& d, std::size_t m) {
   for (const auto& c : d.classes) out += fmt::format("{:>12}", c);
   out += fmt::format("{:>12}\n", "all");
   for (const auto& a : d.algorithms) {
+    if (!d.best.count({m, a})) continue;
     out += fmt::format("{:<{}}", a, d.name_width + 1);
     std::vector<double> all;
     const auto cell = [&](const std::vector<double>& v, std::uint64_t salt) {
