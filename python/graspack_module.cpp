@@ -34,6 +34,8 @@
 #include "graspack/io/error.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/layout_io.hpp"
+#include "graspack/packing/lookahead.hpp"
+#include "graspack/packing/objective.hpp"
 #include "graspack/packing/online_packer.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/validation/validator.hpp"
@@ -356,13 +358,20 @@ PYBIND11_MODULE(_graspack, m) {
       .def_property_readonly("offered", [](const packing::Layout& l) { return l.offered; })
       .def_property_readonly("free_regions", [](const packing::Layout& l) { return rects(l.free_regions); },
                              "(K, 4) the final free rectangles x, y, w, h (mm)")
-      .def_property_readonly("algorithm", [](const packing::Layout& l) { return std::string(packing::name(l.params.algorithm)); });
+      .def_property_readonly("algorithm", [](const packing::Layout& l) { return std::string(packing::name(l.params.algorithm)); })
+      .def_property_readonly("order", [](const packing::Layout& l) {
+        if (!l.order.empty()) return l.order;
+        std::vector<std::size_t> in_order;  // placed in stream order
+        for (std::size_t i = 0; i < l.placements.size(); ++i)
+          if (l.placements[i]) in_order.push_back(i);
+        return in_order;
+      }, "the placed items' stream positions, in the order placed");
 
   m.def(
       "pack",
       [](const Array& items, std::pair<double, double> tray, const std::string& algorithm, const py::object& margins,
          const std::string& policy, bool free_jaw_axis, const std::string& split, std::uint64_t tie_seed,
-         const py::object& objective) {
+         const py::object& objective, std::int64_t lookahead, const std::string& lookahead_rule) {
         const auto [tw, th] = tray_of(tray);
         const auto boxes = items_of(items);
         const packing::PackParameters p = params_of(algorithm, margins, policy, free_jaw_axis, split, tie_seed, objective);
@@ -372,12 +381,23 @@ PYBIND11_MODULE(_graspack, m) {
             throw std::invalid_argument("items row " + std::to_string(i) + ": " + packing::format_mm(b.length) + " x " +
                                         packing::format_mm(b.width) + " mm does not fit the tray in either orientation");
         }
+        if (lookahead < 1 || lookahead > static_cast<std::int64_t>(packing::Lookahead::kMaxWindow))
+          throw std::invalid_argument("lookahead: a window of 1.." + std::to_string(packing::Lookahead::kMaxWindow) +
+                                      " items, not " + std::to_string(lookahead));
+        if (lookahead_rule != "greedy" && lookahead_rule != "rollout")
+          throw std::invalid_argument("lookahead_rule: greedy or rollout, not '" + lookahead_rule + "'");
+        const packing::Lookahead la{static_cast<std::size_t>(lookahead),
+                                    lookahead_rule == "greedy" ? packing::LookaheadRule::greedy : packing::LookaheadRule::rollout};
+        if (la.window > 1 && !p.objective && !packing::objective_of(p.algorithm))
+          throw std::invalid_argument("lookahead: a window beyond 1 compares its items by the planner's objective, which '" +
+                                      algorithm + "' has not");
         py::gil_scoped_release release;
-        return packing::pack_stream(tw, th, boxes, p, false);
+        return la.window == 1 ? packing::pack_stream(tw, th, boxes, p, false) : packing::pack_lookahead(tw, th, boxes, p, la);
       },
       py::arg("items"), py::arg("tray") = std::pair<double, double>{587, 233}, py::arg("algorithm") = "bestfitDist",
       py::arg("margins") = py::none(), py::arg("policy") = "paper", py::arg("free_jaw_axis") = false,
-      py::arg("split") = "maximal", py::arg("tie_seed") = 0, py::arg("objective") = py::none(),
+      py::arg("split") = "maximal", py::arg("tie_seed") = 0, py::arg("objective") = py::none(), py::arg("lookahead") = 1,
+      py::arg("lookahead_rule") = "greedy",
       "Packs items ((N, 2) length, width in mm) in order into the tray; returns a Layout");
 
   py::class_<packing::OnlinePacker>(m, "Packer", "The online delivery planner, one item at a time")

@@ -24,7 +24,7 @@ import numpy.typing as _npt
 
 from . import _graspack
 from ._graspack import Camera, Candidate, Grasp, InputError, ObjectModel, Truth
-from ._types import (BoundStatus, Bound, Corner, Evaluation, Gripper, GraspPlan, JawAxis, Layout, Margins, Outcome,
+from ._types import (BoundStatus, Bound, Corner, Evaluation, Gripper, GraspPlan, JawAxis, Layout, LookaheadRule, Margins, Outcome,
                      Placement, PlanStatus, Policy, Render, Split, Table, Validation, _deprecated, rect_table, table)
 
 __version__: str = _graspack.__version__  # graspack's version, as `graspack --version` prints it
@@ -34,7 +34,7 @@ __all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsac
            "evaluate", "bound_grasp", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict",
            "register_objective", "register_planner", "registered", "compare", "Comparison", "Candidate", "Camera",
            "Table", "Margins", "Gripper", "Placement", "Validation", "Bound", "GraspPlan", "Evaluation", "Render",
-           "Policy", "Split", "JawAxis", "Corner", "PlanStatus", "Outcome", "BoundStatus"]
+           "Policy", "Split", "JawAxis", "Corner", "PlanStatus", "Outcome", "BoundStatus", "LookaheadRule"]
 
 MarginsLike = Union[None, str, Margins, dict[str, float]]
 GripperLike = Union[None, Gripper, dict[str, float]]
@@ -129,7 +129,8 @@ def _camera(camera: Any) -> Any:
 def pack(items_mm: ItemsLike, tray: tuple[float, float] = (587, 233), algorithm: str = "bestfitDist",
          margins: MarginsLike = None, policy: Union[Policy, str] = Policy.paper, free_jaw_axis: bool = False,
          split: Union[Split, str] = Split.maximal, tie_seed: int = 0,
-         objective: Optional[Callable[[Candidate], Any]] = None) -> Layout:
+         objective: Optional[Callable[[Candidate], Any]] = None, lookahead: int = 1,
+         lookahead_rule: Union[LookaheadRule, str] = LookaheadRule.greedy) -> Layout:
     """Packs the items in order into the tray; returns a Layout.
 
     items_mm: (N, 2) length, width in mm (or generate()'s Table); margins:
@@ -143,9 +144,15 @@ def pack(items_mm: ItemsLike, tray: tuple[float, float] = (587, 233), algorithm:
     free_regions, zones(k)) returning a number or a tuple of up to four,
     lowest best; it replaces the paper's objective in the same planner (its
     split rule and margin policy apply; ties go by the paper's list order).
+
+    lookahead: the window K (1: online); each step places one of the next K
+    arrivals, chosen by the objective (LookaheadRule.greedy) or by a rollout
+    over the window (as graspack pack --lookahead, --lookahead-rule);
+    layout.order then lists the stream positions in the order placed.
     """
     native = _graspack.pack(items(items_mm), _tray(tray), str(algorithm), _margins(margins), str(policy),
-                            bool(free_jaw_axis), str(split), int(tie_seed), objective)
+                            bool(free_jaw_axis), str(split), int(tie_seed), objective, _integer(lookahead, "lookahead"),
+                            str(lookahead_rule))
     return Layout.of(native)
 
 

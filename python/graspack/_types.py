@@ -44,6 +44,12 @@ class Split(_Choice):
     guillotine = "guillotine"
 
 
+class LookaheadRule(_Choice):
+    """How a lookahead window chooses its item (--lookahead-rule)."""
+    greedy = "greedy"
+    rollout = "rollout"
+
+
 class JawAxis(_Choice):
     """The tray axis the jaws close along (the trace CSV's jaw_axis)."""
     x = "x"
@@ -244,12 +250,13 @@ class Layout:
     placed: int
     offered: int
     algorithm: str
+    order: list[int]  # the placed items' stream positions, in the order placed (lookahead reorders them)
     native: _graspack.Layout = field(repr=False, compare=False)
 
     @classmethod
     def of(cls, native: _graspack.Layout) -> Layout:
         return cls(native.tray, native.density, native.enlarged_density, native.placed, native.offered, native.algorithm,
-                   native)
+                   native.order, native)
 
     @functools.cached_property
     def placements(self) -> Table:

@@ -438,3 +438,24 @@ def test_a_calibrated_camera_loads_as_the_cli_reads_it(tmp_path: Path) -> None:
     models = graspack.model(image, camera)
     want = graspack.model(image, truth.camera)
     assert [m.box_mm for m in models] == [m.box_mm for m in want]
+
+
+def test_lookahead_packs_as_the_cli_and_reorders(tmp_path: Path) -> None:
+    cli("pack", "--class", "BR2", "--problems", "3", "--lookahead", "5", "--lookahead-rule", "rollout", "--no-timing",
+        "--out", str(tmp_path / "la.csv"))
+    want = rows((tmp_path / "la.csv").read_text())[0]
+    layout = graspack.pack(graspack.generate("BR2", problem=3), lookahead=5, lookahead_rule=graspack.LookaheadRule.rollout)
+    assert layout.density == float(want["density"]) and layout.placed == int(want["placed"])
+    assert sorted(layout.order) == list(np.flatnonzero(layout.placements["placed"])) and layout.order != sorted(layout.order)
+    assert graspack.validate(layout).valid
+    online = graspack.pack(graspack.generate("BR2", problem=3))
+    assert online.order == sorted(online.order)
+    np.testing.assert_array_equal(graspack.pack(graspack.generate("BR2", problem=3), lookahead=1).placements.matrix(),
+                                  online.placements.matrix())
+    for bad, message in ((0, "lookahead: a window of 1..64"), (65, "lookahead: a window of 1..64")):
+        with pytest.raises(ValueError, match=message):
+            graspack.pack([[10, 3]], lookahead=bad)
+    with pytest.raises(ValueError, match="objective, which 'maxrects_bssf' has not"):
+        graspack.pack([[10, 3]], algorithm="maxrects_bssf", lookahead=3)
+    with pytest.raises(ValueError, match="lookahead_rule: greedy or rollout"):
+        graspack.pack([[10, 3]], lookahead=3, lookahead_rule="beam")
