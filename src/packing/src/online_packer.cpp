@@ -1,5 +1,7 @@
 #include "graspack/packing/online_packer.hpp"
 
+#include "fractional_knapsack.hpp"
+
 #include "graspack/packing/engine.hpp"
 #include "graspack/packing/objective.hpp"
 #include "zone_geometry.hpp"
@@ -320,31 +322,14 @@ Layout pack_stream(Length tray_w, Length tray_h, const std::vector<ItemBox>& ite
 double margin_lp_bound(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
   if (m.policy != MarginPolicy::paper || m.free_jaw_axis)
     throw std::invalid_argument("the margin LP bound holds for the paper's margin policy with a fixed jaw axis");
-  struct Piece {
-    double footprint, enlarged;
-  };
-  std::vector<Piece> pieces;
+  std::vector<detail::KnapsackPiece> pieces;
   for (const ItemBox& it : items) {
     const Axis jaw_axis = default_jaw_axis(it.length, it.width);
     const Rect e = enlarge(Rect{0, 0, it.length, it.width}, jaw_axis, m);
     if (!((e.w <= tray_w && e.h <= tray_h) || (e.h <= tray_w && e.w <= tray_h))) continue;  // never placeable
     pieces.push_back({static_cast<double>(it.length) * static_cast<double>(it.width), static_cast<double>(e.area())});
   }
-  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
-    return a.footprint * b.enlarged > b.footprint * a.enlarged;  // best ratio first
-  });
-  const double tray = static_cast<double>(tray_w) * static_cast<double>(tray_h);
-  double room = tray, value = 0;
-  for (const Piece& p : pieces) {
-    if (p.enlarged <= room) {
-      room -= p.enlarged;
-      value += p.footprint;
-    } else {
-      value += p.footprint * room / p.enlarged;
-      break;
-    }
-  }
-  return std::min(1.0, value / tray);
+  return detail::fractional_knapsack_share(std::move(pieces), static_cast<double>(tray_w) * static_cast<double>(tray_h));
 }
 
 Layout pack_offline_reference(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {

@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "fractional_knapsack.hpp"
+
 namespace graspack::packing {
 
 std::optional<Area> own_zone_area(Length tray_w, Length tray_h, const ItemBox& it, const Margins& m) {
@@ -38,30 +40,13 @@ std::optional<Area> own_zone_area(Length tray_w, Length tray_h, const ItemBox& i
 
 double zone_lp_bound(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m) {
   if (m.policy == MarginPolicy::paper && !m.free_jaw_axis) return margin_lp_bound(tray_w, tray_h, items, m);
-  struct Piece {
-    double footprint, weight;
-  };
-  std::vector<Piece> pieces;
+  std::vector<detail::KnapsackPiece> pieces;
   for (const ItemBox& it : items)
     if (const auto zones = own_zone_area(tray_w, tray_h, it, m)) {
       const double f = static_cast<double>(it.length) * static_cast<double>(it.width);
       pieces.push_back({f, f + static_cast<double>(*zones) / 4});
     }
-  std::stable_sort(pieces.begin(), pieces.end(), [](const Piece& a, const Piece& b) {
-    return a.footprint * b.weight > b.footprint * a.weight;  // best ratio first
-  });
-  const double tray = static_cast<double>(tray_w) * static_cast<double>(tray_h);
-  double room = tray, value = 0;
-  for (const Piece& p : pieces) {
-    if (p.weight <= room) {
-      room -= p.weight;
-      value += p.footprint;
-    } else {
-      value += p.footprint * room / p.weight;
-      break;
-    }
-  }
-  return std::min(1.0, value / tray);
+  return detail::fractional_knapsack_share(std::move(pieces), static_cast<double>(tray_w) * static_cast<double>(tray_h));
 }
 
 }  // namespace graspack::packing
