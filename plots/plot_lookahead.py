@@ -49,7 +49,7 @@ for ax, s in zip(axes, settings):
     ax.set_title(s, fontsize=9)
     ax.grid(alpha=0.3)
 axes[0].set_ylabel("mean density (%)")
-axes[-1].legend(fontsize=7, loc="lower right")
+axes[0].legend(fontsize=7, loc="center right")
 fig.suptitle("BR1-BR7, 7,000 streams: density against the window", fontsize=10)
 fig.tight_layout()
 fig.savefig(out, dpi=120)
