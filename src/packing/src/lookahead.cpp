@@ -48,16 +48,36 @@ class Stepper {
                                   std::string(params.algorithm.name()));
   }
 
-  /// Item `it` placed on a copy of `tray`, scored as the planner's
-  /// candidate; `regions` are the tray's free regions.
-  Trial trial(const OnlinePacker& tray, const std::vector<Rect>& regions, const ItemBox& it) const {
+  /// Whether some free region can hold item `it` in either orientation:
+  /// its enlarged box under the paper's rule with a fixed jaw axis, else
+  /// (zones may share, the axis may turn) at least its footprint. An item
+  /// no region holds fits nowhere, so it is rejected without a trial.
+  bool may_fit(const std::vector<Rect>& regions, const ItemBox& it) const {
+    const Margins& m = params_.margins;
+    const bool paper = m.policy == MarginPolicy::paper && !m.free_jaw_axis;
+    const Rect need = paper ? enlarge(Rect{0, 0, it.length, it.width}, default_jaw_axis(it.length, it.width), m)
+                            : Rect{0, 0, it.length, it.width};
+    return std::any_of(regions.begin(), regions.end(), [&](const Rect& r) {
+      return (need.w <= r.w && need.h <= r.h) || (need.h <= r.w && need.w <= r.h);
+    });
+  }
+
+  /// Item `it` placed on a copy of `tray` (not yet scored).
+  static Trial trial(const OnlinePacker& tray, const ItemBox& it) {
     Trial t;
     t.after.emplace(tray);
     t.placement = t.after->place(it.length, it.width);
-    if (!t.placement) return t;
-    t.area = t.placement->item.area();
-    t.score = score(tray, regions, *t.placement);
+    if (t.placement) t.area = t.placement->item.area();
     return t;
+  }
+
+  /// Scores the trials that placed, as the planner's candidates on `tray`
+  /// (`regions` its free regions); with one or none there is nothing to
+  /// compare, and nothing is scored.
+  void score_all(const OnlinePacker& tray, const std::vector<Rect>& regions, std::vector<Trial>& trials) const {
+    if (std::count_if(trials.begin(), trials.end(), [](const Trial& t) { return t.placement.has_value(); }) < 2) return;
+    for (Trial& t : trials)
+      if (t.placement) t.score = score(tray, regions, *t.placement);
   }
 
   /// Whether trial a beats trial b, both placed: the lower score, then the
@@ -120,10 +140,11 @@ WindowTrials try_window(const Stepper& s, const OnlinePacker& tray, const std::v
       ++k;
     if (k == first_of.size()) {
       first_of.push_back(j);
-      w.trials.push_back(s.trial(tray, regions, it));
+      w.trials.push_back(s.may_fit(regions, it) ? Stepper::trial(tray, it) : Trial{});
     }
     w.rep.push_back(k);
   }
+  s.score_all(tray, regions, w.trials);
   return w;
 }
 
