@@ -48,6 +48,7 @@ expect_error "^graspack: error: --lookahead lists 2 twice$" "$GP" pack --class B
 expect_error "^graspack: error: lookahead: a window beyond 1 compares its items by the planner's objective, which 'maxrects_bssf' has not" "$GP" pack --class BR1 --lookahead 5 --algorithm maxrects_bssf --out la.csv
 expect_error "^graspack: error: --lookahead-rule: unknown rule 'beam' (greedy, rollout)$" "$GP" pack --class BR1 --lookahead-rule beam --out la.csv
 expect_error "^graspack: error: lookahead: a trace, regions or drawing holds the layouts of one window and rule" "$GP" pack --class BR1 --lookahead 1,5 --trace t.csv --out la.csv
+expect_error "^graspack: error: --pick-order: unknown pick order 'nearest': expected paper or best_place$" "$GP" tidy --pick-order nearest --out t.csv
 printf 'name = "la"\nkind = "pack"\noutput = "la.csv"\n[instances]\nclasses = "BR1"\n[pack]\nlookahead = 3\n' > la.toml
 expect_error "^graspack: error: la.toml:7: 'lookahead' must be a non-empty array of window sizes 1..64$" "$GP" run la.toml
 expect_error "^graspack: error: --tie-seeds: 'abc' is not an integer$" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
