@@ -35,7 +35,6 @@
 #include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "graspack/packing/lookahead.hpp"
-#include "graspack/packing/objective.hpp"
 #include "graspack/packing/online_packer.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 #include "graspack/validation/validator.hpp"
@@ -388,9 +387,6 @@ PYBIND11_MODULE(_graspack, m) {
           throw std::invalid_argument("lookahead_rule: greedy or rollout, not '" + lookahead_rule + "'");
         const packing::Lookahead la{static_cast<std::size_t>(lookahead),
                                     lookahead_rule == "greedy" ? packing::LookaheadRule::greedy : packing::LookaheadRule::rollout};
-        if (la.window > 1 && !p.objective && !packing::objective_of(p.algorithm))
-          throw std::invalid_argument("lookahead: a window beyond 1 compares its items by the planner's objective, which '" +
-                                      algorithm + "' has not");
         py::gil_scoped_release release;
         return la.window == 1 ? packing::pack_stream(tw, th, boxes, p, false) : packing::pack_lookahead(tw, th, boxes, p, la);
       },

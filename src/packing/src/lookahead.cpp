@@ -43,9 +43,9 @@ class Stepper {
         objective_(params.objective ? params.objective : objective_of(params.algorithm)),
         objective_name_(params.objective ? params.objective_name : std::string(params.algorithm.name())) {
     if (!objective_)
-      throw std::invalid_argument("lookahead compares the window's items by the planner's objective: it takes the "
-                                  "paper's objectives (firstfit, bestfitVol, bestfitDist) and registered ones, not " +
-                                  std::string(params.algorithm.name()));
+      throw std::invalid_argument("lookahead: a window beyond 1 compares its items by the planner's objective, which '" +
+                                  std::string(params.algorithm.name()) +
+                                  "' has not; take the paper's objectives or registered ones");
   }
 
   /// Whether some free region can hold item `it` in either orientation:
@@ -197,10 +197,6 @@ std::optional<std::size_t> rollout_pick(const Stepper& s, const WindowTrials& w,
   }
   return best;
 }
-
-}  // namespace
-
-namespace {
 
 /// pack_lookahead without the window's limit.
 Layout pack_window(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const PackParameters& params,
