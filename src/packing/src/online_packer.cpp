@@ -122,7 +122,19 @@ OnlinePacker::OnlinePacker(const OnlinePacker& o)
       zones_(o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr),
       custom_objective_(o.custom_objective_) {}
 OnlinePacker& OnlinePacker::operator=(const OnlinePacker& o) {
-  if (this != &o) *this = OnlinePacker(o);
+  if (this == &o) return *this;
+  // Member by member into the storage already held: a tray copied over a
+  // spare one allocates nothing (lookahead's trial copies, lookahead.cpp).
+  tray_w_ = o.tray_w_;
+  tray_h_ = o.tray_h_;
+  params_ = o.params_;
+  jaw_side_margin_ = o.jaw_side_margin_;
+  other_side_margin_ = o.other_side_margin_;
+  tray_ = o.tray_;
+  if (!(engine_ && o.engine_ && engine_->assign_from(*o.engine_))) engine_ = o.engine_ ? o.engine_->clone() : nullptr;
+  if (zones_ && o.zones_) *zones_ = *o.zones_;
+  else zones_ = o.zones_ ? std::make_unique<detail::ZonePacker>(*o.zones_) : nullptr;
+  custom_objective_ = o.custom_objective_;
   return *this;
 }
 OnlinePacker::OnlinePacker(OnlinePacker&&) noexcept = default;

@@ -20,6 +20,10 @@ class PackingEngine {
  public:
   virtual ~PackingEngine() = default;
   [[nodiscard]] virtual std::unique_ptr<PackingEngine> clone() const = 0;
+  /// Becomes a copy of `other` in its own storage; false (and unchanged)
+  /// when `other` is another algorithm. Lookahead copies the tray for each
+  /// item it tries, and a copy that reuses storage allocates nothing.
+  virtual bool assign_from(const PackingEngine& other) = 0;
   /// Puts a w x h box (the item with its margins; it may be turned, said in
   /// Fit::rotated) into the tray; nullopt when it fits nowhere.
   virtual std::optional<Fit> insert(Length w, Length h) = 0;
@@ -38,6 +42,11 @@ class EngineOf final : public PackingEngine {
  public:
   explicit EngineOf(Packer p) : p_(std::move(p)) {}
   [[nodiscard]] std::unique_ptr<PackingEngine> clone() const override { return std::make_unique<EngineOf>(*this); }
+  bool assign_from(const PackingEngine& other) override {
+    const auto* same = dynamic_cast<const EngineOf*>(&other);
+    if (same) p_ = same->p_;
+    return same != nullptr;
+  }
   std::optional<Fit> insert(Length w, Length h) override { return p_.insert(w, h); }
   bool occupy(const Rect& r) override {
     if constexpr (requires { p_.occupy(r); }) {
