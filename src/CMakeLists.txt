@@ -97,7 +97,7 @@ graspack_module(instances
 graspack_module(packing
   SOURCES packing/src/free_region_packer.cpp packing/src/maxrects.cpp packing/src/skyline.cpp
           packing/src/guillotine.cpp packing/src/shelf.cpp packing/src/registry.cpp packing/src/online_packer.cpp packing/src/zone_packer.cpp packing/src/layout_io.cpp
-          packing/src/global_best_fit.cpp packing/src/knapsack_bound.cpp packing/src/lookahead.cpp packing/src/objective.cpp packing/src/zone_bound.cpp
+          packing/src/global_best_fit.cpp packing/src/knapsack_bound.cpp packing/src/lookahead.cpp packing/src/objective.cpp packing/src/zone_bound.cpp packing/src/exact_layout.cpp
   DEPS graspack::core graspack::io
   PRIVATE_DEPS glpk::glpk)
 graspack_module(vision

@@ -34,6 +34,7 @@ add_test(NAME cli.stored_streams_are_current
 graspack_test(packing_test SOURCES packing_test.cpp DEPS graspack::packing graspack::instances)
 graspack_test(objective_test SOURCES objective_test.cpp DEPS graspack::packing graspack::validation)
 graspack_test(lookahead_test SOURCES lookahead_test.cpp DEPS graspack::packing graspack::validation graspack::instances)
+graspack_test(exact_layout_test SOURCES exact_layout_test.cpp DEPS graspack::packing graspack::validation)
 graspack_test(registry_test SOURCES registry_test.cpp DEPS graspack::packing graspack::grasp graspack::io)
 add_test(NAME cli.pack COMMAND ${CMAKE_COMMAND} -DGP=${GP} -DOUT=${CMAKE_CURRENT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_pack.cmake)
 graspack_test(validation_test SOURCES validation_test.cpp DEPS graspack::validation graspack::instances)
