@@ -64,7 +64,7 @@ TEST(ExactLayout, TheOptimumIsValidAndNeitherAHeuristicNorABoundCrossesIt) {
       for (const bool free_axis : {false, true}) {
         m.policy = policy;
         m.free_jaw_axis = free_axis;
-        const ExactLayout exact = solve_exact_layout(W, H, items, m, 60.0);
+        const ExactLayout exact = solve_exact_layout(W, H, items, m);
         ASSERT_TRUE(exact.optimal) << what(trial, m);
         const graspack::validation::Report r = graspack::validation::validate(graspack::validation::from_layout(exact.layout));
         ASSERT_TRUE(r.valid()) << what(trial, m) << ": " << r.violations[0].message;
@@ -109,7 +109,19 @@ TEST(ExactLayout, ShapesTheRulesAllow) {
 
 TEST(ExactLayout, RefusesWhatItCannotSolve) {
   EXPECT_THROW(solve_exact_layout(10, 10, std::vector<ItemBox>(9, {1, 1}), Margins::none()), std::invalid_argument);
-  EXPECT_THROW(solve_exact_layout(10, 10, {{1, 1}}, Margins::none(), 0.0), std::invalid_argument);
+  EXPECT_THROW(solve_exact_layout(10, 10, {{1, 1}}, Margins::none(), {0, 1.0}), std::invalid_argument);
+  EXPECT_THROW(solve_exact_layout(10, 10, {{1, 1}}, Margins::none(), {10, 0.0}), std::invalid_argument);
+  // Stopped by its node limit, it says so and bounds the optimum by the
+  // densest item set not yet ruled out; the same limit stops it alike.
+  const std::vector<ItemBox> hard{{10, 8}, {6, 3}, {3, 6}, {4, 5}};
+  Margins zones{0.002, 0.0, 0.0};
+  zones.policy = MarginPolicy::shared;
+  const ExactLayout full = solve_exact_layout(20, 14, hard, zones);
+  ASSERT_TRUE(full.optimal);
+  const ExactLayout cut = solve_exact_layout(20, 14, hard, zones, {full.nodes / 2, 60.0});
+  EXPECT_FALSE(cut.optimal);
+  EXPECT_GE(cut.bound, full.bound);
+  EXPECT_EQ(cut.nodes, solve_exact_layout(20, 14, hard, zones, {full.nodes / 2, 60.0}).nodes);
   const ExactLayout none = solve_exact_layout(10, 10, {}, Margins::none());
   EXPECT_TRUE(none.optimal);
   EXPECT_EQ(none.layout.density(), 0.0);

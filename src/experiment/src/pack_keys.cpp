@@ -80,7 +80,8 @@ const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>) {
        "place) now) and/or rollout (the first step of the window's greedy completion that places the most area)"},
       {"pack", "reference", "--reference", T::boolean, "", "false", "Add the offline reference rows: offline_maxrects, "
        "offline_global (global best fit), area_bound and lp_bound; under the other margin policies and a free jaw axis "
-       "offline_global alone (the paper's planner with the whole stream visible)"},
+       "offline_global (the paper's planner with the whole stream visible) and lp_bound (the zone bound); on streams of up "
+       "to 8 items also exact, the optimum solved (exact_bound when the search stops at its node limit)"},
       {"pack", "knapsack_bound", "--knapsack-bound", T::boolean, "", "false", "Add a knapsack_bound row per stream (no margins or "
        "the paper's policy with a fixed jaw axis): an upper bound on any layout's density (GLPK), with bound_lp, bound_status "
        "and bound_nodes"},

@@ -20,6 +20,7 @@
 #include "graspack/io/error.hpp"
 #include "graspack/io/units.hpp"
 #include "graspack/packing/layout_io.hpp"
+#include "graspack/packing/exact_layout.hpp"
 #include "graspack/packing/zone_bound.hpp"
 #include "graspack/validation/packing_adapter.hpp"
 
@@ -72,7 +73,7 @@ namespace {
 struct Cell {
   std::size_t stream;
   packing::Margins margins;
-  enum Kind { online, offline, global, bound, lp_bound, knapsack } kind;
+  enum Kind { online, offline, global, bound, lp_bound, knapsack, exact } kind;
   Algorithm algorithm;
   packing::SplitRule split;
   std::uint64_t tie_seed = 0;
@@ -121,6 +122,7 @@ std::string algorithm_of(const Cell& c) {
     case Cell::bound: return "area_bound";
     case Cell::lp_bound: return "lp_bound";
     case Cell::knapsack: return "knapsack_bound";
+    case Cell::exact: return "exact";
   }
   throw std::logic_error("unknown cell kind");
 }
@@ -131,6 +133,17 @@ PackRow run_cell(const PackSweep& sweep, const Cell& c) {
   r.label = s.label;
   r.problem = s.problem;
   r.stream_seed = s.stream_seed;
+  return r;
+}
+
+/// A reference row that is a number, not a layout.
+PackRow number_row(const Cell& c, std::size_t items) {
+  PackRow r;
+  r.stream = c.stream;
+  r.algorithm = algorithm_of(c);
+  r.split = "none";
+  r.margins = c.margins;
+  r.items = items;
   return r;
 }
 
@@ -162,15 +175,18 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
                                : packing::pack_global_greedy(tw, th, boxes, c.margins),
                          sweep.layouts_wanted(), sweep.validate);
     }
+    case Cell::exact: {
+      packing::ExactLayout e = packing::solve_exact_layout(tw, th, boxes, c.margins);
+      if (e.optimal) return from_layout(c, "exact", "none", std::move(e.layout), sweep.layouts_wanted(), sweep.validate);
+      PackRow r = number_row(c, boxes.size());  // stopped: what it ruled out still bounds the optimum
+      r.algorithm = "exact_bound";
+      r.density = e.bound;
+      return r;
+    }
     case Cell::bound:
     case Cell::lp_bound:
     case Cell::knapsack: {  // a number, not a layout
-      PackRow r;
-      r.stream = c.stream;
-      r.algorithm = algorithm_of(c);
-      r.split = "none";
-      r.margins = c.margins;
-      r.items = boxes.size();
+      PackRow r = number_row(c, boxes.size());
       if (c.kind == Cell::knapsack) {
         const packing::KnapsackBound b = packing::knapsack_bound(tw, th, boxes, c.margins, sweep.bound);
         r.density = b.density;
@@ -218,6 +234,9 @@ std::vector<Cell> enumerate_cells(const PackSweep& sweep) {
                   }
                 }
           }
+          // Streams small enough to solve exactly also get their optimum.
+          if (sweep.reference && sweep.streams[s].items.size() <= packing::kExactMaxItems)
+            cells.push_back({s, m, Cell::exact, Algorithm(), packing::SplitRule::maximal});
           if (sweep.reference && plain) {
             cells.push_back({s, m, Cell::offline, Algorithm(), packing::SplitRule::maximal});
             cells.push_back({s, m, Cell::global, Algorithm(), packing::SplitRule::maximal});

@@ -13,6 +13,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -358,8 +359,54 @@ std::string tie_table(const std::vector<PackRow>& rows) {
   return out;
 }
 
+std::string exact_table(const std::vector<PackRow>& rows) {
+  std::vector<packing::Margins> margins;
+  std::map<StreamKey, double> optimum;
+  std::map<std::size_t, int> unsolved;
+  for (const PackRow& r : rows) {
+    if (r.algorithm == "exact") optimum[{first_seen(margins, r.margins), r.label, r.problem, r.stream_seed}] = r.density;
+    if (r.algorithm == "exact_bound") ++unsolved[first_seen(margins, r.margins)];
+  }
+  if (optimum.empty() && unsolved.empty()) return {};
+  // (margins, name) -> density / optimum over the streams with one.
+  std::map<std::pair<std::size_t, std::string>, std::vector<double>> ratios;
+  std::vector<std::string> names;
+  for (const PackRow& r : rows) {
+    if (r.algorithm == "exact" || r.algorithm == "exact_bound" || repeats_online(r) || (r.tie_seed && *r.tie_seed != 0)) continue;
+    const auto it = std::find(margins.begin(), margins.end(), r.margins);
+    if (it == margins.end()) continue;
+    const std::size_t m = static_cast<std::size_t>(it - margins.begin());
+    const auto o = optimum.find({m, r.label, r.problem, r.stream_seed});
+    if (o == optimum.end() || o->second <= 0) continue;
+    const std::string name = r.algorithm + window_label(r);
+    first_seen(names, name);
+    ratios[{m, name}].push_back(r.density / o->second);
+  }
+  std::string out;
+  for (std::size_t m = 0; m < margins.size(); ++m) {
+    out += "Against the exact optimum — " + margins_heading(margins[m]) +
+           ": density / the optimum on the same stream (bounds above 1 by how loose they are)";
+    out += unsolved.count(m) ? fmt::format("; {} streams not solved within the node limit\n", unsolved[m]) : std::string("\n");
+    std::size_t width = 9;
+    for (const auto& a : names) width = std::max(width, a.size());
+    out += fmt::format("{:<{}}{:>8}{:>8}{:>8}{:>8}{:>11}\n", "algorithm", width + 1, "trays", "mean", "min", "max", "optimal");
+    for (const auto& a : names) {
+      const auto it = ratios.find({m, a});
+      if (it == ratios.end()) continue;
+      const std::vector<double>& v = it->second;
+      const double mean = std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
+      const auto reached = std::count_if(v.begin(), v.end(), [](double x) { return std::abs(x - 1) < 1e-9; });
+      out += fmt::format("{:<{}}{:>8}{:>8.3f}{:>8.3f}{:>8.3f}{:>10.1f}%\n", a, width + 1, v.size(), mean,
+                         *std::min_element(v.begin(), v.end()), *std::max_element(v.begin(), v.end()),
+                         100.0 * static_cast<double>(reached) / static_cast<double>(v.size()));
+    }
+    out += "\n";
+  }
+  return out;
+}
+
 std::string pack_summary(const std::vector<PackRow>& rows) {
-  return density_table(rows) + ratio_table(rows) + bound_table(rows) + tie_table(rows);
+  return density_table(rows) + ratio_table(rows) + exact_table(rows) + bound_table(rows) + tie_table(rows);
 }
 
 }  // namespace graspack::experiment

@@ -15,8 +15,6 @@ namespace graspack::packing {
 
 namespace {
 
-constexpr std::size_t kMaxItems = 8;
-
 /// Where a shape's zones sit under jaws_outer: anywhere (centred zones), or
 /// at the start or the end of the long sides, which the item's centre
 /// decides (ZoneGeometry::zone_start()).
@@ -108,9 +106,10 @@ struct Ranges {
 
 class Search {
  public:
-  Search(Length tray_w, Length tray_h, const std::vector<std::vector<Shape>>& shapes,
-         std::chrono::steady_clock::time_point deadline)
-      : tray_{tray_w, tray_h}, shapes_(shapes), deadline_(deadline) {}
+  Search(Length tray_w, Length tray_h, const std::vector<std::vector<Shape>>& shapes, const ExactLimits& limits)
+      : tray_{tray_w, tray_h}, shapes_(shapes), node_limit_(limits.nodes),
+        deadline_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                          std::chrono::duration<double>(limits.seconds))) {}
 
   /// Whether the items `chosen` all fit; then piece p is item(p) in shape(p) at corner(p, axis).
   bool fits(const std::vector<std::size_t>& chosen) {
@@ -127,6 +126,7 @@ class Search {
     return shape_next(0);
   }
   [[nodiscard]] bool timed_out() const { return timed_out_; }
+  [[nodiscard]] std::uint64_t nodes() const { return nodes_; }
   [[nodiscard]] std::size_t item(std::size_t piece) const { return chosen_[piece]; }
   [[nodiscard]] const Shape& shape(std::size_t piece) const { return shapes_[chosen_[piece]][shape_[piece]]; }
   [[nodiscard]] Length corner(std::size_t piece, int axis) const { return solution_.lo[axis][piece]; }
@@ -181,9 +181,10 @@ class Search {
     return true;
   }
 
-  /// Counts a node; false once the time limit has passed (looked at every 1024 nodes).
+  /// Counts a node; false once the node limit is reached or the time
+  /// limit has passed (looked at every 1024 nodes).
   bool tick() {
-    if ((++nodes_ & 1023) == 0 && std::chrono::steady_clock::now() >= deadline_) timed_out_ = true;
+    if (++nodes_ >= node_limit_ || ((nodes_ & 1023) == 0 && std::chrono::steady_clock::now() >= deadline_)) timed_out_ = true;
     return !timed_out_;
   }
 
@@ -253,6 +254,7 @@ class Search {
 
   std::array<Length, 2> tray_;
   const std::vector<std::vector<Shape>>& shapes_;
+  std::uint64_t node_limit_;
   std::chrono::steady_clock::time_point deadline_;
   std::vector<std::size_t> chosen_, shape_;
   Ranges ranges_, solution_;
@@ -314,10 +316,11 @@ std::vector<Shape> fitting(std::vector<Shape> all, Length tray_w, Length tray_h)
 }  // namespace
 
 ExactLayout solve_exact_layout(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m,
-                               double time_limit_s) {
-  if (items.size() > kMaxItems)
-    throw std::invalid_argument("exact layout: at most " + std::to_string(kMaxItems) + " items");
-  if (!(time_limit_s > 0)) throw std::invalid_argument("exact layout: the time limit must be positive");
+                               const ExactLimits& limits) {
+  if (items.size() > kExactMaxItems)
+    throw std::invalid_argument("exact layout: at most " + std::to_string(kExactMaxItems) + " items");
+  if (limits.nodes < 1 || !(limits.seconds > 0))
+    throw std::invalid_argument("exact layout: the node and time limits must be positive");
   const double tray = static_cast<double>(tray_w) * static_cast<double>(tray_h);
   std::vector<std::vector<Shape>> shapes;
   for (const ItemBox& it : items) shapes.push_back(fitting(shapes_of(it, m), tray_w, tray_h));
@@ -328,13 +331,13 @@ ExactLayout solve_exact_layout(Length tray_w, Length tray_h, const std::vector<I
   l.params.margins = m;
   l.offered = items.size();
   l.placements.assign(items.size(), std::nullopt);
-  const auto deadline = std::chrono::steady_clock::now() +
-                        std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(time_limit_s));
-  Search search(tray_w, tray_h, shapes, deadline);
+  Search search(tray_w, tray_h, shapes, limits);
   for (const std::vector<std::size_t>& set : sets_by_area(items, shapes, tray)) {
     Area area = 0;
     for (const std::size_t i : set) area += items[i].length * items[i].width;
-    if (!search.fits(set)) {
+    const bool fits = search.fits(set);
+    out.nodes = search.nodes();
+    if (!fits) {
       if (!search.timed_out()) continue;
       out.bound = static_cast<double>(area) / tray;  // every denser set was ruled out
       return out;

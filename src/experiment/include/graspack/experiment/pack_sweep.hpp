@@ -50,7 +50,7 @@ struct PackSweep {
   std::string tray_state_file;  ///< where they came from, for messages
   std::vector<long> tray_state_lines;
   std::pair<packing::Length, packing::Length> tray_state_size{0, 0};  ///< the tray the state was packed in
-  bool reference = false;  ///< add offline_maxrects, offline_global, area_bound and lp_bound rows
+  bool reference = false;  ///< add offline_maxrects, offline_global, area_bound and lp_bound rows (and exact on small streams)
   /// Add a knapsack_bound row per stream and margin setting under the paper's
   /// policy (packing::knapsack_bound: GLPK, seconds per stream on the large
   /// classes), with the columns bound_lp, bound_status, bound_nodes.
@@ -154,6 +154,11 @@ std::string density_table(const std::vector<PackRow>& rows);
 /// reference on the same stream, and the mean of online density / lp_bound
 /// (the fraction of what was possible at most). Empty otherwise.
 std::string ratio_table(const std::vector<PackRow>& rows);
+/// With exact rows (streams of up to packing::kExactMaxItems items under
+/// --reference): per margin setting and algorithm, reference and bound, the
+/// ratio of its density to the exact optimum on the same stream (mean, min,
+/// max) and the share of streams where it is the optimum. Empty otherwise.
+std::string exact_table(const std::vector<PackRow>& rows);
 /// Per margin setting and class: the mean knapsack_bound, its LP, the gap
 /// to the denser offline layout and the count of each status (empty without
 /// knapsack_bound rows).
@@ -162,7 +167,7 @@ std::string bound_table(const std::vector<PackRow>& rows);
 /// class the mean under list order (seed 0) and the range of the means over
 /// the tie seeds, i.e. how far exact ties alone move each number. Empty otherwise.
 std::string tie_table(const std::vector<PackRow>& rows);
-/// The four tables one after the other: what a pack run prints.
+/// The five tables one after the other: what a pack run prints.
 std::string pack_summary(const std::vector<PackRow>& rows);
 
 /// The columns of a pack CSV (with the validation columns when `validate`,

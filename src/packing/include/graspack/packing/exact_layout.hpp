@@ -30,6 +30,8 @@
 // depth-first search over the sides; the search is exponential in the pair
 // count, so it is meant for streams of up to about six items, and a time
 // limit says when it stopped early.
+#include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "graspack/packing/online_packer.hpp"
@@ -38,14 +40,25 @@ namespace graspack::packing {
 
 struct ExactLayout {
   Layout layout;         ///< the best layout found (placements in stream order)
-  bool optimal = false;  ///< proved optimal; false when the time limit stopped the search
+  bool optimal = false;  ///< proved optimal; false when a limit stopped the search (the layout is then empty)
   double bound = 0;      ///< density no layout exceeds (the layout's own when optimal; else the densest set not ruled out)
+  std::uint64_t nodes = 0;  ///< search nodes visited
+};
+
+/// The most items solve_exact_layout() takes.
+inline constexpr std::size_t kExactMaxItems = 8;
+
+/// Where the search stops: a node count, which keeps results the same on
+/// every machine, and a wall-time limit only as a safety.
+struct ExactLimits {
+  std::uint64_t nodes = 20'000'000;
+  double seconds = 120.0;
 };
 
 /// The densest layout of `items` in the tray under margins `m` (every
 /// policy, fixed or free jaw axis). Throws std::invalid_argument for more
-/// than ExactLayout's limit of 8 items or a limit that is not positive.
+/// than kExactMaxItems items or limits that are not positive.
 ExactLayout solve_exact_layout(Length tray_w, Length tray_h, const std::vector<ItemBox>& items, const Margins& m,
-                               double time_limit_s = 60.0);
+                               const ExactLimits& limits = {});
 
 }  // namespace graspack::packing
