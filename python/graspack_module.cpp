@@ -32,6 +32,7 @@
 #include "graspack/instances/stream.hpp"
 #include "graspack/io/atomic_file.hpp"
 #include "graspack/io/error.hpp"
+#include "graspack/packing/exact_layout.hpp"
 #include "graspack/packing/knapsack_bound.hpp"
 #include "graspack/packing/layout_io.hpp"
 #include "graspack/packing/lookahead.hpp"
@@ -484,6 +485,28 @@ PYBIND11_MODULE(_graspack, m) {
       },
       py::arg("items"), py::arg("tray") = std::pair<double, double>{587, 233}, py::arg("margins") = py::none(),
       "Upper bound on any layout's density (GLPK; see graspack pack --knapsack-bound)");
+
+  m.def(
+      "_exact_layout",
+      [](const Array& items, std::pair<double, double> tray, const py::object& margins, const std::string& policy,
+         bool free_jaw_axis, std::uint64_t node_limit) {
+        const auto [tw, th] = tray_of(tray);
+        const auto boxes = items_of(items);
+        const packing::Margins mm = margins_of(margins, policy, free_jaw_axis);
+        packing::ExactLayout e;
+        {
+          py::gil_scoped_release release;
+          e = packing::solve_exact_layout(tw, th, boxes, mm, {node_limit, 3600.0});
+        }
+        py::dict out;
+        out["layout"] = std::move(e.layout);
+        out["optimal"] = e.optimal;
+        out["bound"] = e.bound;
+        out["nodes"] = e.nodes;
+        return out;
+      },
+      py::arg("items"), py::arg("tray"), py::arg("margins"), py::arg("policy"), py::arg("free_jaw_axis"),
+      py::arg("node_limit"), "The densest layout of a small stream, solved exactly (see graspack pack --reference)");
 
   py::class_<Truth>(m, "Truth", "A rendered scene's ground truth (exact footprints, poses, camera)")
       .def_property_readonly("json", [](const Truth& t) { return t.json; })

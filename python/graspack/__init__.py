@@ -24,16 +24,16 @@ import numpy.typing as _npt
 
 from . import _graspack
 from ._graspack import Camera, Candidate, Grasp, InputError, ObjectModel, Truth
-from ._types import (BoundStatus, Bound, Corner, Evaluation, Gripper, GraspPlan, JawAxis, Layout, LookaheadRule, Margins, Outcome,
+from ._types import (BoundStatus, Bound, Corner, Evaluation, Exact, Gripper, GraspPlan, JawAxis, Layout, LookaheadRule, Margins, Outcome,
                      Placement, PlanStatus, Policy, Render, Split, Table, Validation, _deprecated, rect_table, table)
 
 __version__: str = _graspack.__version__  # graspack's version, as `graspack --version` prints it
 __commit__: str = _graspack.__commit__    # the git commit it was built from
 
-__all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "render", "model", "plan_grasp",
+__all__ = ["generate", "items", "pack", "Packer", "Layout", "validate", "knapsack_bound", "exact_layout", "render", "model", "plan_grasp",
            "evaluate", "bound_grasp", "run", "to_dataframe", "Grasp", "Truth", "ObjectModel", "InputError", "truth_dict",
            "register_objective", "register_planner", "registered", "compare", "Comparison", "Candidate", "Camera",
-           "Table", "Margins", "Gripper", "Placement", "Validation", "Bound", "GraspPlan", "Evaluation", "Render",
+           "Table", "Margins", "Gripper", "Placement", "Validation", "Bound", "Exact", "GraspPlan", "Evaluation", "Render",
            "Policy", "Split", "JawAxis", "Corner", "PlanStatus", "Outcome", "BoundStatus", "LookaheadRule"]
 
 MarginsLike = Union[None, str, Margins, dict[str, float]]
@@ -204,6 +204,18 @@ def knapsack_bound(items_mm: ItemsLike, tray: tuple[float, float] = (587, 233), 
     (GLPK; as graspack pack --knapsack-bound)."""
     r = _graspack._knapsack_bound(items(items_mm), _tray(tray), _margins(margins))
     return Bound(r["density"], r["lp_density"], r["layout_density"], BoundStatus(r["status"]), r["nodes"])
+
+
+def exact_layout(items_mm: ItemsLike, tray: tuple[float, float] = (587, 233), margins: MarginsLike = None,
+                 policy: Union[Policy, str] = Policy.paper, free_jaw_axis: bool = False,
+                 node_limit: int = 20_000_000) -> Exact:
+    """The densest layout of a small stream (up to 8 items) under any margin
+    policy, solved exactly (as the exact rows of graspack pack --reference).
+    The search stops after node_limit nodes; then optimal is False, the
+    layout empty and bound the densest item set not yet ruled out."""
+    r = _graspack._exact_layout(items(items_mm), _tray(tray), _margins(margins), str(policy), bool(free_jaw_axis),
+                                _integer(node_limit, "node_limit"))
+    return Exact(Layout.of(r["layout"]), r["optimal"], r["bound"], r["nodes"])
 
 
 def register_objective(name: str, fn: Callable[[Candidate], Any], summary: str = "", version: str = "") -> None:

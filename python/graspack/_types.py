@@ -213,6 +213,17 @@ class Bound(_Record):
 
 
 @dataclass(frozen=True)
+class Exact(_Record):
+    """exact_layout(): the densest layout (empty when the node limit stopped
+    the search), whether it is proved optimal, the density no layout
+    exceeds, and the nodes searched."""
+    layout: "Layout"
+    optimal: bool
+    bound: float
+    nodes: int
+
+
+@dataclass(frozen=True)
 class GraspPlan(_Record):
     """plan_grasp(): the planner's status and its grasps, best first."""
     status: PlanStatus

@@ -114,6 +114,21 @@ def test_knapsack_bound_bounds_every_algorithm() -> None:
         assert graspack.pack(items, algorithm=a, margins="gripper").density <= bound.density + 1e-12
 
 
+def test_exact_layout_is_optimal_valid_and_above_every_heuristic() -> None:
+    # The first six arrivals of a BR3 stream in a tray of about their area,
+    # under jaws_outer with a free jaw axis.
+    items = graspack.items(graspack.generate("BR3", problem=1))[:6]
+    tray = (220, 140)
+    kw = dict(margins="gripper", policy=graspack.Policy.jaws_outer, free_jaw_axis=True)
+    exact = graspack.exact_layout(items, tray, **kw)  # type: ignore[arg-type]
+    assert exact.optimal and exact.bound == pytest.approx(exact.layout.density)
+    assert graspack.validate(exact.layout).valid
+    for a in ("bestfitDist", "firstfit", "bestfitVol"):
+        assert graspack.pack(items, tray, algorithm=a, **kw).density <= exact.layout.density + 1e-12  # type: ignore[arg-type]
+    stopped = graspack.exact_layout(items, tray, node_limit=1, **kw)  # type: ignore[arg-type]
+    assert not stopped.optimal and stopped.bound >= exact.bound and stopped.layout.placed == 0
+
+
 @pytest.mark.parametrize("call,message", [
     (lambda: graspack.pack([[700, 300]]), "does not fit the tray"),
     (lambda: graspack.pack([[float("nan"), 3]]), "nan mm is not a length"),
@@ -142,6 +157,8 @@ _CAMERA = _TRUTH.camera
     (lambda: graspack.pack(np.ones((5, 3)) * 10), r"want an \(N, 2\) array"),
     (lambda: graspack.pack(np.ones((100_001, 2)) * 10), "more than 100000 items"),
     (lambda: graspack.knapsack_bound(np.ones((200_001, 2)) * 10), "more than 100000 items"),
+    (lambda: graspack.exact_layout(np.ones((9, 2))), "at most 8 items"),
+    (lambda: graspack.exact_layout(np.ones((2, 2)), node_limit=0), "node and time limits must be positive"),
     (lambda: graspack.model(_IMAGE, graspack.Camera.load('{"width": 100, "height": 100}')),
      "the camera is 100 x 100 pixels, the image 640 x 480"),
     (lambda: graspack.plan_grasp(_IMAGE, _CAMERA, gripper={"friction": 1e308}), "friction"),
