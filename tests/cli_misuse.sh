@@ -51,6 +51,15 @@ expect_error "^graspack: error: lookahead: a trace, regions or drawing holds the
 expect_error "^graspack: error: --pick-order: unknown pick order 'nearest': expected paper or best_place$" "$GP" tidy --pick-order nearest --out t.csv
 printf 'name = "la"\nkind = "pack"\noutput = "la.csv"\n[instances]\nclasses = "BR1"\n[pack]\nlookahead = 3\n' > la.toml
 expect_error "^graspack: error: la.toml:7: 'lookahead' must be a non-empty array of window sizes 1..64$" "$GP" run la.toml
+# Staging areas: B is the window B + 1, so 1..63, each once, and not beside a window.
+for b in 0 -1 64; do
+  expect_error "^graspack: error: --buffer values must be whole numbers of items in 1..63$" "$GP" pack --class BR1 --buffer "$b" --out la.csv
+done
+expect_error "^graspack: error: --buffer: '1.5' is not an integer$" "$GP" pack --class BR1 --buffer 1.5 --out la.csv
+expect_error "^graspack: error: --buffer lists 2 twice$" "$GP" pack --class BR1 --buffer 2,2 --out la.csv
+expect_error "^graspack: error: --lookahead excludes --buffer" "$GP" pack --class BR1 --buffer 2 --lookahead 3 --out la.csv
+printf 'name = "la"\nkind = "pack"\noutput = "la.csv"\n[instances]\nclasses = "BR1"\n[pack]\nlookahead = [3]\nbuffers = [2]\n' > la.toml
+expect_error "^graspack: error: la.toml:8: 'buffers' B is the window B + 1: give 'buffers' or 'lookahead', not both$" "$GP" run la.toml
 expect_error "^graspack: error: --tie-seeds: 'abc' is not an integer$" "$GP" pack --class BR1 --tie-seeds abc --out ties.csv
 expect_error "^graspack: error: --safety: safety '4x': a margin in mm, errors or errors:K" "$GP" tidy --safety 4x --out td.csv
 expect_error "^graspack: error: --safety: safety 'errors:0': k must be in" "$GP" tidy --safety errors:0 --out td.csv

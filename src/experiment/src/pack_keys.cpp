@@ -76,6 +76,9 @@ const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>) {
       {"pack", "lookahead", "--lookahead", T::integers, "", "1", "Windows K: each step places one of the next K arrivals, where "
        "the planner's objective scores it best (1: online, the paper's; at most 64). Beyond 1 the rows gain lookahead and "
        "lookahead_rule; the paper's objectives and registered ones only"},
+      {"pack", "buffers", "--buffer", T::integers, "", "", "Staging areas B: the robot may set up to B arrivals aside and place "
+       "them later, which gives exactly the choices of a window of B + 1 (the rows say lookahead = B + 1); 1..63",
+       "--lookahead"},
       {"pack", "lookahead_rules", "--lookahead-rule", T::list, "", "greedy", "How a window chooses: greedy (the best (item, "
        "place) now) and/or rollout (the first step of the window's greedy completion that places the most area)"},
       {"pack", "reference", "--reference", T::boolean, "", "false", "Add the offline reference rows: offline_maxrects, "
@@ -152,20 +155,27 @@ void check_state_tray(const PackSweep& pack) {
 
 PackSweep read_pack(const SweepReader& in);
 
-// lookahead: window sizes 1..Lookahead::kMaxWindow, each once.
+// lookahead: window sizes 1..Lookahead::kMaxWindow, each once; or buffers:
+// staging areas of B = 1..kMaxWindow - 1 slots, each the window B + 1 (the
+// robot holds B set aside and the arrival, and places one of them).
 std::vector<std::size_t> read_lookaheads(const TomlReader& r, const toml::table& pk) {
-  const toml::node* n = pk.get("lookahead");
-  if (!n) return {1};
-  const auto most = packing::Lookahead::kMaxWindow;
-  if (!n->is_array() || n->as_array()->empty())
-    r.fail(n, fmt::format("'lookahead' must be a non-empty array of window sizes 1..{}", most));
+  const toml::node* window = pk.get("lookahead");
+  const toml::node* buffer = pk.get("buffers");
+  if (window && buffer) r.fail(buffer, "'buffers' B is the window B + 1: give 'buffers' or 'lookahead', not both");
+  if (!window && !buffer) return {1};
+  const bool slots = buffer != nullptr;
+  const toml::node* n = slots ? buffer : window;
+  const std::string key = slots ? "buffers" : "lookahead";
+  const auto most = static_cast<std::int64_t>(packing::Lookahead::kMaxWindow) - (slots ? 1 : 0);
+  const std::string what = slots ? "staging areas" : "window sizes";
+  if (!n->is_array() || n->as_array()->empty()) r.fail(n, fmt::format("'{}' must be a non-empty array of {} {}..{}", key, what, 1, most));
   std::vector<std::size_t> out;
   for (const auto& e : *n->as_array()) {
-    if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > static_cast<std::int64_t>(most))
-      r.fail(&e, fmt::format("'lookahead' values must be whole numbers of items in 1..{} (1: online)", most));
+    if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > most)
+      r.fail(&e, fmt::format("'{}' values must be whole numbers of items in 1..{}{}", key, most, slots ? "" : " (1: online)"));
     const auto k = static_cast<std::size_t>(e.as_integer()->get());
-    if (std::find(out.begin(), out.end(), k) != out.end()) r.fail(&e, fmt::format("'lookahead' lists {} twice", k));
-    out.push_back(k);
+    if (std::find(out.begin(), out.end(), k + (slots ? 1 : 0)) != out.end()) r.fail(&e, fmt::format("'{}' lists {} twice", key, k));
+    out.push_back(k + (slots ? 1 : 0));
   }
   return out;
 }
