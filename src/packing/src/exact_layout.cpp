@@ -41,10 +41,11 @@ std::vector<Shape> shapes_of(const ItemBox& it, const Margins& m) {
   std::vector<Shape> out;
   for (const bool rotated : {false, true}) {
     const Length w = rotated ? it.width : it.length, h = rotated ? it.length : it.width;
-    const Axis by_default = default_jaw_axis(it.length, it.width) == Axis::y ? (rotated ? Axis::x : Axis::y)
-                                                                                : (rotated ? Axis::y : Axis::x);
+    const auto turned = [](Axis a) { return a == Axis::y ? Axis::x : Axis::y; };
+    const Axis unrotated = default_jaw_axis(it.length, it.width);
+    const Axis by_default = rotated ? turned(unrotated) : unrotated;  // rotation turns the jaws with the item
+    const Axis other = turned(by_default);
     std::vector<Axis> axes{by_default};
-    const Axis other = by_default == Axis::y ? Axis::x : Axis::y;
     const Length across = other == Axis::y ? h : w;  // the side the jaws would close across
     if (m.free_jaw_axis && across + 2 * from_mm(m.clearance_mm) <= from_mm(m.max_opening_mm)) axes.push_back(other);
     const Rect f{0, 0, w, h};
