@@ -6,6 +6,7 @@
 #include <array>
 #include <chrono>
 #include <numeric>
+#include <set>
 #include <string>
 #include <stdexcept>
 
@@ -276,27 +277,34 @@ double weight(const Shape& s) {
 }
 
 /// The item sets to try, densest first (ties: the earlier items first);
-/// items with no shape that fits the empty tray are left out.
+/// items with no shape that fits the empty tray are left out. Items of one
+/// size are interchangeable, so of the sets holding the same sizes only the
+/// first is tried (BR streams repeat a few box types: a six-item stream of
+/// two types has 64 sets but 16 distinct ones).
 std::vector<std::vector<std::size_t>> sets_by_area(const std::vector<ItemBox>& items,
                                                    const std::vector<std::vector<Shape>>& shapes, double tray) {
   std::vector<std::size_t> usable;
   for (std::size_t i = 0; i < items.size(); ++i)
     if (!shapes[i].empty()) usable.push_back(i);
   std::vector<std::pair<Area, std::vector<std::size_t>>> sets;
+  std::set<std::vector<std::pair<Length, Length>>> seen;  // each set's sizes, sorted
   for (std::uint32_t mask = 0; mask < (1u << usable.size()); ++mask) {
     std::vector<std::size_t> set;
+    std::vector<std::pair<Length, Length>> sizes;
     Area area = 0;
     double need = 0;
     for (std::size_t b = 0; b < usable.size(); ++b) {
       if (!(mask >> b & 1u)) continue;
       const std::size_t i = usable[b];
       set.push_back(i);
+      sizes.emplace_back(std::max(items[i].length, items[i].width), std::min(items[i].length, items[i].width));
       area += items[i].length * items[i].width;
       double least = weight(shapes[i].front());
       for (const Shape& s : shapes[i]) least = std::min(least, weight(s));
       need += least;
     }
-    if (need <= tray) sets.emplace_back(area, std::move(set));
+    std::sort(sizes.begin(), sizes.end());
+    if (need <= tray && seen.insert(sizes).second) sets.emplace_back(area, std::move(set));
   }
   std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<std::vector<std::size_t>> out;
