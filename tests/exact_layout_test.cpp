@@ -45,17 +45,19 @@ TEST(ExactLayout, TheOptimumIsValidAndNeitherAHeuristicNorABoundCrossesIt) {
   // Random trays and 4-6 items (micrometres) under every policy, fixed and
   // free jaw axis, with and without a safety margin: the optimum validates
   // exactly, is at least every heuristic's layout and at most every bound.
-  // The optimum beats every heuristic in 90 of the 320 cases and the zone
-  // bound is above it in 136: the test would see a search or a bound that
-  // is wrong either way.
+  // The optimum beats every heuristic in 74 of the 320 cases and the zone
+  // bound is above it in 104: the test would see a search or a bound that
+  // is wrong either way. Every third trial repeats sizes, which the search
+  // orders (interchangeable items).
   graspack::core::SplitMix64 rng(44);
   int solved = 0, beats_heuristics = 0, bound_tight = 0;
   for (int trial = 0; trial < 40; ++trial) {
     const Length W = 12 + static_cast<Length>(rng.below(20)), H = 12 + static_cast<Length>(rng.below(20));
     std::vector<ItemBox> items(4 + rng.below(3));
-    for (auto& it : items)
-      it = {2 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
-            2 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
+    for (std::size_t i = 0; i < items.size(); ++i)  // every third trial repeats sizes, as BR streams do
+      items[i] = i > 0 && trial % 3 == 1 && rng.below(2) ? items[i - 1]
+                 : ItemBox{2 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(W / 2))),
+                           2 + static_cast<Length>(rng.below(static_cast<std::uint64_t>(H / 2)))};
     Margins m{0.001 * static_cast<double>(1 + rng.below(2)), 0.001 * static_cast<double>(rng.below(2)),
               0.001 * static_cast<double>(trial % 3 == 2)};
     m.jaw_length_mm = 0.001 * static_cast<double>(1 + rng.below(4));

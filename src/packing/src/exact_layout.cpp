@@ -7,8 +7,9 @@
 #include <chrono>
 #include <numeric>
 #include <set>
-#include <string>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 #include "zone_geometry.hpp"
 
@@ -108,8 +109,10 @@ struct Ranges {
 
 class Search {
  public:
-  Search(Length tray_w, Length tray_h, const std::vector<std::vector<Shape>>& shapes, const ExactLimits& limits)
-      : tray_{tray_w, tray_h}, shapes_(shapes), node_limit_(limits.nodes),
+  /// `kind[i]`: the first item of item i's size (items of one size are interchangeable).
+  Search(Length tray_w, Length tray_h, const std::vector<std::vector<Shape>>& shapes, std::vector<std::size_t> kind,
+         const ExactLimits& limits)
+      : tray_{tray_w, tray_h}, shapes_(shapes), kind_(std::move(kind)), node_limit_(limits.nodes),
         deadline_(std::chrono::steady_clock::now() + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
                                                           std::chrono::duration<double>(limits.seconds))) {}
 
@@ -144,11 +147,12 @@ class Search {
     const std::vector<Shape>& options = shapes_[chosen_[t]];
     for (std::size_t k = 0; k < options.size(); ++k) {
       const Ranges saved = ranges_;
-      const std::size_t apart_before = apart_.size();
+      const std::size_t apart_before = apart_.size(), x_edges_before = edges_[0].size();
       shape_[t] = k;
       if (add_piece(t, options[k]) && resolve(apart_before, t)) return true;
       ranges_ = saved;
       apart_.resize(apart_before);
+      edges_[0].resize(x_edges_before);
       if (timed_out_) return false;
     }
     return false;
@@ -180,6 +184,13 @@ class Search {
     }
     if (ranges_.lo[0][t] > ranges_.hi[0][t] || ranges_.lo[1][t] > ranges_.hi[1][t]) return false;
     for (std::size_t u = 0; u < t; ++u) add_pairs(u, t);
+    // Of interchangeable items the earlier lies no further right: any layout
+    // becomes one that does by swapping their labels.
+    for (std::size_t u = t; u-- > 0;)
+      if (kind_[chosen_[u]] == kind_[chosen_[t]]) {
+        edges_[0].push_back({u, t, 0});
+        return propagate(0);
+      }
     return true;
   }
 
@@ -256,6 +267,7 @@ class Search {
 
   std::array<Length, 2> tray_;
   const std::vector<std::vector<Shape>>& shapes_;
+  std::vector<std::size_t> kind_;
   std::uint64_t node_limit_;
   std::chrono::steady_clock::time_point deadline_;
   std::vector<std::size_t> chosen_, shape_;
@@ -340,7 +352,14 @@ ExactLayout solve_exact_layout(Length tray_w, Length tray_h, const std::vector<I
   l.params.margins = m;
   l.offered = items.size();
   l.placements.assign(items.size(), std::nullopt);
-  Search search(tray_w, tray_h, shapes, limits);
+  std::vector<std::size_t> kind(items.size());
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    const auto same = [&](const ItemBox& o) {
+      return std::minmax(o.length, o.width) == std::minmax(items[i].length, items[i].width);
+    };
+    kind[i] = static_cast<std::size_t>(std::find_if(items.begin(), items.end(), same) - items.begin());
+  }
+  Search search(tray_w, tray_h, shapes, std::move(kind), limits);
   for (const std::vector<std::size_t>& set : sets_by_area(items, shapes, tray)) {
     Area area = 0;
     for (const std::size_t i : set) area += items[i].length * items[i].width;
