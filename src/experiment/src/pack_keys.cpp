@@ -166,7 +166,8 @@ std::vector<std::size_t> read_lookaheads(const TomlReader& r, const toml::table&
   const bool slots = buffer != nullptr;
   const toml::node* n = slots ? buffer : window;
   const std::string key = slots ? "buffers" : "lookahead";
-  const auto most = static_cast<std::int64_t>(packing::Lookahead::kMaxWindow) - (slots ? 1 : 0);
+  const std::size_t to_window = slots ? 1 : 0;  // B set aside plus the arrival
+  const auto most = static_cast<std::int64_t>(packing::Lookahead::kMaxWindow - to_window);
   const std::string what = slots ? "staging areas" : "window sizes";
   if (!n->is_array() || n->as_array()->empty()) r.fail(n, fmt::format("'{}' must be a non-empty array of {} {}..{}", key, what, 1, most));
   std::vector<std::size_t> out;
@@ -174,8 +175,8 @@ std::vector<std::size_t> read_lookaheads(const TomlReader& r, const toml::table&
     if (!e.is_integer() || e.as_integer()->get() < 1 || e.as_integer()->get() > most)
       r.fail(&e, fmt::format("'{}' values must be whole numbers of items in 1..{}{}", key, most, slots ? "" : " (1: online)"));
     const auto k = static_cast<std::size_t>(e.as_integer()->get());
-    if (std::find(out.begin(), out.end(), k + (slots ? 1 : 0)) != out.end()) r.fail(&e, fmt::format("'{}' lists {} twice", key, k));
-    out.push_back(k + (slots ? 1 : 0));
+    if (std::find(out.begin(), out.end(), k + to_window) != out.end()) r.fail(&e, fmt::format("'{}' lists {} twice", key, k));
+    out.push_back(k + to_window);
   }
   return out;
 }

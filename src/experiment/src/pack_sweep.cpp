@@ -177,7 +177,7 @@ PackRow compute_cell(const PackSweep& sweep, const Cell& c) {
     }
     case Cell::exact: {
       packing::ExactLayout e = packing::solve_exact_layout(tw, th, boxes, c.margins);
-      if (e.optimal) return from_layout(c, "exact", "none", std::move(e.layout), sweep.layouts_wanted(), sweep.validate);
+      if (e.optimal) return from_layout(c, algorithm_of(c), "none", std::move(e.layout), sweep.layouts_wanted(), sweep.validate);
       PackRow r = number_row(c, boxes.size());  // stopped: what it ruled out still bounds the optimum
       r.algorithm = "exact_bound";
       r.density = e.bound;
