@@ -215,8 +215,13 @@ Area rollout_area(const Stepper& s, const OnlinePacker& start, const std::vector
 
 /// The window index rollout places: the first step of the rollout that
 /// places the most area; ties go as greedy would rank the first steps.
+/// Each rollout places the rest of the window and, standing for the
+/// arrivals to come, the last Lookahead::kRolloutHistory arrivals seen
+/// (`seen` of them so far) once more: without them every rollout places the
+/// whole window while the tray has room, and they tie.
 std::optional<std::size_t> rollout_pick(const Stepper& s, const WindowTrials& w, const std::vector<ItemBox>& items,
-                                        const std::vector<std::size_t>& window) {
+                                        const std::vector<std::size_t>& window, std::size_t seen) {
+  const std::size_t history_from = seen - std::min(seen, Lookahead::kRolloutHistory);
   std::optional<std::size_t> best;
   Area best_area = 0;
   std::vector<bool> done(w.trials.size(), false);
@@ -228,6 +233,7 @@ std::optional<std::size_t> rollout_pick(const Stepper& s, const WindowTrials& w,
     std::vector<std::size_t> rest;
     for (std::size_t i = 0; i < window.size(); ++i)
       if (i != j && w.trials[w.rep[i]].placement) rest.push_back(window[i]);
+    for (std::size_t i = history_from; i < seen; ++i) rest.push_back(i);
     const Area a = t.area + rollout_area(s, *t.after, items, std::move(rest));
     if (!best || a > best_area || (a == best_area && Stepper::better(t, w.trials[w.rep[*best]]))) best = j, best_area = a;
   }
@@ -257,7 +263,7 @@ Layout pack_window(Length tray_w, Length tray_h, const std::vector<ItemBox>& ite
     if (window.empty()) break;
     const auto t0 = measure_time ? Clock::now() : Clock::time_point{};
     WindowTrials w = try_window(stepper, tray, items, window);
-    const auto pick = la.rule == LookaheadRule::greedy ? greedy_pick(w) : rollout_pick(stepper, w, items, window);
+    const auto pick = la.rule == LookaheadRule::greedy ? greedy_pick(w) : rollout_pick(stepper, w, items, window, next);
     std::vector<std::size_t> decided, rest;
     for (std::size_t j = 0; j < window.size(); ++j) {
       const Trial& t = w.trials[w.rep[j]];

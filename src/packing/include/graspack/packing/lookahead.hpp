@@ -13,17 +13,20 @@
 //   - greedy: the (item, place) the planner's objective scores lowest over
 //     the window (the user's registered objectives included), equal scores
 //     going to the larger footprint, then to the earlier arrival;
-//   - rollout: for each item that fits, place it and then the rest of the
-//     window greedily, with no further arrivals; keep the first step of the
-//     rollout that placed the most footprint area (ties as greedy).
+//   - rollout: for each item that fits, place it and then greedily the rest
+//     of the window together with the last kRolloutHistory arrivals once
+//     more, which stand for the arrivals to come (they resemble the ones
+//     seen); keep the first step of the rollout that placed the most
+//     footprint area (ties as greedy).
 // An item that fits nowhere now fits nowhere later (free space only
 // shrinks), so it is rejected at once, as online. With K = 1 both rules are
 // the online planner, layout for layout (LookaheadTest.OneItemIsTheOnlinePlanner).
 //
 // Where graspack departs from the literature: the window holds the next K
 // arrivals in order, not a buffer the planner fills (Grove); the score that
-// compares items is the planner's own objective, not a packing-specific
-// value function (Zhao et al. learn one).
+// compares items is the planner's own objective, and the rollout's value is
+// the area a greedy fill of seen items places, not a learned value
+// function (Zhao et al. learn one).
 #include <cstddef>
 #include <optional>
 #include <string_view>
@@ -39,6 +42,9 @@ std::string_view name(LookaheadRule r);
 struct Lookahead {
   /// The largest window a run takes: rollout's steps grow with its cube.
   static constexpr std::size_t kMaxWindow = 64;
+  /// How many of the latest arrivals a rollout replays as the ones to come
+  /// (BR1-BR7, K = 5: 10 gave 91.5 %, 20 91.8 %, 40 and all 91.9 %).
+  static constexpr std::size_t kRolloutHistory = 32;
   std::size_t window = 1;  ///< K: the next K arrivals are visible (1: online)
   LookaheadRule rule = LookaheadRule::greedy;
 };
