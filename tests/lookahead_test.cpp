@@ -112,7 +112,8 @@ TEST(Lookahead, EveryLayoutIsExactlyValidAndPlacesEachItemOnce) {
 }
 
 TEST(Lookahead, AWindowPacksDenserThanNone) {
-  // BR1-BR7, ten problems each: the mean density grows with the window.
+  // BR1-BR7, ten problems each: the mean density grows with the window,
+  // and a rollout packs denser than greedy.
   for (const Margins& m : {margin_settings()[0], margin_settings()[2]}) {
     double online = 0, k2 = 0, k5 = 0, rollout5 = 0;
     for (int cls = 1; cls <= 7; ++cls)
@@ -126,7 +127,9 @@ TEST(Lookahead, AWindowPacksDenserThanNone) {
       }
     EXPECT_GT(k2, online) << name(m.policy);
     EXPECT_GT(k5, k2) << name(m.policy);
-    EXPECT_GT(rollout5, online) << name(m.policy);
+    // The rollout values the space a step leaves for arrivals like the
+    // ones seen, which greedy cannot see (BR1-BR7: +1.2 to +1.5 points).
+    EXPECT_GT(rollout5, k5 + 70 * 0.005) << name(m.policy);
   }
 }
 
