@@ -1,6 +1,7 @@
 #include "graspack/grasp/antipodal_planner.hpp"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <iterator>
@@ -229,6 +230,33 @@ namespace {
 
 // One plan() call's state: the outline in table millimetres, the neighbours,
 // the candidates found and the best distinct ones checked.
+/// The contact lengths of a grasp at centre (x, y), closing along theta, on
+/// the raw contour `R` pushed out by `bias` along the closing direction:
+/// each jaw's face is the outermost pixel inside its opening, and its
+/// contact the extent along the jaw of the pixels within `pads` of it.
+std::array<double, 2> raw_contact(const std::vector<Pt>& R, double x, double y, double theta, double opening,
+                                  const core::Gripper& gr, double bias, double pads) {
+  const Dir d(theta);
+  const double uo = d.u(Pt{x, y}), vo = d.v(Pt{x, y});
+  const double half = opening / 2, hl = gr.jaw_length_mm / 2;
+  double face[2] = {-kInf, kInf};  // + side, - side
+  for (const Pt& p : R) {
+    const double u = d.u(p) - uo;
+    if (std::fabs(d.v(p) - vo) > hl) continue;
+    if (u + bias <= half) face[0] = std::max(face[0], u + bias);
+    if (u - bias >= -half) face[1] = std::min(face[1], u - bias);
+  }
+  double lo[2] = {kInf, kInf}, hi[2] = {-kInf, -kInf};
+  for (const Pt& p : R) {
+    const double u = d.u(p) - uo, v = d.v(p) - vo;
+    if (std::fabs(v) > hl) continue;
+    const bool on[2] = {u + bias >= face[0] - pads && u + bias <= half, u - bias <= face[1] + pads && u - bias >= -half};
+    for (int s = 0; s < 2; ++s)
+      if (on[s]) lo[s] = std::min(lo[s], v), hi[s] = std::max(hi[s], v);
+  }
+  return {std::max(0.0, hi[0] - lo[0]), std::max(0.0, hi[1] - lo[1])};
+}
+
 struct Planning {
   const AntipodalParams& prm;
   const core::Gripper& gripper;
@@ -238,7 +266,7 @@ struct Planning {
   Search search;
   ScannedDirections scanned;
   std::vector<Candidate> best;
-  std::vector<Pt> nearP, nearQ;
+  std::vector<Pt> nearP, nearQ, nearR;
   std::size_t next = 0;  // the next candidate the robustness batches look at
 
   bool prepare(const vision::ObjectModel& object, const Outlines& obstacles);
@@ -349,12 +377,19 @@ void Planning::robustness(Candidate& c) {
   nearQ.clear();
   std::copy_if(P.begin(), P.end(), std::back_inserter(nearP), close);
   std::copy_if(Q.begin(), Q.end(), std::back_inserter(nearQ), close);
+  nearR.clear();
+  std::copy_if(R.begin(), R.end(), std::back_inserter(nearR), close);
+  const double raw_bias = prm.edge_bias_px * camera.mm_per_pixel();
   double holds = 0;
   int tried = 0;
   const auto variant = [&](double dyaw, double dv, double du) {
     const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
     // Turning the gripper about its centre is the modeller's yaw error.
-    const Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm);
+    Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm);
+    if (k.holds) {  // the pixels must show the contact too, where the fitted lines cut a bump off
+      const auto raw = raw_contact(nearR, x, y, c.theta + dyaw, c.opening, gripper, raw_bias, prm.check_pads_mm);
+      k.holds = std::min(raw[0], raw[1]) >= prm.raw_contact_mm;
+    }
     // A variant that holds counts fully once its shorter contact has
     // margin_mm to spare, partly below that (how far it is from failing).
     if (k.holds)
@@ -466,7 +501,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
   const auto t0 = Clock::now();
   PlanResult res;
   if (object.contour.size() < 3) return res;  // no_contour
-  Planning pl{params_, gripper, camera, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
+  Planning pl{params_, gripper, camera, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
   if (!pl.prepare(object, obstacles)) return res;
   pl.search_directions(object);
   const Search& search = pl.search;

@@ -21,7 +21,10 @@
 //    just past a jaw's end is not hit when the pose is a little off;
 //  - neighbours: no other outline inside the jaws' swept strip;
 //  - robustness: the share of perturbed grasps (yaw and position off by the
-//    modeller's errors) that still hold on the model.
+//    modeller's errors) that still hold on the model, and on the raw
+//    contour: at 0.8 mm a pixel, the fitted lines cut chords across bumps
+//    and toes up to a pixel high, so a jaw the fitted outline shows flush on
+//    a long face may stop on a bump the pixels show and touch 1-3 mm of it.
 // Contour pixels sit about half a pixel inside the object's 50 % edge, and
 // sharp tips thinner than a pixel are not segmented at all: the searched
 // outline is the simplified contour pushed out by `edge_bias_px` with mitred
@@ -73,6 +76,11 @@ struct AntipodalParams {
   double robust_enough = 0.8;
   double check_pads_mm = 0.8;      ///< the checks' pad compliance (the judge's is 1 mm) ...
   double check_contact_mm = 5.5;   ///< ... and shortest contact (the judge's is 5 mm): a margin for the model's error
+  /// ... and the contact each variant needs on the raw contour, pushed out
+  /// by edge_bias_px (the judge's 5 mm: the pixels are the model's evidence,
+  /// not a margin): animal 90.3 -> 96.0 %, insect 95.3 -> 96.3 %,
+  /// truncated_triangle 92.0 -> 93.3 % (300 scenes each), no family lower.
+  double raw_contact_mm = 5.0;
   double contact_margin_mm = 2.0;  ///< a variant that holds counts half, rising to fully with this much contact to spare
   double perturb_yaw_deg = 2.0;
   double perturb_along_mm = 1.5;
