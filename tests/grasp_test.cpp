@@ -262,3 +262,32 @@ TEST(Antipodal, ContactIsNotOverstatedOnCurvesAndThinParts) {
   EXPECT_LE(slipped, 2) << "of " << planned;     // 1 of 48 today
   EXPECT_LE(overstated, 2) << "of " << planned;  // by over 2 mm: 1 of 48 today
 }
+
+TEST(Antipodal, ThePixelsMustShowTheContactTheFittedLinesPromise) {
+  // At 0.8 mm a pixel the fitted outline can cut a chord across a toe or an
+  // ear a pixel high; a jaw it shows flush on a long face stops on the bump
+  // and touches a few millimetres of it. The robustness checks ask the raw
+  // contour for the contact too: on rendered animals, switching that off
+  // lets grasps slip that hold with it (40 animals today: 39 held against
+  // 37, 1 slipped against 3).
+  grasp::AntipodalParams off;
+  off.raw_contact_mm = 0;
+  int held = 0, held_off = 0, slipped = 0, slipped_off = 0;
+  for (std::uint64_t seed = 1; seed <= 40; ++seed) {
+    const vision::Scene s = family_member("animal", seed, 0.41 * static_cast<double>(seed));
+    const auto truth = vision::ground_truth(s);
+    const auto models = vision::model_objects(vision::render(s), s.camera);
+    if (models.empty()) continue;
+    const auto outcome_of = [&](const grasp::PlanResult& p) {
+      return p.status == grasp::PlanStatus::ok ? grasp::evaluate_grasp(p.grasps.front(), truth, 0).outcome : Outcome::no_contact;
+    };
+    const Outcome with = outcome_of(antipodal(models.front()));
+    const Outcome without = outcome_of(grasp::AntipodalPlanner(off).plan(models.front(), {}, kCam, core::Gripper{}));
+    held += with == Outcome::success;
+    held_off += without == Outcome::success;
+    slipped += with == Outcome::contact_too_short;
+    slipped_off += without == Outcome::contact_too_short;
+  }
+  EXPECT_GT(held, held_off);
+  EXPECT_LT(slipped, slipped_off);
+}
