@@ -147,7 +147,8 @@ def pack(items_mm: ItemsLike, tray: tuple[float, float] = (587, 233), algorithm:
 
     lookahead: the window K (1: online); each step places one of the next K
     arrivals, chosen by the objective (LookaheadRule.greedy) or by a rollout
-    over the window (as graspack pack --lookahead, --lookahead-rule);
+    over the window and the last 32 arrivals replayed (as graspack pack
+    --lookahead, --lookahead-rule);
     layout.order then lists the stream positions in the order placed.
     """
     native = _graspack.pack(items(items_mm), _tray(tray), str(algorithm), _margins(margins), str(policy),

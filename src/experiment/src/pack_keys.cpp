@@ -80,7 +80,7 @@ const std::vector<Key>& sweep_keys(std::type_identity<PackSweep>) {
        "them later, which gives exactly the choices of a window of B + 1 (the rows say lookahead = B + 1); 1..63",
        "--lookahead"},
       {"pack", "lookahead_rules", "--lookahead-rule", T::list, "", "greedy", "How a window chooses: greedy (the best (item, "
-       "place) now) and/or rollout (the first step of the window's greedy completion that places the most area)"},
+       "place) now) and/or rollout (the first step of the greedy completion, the window's rest and the last 32 arrivals replayed, that places the most area)"},
       {"pack", "reference", "--reference", T::boolean, "", "false", "Add the offline reference rows: offline_maxrects, "
        "offline_global (global best fit), area_bound and lp_bound; under the other margin policies and a free jaw axis "
        "offline_global (the paper's planner with the whole stream visible) and lp_bound (the zone bound); on streams of up "
