@@ -228,8 +228,6 @@ class ScannedDirections {
 
 namespace {
 
-// One plan() call's state: the outline in table millimetres, the neighbours,
-// the candidates found and the best distinct ones checked.
 /// The contact lengths of a grasp at centre (x, y), closing along theta, on
 /// the raw contour `R` pushed out by `bias` along the closing direction:
 /// each jaw's face is the outermost pixel inside its opening, and its
@@ -257,6 +255,8 @@ std::array<double, 2> raw_contact(const std::vector<Pt>& R, double x, double y, 
   return {std::max(0.0, hi[0] - lo[0]), std::max(0.0, hi[1] - lo[1])};
 }
 
+// One plan() call's state: the outline in table millimetres, the neighbours,
+// the candidates found and the best distinct ones checked.
 struct Planning {
   const AntipodalParams& prm;
   const core::Gripper& gripper;
