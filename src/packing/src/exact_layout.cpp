@@ -291,31 +291,32 @@ double weight(const Shape& s) {
 /// items with no shape that fits the empty tray are left out. Items of one
 /// size are interchangeable, so of the sets holding the same sizes only the
 /// first is tried (BR streams repeat a few box types: a six-item stream of
-/// two types has 64 sets but 16 distinct ones).
+/// two types has 64 sets but 16 distinct ones); `kind` as Search takes it.
 std::vector<std::vector<std::size_t>> sets_by_area(const std::vector<ItemBox>& items,
-                                                   const std::vector<std::vector<Shape>>& shapes, double tray) {
+                                                   const std::vector<std::vector<Shape>>& shapes,
+                                                   const std::vector<std::size_t>& kind, double tray) {
   std::vector<std::size_t> usable;
   for (std::size_t i = 0; i < items.size(); ++i)
     if (!shapes[i].empty()) usable.push_back(i);
   std::vector<std::pair<Area, std::vector<std::size_t>>> sets;
-  std::set<std::vector<std::pair<Length, Length>>> seen;  // each set's sizes, sorted
+  std::set<std::vector<std::size_t>> seen;  // each set's kinds, sorted
   for (std::uint32_t mask = 0; mask < (1u << usable.size()); ++mask) {
     std::vector<std::size_t> set;
-    std::vector<std::pair<Length, Length>> sizes;
+    std::vector<std::size_t> kinds;
     Area area = 0;
     double need = 0;
     for (std::size_t b = 0; b < usable.size(); ++b) {
       if (!(mask >> b & 1u)) continue;
       const std::size_t i = usable[b];
       set.push_back(i);
-      sizes.emplace_back(std::max(items[i].length, items[i].width), std::min(items[i].length, items[i].width));
+      kinds.push_back(kind[i]);
       area += items[i].length * items[i].width;
       double least = weight(shapes[i].front());
       for (const Shape& s : shapes[i]) least = std::min(least, weight(s));
       need += least;
     }
-    std::sort(sizes.begin(), sizes.end());
-    if (need <= tray && seen.insert(sizes).second) sets.emplace_back(area, std::move(set));
+    std::sort(kinds.begin(), kinds.end());
+    if (need <= tray && seen.insert(kinds).second) sets.emplace_back(area, std::move(set));
   }
   std::stable_sort(sets.begin(), sets.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
   std::vector<std::vector<std::size_t>> out;
@@ -358,8 +359,9 @@ ExactLayout solve_exact_layout(Length tray_w, Length tray_h, const std::vector<I
     };
     kind[i] = static_cast<std::size_t>(std::find_if(items.begin(), items.end(), same) - items.begin());
   }
+  const std::vector<std::vector<std::size_t>> sets = sets_by_area(items, shapes, kind, tray);
   Search search(tray_w, tray_h, shapes, std::move(kind), limits);
-  for (const std::vector<std::size_t>& set : sets_by_area(items, shapes, tray)) {
+  for (const std::vector<std::size_t>& set : sets) {
     Area area = 0;
     for (const std::size_t i : set) area += items[i].length * items[i].width;
     const bool fits = search.fits(set);
