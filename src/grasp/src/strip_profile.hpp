@@ -113,13 +113,11 @@ inline void window_extreme(const std::vector<double>& a, int half, std::vector<d
   const auto better = [](double x, double y) { return Max ? std::max(x, y) : std::min(x, y); };
   prefix.resize(padded);
   suffix.resize(padded);
-  for (std::size_t i = 0; i < padded; ++i) {
-    const double x = i < n ? a[i] : none;
-    prefix[i] = i % w == 0 ? x : better(prefix[i - 1], x);
-  }
-  for (std::size_t i = padded; i-- > 0;) {
-    const double x = i < n ? a[i] : none;
-    suffix[i] = i % w == w - 1 ? x : better(suffix[i + 1], x);
+  for (std::size_t start = 0; start < padded; start += w) {  // block by block: no division per element
+    double run = none;
+    for (std::size_t i = start; i < start + w; ++i) prefix[i] = run = better(run, i < n ? a[i] : none);
+    run = none;
+    for (std::size_t i = start + w; i-- > start;) suffix[i] = run = better(run, i < n ? a[i] : none);
   }
   const auto h = static_cast<std::size_t>(half);
   for (std::size_t k = 0; k < n; ++k) {
