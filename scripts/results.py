@@ -17,6 +17,7 @@ are skipped (they hold the date, the host and the wall time), and so are
 plots. The first difference is named (file, line, column) and the exit code
 is 1. ctest `results.reproduce` (label slow) checks the cheap experiments.
 """
+import argparse
 import csv
 import io
 import os
@@ -112,11 +113,20 @@ def check(gp, names):
 
 
 def main():
-    args = sys.argv[1:]
-    gp = os.path.abspath(args.pop(0))
-    do_check = "--check" in args
-    names = [a for a in args if a != "--check"] or committed_experiments()
-    if do_check:
+    parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    parser.add_argument("graspack", help="the graspack command to run (copy it out of the build first when checking)")
+    parser.add_argument("--check", action="store_true", help="rerun in a scratch copy and compare, instead of rewriting results/")
+    parser.add_argument("names", nargs="*", metavar="NAME", help="experiment file stems, or paper (default: every committed one)")
+    args = parser.parse_intermixed_args()
+    gp = os.path.abspath(args.graspack)
+    if not (os.path.isfile(gp) and os.access(gp, os.X_OK)):
+        parser.exit(2, f"results.py: {args.graspack}: not an executable file\n")
+    known = committed_experiments()
+    for name in args.names:
+        if name not in known:
+            parser.exit(2, f"results.py: {name}: no committed results of that name (known: {', '.join(known)})\n")
+    names = args.names or known
+    if args.check:
         return check(gp, names)
     for name in names:
         for rel in run(gp, name, SRC):
