@@ -26,19 +26,21 @@ struct Region {
 /// pixel unlike the table at the detection threshold, 8-connected to the
 /// object, in other objects' blobs only at `strong` and above and where the
 /// blob lies wholly in the region (`joined`: the blobs so reached). Pixels reached within rim_px
-/// steps are the rim, the rest beyond. Returns the pixels beyond, or
-/// nothing when the fill passes `limit` pixels (no table model there).
+/// steps are the rim, the rest beyond. The object's pixels lie in `own`.
+/// Returns the pixels beyond, or nothing when the fill passes `limit`
+/// pixels (no table model there).
 std::vector<cv::Point> flood(const cv::Mat& bgr, const TableModel& table, const Thresholds& t, int f, const cv::Mat& labels,
                              const std::vector<bool>& foreign, const std::vector<bool>& joinable, float strong,
-                             std::vector<bool>& joined, Region& rg, int rim_px, std::size_t limit) {
+                             std::vector<bool>& joined, Region& rg, const cv::Rect& own, int rim_px, std::size_t limit) {
   std::vector<cv::Point> layer, next, beyond;
-  for (int y = 0; y < rg.state.rows; ++y)
-    for (int x = 0; x < rg.state.cols; ++x)
-      if (rg.state.at<std::uint8_t>(y, x) == kObject &&
-          (!rg.inside(x - 1, y) || !rg.inside(x + 1, y) || !rg.inside(x, y - 1) || !rg.inside(x, y + 1) ||
-           rg.state.at<std::uint8_t>(y, x - 1) != kObject || rg.state.at<std::uint8_t>(y, x + 1) != kObject ||
-           rg.state.at<std::uint8_t>(y - 1, x) != kObject || rg.state.at<std::uint8_t>(y + 1, x) != kObject))
+  // The object's outline pixels: only the object's own region holds any.
+  const auto object_at = [&rg](int x, int y) { return rg.inside(x, y) && rg.state.ptr<std::uint8_t>(y)[x] == kObject; };
+  for (int y = own.y; y < own.y + own.height; ++y) {
+    const std::uint8_t* row = rg.state.ptr<std::uint8_t>(y);
+    for (int x = own.x; x < own.x + own.width; ++x)
+      if (row[x] == kObject && !(object_at(x - 1, y) && object_at(x + 1, y) && object_at(x, y - 1) && object_at(x, y + 1)))
         layer.emplace_back(x, y);
+  }
   std::size_t filled = 0;
   for (int depth = 1; !layer.empty(); ++depth, layer.swap(next)) {
     next.clear();
@@ -142,7 +144,7 @@ void follow_thin_parts(const cv::Mat& bgr, const TableModel& table, const Thresh
     joinable[i] = (cells & rg.area) == cells;
   }
   const std::vector<cv::Point> beyond =
-      flood(bgr, table, t, f, labels, foreign, joinable, std::max(1.f, 0.25f * full), joined, rg, p.rim_px,
+      flood(bgr, table, t, f, labels, foreign, joinable, std::max(1.f, 0.25f * full), joined, rg, inner, p.rim_px,
             static_cast<std::size_t>(p.max_growth * static_cast<double>(own)));
   if (beyond.empty() || !keep_parts(rg, beyond, p.min_part_px, full)) {
     std::fill(joined.begin(), joined.end(), false);  // nothing kept: nothing joined
