@@ -28,11 +28,14 @@ void BM_ModelAndPlan(benchmark::State& state, const std::string& planner_name, c
   o.theta = 0.7;
   s.objects = {o};
   const cv::Mat img = vision::render(s);
+  // As the grasp experiments model it: synthetic objects are flat, so the
+  // raised-tops stage is skipped (vision::modeller_params_for).
+  const vision::ModellerParams params = vision::modeller_params_for(s);
   const auto planner = grasp::make_grasp_planner(planner_name);
   double hough = 0, pairing = 0, refine = 0;
   std::size_t n = 0;
   for (auto _ : state) {
-    const auto models = vision::model_objects(img, s.camera);
+    const auto models = vision::model_objects(img, s.camera, params);
     const auto target = grasp::choose_target(models);
     if (!target) {
       state.SkipWithError("no object modelled");
