@@ -38,21 +38,23 @@ struct Check {
   double width = 0, contact[2] = {0, 0}, lo[2] = {0, 0}, hi[2] = {0, 0}, face[2] = {0, 0};
 };
 
+/// `strip` is scratch space: the outline's points under the jaws, (u, v) in the grasp's frame.
 Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double x, double y, double theta, double opening,
-                     const core::Gripper& gr, double pads, double hold) {
+                     const core::Gripper& gr, double pads, double hold, std::vector<Pt>& strip) {
   Check r;
   const Dir d(theta);
   const Pt o{x, y};
   const double uo = d.u(o), vo = d.v(o);
   const double half = opening / 2, T = gr.jaw_thickness_mm, hl = gr.jaw_length_mm / 2;
   double fmax = -kInf, fmin = kInf;
+  strip.clear();
   for (const Pt& p : P) {
     const double u = d.u(p) - uo, v = d.v(p) - vo;
     if (std::fabs(v) > hl) continue;
     if ((u > half && u < half + T) || (u < -half && u > -half - T)) return r;  // descent
-    if (std::fabs(v) > hl) continue;
     if (u <= half) fmax = std::max(fmax, u);
     if (u >= -half) fmin = std::min(fmin, u);
+    strip.push_back({u, v});
   }
   if (!(fmax > fmin)) return r;
   for (const Pt& q : Q) {
@@ -66,9 +68,7 @@ Check check_on_model(const std::vector<Pt>& P, const std::vector<Pt>& Q, double 
   const double kPads = pads, kHold = hold;
   r.lo[0] = r.lo[1] = kInf;
   r.hi[0] = r.hi[1] = -kInf;
-  for (const Pt& p : P) {
-    const double u = d.u(p) - uo, v = d.v(p) - vo;
-    if (std::fabs(v) > hl) continue;
+  for (const auto& [u, v] : strip) {
     for (int s = 0; s < 2; ++s)
       if (s == 0 ? u >= fmax - kPads && u <= half : u <= fmin + kPads && u >= -half) {
         r.lo[s] = std::min(r.lo[s], v);
@@ -266,7 +266,7 @@ struct Planning {
   Search search;
   ScannedDirections scanned;
   std::vector<Candidate> best;
-  std::vector<Pt> nearP, nearQ, nearR;
+  std::vector<Pt> nearP, nearQ, nearR, strip;
   std::size_t next = 0;  // the next candidate the robustness batches look at
 
   bool prepare(const vision::ObjectModel& object, const Outlines& obstacles);
@@ -385,7 +385,7 @@ void Planning::robustness(Candidate& c) {
   const auto variant = [&](double dyaw, double dv, double du) {
     const double x = (c.uc + du) * d.c - (c.vc + dv) * d.s, y = (c.uc + du) * d.s + (c.vc + dv) * d.c;
     // Turning the gripper about its centre is the modeller's yaw error.
-    Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm);
+    Check k = check_on_model(nearP, nearQ, x, y, c.theta + dyaw, c.opening, gripper, prm.check_pads_mm, prm.check_contact_mm, strip);
     if (k.holds) {  // the pixels must show the contact too, where the fitted lines cut a bump off
       const auto raw = raw_contact(nearR, x, y, c.theta + dyaw, c.opening, gripper, raw_bias, prm.check_pads_mm);
       k.holds = std::min(raw[0], raw[1]) >= prm.raw_contact_mm;
@@ -501,7 +501,7 @@ PlanResult AntipodalPlanner::plan(const vision::ObjectModel& object, const Outli
   const auto t0 = Clock::now();
   PlanResult res;
   if (object.contour.size() < 3) return res;  // no_contour
-  Planning pl{params_, gripper, camera, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
+  Planning pl{params_, gripper, camera, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, {}, 0};
   if (!pl.prepare(object, obstacles)) return res;
   pl.search_directions(object);
   const Search& search = pl.search;
