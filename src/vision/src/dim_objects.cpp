@@ -33,7 +33,12 @@ cv::Mat brightness_field(const cv::Mat& bgr, const TableModel& table, int f, con
   for (int y = 0; y < roi.height; ++y) {
     const std::uint8_t* px = bgr.ptr<std::uint8_t>(roi.y + y) + 3 * roi.x;
     float* out = m.ptr<float>(y);
-    for (int x = 0; x < roi.width; ++x) out[x] = brightness(px + 3 * x, table.at((roi.x + x) / f, (roi.y + y) / f));
+    const int cy = (roi.y + y) / f;
+    for (int x = 0; x < roi.width;) {  // a detection cell's run of pixels at a time: one table value
+      const int cx = (roi.x + x) / f, end = std::min(roi.width, (cx + 1) * f - roi.x);
+      const float* inv = table.at(cx, cy);
+      for (; x < end; ++x) out[x] = brightness(px + 3 * x, inv);
+    }
   }
   return m;
 }
@@ -109,11 +114,9 @@ std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coars
     // This component's cells at full resolution.
     // (The cells cover the image only to a multiple of f: pixels past them belong to no cell.)
     cv::Mat own = cv::Mat::zeros(roi.size(), CV_8U);
-    for (int y = 0; y < roi.height; ++y)
-      for (int x = 0; x < roi.width; ++x) {
-        const int cx = (roi.x + x) / f, cy = (roi.y + y) / f;
-        if (cx < labels.cols && cy < labels.rows && labels.at<int>(cy, cx) == i) own.at<std::uint8_t>(y, x) = 255;
-      }
+    for (int cy = roi.y / f; cy * f < roi.y + roi.height && cy < labels.rows; ++cy)
+      for (int cx = roi.x / f; cx * f < roi.x + roi.width && cx < labels.cols; ++cx)
+        if (labels.at<int>(cy, cx) == i) own(cv::Rect(cx * f - roi.x, cy * f - roi.y, f, f) & cv::Rect(0, 0, roi.width, roi.height)).setTo(255);
     cv::Mat mask = enclosed_regions(m, edges, own, low, p);
     if (cv::countNonZero(mask) < p.min_area_px) continue;
     const float mean = static_cast<float>(cv::mean(m, mask)[0]);
