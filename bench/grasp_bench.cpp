@@ -20,6 +20,7 @@ void BM_ModelAndPlan(benchmark::State& state, const std::string& planner_name, c
   cv::setNumThreads(1);
   vision::Scene s;
   s.seed = 3;
+  s.render.shadow = true;  // as `graspack grasp` renders by default
   vision::SceneObject o;
   o.spec.name = shape;
   o.spec.seed = 3;
