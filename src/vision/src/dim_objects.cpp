@@ -33,12 +33,7 @@ cv::Mat brightness_field(const cv::Mat& bgr, const TableModel& table, int f, con
   for (int y = 0; y < roi.height; ++y) {
     const std::uint8_t* px = bgr.ptr<std::uint8_t>(roi.y + y) + 3 * roi.x;
     float* out = m.ptr<float>(y);
-    const int cy = (roi.y + y) / f;
-    for (int x = 0; x < roi.width;) {  // a detection cell's run of pixels at a time: one table value
-      const int cx = (roi.x + x) / f, end = std::min(roi.width, (cx + 1) * f - roi.x);
-      const float* inv = table.at(cx, cy);
-      for (; x < end; ++x) out[x] = brightness(px + 3 * x, inv);
-    }
+    for (int x = 0; x < roi.width; ++x) out[x] = brightness(px + 3 * x, table.at((roi.x + x) / f, (roi.y + y) / f));
   }
   return m;
 }
