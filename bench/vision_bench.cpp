@@ -40,6 +40,16 @@ void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool s
   measure(state, one_object(shape, shadow));
 }
 
+/// At 8 grey levels of noise the image is blurred first (sensor_noise.hpp):
+/// its cost, against the noise estimate alone on the default image.
+void BM_ModelNoisy(benchmark::State& state, double noise, bool smooth) {
+  Scene s = one_object("remote_control", true);
+  s.render.noise = noise;
+  ModellerParams p;
+  p.smooth_noise = smooth;
+  measure(state, s, p);
+}
+
 void BM_ModelSixObjects(benchmark::State& state, bool heights) {
   Scene s;
   s.seed = 9;
@@ -84,6 +94,9 @@ BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control, std::string("remote_control
 BENCHMARK_CAPTURE(BM_ModelOneObject, box, std::string("box"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelNoisy, noise2_smoothing_on, 2.0, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelNoisy, noise2_smoothing_off, 2.0, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelNoisy, noise8, 8.0, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, heights, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, no_heights, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelOverlapping)->Unit(benchmark::kMicrosecond);

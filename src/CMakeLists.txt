@@ -101,7 +101,7 @@ graspack_module(packing
   DEPS graspack::core graspack::io
   PRIVATE_DEPS glpk::glpk)
 graspack_module(vision
-  SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/families.cpp vision/src/outline_geometry.cpp vision/src/scene.cpp vision/src/modeller.cpp vision/src/table_model.cpp vision/src/table_region.cpp vision/src/table_finder.cpp vision/src/thin_parts.cpp vision/src/dim_objects.cpp vision/src/side_faces.cpp vision/src/raised_tops.cpp vision/src/outline_confidence.cpp vision/src/model_accuracy.cpp
+  SOURCES vision/src/camera.cpp vision/src/shapes.cpp vision/src/families.cpp vision/src/outline_geometry.cpp vision/src/scene.cpp vision/src/modeller.cpp vision/src/table_model.cpp vision/src/table_region.cpp vision/src/table_finder.cpp vision/src/thin_parts.cpp vision/src/dim_objects.cpp vision/src/side_faces.cpp vision/src/raised_tops.cpp vision/src/outline_confidence.cpp vision/src/sensor_noise.cpp vision/src/model_accuracy.cpp
           vision/src/outline_io.cpp vision/src/image_io.cpp vision/src/draw.cpp vision/src/calibration.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc opencv_imgcodecs graspack::core graspack::io
   PRIVATE_DEPS nlohmann_json::nlohmann_json opencv_calib3d)

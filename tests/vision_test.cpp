@@ -259,6 +259,58 @@ TEST(Modeller, SurvivesNoiseUnevenLightAndShadow) {
   EXPECT_LT(std::fabs(e.width_mm), 1.5);
 }
 
+namespace {
+/// How many of `scenes` the modeller finds as one object with an outline IoU of at least 0.85.
+int found_whole(const std::vector<Scene>& scenes, const ModellerParams& p) {
+  int found = 0;
+  for (const Scene& s : scenes) {
+    const auto models = model_objects(render(s), s.camera, p);
+    found += models.size() == 1 && outline_iou(models.front(), ground_truth(s).front(), s.camera) >= 0.85;
+  }
+  return found;
+}
+
+std::vector<Scene> noisy_scenes(double noise) {
+  std::vector<Scene> scenes;
+  for (const char* shape : {"neck", "remote_control", "animal", "convex_polygon", "l_shape"})
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      Scene s = parse_scene(fmt::format(R"({{"objects": [{{"shape": "{}", "theta": {}}}]}})", shape, 0.4 * static_cast<double>(seed)));
+      s.seed = seed;
+      s.render.noise = noise;
+      scenes.push_back(s);
+    }
+  return scenes;
+}
+}  // namespace
+
+TEST(Modeller, ANoisyImageIsSmoothedUntilItsObjectsStandOut) {
+  // At 8 and 16 grey levels the noise raises every threshold above a
+  // moderate object's contrast (a green neck on the green table); smoothed,
+  // the image shows each object whole. Without the smoothing most are lost.
+  ModellerParams off;
+  off.smooth_noise = false;
+  for (double noise : {8.0, 16.0}) {
+    const auto scenes = noisy_scenes(noise);
+    const int n = static_cast<int>(scenes.size());
+    EXPECT_GE(found_whole(scenes, {}), n - 1) << noise;
+    EXPECT_LE(found_whole(scenes, off), n / 2) << noise;
+  }
+}
+
+TEST(Modeller, ACleanImageIsNotSmoothed) {
+  // Up to about 4 grey levels the modeller sees the image as it is: the
+  // outlines are pixel for pixel those without the smoothing stage.
+  ModellerParams off;
+  off.smooth_noise = false;
+  for (double noise : {0.0, 2.0, 4.0})
+    for (const Scene& s : noisy_scenes(noise)) {
+      const cv::Mat img = render(s);
+      const auto with = model_objects(img, s.camera), without = model_objects(img, s.camera, off);
+      ASSERT_EQ(with.size(), without.size()) << noise;
+      for (std::size_t i = 0; i < with.size(); ++i) EXPECT_EQ(with[i].contour, without[i].contour) << noise;
+    }
+}
+
 TEST(Modeller, FindsEveryObjectOfAClutteredTable) {
   const Scene s = parse_scene(R"({"seed": 2, "objects": [
       {"shape": "remote_control", "x_mm": -90, "y_mm": 110, "theta": 0.1},

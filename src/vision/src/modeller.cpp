@@ -10,6 +10,7 @@
 #include <stdexcept>
 
 #include "graspack/vision/image_io.hpp"
+#include "sensor_noise.hpp"
 #include "table_model.hpp"
 #include "dim_objects.hpp"
 #include "outline_confidence.hpp"
@@ -729,12 +730,14 @@ cv::Mat table_cells(const cv::Mat& region, cv::Size image, int f, cv::Size cells
 
 }  // namespace
 
-std::vector<ObjectModel> model_objects(const cv::Mat& bgr, const Camera& cam, const ModellerParams& p) {
-  if (bgr.type() != CV_8UC3) throw std::invalid_argument("image: the modeller takes 8-bit BGR images (3 channels)");
-  check_image_size(bgr.cols, bgr.rows, "the image");
-  const int W = bgr.cols, H = bgr.rows, f = std::max(1, p.coarse_factor);
+std::vector<ObjectModel> model_objects(const cv::Mat& image, const Camera& cam, const ModellerParams& p) {
+  if (image.type() != CV_8UC3) throw std::invalid_argument("image: the modeller takes 8-bit BGR images (3 channels)");
+  check_image_size(image.cols, image.rows, "the image");
+  const int W = image.cols, H = image.rows, f = std::max(1, p.coarse_factor);
   if (W / f < 4 || H / f < 4)  // the table's field is fitted to the border ring of the detection cells
     throw std::invalid_argument(fmt::format("the image is {} x {} px, too small for detection cells of {} px", W, H, f));
+  cv::Mat smoothed;
+  const cv::Mat& bgr = p.smooth_noise ? detail::smooth_if_noisy(image, f, p.table_region, smoothed) : image;
   const cv::Mat coarse = coarse_samples(bgr, f);
   const cv::Mat region_cells = table_cells(p.table_region, bgr.size(), f, coarse.size());
   const TableModel table = fit_table(coarse, f, W, H, region_cells);

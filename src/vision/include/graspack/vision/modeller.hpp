@@ -4,7 +4,8 @@
 // minimum bounding box (Figure 2b)").
 //
 // Segmentation (graspack's own; the paper does not say how it segments):
-// the table's colour is modelled as a smooth field, fitted robustly to the
+// an image noisier than about 5 grey levels is first blurred until its noise
+// is about 2 (sensor_noise.hpp). The table's colour is modelled as a smooth field, fitted robustly to the
 // image border (a quadratic per channel, so uneven illumination and
 // vignetting are absorbed). Each pixel's relative difference from the field,
 // d = I / F - 1 per channel, splits into a brightness part m = mean(d) and a
@@ -83,6 +84,9 @@ struct ModellerParams {
   /// an object its edge cuts is flagged `touches_border` (not planned).
   /// vision::parse_table_region reads one (table_region.hpp).
   cv::Mat table_region{};
+  /// Blur an image whose sensor noise would drown objects of moderate
+  /// contrast, before any stage looks at it (sensor_noise.hpp).
+  bool smooth_noise = true;
 };
 
 /// The camera that maps model m's outline to the table: `cam` itself, or
