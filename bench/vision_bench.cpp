@@ -40,8 +40,9 @@ void BM_ModelOneObject(benchmark::State& state, const std::string& shape, bool s
   measure(state, one_object(shape, shadow));
 }
 
-/// At 8 grey levels of noise the image is blurred first (sensor_noise.hpp):
-/// its cost, against the noise estimate alone on the default image.
+/// The remote control with its shadow at another noise level. At 8 grey
+/// levels the image is blurred first (sensor_noise.hpp); at the default 2,
+/// without the stage, against remote_control_shadow: the noise estimate's cost.
 void BM_ModelNoisy(benchmark::State& state, double noise, bool smooth) {
   Scene s = one_object("remote_control", true);
   s.render.noise = noise;
@@ -94,9 +95,8 @@ BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control, std::string("remote_control
 BENCHMARK_CAPTURE(BM_ModelOneObject, box, std::string("box"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelNoisy, noise2_smoothing_on, 2.0, true)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelNoisy, noise2_smoothing_off, 2.0, false)->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ModelNoisy, noise8, 8.0, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelNoisy, remote_control_shadow_no_noise_stage, 2.0, false)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelNoisy, remote_control_shadow_noise8, 8.0, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, heights, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, no_heights, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelOverlapping)->Unit(benchmark::kMicrosecond);
