@@ -91,6 +91,10 @@ expect_error "--trace and --regions both name 'r.csv'" "$GP" pack --class BR1 --
 expect_error "--out and --svg both name './v.csv'" "$GP" pack --class BR1 --out v.csv --svg ./v.csv
 expect_error "--out and --summary both name 'u.csv'" "$GP" tidy --out u.csv --summary u.csv
 expect_error "--out and --draw both name 'g.csv'" "$GP" grasp --out g.csv --draw g.csv --trials 1
+expect_error "^graspack: error: --draw-trial must be an integer in 0..4" "$GP" grasp --object box --trials 5 --draw-trial 5 --draw g.png --out g.csv
+expect_error "^graspack: error: --draw-trial must be an integer in 0..4" "$GP" grasp --object box --trials 5 --draw-trial -1 --draw g.png --out g.csv
+expect_error "^graspack: error: --draw-trial: .1.5. is not an integer" "$GP" grasp --object box --trials 5 --draw-trial 1.5 --draw g.png --out g.csv
+expect_error "^graspack: error: --draw-trial goes with .draw." "$GP" grasp --object box --trials 5 --draw-trial 2 --out g.csv
 expect_error "--out and --truth both name 'x.png'" "$GP" render --scene box --out x.png --truth x.png
 # Existing outputs: refused without --force, checked before anything is written.
 echo '{}' > y.json

@@ -89,6 +89,8 @@ const std::vector<Key>& sweep_keys(std::type_identity<GraspOptions>) {
     k.insert(k.end(), {
         {"grasp", "draw", "--draw", T::path, "", "", "Draw the first trial like the paper's Figure 5: grasp regions (red), "
          "supporting line (green), bounding boxes (light blue)"},
+        {"grasp", "draw_trial", "--draw-trial", T::integer, "", "0", "With draw: the trial drawn instead of the first (a row's "
+         "trial, of the first planner, noise level and object: name one object to draw its failures)"},
         {"grasp", "timing", "--no-timing", T::boolean, "", "true", "Fill the timing columns; off gives byte-identical CSVs"},
         {"grasp", "jobs", "--jobs", T::integer, "", "0", "Threads (0: all cores; timing runs use 1); results do not depend on it"},
         {"grasp", "image", "--image", T::path, "", "", "A real photo instead of rendered trials: model it, plan every whole object, "
@@ -178,7 +180,10 @@ GraspOptions read_sweep(std::type_identity<GraspOptions>, const SweepReader& in)
   if (!grasp.image.empty()) grasp.image = in.beside(grasp.image);
   grasp.planner = g.get("planner") || grasp.image.empty() ? r.planner_list(g) : std::string("antipodal");
   grasp.bound = r.boolean(g, "bound", false);
-  grasp.draw = r.str(g, "draw", "");  // a PNG of the first trial
+  grasp.draw = r.str(g, "draw", "");  // a PNG of the first trial, or of draw_trial
+  grasp.draw_trial = static_cast<int>(r.integer(g, "draw_trial", 0, 0, grasp.trials - 1));
+  if (g.get("draw_trial") && (grasp.draw.empty() || !grasp.image.empty()))
+    r.fail(g.get("draw_trial"), "'draw_trial' goes with 'draw' on rendered trials");
   grasp.timing = r.boolean(g, "timing", true);
   grasp.out = in.x.output;
   const std::size_t objects = grasp.objects == "paper" ? 6 : grasp.objects == "all" || grasp.objects == "families" ? 32 : 1;  // upper bound
@@ -196,6 +201,7 @@ std::string_view sweep_help(std::type_identity<GraspOptions>) {
       "Examples:\n"
       "  graspack grasp --object paper --trials 100 --out results/grasp.csv\n"
       "  graspack grasp --object rattle --trials 1 --draw rattle.png --out rattle.csv\n"
+      "  graspack grasp --object star --planner antipodal --trials 100 --draw-trial 7 --draw star7.png --out star.csv\n"
       "  graspack grasp --scene instances/regression/scenes/overlapping.json --trials 20 --jaw-length-mm 30 --out mine.csv";
 }
 

@@ -631,7 +631,9 @@ ExperimentRun run_sweep(const GraspOptions& sweep, const RunTarget& target) {
   plan.cells = planners.size() * per_planner;
   plan.run = [&](std::size_t i) {
     const std::size_t p = i / per_planner, j = i % per_look, k = j % per_noise;
-    const bool drawn = !o.draw.empty() && i == 0;
+    // Cells run planner, look, noise, object, trial outermost first: cell
+    // draw_trial is that trial of the first of each.
+    const bool drawn = !o.draw.empty() && i == static_cast<std::size_t>(o.draw_trial);
     const Row r = run_trial(o, planner_names[p], planners[p], given ? &*given : nullptr, own, objects[k / static_cast<std::size_t>(o.trials)],
                             o.noises[j / per_noise], static_cast<int>(k % static_cast<std::size_t>(o.trials)),
                             looks[(i % per_planner) / per_look], drawn);

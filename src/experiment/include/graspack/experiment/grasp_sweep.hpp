@@ -56,6 +56,7 @@ struct GraspOptions {
   packing::Gripper gripper;       ///< the paper's defaults unless set
   std::string out = "results/grasp.csv";
   std::string draw;
+  int draw_trial = 0;             ///< the trial drawn: of the first planner, look, noise level and object
   /// A real photo instead of rendered trials (graspack grasp --image): it is
   /// modelled and every whole object planned; `camera` is its JSON (optional),
   /// `table_roi` the table's region (optional; vision::parse_table_region).
