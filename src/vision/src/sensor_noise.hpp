@@ -15,10 +15,10 @@
 // pixel (a green neck on the green table at 8 grey levels). A Gaussian blur
 // of standard deviation s divides white noise by about 2 sqrt(pi) s and
 // leaves a straight edge's 50 % line where it was, so an image noisier than
-// kNoisyAbove (about 5 grey levels on a mid-grey table) is blurred to
-// bring its noise to kNoiseTarget (about 2, the renderer's default). Thin parts and
-// sharp corners pay for it: a blur takes contrast from a leg a pixel or two
-// wide.
+// kNoisyAbove (about 5 grey levels on a mid-grey table) is blurred to bring
+// its noise to kNoiseTarget (about 2, the renderer's default). Thin parts
+// and sharp corners pay for it: a blur takes contrast from a leg a pixel or
+// two wide and rounds a cut tip.
 #include <opencv2/core/mat.hpp>
 
 namespace graspack::vision::detail {
@@ -27,8 +27,9 @@ namespace graspack::vision::detail {
 inline constexpr double kNoisyAbove = 0.045;
 /// The relative noise the smoothing aims at.
 inline constexpr double kNoiseTarget = 0.02;
-/// The widest blur (standard deviation, px): past it an object's outline is
-/// lost faster than its noise (from about 20 grey levels on).
+/// The widest blur (standard deviation, px), reached from about 23 grey
+/// levels on a mid-grey table: a wider one would join objects a few pixels
+/// apart and erase every part narrower than itself.
 inline constexpr double kMaxBlurPx = 3;
 
 /// The image's relative sensor noise, measured at every `f`-th pixel in each
