@@ -5,11 +5,11 @@
 //
 // Segmentation (graspack's own; the paper does not say how it segments):
 // an image noisier than about 5 grey levels is first blurred until its noise
-// is about 2 (sensor_noise.hpp). The table's colour is modelled as a smooth field, fitted robustly to the
-// image border (a quadratic per channel, so uneven illumination and
-// vignetting are absorbed). Each pixel's relative difference from the field,
-// d = I / F - 1 per channel, splits into a brightness part m = mean(d) and a
-// chromatic part e = d - m. A shadow only darkens (e ~ 0, m > -0.45), so a
+// is about 2 (sensor_noise.hpp). The table's colour is modelled as a smooth
+// field, fitted robustly to the image border (a quadratic per channel, so
+// uneven illumination and vignetting are absorbed). Each pixel's relative
+// difference from the field, d = I / F - 1 per channel, splits into a
+// brightness part m = mean(d) and a chromatic part e = d - m. A shadow only darkens (e ~ 0, m > -0.45), so a
 // pixel belongs to an object when |e|, -m or m is larger than the table's own
 // variation allows. Detection runs on a 4x-reduced image; each object is then
 // cut out at full resolution in its region of interest with the threshold at
