@@ -9,9 +9,9 @@
 // field, fitted robustly to the image border (a quadratic per channel, so
 // uneven illumination and vignetting are absorbed). Each pixel's relative
 // difference from the field, d = I / F - 1 per channel, splits into a
-// brightness part m = mean(d) and a chromatic part e = d - m. A shadow only darkens (e ~ 0, m > -0.45), so a
-// pixel belongs to an object when |e|, -m or m is larger than the table's own
-// variation allows. Detection runs on a 4x-reduced image; each object is then
+// brightness part m = mean(d) and a chromatic part e = d - m. A shadow only
+// darkens (e ~ 0, m > -0.45), so a pixel belongs to an object when |e|, -m or
+// m is larger than the table's own variation allows. Detection runs on a 4x-reduced image; each object is then
 // cut out at full resolution in its region of interest with the threshold at
 // half the object's contrast, so the outline sits at 50 % coverage. In a pile
 // the brightest colours set that threshold; an object of low contrast in it
