@@ -3,20 +3,21 @@
 // model of a object consists of its contour pixels (Figure 2a) and its
 // minimum bounding box (Figure 2b)").
 //
-// Segmentation (graspack's own; the paper does not say how it segments):
-// an image noisier than about 5 grey levels is first blurred until its noise
-// is about 2 (sensor_noise.hpp). The table's colour is modelled as a smooth
+// Segmentation (graspack's own; the paper does not say how it segments): an
+// image noisier than about 5 grey levels is first blurred until its noise is
+// about 2 (sensor_noise.hpp). The table's colour is modelled as a smooth
 // field, fitted robustly to the image border (a quadratic per channel, so
 // uneven illumination and vignetting are absorbed). Each pixel's relative
 // difference from the field, d = I / F - 1 per channel, splits into a
 // brightness part m = mean(d) and a chromatic part e = d - m. A shadow only
 // darkens (e ~ 0, m > -0.45), so a pixel belongs to an object when |e|, -m or
-// m is larger than the table's own variation allows. Detection runs on a 4x-reduced image; each object is then
-// cut out at full resolution in its region of interest with the threshold at
-// half the object's contrast, so the outline sits at 50 % coverage. In a pile
-// the brightest colours set that threshold; an object of low contrast in it
-// (a black shaker on a bright box) is kept where it is an object's size and
-// cut at the detection threshold, as it would be alone.
+// m is larger than the table's own variation allows. Detection runs on every
+// 8th pixel (coarse_factor); each object is then cut out at full resolution in
+// its region of interest with the threshold at half the object's contrast, so
+// the outline sits at 50 % coverage. In a pile the brightest colours set that
+// threshold; an object of low contrast in it (a black shaker on a bright box)
+// is kept where it is an object's size and cut at the detection threshold, as
+// it would be alone.
 //
 // Overlapping objects of different colours form one blob. It is split by
 // the colour d (2-means started from the halves along the colours' main
