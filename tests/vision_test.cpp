@@ -311,6 +311,41 @@ TEST(Modeller, ACleanImageIsNotSmoothed) {
     }
 }
 
+namespace {
+/// Light grey tables lit unevenly, each with one object `contrast` grey
+/// levels brighter than the table and of its hue (a white shaker on a light
+/// board), or none (contrast 0: the table alone).
+std::vector<Scene> faint_scenes(int contrast) {
+  std::vector<Scene> scenes;
+  for (const char* shape : {"salt_shaker", "remote_control", "rounded_rectangle", "convex_polygon", "l_shape"})
+    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+      const int c = 200 + contrast;
+      Scene s = parse_scene(fmt::format(R"({{"render": {{"table_colour": [200, 200, 200], "table_texture": 1, "object_texture": 0,
+          "illumination": 0.4, "noise": 2}}, "objects": [{{"shape": "{}", "theta": {}, "colour": [{}, {}, {}]}}]}})",
+                                        shape, 0.4 * static_cast<double>(seed), c, c, c));
+      s.seed = seed;
+      scenes.push_back(s);
+    }
+  return scenes;
+}
+}  // namespace
+
+TEST(Modeller, AnObjectAFewGreyLevelsOffTheTableIsFoundByItsEdges) {
+  // Five grey levels (2.5 %) are below every colour threshold and within
+  // the uneven light's swing across the table, but not within the light's
+  // change across the table around the object.
+  ModellerParams off;
+  off.find_faint_objects = false;
+  const auto scenes = faint_scenes(5);
+  const int n = static_cast<int>(scenes.size());
+  EXPECT_GE(found_whole(scenes, {}), n - 1);
+  EXPECT_EQ(found_whole(scenes, off), 0);
+}
+
+TEST(Modeller, AnUnevenlyLitBareTableShowsNoFaintObject) {
+  for (const Scene& s : faint_scenes(0)) EXPECT_TRUE(model_objects(render(s), s.camera).empty()) << s.seed;
+}
+
 TEST(Modeller, FindsEveryObjectOfAClutteredTable) {
   const Scene s = parse_scene(R"({"seed": 2, "objects": [
       {"shape": "remote_control", "x_mm": -90, "y_mm": 110, "theta": 0.1},

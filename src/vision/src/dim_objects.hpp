@@ -14,6 +14,20 @@
 // all round is an object; a shadow is a step only where it meets the object
 // that casts it.
 //
+// Stage 2c, faint objects: a white shaker on a light grey board differs
+// from it by two or three per cent, below every threshold of the colour
+// test and of the dim stage, which sample single pixels against a field
+// fitted to the whole table. Here each detection cell's mean is taken (the
+// sensor noise drops eight times) and compared with the table around it:
+// the fitted field corrected by the median of its residuals over a window
+// of cells, since the field misses a light's hot spot by a few per cent,
+// more than such an object's contrast. The candidates' outlines are found
+// by the dim stage's step-edge test, with two changes for contrasts this
+// low: an edge must stand three times above the region's median gradient
+// (the noise's grain is sharp, and passes the two-scale ratio), and an
+// enclosed region must be brighter or darker than the ring of table around
+// it by the candidates' threshold (noise is both, and averages out).
+//
 // Beyond the usual shadow tests (chromaticity alone, Cucchiara et al. 2003;
 // or a shadow's softness, as in Salvador et al. 2004), nothing here needs the
 // light's direction: only the two-scale edge test.
@@ -42,6 +56,15 @@ struct DimObjectParams {
   double min_area_px = 120;
   double sharp_ratio = 1.6;      ///< gradient at sigma 1 over sigma 3 at an edge pixel: a step, not a penumbra
   double sharp_share = 0.75;     ///< share of a region's boundary that must be a step
+  /// Faint objects: a cell is a candidate when its mean brightness differs
+  /// from the cells around it by more than faint_sigmas times the table's
+  /// own variation between cells, and by at least faint_floor (about two
+  /// grey levels on a light table).
+  float faint_floor = 0.008f;
+  double faint_sigmas = 6;
+  /// The window of cells whose median is the table around a cell: objects
+  /// up to about half its area (120 px wide at 8 px cells) are found.
+  int faint_window_cells = 15;
 };
 
 /// The dim objects of an image: `coarse` holds its detection samples (every
@@ -49,5 +72,11 @@ struct DimObjectParams {
 /// colour test found, `region_cells` the table's cells (empty: all).
 std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coarse, const TableModel& table, int f,
                                         const cv::Mat& detected, const cv::Mat& region_cells, const DimObjectParams& p);
+
+/// The faint objects of an image (stage 2c above), outside the cells of
+/// `detected` (CV_8U, the coarse grid's size: what earlier stages found).
+/// Their brightness is relative to `table`, as the other stages measure it.
+std::vector<DimObject> find_faint_objects(const cv::Mat& bgr, const cv::Mat& coarse, const TableModel& table, int f,
+                                          const cv::Mat& detected, const cv::Mat& region_cells, const DimObjectParams& p);
 
 }  // namespace graspack::vision::detail

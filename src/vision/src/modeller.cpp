@@ -405,6 +405,18 @@ Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresho
   return b;
 }
 
+/// The coarse cells the colour test found, or a dim object covers.
+cv::Mat found_cells(const Blobs& blobs, const std::vector<detail::DimObject>& dims, int f) {
+  cv::Mat found = blobs.labels > 0;
+  for (const detail::DimObject& d : dims)
+    for (int y = d.roi.y / f; y * f < d.roi.y + d.roi.height && y < found.rows; ++y)
+      for (int x = d.roi.x / f; x * f < d.roi.x + d.roi.width && x < found.cols; ++x) {
+        const cv::Rect cell = cv::Rect(x * f, y * f, f, f) & d.roi;
+        if (cv::countNonZero(d.mask(cell - d.roi.tl())) > 0) found.at<std::uint8_t>(y, x) = 255;
+      }
+  return found;
+}
+
 /// Stage 3: blob `c`'s outline at full resolution, inside `roi` (the blob's
 /// cells and one around). Only where it matters: cells on the blob's
 /// boundary are scored pixel by pixel, cells wholly inside or outside are
@@ -749,6 +761,11 @@ std::vector<ObjectModel> model_objects(const cv::Mat& image, const Camera& cam, 
   std::vector<detail::DimObject> dims;
   if (p.find_dim_objects)
     dims = detail::find_dim_objects(bgr, coarse, table, f, blobs.labels > 0, region_cells, {p.dark_threshold, p.min_area_px});
+  if (p.find_faint_objects) {
+    std::vector<detail::DimObject> faint =
+        detail::find_faint_objects(bgr, coarse, table, f, found_cells(blobs, dims, f), region_cells, {p.dark_threshold, p.min_area_px});
+    std::move(faint.begin(), faint.end(), std::back_inserter(dims));
+  }
   std::vector<ObjectModel> models;
   // Larger blobs first: a blob a thin part joins to a larger one is modelled with it.
   std::vector<int> order;

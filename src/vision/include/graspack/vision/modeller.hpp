@@ -17,7 +17,9 @@
 // the outline sits at 50 % coverage. In a pile the brightest colours set that
 // threshold; an object of low contrast in it (a black shaker on a bright box)
 // is kept where it is an object's size and cut at the detection threshold, as
-// it would be alone.
+// it would be alone. Objects the colour test cannot see -- a shade darker
+// than the table, or only a few per cent off it -- are found by their step
+// edges instead (dim_objects.hpp).
 //
 // Overlapping objects of different colours form one blob. It is split by
 // the colour d (2-means started from the halves along the colours' main
@@ -88,6 +90,11 @@ struct ModellerParams {
   /// Blur an image whose sensor noise would drown objects of moderate
   /// contrast, before any stage looks at it (sensor_noise.hpp).
   bool smooth_noise = true;
+  /// Find objects only a few per cent off the table in brightness and hue
+  /// (a white shaker on a light grey board), below every colour threshold,
+  /// by cell means against the table around them and their step edges
+  /// (dim_objects.hpp).
+  bool find_faint_objects = true;
 };
 
 /// The camera that maps model m's outline to the table: `cam` itself, or
