@@ -51,6 +51,14 @@ void BM_ModelNoisy(benchmark::State& state, double noise, bool smooth) {
   measure(state, s, p);
 }
 
+/// remote_control_shadow without the faint-object stage (dim_objects.hpp):
+/// against it, that stage's cost on an image where it finds nothing.
+void BM_ModelWithoutFaintStage(benchmark::State& state) {
+  ModellerParams p;
+  p.find_faint_objects = false;
+  measure(state, one_object("remote_control", true), p);
+}
+
 void BM_ModelSixObjects(benchmark::State& state, bool heights) {
   Scene s;
   s.seed = 9;
@@ -97,6 +105,7 @@ BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit
 BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelNoisy, remote_control_shadow_no_noise_stage, 2.0, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelNoisy, remote_control_shadow_noise8, 8.0, true)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ModelWithoutFaintStage)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, heights, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, no_heights, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelOverlapping)->Unit(benchmark::kMicrosecond);

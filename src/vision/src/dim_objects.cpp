@@ -248,6 +248,9 @@ std::vector<DimObject> find_faint_objects(const cv::Mat& bgr, const cv::Mat& coa
   cv::dilate(cells, cells, cv::getStructuringElement(cv::MORPH_RECT, cv::Size(9, 9)));
   std::vector<DimObject> out =
       objects_in_cells(bgr, [&](const cv::Rect& roi) { return brightness_between_cells(bgr, local, f, roi); }, f, cells, low, true, p);
+  // A region the colour test would see is part of an object it found,
+  // reached past its cells at full resolution (a wrench's ring), not faint.
+  std::erase_if(out, [&](const DimObject& d) { return std::abs(d.brightness) >= p.faint_ceiling; });
   for (DimObject& d : out) d.brightness = mean_brightness(bgr, table, f, d.roi, d.mask);  // as the other stages see it
   return out;
 }

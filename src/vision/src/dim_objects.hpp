@@ -65,6 +65,9 @@ struct DimObjectParams {
   /// The window of cells whose median is the table around a cell: objects
   /// up to about half its area (120 px wide at 8 px cells) are found.
   int faint_window_cells = 15;
+  /// A region this much brighter or darker than the table around it is no
+  /// faint object but part of one the colour test found (its bright threshold).
+  double faint_ceiling = 0.25;
 };
 
 /// The dim objects of an image: `coarse` holds its detection samples (every

@@ -405,6 +405,14 @@ Blobs detect_blobs(const cv::Mat& coarse, const TableModel& table, const Thresho
   return b;
 }
 
+/// The faint-object stage's parameters: above the colour test's bright
+/// threshold `tb` a region is the colour test's.
+detail::DimObjectParams faint_params(const ModellerParams& p, double tb) {
+  detail::DimObjectParams d{p.dark_threshold, p.min_area_px};
+  d.faint_ceiling = tb;
+  return d;
+}
+
 /// The coarse cells the colour test found, or a dim object covers.
 cv::Mat found_cells(const Blobs& blobs, const std::vector<detail::DimObject>& dims, int f) {
   cv::Mat found = blobs.labels > 0;
@@ -763,7 +771,7 @@ std::vector<ObjectModel> model_objects(const cv::Mat& image, const Camera& cam, 
     dims = detail::find_dim_objects(bgr, coarse, table, f, blobs.labels > 0, region_cells, {p.dark_threshold, p.min_area_px});
   if (p.find_faint_objects) {
     std::vector<detail::DimObject> faint =
-        detail::find_faint_objects(bgr, coarse, table, f, found_cells(blobs, dims, f), region_cells, {p.dark_threshold, p.min_area_px});
+        detail::find_faint_objects(bgr, coarse, table, f, found_cells(blobs, dims, f), region_cells, faint_params(p, tb));
     std::move(faint.begin(), faint.end(), std::back_inserter(dims));
   }
   std::vector<ObjectModel> models;
