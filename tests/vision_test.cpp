@@ -270,16 +270,23 @@ int found_whole(const std::vector<Scene>& scenes, const ModellerParams& p) {
   return found;
 }
 
-std::vector<Scene> noisy_scenes(double noise) {
+/// Each shape at four poses (seeds 1-4, turned by 0.4 rad each), with the
+/// render settings `render` (JSON members, or empty) and the objects'
+/// `colour` (JSON members, or empty).
+std::vector<Scene> posed_scenes(std::initializer_list<const char*> shapes, const std::string& render, const std::string& colour) {
   std::vector<Scene> scenes;
-  for (const char* shape : {"neck", "remote_control", "animal", "convex_polygon", "l_shape"})
+  for (const char* shape : shapes)
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      Scene s = parse_scene(fmt::format(R"({{"objects": [{{"shape": "{}", "theta": {}}}]}})", shape, 0.4 * static_cast<double>(seed)));
+      Scene s = parse_scene(fmt::format(R"({{"render": {{{}}}, "objects": [{{"shape": "{}", "theta": {}{}}}]}})", render, shape,
+                                        0.4 * static_cast<double>(seed), colour));
       s.seed = seed;
-      s.render.noise = noise;
       scenes.push_back(s);
     }
   return scenes;
+}
+
+std::vector<Scene> noisy_scenes(double noise) {
+  return posed_scenes({"neck", "remote_control", "animal", "convex_polygon", "l_shape"}, fmt::format(R"("noise": {})", noise), "");
 }
 }  // namespace
 
@@ -316,17 +323,10 @@ namespace {
 /// levels brighter than the table and of its hue (a white shaker on a light
 /// board), or none (contrast 0: the table alone).
 std::vector<Scene> faint_scenes(int contrast) {
-  std::vector<Scene> scenes;
-  for (const char* shape : {"salt_shaker", "remote_control", "rounded_rectangle", "convex_polygon", "l_shape"})
-    for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-      const int c = 200 + contrast;
-      Scene s = parse_scene(fmt::format(R"({{"render": {{"table_colour": [200, 200, 200], "table_texture": 1, "object_texture": 0,
-          "illumination": 0.4, "noise": 2}}, "objects": [{{"shape": "{}", "theta": {}, "colour": [{}, {}, {}]}}]}})",
-                                        shape, 0.4 * static_cast<double>(seed), c, c, c));
-      s.seed = seed;
-      scenes.push_back(s);
-    }
-  return scenes;
+  const int c = 200 + contrast;
+  return posed_scenes({"salt_shaker", "remote_control", "rounded_rectangle", "convex_polygon", "l_shape"},
+                      R"("table_colour": [200, 200, 200], "table_texture": 1, "object_texture": 0, "illumination": 0.4, "noise": 2)",
+                      fmt::format(R"(, "colour": [{}, {}, {}])", c, c, c));
 }
 }  // namespace
 
