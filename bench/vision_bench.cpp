@@ -51,11 +51,12 @@ void BM_ModelNoisy(benchmark::State& state, double noise, bool smooth) {
   measure(state, s, p);
 }
 
-/// remote_control_shadow without the faint-object stage (dim_objects.hpp):
-/// against it, that stage's cost on an image where it finds nothing.
-void BM_ModelWithoutFaintStage(benchmark::State& state) {
+/// remote_control_shadow with the faint-object stage (dim_objects.hpp) off
+/// or always on: against it (where the stage does not run, something being
+/// found), the stage's cost.
+void BM_ModelFaintStage(benchmark::State& state, ModellerParams::FaintObjects faint) {
   ModellerParams p;
-  p.find_faint_objects = false;
+  p.faint_objects = faint;
   measure(state, one_object("remote_control", true), p);
 }
 
@@ -105,7 +106,8 @@ BENCHMARK_CAPTURE(BM_ModelOneObject, rattle, std::string("rattle"), false)->Unit
 BENCHMARK_CAPTURE(BM_ModelOneObject, remote_control_shadow, std::string("remote_control"), true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelNoisy, remote_control_shadow_no_noise_stage, 2.0, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelNoisy, remote_control_shadow_noise8, 8.0, true)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ModelWithoutFaintStage)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelFaintStage, off, ModellerParams::FaintObjects::off)->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ModelFaintStage, always, ModellerParams::FaintObjects::always)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, heights, true)->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(BM_ModelSixObjects, no_heights, false)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ModelOverlapping)->Unit(benchmark::kMicrosecond);

@@ -335,7 +335,7 @@ TEST(Modeller, AnObjectAFewGreyLevelsOffTheTableIsFoundByItsEdges) {
   // the uneven light's swing across the table, but not within the light's
   // change across the table around the object.
   ModellerParams off;
-  off.find_faint_objects = false;
+  off.faint_objects = ModellerParams::FaintObjects::off;
   const auto scenes = faint_scenes(5);
   const int n = static_cast<int>(scenes.size());
   EXPECT_GE(found_whole(scenes, {}), n - 1);

@@ -28,6 +28,9 @@ cv::Mat dim_cells(const cv::Mat& coarse, const TableModel& table, const cv::Mat&
   return dim;
 }
 
+/// The least dimming the dim stage looks at: more than the table's own variation.
+float dim_low(const TableModel& table) { return static_cast<float>(std::max(0.08, 6 * table.sigma_m_coarse)); }
+
 /// Brightness of every pixel of `roi` relative to the table.
 cv::Mat brightness_field(const cv::Mat& bgr, const TableModel& table, int f, const cv::Rect& roi) {
   cv::Mat m(roi.size(), CV_32F);
@@ -151,7 +154,14 @@ cv::Mat local_table(const cv::Mat& means, const TableModel& table, const cv::Mat
       for (int c = 0; c < 3; ++c)
         r[c] = known.at<std::uint8_t>(y, x) ? 128 : cv::saturate_cast<std::uint8_t>(128.f + (px[c] * t[c] - 1.f) / kLevel);
     }
-  cv::medianBlur(residual, median, window);
+  // The median over the window, as a 5 x 5 median of the means of
+  // window/5 x window/5 cells: a median that wide costs more than all
+  // the rest of the stage.
+  const int block = std::max(1, window / 5);
+  cv::Mat blocks;
+  cv::resize(residual, blocks, cv::Size(std::max(1, residual.cols / block), std::max(1, residual.rows / block)), 0, 0, cv::INTER_AREA);
+  cv::medianBlur(blocks, blocks, 5);
+  cv::resize(blocks, median, residual.size(), 0, 0, cv::INTER_LINEAR);
   cv::Mat inv(means.size(), CV_32FC3);
   for (int y = 0; y < means.rows; ++y)
     for (int x = 0; x < means.cols; ++x) {
@@ -208,7 +218,7 @@ std::vector<DimObject> find_dim_objects(const cv::Mat& bgr, const cv::Mat& coars
                                         const cv::Mat& detected, const cv::Mat& region_cells, const DimObjectParams& p) {
   // The least dimming that is not the table's own variation, and the half
   // of it where an outline is cut.
-  const float low = static_cast<float>(std::max(0.08, 6 * table.sigma_m_coarse));
+  const float low = dim_low(table);
   const cv::Mat cells = dim_cells(coarse, table, detected, region_cells, low, static_cast<float>(p.dark_threshold));
   return objects_in_cells(bgr, [&](const cv::Rect& roi) { return brightness_field(bgr, table, f, roi); }, f, cells, low, false, p);
 }
@@ -218,7 +228,15 @@ std::vector<DimObject> find_faint_objects(const cv::Mat& bgr, const cv::Mat& coa
   // Each cell's mean colour: averaged over its f x f pixels, the sensor
   // noise drops f times.
   cv::Mat means;
-  cv::resize(bgr(cv::Rect(0, 0, coarse.cols * f, coarse.rows * f)), means, coarse.size(), 0, 0, cv::INTER_AREA);
+  means = bgr(cv::Rect(0, 0, coarse.cols * f, coarse.rows * f));
+  // Halving at a time takes OpenCV's fast path for a factor of 2 (one
+  // step of 8 takes the general one, several times slower).
+  int left = f;
+  while (left % 2 == 0 && left > 1) {
+    cv::resize(means, means, cv::Size(means.cols / 2, means.rows / 2), 0, 0, cv::INTER_AREA);
+    left /= 2;
+  }
+  if (means.size() != coarse.size()) cv::resize(means, means, coarse.size(), 0, 0, cv::INTER_AREA);
   cv::Mat known;  // what is found already, grown by a cell (its own rim is not a faint object)
   cv::dilate(detected, known, cv::Mat());
   const cv::Mat local = local_table(means, table, known, p.faint_window_cells);

@@ -413,6 +413,13 @@ detail::DimObjectParams faint_params(const ModellerParams& p, double tb) {
   return d;
 }
 
+/// Whether the colour test found a blob an object's size.
+bool any_sizeable(const Blobs& blobs, int f, double min_area_px) {
+  for (int c = 1; c < blobs.count; ++c)
+    if (blobs.stats.at<int>(c, cv::CC_STAT_AREA) * f * f >= min_area_px) return true;
+  return false;
+}
+
 /// The coarse cells the colour test found, or a dim object covers.
 cv::Mat found_cells(const Blobs& blobs, const std::vector<detail::DimObject>& dims, int f) {
   cv::Mat found = blobs.labels > 0;
@@ -769,7 +776,9 @@ std::vector<ObjectModel> model_objects(const cv::Mat& image, const Camera& cam, 
   std::vector<detail::DimObject> dims;
   if (p.find_dim_objects)
     dims = detail::find_dim_objects(bgr, coarse, table, f, blobs.labels > 0, region_cells, {p.dark_threshold, p.min_area_px});
-  if (p.find_faint_objects) {
+  using Faint = ModellerParams::FaintObjects;
+  const bool nothing_found = dims.empty() && !any_sizeable(blobs, f, p.min_area_px);
+  if (p.faint_objects == Faint::always || (p.faint_objects == Faint::when_nothing_found && nothing_found)) {
     std::vector<detail::DimObject> faint =
         detail::find_faint_objects(bgr, coarse, table, f, found_cells(blobs, dims, f), region_cells, faint_params(p, tb));
     std::move(faint.begin(), faint.end(), std::back_inserter(dims));

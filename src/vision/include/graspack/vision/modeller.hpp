@@ -90,11 +90,15 @@ struct ModellerParams {
   /// Blur an image whose sensor noise would drown objects of moderate
   /// contrast, before any stage looks at it (sensor_noise.hpp).
   bool smooth_noise = true;
-  /// Find objects only a few per cent off the table in brightness and hue
-  /// (a white shaker on a light grey board), below every colour threshold,
-  /// by cell means against the table around them and their step edges
-  /// (dim_objects.hpp).
-  bool find_faint_objects = true;
+  /// Objects only a few per cent off the table in brightness and hue (a
+  /// white shaker on a light grey board) are below every colour threshold;
+  /// they are found by cell means against the table around them and their
+  /// step edges (dim_objects.hpp). The stage adds about a third to the
+  /// modeller's time, so by default it runs only on an image in which the
+  /// other stages find nothing; `always` also finds them beside objects
+  /// found, and joins what it finds to those it touches.
+  enum class FaintObjects { off, when_nothing_found, always };
+  FaintObjects faint_objects = FaintObjects::when_nothing_found;
 };
 
 /// The camera that maps model m's outline to the table: `cam` itself, or
