@@ -227,8 +227,7 @@ std::vector<DimObject> find_faint_objects(const cv::Mat& bgr, const cv::Mat& coa
                                           const cv::Mat& detected, const cv::Mat& region_cells, const DimObjectParams& p) {
   // Each cell's mean colour: averaged over its f x f pixels, the sensor
   // noise drops f times.
-  cv::Mat means;
-  means = bgr(cv::Rect(0, 0, coarse.cols * f, coarse.rows * f));
+  cv::Mat means = bgr(cv::Rect(0, 0, coarse.cols * f, coarse.rows * f));
   // Halving at a time takes OpenCV's fast path for a factor of 2 (one
   // step of 8 takes the general one, several times slower).
   int left = f;

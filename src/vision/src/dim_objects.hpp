@@ -22,11 +22,13 @@
 // the fitted field corrected by the median of its residuals over a window
 // of cells, since the field misses a light's hot spot by a few per cent,
 // more than such an object's contrast. The candidates' outlines are found
-// by the dim stage's step-edge test, with two changes for contrasts this
+// by the dim stage's step-edge test, with three changes for contrasts this
 // low: an edge must stand three times above the region's median gradient
-// (the noise's grain is sharp, and passes the two-scale ratio), and an
+// (the noise's grain is sharp, and passes the two-scale ratio); an
 // enclosed region must be brighter or darker than the ring of table around
-// it by the candidates' threshold (noise is both, and averages out).
+// it by the candidates' threshold (noise is both, and averages out); and by
+// less than the colour test's bright threshold (brighter, it is part of an
+// object that test found, reached past its cells).
 //
 // Beyond the usual shadow tests (chromaticity alone, Cucchiara et al. 2003;
 // or a shadow's softness, as in Salvador et al. 2004), nothing here needs the
